@@ -1,0 +1,68 @@
+//! Errors and per-feature issues.
+//!
+//! Two concerns, two types: [`LoadError`] is fatal for a whole document (not JSON, nothing
+//! usable in it, bad options); [`Issue`] records one rejected feature while the others load.
+
+use std::fmt;
+
+/// One rejected feature: where it is in the input and why it was rejected.
+///
+/// `path` is a JSON path from the document root, e.g. `features[3].geometry.coordinates[1]`
+/// or `dbs.HOSPITALS[0]`; `message` says what was expected and what was found.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Issue {
+    /// JSON path of the offending value (the most specific one known).
+    pub path: String,
+    /// A sentence a person can act on.
+    pub message: String,
+}
+
+impl fmt::Display for Issue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.path.is_empty() {
+            write!(f, "{}", self.message)
+        } else {
+            write!(f, "{}: {}", self.path, self.message)
+        }
+    }
+}
+
+/// An error that makes a whole document or call unusable.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LoadError {
+    /// The text is not JSON (or not UTF-8); carries the parser's position.
+    NotJson(String),
+    /// The document is JSON but not any accepted container (FeatureCollection, Feature,
+    /// geometry, array, LAR-backend response).
+    NotRGeoJson(String),
+    /// Every feature was rejected; the issues say why.
+    NothingLoaded(Vec<Issue>),
+    /// A load option is invalid.
+    BadOption(String),
+    /// A configured resource limit was exceeded.
+    Limit(String),
+}
+
+impl fmt::Display for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LoadError::NotJson(m) => write!(f, "input is not valid JSON: {m}"),
+            LoadError::NotRGeoJson(m) => write!(f, "input is not RGeoJSON: {m}"),
+            LoadError::NothingLoaded(issues) => {
+                write!(f, "no feature could be loaded ({} rejected)", issues.len())?;
+                for (k, issue) in issues.iter().take(3).enumerate() {
+                    let sep = if k == 0 { ": " } else { "; " };
+                    write!(f, "{sep}{issue}")?;
+                }
+                if issues.len() > 3 {
+                    write!(f, "; and {} more", issues.len() - 3)?;
+                }
+                Ok(())
+            }
+            LoadError::BadOption(m) => write!(f, "invalid option: {m}"),
+            LoadError::Limit(m) => write!(f, "limit exceeded: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for LoadError {}

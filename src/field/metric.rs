@@ -1,0 +1,104 @@
+//! The repulsion matrix A of a unit and the quadratic form `q(g) = gᵀ A⁻¹ g`.
+
+use glam::{DMat2, DVec2};
+
+/// A validated repulsion matrix: symmetric positive definite, stored with its inverse.
+///
+/// Units: m² in `lonlat` mode, plane units² in `planar` mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Metric {
+    /// A⁻¹ coefficients: `q = m00·x² + 2·m01·x·y + m11·y²`.
+    pub m00: f64,
+    pub m01: f64,
+    pub m11: f64,
+    /// `(√A11, √A22)`: the half-extents of `{g : q(g) ≤ 1}` along x and y.
+    pub half: DVec2,
+}
+
+impl Metric {
+    /// Validates `A = [[a11, a12], [a21, a22]]` (row-major) as DESIGN §3 states: every entry
+    /// finite, symmetric to within 1e-9 of its largest entry, positive definite.
+    pub fn new(a: [[f64; 2]; 2]) -> Result<Metric, String> {
+        let [[a11, a12], [a21, a22]] = a;
+        if ![a11, a12, a21, a22].iter().all(|v| v.is_finite()) {
+            return Err("repulsion entries must be finite numbers".into());
+        }
+        let scale = a11.abs().max(a12.abs()).max(a21.abs()).max(a22.abs());
+        if (a12 - a21).abs() > 1e-9 * scale {
+            return Err(format!(
+                "repulsion must be symmetric, but a12 = {a12} and a21 = {a21}"
+            ));
+        }
+        let b = 0.5 * (a12 + a21);
+        let det = a11 * a22 - b * b;
+        if scale == 0.0 || det.abs() <= 1e-12 * scale * scale {
+            return Err(format!(
+                "repulsion [[{a11}, {a12}], [{a21}, {a22}]] is singular (determinant {det})"
+            ));
+        }
+        if a11 <= 0.0 || det < 0.0 {
+            return Err(format!(
+                "repulsion [[{a11}, {a12}], [{a21}, {a22}]] is not positive definite (it needs a11 > 0 and a determinant > 0, found {det})"
+            ));
+        }
+        Ok(Metric {
+            m00: a22 / det,
+            m01: -b / det,
+            m11: a11 / det,
+            half: DVec2::new(a11.sqrt(), a22.sqrt()),
+        })
+    }
+
+    /// `A = s²·I`: an isotropic kernel of length `s`.
+    pub fn isotropic(s: f64) -> Result<Metric, String> {
+        Metric::new([[s * s, 0.0], [0.0, s * s]])
+    }
+
+    /// `gᵀ A⁻¹ g`.
+    #[inline]
+    pub fn q(&self, g: DVec2) -> f64 {
+        self.m00 * g.x * g.x + 2.0 * self.m01 * g.x * g.y + self.m11 * g.y * g.y
+    }
+
+    /// `A⁻¹ g`.
+    #[inline]
+    pub fn apply(&self, g: DVec2) -> DVec2 {
+        DVec2::new(
+            self.m00 * g.x + self.m01 * g.y,
+            self.m01 * g.x + self.m11 * g.y,
+        )
+    }
+
+    /// A⁻¹ as a matrix.
+    pub fn inverse(&self) -> DMat2 {
+        DMat2::from_cols(
+            DVec2::new(self.m00, self.m01),
+            DVec2::new(self.m01, self.m11),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_of_anisotropic() {
+        let m = Metric::new([[4.0, 1.0], [1.0, 3.0]]).unwrap();
+        let a = DMat2::from_cols(DVec2::new(4.0, 1.0), DVec2::new(1.0, 3.0));
+        let id = a * m.inverse();
+        assert!((id.x_axis - DVec2::X).length() < 1e-12);
+        assert!((id.y_axis - DVec2::Y).length() < 1e-12);
+        assert_eq!(m.half, DVec2::new(2.0, 3f64.sqrt()));
+    }
+
+    #[test]
+    fn rejects_bad_matrices() {
+        assert!(Metric::new([[1.0, 2.0], [2.0, 4.0]]).unwrap_err().contains("singular"));
+        assert!(Metric::new([[1.0, 0.5], [0.4, 1.0]]).unwrap_err().contains("symmetric"));
+        assert!(Metric::new([[1.0, 2.0], [2.0, 1.0]]).unwrap_err().contains("positive definite"));
+        assert!(Metric::new([[-1.0, 0.0], [0.0, -1.0]]).unwrap_err().contains("positive definite"));
+        assert!(Metric::new([[f64::NAN, 0.0], [0.0, 1.0]]).unwrap_err().contains("finite"));
+        assert!(Metric::new([[0.0, 0.0], [0.0, 0.0]]).unwrap_err().contains("singular"));
+    }
+}

@@ -1,0 +1,234 @@
+//! The potential field: validated units, their spatial index, values and gradients.
+
+mod combine;
+mod index;
+mod metric;
+mod part;
+pub mod shape;
+
+pub use combine::Combine;
+pub use index::GridIndex;
+pub use metric::Metric;
+pub use part::Part;
+
+use crate::error::Issue;
+use crate::geo::{Aabb, CoordMode};
+use glam::DVec2;
+use std::ops::Range;
+
+/// What is known of one loaded unit (one feature, or one bare geometry).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct UnitInfo {
+    /// JSON path of the feature in the input, e.g. `features[4]`.
+    pub path: String,
+    /// The geometry type, e.g. `"MultiEllipse"`.
+    pub kind: String,
+    /// The LAR-backend collection the feature came from, if any.
+    pub collection: Option<String>,
+    /// The feature's `id`, if any.
+    pub id: Option<serde_json::Value>,
+    /// The feature's `properties` (`null` when absent).
+    pub properties: serde_json::Value,
+}
+
+/// Loaded and rejected counts of one collection (the unnamed collection is `None`).
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct CollectionCount {
+    pub name: Option<String>,
+    pub loaded: usize,
+    pub rejected: usize,
+}
+
+/// A potential field over validated units.
+///
+/// Guarantees: every part has finite coordinates and a symmetric positive-definite repulsion;
+/// evaluation cannot fail and always returns a value in `[0, 1]`.
+#[derive(Clone, Debug)]
+pub struct Field {
+    pub(crate) mode: CoordMode,
+    pub(crate) combine: Combine,
+    pub(crate) parts: Vec<Part>,
+    pub(crate) units: Vec<UnitInfo>,
+    /// `unit_parts[u]` is the range of `parts` belonging to unit `u`.
+    pub(crate) unit_parts: Vec<Range<u32>>,
+    pub(crate) index: GridIndex,
+    /// Value queries ignore a part where `q > cutoff_q` (∞: exact, no cut-off).
+    pub(crate) cutoff_q: f64,
+    pub(crate) issues: Vec<Issue>,
+    pub(crate) counts: Vec<CollectionCount>,
+}
+
+impl Field {
+    /// Assembles a field from parts grouped by unit (parts of unit `u` have `unit == u` and
+    /// are contiguous) and builds the index for value queries with cut-off `σ ≥ cutoff`.
+    pub(crate) fn assemble(
+        mode: CoordMode,
+        combine: Combine,
+        cutoff: f64,
+        parts: Vec<Part>,
+        units: Vec<UnitInfo>,
+        issues: Vec<Issue>,
+        counts: Vec<CollectionCount>,
+    ) -> Field {
+        let mut unit_parts = vec![0..0; units.len()];
+        for (i, p) in parts.iter().enumerate() {
+            if let Some(r) = unit_parts.get_mut(p.unit as usize) {
+                if r.start == r.end {
+                    *r = i as u32..i as u32 + 1;
+                } else {
+                    r.end = i as u32 + 1;
+                }
+            }
+        }
+        let cutoff_q = if cutoff > 0.0 { -cutoff.ln() } else { f64::INFINITY };
+        let index = if cutoff_q.is_finite() {
+            let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(cutoff_q)).collect();
+            GridIndex::build(&boxes)
+        } else {
+            GridIndex::everywhere(parts.len())
+        };
+        Field { mode, combine, parts, units, unit_parts, index, cutoff_q, issues, counts }
+    }
+
+    /// The coordinate mode positions are read in.
+    pub fn mode(&self) -> CoordMode {
+        self.mode
+    }
+
+    /// The parts of unit `u` (empty for an unknown index).
+    pub fn unit_parts(&self, u: usize) -> &[Part] {
+        self.unit_parts
+            .get(u)
+            .and_then(|r| self.parts.get(r.start as usize..r.end as usize))
+            .unwrap_or(&[])
+    }
+
+    /// The σ below which value queries may ignore a unit (0: none is ignored).
+    pub fn cutoff(&self) -> f64 {
+        (-self.cutoff_q).exp()
+    }
+
+    /// The combination rule.
+    pub fn combine(&self) -> Combine {
+        self.combine
+    }
+
+    /// Number of loaded units (features; a Multi* or GeometryCollection counts once).
+    pub fn unit_count(&self) -> usize {
+        self.units.len()
+    }
+
+    /// The loaded units, in input order.
+    pub fn units(&self) -> &[UnitInfo] {
+        &self.units
+    }
+
+    /// Evaluable parts of all units.
+    pub fn parts(&self) -> &[Part] {
+        &self.parts
+    }
+
+    /// One issue per rejected feature.
+    pub fn issues(&self) -> &[Issue] {
+        &self.issues
+    }
+
+    /// Loaded and rejected counts per collection, in order of first appearance.
+    pub fn collection_counts(&self) -> &[CollectionCount] {
+        &self.counts
+    }
+
+    /// `q` of every unit near `x` (its smallest `q` over its parts), as `(unit, q)`, sorted by unit.
+    fn unit_qs(&self, x: DVec2) -> Vec<(u32, f64)> {
+        let mut out: Vec<(u32, f64)> = Vec::new();
+        self.index.for_each_at(x, |i| {
+            if let Some(p) = self.parts.get(i as usize) {
+                out.push((p.unit, p.q_at(x)));
+            }
+        });
+        out.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        out.dedup_by_key(|e| e.0);
+        out
+    }
+
+    /// σ of every unit whose cut-off region contains `x`, as `(unit index, σ)`.
+    pub fn unit_values_at(&self, x: DVec2) -> Vec<(usize, f64)> {
+        self.unit_qs(x)
+            .into_iter()
+            .map(|(u, q)| (u as usize, (-q).exp()))
+            .filter(|&(_, s)| s > 0.0)
+            .collect()
+    }
+
+    /// Ω at input position `x` (exact where Ω is at least the load's `cutoff`; see
+    /// `LoadOptions::cutoff`).
+    pub fn value_at(&self, x: DVec2) -> f64 {
+        match self.combine {
+            Combine::Max => {
+                let mut q_min = f64::INFINITY;
+                self.index.for_each_at(x, |i| {
+                    if let Some(p) = self.parts.get(i as usize) {
+                        q_min = q_min.min(p.q_at(x));
+                    }
+                });
+                (-q_min).exp()
+            }
+            Combine::Union => {
+                let keep: f64 = self.unit_qs(x).iter().map(|&(_, q)| 1.0 - (-q).exp()).product();
+                1.0 - keep
+            }
+        }
+    }
+
+    /// Ω at many positions, `xy = [x0, y0, x1, y1, …]`; a trailing odd number is ignored by
+    /// `chunks_exact` — callers check the length (the JS binding does).
+    pub fn sample(&self, xy: &[f64]) -> Vec<f64> {
+        xy.chunks_exact(2)
+            .map(|c| self.value_at(DVec2::new(c[0], c[1])))
+            .collect()
+    }
+
+    /// `∇Ω` at `x`, per metre east/north at `x` in `lonlat` mode (per plane unit in `planar`).
+    ///
+    /// Analytic: `∇σ = −σ∇q` of the maximal unit for [`Combine::Max`] (at ties, the first
+    /// unit), the product rule for [`Combine::Union`]. Zero where Ω is flat (inside a restriction
+    /// or beyond every cut-off).
+    pub fn gradient_at(&self, x: DVec2) -> DVec2 {
+        let per_input = self.per_input_gradient(x);
+        per_input / self.mode.units_per_input(x)
+    }
+
+    /// `∂Ω/∂x` with respect to input coordinates.
+    fn per_input_gradient(&self, x: DVec2) -> DVec2 {
+        let mut best: Vec<(u32, f64, DVec2)> = Vec::new();
+        self.index.for_each_at(x, |i| {
+            if let Some(p) = self.parts.get(i as usize) {
+                let (q, g) = p.q_grad_at(x);
+                best.push((p.unit, q, g));
+            }
+        });
+        best.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        best.dedup_by_key(|e| e.0);
+        match self.combine {
+            Combine::Max => best
+                .iter()
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map_or(DVec2::ZERO, |&(_, q, g)| -(-q).exp() * g),
+            Combine::Union => {
+                // ∇Ω = Σᵢ ∏_{j≠i}(1 − σⱼ) ∇σᵢ, with prefix and suffix products.
+                let keep: Vec<f64> = best.iter().map(|e| 1.0 - (-e.1).exp()).collect();
+                let mut suffix = vec![1.0; keep.len() + 1];
+                for i in (0..keep.len()).rev() {
+                    suffix[i] = suffix[i + 1] * keep[i];
+                }
+                let mut prefix = 1.0;
+                let mut grad = DVec2::ZERO;
+                for (i, &(_, q, g)) in best.iter().enumerate() {
+                    grad += prefix * suffix[i + 1] * (-(-q).exp() * g);
+                    prefix *= keep[i];
+                }
+                grad
+            }
+        }
+    }
+}

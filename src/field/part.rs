@@ -1,0 +1,38 @@
+//! A unit part: one shape in its own local frame with its repulsion matrix.
+
+use super::metric::Metric;
+use super::shape::Shape;
+use crate::geo::{Aabb, Frame};
+use glam::DVec2;
+
+/// One evaluable piece of a unit (a point, a segment, a rectangle, an ellipse or a polygon).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Part {
+    /// Input coordinates → local metres (or plane units).
+    pub frame: Frame,
+    /// The shape in local coordinates.
+    pub shape: Shape,
+    pub metric: Metric,
+    /// Index of the unit (loaded feature) this part belongs to.
+    pub unit: u32,
+}
+
+impl Part {
+    /// `q = gᵀA⁻¹g` at input position `x`.
+    #[inline]
+    pub fn q_at(&self, x: DVec2) -> f64 {
+        self.shape.q(self.frame.to_local(x), &self.metric)
+    }
+
+    /// `q` and `∂q/∂x` with respect to input coordinates (degrees or plane units).
+    pub fn q_grad_at(&self, x: DVec2) -> (f64, DVec2) {
+        let (q, g) = self.shape.q_grad(self.frame.to_local(x), &self.metric);
+        (q, g * self.frame.scale)
+    }
+
+    /// The box, in input coordinates, outside which `q > q_cut` (so σ < e^(−q_cut)).
+    pub fn reach(&self, q_cut: f64) -> Aabb {
+        let grow = self.metric.half * q_cut.max(0.0).sqrt();
+        self.frame.box_to_input(self.shape.bounds().grow(grow))
+    }
+}

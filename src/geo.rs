@@ -1,0 +1,156 @@
+//! Coordinate modes and local frames.
+//!
+//! In [`CoordMode::LonLat`] every unit part is evaluated in a local east–north frame at the centre
+//! of its bounding box: `Δe = R·cos φr·(λ − λr)·π/180`, `Δn = R·(φ − φr)·π/180` (metres), with
+//! R = [`EARTH_RADIUS`]. In [`CoordMode::Planar`] positions are used as they are.
+
+use glam::DVec2;
+
+/// Sphere radius of the local frames and of Web Mercator, in metres (WGS 84 semi-major axis).
+pub const EARTH_RADIUS: f64 = 6_378_137.0;
+/// Largest accepted |latitude| in degrees (Web Mercator's useful range).
+pub const MAX_LATITUDE: f64 = 85.06;
+/// Metres per degree of latitude (and of longitude at the equator) on the sphere.
+pub const METRES_PER_DEGREE: f64 = EARTH_RADIUS * std::f64::consts::PI / 180.0;
+
+/// How positions and matrices are read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum CoordMode {
+    /// `[longitude, latitude]` in degrees; repulsion in m², shape in m.
+    #[default]
+    LonLat,
+    /// Plane coordinates; repulsion and shape in the same units.
+    Planar,
+}
+
+impl CoordMode {
+    /// Parses `"lonlat"` or `"planar"`.
+    pub fn parse(name: &str) -> Option<CoordMode> {
+        match name {
+            "lonlat" => Some(CoordMode::LonLat),
+            "planar" => Some(CoordMode::Planar),
+            _ => None,
+        }
+    }
+
+    /// Metres (or plane units) per input unit along x and y at position `p`.
+    pub fn units_per_input(self, p: DVec2) -> DVec2 {
+        match self {
+            CoordMode::LonLat => DVec2::new(
+                METRES_PER_DEGREE * p.y.to_radians().cos(),
+                METRES_PER_DEGREE,
+            ),
+            CoordMode::Planar => DVec2::ONE,
+        }
+    }
+}
+
+/// An axis-aligned box `[min, max]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Aabb {
+    pub min: DVec2,
+    pub max: DVec2,
+}
+
+impl Aabb {
+    /// The box of one point.
+    pub fn point(p: DVec2) -> Aabb {
+        Aabb { min: p, max: p }
+    }
+
+    /// The smallest box holding every point (`None` when there is none).
+    pub fn of_points(points: impl IntoIterator<Item = DVec2>) -> Option<Aabb> {
+        let mut it = points.into_iter();
+        let first = it.next()?;
+        Some(it.fold(Aabb::point(first), |b, p| b.union(Aabb::point(p))))
+    }
+
+    pub fn union(self, o: Aabb) -> Aabb {
+        Aabb {
+            min: self.min.min(o.min),
+            max: self.max.max(o.max),
+        }
+    }
+
+    pub fn centre(self) -> DVec2 {
+        (self.min + self.max) * 0.5
+    }
+
+    pub fn size(self) -> DVec2 {
+        self.max - self.min
+    }
+
+    /// The box grown by `d` on each side along each axis.
+    pub fn grow(self, d: DVec2) -> Aabb {
+        Aabb {
+            min: self.min - d,
+            max: self.max + d,
+        }
+    }
+
+    pub fn contains(self, p: DVec2) -> bool {
+        p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y
+    }
+
+    pub fn intersects(self, o: Aabb) -> bool {
+        self.min.x <= o.max.x && o.min.x <= self.max.x && self.min.y <= o.max.y && o.min.y <= self.max.y
+    }
+}
+
+/// The affine map from input coordinates to a part's local frame:
+/// `local = (p − origin) ⊙ scale`, with `scale > 0` on both axes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    pub origin: DVec2,
+    pub scale: DVec2,
+}
+
+impl Frame {
+    /// The frame of a part whose bounding box (in input coordinates) has centre `centre`.
+    pub fn at(mode: CoordMode, centre: DVec2) -> Frame {
+        Frame {
+            origin: centre,
+            scale: mode.units_per_input(centre),
+        }
+    }
+
+    #[inline]
+    pub fn to_local(&self, p: DVec2) -> DVec2 {
+        (p - self.origin) * self.scale
+    }
+
+    #[inline]
+    pub fn to_input(&self, l: DVec2) -> DVec2 {
+        l / self.scale + self.origin
+    }
+
+    /// A local box mapped to input coordinates (exact: the map is axis-aligned and increasing).
+    pub fn box_to_input(&self, b: Aabb) -> Aabb {
+        Aabb {
+            min: self.to_input(b.min),
+            max: self.to_input(b.max),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lonlat_frame_metres() {
+        let f = Frame::at(CoordMode::LonLat, DVec2::new(-86.9, 40.0));
+        let l = f.to_local(DVec2::new(-86.9, 41.0));
+        assert!((l.y - METRES_PER_DEGREE).abs() < 1e-6);
+        let e = f.to_local(DVec2::new(-85.9, 40.0));
+        assert!((e.x - METRES_PER_DEGREE * 40f64.to_radians().cos()).abs() < 1e-6);
+        let back = f.to_input(e);
+        assert!((back - DVec2::new(-85.9, 40.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn planar_frame_is_a_shift() {
+        let f = Frame::at(CoordMode::Planar, DVec2::new(3.0, 4.0));
+        assert_eq!(f.to_local(DVec2::new(5.0, 5.0)), DVec2::new(2.0, 1.0));
+    }
+}

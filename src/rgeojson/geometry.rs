@@ -1,0 +1,264 @@
+//! RGeoJSON geometry objects → unit parts in local frames (DESIGN §1–3).
+
+use super::path::Path;
+use super::read::{array, describe, is_matrix, matrix, position, positions};
+use crate::error::Issue;
+use crate::field::shape::{Ellipse, Point, Polygon, Rect, Segment, Shape};
+use crate::field::{Metric, Part};
+use crate::geo::{Aabb, CoordMode, Frame};
+use glam::DVec2;
+use serde_json::Value;
+
+/// Every geometry type RGeoJSON accepts.
+pub const GEOMETRY_TYPES: [&str; 11] = [
+    "Point",
+    "MultiPoint",
+    "LineString",
+    "MultiLineString",
+    "Rectangle",
+    "MultiRectangle",
+    "Ellipse",
+    "MultiEllipse",
+    "Polygon",
+    "MultiPolygon",
+    "GeometryCollection",
+];
+
+/// How geometries are read: coordinate mode, nesting limit and the resource limits.
+pub struct Reader {
+    pub mode: CoordMode,
+    /// Deepest GeometryCollection nesting accepted.
+    pub max_depth: usize,
+}
+
+impl Reader {
+    /// Reads geometry `v` at `path` into parts (appended to `out`, unit index 0; the caller
+    /// sets it). `inherited` is the repulsion used when the geometry has none of its own.
+    pub fn geometry(
+        &self,
+        v: &Value,
+        path: &Path,
+        inherited: Metric,
+        depth: usize,
+        out: &mut Vec<Part>,
+    ) -> Result<(), Issue> {
+        let Value::Object(obj) = v else {
+            return Err(path.issue(format!("expected a geometry object, found {}", describe(v))));
+        };
+        let kind = match obj.get("type") {
+            Some(Value::String(s)) => s.as_str(),
+            Some(other) => {
+                let p = path.key("type");
+                return Err(p.issue(format!("\"type\" must be a string, found {}", describe(other))));
+            }
+            None => return Err(path.issue("geometry has no \"type\" member")),
+        };
+        let metric = match obj.get("repulsion") {
+            Some(a) => {
+                let p = path.key("repulsion");
+                Metric::new(matrix(a, &p, "repulsion")?).map_err(|m| p.issue(m))?
+            }
+            None => inherited,
+        };
+        if kind == "GeometryCollection" {
+            return self.collection(obj.get("geometries"), path, metric, depth, out);
+        }
+        let cp = path.key("coordinates");
+        let Some(coords) = obj.get("coordinates") else {
+            if GEOMETRY_TYPES.contains(&kind) {
+                return Err(path.issue(format!("{kind} has no \"coordinates\" member")));
+            }
+            return Err(unknown_type(path, kind));
+        };
+        let shape = || obj.get("shape").ok_or_else(|| path.issue(format!("{kind} needs a \"shape\" member (its 2×2 matrix B)")));
+        let sp = path.key("shape");
+        let mode = self.mode;
+        let mut push = |frame: Frame, shape: Shape| {
+            out.push(Part { frame, shape, metric, unit: 0 });
+        };
+        match kind {
+            "Point" => {
+                let (f, s) = point(position(coords, &cp, mode)?, mode);
+                push(f, s);
+            }
+            "MultiPoint" => {
+                for c in positions(coords, &cp, mode, 1, "MultiPoint")? {
+                    let (f, s) = point(c, mode);
+                    push(f, s);
+                }
+            }
+            "LineString" => line(&positions(coords, &cp, mode, 2, "LineString")?, mode, &mut push),
+            "MultiLineString" => {
+                for (i, l) in non_empty(coords, &cp, "MultiLineString")?.iter().enumerate() {
+                    line(&positions(l, &cp.index(i), mode, 2, "a LineString")?, mode, &mut push);
+                }
+            }
+            "Rectangle" => {
+                let (f, s) = rect(coords, &cp, mode)?;
+                push(f, s);
+            }
+            "MultiRectangle" => {
+                for (i, r) in non_empty(coords, &cp, "MultiRectangle")?.iter().enumerate() {
+                    let (f, s) = rect(r, &cp.index(i), mode)?;
+                    push(f, s);
+                }
+            }
+            "Ellipse" => {
+                let c = position(coords, &cp, mode)?;
+                let (f, s) = ellipse(c, shape()?, &sp, mode)?;
+                push(f, s);
+            }
+            "MultiEllipse" => {
+                let centres = positions(coords, &cp, mode, 1, "MultiEllipse")?;
+                let b = shape()?;
+                if is_matrix(b) {
+                    for c in centres {
+                        let (f, s) = ellipse(c, b, &sp, mode)?;
+                        push(f, s);
+                    }
+                } else {
+                    let shapes = array(b, &sp, "one shape matrix per ellipse")?;
+                    if shapes.len() != centres.len() {
+                        return Err(sp.issue(format!(
+                            "MultiEllipse has {} centres but {} shape matrices",
+                            centres.len(),
+                            shapes.len()
+                        )));
+                    }
+                    for (i, (c, b)) in centres.into_iter().zip(shapes).enumerate() {
+                        let (f, s) = ellipse(c, b, &sp.index(i), mode)?;
+                        push(f, s);
+                    }
+                }
+            }
+            "Polygon" => {
+                let (f, s) = polygon(coords, &cp, mode)?;
+                push(f, s);
+            }
+            "MultiPolygon" => {
+                for (i, p) in non_empty(coords, &cp, "MultiPolygon")?.iter().enumerate() {
+                    let (f, s) = polygon(p, &cp.index(i), mode)?;
+                    push(f, s);
+                }
+            }
+            other => return Err(unknown_type(path, other)),
+        }
+        Ok(())
+    }
+
+    fn collection(
+        &self,
+        geometries: Option<&Value>,
+        path: &Path,
+        metric: Metric,
+        depth: usize,
+        out: &mut Vec<Part>,
+    ) -> Result<(), Issue> {
+        if depth >= self.max_depth {
+            return Err(path.issue(format!(
+                "GeometryCollection nesting is deeper than {} levels",
+                self.max_depth
+            )));
+        }
+        let gp = path.key("geometries");
+        let Some(g) = geometries else {
+            return Err(path.issue("GeometryCollection has no \"geometries\" member"));
+        };
+        for (i, child) in non_empty(g, &gp, "GeometryCollection")?.iter().enumerate() {
+            self.geometry(child, &gp.index(i), metric, depth + 1, out)?;
+        }
+        Ok(())
+    }
+}
+
+fn unknown_type(path: &Path, kind: &str) -> Issue {
+    path.key("type").issue(format!(
+        "unknown geometry type \"{kind}\"; expected one of {}",
+        GEOMETRY_TYPES.join(", ")
+    ))
+}
+
+fn non_empty<'v>(v: &'v Value, path: &Path, what: &str) -> Result<&'v [Value], Issue> {
+    let a = array(v, path, &format!("{what} coordinates"))?;
+    if a.is_empty() {
+        return Err(path.issue(format!("{what} is empty: it restricts nothing")));
+    }
+    Ok(a)
+}
+
+fn frame_of(mode: CoordMode, points: impl IntoIterator<Item = DVec2>) -> Frame {
+    let centre = Aabb::of_points(points).map_or(DVec2::ZERO, Aabb::centre);
+    Frame::at(mode, centre)
+}
+
+fn point(c: DVec2, mode: CoordMode) -> (Frame, Shape) {
+    (Frame::at(mode, c), Shape::Point(Point { c: DVec2::ZERO }))
+}
+
+/// Each segment of a line is its own part, in the frame of its own bounding box.
+fn line(pts: &[DVec2], mode: CoordMode, push: &mut impl FnMut(Frame, Shape)) {
+    for w in pts.windows(2) {
+        let f = frame_of(mode, [w[0], w[1]]);
+        push(f, Shape::Segment(Segment::new(f.to_local(w[0]), f.to_local(w[1]))));
+    }
+}
+
+fn rect(v: &Value, path: &Path, mode: CoordMode) -> Result<(Frame, Shape), Issue> {
+    let c = positions(v, path, mode, 2, "a Rectangle")?;
+    if c.len() != 2 {
+        return Err(path.issue(format!(
+            "a Rectangle has exactly 2 positions (opposite corners), found {}",
+            c.len()
+        )));
+    }
+    let f = frame_of(mode, [c[0], c[1]]);
+    Ok((f, Shape::Rect(Rect::new(f.to_local(c[0]), f.to_local(c[1])))))
+}
+
+fn ellipse(c: DVec2, b: &Value, path: &Path, mode: CoordMode) -> Result<(Frame, Shape), Issue> {
+    let e = Ellipse::new(DVec2::ZERO, matrix(b, path, "shape")?).map_err(|m| path.issue(m))?;
+    Ok((Frame::at(mode, c), Shape::Ellipse(e)))
+}
+
+/// A polygon as rings `[[[x, y], …], …]`, or as one flat ring `[[x, y], …]` (Larp's files).
+fn polygon(v: &Value, path: &Path, mode: CoordMode) -> Result<(Frame, Shape), Issue> {
+    let a = non_empty(v, path, "Polygon")?;
+    let flat = matches!(a.first().and_then(|p| p.get(0)), Some(Value::Number(_)));
+    let mut rings = Vec::new();
+    if flat {
+        rings.push(ring(v, path, mode)?);
+    } else {
+        for (i, r) in a.iter().enumerate() {
+            rings.push(ring(r, &path.index(i), mode)?);
+        }
+    }
+    let f = frame_of(mode, rings.iter().flatten().copied());
+    let local: Vec<Vec<DVec2>> = rings
+        .iter()
+        .map(|r| r.iter().map(|&p| f.to_local(p)).collect())
+        .collect();
+    match Polygon::new(&local) {
+        Some(p) => Ok((f, Shape::Polygon(p))),
+        None => Err(path.issue("Polygon has no positions")),
+    }
+}
+
+/// A linear ring: at least 3 distinct positions; the closing position is optional.
+fn ring(v: &Value, path: &Path, mode: CoordMode) -> Result<Vec<DVec2>, Issue> {
+    let mut r = positions(v, path, mode, 3, "a polygon ring")?;
+    if r.len() > 3 && r.first() == r.last() {
+        r.pop();
+    }
+    let distinct = {
+        let mut d = r.clone();
+        d.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+        d.dedup();
+        d.len()
+    };
+    if distinct < 3 {
+        return Err(path.issue(format!(
+            "a polygon ring needs at least 3 distinct positions, found {distinct}"
+        )));
+    }
+    Ok(r)
+}

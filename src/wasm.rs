@@ -1,0 +1,166 @@
+//! The JavaScript binding (DESIGN §6). Translation only: convert arguments, call one core
+//! function, convert the result; typed core errors become JS `Error`s here.
+
+use crate::geo::CoordMode;
+use crate::{Combine, LoadOptions};
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use wasm_bindgen::prelude::*;
+
+fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn options_from_js<T: for<'de> Deserialize<'de> + Default>(v: JsValue, what: &str) -> Result<T, JsError> {
+    if v.is_undefined() || v.is_null() {
+        return Ok(T::default());
+    }
+    serde_wasm_bindgen::from_value(v).map_err(|e| JsError::new(&format!("invalid {what} options: {e}")))
+}
+
+/// Options of `Field.fromRGeoJSON`, as JavaScript spells them.
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct JsLoadOptions {
+    coordinates: Option<String>,
+    default_repulsion: Option<[[f64; 2]; 2]>,
+    collection_repulsion: Option<BTreeMap<String, [[f64; 2]; 2]>>,
+    combine: Option<String>,
+    cutoff: Option<f64>,
+    max_depth: Option<usize>,
+}
+
+impl JsLoadOptions {
+    fn into_core(self) -> Result<LoadOptions, JsError> {
+        let mut o = LoadOptions::default();
+        if let Some(c) = self.coordinates {
+            o.coordinates = CoordMode::parse(&c).ok_or_else(|| {
+                JsError::new(&format!("invalid option coordinates: \"{c}\"; expected \"lonlat\" or \"planar\""))
+            })?;
+        }
+        if let Some(c) = self.combine {
+            o.combine = Combine::parse(&c)
+                .ok_or_else(|| JsError::new(&format!("invalid option combine: \"{c}\"; expected \"max\" or \"union\"")))?;
+        }
+        o.default_repulsion = self.default_repulsion;
+        o.collection_repulsion = self.collection_repulsion.unwrap_or_default().into_iter().collect();
+        if let Some(c) = self.cutoff {
+            o.cutoff = c;
+        }
+        if let Some(d) = self.max_depth {
+            o.max_depth = d;
+        }
+        Ok(o)
+    }
+}
+
+/// A potential field loaded from RGeoJSON.
+#[wasm_bindgen]
+#[derive(Debug)]
+pub struct Field {
+    inner: crate::Field,
+}
+
+#[wasm_bindgen]
+impl Field {
+    /// Loads RGeoJSON text or a parsed object. Throws when nothing can be loaded; rejected
+    /// features are listed in `issues`.
+    #[wasm_bindgen(js_name = fromRGeoJSON)]
+    pub fn from_rgeojson(input: JsValue, options: JsValue) -> Result<Field, JsError> {
+        let options = options_from_js::<JsLoadOptions>(options, "load")?.into_core()?;
+        let text = match input.as_string() {
+            Some(s) => s,
+            None if input.is_undefined() || input.is_null() => {
+                return Err(JsError::new("expected RGeoJSON text or an object, found nothing"))
+            }
+            None => js_sys::JSON::stringify(&input)
+                .map_err(|e| {
+                    JsError::new(&format!(
+                        "the input object cannot be read as JSON: {}",
+                        js_sys::Error::from(e).message()
+                    ))
+                })?
+                .into(),
+        };
+        crate::load_str(&text, &options)
+            .map(|inner| Field { inner })
+            .map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// Features loaded (a Multi* or GeometryCollection feature counts once).
+    #[wasm_bindgen(getter, js_name = unitCount)]
+    pub fn unit_count(&self) -> u32 {
+        self.inner.unit_count() as u32
+    }
+
+    /// `[{ path, message }]`, one per rejected feature.
+    #[wasm_bindgen(getter)]
+    pub fn issues(&self) -> Result<JsValue, JsError> {
+        to_js(self.inner.issues())
+    }
+
+    /// `[{ path, kind, collection, id, properties }]`, one per loaded unit.
+    #[wasm_bindgen(getter)]
+    pub fn units(&self) -> Result<JsValue, JsError> {
+        to_js(self.inner.units())
+    }
+
+    /// `[{ name, loaded, rejected }]` per collection (`name` null outside LAR-backend input).
+    #[wasm_bindgen(getter)]
+    pub fn collections(&self) -> Result<JsValue, JsError> {
+        to_js(self.inner.collection_counts())
+    }
+
+    /// `"lonlat"` or `"planar"`.
+    #[wasm_bindgen(getter)]
+    pub fn coordinates(&self) -> String {
+        match self.inner.mode() {
+            CoordMode::LonLat => "lonlat".into(),
+            CoordMode::Planar => "planar".into(),
+        }
+    }
+
+    /// Ω at one position.
+    #[wasm_bindgen(js_name = valueAt)]
+    pub fn value_at(&self, x: f64, y: f64) -> f64 {
+        self.inner.value_at(DVec2::new(x, y))
+    }
+
+    /// Ω at `[x0, y0, x1, y1, …]`.
+    pub fn sample(&self, xy: &[f64]) -> Result<Vec<f64>, JsError> {
+        if xy.len() % 2 != 0 {
+            return Err(JsError::new(&format!(
+                "sample takes [x0, y0, x1, y1, …]: an even number of coordinates, found {}",
+                xy.len()
+            )));
+        }
+        Ok(self.inner.sample(xy))
+    }
+
+    /// `[dΩ/dx, dΩ/dy]` per metre (per plane unit).
+    #[wasm_bindgen(js_name = gradientAt)]
+    pub fn gradient_at(&self, x: f64, y: f64) -> Result<JsValue, JsError> {
+        let g = self.inner.gradient_at(DVec2::new(x, y));
+        to_js(&[g.x, g.y])
+    }
+
+    /// `[{ unit, value }]`: σ of each unit reaching this position.
+    #[wasm_bindgen(js_name = unitsAt)]
+    pub fn units_at(&self, x: f64, y: f64) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct UnitValue {
+            unit: usize,
+            value: f64,
+        }
+        let v: Vec<UnitValue> = self
+            .inner
+            .unit_values_at(DVec2::new(x, y))
+            .into_iter()
+            .map(|(unit, value)| UnitValue { unit, value })
+            .collect();
+        to_js(&v)
+    }
+}
