@@ -56,6 +56,7 @@
 mod error;
 pub mod field;
 pub mod geo;
+pub mod raster;
 mod rgeojson;
 
 #[cfg(target_arch = "wasm32")]

@@ -2,11 +2,14 @@
 //! function, convert the result; typed core errors become JS `Error`s here.
 
 use crate::geo::CoordMode;
-use crate::{Combine, LoadOptions};
+use crate::raster::{Ramp, Scratch};
+use crate::{Aabb, Combine, LoadOptions};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
+use std::cell::RefCell;
 use std::collections::BTreeMap;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::Clamped;
 
 fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
     value
@@ -14,11 +17,15 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-fn options_from_js<T: for<'de> Deserialize<'de> + Default>(v: JsValue, what: &str) -> Result<T, JsError> {
+fn options_from_js<T: for<'de> Deserialize<'de> + Default>(
+    v: JsValue,
+    what: &str,
+) -> Result<T, JsError> {
     if v.is_undefined() || v.is_null() {
         return Ok(T::default());
     }
-    serde_wasm_bindgen::from_value(v).map_err(|e| JsError::new(&format!("invalid {what} options: {e}")))
+    serde_wasm_bindgen::from_value(v)
+        .map_err(|e| JsError::new(&format!("invalid {what} options: {e}")))
 }
 
 /// Options of `Field.fromRGeoJSON`, as JavaScript spells them.
@@ -38,15 +45,24 @@ impl JsLoadOptions {
         let mut o = LoadOptions::default();
         if let Some(c) = self.coordinates {
             o.coordinates = CoordMode::parse(&c).ok_or_else(|| {
-                JsError::new(&format!("invalid option coordinates: \"{c}\"; expected \"lonlat\" or \"planar\""))
+                JsError::new(&format!(
+                    "invalid option coordinates: \"{c}\"; expected \"lonlat\" or \"planar\""
+                ))
             })?;
         }
         if let Some(c) = self.combine {
-            o.combine = Combine::parse(&c)
-                .ok_or_else(|| JsError::new(&format!("invalid option combine: \"{c}\"; expected \"max\" or \"union\"")))?;
+            o.combine = Combine::parse(&c).ok_or_else(|| {
+                JsError::new(&format!(
+                    "invalid option combine: \"{c}\"; expected \"max\" or \"union\""
+                ))
+            })?;
         }
         o.default_repulsion = self.default_repulsion;
-        o.collection_repulsion = self.collection_repulsion.unwrap_or_default().into_iter().collect();
+        o.collection_repulsion = self
+            .collection_repulsion
+            .unwrap_or_default()
+            .into_iter()
+            .collect();
         if let Some(c) = self.cutoff {
             o.cutoff = c;
         }
@@ -57,11 +73,46 @@ impl JsLoadOptions {
     }
 }
 
+/// Options of `renderTile` and `renderArea`.
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct JsRenderOptions {
+    size: Option<usize>,
+    ramp: Option<JsRamp>,
+}
+
+/// A ramp by name, or colour stops `[[value, [r, g, b, a]], …]`.
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(untagged)]
+enum JsRamp {
+    Named(String),
+    Stops(Vec<(f64, [f64; 4])>),
+}
+
+impl JsRamp {
+    fn to_core(&self) -> Result<Ramp, JsError> {
+        match self {
+            JsRamp::Named(n) => Ramp::named(n).ok_or_else(|| {
+                JsError::new(&format!("unknown ramp \"{n}\"; expected \"prototype\", \"heat\", \"viridis\" or colour stops [[value, [r, g, b, a]], …]"))
+            }),
+            JsRamp::Stops(s) => Ramp::from_stops(s).map_err(|e| JsError::new(&format!("invalid ramp: {e}"))),
+        }
+    }
+}
+
+/// The renderer's state kept between calls: the last ramp (its table) and scratch buffers.
+#[derive(Debug, Default)]
+struct RenderCache {
+    ramp: Option<(JsRamp, Ramp)>,
+    scratch: Scratch,
+}
+
 /// A potential field loaded from RGeoJSON.
 #[wasm_bindgen]
 #[derive(Debug)]
 pub struct Field {
     inner: crate::Field,
+    cache: RefCell<RenderCache>,
 }
 
 #[wasm_bindgen]
@@ -74,7 +125,9 @@ impl Field {
         let text = match input.as_string() {
             Some(s) => s,
             None if input.is_undefined() || input.is_null() => {
-                return Err(JsError::new("expected RGeoJSON text or an object, found nothing"))
+                return Err(JsError::new(
+                    "expected RGeoJSON text or an object, found nothing",
+                ))
             }
             None => js_sys::JSON::stringify(&input)
                 .map_err(|e| {
@@ -86,7 +139,10 @@ impl Field {
                 .into(),
         };
         crate::load_str(&text, &options)
-            .map(|inner| Field { inner })
+            .map(|inner| Field {
+                inner,
+                cache: RefCell::default(),
+            })
             .map_err(|e| JsError::new(&e.to_string()))
     }
 
@@ -162,5 +218,75 @@ impl Field {
             .map(|(unit, value)| UnitValue { unit, value })
             .collect();
         to_js(&v)
+    }
+
+    /// Web Mercator tile `z/x/y` as straight RGBA (`size × size × 4` bytes; `size` 256 by
+    /// default, 512 for devicePixelRatio 2).
+    #[wasm_bindgen(js_name = renderTile)]
+    pub fn render_tile(
+        &self,
+        z: u32,
+        x: u32,
+        y: u32,
+        options: JsValue,
+    ) -> Result<Clamped<Vec<u8>>, JsError> {
+        let o: JsRenderOptions = options_from_js(options, "render")?;
+        if self.inner.mode() != CoordMode::LonLat {
+            return Err(JsError::new(
+                "renderTile needs a lonlat field; use renderArea for planar fields",
+            ));
+        }
+        let grid = crate::raster::PixelGrid::tile(z, x, y, o.size.unwrap_or(256))
+            .map_err(|e| JsError::new(&e.0))?;
+        self.render(&grid, o.ramp)
+    }
+
+    /// The rectangle `[minX, minY]–[maxX, maxY]` (north up) as a `width × height` RGBA image.
+    #[wasm_bindgen(js_name = renderArea)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn render_area(
+        &self,
+        min_x: f64,
+        min_y: f64,
+        max_x: f64,
+        max_y: f64,
+        width: usize,
+        height: usize,
+        options: JsValue,
+    ) -> Result<Clamped<Vec<u8>>, JsError> {
+        let o: JsRenderOptions = options_from_js(options, "render")?;
+        if o.size.is_some() {
+            return Err(JsError::new(
+                "renderArea takes width and height, not a size option",
+            ));
+        }
+        let bounds = Aabb {
+            min: DVec2::new(min_x, min_y),
+            max: DVec2::new(max_x, max_y),
+        };
+        let grid = crate::raster::PixelGrid::area(bounds, width, height)
+            .map_err(|e| JsError::new(&e.0))?;
+        self.render(&grid, o.ramp)
+    }
+}
+
+impl Field {
+    fn render(
+        &self,
+        grid: &crate::raster::PixelGrid,
+        ramp: Option<JsRamp>,
+    ) -> Result<Clamped<Vec<u8>>, JsError> {
+        let spec = ramp.unwrap_or_else(|| JsRamp::Named("prototype".into()));
+        let mut cache = self.cache.borrow_mut();
+        let cache = &mut *cache;
+        if cache.ramp.as_ref().map(|(k, _)| k) != Some(&spec) {
+            cache.ramp = Some((spec.clone(), spec.to_core()?));
+        }
+        let mut out = Vec::new();
+        if let Some((_, ramp)) = &cache.ramp {
+            self.inner
+                .render_grid(grid, ramp, &mut cache.scratch, &mut out);
+        }
+        Ok(Clamped(out))
     }
 }

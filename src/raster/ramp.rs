@@ -1,0 +1,226 @@
+//! Colour ramps: Ω ∈ [0, 1] → straight (not premultiplied) RGBA8, and the lookup table by
+//! `q = −ln Ω` that the renderer applies once per pixel.
+
+/// Entries of the lookup table over `q ∈ [0, q_cut]`.
+const LUT_SIZE: usize = 4096;
+
+/// A colour ramp with its lookup table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ramp {
+    kind: Kind,
+    /// Beyond this `q` (Ω < e^(−q_cut)) every pixel has the colour of Ω = 0.
+    q_cut: f64,
+    /// `lut[k]` = colour at `q = k·q_cut/(LUT_SIZE − 1)`, as little-endian RGBA.
+    lut: Vec<u32>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Kind {
+    /// DESIGN §4: `R = 255Ω, G = 255(1 − Ω), B = 0, A = 255Ω + 150(1 − Ω)`.
+    Prototype,
+    /// Linear interpolation between colour stops `(Ω, [r, g, b, a])`, Ω ascending.
+    Stops(Vec<(f64, [f64; 4])>),
+}
+
+/// Rounds as `Uint8ClampedArray` does: clamp to [0, 255], ties to even.
+#[inline]
+pub fn clamp_u8(v: f64) -> u8 {
+    if v.is_nan() {
+        return 0;
+    }
+    v.clamp(0.0, 255.0).round_ties_even() as u8
+}
+
+impl Ramp {
+    /// The prototype front end's red-to-green ramp (the default).
+    pub fn prototype() -> Ramp {
+        Ramp::build(Kind::Prototype)
+    }
+
+    /// Transparent where free, through yellow and orange to opaque red where restricted.
+    pub fn heat() -> Ramp {
+        Ramp::build(Kind::Stops(vec![
+            (0.0, [255.0, 255.0, 178.0, 0.0]),
+            (0.25, [254.0, 204.0, 92.0, 110.0]),
+            (0.5, [253.0, 141.0, 60.0, 170.0]),
+            (0.75, [240.0, 59.0, 32.0, 215.0]),
+            (1.0, [189.0, 0.0, 38.0, 255.0]),
+        ]))
+    }
+
+    /// Viridis (perceptually uniform, colour-blind safe), opaque.
+    pub fn viridis() -> Ramp {
+        Ramp::build(Kind::Stops(vec![
+            (0.0, [68.0, 1.0, 84.0, 255.0]),
+            (0.25, [59.0, 82.0, 139.0, 255.0]),
+            (0.5, [33.0, 145.0, 140.0, 255.0]),
+            (0.75, [94.0, 201.0, 98.0, 255.0]),
+            (1.0, [253.0, 231.0, 37.0, 255.0]),
+        ]))
+    }
+
+    /// A named ramp: `"prototype"`, `"heat"` or `"viridis"`.
+    pub fn named(name: &str) -> Option<Ramp> {
+        match name {
+            "prototype" => Some(Ramp::prototype()),
+            "heat" => Some(Ramp::heat()),
+            "viridis" => Some(Ramp::viridis()),
+            _ => None,
+        }
+    }
+
+    /// Your own stops `(Ω, [r, g, b, a])`: at least two, Ω ascending in [0, 1], channels in
+    /// [0, 255]. Below the first and above the last stop the end colours hold.
+    pub fn from_stops(stops: &[(f64, [f64; 4])]) -> Result<Ramp, String> {
+        if stops.len() < 2 {
+            return Err(format!(
+                "a ramp needs at least 2 colour stops, found {}",
+                stops.len()
+            ));
+        }
+        for (k, (v, c)) in stops.iter().enumerate() {
+            if !(0.0..=1.0).contains(v) {
+                return Err(format!("stop {k}: value {v} is outside [0, 1]"));
+            }
+            if let Some(ch) = c.iter().find(|ch| !(0.0..=255.0).contains(*ch)) {
+                return Err(format!("stop {k}: channel {ch} is outside [0, 255]"));
+            }
+            if k > 0 && stops[k - 1].0 > *v {
+                return Err(format!(
+                    "stop {k}: values must be ascending ({} then {v})",
+                    stops[k - 1].0
+                ));
+            }
+        }
+        Ok(Ramp::build(Kind::Stops(stops.to_vec())))
+    }
+
+    fn build(kind: Kind) -> Ramp {
+        let mut ramp = Ramp {
+            kind,
+            q_cut: 0.0,
+            lut: Vec::new(),
+        };
+        ramp.q_cut = ramp.invisible_below().recip().ln();
+        let step = ramp.q_cut / (LUT_SIZE - 1) as f64;
+        ramp.lut = (0..LUT_SIZE)
+            .map(|k| u32::from_le_bytes(ramp.colour((-(k as f64) * step).exp())))
+            .collect();
+        ramp
+    }
+
+    /// An Ω below which the 8-bit colour equals that of Ω = 0: `1/(2·s)` for the steepest
+    /// channel slope `s` near 0 (s ≥ 256, so never above 1/512).
+    fn invisible_below(&self) -> f64 {
+        let slope = match &self.kind {
+            Kind::Prototype => 255.0,
+            Kind::Stops(s) => {
+                let (v0, c0) = s[0];
+                match s.iter().find(|(v, _)| *v > v0) {
+                    Some((v1, c1)) => (0..4)
+                        .map(|i| (c1[i] - c0[i]).abs() / (v1 - v0))
+                        .fold(0.0, f64::max),
+                    None => 0.0,
+                }
+            }
+        };
+        0.5 / slope.max(256.0)
+    }
+
+    /// The exact colour of Ω (f64 arithmetic, rounded as `Uint8ClampedArray` rounds).
+    pub fn colour(&self, omega: f64) -> [u8; 4] {
+        let w = if omega.is_nan() {
+            0.0
+        } else {
+            omega.clamp(0.0, 1.0)
+        };
+        match &self.kind {
+            Kind::Prototype => [
+                clamp_u8(255.0 * w),
+                clamp_u8(255.0 * (1.0 - w)),
+                0,
+                clamp_u8(255.0 * w + 150.0 * (1.0 - w)),
+            ],
+            Kind::Stops(stops) => {
+                let k = stops.partition_point(|(v, _)| *v <= w);
+                let c = match (k.checked_sub(1).and_then(|i| stops.get(i)), stops.get(k)) {
+                    (Some((v0, c0)), Some((v1, c1))) if v1 > v0 => {
+                        let t = (w - v0) / (v1 - v0);
+                        [0, 1, 2, 3].map(|i| c0[i] + t * (c1[i] - c0[i]))
+                    }
+                    (Some((_, c0)), _) => *c0,
+                    (None, Some((_, c1))) => *c1,
+                    (None, None) => [0.0; 4],
+                };
+                c.map(clamp_u8)
+            }
+        }
+    }
+
+    /// The `q` beyond which a unit cannot change a pixel.
+    pub fn q_cut(&self) -> f64 {
+        self.q_cut
+    }
+
+    /// The colour of `q = −ln Ω` from the table (within ±1 of [`Ramp::colour`]), as
+    /// little-endian RGBA.
+    #[inline]
+    pub fn lut(&self, q: f32) -> u32 {
+        let scale = (LUT_SIZE - 1) as f32 / self.q_cut as f32;
+        let k = (q * scale + 0.5) as usize;
+        self.lut[k.min(LUT_SIZE - 1)]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prototype_end_colours() {
+        let r = Ramp::prototype();
+        assert_eq!(r.colour(0.0), [0, 255, 0, 150]);
+        assert_eq!(r.colour(1.0), [255, 0, 0, 255]);
+        // 255·0.5 = 127.5 rounds to even (128); 150 + 52.5 = 202.5 → 202.
+        assert_eq!(r.colour(0.5), [128, 128, 0, 202]);
+    }
+
+    #[test]
+    fn cut_off_is_invisible() {
+        for r in [Ramp::prototype(), Ramp::heat(), Ramp::viridis()] {
+            let at_cut = r.colour((-r.q_cut()).exp());
+            assert_eq!(at_cut, r.colour(0.0));
+            assert!(r.q_cut() >= 512f64.ln());
+        }
+    }
+
+    #[test]
+    fn lut_within_one_of_exact() {
+        for r in [Ramp::prototype(), Ramp::heat(), Ramp::viridis()] {
+            for k in 0..20_000 {
+                let q = k as f64 * r.q_cut() / 20_000.0;
+                let exact = r.colour((-q).exp());
+                let fast = r.lut(q as f32).to_le_bytes();
+                for c in 0..4 {
+                    assert!(
+                        (exact[c] as i32 - fast[c] as i32).abs() <= 1,
+                        "q {q}: {exact:?} vs {fast:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn stops_validate() {
+        assert!(Ramp::from_stops(&[(0.0, [0.0; 4])]).is_err());
+        assert!(Ramp::from_stops(&[(0.5, [0.0; 4]), (0.2, [0.0; 4])]).is_err());
+        assert!(Ramp::from_stops(&[(0.0, [0.0; 4]), (1.0, [300.0, 0.0, 0.0, 0.0])]).is_err());
+        let r = Ramp::from_stops(&[
+            (0.0, [0.0, 0.0, 0.0, 0.0]),
+            (1.0, [255.0, 255.0, 255.0, 255.0]),
+        ])
+        .unwrap();
+        assert_eq!(r.colour(0.5), [128, 128, 128, 128]);
+    }
+}
