@@ -144,7 +144,10 @@ impl GridIndex {
         out.clear();
         if self.nx > 0 {
             let far = self.origin + DVec2::new(self.nx as f64, self.ny as f64) / self.inv_cell;
-            if b.max.x >= self.origin.x && b.max.y >= self.origin.y && b.min.x <= far.x && b.min.y <= far.y
+            if b.max.x >= self.origin.x
+                && b.max.y >= self.origin.y
+                && b.min.x <= far.x
+                && b.min.y <= far.y
             {
                 let (x0, y0) = self.cell_of(b.min);
                 let (x1, y1) = self.cell_of(b.max);
@@ -201,7 +204,10 @@ mod tests {
     fn box_queries_are_supersets() {
         let b = boxes();
         let g = GridIndex::build(&b);
-        let q = Aabb { min: DVec2::new(20.0, 30.0), max: DVec2::new(35.0, 41.0) };
+        let q = Aabb {
+            min: DVec2::new(20.0, 30.0),
+            max: DVec2::new(35.0, 41.0),
+        };
         let mut out = Vec::new();
         g.query_box(q, &mut out);
         for (i, bb) in b.iter().enumerate() {

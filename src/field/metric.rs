@@ -94,11 +94,23 @@ mod tests {
 
     #[test]
     fn rejects_bad_matrices() {
-        assert!(Metric::new([[1.0, 2.0], [2.0, 4.0]]).unwrap_err().contains("singular"));
-        assert!(Metric::new([[1.0, 0.5], [0.4, 1.0]]).unwrap_err().contains("symmetric"));
-        assert!(Metric::new([[1.0, 2.0], [2.0, 1.0]]).unwrap_err().contains("positive definite"));
-        assert!(Metric::new([[-1.0, 0.0], [0.0, -1.0]]).unwrap_err().contains("positive definite"));
-        assert!(Metric::new([[f64::NAN, 0.0], [0.0, 1.0]]).unwrap_err().contains("finite"));
-        assert!(Metric::new([[0.0, 0.0], [0.0, 0.0]]).unwrap_err().contains("singular"));
+        assert!(Metric::new([[1.0, 2.0], [2.0, 4.0]])
+            .unwrap_err()
+            .contains("singular"));
+        assert!(Metric::new([[1.0, 0.5], [0.4, 1.0]])
+            .unwrap_err()
+            .contains("symmetric"));
+        assert!(Metric::new([[1.0, 2.0], [2.0, 1.0]])
+            .unwrap_err()
+            .contains("positive definite"));
+        assert!(Metric::new([[-1.0, 0.0], [0.0, -1.0]])
+            .unwrap_err()
+            .contains("positive definite"));
+        assert!(Metric::new([[f64::NAN, 0.0], [0.0, 1.0]])
+            .unwrap_err()
+            .contains("finite"));
+        assert!(Metric::new([[0.0, 0.0], [0.0, 0.0]])
+            .unwrap_err()
+            .contains("singular"));
     }
 }

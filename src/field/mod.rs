@@ -80,14 +80,28 @@ impl Field {
                 }
             }
         }
-        let cutoff_q = if cutoff > 0.0 { -cutoff.ln() } else { f64::INFINITY };
+        let cutoff_q = if cutoff > 0.0 {
+            -cutoff.ln()
+        } else {
+            f64::INFINITY
+        };
         let index = if cutoff_q.is_finite() {
             let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(cutoff_q)).collect();
             GridIndex::build(&boxes)
         } else {
             GridIndex::everywhere(parts.len())
         };
-        Field { mode, combine, parts, units, unit_parts, index, cutoff_q, issues, counts }
+        Field {
+            mode,
+            combine,
+            parts,
+            units,
+            unit_parts,
+            index,
+            cutoff_q,
+            issues,
+            counts,
+        }
     }
 
     /// The coordinate mode positions are read in.
@@ -174,7 +188,11 @@ impl Field {
                 (-q_min).exp()
             }
             Combine::Union => {
-                let keep: f64 = self.unit_qs(x).iter().map(|&(_, q)| 1.0 - (-q).exp()).product();
+                let keep: f64 = self
+                    .unit_qs(x)
+                    .iter()
+                    .map(|&(_, q)| 1.0 - (-q).exp())
+                    .product();
                 1.0 - keep
             }
         }

@@ -72,14 +72,22 @@ pub fn contents(root: &Value) -> Result<Contents<'_>, LoadError> {
 
 impl<'v> Contents<'v> {
     fn push(&mut self, path: String, value: &'v Value, collection: Option<String>) {
-        self.candidates.push(Candidate { path, value, collection });
+        self.candidates.push(Candidate {
+            path,
+            value,
+            collection,
+        });
     }
 
     fn collection(&mut self, obj: &'v Map<String, Value>, prefix: &str) -> Result<(), LoadError> {
         let Some(Value::Array(features)) = obj.get("features") else {
             return Err(LoadError::NotRGeoJson(format!(
                 "{}FeatureCollection has no \"features\" array",
-                if prefix.is_empty() { String::new() } else { format!("{prefix}: ") }
+                if prefix.is_empty() {
+                    String::new()
+                } else {
+                    format!("{prefix}: ")
+                }
             )));
         };
         for (i, f) in features.iter().enumerate() {
@@ -92,10 +100,12 @@ impl<'v> Contents<'v> {
     fn element(&mut self, item: &'v Value, path: String) -> Result<(), Issue> {
         if let Value::Object(obj) = item {
             if obj.get("type").and_then(Value::as_str) == Some("FeatureCollection") {
-                return self.collection(obj, &format!("{path}.")).map_err(|e| Issue {
-                    path: path.clone(),
-                    message: e.to_string(),
-                });
+                return self
+                    .collection(obj, &format!("{path}."))
+                    .map_err(|e| Issue {
+                        path: path.clone(),
+                        message: e.to_string(),
+                    });
             }
         }
         self.push(path, item, None);

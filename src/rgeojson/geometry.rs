@@ -49,7 +49,10 @@ impl Reader {
             Some(Value::String(s)) => s.as_str(),
             Some(other) => {
                 let p = path.key("type");
-                return Err(p.issue(format!("\"type\" must be a string, found {}", describe(other))));
+                return Err(p.issue(format!(
+                    "\"type\" must be a string, found {}",
+                    describe(other)
+                )));
             }
             None => return Err(path.issue("geometry has no \"type\" member")),
         };
@@ -70,11 +73,22 @@ impl Reader {
             }
             return Err(unknown_type(path, kind));
         };
-        let shape = || obj.get("shape").ok_or_else(|| path.issue(format!("{kind} needs a \"shape\" member (its 2×2 matrix B)")));
+        let shape = || {
+            obj.get("shape").ok_or_else(|| {
+                path.issue(format!(
+                    "{kind} needs a \"shape\" member (its 2×2 matrix B)"
+                ))
+            })
+        };
         let sp = path.key("shape");
         let mode = self.mode;
         let mut push = |frame: Frame, shape: Shape| {
-            out.push(Part { frame, shape, metric, unit: 0 });
+            out.push(Part {
+                frame,
+                shape,
+                metric,
+                unit: 0,
+            });
         };
         match kind {
             "Point" => {
@@ -87,10 +101,21 @@ impl Reader {
                     push(f, s);
                 }
             }
-            "LineString" => line(&positions(coords, &cp, mode, 2, "LineString")?, mode, &mut push),
+            "LineString" => line(
+                &positions(coords, &cp, mode, 2, "LineString")?,
+                mode,
+                &mut push,
+            ),
             "MultiLineString" => {
-                for (i, l) in non_empty(coords, &cp, "MultiLineString")?.iter().enumerate() {
-                    line(&positions(l, &cp.index(i), mode, 2, "a LineString")?, mode, &mut push);
+                for (i, l) in non_empty(coords, &cp, "MultiLineString")?
+                    .iter()
+                    .enumerate()
+                {
+                    line(
+                        &positions(l, &cp.index(i), mode, 2, "a LineString")?,
+                        mode,
+                        &mut push,
+                    );
                 }
             }
             "Rectangle" => {
@@ -199,7 +224,10 @@ fn point(c: DVec2, mode: CoordMode) -> (Frame, Shape) {
 fn line(pts: &[DVec2], mode: CoordMode, push: &mut impl FnMut(Frame, Shape)) {
     for w in pts.windows(2) {
         let f = frame_of(mode, [w[0], w[1]]);
-        push(f, Shape::Segment(Segment::new(f.to_local(w[0]), f.to_local(w[1]))));
+        push(
+            f,
+            Shape::Segment(Segment::new(f.to_local(w[0]), f.to_local(w[1]))),
+        );
     }
 }
 
@@ -212,7 +240,10 @@ fn rect(v: &Value, path: &Path, mode: CoordMode) -> Result<(Frame, Shape), Issue
         )));
     }
     let f = frame_of(mode, [c[0], c[1]]);
-    Ok((f, Shape::Rect(Rect::new(f.to_local(c[0]), f.to_local(c[1])))))
+    Ok((
+        f,
+        Shape::Rect(Rect::new(f.to_local(c[0]), f.to_local(c[1]))),
+    ))
 }
 
 fn ellipse(c: DVec2, b: &Value, path: &Path, mode: CoordMode) -> Result<(Frame, Shape), Issue> {

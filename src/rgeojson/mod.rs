@@ -57,12 +57,17 @@ impl Default for LoadOptions {
 impl LoadOptions {
     /// Options for plane coordinates.
     pub fn planar() -> LoadOptions {
-        LoadOptions { coordinates: CoordMode::Planar, ..LoadOptions::default() }
+        LoadOptions {
+            coordinates: CoordMode::Planar,
+            ..LoadOptions::default()
+        }
     }
 
     fn default_metric(&self) -> Result<Metric, LoadError> {
         match self.default_repulsion {
-            Some(a) => Metric::new(a).map_err(|m| LoadError::BadOption(format!("defaultRepulsion: {m}"))),
+            Some(a) => {
+                Metric::new(a).map_err(|m| LoadError::BadOption(format!("defaultRepulsion: {m}")))
+            }
             None => match self.coordinates {
                 CoordMode::LonLat => Metric::isotropic(250.0),
                 CoordMode::Planar => Metric::isotropic(1.0),
@@ -117,7 +122,10 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
         per_collection.push((name.as_str(), m));
     }
     let contents = container::contents(root)?;
-    let reader = geometry::Reader { mode: options.coordinates, max_depth: options.max_depth };
+    let reader = geometry::Reader {
+        mode: options.coordinates,
+        max_depth: options.max_depth,
+    };
     let mut parts: Vec<Part> = Vec::new();
     let mut units = Vec::new();
     let mut issues = Vec::new();
@@ -126,7 +134,10 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
         let i = match counts.iter().position(|c| &c.name == name) {
             Some(i) => i,
             None => {
-                counts.push(CollectionCount { name: name.clone(), ..CollectionCount::default() });
+                counts.push(CollectionCount {
+                    name: name.clone(),
+                    ..CollectionCount::default()
+                });
                 counts.len() - 1
             }
         };
@@ -188,7 +199,10 @@ fn feature(
 ) -> Result<UnitInfo, Issue> {
     let root = Path::root(&cand.path);
     let Value::Object(obj) = cand.value else {
-        return Err(root.issue(format!("expected a Feature, found {}", describe(cand.value))));
+        return Err(root.issue(format!(
+            "expected a Feature, found {}",
+            describe(cand.value)
+        )));
     };
     let is_feature = match obj.get("type") {
         Some(Value::String(t)) if t == "Feature" => true,
@@ -200,16 +214,25 @@ fn feature(
             )))
         }
         Some(other) => {
-            return Err(root.key("type").issue(format!("\"type\" must be a string, found {}", describe(other))))
+            return Err(root.key("type").issue(format!(
+                "\"type\" must be a string, found {}",
+                describe(other)
+            )))
         }
         // LAR-backend entries are features without "type".
         None if obj.contains_key("geometry") => true,
-        None => return Err(root.issue("expected a Feature: the object has neither \"type\" nor \"geometry\"")),
+        None => {
+            return Err(
+                root.issue("expected a Feature: the object has neither \"type\" nor \"geometry\"")
+            )
+        }
     };
     let (geometry, geometry_path) = if is_feature {
         match obj.get("geometry") {
             Some(Value::Null) => {
-                return Err(root.key("geometry").issue("geometry is null: a feature without a location restricts nothing"))
+                return Err(root
+                    .key("geometry")
+                    .issue("geometry is null: a feature without a location restricts nothing"))
             }
             Some(g) => (g, root.key("geometry")),
             None => return Err(root.issue("feature has no \"geometry\" member")),
@@ -218,13 +241,25 @@ fn feature(
         (cand.value, root)
     };
     reader.geometry(geometry, &geometry_path, inherited, 0, parts)?;
-    let kind = geometry.get("type").and_then(Value::as_str).unwrap_or("").to_string();
+    let kind = geometry
+        .get("type")
+        .and_then(Value::as_str)
+        .unwrap_or("")
+        .to_string();
     Ok(UnitInfo {
         path: cand.path.clone(),
         kind,
         collection: cand.collection.clone(),
-        id: if is_feature { obj.get("id").cloned() } else { None },
-        properties: if is_feature { obj.get("properties").cloned().unwrap_or(Value::Null) } else { Value::Null },
+        id: if is_feature {
+            obj.get("id").cloned()
+        } else {
+            None
+        },
+        properties: if is_feature {
+            obj.get("properties").cloned().unwrap_or(Value::Null)
+        } else {
+            Value::Null
+        },
     })
 }
 

@@ -20,15 +20,24 @@ pub struct Path<'a> {
 impl<'a> Path<'a> {
     /// A path starting from an already rendered prefix (`""` for the document root).
     pub fn root(prefix: &'a str) -> Path<'a> {
-        Path { parent: None, step: Step::Root(prefix) }
+        Path {
+            parent: None,
+            step: Step::Root(prefix),
+        }
     }
 
     pub fn key(&'a self, key: &'a str) -> Path<'a> {
-        Path { parent: Some(self), step: Step::Key(key) }
+        Path {
+            parent: Some(self),
+            step: Step::Key(key),
+        }
     }
 
     pub fn index(&'a self, i: usize) -> Path<'a> {
-        Path { parent: Some(self), step: Step::Index(i) }
+        Path {
+            parent: Some(self),
+            step: Step::Index(i),
+        }
     }
 
     pub fn render(&self) -> String {
@@ -60,7 +69,10 @@ impl<'a> Path<'a> {
 
     /// An issue at this path.
     pub fn issue(&self, message: impl Into<String>) -> Issue {
-        Issue { path: self.render(), message: message.into() }
+        Issue {
+            path: self.render(),
+            message: message.into(),
+        }
     }
 }
 

@@ -27,9 +27,8 @@ pub fn number(v: &Value, path: &Path) -> Result<f64, Issue> {
             Some(x) if x.is_finite() => Ok(x),
             _ => Err(path.issue(format!("{n} is not a finite number"))),
         },
-        Value::Null => Err(path.issue(
-            "expected a finite number, found null (NaN and Infinity become null in JSON)",
-        )),
+        Value::Null => Err(path
+            .issue("expected a finite number, found null (NaN and Infinity become null in JSON)")),
         other => Err(path.issue(format!("expected a number, found {}", describe(other)))),
     }
 }
@@ -37,7 +36,10 @@ pub fn number(v: &Value, path: &Path) -> Result<f64, Issue> {
 pub fn array<'v>(v: &'v Value, path: &Path, what: &str) -> Result<&'v [Value], Issue> {
     match v {
         Value::Array(a) => Ok(a),
-        other => Err(path.issue(format!("expected {what} (an array), found {}", describe(other)))),
+        other => Err(path.issue(format!(
+            "expected {what} (an array), found {}",
+            describe(other)
+        ))),
     }
 }
 
@@ -61,10 +63,7 @@ pub fn position(v: &Value, path: &Path, mode: CoordMode) -> Result<DVec2, Issue>
     if mode == CoordMode::LonLat {
         const HINT: &str = "if these are plane coordinates, load with coordinates: \"planar\"";
         if !(-180.0..=180.0).contains(&p.x) {
-            return Err(path.issue(format!(
-                "longitude {} is outside [-180, 180]; {HINT}",
-                p.x
-            )));
+            return Err(path.issue(format!("longitude {} is outside [-180, 180]; {HINT}", p.x)));
         }
         if !(-MAX_LATITUDE..=MAX_LATITUDE).contains(&p.y) {
             return Err(path.issue(format!(
