@@ -37,7 +37,7 @@ impl CoordMode {
     pub fn units_per_input(self, p: DVec2) -> DVec2 {
         match self {
             CoordMode::LonLat => DVec2::new(
-                METRES_PER_DEGREE * p.y.to_radians().cos(),
+                METRES_PER_DEGREE * crate::math::cos(p.y.to_radians()),
                 METRES_PER_DEGREE,
             ),
             CoordMode::Planar => DVec2::ONE,

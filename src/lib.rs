@@ -56,6 +56,7 @@
 mod error;
 pub mod field;
 pub mod geo;
+mod math;
 pub mod raster;
 mod rgeojson;
 

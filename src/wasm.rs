@@ -20,13 +20,39 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
 fn options_from_js<T: for<'de> Deserialize<'de> + Default>(
     v: JsValue,
     what: &str,
+    allowed: &[&str],
 ) -> Result<T, JsError> {
     if v.is_undefined() || v.is_null() {
         return Ok(T::default());
     }
+    // serde-wasm-bindgen reads only the fields it knows, so a misspelt option would pass
+    // silently: check the keys here.
+    if let Some(obj) = v.dyn_ref::<js_sys::Object>() {
+        for key in js_sys::Object::keys(obj)
+            .iter()
+            .filter_map(|k| k.as_string())
+        {
+            if !allowed.contains(&key.as_str()) {
+                return Err(JsError::new(&format!(
+                    "unknown {what} option \"{key}\"; expected one of {}",
+                    allowed.join(", ")
+                )));
+            }
+        }
+    }
     serde_wasm_bindgen::from_value(v)
         .map_err(|e| JsError::new(&format!("invalid {what} options: {e}")))
 }
+
+const LOAD_OPTIONS: &[&str] = &[
+    "coordinates",
+    "defaultRepulsion",
+    "collectionRepulsion",
+    "combine",
+    "cutoff",
+    "maxDepth",
+];
+const RENDER_OPTIONS: &[&str] = &["size", "ramp"];
 
 /// Options of `Field.fromRGeoJSON`, as JavaScript spells them.
 #[derive(Deserialize, Default)]
@@ -121,7 +147,8 @@ impl Field {
     /// features are listed in `issues`.
     #[wasm_bindgen(js_name = fromRGeoJSON)]
     pub fn from_rgeojson(input: JsValue, options: JsValue) -> Result<Field, JsError> {
-        let options = options_from_js::<JsLoadOptions>(options, "load")?.into_core()?;
+        let options =
+            options_from_js::<JsLoadOptions>(options, "load", LOAD_OPTIONS)?.into_core()?;
         let text = match input.as_string() {
             Some(s) => s,
             None if input.is_undefined() || input.is_null() => {
@@ -230,7 +257,7 @@ impl Field {
         y: u32,
         options: JsValue,
     ) -> Result<Clamped<Vec<u8>>, JsError> {
-        let o: JsRenderOptions = options_from_js(options, "render")?;
+        let o: JsRenderOptions = options_from_js(options, "render", RENDER_OPTIONS)?;
         if self.inner.mode() != CoordMode::LonLat {
             return Err(JsError::new(
                 "renderTile needs a lonlat field; use renderArea for planar fields",
@@ -254,7 +281,7 @@ impl Field {
         height: usize,
         options: JsValue,
     ) -> Result<Clamped<Vec<u8>>, JsError> {
-        let o: JsRenderOptions = options_from_js(options, "render")?;
+        let o: JsRenderOptions = options_from_js(options, "render", RENDER_OPTIONS)?;
         if o.size.is_some() {
             return Err(JsError::new(
                 "renderArea takes width and height, not a size option",

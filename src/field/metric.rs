@@ -2,6 +2,15 @@
 
 use glam::{DMat2, DVec2};
 
+/// A number for messages: plain when moderate, scientific otherwise (no 200-digit decimals).
+pub fn num(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e15).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// A validated repulsion matrix: symmetric positive definite, stored with its inverse.
 ///
 /// Units: m² in `lonlat` mode, plane units² in `planar` mode.
@@ -26,19 +35,38 @@ impl Metric {
         let scale = a11.abs().max(a12.abs()).max(a21.abs()).max(a22.abs());
         if (a12 - a21).abs() > 1e-9 * scale {
             return Err(format!(
-                "repulsion must be symmetric, but a12 = {a12} and a21 = {a21}"
+                "repulsion must be symmetric, but a12 = {} and a21 = {}",
+                num(a12),
+                num(a21)
             ));
         }
         let b = 0.5 * (a12 + a21);
         let det = a11 * a22 - b * b;
-        if scale == 0.0 || det.abs() <= 1e-12 * scale * scale {
+        // Judged on A / max|aij| so that the test does not depend on units (or underflow).
+        let (n11, n22, nb) = (a11 / scale, a22 / scale, b / scale);
+        let ndet = n11 * n22 - nb * nb;
+        let shown = format!(
+            "[[{}, {}], [{}, {}]]",
+            num(a11),
+            num(a12),
+            num(a21),
+            num(a22)
+        );
+        if scale == 0.0 || ndet.abs() <= 1e-12 {
             return Err(format!(
-                "repulsion [[{a11}, {a12}], [{a21}, {a22}]] is singular (determinant {det})"
+                "repulsion {shown} is singular (determinant {})",
+                num(det)
             ));
         }
-        if a11 <= 0.0 || det < 0.0 {
+        if a11 <= 0.0 || ndet < 0.0 {
             return Err(format!(
-                "repulsion [[{a11}, {a12}], [{a21}, {a22}]] is not positive definite (it needs a11 > 0 and a determinant > 0, found {det})"
+                "repulsion {shown} is not positive definite (it needs a11 > 0 and a determinant > 0, found {})",
+                num(det)
+            ));
+        }
+        if !(det.is_normal() && (a22 / det).is_finite() && (a11 / det).is_finite()) {
+            return Err(format!(
+                "repulsion {shown} is too small or too large to invert in double precision"
             ));
         }
         Ok(Metric {
@@ -54,10 +82,17 @@ impl Metric {
         Metric::new([[s * s, 0.0], [0.0, s * s]])
     }
 
-    /// `gᵀ A⁻¹ g`.
+    /// `gᵀ A⁻¹ g`, never negative and never NaN (+∞ where the terms overflow).
     #[inline]
     pub fn q(&self, g: DVec2) -> f64 {
-        self.m00 * g.x * g.x + 2.0 * self.m01 * g.x * g.y + self.m11 * g.y * g.y
+        let q = self.m00 * g.x * g.x + 2.0 * self.m01 * g.x * g.y + self.m11 * g.y * g.y;
+        if q >= 0.0 {
+            q
+        } else if q.is_nan() {
+            f64::INFINITY
+        } else {
+            0.0
+        }
     }
 
     /// `A⁻¹ g`.

@@ -13,8 +13,19 @@ pub use part::Part;
 
 use crate::error::Issue;
 use crate::geo::{Aabb, CoordMode};
+use crate::math;
 use glam::DVec2;
 use std::ops::Range;
+
+/// `∇σ = −σ∇q`, and zero where σ underflows (so that an overflowing ∇q cannot give NaN).
+fn dsigma(q: f64, grad_q: DVec2) -> DVec2 {
+    let s = math::exp(-q);
+    if s > 0.0 && grad_q.is_finite() {
+        -s * grad_q
+    } else {
+        DVec2::ZERO
+    }
+}
 
 /// What is known of one loaded unit (one feature, or one bare geometry).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -81,7 +92,7 @@ impl Field {
             }
         }
         let cutoff_q = if cutoff > 0.0 {
-            -cutoff.ln()
+            -math::ln(cutoff)
         } else {
             f64::INFINITY
         };
@@ -119,7 +130,7 @@ impl Field {
 
     /// The σ below which value queries may ignore a unit (0: none is ignored).
     pub fn cutoff(&self) -> f64 {
-        (-self.cutoff_q).exp()
+        math::exp(-self.cutoff_q)
     }
 
     /// The combination rule.
@@ -147,7 +158,8 @@ impl Field {
         &self.issues
     }
 
-    /// Loaded and rejected counts per collection, in order of first appearance.
+    /// Loaded and rejected counts per collection, in order of first appearance (LAR-backend
+    /// collections appear in name order: the `dbs` object is read as a sorted map).
     pub fn collection_counts(&self) -> &[CollectionCount] {
         &self.counts
     }
@@ -169,7 +181,7 @@ impl Field {
     pub fn unit_values_at(&self, x: DVec2) -> Vec<(usize, f64)> {
         self.unit_qs(x)
             .into_iter()
-            .map(|(u, q)| (u as usize, (-q).exp()))
+            .map(|(u, q)| (u as usize, math::exp(-q)))
             .filter(|&(_, s)| s > 0.0)
             .collect()
     }
@@ -185,15 +197,16 @@ impl Field {
                         q_min = q_min.min(p.q_at(x));
                     }
                 });
-                (-q_min).exp()
+                math::exp(-q_min)
             }
             Combine::Union => {
-                let keep: f64 = self
+                // 1 − ∏(1 − σ) as −expm1(Σ ln(1 − σ)): accurate for small Ω too.
+                let log_keep: f64 = self
                     .unit_qs(x)
                     .iter()
-                    .map(|&(_, q)| 1.0 - (-q).exp())
-                    .product();
-                1.0 - keep
+                    .map(|&(_, q)| math::ln_1p(-math::exp(-q)))
+                    .sum();
+                -math::exp_m1(log_keep)
             }
         }
     }
@@ -231,10 +244,10 @@ impl Field {
             Combine::Max => best
                 .iter()
                 .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map_or(DVec2::ZERO, |&(_, q, g)| -(-q).exp() * g),
+                .map_or(DVec2::ZERO, |&(_, q, g)| dsigma(q, g)),
             Combine::Union => {
                 // ∇Ω = Σᵢ ∏_{j≠i}(1 − σⱼ) ∇σᵢ, with prefix and suffix products.
-                let keep: Vec<f64> = best.iter().map(|e| 1.0 - (-e.1).exp()).collect();
+                let keep: Vec<f64> = best.iter().map(|e| 1.0 - math::exp(-e.1)).collect();
                 let mut suffix = vec![1.0; keep.len() + 1];
                 for i in (0..keep.len()).rev() {
                     suffix[i] = suffix[i + 1] * keep[i];
@@ -242,7 +255,7 @@ impl Field {
                 let mut prefix = 1.0;
                 let mut grad = DVec2::ZERO;
                 for (i, &(_, q, g)) in best.iter().enumerate() {
-                    grad += prefix * suffix[i + 1] * (-(-q).exp() * g);
+                    grad += prefix * suffix[i + 1] * dsigma(q, g);
                     prefix *= keep[i];
                 }
                 grad

@@ -97,6 +97,11 @@ pub fn load_bytes(bytes: &[u8], options: &LoadOptions) -> Result<Field, LoadErro
 
 fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
     let mut msg = e.to_string();
+    if msg.starts_with("recursion limit exceeded") {
+        msg = format!(
+            "the document nests deeper than 128 levels of arrays and objects ({msg}); no RGeoJSON needs that"
+        );
+    }
     let line = text.lines().nth(e.line().saturating_sub(1)).unwrap_or("");
     let at = line.get(e.column().saturating_sub(1)..).unwrap_or("");
     let at = at.trim_start_matches('-');

@@ -1,7 +1,7 @@
 //! Ellipse unit with boundary `{ x̂ + B·u : |u| = 1 }`:
 //! `g = max(1 − 1/‖B⁻¹(x − x̂)‖, 0)·(x − x̂)`, and `g = 0` at the centre.
 
-use super::super::metric::Metric;
+use super::super::metric::{num, Metric};
 use crate::geo::Aabb;
 use glam::{DMat2, DVec2};
 
@@ -23,9 +23,15 @@ impl Ellipse {
         }
         let scale = b11.abs().max(b12.abs()).max(b21.abs()).max(b22.abs());
         let det = b11 * b22 - b12 * b21;
-        if scale == 0.0 || det.abs() <= 1e-12 * scale * scale {
+        let ndet = (b11 / scale) * (b22 / scale) - (b12 / scale) * (b21 / scale);
+        if scale == 0.0 || ndet.abs() <= 1e-12 || !det.is_normal() {
             return Err(format!(
-                "shape [[{b11}, {b12}], [{b21}, {b22}]] is singular (determinant {det}): the ellipse has no area"
+                "shape [[{}, {}], [{}, {}]] is singular (determinant {}): the ellipse has no area",
+                num(b11),
+                num(b12),
+                num(b21),
+                num(b22),
+                num(det)
             ));
         }
         // glam matrices are column-major: columns are (b11, b21) and (b12, b22).
@@ -33,7 +39,7 @@ impl Ellipse {
         Ok(Ellipse {
             c,
             b_inv: m.inverse(),
-            half: DVec2::new(b11.hypot(b12), b21.hypot(b22)),
+            half: DVec2::new(crate::math::hypot(b11, b12), crate::math::hypot(b21, b22)),
         })
     }
 
