@@ -15,9 +15,27 @@ pub struct Part {
     pub metric: Metric,
     /// Index of the unit (loaded feature) this part belongs to.
     pub unit: u32,
+    /// Bounding box of the restricted set in input coordinates.
+    pub bounds: Aabb,
+    /// Growth of the box per unit of `√q`, in input coordinates (`half / scale`).
+    pub grow: DVec2,
 }
 
 impl Part {
+    /// A part of unit 0 (the loader sets the unit), with its culling box precomputed.
+    pub fn new(frame: Frame, shape: Shape, metric: Metric) -> Part {
+        let bounds = frame.box_to_input(shape.bounds());
+        let grow = metric.half / frame.scale;
+        Part {
+            frame,
+            shape,
+            metric,
+            unit: 0,
+            bounds,
+            grow,
+        }
+    }
+
     /// `q = gᵀA⁻¹g` at input position `x`.
     #[inline]
     pub fn q_at(&self, x: DVec2) -> f64 {
@@ -32,7 +50,6 @@ impl Part {
 
     /// The box, in input coordinates, outside which `q > q_cut` (so σ < e^(−q_cut)).
     pub fn reach(&self, q_cut: f64) -> Aabb {
-        let grow = self.metric.half * q_cut.max(0.0).sqrt();
-        self.frame.box_to_input(self.shape.bounds().grow(grow))
+        self.bounds.grow(self.grow * q_cut.max(0.0).sqrt())
     }
 }

@@ -4,6 +4,7 @@
 //! y (latitude is not linear in Mercator y), listed from the top (north) down.
 
 use crate::geo::Aabb;
+use crate::math;
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -46,13 +47,13 @@ fn check_size(w: usize, h: usize) -> Result<(), RenderError> {
 
 /// Latitude (degrees) of Web Mercator y ∈ [0, 1] (0 at the top).
 pub fn mercator_lat(v: f64) -> f64 {
-    (PI * (1.0 - 2.0 * v)).sinh().atan().to_degrees()
+    math::atan(math::sinh(PI * (1.0 - 2.0 * v))).to_degrees()
 }
 
 /// Web Mercator y ∈ [0, 1] of a latitude in degrees.
 pub fn mercator_y(lat: f64) -> f64 {
-    let s = lat.to_radians().sin();
-    0.5 - ((1.0 + s) / (1.0 - s)).ln() / (4.0 * PI)
+    let s = math::sin(lat.to_radians());
+    0.5 - math::ln((1.0 + s) / (1.0 - s)) / (4.0 * PI)
 }
 
 impl PixelGrid {
@@ -142,7 +143,8 @@ mod tests {
         let g = PixelGrid::tile(0, 0, 0, 256).unwrap();
         assert!((g.x0 - (-180.0 + 360.0 / 512.0)).abs() < 1e-12);
         assert!((g.rows[128] - mercator_lat(128.5 / 256.0)).abs() < 1e-12);
-        assert!(g.rows[0] < 85.06 && g.rows[0] > 85.0);
+        // The top row's centre is half a pixel below the edge of the world (85.0511°).
+        assert!(g.rows[0] < 85.0511 && g.rows[0] > 84.99, "{}", g.rows[0]);
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Rasterisation of a field into straight-RGBA8 images: Web Mercator tiles (`lonlat`) and
 //! arbitrary rectangles (either mode), sampled at pixel centres (DESIGN §4).
 
+mod blocks;
 mod grid;
 mod ramp;
 mod scan;
@@ -10,6 +11,7 @@ pub use ramp::{clamp_u8, Ramp};
 
 use crate::field::{Combine, Field};
 use crate::geo::{Aabb, CoordMode};
+use crate::math;
 use glam::DVec2;
 
 /// With [`Combine::Union`] a unit is skipped only where σ < 1e-5 (many faint units add up).
@@ -22,6 +24,7 @@ pub struct Scratch {
     acc: Vec<f32>,
     candidates: Vec<u32>,
     xs: Vec<f64>,
+    blocks: blocks::BlockScratch,
 }
 
 impl Field {
@@ -78,13 +81,20 @@ impl Field {
                 self.candidates(grid, q_cut, &mut scratch.candidates);
                 scratch.q.clear();
                 scratch.q.resize(n, q_cut as f32);
-                for &i in &scratch.candidates {
-                    if let Some(p) = self.parts.get(i as usize) {
-                        scan::scan_part(p, grid, q_cut, &mut scratch.q, &mut scratch.xs);
-                    }
-                }
+                blocks::scan_max(
+                    &self.parts,
+                    &scratch.candidates,
+                    grid,
+                    q_cut,
+                    &mut scratch.q,
+                    &mut scratch.xs,
+                    &mut scratch.blocks,
+                );
+                let cut = q_cut as f32;
+                let background = ramp.lut(cut);
                 for (px, &q) in out.chunks_exact_mut(4).zip(&scratch.q) {
-                    px.copy_from_slice(&ramp.lut(q).to_le_bytes());
+                    let c = if q >= cut { background } else { ramp.lut(q) };
+                    px.copy_from_slice(&c.to_le_bytes());
                 }
             }
             Combine::Union => self.render_union(grid, ramp, scratch, out),
@@ -152,14 +162,14 @@ impl Field {
                 };
                 for (a, q) in acc.iter_mut().zip(q.iter_mut()) {
                     if *q < UNION_Q_CUT as f32 {
-                        *a += (-(-f64::from(*q)).exp()).ln_1p() as f32;
+                        *a += math::ln_1p(-math::exp(-f64::from(*q))) as f32;
                         *q = UNION_Q_CUT as f32;
                     }
                 }
             }
         }
         for (px, &a) in out.chunks_exact_mut(4).zip(&scratch.acc) {
-            px.copy_from_slice(&ramp.colour(-f64::from(a).exp_m1()));
+            px.copy_from_slice(&ramp.colour(-math::exp_m1(f64::from(a))));
         }
     }
 

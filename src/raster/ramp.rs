@@ -12,6 +12,8 @@ pub struct Ramp {
     q_cut: f64,
     /// `lut[k]` = colour at `q = k·q_cut/(LUT_SIZE − 1)`, as little-endian RGBA.
     lut: Vec<u32>,
+    /// `(LUT_SIZE − 1)/q_cut`.
+    lut_scale: f32,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -100,17 +102,19 @@ impl Ramp {
             kind,
             q_cut: 0.0,
             lut: Vec::new(),
+            lut_scale: 0.0,
         };
-        ramp.q_cut = ramp.invisible_below().recip().ln();
+        ramp.q_cut = crate::math::ln(ramp.invisible_below().recip());
         let step = ramp.q_cut / (LUT_SIZE - 1) as f64;
+        ramp.lut_scale = (1.0 / step) as f32;
         ramp.lut = (0..LUT_SIZE)
-            .map(|k| u32::from_le_bytes(ramp.colour((-(k as f64) * step).exp())))
+            .map(|k| u32::from_le_bytes(ramp.colour(crate::math::exp(-(k as f64) * step))))
             .collect();
         ramp
     }
 
-    /// An Ω below which the 8-bit colour equals that of Ω = 0: `1/(2·s)` for the steepest
-    /// channel slope `s` near 0 (s ≥ 256, so never above 1/512).
+    /// An Ω below which the 8-bit colour equals that of Ω = 0: just under `1/(2·s)` for the
+    /// steepest channel slope `s` near 0 (taken ≥ 255.5, so never above ≈ 1/512).
     fn invisible_below(&self) -> f64 {
         let slope = match &self.kind {
             Kind::Prototype => 255.0,
@@ -124,7 +128,7 @@ impl Ramp {
                 }
             }
         };
-        0.5 / slope.max(256.0)
+        0.499 / slope.max(255.5)
     }
 
     /// The exact colour of Ω (f64 arithmetic, rounded as `Uint8ClampedArray` rounds).
@@ -166,9 +170,9 @@ impl Ramp {
     /// little-endian RGBA.
     #[inline]
     pub fn lut(&self, q: f32) -> u32 {
-        let scale = (LUT_SIZE - 1) as f32 / self.q_cut as f32;
-        let k = (q * scale + 0.5) as usize;
-        self.lut[k.min(LUT_SIZE - 1)]
+        // i32 conversion (saturating, NaN → 0) is one instruction; usize is not.
+        let k = ((q * self.lut_scale + 0.5) as i32).clamp(0, LUT_SIZE as i32 - 1);
+        self.lut.get(k as usize).copied().unwrap_or(0)
     }
 }
 

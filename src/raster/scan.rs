@@ -12,6 +12,31 @@ use crate::field::shape::{Segment, Shape};
 use crate::field::{Metric, Part};
 use glam::DVec2;
 
+/// Rows at most this many columns wide are evaluated whole instead of solving their span.
+const NARROW: f64 = 24.0;
+
+/// `x.ceil()` for pixel positions (|x| < 2⁵³; ±∞ saturate), without a libm call natively.
+#[inline]
+fn ceil(x: f64) -> f64 {
+    let t = x as i64 as f64;
+    if t < x {
+        t + 1.0
+    } else {
+        t
+    }
+}
+
+/// `x.floor()` for pixel positions, as [`ceil`].
+#[inline]
+fn floor(x: f64) -> f64 {
+    let t = x as i64 as f64;
+    if t > x {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
 /// The row of one part being scanned: local coordinates of the row's pixels are
 /// `(e0 + i·de, n)`; only columns in `[lo, hi]` are touched.
 struct Row<'b> {
@@ -26,29 +51,34 @@ struct Row<'b> {
 
 impl Row<'_> {
     /// `q(i) = (g0 + i·gd)ᵀ M (g0 + i·gd)` for `i ∈ [lo, hi] ∩ [self.lo, self.hi]`.
+    ///
+    /// Wide rows solve the span where `q < q_cut` (one square root); narrow ones (block
+    /// rows) are evaluated whole, branch-free: writing a `q` above the cut is harmless, since
+    /// every pixel already holds a value at or below it.
     #[inline]
     fn quad(&mut self, lo: f64, hi: f64, g0: DVec2, gd: DVec2, m: &Metric) {
+        let (mut lo, mut hi) = (lo.max(self.lo), hi.min(self.hi));
+        if !(lo <= hi) {
+            return;
+        }
         let a = m.q(gd);
         let b = g0.dot(m.apply(gd));
         let c = m.q(g0);
-        let (mut lo, mut hi) = (lo.max(self.lo), hi.min(self.hi));
         let (i0, q_min) = if a > 0.0 {
             let i0 = -b / a;
-            let q_min = (c + b * i0).max(0.0);
-            if q_min >= self.q_cut {
-                return;
-            }
+            (i0, (c + b * i0).max(0.0))
+        } else {
+            (0.0, c)
+        };
+        if q_min >= self.q_cut {
+            return;
+        }
+        if a > 0.0 && hi - lo > NARROW {
             let w = ((self.q_cut - q_min) / a).sqrt();
             lo = lo.max(i0 - w);
             hi = hi.min(i0 + w);
-            (i0, q_min)
-        } else {
-            if c >= self.q_cut {
-                return;
-            }
-            (0.0, c)
-        };
-        let (s, e) = (lo.ceil(), hi.floor());
+        }
+        let (s, e) = (ceil(lo), floor(hi));
         if !(s <= e) {
             return;
         }
@@ -56,31 +86,13 @@ impl Row<'_> {
         let Some(span) = self.buf.get_mut(s..=e) else {
             return;
         };
-        if a > 0.0 {
-            let (a, i0, q_min) = (a as f32, (i0 - s as f64) as f32, q_min as f32);
-            for (k, v) in span.iter_mut().enumerate() {
-                let d = k as f32 - i0;
-                let q = a * d * d + q_min;
-                *v = if q < *v { q } else { *v };
-            }
-        } else {
-            let q = q_min as f32;
-            for v in span.iter_mut() {
-                *v = if q < *v { q } else { *v };
-            }
+        let (a, i0, q_min) = (a as f32, (i0 - s as f64) as f32, q_min as f32);
+        // An i32 counter converts to f32 in SIMD lanes (usize → f32 does not vectorise).
+        for (v, k) in span.iter_mut().zip(0i32..) {
+            let d = k as f32 - i0;
+            let q = a * d * d + q_min;
+            *v = if q < *v { q } else { *v };
         }
-    }
-
-    /// A point at local `c`.
-    fn point(&mut self, c: DVec2, m: &Metric) {
-        let g0 = DVec2::new(self.e0 - c.x, self.n - c.y);
-        self.quad(
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            g0,
-            DVec2::new(self.de, 0.0),
-            m,
-        );
     }
 
     /// A segment: end, interior and end pieces split where the projection parameter `t(i)`,
@@ -180,12 +192,92 @@ impl Row<'_> {
 /// Scans `part` into `buf` (row-major, `grid.width` per row), lowering `q` where the part's
 /// `q < q_cut`. `xs` is scratch space.
 pub fn scan_part(part: &Part, grid: &PixelGrid, q_cut: f64, buf: &mut [f32], xs: &mut Vec<f64>) {
+    let region = Region {
+        rows: 0..grid.height(),
+        cols: 0..grid.width,
+    };
+    scan_part_in(part, grid, q_cut, &region, buf, xs);
+}
+
+/// A point part over `rows` and columns `[lo, hi]`, with every per-part constant hoisted out of
+/// the row loop: along a row, `q(i) = a·(i − i₀)² + q_min` with `i₀` linear and `q_min`
+/// quadratic in the row's northing.
+#[allow(clippy::too_many_arguments)]
+fn scan_point(
+    part: &Part,
+    c: DVec2,
+    grid: &PixelGrid,
+    q_cut: f64,
+    rows: std::ops::Range<usize>,
+    lo: f64,
+    hi: f64,
+    buf: &mut [f32],
+) {
+    let m = &part.metric;
+    let (o, sc) = (part.frame.origin, part.frame.scale);
+    let de = sc.x * grid.dx;
+    let a = m.m00 * de * de;
+    let ex0 = sc.x * (grid.x0 - o.x) - c.x;
+    let (k1, dmin, inv_de) = (m.m01 / m.m00, m.m11 - m.m01 * m.m01 / m.m00, 1.0 / de);
+    let w = grid.width;
+    let wide = hi - lo > NARROW;
+    for j in rows {
+        let Some(&y) = grid.rows.get(j) else { continue };
+        let ny = sc.y * (y - o.y) - c.y;
+        let q_min = (dmin * ny * ny).max(0.0);
+        if q_min >= q_cut {
+            continue;
+        }
+        let i0 = -(ex0 + k1 * ny) * inv_de;
+        let (s, e) = if wide {
+            let half = ((q_cut - q_min) / a).sqrt();
+            (ceil(lo.max(i0 - half)), floor(hi.min(i0 + half)))
+        } else {
+            (ceil(lo), floor(hi))
+        };
+        if !(s <= e) {
+            continue;
+        }
+        let (s, e) = (s as usize, e as usize);
+        let Some(span) = buf.get_mut(j * w + s..=j * w + e) else {
+            continue;
+        };
+        let (a, i0, q_min) = (a as f32, (i0 - s as f64) as f32, q_min as f32);
+        for (v, k) in span.iter_mut().zip(0i32..) {
+            let d = k as f32 - i0;
+            let q = a * d * d + q_min;
+            *v = if q < *v { q } else { *v };
+        }
+    }
+}
+
+/// A rectangle of pixels: rows and columns (half-open).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Region {
+    pub rows: std::ops::Range<usize>,
+    pub cols: std::ops::Range<usize>,
+}
+
+/// [`scan_part`] restricted to the pixels of `region`.
+pub fn scan_part_in(
+    part: &Part,
+    grid: &PixelGrid,
+    q_cut: f64,
+    region: &Region,
+    buf: &mut [f32],
+    xs: &mut Vec<f64>,
+) {
+    if region.cols.is_empty() {
+        return;
+    }
     let reach = part.reach(q_cut);
     let w = grid.width;
-    let lo = ((reach.min.x - grid.x0) / grid.dx).ceil().max(0.0);
+    let lo = ((reach.min.x - grid.x0) / grid.dx)
+        .ceil()
+        .max(region.cols.start as f64);
     let hi = ((reach.max.x - grid.x0) / grid.dx)
         .floor()
-        .min(w as f64 - 1.0);
+        .min(region.cols.end as f64 - 1.0);
     if !(lo <= hi) {
         return;
     }
@@ -193,7 +285,18 @@ pub fn scan_part(part: &Part, grid: &PixelGrid, q_cut: f64, buf: &mut [f32], xs:
     let e0 = sc.x * (grid.x0 - o.x);
     let de = sc.x * grid.dx;
     let m = &part.metric;
-    for j in grid.rows_between(reach.min.y, reach.max.y) {
+    // Rows of the region whose centre is within the reach (searched in the region only).
+    let Some(region_rows) = grid.rows.get(region.rows.clone()) else {
+        return;
+    };
+    let first = region_rows.partition_point(|&y| y > reach.max.y);
+    let last = region_rows.partition_point(|&y| y >= reach.min.y);
+    let rows = region.rows.start + first..region.rows.start + last.max(first);
+    if let Shape::Point(p) = &part.shape {
+        scan_point(part, p.c, grid, q_cut, rows, lo, hi, buf);
+        return;
+    }
+    for j in rows {
         let (Some(&y), Some(buf)) = (grid.rows.get(j), buf.get_mut(j * w..(j + 1) * w)) else {
             continue;
         };
@@ -207,7 +310,7 @@ pub fn scan_part(part: &Part, grid: &PixelGrid, q_cut: f64, buf: &mut [f32], xs:
             q_cut,
         };
         match &part.shape {
-            Shape::Point(p) => row.point(p.c, m),
+            Shape::Point(_) => {} // scanned by `scan_point` above
             Shape::Segment(s) => row.segment(s, m),
             Shape::Rect(r) => row.rect(r.min, r.max, m),
             Shape::Ellipse(_) => row.exact(&part.shape, m),

@@ -83,12 +83,7 @@ impl Reader {
         let sp = path.key("shape");
         let mode = self.mode;
         let mut push = |frame: Frame, shape: Shape| {
-            out.push(Part {
-                frame,
-                shape,
-                metric,
-                unit: 0,
-            });
+            out.push(Part::new(frame, shape, metric));
         };
         match kind {
             "Point" => {
