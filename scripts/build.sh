@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# Builds the npm package of rgeofield into pkg/ (gitignored):
+#
+#   1. cargo build --release --target wasm32-unknown-unknown   (simd128: .cargo/config.toml)
+#   2. wasm-bindgen twice: --target web (browsers, bundlers) and
+#      --target experimental-nodejs-module (Node ESM, instantiated on import)
+#   3. wasm-opt -O3 (npm binaryen in www/node_modules; Debian's is too old for this wasm)
+#   4. pkg/ assembled from the template in www/package/, version from Cargo.toml:
+#        pkg/package.json, README.md
+#        pkg/rgeofield.js, rgeofield.d.ts      web build   (exports: browser, default)
+#        pkg/node/index.js, index.d.ts         Node build  (exports: node), wraps node/rgeofield.js
+#        pkg/rgeofield_bg.wasm                 one wasm, shared by both builds
+#   5. prints raw and gzipped sizes.
+#
+# Needs what scripts/setup.sh installs. Usage: bash scripts/build.sh
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+PKG="$ROOT/pkg"
+TEMPLATE="$ROOT/www/package"
+STAGE="$ROOT/target/bindgen"
+WASM_OPT="$ROOT/www/node_modules/.bin/wasm-opt"
+export PATH="$HOME/.cargo/bin:$PATH"
+
+# Features the release wasm uses (rustc's wasm32 defaults plus simd128); wasm-opt must accept
+# all of them. `wasm-opt --print-features FILE` shows what a build needs.
+WASM_FEATURES=(
+  --enable-simd
+  --enable-bulk-memory
+  --enable-nontrapping-float-to-int
+  --enable-sign-ext
+  --enable-reference-types
+  --enable-multivalue
+  --enable-mutable-globals
+)
+
+die() {
+  echo "build.sh: $*" >&2
+  exit 1
+}
+
+check_tools() {
+  command -v wasm-bindgen >/dev/null || die "wasm-bindgen not found; run scripts/setup.sh"
+  [[ -x "$WASM_OPT" ]] || die "$WASM_OPT not found; run scripts/setup.sh"
+  command -v node >/dev/null || die "node not found"
+}
+
+crate_version() {
+  cargo metadata --no-deps --format-version 1 --manifest-path "$ROOT/Cargo.toml" |
+    node -e 'let s = ""; process.stdin.on("data", d => s += d).on("end", () =>
+      console.log(JSON.parse(s).packages.find(p => p.name === "rgeofield").version))'
+}
+
+build_wasm() {
+  echo "build.sh: cargo build --release --target wasm32-unknown-unknown"
+  cargo build --release --target wasm32-unknown-unknown --lib --manifest-path "$ROOT/Cargo.toml"
+}
+
+run_bindgen() {
+  local wasm="$ROOT/target/wasm32-unknown-unknown/release/rgeofield.wasm"
+  [[ -f "$wasm" ]] || die "cargo produced no $wasm"
+  rm -rf "$STAGE"
+  wasm-bindgen --target web --out-dir "$STAGE/web" "$wasm"
+  wasm-bindgen --target experimental-nodejs-module --out-dir "$STAGE/node" "$wasm"
+  # Both builds share one wasm file; that holds only while wasm-bindgen emits the same module.
+  cmp -s "$STAGE/web/rgeofield_bg.wasm" "$STAGE/node/rgeofield_bg.wasm" ||
+    die "wasm-bindgen emitted different wasm for web and node; pkg/ needs two wasm files then"
+}
+
+optimise_wasm() {
+  echo "build.sh: wasm-opt -O3"
+  "$WASM_OPT" -O3 "${WASM_FEATURES[@]}" "$STAGE/web/rgeofield_bg.wasm" -o "$STAGE/rgeofield_bg.opt.wasm" ||
+    die "wasm-opt failed (a new wasm feature? compare with 'wasm-opt --print-features')"
+}
+
+# The Node glue loads 'rgeofield_bg.wasm' next to itself; in pkg/ the wasm is one folder up.
+node_glue() {
+  local from="new URL('rgeofield_bg.wasm', import.meta.url)"
+  local to="new URL('../rgeofield_bg.wasm', import.meta.url)"
+  grep -qF "$from" "$STAGE/node/rgeofield.js" ||
+    die "the Node glue of this wasm-bindgen no longer loads the wasm with \"$from\"; update node_glue in build.sh"
+  sed "s|$from|$to|" "$STAGE/node/rgeofield.js" >"$PKG/node/rgeofield.js"
+  cp "$STAGE/node/rgeofield.d.ts" "$PKG/node/rgeofield.d.ts"
+}
+
+assemble_pkg() {
+  local version
+  version="$(crate_version)"
+  [[ -n "$version" ]] || die "cannot read the crate version from Cargo.toml"
+  rm -rf "$PKG"
+  mkdir -p "$PKG/node"
+  cp -r "$TEMPLATE/." "$PKG/"
+  VERSION="$version" node -e '
+    const fs = require("fs"), file = process.argv[1];
+    const pkg = JSON.parse(fs.readFileSync(file, "utf8"));
+    pkg.version = process.env.VERSION;
+    fs.writeFileSync(file, JSON.stringify(pkg, null, 2) + "\n");' "$PKG/package.json"
+  cp "$STAGE/web/rgeofield.js" "$STAGE/web/rgeofield.d.ts" "$PKG/"
+  cp "$STAGE/rgeofield_bg.opt.wasm" "$PKG/rgeofield_bg.wasm"
+  node_glue
+  echo "build.sh: assembled pkg/ (rgeofield $version)"
+}
+
+# size_line FILE: "FILE  raw bytes  gzip -9 bytes"
+size_line() {
+  local f="$1"
+  printf '  %-24s %9d B raw %9d B gzip\n' "${f#"$PKG"/}" "$(stat -c %s "$f")" "$(gzip -9c "$f" | wc -c)"
+}
+
+print_sizes() {
+  echo "build.sh: sizes (wasm before wasm-opt: $(stat -c %s "$STAGE/web/rgeofield_bg.wasm") B)"
+  size_line "$PKG/rgeofield_bg.wasm"
+  size_line "$PKG/rgeofield.js"
+  size_line "$PKG/node/rgeofield.js"
+}
+
+main() {
+  check_tools
+  build_wasm
+  run_bindgen
+  optimise_wasm
+  assemble_pkg
+  print_sizes
+}
+
+main "$@"

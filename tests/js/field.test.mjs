@@ -1,0 +1,135 @@
+// The installed npm package, used from plain Node ESM: `import { Field } from "rgeofield"`.
+import assert from "node:assert/strict";
+import { after, before, describe, test } from "node:test";
+import { installPackage } from "./helpers.mjs";
+
+let project;
+let rg; // the module namespace of "rgeofield", as the consumer project resolves it
+
+before(async () => {
+  project = await installPackage();
+  rg = await project.importConsumer();
+});
+after(() => project?.cleanup());
+
+const PLANAR = { coordinates: "planar" };
+const POINT_25 = { type: "Point", coordinates: [100, 0], repulsion: [[25, 0], [0, 25]] };
+
+describe("Field.fromRGeoJSON", () => {
+  test("a point is 1 at its centre and e^-1 five units away (A = 25·I, planar)", () => {
+    const field = rg.Field.fromRGeoJSON(POINT_25, PLANAR);
+    assert.equal(field.unitCount, 1);
+    assert.equal(field.coordinates, "planar");
+    assert.equal(field.valueAt(100, 0), 1);
+    assert.ok(Math.abs(field.valueAt(105, 0) - Math.exp(-1)) < 1e-12);
+    assert.ok(Math.abs(field.valueAt(100, -5) - Math.exp(-1)) < 1e-12);
+    field.free();
+  });
+
+  test("accepts JSON text as well as an object", () => {
+    const field = rg.Field.fromRGeoJSON(JSON.stringify(POINT_25), PLANAR);
+    assert.equal(field.valueAt(100, 0), 1);
+    field.free();
+  });
+
+  test("lonlat is the default mode", () => {
+    const field = rg.Field.fromRGeoJSON({ type: "Point", coordinates: [-86.92, 40.42] });
+    assert.equal(field.coordinates, "lonlat");
+    assert.equal(field.valueAt(-86.92, 40.42), 1);
+    assert.ok(field.valueAt(-86.92, 40.43) < 0.01); // 1.1 km north, 250 m kernel
+    field.free();
+  });
+
+  test("issues list each rejected feature with its path and reason; the rest loads", () => {
+    const doc = {
+      type: "FeatureCollection",
+      features: [
+        { type: "Feature", properties: {}, geometry: { type: "Point", coordinates: [0, 0] } },
+        { type: "Feature", properties: {}, geometry: { type: "Rectangle", coordinates: [[0, 0]] } },
+        { type: "Feature", properties: {}, geometry: { type: "Circle", coordinates: [1, 1] } },
+      ],
+    };
+    const field = rg.Field.fromRGeoJSON(doc, PLANAR);
+    const issues = field.issues;
+    assert.equal(field.unitCount, 1);
+    assert.equal(field.unitCount + issues.length, doc.features.length);
+    assert.equal(issues.length, 2);
+    for (const issue of issues) {
+      assert.deepEqual(Object.keys(issue).sort(), ["message", "path"]);
+      assert.equal(typeof issue.message, "string");
+      assert.ok(issue.message.length > 0);
+    }
+    assert.match(issues[0].path, /^features\[1\]/);
+    assert.match(issues[1].path, /^features\[2\]/);
+    assert.match(issues[1].message, /Circle/);
+    field.free();
+  });
+});
+
+describe("errors", () => {
+  const throwsError = (fn, pattern) =>
+    assert.throws(fn, (e) => {
+      assert.ok(e instanceof Error, `expected an Error, got ${Object.prototype.toString.call(e)}`);
+      assert.match(e.message, pattern);
+      return true;
+    });
+
+  test("text that is not JSON", () => throwsError(() => rg.Field.fromRGeoJSON("{nope"), /JSON/));
+  test("JSON that is not RGeoJSON", () => throwsError(() => rg.Field.fromRGeoJSON(42), /RGeoJSON/));
+  test("no input", () => throwsError(() => rg.Field.fromRGeoJSON(undefined), /nothing/));
+  test("an unknown coordinate mode", () =>
+    throwsError(() => rg.Field.fromRGeoJSON(POINT_25, { coordinates: "utm" }), /coordinates.*utm/));
+  test("nothing loadable: the message carries the reason", () =>
+    throwsError(
+      () => rg.Field.fromRGeoJSON({ type: "Point", coordinates: [0, 200] }),
+      /latitude 200.*planar/,
+    ));
+  test("an odd number of sample coordinates", () => {
+    const field = rg.Field.fromRGeoJSON(POINT_25, PLANAR);
+    throwsError(() => field.sample(new Float64Array(3)), /even/);
+    field.free();
+  });
+});
+
+describe("queries", () => {
+  test("sample takes and returns a Float64Array, one value per position", () => {
+    const field = rg.Field.fromRGeoJSON(POINT_25, PLANAR);
+    const xy = new Float64Array([100, 0, 105, 0, 90, 3, 0, 0]);
+    const values = field.sample(xy);
+    assert.ok(values instanceof Float64Array);
+    assert.equal(values.length, xy.length / 2);
+    for (let i = 0; i < values.length; i++) {
+      assert.equal(values[i], field.valueAt(xy[2 * i], xy[2 * i + 1]));
+    }
+    assert.equal(field.sample(new Float64Array(0)).length, 0);
+    field.free();
+  });
+
+  test("gradientAt returns two numbers that match finite differences", () => {
+    const field = rg.Field.fromRGeoJSON(POINT_25, PLANAR);
+    const g = field.gradientAt(103, 2);
+    assert.equal(g.length, 2);
+    assert.ok(g.every(Number.isFinite));
+    const h = 1e-6;
+    const dx = (field.valueAt(103 + h, 2) - field.valueAt(103 - h, 2)) / (2 * h);
+    const dy = (field.valueAt(103, 2 + h) - field.valueAt(103, 2 - h)) / (2 * h);
+    assert.ok(Math.abs(g[0] - dx) < 1e-7, `${g[0]} vs ${dx}`);
+    assert.ok(Math.abs(g[1] - dy) < 1e-7, `${g[1]} vs ${dy}`);
+    assert.ok(g[0] < 0 && g[1] < 0); // Ω falls away from the point
+    field.free();
+  });
+
+  test("free() releases the field; using it afterwards throws", () => {
+    const field = rg.Field.fromRGeoJSON(POINT_25, PLANAR);
+    field.free();
+    assert.throws(() => field.valueAt(100, 0));
+  });
+
+  test("the Node build needs no init(), and init() is there for shared code", async () => {
+    assert.equal(typeof rg.default, "function");
+    await rg.default();
+    const field = rg.Field.fromRGeoJSON(POINT_25, PLANAR);
+    assert.equal(field.valueAt(100, 0), 1);
+    field.free();
+  });
+});
