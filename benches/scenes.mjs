@@ -1,0 +1,91 @@
+// Benchmark scenes (same generator and shapes as benches/scenes.rs): N units uniform over the
+// 3×3 tiles around z14 tile 4236/6177 (Lafayette, Indiana).
+
+export const TILE = { z: 14, x: 4236, y: 6177 };
+export const R = 6378137;
+const M = (R * Math.PI) / 180;
+
+export function mulberry32(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+export const mercatorLat = (v) => (Math.atan(Math.sinh(Math.PI * (1 - 2 * v))) * 180) / Math.PI;
+export const mercatorY = (lat) => {
+  const s = Math.sin((lat * Math.PI) / 180);
+  return 0.5 - Math.log((1 + s) / (1 - s)) / (4 * Math.PI);
+};
+
+export function position(rng) {
+  const n = 2 ** TILE.z;
+  const u = (TILE.x - 1 + 3 * rng()) / n;
+  const v = (TILE.y - 1 + 3 * rng()) / n;
+  return [u * 360 - 180, mercatorLat(v)];
+}
+
+const offset = (lon, lat, de, dn) => [lon + de / (M * Math.cos((lat * Math.PI) / 180)), lat + dn / M];
+function rotated(a, b, th) {
+  const [s, c] = [Math.sin(th), Math.cos(th)];
+  const xy = (a * a - b * b) * c * s;
+  return [[a * a * c * c + b * b * s * s, xy], [xy, a * a * s * s + b * b * c * c]];
+}
+
+export const KINDS = ["Points", "Anisotropic", "Lines", "Rectangles", "Ellipses", "Polygons", "Mixed"];
+const K100 = [[10000, 0], [0, 10000]];
+
+function geometry(kind, i, rng) {
+  const [lon, lat] = position(rng);
+  switch (kind) {
+    case "Points":
+      return { type: "Point", coordinates: [lon, lat], repulsion: [[62500, 0], [0, 62500]] };
+    case "Anisotropic":
+      return { type: "Point", coordinates: [lon, lat], repulsion: rotated(100 + 300 * rng(), 100 + 300 * rng(), 3.14159 * rng()) };
+    case "Lines": {
+      const [len, th] = [100 + 500 * rng(), 6.28318 * rng()];
+      return { type: "LineString", coordinates: [[lon, lat], offset(lon, lat, len * Math.cos(th), len * Math.sin(th))], repulsion: K100 };
+    }
+    case "Rectangles":
+      return { type: "Rectangle", coordinates: [[lon, lat], offset(lon, lat, 50 + 250 * rng(), 50 + 250 * rng())], repulsion: K100 };
+    case "Ellipses": {
+      const [a, b, th] = [50 + 200 * rng(), 50 + 200 * rng(), 3.14159 * rng()];
+      const [s, c] = [Math.sin(th), Math.cos(th)];
+      return { type: "Ellipse", coordinates: [lon, lat], shape: [[a * c, -b * s], [a * s, b * c]], repulsion: K100 };
+    }
+    case "Polygons": {
+      const r = 50 + 200 * rng();
+      const ring = [0, 1, 2, 3, 4, 5].map((k) => {
+        const th = (6.28318 * (k % 5)) / 5;
+        return offset(lon, lat, r * Math.cos(th), r * Math.sin(th));
+      });
+      return { type: "Polygon", coordinates: [ring], repulsion: K100 };
+    }
+    case "Mixed":
+      return geometry(KINDS[i % 6], i, rng);
+    default:
+      throw new Error(`unknown scene kind ${kind}`);
+  }
+}
+
+/** A FeatureCollection of n units of one kind, seeded like benches/scenes.rs. */
+export function scene(kind, n) {
+  const rng = mulberry32(n * 7 + KINDS.indexOf(kind));
+  const features = [];
+  for (let i = 0; i < n; i++) features.push({ type: "Feature", properties: {}, geometry: geometry(kind, i, rng) });
+  return { type: "FeatureCollection", features };
+}
+
+/** The z14 tiles covering a 1920×1080 viewport centred on the benchmark tile's centre. */
+export function viewportTiles() {
+  const cx = TILE.x * 256 + 128;
+  const cy = TILE.y * 256 + 128;
+  const tiles = [];
+  for (let ty = Math.floor((cy - 540) / 256); ty < Math.ceil((cy + 540) / 256); ty++)
+    for (let tx = Math.floor((cx - 960) / 256); tx < Math.ceil((cx + 960) / 256); tx++) tiles.push([TILE.z, tx, ty]);
+  return tiles;
+}

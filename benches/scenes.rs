@@ -1,0 +1,174 @@
+//! Benchmark scenes shared by the native benchmark programs: N units uniform over the 3×3
+//! tiles around z14 tile 4236/6177 (Lafayette, Indiana), generated from a fixed seed.
+
+#![allow(dead_code)]
+
+use rgeofield::raster::{mercator_lat, mercator_y};
+
+/// The benchmark tile.
+pub const TILE: (u32, u32, u32) = (14, 4236, 6177);
+
+/// mulberry32: the same sequence as the Node benchmark's generator.
+pub struct Rng(u32);
+
+impl Rng {
+    pub fn new(seed: u32) -> Rng {
+        Rng(seed)
+    }
+
+    pub fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x6d2b79f5);
+        let mut t = self.0;
+        t = (t ^ (t >> 15)).wrapping_mul(t | 1);
+        t ^= t.wrapping_add((t ^ (t >> 7)).wrapping_mul(t | 61));
+        f64::from(t ^ (t >> 14)) / 4_294_967_296.0
+    }
+}
+
+/// A uniform position (lon, lat) over the 3×3 tiles around [`TILE`] (uniform in Mercator).
+pub fn position(rng: &mut Rng) -> (f64, f64) {
+    let (z, x, y) = TILE;
+    let n = f64::from(1u32 << z);
+    let u = (f64::from(x) - 1.0 + 3.0 * rng.next()) / n;
+    let v = (f64::from(y) - 1.0 + 3.0 * rng.next()) / n;
+    (u * 360.0 - 180.0, mercator_lat(v))
+}
+
+/// Scene kinds of the renderer benchmark.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Points, A = 250²·I m².
+    Points,
+    /// Points, anisotropic A: axes 100–400 m, rotated.
+    Anisotropic,
+    /// Two-vertex lines of 100–600 m, 100 m kernels.
+    Lines,
+    /// Rectangles of 50–300 m, 100 m kernels.
+    Rectangles,
+    /// Ellipses of 50–250 m semi-axes, rotated, 100 m kernels.
+    Ellipses,
+    /// Pentagons of 50–250 m radius, 100 m kernels.
+    Polygons,
+    /// A mix of all the above, in equal shares.
+    Mixed,
+}
+
+pub const KINDS: [Kind; 7] = [
+    Kind::Points,
+    Kind::Anisotropic,
+    Kind::Lines,
+    Kind::Rectangles,
+    Kind::Ellipses,
+    Kind::Polygons,
+    Kind::Mixed,
+];
+
+fn offset(lon: f64, lat: f64, de: f64, dn: f64) -> [f64; 2] {
+    let m = rgeofield::EARTH_RADIUS * std::f64::consts::PI / 180.0;
+    [lon + de / (m * lat.to_radians().cos()), lat + dn / m]
+}
+
+fn rotated(a: f64, b: f64, th: f64) -> [[f64; 2]; 2] {
+    let (s, c) = th.sin_cos();
+    let (a2, b2) = (a * a, b * b);
+    let xy = (a2 - b2) * c * s;
+    [[a2 * c * c + b2 * s * s, xy], [xy, a2 * s * s + b2 * c * c]]
+}
+
+/// One unit of a scene as an RGeoJSON geometry.
+fn geometry(kind: Kind, i: usize, rng: &mut Rng) -> String {
+    let (lon, lat) = position(rng);
+    let k100 = "[[10000, 0], [0, 10000]]";
+    match kind {
+        Kind::Points => format!(
+            r#"{{"type":"Point","coordinates":[{lon},{lat}],"repulsion":[[62500,0],[0,62500]]}}"#
+        ),
+        Kind::Anisotropic => {
+            let a = rotated(
+                100.0 + 300.0 * rng.next(),
+                100.0 + 300.0 * rng.next(),
+                3.14159 * rng.next(),
+            );
+            format!(r#"{{"type":"Point","coordinates":[{lon},{lat}],"repulsion":{a:?}}}"#)
+        }
+        Kind::Lines => {
+            let (len, th) = (100.0 + 500.0 * rng.next(), 6.28318 * rng.next());
+            let b = offset(lon, lat, len * th.cos(), len * th.sin());
+            format!(
+                r#"{{"type":"LineString","coordinates":[[{lon},{lat}],{b:?}],"repulsion":{k100}}}"#
+            )
+        }
+        Kind::Rectangles => {
+            let b = offset(
+                lon,
+                lat,
+                50.0 + 250.0 * rng.next(),
+                50.0 + 250.0 * rng.next(),
+            );
+            format!(
+                r#"{{"type":"Rectangle","coordinates":[[{lon},{lat}],{b:?}],"repulsion":{k100}}}"#
+            )
+        }
+        Kind::Ellipses => {
+            let (a, b, th) = (
+                50.0 + 200.0 * rng.next(),
+                50.0 + 200.0 * rng.next(),
+                3.14159 * rng.next(),
+            );
+            let (s, c) = f64::sin_cos(th);
+            let shape = [[a * c, -b * s], [a * s, b * c]];
+            format!(
+                r#"{{"type":"Ellipse","coordinates":[{lon},{lat}],"shape":{shape:?},"repulsion":{k100}}}"#
+            )
+        }
+        Kind::Polygons => {
+            let r = 50.0 + 200.0 * rng.next();
+            let ring: Vec<[f64; 2]> = (0..=5)
+                .map(|k| {
+                    let th = 6.28318 * (k % 5) as f64 / 5.0;
+                    offset(lon, lat, r * th.cos(), r * th.sin())
+                })
+                .collect();
+            format!(r#"{{"type":"Polygon","coordinates":[{ring:?}],"repulsion":{k100}}}"#)
+        }
+        Kind::Mixed => {
+            let k = KINDS[i % 6];
+            geometry(k, i, rng)
+        }
+    }
+}
+
+/// A FeatureCollection of `n` units of `kind` (seeded by `n` and the kind).
+pub fn scene(kind: Kind, n: usize) -> String {
+    let mut rng = Rng::new(n as u32 * 7 + kind as u32);
+    let feats: Vec<String> = (0..n)
+        .map(|i| {
+            format!(
+                r#"{{"type":"Feature","properties":{{}},"geometry":{}}}"#,
+                geometry(kind, i, &mut rng)
+            )
+        })
+        .collect();
+    format!(
+        r#"{{"type":"FeatureCollection","features":[{}]}}"#,
+        feats.join(",")
+    )
+}
+
+/// The z14 tiles covering a 1920×1080 viewport centred on [`TILE`]'s centre.
+pub fn viewport_tiles() -> Vec<(u32, u32, u32)> {
+    let (z, x, y) = TILE;
+    let (cx, cy) = (f64::from(x) * 256.0 + 128.0, f64::from(y) * 256.0 + 128.0);
+    let (x0, x1) = (
+        ((cx - 960.0) / 256.0).floor() as u32,
+        ((cx + 960.0) / 256.0).ceil() as u32,
+    );
+    let (y0, y1) = (
+        ((cy - 540.0) / 256.0).floor() as u32,
+        ((cy + 540.0) / 256.0).ceil() as u32,
+    );
+    let _ = mercator_y(0.0);
+    (y0..y1)
+        .flat_map(|ty| (x0..x1).map(move |tx| (z, tx, ty)))
+        .collect()
+}
