@@ -60,8 +60,11 @@ mod math;
 pub mod raster;
 mod rgeojson;
 
+pub mod route;
 #[cfg(target_arch = "wasm32")]
 mod wasm;
+#[cfg(target_arch = "wasm32")]
+mod wasm_route;
 
 pub use error::{Issue, LoadError};
 pub use field::{CollectionCount, Combine, Field, Metric, UnitInfo};

@@ -11,13 +11,13 @@ use std::collections::BTreeMap;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::Clamped;
 
-fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-fn options_from_js<T: for<'de> Deserialize<'de> + Default>(
+pub(crate) fn options_from_js<T: for<'de> Deserialize<'de> + Default>(
     v: JsValue,
     what: &str,
     allowed: &[&str],
@@ -137,7 +137,7 @@ struct RenderCache {
 #[wasm_bindgen]
 #[derive(Debug)]
 pub struct Field {
-    inner: crate::Field,
+    pub(crate) inner: crate::Field,
     cache: RefCell<RenderCache>,
 }
 

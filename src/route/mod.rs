@@ -1,0 +1,1 @@
+//! Routes through the field: exact compliance checks and low-cost planning (DESIGN §5).

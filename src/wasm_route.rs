@@ -1,0 +1,1 @@
+//! The JavaScript binding of routes (`checkRoute`, `planRoute`): translation only.
