@@ -45,22 +45,22 @@ function geometry(kind, i, rng) {
     case "Points":
       return { type: "Point", coordinates: [lon, lat], repulsion: [[62500, 0], [0, 62500]] };
     case "Anisotropic":
-      return { type: "Point", coordinates: [lon, lat], repulsion: rotated(100 + 300 * rng(), 100 + 300 * rng(), 3.14159 * rng()) };
+      return { type: "Point", coordinates: [lon, lat], repulsion: rotated(100 + 300 * rng(), 100 + 300 * rng(), Math.PI * rng()) };
     case "Lines": {
-      const [len, th] = [100 + 500 * rng(), 6.28318 * rng()];
+      const [len, th] = [100 + 500 * rng(), 2 * Math.PI * rng()];
       return { type: "LineString", coordinates: [[lon, lat], offset(lon, lat, len * Math.cos(th), len * Math.sin(th))], repulsion: K100 };
     }
     case "Rectangles":
       return { type: "Rectangle", coordinates: [[lon, lat], offset(lon, lat, 50 + 250 * rng(), 50 + 250 * rng())], repulsion: K100 };
     case "Ellipses": {
-      const [a, b, th] = [50 + 200 * rng(), 50 + 200 * rng(), 3.14159 * rng()];
+      const [a, b, th] = [50 + 200 * rng(), 50 + 200 * rng(), Math.PI * rng()];
       const [s, c] = [Math.sin(th), Math.cos(th)];
       return { type: "Ellipse", coordinates: [lon, lat], shape: [[a * c, -b * s], [a * s, b * c]], repulsion: K100 };
     }
     case "Polygons": {
       const r = 50 + 200 * rng();
       const ring = [0, 1, 2, 3, 4, 5].map((k) => {
-        const th = (6.28318 * (k % 5)) / 5;
+        const th = (2 * Math.PI * (k % 5)) / 5;
         return offset(lon, lat, r * Math.cos(th), r * Math.sin(th));
       });
       return { type: "Polygon", coordinates: [ring], repulsion: K100 };

@@ -7,6 +7,9 @@
 //! and the inner loop is `a·(i − i₀)² + q_min`, which LLVM vectorises. Ellipses are evaluated
 //! per pixel; polygon interiors are filled from their row crossings.
 
+// `!(a <= b)` is deliberate throughout: a NaN bound must skip the span, not scan it.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use super::grid::PixelGrid;
 use crate::field::shape::{Segment, Shape};
 use crate::field::{Metric, Part};

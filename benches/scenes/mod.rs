@@ -16,7 +16,7 @@ impl Rng {
         Rng(seed)
     }
 
-    pub fn next(&mut self) -> f64 {
+    pub fn uniform(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x6d2b79f5);
         let mut t = self.0;
         t = (t ^ (t >> 15)).wrapping_mul(t | 1);
@@ -29,8 +29,8 @@ impl Rng {
 pub fn position(rng: &mut Rng) -> (f64, f64) {
     let (z, x, y) = TILE;
     let n = f64::from(1u32 << z);
-    let u = (f64::from(x) - 1.0 + 3.0 * rng.next()) / n;
-    let v = (f64::from(y) - 1.0 + 3.0 * rng.next()) / n;
+    let u = (f64::from(x) - 1.0 + 3.0 * rng.uniform()) / n;
+    let v = (f64::from(y) - 1.0 + 3.0 * rng.uniform()) / n;
     (u * 360.0 - 180.0, mercator_lat(v))
 }
 
@@ -85,14 +85,17 @@ fn geometry(kind: Kind, i: usize, rng: &mut Rng) -> String {
         ),
         Kind::Anisotropic => {
             let a = rotated(
-                100.0 + 300.0 * rng.next(),
-                100.0 + 300.0 * rng.next(),
-                3.14159 * rng.next(),
+                100.0 + 300.0 * rng.uniform(),
+                100.0 + 300.0 * rng.uniform(),
+                std::f64::consts::PI * rng.uniform(),
             );
             format!(r#"{{"type":"Point","coordinates":[{lon},{lat}],"repulsion":{a:?}}}"#)
         }
         Kind::Lines => {
-            let (len, th) = (100.0 + 500.0 * rng.next(), 6.28318 * rng.next());
+            let (len, th) = (
+                100.0 + 500.0 * rng.uniform(),
+                std::f64::consts::TAU * rng.uniform(),
+            );
             let b = offset(lon, lat, len * th.cos(), len * th.sin());
             format!(
                 r#"{{"type":"LineString","coordinates":[[{lon},{lat}],{b:?}],"repulsion":{k100}}}"#
@@ -102,8 +105,8 @@ fn geometry(kind: Kind, i: usize, rng: &mut Rng) -> String {
             let b = offset(
                 lon,
                 lat,
-                50.0 + 250.0 * rng.next(),
-                50.0 + 250.0 * rng.next(),
+                50.0 + 250.0 * rng.uniform(),
+                50.0 + 250.0 * rng.uniform(),
             );
             format!(
                 r#"{{"type":"Rectangle","coordinates":[[{lon},{lat}],{b:?}],"repulsion":{k100}}}"#
@@ -111,9 +114,9 @@ fn geometry(kind: Kind, i: usize, rng: &mut Rng) -> String {
         }
         Kind::Ellipses => {
             let (a, b, th) = (
-                50.0 + 200.0 * rng.next(),
-                50.0 + 200.0 * rng.next(),
-                3.14159 * rng.next(),
+                50.0 + 200.0 * rng.uniform(),
+                50.0 + 200.0 * rng.uniform(),
+                std::f64::consts::PI * rng.uniform(),
             );
             let (s, c) = f64::sin_cos(th);
             let shape = [[a * c, -b * s], [a * s, b * c]];
@@ -122,10 +125,10 @@ fn geometry(kind: Kind, i: usize, rng: &mut Rng) -> String {
             )
         }
         Kind::Polygons => {
-            let r = 50.0 + 200.0 * rng.next();
+            let r = 50.0 + 200.0 * rng.uniform();
             let ring: Vec<[f64; 2]> = (0..=5)
                 .map(|k| {
-                    let th = 6.28318 * (k % 5) as f64 / 5.0;
+                    let th = std::f64::consts::TAU * (k % 5) as f64 / 5.0;
                     offset(lon, lat, r * th.cos(), r * th.sin())
                 })
                 .collect();
