@@ -89,3 +89,36 @@ export function viewportTiles() {
     for (let tx = Math.floor((cx - 960) / 256); tx < Math.ceil((cx + 960) / 256); tx++) tiles.push([TILE.z, tx, ty]);
   return tiles;
 }
+
+/** Shifts every position of a geometry so that its first position lands on (lon, lat). */
+function relocate(g, lon, lat) {
+  const first = (c) => (typeof c[0] === "number" ? c : first(c[0]));
+  const [x, y] = first(g.coordinates);
+  const shift = (c) => (typeof c[0] === "number" ? [c[0] + lon - x, c[1] + lat - y] : c.map(shift));
+  return { ...g, coordinates: shift(g.coordinates) };
+}
+
+/** n units at constant density over a square of side √n·300 m around Lafayette (≈ 11 per km²). */
+export function spreadScene(kind, n) {
+  const rng = mulberry32(n * 13 + KINDS.indexOf(kind));
+  const side = Math.sqrt(n) * 300;
+  const features = [];
+  for (let i = 0; i < n; i++) {
+    const [lon, lat] = offset(-86.92, 40.42, side * (rng() - 0.5), side * (rng() - 0.5));
+    features.push({ type: "Feature", properties: {}, geometry: relocate(geometry(kind, i, rng), lon, lat) });
+  }
+  return { type: "FeatureCollection", features };
+}
+
+/** n query positions uniform over the square of spreadScene(·, nUnits), as [x0, y0, x1, y1, …]. */
+export function spreadQueries(nUnits, n) {
+  const rng = mulberry32(99);
+  const side = Math.sqrt(nUnits) * 300;
+  const xy = new Float64Array(2 * n);
+  for (let i = 0; i < n; i++) {
+    const [lon, lat] = offset(-86.92, 40.42, side * (rng() - 0.5), side * (rng() - 0.5));
+    xy[2 * i] = lon;
+    xy[2 * i + 1] = lat;
+  }
+  return xy;
+}

@@ -175,3 +175,78 @@ pub fn viewport_tiles() -> Vec<(u32, u32, u32)> {
         .flat_map(|ty| (x0..x1).map(move |tx| (z, tx, ty)))
         .collect()
 }
+
+/// A FeatureCollection of `n` units of `kind` at constant density: uniform over a square of
+/// side `√n · 300 m` centred on Lafayette (about 11 units per km², like a city's facilities).
+pub fn spread_scene(kind: Kind, n: usize) -> String {
+    let mut rng = Rng::new(n as u32 * 13 + kind as u32);
+    let side = (n as f64).sqrt() * 300.0;
+    let (lon0, lat0) = (-86.92, 40.42);
+    let feats: Vec<String> = (0..n)
+        .map(|i| {
+            let [lon, lat] = offset(
+                lon0,
+                lat0,
+                side * (rng.uniform() - 0.5),
+                side * (rng.uniform() - 0.5),
+            );
+            let g = geometry(kind, i, &mut rng);
+            // Move the unit from its scene position to (lon, lat): rewrite only its first position.
+            relocate(&g, lon, lat)
+        })
+        .map(|g| format!(r#"{{"type":"Feature","properties":{{}},"geometry":{g}}}"#))
+        .collect();
+    format!(
+        r#"{{"type":"FeatureCollection","features":[{}]}}"#,
+        feats.join(",")
+    )
+}
+
+/// Shifts every position of a geometry so that its first position lands on (lon, lat).
+fn relocate(geometry: &str, lon: f64, lat: f64) -> String {
+    let mut v: serde_json::Value = match serde_json::from_str(geometry) {
+        Ok(v) => v,
+        Err(_) => return geometry.to_string(),
+    };
+    fn first(c: &serde_json::Value) -> Option<(f64, f64)> {
+        match c.get(0)? {
+            serde_json::Value::Number(x) => Some((x.as_f64()?, c.get(1)?.as_f64()?)),
+            inner => first(inner),
+        }
+    }
+    fn shift(c: &mut serde_json::Value, d: (f64, f64)) {
+        if let Some(a) = c.as_array_mut() {
+            if a.first().is_some_and(|x| x.is_number()) {
+                if let (Some(x), Some(y)) = (a[0].as_f64(), a[1].as_f64()) {
+                    a[0] = (x + d.0).into();
+                    a[1] = (y + d.1).into();
+                }
+            } else {
+                a.iter_mut().for_each(|x| shift(x, d));
+            }
+        }
+    }
+    if let Some(c) = v.get_mut("coordinates") {
+        if let Some((x, y)) = first(c) {
+            shift(c, (lon - x, lat - y));
+        }
+    }
+    v.to_string()
+}
+
+/// `n` query positions uniform over the square of [`spread_scene`] with `n_units` units.
+pub fn spread_queries(n_units: usize, n: usize) -> Vec<f64> {
+    let mut rng = Rng::new(99);
+    let side = (n_units as f64).sqrt() * 300.0;
+    (0..n)
+        .flat_map(|_| {
+            let [lon, lat] = offset(
+                -86.92,
+                40.42,
+                side * (rng.uniform() - 0.5),
+                side * (rng.uniform() - 0.5),
+            );
+            [lon, lat]
+        })
+        .collect()
+}

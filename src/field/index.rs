@@ -40,8 +40,8 @@ impl GridIndex {
         }
     }
 
-    /// Builds the grid; cell sizes follow the median box so that a typical box touches a few
-    /// cells, and the cell count stays within `4·n + 64`.
+    /// Builds the grid; cells are half the median box so that a query's cell holds little
+    /// more than the boxes that contain the query, and the cell count stays within `16·n + 64`.
     pub fn build(boxes: &[Aabb]) -> GridIndex {
         let Some(all) = boxes.iter().copied().reduce(Aabb::union) else {
             return GridIndex::default();
@@ -49,14 +49,14 @@ impl GridIndex {
         let size = all.size();
         let tiny = 1e-9 * (1.0 + all.min.abs().max(all.max.abs()).max_element());
         let mut cell = DVec2::new(
-            median(boxes.iter().map(|b| b.size().x).collect())
+            (0.5 * median(boxes.iter().map(|b| b.size().x).collect()))
                 .max(size.x / 2048.0)
                 .max(tiny),
-            median(boxes.iter().map(|b| b.size().y).collect())
+            (0.5 * median(boxes.iter().map(|b| b.size().y).collect()))
                 .max(size.y / 2048.0)
                 .max(tiny),
         );
-        let max_cells = (4 * boxes.len() + 64) as f64;
+        let max_cells = (16 * boxes.len() + 64) as f64;
         let cells = |c: DVec2| ((size.x / c.x).floor() + 1.0) * ((size.y / c.y).floor() + 1.0);
         if cells(cell) > max_cells {
             cell *= (cells(cell) / max_cells).sqrt();

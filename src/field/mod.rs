@@ -17,6 +17,9 @@ use crate::math;
 use glam::DVec2;
 use std::ops::Range;
 
+/// The cut-off of the near index: σ ≥ e⁻⁸ ≈ 3.4·10⁻⁴ (beyond every built-in ramp's cut-off).
+pub(crate) const NEAR_Q: f64 = 8.0;
+
 /// `∇σ = −σ∇q`, and zero where σ underflows (so that an overflowing ∇q cannot give NaN).
 fn dsigma(q: f64, grad_q: DVec2) -> DVec2 {
     let s = math::exp(-q);
@@ -63,6 +66,8 @@ pub struct Field {
     /// `unit_parts[u]` is the range of `parts` belonging to unit `u`.
     pub(crate) unit_parts: Vec<Range<u32>>,
     pub(crate) index: GridIndex,
+    /// A finer index at `q ≤ NEAR_Q`, consulted first (present when the cut-off is further).
+    pub(crate) near: Option<GridIndex>,
     /// Value queries ignore a part where `q > cutoff_q` (∞: exact, no cut-off).
     pub(crate) cutoff_q: f64,
     pub(crate) issues: Vec<Issue>,
@@ -96,12 +101,16 @@ impl Field {
         } else {
             f64::INFINITY
         };
-        let index = if cutoff_q.is_finite() {
-            let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(cutoff_q)).collect();
+        let grid_at = |q: f64| {
+            let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(q)).collect();
             GridIndex::build(&boxes)
+        };
+        let index = if cutoff_q.is_finite() {
+            grid_at(cutoff_q)
         } else {
             GridIndex::everywhere(parts.len())
         };
+        let near = (cutoff_q > NEAR_Q).then(|| grid_at(NEAR_Q));
         Field {
             mode,
             combine,
@@ -109,6 +118,7 @@ impl Field {
             units,
             unit_parts,
             index,
+            near,
             cutoff_q,
             issues,
             counts,
@@ -172,9 +182,53 @@ impl Field {
                 out.push((p.unit, p.q_at(x)));
             }
         });
+        out.retain(|e| e.1 <= self.cutoff_q);
         out.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
         out.dedup_by_key(|e| e.0);
         out
+    }
+
+    /// The part with the smallest `q` at `x`, and that `q` (exact for `q ≤ cutoff_q`).
+    ///
+    /// The near index answers whenever it finds `q ≤ NEAR_Q`: a part it does not hold has
+    /// `q > NEAR_Q` there. Otherwise the full index is asked.
+    fn nearest(&self, x: DVec2) -> Option<(usize, f64)> {
+        if let Some(near) = &self.near {
+            if let Some(hit) = self.nearest_in(near, x) {
+                if hit.1 <= NEAR_Q {
+                    return Some(hit);
+                }
+            }
+        }
+        self.nearest_in(&self.index, x).filter(|&(_, q)| q <= self.cutoff_q)
+    }
+
+    /// [`Field::nearest`] within one index, in two cheap passes: the part with the smallest
+    /// box lower bound is evaluated first, then only parts whose bound is below the best `q`.
+    fn nearest_in(&self, index: &GridIndex, x: DVec2) -> Option<(usize, f64)> {
+        let (mut first, mut first_lb) = (None, f64::INFINITY);
+        index.for_each_at(x, |i| {
+            if let Some(p) = self.parts.get(i as usize) {
+                let lb = p.q_lower_bound(x);
+                if lb < first_lb || first.is_none() {
+                    (first, first_lb) = (Some(i as usize), lb);
+                }
+            }
+        });
+        let f = first?;
+        let mut best = (f, self.parts.get(f)?.q_at(x));
+        index.for_each_at(x, |i| {
+            let i = i as usize;
+            if let Some(p) = self.parts.get(i) {
+                if i != f && p.q_lower_bound(x) < best.1 {
+                    let q = p.q_at(x);
+                    if q < best.1 {
+                        best = (i, q);
+                    }
+                }
+            }
+        });
+        Some(best)
     }
 
     /// σ of every unit whose cut-off region contains `x`, as `(unit index, σ)`.
@@ -186,19 +240,12 @@ impl Field {
             .collect()
     }
 
-    /// Ω at input position `x` (exact where Ω is at least the load's `cutoff`; see
-    /// `LoadOptions::cutoff`).
+    /// Ω at input position `x`. A unit whose σ at `x` is below the load's `cutoff` contributes
+    /// nothing (`LoadOptions::cutoff`, default 1e-12), so with the max rule Ω is exact where
+    /// Ω ≥ cutoff and 0 below it.
     pub fn value_at(&self, x: DVec2) -> f64 {
         match self.combine {
-            Combine::Max => {
-                let mut q_min = f64::INFINITY;
-                self.index.for_each_at(x, |i| {
-                    if let Some(p) = self.parts.get(i as usize) {
-                        q_min = q_min.min(p.q_at(x));
-                    }
-                });
-                math::exp(-q_min)
-            }
+            Combine::Max => math::exp(-self.nearest(x).map_or(f64::INFINITY, |(_, q)| q)),
             Combine::Union => {
                 // 1 − ∏(1 − σ) as −expm1(Σ ln(1 − σ)): accurate for small Ω too.
                 let log_keep: f64 = self
@@ -231,6 +278,15 @@ impl Field {
 
     /// `∂Ω/∂x` with respect to input coordinates.
     fn per_input_gradient(&self, x: DVec2) -> DVec2 {
+        if self.combine == Combine::Max {
+            return self
+                .nearest(x)
+                .and_then(|(i, _)| self.parts.get(i))
+                .map_or(DVec2::ZERO, |p| {
+                    let (q, g) = p.q_grad_at(x);
+                    dsigma(q, g)
+                });
+        }
         let mut best: Vec<(u32, f64, DVec2)> = Vec::new();
         self.index.for_each_at(x, |i| {
             if let Some(p) = self.parts.get(i as usize) {
@@ -238,13 +294,11 @@ impl Field {
                 best.push((p.unit, q, g));
             }
         });
+        best.retain(|e| e.1 <= self.cutoff_q);
         best.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
         best.dedup_by_key(|e| e.0);
         match self.combine {
-            Combine::Max => best
-                .iter()
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map_or(DVec2::ZERO, |&(_, q, g)| dsigma(q, g)),
+            Combine::Max => DVec2::ZERO,
             Combine::Union => {
                 // ∇Ω = Σᵢ ∏_{j≠i}(1 − σⱼ) ∇σᵢ, with prefix and suffix products.
                 let keep: Vec<f64> = best.iter().map(|e| 1.0 - math::exp(-e.1)).collect();

@@ -48,6 +48,18 @@ impl Part {
         (q, g * self.frame.scale)
     }
 
+    /// A lower bound of `q` at input position `x` from the culling box alone (no frame
+    /// transform): outside `reach(Q)` the part has `q > Q`.
+    #[inline]
+    pub fn q_lower_bound(&self, x: DVec2) -> f64 {
+        let d = (self.bounds.min - x)
+            .max(x - self.bounds.max)
+            .max(DVec2::ZERO)
+            / self.grow;
+        let m = d.max_element();
+        m * m
+    }
+
     /// The box, in input coordinates, outside which `q > q_cut` (so σ < e^(−q_cut)).
     pub fn reach(&self, q_cut: f64) -> Aabb {
         self.bounds.grow(self.grow * q_cut.max(0.0).sqrt())

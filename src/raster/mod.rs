@@ -104,7 +104,9 @@ impl Field {
     /// Parts that can reach the grid with `q < q_cut`, sorted.
     fn candidates(&self, grid: &PixelGrid, q_cut: f64, out: &mut Vec<u32>) {
         let area = grid.centres();
-        if q_cut <= self.cutoff_q {
+        if let (Some(near), true) = (&self.near, q_cut <= crate::field::NEAR_Q) {
+            near.query_box(area, out);
+        } else if q_cut <= self.cutoff_q {
             self.index.query_box(area, out);
         } else {
             out.clear();

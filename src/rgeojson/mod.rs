@@ -34,8 +34,9 @@ pub struct LoadOptions {
     pub collection_repulsion: Vec<(String, [[f64; 2]; 2])>,
     /// Combination rule (default max).
     pub combine: Combine,
-    /// Value queries are exact wherever Ω ≥ `cutoff`; below it a unit may be ignored.
-    /// 0 makes every query exact (and O(units)). Default [`DEFAULT_CUTOFF`].
+    /// A unit contributes to value and gradient queries only where its σ ≥ `cutoff`: with the
+    /// max rule Ω is exact where Ω ≥ `cutoff` and 0 below it. 0 makes every query exact (and
+    /// far from all units O(units)). Default [`DEFAULT_CUTOFF`] (1e-12).
     pub cutoff: f64,
     /// Deepest GeometryCollection nesting accepted (default [`DEFAULT_MAX_DEPTH`]).
     pub max_depth: usize,
