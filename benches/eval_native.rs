@@ -11,7 +11,9 @@ use scenes::{spread_queries, spread_scene, Kind};
 use std::time::Instant;
 
 fn main() {
-    println!("| units | kind | cutoff | queries | ms | Mpoints/s | brute force Mpoints/s | speed-up |");
+    println!(
+        "| units | kind | cutoff | queries | ms | Mpoints/s | brute force Mpoints/s | speed-up |"
+    );
     println!("|---|---|---|---|---|---|---|---|");
     for n in [1_000, 100_000] {
         for kind in [Kind::Points, Kind::Mixed] {
@@ -36,8 +38,16 @@ fn main() {
                 .chunks_exact(2)
                 .map(|c| {
                     let x = rgeofield::DVec2::new(c[0], c[1]);
-                    let q = field.parts().iter().map(|p| p.q_at(x)).fold(f64::INFINITY, f64::min);
-                    if q <= 27.631021115928547 { (-q).exp() } else { 0.0 }
+                    let q = field
+                        .parts()
+                        .iter()
+                        .map(|p| p.q_at(x))
+                        .fold(f64::INFINITY, f64::min);
+                    if q <= 27.631021115928547 {
+                        (-q).exp()
+                    } else {
+                        0.0
+                    }
                 })
                 .collect();
             let ems = t.elapsed().as_secs_f64() * 1e3;
@@ -46,7 +56,10 @@ fn main() {
                 .zip(&e)
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max);
-            assert!(worst <= 1e-15, "indexed and brute-force values differ by {worst}");
+            assert!(
+                worst <= 1e-15,
+                "indexed and brute-force values differ by {worst}"
+            );
             let (rate, erate) = (1e5 / ms / 1e3, (sub.len() / 2) as f64 / ems / 1e3);
             println!(
                 "| {n} | {kind:?} | 1e-12 | 100000 | {ms:.1} | {rate:.2} | {erate:.4} | {:.0}× |",

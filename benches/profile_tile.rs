@@ -1,4 +1,5 @@
-//! Renders the benchmark tile many times (for a profiler): `cargo bench --bench profile_tile -- KIND N RUNS`.
+//! Renders the benchmark tile (or a neighbour) many times, for a profiler:
+//! `cargo bench --bench profile_tile -- KIND N RUNS [DX DY]`.
 
 mod scenes;
 
@@ -20,7 +21,10 @@ fn main() {
     let runs = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(200);
     let field =
         load_str(&scene(kind, n), &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    let dx: i64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(0);
+    let dy: i64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(0);
     let (z, x, y) = TILE;
+    let (x, y) = ((i64::from(x) + dx) as u32, (i64::from(y) + dy) as u32);
     let grid = PixelGrid::tile(z, x, y, 256).unwrap_or_else(|e| panic!("{e}"));
     let ramp = Ramp::prototype();
     let mut scratch = Scratch::default();

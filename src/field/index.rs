@@ -20,6 +20,9 @@ pub struct GridIndex {
     starts: Vec<u32>,
     items: Vec<u32>,
     everywhere: Vec<u32>,
+    /// Per item: the first (lowest) cell it is stored in, so that a box query reports each
+    /// item once without sorting (from the first of its cells inside the query).
+    first: Vec<(u32, u32)>,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -71,6 +74,7 @@ impl GridIndex {
             starts: vec![0; nx * ny + 1],
             items: Vec::new(),
             everywhere: Vec::new(),
+            first: Vec::with_capacity(boxes.len()),
         };
         // Counting sort into compressed rows: count, prefix-sum, fill.
         let mut spans = Vec::with_capacity(boxes.len());
@@ -79,6 +83,7 @@ impl GridIndex {
             let (x1, y1) = grid.cell_of(b.max);
             if (x1 - x0 + 1) * (y1 - y0 + 1) > MAX_CELLS_PER_ITEM {
                 grid.everywhere.push(i as u32);
+                grid.first.push((u32::MAX, u32::MAX));
                 spans.push(None);
                 continue;
             }
@@ -87,6 +92,7 @@ impl GridIndex {
                     grid.starts[y * nx + x + 1] += 1;
                 }
             }
+            grid.first.push((x0 as u32, y0 as u32));
             spans.push(Some((x0, y0, x1, y1)));
         }
         for c in 0..nx * ny {
@@ -139,7 +145,7 @@ impl GridIndex {
         }
     }
 
-    /// Every item whose cells meet box `b`, sorted and without repeats, into `out`.
+    /// Every item whose cells meet box `b`, each once (in no particular order), into `out`.
     pub fn query_box(&self, b: Aabb, out: &mut Vec<u32>) {
         out.clear();
         if self.nx > 0 {
@@ -152,17 +158,19 @@ impl GridIndex {
                 let (x0, y0) = self.cell_of(b.min);
                 let (x1, y1) = self.cell_of(b.max);
                 for y in y0..=y1 {
-                    let (s, e) = (
-                        self.starts[y * self.nx + x0] as usize,
-                        self.starts[y * self.nx + x1 + 1] as usize,
-                    );
-                    out.extend_from_slice(&self.items[s..e]);
+                    for x in x0..=x1 {
+                        let c = y * self.nx + x;
+                        let (s, e) = (self.starts[c] as usize, self.starts[c + 1] as usize);
+                        // An item is reported from the first of its cells inside the query.
+                        out.extend(self.items[s..e].iter().copied().filter(|&i| {
+                            let (fx, fy) = self.first.get(i as usize).copied().unwrap_or((0, 0));
+                            (fx as usize).max(x0) == x && (fy as usize).max(y0) == y
+                        }));
+                    }
                 }
             }
         }
         out.extend_from_slice(&self.everywhere);
-        out.sort_unstable();
-        out.dedup();
     }
 }
 
@@ -210,9 +218,13 @@ mod tests {
         };
         let mut out = Vec::new();
         g.query_box(q, &mut out);
+        let mut unique = out.clone();
+        unique.sort_unstable();
+        unique.dedup();
+        assert_eq!(unique.len(), out.len(), "an item was reported twice");
         for (i, bb) in b.iter().enumerate() {
             if bb.intersects(q) {
-                assert!(out.binary_search(&(i as u32)).is_ok(), "box {i} missed");
+                assert!(unique.binary_search(&(i as u32)).is_ok(), "box {i} missed");
             }
         }
     }

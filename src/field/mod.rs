@@ -192,7 +192,16 @@ impl Field {
     ///
     /// The near index answers whenever it finds `q ≤ NEAR_Q`: a part it does not hold has
     /// `q > NEAR_Q` there. Otherwise the full index is asked.
-    fn nearest(&self, x: DVec2) -> Option<(usize, f64)> {
+    /// [`Field::nearest`] when its `q` is at most `q_max ≤ NEAR_Q`, else possibly `None`
+    /// (one cheap look-up in the near index).
+    pub(crate) fn nearest_within(&self, x: DVec2, q_max: f64) -> Option<(usize, f64)> {
+        match &self.near {
+            Some(near) if q_max <= NEAR_Q => self.nearest_in(near, x).filter(|&(_, q)| q <= q_max),
+            _ => self.nearest(x).filter(|&(_, q)| q <= q_max),
+        }
+    }
+
+    pub(crate) fn nearest(&self, x: DVec2) -> Option<(usize, f64)> {
         if let Some(near) = &self.near {
             if let Some(hit) = self.nearest_in(near, x) {
                 if hit.1 <= NEAR_Q {
@@ -200,7 +209,8 @@ impl Field {
                 }
             }
         }
-        self.nearest_in(&self.index, x).filter(|&(_, q)| q <= self.cutoff_q)
+        self.nearest_in(&self.index, x)
+            .filter(|&(_, q)| q <= self.cutoff_q)
     }
 
     /// [`Field::nearest`] within one index, in two cheap passes: the part with the smallest

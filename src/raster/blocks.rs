@@ -1,25 +1,36 @@
 //! Block-bound pruning for the maximum combination — exact because Ω is a max, not a sum.
 //!
-//! The image is cut into 16×16 blocks. Pass 1 scans every part over its *home* block (the block
-//! of its centre) only. After it, `U = max over the block of the running minimum q` bounds the
-//! final minimum from above at every pixel of the block. Pass 2 scans each part over the other
+//! The image is cut into 16×16 blocks. Pass 0 fills the interiors of rectangles and polygons
+//! (q = 0, cheap). Pass 1 scans every part over its *home* blocks (those its restricted set
+//! touches, or its centre's block for large shapes). After each pass, `U = max over the block of
+//! the running minimum q` bounds the final minimum from above at every pixel of the block (any
+//! value in the buffer is some part's q there). Pass 2 scans each part over the other
 //! blocks it reaches, but only where `{q ≤ U}` meets the block, and with `U` as the cut-off: a
 //! part with `q > U` across a block can never be the minimum there. The result is identical,
 //! bit for bit, to scanning every part over every pixel; dense scenes scan a small fraction.
 
 use super::grid::PixelGrid;
-use super::scan::{scan_part_in, Region};
-use crate::field::Part;
+use super::scan::{fill_interior, scan_part_in, Region};
+use crate::field::shape::Shape;
+use crate::field::{Field, Part};
 use crate::geo::Aabb;
 use glam::DVec2;
 
 /// Block side in pixels.
 pub const BLOCK: usize = 16;
 
+/// Block bounds above this are worth tightening with a Lipschitz bound.
+const LOOSE: f32 = 1.0;
+
+/// A part whose restricted set spans at most this many blocks is exact over all of them in
+/// pass 1; a larger one over the block of its centre only.
+const MAX_HOME_BLOCKS: usize = 4;
+
 /// Buffers reused between renders.
 #[derive(Debug, Default)]
 pub struct BlockScratch {
-    home: Vec<u32>,
+    /// Per candidate: its home blocks `(bx0, by0, bx1, by1)`, if any are in the image.
+    home: Vec<Option<(usize, usize, usize, usize)>>,
     bound: Vec<f32>,
     touched: Vec<bool>,
     root: Vec<f64>,
@@ -35,6 +46,14 @@ struct Blocks {
 }
 
 impl Blocks {
+    /// The pixels of the blocks `(bx0, by0, bx1, by1)`.
+    fn span(&self, (bx0, by0, bx1, by1): (usize, usize, usize, usize)) -> Region {
+        Region {
+            rows: by0 * BLOCK..((by1 + 1) * BLOCK).min(self.h),
+            cols: bx0 * BLOCK..((bx1 + 1) * BLOCK).min(self.w),
+        }
+    }
+
     fn region(&self, b: usize) -> Region {
         let (bx, by) = (b % self.nx, b / self.nx);
         Region {
@@ -44,27 +63,68 @@ impl Blocks {
     }
 }
 
-/// The pixel nearest to input position `p`, if it is in the image.
-fn pixel_of(grid: &PixelGrid, p: DVec2) -> Option<(usize, usize)> {
-    let col = ((p.x - grid.x0) / grid.dx).round();
-    if !(col >= 0.0 && col < grid.width as f64) {
+/// The row whose centre is nearest to `y` (rows run north to south), clamped to the image.
+fn nearest_row(grid: &PixelGrid, y: f64) -> usize {
+    let j = grid.rows.partition_point(|&r| r > y);
+    match (
+        j.checked_sub(1).and_then(|k| grid.rows.get(k)),
+        grid.rows.get(j),
+    ) {
+        (Some(&above), Some(&below)) if above - y < y - below => j - 1,
+        (_, Some(_)) => j,
+        _ => grid.rows.len().saturating_sub(1),
+    }
+}
+
+/// The home blocks of a part, `(bx0, by0, bx1, by1)`: those its restricted set (its bounding
+/// box, at least its nearest pixel) touches, when they are few; else the block of its centre.
+/// `None` when the set lies outside the image.
+fn home_blocks(p: &Part, grid: &PixelGrid) -> Option<(usize, usize, usize, usize)> {
+    let (bx0, by0, bx1, by1) = bounds_blocks(p, grid)?;
+    if (bx1 - bx0 + 1) * (by1 - by0 + 1) <= MAX_HOME_BLOCKS {
+        return Some((bx0, by0, bx1, by1));
+    }
+    // A large shape: its centre's block only (scanning all of it unpruned would cost more
+    // than the tighter bounds save).
+    let c = p.bounds.centre();
+    let col = ((c.x - grid.x0) / grid.dx)
+        .round()
+        .clamp(0.0, grid.width as f64 - 1.0) as usize;
+    let (bx, by) = (col / BLOCK, nearest_row(grid, c.y) / BLOCK);
+    Some((bx, by, bx, by))
+}
+
+/// The blocks of a rectangle's or polygon's bounding box (for filling its interior).
+fn area_blocks(p: &Part, grid: &PixelGrid) -> Option<(usize, usize, usize, usize)> {
+    match p.shape {
+        Shape::Rect(_) | Shape::Polygon(_) => bounds_blocks(p, grid),
+        _ => None,
+    }
+}
+
+/// The blocks that the part's bounding box (at least its nearest pixel) touches, clamped to the
+/// image: a part just outside the image gets the nearest blocks inside, where it bounds the
+/// minimum as tightly as any part inside does.
+fn bounds_blocks(p: &Part, grid: &PixelGrid) -> Option<(usize, usize, usize, usize)> {
+    if grid.width == 0 || grid.rows.is_empty() {
         return None;
     }
-    // Rows run north to south; `j` is the first row at or below `p`.
-    let j = grid.rows.partition_point(|&y| y > p.y);
-    let below = *grid.rows.get(j)?;
-    let row = match j.checked_sub(1).and_then(|k| grid.rows.get(k)) {
-        Some(&above) if above - p.y < p.y - below => j - 1,
-        Some(_) => j,
-        None if below == p.y => j,
-        None => return None,
+    let col = |x: f64| {
+        ((x - grid.x0) / grid.dx)
+            .round()
+            .clamp(0.0, grid.width as f64 - 1.0) as usize
     };
-    Some((col as usize, row))
+    let (c0, c1) = (col(p.bounds.min.x), col(p.bounds.max.x));
+    let (r0, r1) = (
+        nearest_row(grid, p.bounds.max.y),
+        nearest_row(grid, p.bounds.min.y),
+    );
+    Some((c0 / BLOCK, r0 / BLOCK, c1 / BLOCK, r1 / BLOCK))
 }
 
 /// Scans candidate parts `cands` into `q` (prefilled with `q_cut`) with block-bound pruning.
 pub fn scan_max(
-    parts: &[Part],
+    field: &Field,
     cands: &[u32],
     grid: &PixelGrid,
     q_cut: f64,
@@ -72,6 +132,7 @@ pub fn scan_max(
     xs: &mut Vec<f64>,
     s: &mut BlockScratch,
 ) {
+    let parts = field.parts();
     let (w, h) = (grid.width, grid.height());
     let blocks = Blocks {
         nx: w.div_ceil(BLOCK),
@@ -89,46 +150,36 @@ pub fn scan_max(
             max: DVec2::new(grid.x(r.cols.end - 1), top),
         }
     }));
-    // Pass 1: every part over its home block.
-    s.home.clear();
-    for &i in cands {
-        let Some(p) = parts.get(i as usize) else {
-            s.home.push(u32::MAX);
-            continue;
-        };
-        let centre = p.frame.to_input(p.shape.bounds().centre());
-        let home = pixel_of(grid, centre).map_or(u32::MAX, |(c, r)| {
-            ((r / BLOCK) * blocks.nx + c / BLOCK) as u32
-        });
-        if home != u32::MAX {
-            scan_part_in(p, grid, q_cut, &blocks.region(home as usize), q, xs);
-        }
-        s.home.push(home);
-    }
-    // Upper bounds of the final minimum per block.
-    s.bound.clear();
     s.touched.clear();
     s.touched.resize(nb, false);
-    for &home in &s.home {
-        if let Some(t) = s.touched.get_mut(home as usize) {
-            *t = true;
+    s.bound.clear();
+    s.bound.resize(nb, q_cut as f32);
+    // Pass 0: interiors of rectangles and polygons are q = 0, and cheap to fill.
+    for p in cands.iter().filter_map(|&i| parts.get(i as usize)) {
+        if let Some(area) = area_blocks(p, grid) {
+            fill_interior(p, grid, &blocks.span(area), q, xs);
+            s.touch(&blocks, area);
         }
     }
-    s.bound.extend((0..nb).map(|b| {
-        if !s.touched[b] {
-            return q_cut as f32;
+    s.update_bounds(&blocks, q);
+    // Pass 1: every part over its home blocks, with the bounds so far as cut-off.
+    s.home.clear();
+    for &i in cands {
+        let home = parts
+            .get(i as usize)
+            .and_then(|p| Some((p, home_blocks(p, grid)?)));
+        if let Some((p, hb)) = home {
+            let cut = s.max_bound(&blocks, hb);
+            if cut > 0.0 {
+                scan_part_in(p, grid, cut, &blocks.span(hb), q, xs);
+            }
+            s.touch(&blocks, hb);
         }
-        let r = blocks.region(b);
-        r.rows.fold(0.0f32, |m, j| {
-            q.get(j * w + r.cols.start..j * w + r.cols.end)
-                .unwrap_or(&[])
-                .iter()
-                .fold(m, |m, &v| if v > m { v } else { m })
-        })
-    }));
-    // Pass 2: every part over the other blocks where it can still be the minimum. Tests use
-    // √U per block and the largest √U of each block row, so that most blocks are ruled out
-    // with a few multiplications.
+        s.home.push(home.map(|(_, hb)| hb));
+    }
+    s.update_bounds(&blocks, q);
+    s.lipschitz_bounds(field);
+    // Pass 2: every part over the other blocks where it can still be the minimum.
     s.root.clear();
     s.root.extend(s.bound.iter().map(|&u| f64::from(u).sqrt()));
     s.row_root.clear();
@@ -137,41 +188,148 @@ pub fn scan_max(
             .iter()
             .fold(0.0f64, |m, &r| m.max(r))
     }));
-    let col = |x: f64| ((x - grid.x0) / grid.dx).clamp(0.0, w as f64 - 1.0);
     for (&i, &home) in cands.iter().zip(&s.home) {
-        let Some(p) = parts.get(i as usize) else {
-            continue;
-        };
-        let reach = p.reach(q_cut);
-        let rows = grid.rows_between(reach.min.y, reach.max.y);
-        if rows.is_empty() {
-            continue;
+        if let Some(p) = parts.get(i as usize) {
+            s.scan_rest(p, home, &blocks, grid, q_cut, q, xs);
         }
-        for by in rows.start / BLOCK..=(rows.end - 1) / BLOCK {
-            let rr = s.row_root[by];
-            let row_box = s.boxes[by * blocks.nx].union(s.boxes[by * blocks.nx + blocks.nx - 1]);
+    }
+}
+
+type BlockRange = (usize, usize, usize, usize);
+
+impl BlockScratch {
+    fn touch(&mut self, blocks: &Blocks, (bx0, by0, bx1, by1): BlockRange) {
+        for by in by0..=by1 {
+            for t in self
+                .touched
+                .iter_mut()
+                .skip(by * blocks.nx + bx0)
+                .take(bx1 + 1 - bx0)
+            {
+                *t = true;
+            }
+        }
+    }
+
+    /// Tightens loose block bounds from one exact evaluation at the block's centre `c`: for the
+    /// unit nearest there (not an ellipse), `√q` is Lipschitz with constant `L = √λmax(A⁻¹)` per
+    /// local metre (its displacement is a Euclidean distance to convex pieces), so over the
+    /// block `q ≤ (√q(c) + L·R)²`, R the block's half-diagonal in the unit's frame.
+    fn lipschitz_bounds(&mut self, field: &Field) {
+        for (bound, bx) in self.bound.iter_mut().zip(&self.boxes) {
+            if *bound <= LOOSE {
+                continue;
+            }
+            let c = bx.centre();
+            // Only a q below the bound can tighten it: one look-up in the near index.
+            let Some((i, q)) = field.nearest_within(c, f64::from(*bound)) else {
+                continue;
+            };
+            let Some(p) = field.parts().get(i) else {
+                continue;
+            };
+            if matches!(p.shape, Shape::Ellipse(_)) {
+                continue;
+            }
+            let m = &p.metric;
+            let l = (0.5 * (m.m00 + m.m11)
+                + (0.25 * (m.m00 - m.m11).powi(2) + m.m01 * m.m01).sqrt())
+            .sqrt();
+            let r = (0.5 * bx.size() * p.frame.scale).length();
+            let u = (q.sqrt() + l * r).powi(2);
+            if u < f64::from(*bound) {
+                // Rounded up so that the f32 bound stays above the f64 one.
+                *bound = (u as f32).max(f32::MIN_POSITIVE) * (1.0 + 4.0 * f32::EPSILON);
+            }
+        }
+    }
+
+    /// `bound[b]` = the largest `q` over block `b`, for every touched block.
+    fn update_bounds(&mut self, blocks: &Blocks, q: &[f32]) {
+        let w = blocks.w;
+        for (b, (bound, &t)) in self.bound.iter_mut().zip(&self.touched).enumerate() {
+            if t {
+                let r = blocks.region(b);
+                *bound = r.rows.fold(0.0f32, |m, j| {
+                    q.get(j * w + r.cols.start..j * w + r.cols.end)
+                        .unwrap_or(&[])
+                        .iter()
+                        .fold(m, |m, &v| if v > m { v } else { m })
+                });
+            }
+        }
+    }
+
+    fn max_bound(&self, blocks: &Blocks, (bx0, by0, bx1, by1): BlockRange) -> f64 {
+        let mut m = 0.0f32;
+        for by in by0..=by1 {
+            for &u in self
+                .bound
+                .iter()
+                .skip(by * blocks.nx + bx0)
+                .take(bx1 + 1 - bx0)
+            {
+                m = m.max(u);
+            }
+        }
+        f64::from(m)
+    }
+
+    /// Pass 2 for one part: the blocks it reaches outside its home, where `{q ≤ U}` meets the
+    /// block. Tests use √U per block and the largest √U of each block row, so most blocks are
+    /// ruled out with a few multiplications; adjacent hits are scanned as one run.
+    #[allow(clippy::too_many_arguments)]
+    fn scan_rest(
+        &self,
+        p: &Part,
+        home: Option<BlockRange>,
+        blocks: &Blocks,
+        grid: &PixelGrid,
+        q_cut: f64,
+        q: &mut [f32],
+        xs: &mut Vec<f64>,
+    ) {
+        let (w, h) = (blocks.w, blocks.h);
+        let col = |x: f64| ((x - grid.x0) / grid.dx).clamp(0.0, w as f64 - 1.0);
+        let reach = p.reach(q_cut);
+        // Block rows run north to south; their boxes give the range without a row search.
+        let row_top = |by: usize| self.boxes[by * blocks.nx].max.y;
+        let row_bottom = |by: usize| self.boxes[by * blocks.nx].min.y;
+        let first = (0..blocks.ny).position(|by| row_bottom(by) <= reach.max.y);
+        let Some(first) = first else { return };
+        for by in (first..blocks.ny).take_while(|&by| row_top(by) >= reach.min.y) {
+            let rr = self.row_root[by];
+            let row_box =
+                self.boxes[by * blocks.nx].union(self.boxes[by * blocks.nx + blocks.nx - 1]);
             let near = p.bounds.grow(p.grow * rr);
             if rr <= 0.0 || !near.intersects(row_box) {
                 continue;
             }
-            let c0 = col(near.min.x).ceil() as usize / BLOCK;
-            let c1 = col(near.max.x).floor() as usize / BLOCK;
-            // Runs of adjacent blocks that the part can still reach are scanned together, with
-            // the largest bound of the run as cut-off (never below any block's own bound).
+            let (c0, c1) = (
+                col(near.min.x).ceil() as usize / BLOCK,
+                col(near.max.x).floor() as usize / BLOCK,
+            );
+            // A run of adjacent blocks is scanned with its largest bound as cut-off (never below
+            // any of its blocks' own bounds); home blocks may continue a run, never start one.
             let mut run: Option<(usize, usize, f64)> = None;
             for bx in c0..=c1 + 1 {
                 let b = by * blocks.nx + bx;
+                let at_home = home.is_some_and(|(x0, y0, x1, y1)| {
+                    (x0..=x1).contains(&bx) && (y0..=y1).contains(&by)
+                });
                 let hit = bx <= c1
-                    && ((b as u32 == home && run.is_some())
-                        || (b as u32 != home
-                            && s.root[b] > 0.0
-                            && p.bounds.grow(p.grow * s.root[b]).intersects(s.boxes[b])));
+                    && ((at_home && run.is_some())
+                        || (!at_home
+                            && self.root[b] > 0.0
+                            && p.bounds
+                                .grow(p.grow * self.root[b])
+                                .intersects(self.boxes[b])));
                 match (&mut run, hit) {
                     (Some((_, end, cut)), true) => {
                         *end = bx;
-                        *cut = cut.max(f64::from(s.bound[b]));
+                        *cut = cut.max(f64::from(self.bound[b]));
                     }
-                    (None, true) => run = Some((bx, bx, f64::from(s.bound[b]))),
+                    (None, true) => run = Some((bx, bx, f64::from(self.bound[b]))),
                     (Some((start, end, cut)), false) => {
                         let region = Region {
                             rows: by * BLOCK..((by + 1) * BLOCK).min(h),

@@ -82,7 +82,7 @@ impl Field {
                 scratch.q.clear();
                 scratch.q.resize(n, q_cut as f32);
                 blocks::scan_max(
-                    &self.parts,
+                    self,
                     &scratch.candidates,
                     grid,
                     q_cut,
@@ -101,7 +101,7 @@ impl Field {
         }
     }
 
-    /// Parts that can reach the grid with `q < q_cut`, sorted.
+    /// Parts that can reach the grid with `q < q_cut`, each once.
     fn candidates(&self, grid: &PixelGrid, q_cut: f64, out: &mut Vec<u32>) {
         let area = grid.centres();
         if let (Some(near), true) = (&self.near, q_cut <= crate::field::NEAR_Q) {
@@ -124,6 +124,8 @@ impl Field {
     fn render_union(&self, grid: &PixelGrid, ramp: &Ramp, scratch: &mut Scratch, out: &mut [u8]) {
         let n = grid.width * grid.height();
         self.candidates(grid, UNION_Q_CUT, &mut scratch.candidates);
+        // Parts of a unit are contiguous: sorted candidates group by unit.
+        scratch.candidates.sort_unstable();
         scratch.acc.clear();
         scratch.acc.resize(n, 0.0);
         scratch.q.clear();
