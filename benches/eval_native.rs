@@ -19,14 +19,6 @@ fn main() {
         for kind in [Kind::Points, Kind::Mixed] {
             let doc = spread_scene(kind, n);
             let field = load_str(&doc, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
-            let exact = load_str(
-                &doc,
-                &LoadOptions {
-                    cutoff: 0.0,
-                    ..LoadOptions::default()
-                },
-            )
-            .unwrap_or_else(|e| panic!("{e}"));
             let q = spread_queries(n, 100_000);
             let t = Instant::now();
             let v = field.sample(&q);

@@ -1,1 +1,103 @@
 //! The JavaScript binding of routes (`checkRoute`, `planRoute`): translation only.
+
+use crate::route::{plan_feature, read_position, read_route, CheckOptions, PlanOptions};
+use crate::wasm::{options_from_js, to_js, Field};
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+const CHECK_OPTIONS: &[&str] = &["limit", "lambda", "tolerance"];
+const PLAN_OPTIONS: &[&str] = &["limit", "lambda", "resolution", "margin", "maxCells"];
+
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct JsCheckOptions {
+    limit: Option<f64>,
+    lambda: Option<f64>,
+    tolerance: Option<f64>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct JsPlanOptions {
+    limit: Option<f64>,
+    lambda: Option<f64>,
+    resolution: Option<f64>,
+    margin: Option<f64>,
+    max_cells: Option<f64>,
+}
+
+/// A JS value as JSON (strings are parsed, objects stringified).
+fn json_of(v: &JsValue, what: &str) -> Result<serde_json::Value, JsError> {
+    let text: String = match v.as_string() {
+        Some(s) => s,
+        None if v.is_undefined() || v.is_null() => {
+            return Err(JsError::new(&format!("expected {what}, found nothing")))
+        }
+        None => js_sys::JSON::stringify(v)
+            .map_err(|e| {
+                JsError::new(&format!(
+                    "{what} cannot be read as JSON: {}",
+                    js_sys::Error::from(e).message()
+                ))
+            })?
+            .into(),
+    };
+    serde_json::from_str(&text).map_err(|e| JsError::new(&format!("{what} is not JSON: {e}")))
+}
+
+fn err(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+#[wasm_bindgen]
+impl Field {
+    /// `{ length, energy, risk, cost, maxValue, compliant, violations }` of a route (a GeoJSON
+    /// LineString, a Feature holding one, or an array of positions).
+    #[wasm_bindgen(js_name = checkRoute)]
+    pub fn check_route(&self, route: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+        let o: JsCheckOptions = options_from_js(options, "checkRoute", CHECK_OPTIONS)?;
+        let d = CheckOptions::default();
+        let opts = CheckOptions {
+            limit: o.limit.unwrap_or(d.limit),
+            lambda: o.lambda.unwrap_or(d.lambda),
+            rel_tol: o.tolerance.unwrap_or(d.rel_tol),
+        };
+        let positions = read_route(&json_of(&route, "a route")?).map_err(err)?;
+        let report = self.inner.check_route(&positions, &opts).map_err(err)?;
+        to_js(&report)
+    }
+
+    /// A GeoJSON `Feature<LineString>` from `from` to `to` (positions `[x, y]`) with the
+    /// check's numbers in `properties`; throws with the reason when there is no route.
+    #[wasm_bindgen(js_name = planRoute)]
+    pub fn plan_route(
+        &self,
+        from: JsValue,
+        to: JsValue,
+        options: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let o: JsPlanOptions = options_from_js(options, "planRoute", PLAN_OPTIONS)?;
+        let from = read_position(&json_of(&from, "a start position")?, "the start").map_err(err)?;
+        let to = read_position(&json_of(&to, "a goal position")?, "the goal").map_err(err)?;
+        let d = PlanOptions::default();
+        let max_cells = match o.max_cells {
+            Some(m) if !(m >= 1.0 && m.is_finite() && m.fract() == 0.0) => {
+                return Err(JsError::new(&format!(
+                    "invalid planRoute option maxCells: expected a positive integer, found {m}"
+                )))
+            }
+            Some(m) => m as usize,
+            None => d.max_cells,
+        };
+        let mut opts = PlanOptions {
+            limit: o.limit.unwrap_or(d.limit),
+            lambda: o.lambda.unwrap_or(d.lambda),
+            resolution: o.resolution,
+            margin: o.margin,
+            max_cells,
+            ..d
+        };
+        let plan = self.inner.plan_route(from, to, &mut opts).map_err(err)?;
+        to_js(&plan_feature(&plan))
+    }
+}

@@ -1,1 +1,222 @@
 //! Routes through the field: exact compliance checks and low-cost planning (DESIGN §5).
+//!
+//! - [`Field::check_route`] measures a polyline: its length, `energy = ∫Ω ds`,
+//!   `risk = ∫T(Ω) ds` with `T(Ω) = Ω/(1 − Ω)`, `cost = ∫(1 + λT) ds`, the maximum of Ω and
+//!   every stretch where Ω reaches the limit. The maximum and the violations are exact
+//!   (closed form per segment and unit type, see `profile.rs`), not sampled; the integrals are
+//!   adaptive Gauss–Kronrod to a relative tolerance (`quad.rs`).
+//! - [`Field::plan_route`] finds a low-cost compliant route between two positions: a grid
+//!   A* search, then shortening and a continuous refinement, then the exact check.
+//!
+//! ```
+//! use rgeofield::{load_str, LoadOptions, DVec2};
+//! use rgeofield::route::CheckOptions;
+//!
+//! let field = load_str(r#"{"type": "LineString", "coordinates": [[0, -5], [0, 5]],
+//!                          "repulsion": [[1, 0], [0, 1]]}"#, &LoadOptions::planar()).unwrap();
+//! // Crossing the restricted line between any two sample points is still a violation.
+//! let r = field.check_route(&[DVec2::new(-10.0, 0.0), DVec2::new(10.0, 0.3)],
+//!                           &CheckOptions::default()).unwrap();
+//! assert!(!r.compliant && r.max_value == 1.0 && r.risk.is_infinite());
+//! assert!((r.violations[0].enter - 10f64.hypot(0.15)).abs() < 1e-9); // crossing at x = 0
+//! ```
+
+mod astar;
+mod check;
+mod error;
+mod geojson;
+mod grid;
+mod minimize;
+mod plan;
+mod profile;
+mod quad;
+mod refine;
+mod segment;
+
+pub use astar::{astar, successors, Move, Moves, SearchStats, Stopped};
+pub use error::{NoRoute, RouteError};
+pub use geojson::{
+    plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
+};
+pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
+
+use crate::field::Field;
+use glam::DVec2;
+
+/// Options of [`Field::check_route`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CheckOptions {
+    /// Ω at or above this is a violation; in (0, 1], default 1.
+    pub limit: f64,
+    /// Weight λ ≥ 0 of the risk in `cost = length + λ·risk`; default 1.
+    pub lambda: f64,
+    /// Relative tolerance of the integrals, default 1e-6.
+    pub rel_tol: f64,
+}
+
+impl Default for CheckOptions {
+    fn default() -> Self {
+        CheckOptions {
+            limit: 1.0,
+            lambda: 1.0,
+            rel_tol: 1e-6,
+        }
+    }
+}
+
+/// A stretch of one segment where one unit's value reaches the limit.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Violation {
+    /// Segment index (segment `i` runs from position `i` to `i + 1`).
+    pub segment: usize,
+    /// Unit index (into `Field::units`); for [`crate::Combine::Union`], the unit with the
+    /// largest value at the peak.
+    pub unit: usize,
+    /// The unit's LAR-backend collection, if any.
+    pub collection: Option<String>,
+    /// Distance along the segment where Ω first reaches the limit, and where it drops below it
+    /// again (metres or plane units).
+    pub enter: f64,
+    pub exit: f64,
+    /// The largest value in the stretch.
+    pub peak: f64,
+}
+
+/// What [`Field::check_route`] measured (serialises with camelCase names, as JavaScript gets it).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct RouteReport {
+    /// Metres (`lonlat`; each segment measured in the east–north frame at its midpoint) or
+    /// plane units.
+    pub length: f64,
+    /// `∫Ω ds`.
+    pub energy: f64,
+    /// `∫T(Ω) ds`, `T = Ω/(1 − Ω)`; +∞ when the route reaches Ω = 1.
+    pub risk: f64,
+    /// `∫(1 + λT) ds = length + λ·risk`.
+    pub cost: f64,
+    /// Largest Ω along the route (exact).
+    pub max_value: f64,
+    /// `max_value < limit`.
+    pub compliant: bool,
+    pub violations: Vec<Violation>,
+}
+
+/// Options of [`Field::plan_route`].
+pub struct PlanOptions<'a> {
+    /// Ω must stay below this; in (0, 1], default 1.
+    pub limit: f64,
+    /// λ ≥ 0 of `cost = ∫(1 + λT(Ω)) ds`, default 1.
+    pub lambda: f64,
+    /// Cell size in metres (`lonlat`) or plane units; default: about 256 cells along the
+    /// longer side of the search box.
+    pub resolution: Option<f64>,
+    /// Search box = start–goal box grown by this on every side; default 25 % of the start–goal
+    /// distance, at least 4 cells.
+    pub margin: Option<f64>,
+    /// Largest grid accepted (default 4·10⁶ cells); a larger one is an error.
+    pub max_cells: usize,
+    /// Called now and then with the fraction done; returning `false` cancels the plan.
+    pub progress: Option<&'a mut dyn FnMut(f64) -> bool>,
+    /// Grid neighbourhood (default 16; 8 for comparisons).
+    pub moves: Moves,
+    /// Shorten and refine the grid path (default true; false gives the raw grid path).
+    pub refine: bool,
+}
+
+impl Default for PlanOptions<'_> {
+    fn default() -> Self {
+        PlanOptions {
+            limit: 1.0,
+            lambda: 1.0,
+            resolution: None,
+            margin: None,
+            max_cells: 4_000_000,
+            progress: None,
+            moves: Moves::Sixteen,
+            refine: true,
+        }
+    }
+}
+
+impl std::fmt::Debug for PlanOptions<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PlanOptions")
+            .field("limit", &self.limit)
+            .field("lambda", &self.lambda)
+            .field("resolution", &self.resolution)
+            .field("margin", &self.margin)
+            .field("max_cells", &self.max_cells)
+            .field("moves", &self.moves)
+            .field("refine", &self.refine)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A planned route and the exact check of it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Waypoints in input coordinates, from the start to the goal.
+    pub positions: Vec<DVec2>,
+    /// `check_route` of `positions` with the plan's limit and λ.
+    pub report: RouteReport,
+    /// Grid cells searched over, and their size.
+    pub cells: usize,
+    pub resolution: f64,
+    /// Cells A* expanded, and the grid cost of the raw grid path.
+    pub expanded: usize,
+    pub grid_cost: f64,
+    /// Exact segment evaluations of the shortening and refinement.
+    pub evaluations: usize,
+}
+
+impl Field {
+    /// Plans a compliant low-cost route from `from` to `to` (input coordinates): minimises
+    /// `∫(1 + λT(Ω)) ds` subject to `Ω < limit`. No route is `Err(RouteError::NoRoute(_))`
+    /// with the reason; a cancelled plan is `Err(RouteError::Cancelled)`.
+    pub fn plan_route(
+        &self,
+        from: DVec2,
+        to: DVec2,
+        opts: &mut PlanOptions,
+    ) -> Result<Plan, RouteError> {
+        plan::plan(self, from, to, opts)
+    }
+
+    /// The grid `plan_route` would search (for comparisons with other searches).
+    pub fn plan_grid(
+        &self,
+        from: DVec2,
+        to: DVec2,
+        opts: &PlanOptions,
+    ) -> Result<PlanGrid, RouteError> {
+        check::validate_positions(self.mode, &[from, to])?;
+        check::validate_limit_lambda(opts.limit, opts.lambda)?;
+        let (frame, lo, nx, ny, h) = plan::layout(self, from, to, opts)?;
+        let q_lim = segment::Limit::new(opts.limit).q_lim;
+        Ok(PlanGrid::build(
+            self,
+            frame,
+            lo,
+            (nx, ny, h),
+            q_lim,
+            opts.lambda,
+        ))
+    }
+
+    /// Checks the polyline `positions` (input coordinates; positions on a segment are linear
+    /// in them). Errors for fewer than two positions, non-finite numbers, positions outside
+    /// the lon/lat range (`lonlat` mode) and invalid options.
+    pub fn check_route(
+        &self,
+        positions: &[DVec2],
+        opts: &CheckOptions,
+    ) -> Result<RouteReport, RouteError> {
+        if positions.len() < 2 {
+            return Err(RouteError::TooFewPositions(positions.len()));
+        }
+        check::validate_positions(self.mode, positions)?;
+        opts.validate()?;
+        Ok(check::check(self, positions, opts))
+    }
+}

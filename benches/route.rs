@@ -1,0 +1,338 @@
+//! Route benchmark: optimality of planned routes against a much finer reference search, speed
+//! of planning against the `pathfinding` crate's A* on the same grid and costs, and the speed
+//! of the exact check. Prints Markdown tables.
+//!
+//! `cargo bench --bench route` (add `-- quick` for fewer repetitions).
+
+use rgeofield::route::{astar, successors, CheckOptions, Moves, PlanOptions};
+use rgeofield::{load_str, DVec2, Field, LoadOptions};
+use std::fmt::Write as _;
+use std::time::Instant;
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+/// A random SPD matrix with principal lengths in [s0, s1].
+fn spd(r: &mut Rng, s0: f64, s1: f64) -> String {
+    let (a, b, th) = (
+        r.range(s0, s1),
+        r.range(s0, s1),
+        r.range(0.0, std::f64::consts::PI),
+    );
+    let (c, s) = (th.cos(), th.sin());
+    let (a2, b2) = (a * a, b * b);
+    let m11 = a2 * c * c + b2 * s * s;
+    let m22 = a2 * s * s + b2 * c * c;
+    let m12 = (a2 - b2) * c * s;
+    format!("[[{m11}, {m12}], [{m12}, {m22}]]")
+}
+
+/// `n` random units of every kind in `[0, size]²` (planar), as RGeoJSON.
+fn synthetic(seed: u64, n: usize, size: f64, s0: f64, s1: f64) -> String {
+    let mut r = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+    let mut f = Vec::new();
+    for k in 0..n {
+        let (x, y) = (r.range(0.0, size), r.range(0.0, size));
+        let a = spd(&mut r, s0, s1);
+        let l = size / 30.0;
+        let g = match k % 4 {
+            0 => format!(r#"{{"type": "Point", "coordinates": [{x}, {y}], "repulsion": {a}}}"#),
+            1 => format!(
+                r#"{{"type": "LineString", "coordinates": [[{x}, {y}], [{}, {}]], "repulsion": {a}}}"#,
+                x + r.range(-l, l),
+                y + r.range(-l, l)
+            ),
+            2 => format!(
+                r#"{{"type": "Rectangle", "coordinates": [[{x}, {y}], [{}, {}]], "repulsion": {a}}}"#,
+                x + r.range(0.1, 0.5) * l,
+                y + r.range(0.1, 0.5) * l
+            ),
+            _ => format!(
+                r#"{{"type": "Ellipse", "coordinates": [{x}, {y}], "shape": [[{}, {}], [0, {}]], "repulsion": {a}}}"#,
+                r.range(0.1, 0.4) * l,
+                r.range(-0.1, 0.1) * l,
+                r.range(0.1, 0.4) * l
+            ),
+        };
+        f.push(format!(
+            r#"{{"type": "Feature", "properties": {{}}, "geometry": {g}}}"#
+        ));
+    }
+    format!(
+        r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+        f.join(",")
+    )
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn time<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
+    let mut out = None;
+    let mut ts = Vec::new();
+    for _ in 0..reps {
+        let t = Instant::now();
+        out = Some(f());
+        ts.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    (median(ts), out.unwrap())
+}
+
+/// Cost of a plan with the given options (the exact check's cost), or NaN.
+fn plan_cost(field: &Field, a: DVec2, b: DVec2, o: &mut PlanOptions) -> (f64, usize) {
+    match field.plan_route(a, b, o) {
+        Ok(p) => (p.report.cost, p.positions.len()),
+        Err(e) => {
+            eprintln!("plan failed: {e}");
+            (f64::NAN, 0)
+        }
+    }
+}
+
+fn optimality(quick: bool) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "### Optimality (cost = ∫(1 + λT) ds, λ = 1, limit 1)\n");
+    let _ = writeln!(
+        s,
+        "| case | 8-neighbour A*, no refinement | planned (16-nb + shorten + refine) | reference (8× finer grid + refine) | planned / reference | time planned |"
+    );
+    let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|");
+    let larp_text = std::fs::read_to_string("../shared/data/larp/data.rgj")
+        .or_else(|_| std::fs::read_to_string("/work/shared/data/larp/data.rgj"))
+        .expect("larp data");
+    let mut cases: Vec<(String, String, DVec2, DVec2)> = vec![(
+        "Larp room (20,20)→(60,60)".into(),
+        larp_text,
+        DVec2::new(20.0, 20.0),
+        DVec2::new(60.0, 60.0),
+    )];
+    let seeds: &[u64] = if quick { &[1, 2] } else { &[1, 2, 3, 4, 5] };
+    for &seed in seeds {
+        cases.push((
+            format!("synthetic seed {seed} (40 units)"),
+            synthetic(seed, 40, 100.0, 1.0, 4.0),
+            DVec2::new(2.0, 3.0),
+            DVec2::new(97.0, 96.0),
+        ));
+    }
+    let mut worst: f64 = 0.0;
+    for (name, text, a, b) in cases {
+        let field = load_str(&text, &LoadOptions::planar()).unwrap();
+        let raw8 = plan_cost(
+            &field,
+            a,
+            b,
+            &mut PlanOptions {
+                moves: Moves::Eight,
+                refine: false,
+                ..PlanOptions::default()
+            },
+        )
+        .0;
+        let t = Instant::now();
+        let (planned, _) = plan_cost(&field, a, b, &mut PlanOptions::default());
+        let ms = t.elapsed().as_secs_f64() * 1e3;
+        let grid = field.plan_grid(a, b, &PlanOptions::default()).unwrap();
+        let fine = grid.h / 8.0;
+        let (reference, _) = plan_cost(
+            &field,
+            a,
+            b,
+            &mut PlanOptions {
+                resolution: Some(fine),
+                max_cells: 50_000_000,
+                margin: Some((0.25 * (b - a).length()).max(4.0 * grid.h)),
+                ..PlanOptions::default()
+            },
+        );
+        let ratio = planned / reference;
+        worst = worst.max(ratio);
+        let _ = writeln!(
+            s,
+            "| {name} | {raw8:.3} | {planned:.3} | {reference:.3} | {ratio:.4} | {ms:.0} ms |"
+        );
+    }
+    let _ = writeln!(s, "\nWorst planned / reference: {worst:.4} (bar: ≤ 1.01). Larp reference values: the authors' planner 73.77, 16-neighbour Dijkstra at 0.0625 73.60, shortened + refined 72.91.\n");
+    s
+}
+
+/// A lonlat field of `n` units (points and short lines, 250 m default kernel) over a square of
+/// `km` kilometres near 40° N.
+fn lonlat_field(n: usize, km: f64, seed: u64) -> (Field, DVec2, DVec2) {
+    let mut r = Rng(seed | 1);
+    let (lon0, lat0) = (-86.9, 40.4);
+    let dlat = km * 1000.0 / 111_319.49;
+    let dlon = dlat / 40.4f64.to_radians().cos();
+    let mut f = Vec::new();
+    for k in 0..n {
+        let (x, y) = (
+            lon0 + r.range(0.05, 0.95) * dlon,
+            lat0 + r.range(0.05, 0.95) * dlat,
+        );
+        let g = if k % 5 == 0 {
+            format!(
+                r#"{{"type": "LineString", "coordinates": [[{x}, {y}], [{}, {}]]}}"#,
+                x + r.range(-0.003, 0.003),
+                y + r.range(-0.003, 0.003)
+            )
+        } else {
+            format!(r#"{{"type": "Point", "coordinates": [{x}, {y}]}}"#)
+        };
+        f.push(format!(
+            r#"{{"type": "Feature", "properties": {{}}, "geometry": {g}}}"#
+        ));
+    }
+    let text = format!(
+        r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+        f.join(",")
+    );
+    let field = load_str(&text, &LoadOptions::default()).unwrap();
+    // Start and goal near two opposite corners, moved until free.
+    let mut a = DVec2::new(lon0 + 0.01 * dlon, lat0 + 0.01 * dlat);
+    let mut b = DVec2::new(lon0 + 0.99 * dlon, lat0 + 0.99 * dlat);
+    while field.value_at(a) > 0.5 {
+        a.x += 0.001 * dlon;
+    }
+    while field.value_at(b) > 0.5 {
+        b.x -= 0.001 * dlon;
+    }
+    (field, a, b)
+}
+
+fn speed(quick: bool) -> String {
+    let mut s = String::new();
+    let reps = if quick { 3 } else { 7 };
+    let _ = writeln!(s, "### Planning speed (native, median of {reps})\n");
+    let _ = writeln!(s, "10 km × 10 km near 40° N, 2 000 units (points and lines, 250 m kernel), corner to corner; margin 0, resolution varied.\n");
+    let _ = writeln!(s, "| cells | resolution | grid fill | our A* (16-nb) | pathfinding A* (same grid, costs) | A* ratio | full plan | cost ours / pathfinding |");
+    let _ = writeln!(s, "|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let (field, a, b) = lonlat_field(2000, 10.0, 7);
+    let side = 10_000.0 * 0.98;
+    let sizes: &[f64] = if quick {
+        &[1e4, 1e5, 1e6]
+    } else {
+        &[1e4, 1e5, 1e6, 1e7]
+    };
+    for &cells in sizes {
+        let res = side / cells.sqrt();
+        let opts = || PlanOptions {
+            resolution: Some(res),
+            margin: Some(0.0),
+            max_cells: 20_000_000,
+            ..PlanOptions::default()
+        };
+        let r = if cells > 5e6 { 1 } else { reps };
+        let (t_grid, grid) = time(r, || field.plan_grid(a, b, &opts()).unwrap());
+        let moves = Moves::Sixteen.list();
+        let (sa, sb) = (grid.cell_of(a), grid.cell_of(b));
+        let (sa, sb) = (sa.1 * grid.nx + sa.0, sb.1 * grid.nx + sb.0);
+        let mut g2 = grid.clone();
+        g2.blocked[sa] = false;
+        g2.blocked[sb] = false;
+        let (t_ours, ours) = time(r, || astar(&g2, &moves, sa, sb, &mut |_| true).unwrap());
+        let gx = (sb % g2.nx) as f64;
+        let gy = (sb / g2.nx) as f64;
+        let (t_pf, pf) = time(r, || {
+            let mut buf = Vec::new();
+            pathfinding::prelude::astar(
+                &sa,
+                |&c| {
+                    successors(&g2, &moves, c, &mut buf);
+                    buf.iter()
+                        .map(|&(t, w)| (t, (w * 1e6) as u64))
+                        .collect::<Vec<_>>()
+                },
+                |&c| {
+                    let (x, y) = ((c % g2.nx) as f64, (c / g2.nx) as f64);
+                    (g2.h * ((x - gx).powi(2) + (y - gy).powi(2)).sqrt() * 1e6) as u64
+                },
+                |&c| c == sb,
+            )
+        });
+        let (t_plan, _) = time(r, || field.plan_route(a, b, &mut opts()).unwrap());
+        let ours_cost = ours.map_or(f64::NAN, |o| o.1.cost);
+        let pf_cost = pf.map_or(f64::NAN, |p| p.1 as f64 / 1e6);
+        let _ = writeln!(
+            s,
+            "| {} | {res:.1} m | {t_grid:.1} ms | {t_ours:.1} ms | {t_pf:.1} ms | {:.2} | {t_plan:.1} ms | {:.6} |",
+            grid.nx * grid.ny,
+            t_pf / t_ours,
+            ours_cost / pf_cost
+        );
+    }
+    s
+}
+
+fn check_speed(quick: bool) -> String {
+    let mut s = String::new();
+    let reps = if quick { 5 } else { 21 };
+    let (field, a, b) = lonlat_field(10_000, 10.0, 11);
+    // A 1 000-vertex zig-zag route corner to corner.
+    let mut route = Vec::new();
+    let mut r = Rng(5);
+    for k in 0..1000 {
+        let t = k as f64 / 999.0;
+        let p = a + (b - a) * t;
+        route.push(p + DVec2::new(r.range(-1e-4, 1e-4), r.range(-1e-4, 1e-4)));
+    }
+    let (ms, rep) = time(reps, || {
+        field.check_route(&route, &CheckOptions::default()).unwrap()
+    });
+    let (ms_loose, _) = time(reps, || {
+        field
+            .check_route(
+                &route,
+                &CheckOptions {
+                    rel_tol: 1e-3,
+                    ..CheckOptions::default()
+                },
+            )
+            .unwrap()
+    });
+    let _ = writeln!(s, "### Check speed (native, median of {reps})\n");
+    let _ = writeln!(
+        s,
+        "| route | units | tolerance | time | length | max value | violations |"
+    );
+    let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        s,
+        "| 1 000 vertices, 14 km | 10 000 | 1e-6 | {ms:.2} ms | {:.0} m | {:.4} | {} |",
+        rep.length,
+        rep.max_value,
+        rep.violations.len()
+    );
+    let _ = writeln!(
+        s,
+        "| 1 000 vertices, 14 km | 10 000 | 1e-3 | {ms_loose:.2} ms | | | |"
+    );
+    s
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "quick");
+    let only = std::env::args().find(|a| ["optimality", "speed", "check"].contains(&a.as_str()));
+    let mut out = String::from("## Routes\n\n");
+    if only.as_deref().is_none_or(|o| o == "optimality") {
+        out += &optimality(quick);
+    }
+    if only.as_deref().is_none_or(|o| o == "speed") {
+        out += &speed(quick);
+    }
+    if only.as_deref().is_none_or(|o| o == "check") {
+        out += &check_speed(quick);
+    }
+    println!("{out}");
+}

@@ -1,0 +1,202 @@
+//! A* over the planning grid with 16 (or 8) neighbour moves. A free function over the grid;
+//! "no path" is `None`.
+//!
+//! Edge cost = length × Simpson average of the cell cost `1 + λT` at the two ends and the
+//! midpoint (the midpoint value is the mean of the 1, 2 or 4 cell centres around it). A move is
+//! allowed only when every cell its segment passes through (closed squares) is free, so a path
+//! of allowed moves stays in free cells. The heuristic, the Euclidean distance to the goal, is
+//! admissible since every cost per unit length is at least 1.
+
+use super::grid::PlanGrid;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// Neighbourhood of the search.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Moves {
+    /// Rook and bishop moves.
+    Eight,
+    /// Plus the eight knight moves (directions within 13.3° of any heading).
+    #[default]
+    Sixteen,
+}
+
+/// One move: offset, length in cells, the cells it crosses and the cells around its midpoint.
+#[derive(Clone, Debug)]
+pub struct Move {
+    pub dx: i32,
+    pub dy: i32,
+    pub len: f64,
+    pub crossed: Vec<(i32, i32)>,
+    pub mid: Vec<(i32, i32)>,
+}
+
+impl Moves {
+    /// The moves of this neighbourhood.
+    pub fn list(self) -> Vec<Move> {
+        let mut offs = vec![
+            (1, 0),
+            (-1, 0),
+            (0, 1),
+            (0, -1),
+            (1, 1),
+            (1, -1),
+            (-1, 1),
+            (-1, -1),
+        ];
+        if self == Moves::Sixteen {
+            for (a, b) in [(1, 2), (2, 1)] {
+                for (sx, sy) in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
+                    offs.push((a * sx, b * sy));
+                }
+            }
+        }
+        offs.into_iter().map(|(dx, dy)| make_move(dx, dy)).collect()
+    }
+}
+
+fn make_move(dx: i32, dy: i32) -> Move {
+    // Cells whose closed square [x−½, x+½]×[y−½, y+½] meets the segment (0,0)→(dx,dy).
+    let mut crossed = Vec::new();
+    for x in dx.min(0)..=dx.max(0) {
+        for y in dy.min(0)..=dy.max(0) {
+            let (mut t0, mut t1) = (0.0f64, 1.0f64);
+            for (d, c) in [(f64::from(dx), f64::from(x)), (f64::from(dy), f64::from(y))] {
+                if d == 0.0 {
+                    if c.abs() > 0.5 {
+                        t0 = 2.0;
+                    }
+                } else {
+                    let (u, v) = ((c - 0.5) / d, (c + 0.5) / d);
+                    t0 = t0.max(u.min(v));
+                    t1 = t1.min(u.max(v));
+                }
+            }
+            if t0 <= t1 + 1e-12 {
+                crossed.push((x, y));
+            }
+        }
+    }
+    let half = |v: i32| {
+        if v % 2 == 0 {
+            vec![v / 2]
+        } else {
+            vec![(v - v.signum()) / 2, (v + v.signum()) / 2]
+        }
+    };
+    let mut mid = Vec::new();
+    for x in half(dx) {
+        for y in half(dy) {
+            mid.push((x, y));
+        }
+    }
+    Move {
+        dx,
+        dy,
+        len: f64::from(dx * dx + dy * dy).sqrt(),
+        crossed,
+        mid,
+    }
+}
+
+/// The progress callback stopped the search.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Stopped;
+
+/// What a search reports besides the path.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SearchStats {
+    pub expanded: usize,
+    /// The grid cost of the path found.
+    pub cost: f64,
+}
+
+/// The successors of cell `c` with their edge costs.
+pub fn successors(g: &PlanGrid, moves: &[Move], c: usize, out: &mut Vec<(usize, f64)>) {
+    out.clear();
+    let (nx, ny) = (g.nx as i64, g.ny as i64);
+    let (x, y) = ((c % g.nx) as i64, (c / g.nx) as i64);
+    let at = |dx: i32, dy: i32| -> Option<usize> {
+        let (u, v) = (x + i64::from(dx), y + i64::from(dy));
+        (u >= 0 && v >= 0 && u < nx && v < ny).then(|| (v * nx + u) as usize)
+    };
+    let cost = |k: usize| g.cost.get(k).map_or(f64::INFINITY, |&v| f64::from(v));
+    let c0 = cost(c);
+    'moves: for m in moves {
+        let Some(t) = at(m.dx, m.dy) else { continue };
+        for &(a, b) in &m.crossed {
+            match at(a, b) {
+                Some(k) if !g.blocked.get(k).copied().unwrap_or(true) => {}
+                _ => continue 'moves,
+            }
+        }
+        let mut cm = 0.0;
+        for &(a, b) in &m.mid {
+            cm += at(a, b).map_or(f64::INFINITY, cost);
+        }
+        cm /= m.mid.len() as f64;
+        let w = (c0 + 4.0 * cm + cost(t)) / 6.0;
+        out.push((t, m.len * g.h * w));
+    }
+}
+
+/// Lowest-cost path of free cells from `start` to `goal` (cell indices), or `None`.
+/// `progress` is called now and then with the fraction of the grid expanded; returning
+/// `false` stops the search (reported as `Err(Stopped)`).
+pub fn astar(
+    g: &PlanGrid,
+    moves: &[Move],
+    start: usize,
+    goal: usize,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
+    let n = g.nx * g.ny;
+    let (gx, gy) = ((goal % g.nx) as f64, (goal / g.nx) as f64);
+    let heur = |c: usize| {
+        let (x, y) = ((c % g.nx) as f64, (c / g.nx) as f64);
+        g.h * ((x - gx).powi(2) + (y - gy).powi(2)).sqrt()
+    };
+    let mut dist = vec![f64::INFINITY; n];
+    let mut parent = vec![u32::MAX; n];
+    let mut closed = vec![false; n];
+    let mut heap = BinaryHeap::new();
+    let mut succ = Vec::with_capacity(16);
+    let mut stats = SearchStats::default();
+    let Some(d0) = dist.get_mut(start) else {
+        return Ok(None);
+    };
+    *d0 = 0.0;
+    heap.push(Reverse((heur(start).to_bits(), start as u32)));
+    while let Some(Reverse((_, c))) = heap.pop() {
+        let c = c as usize;
+        if std::mem::replace(&mut closed[c], true) {
+            continue;
+        }
+        stats.expanded += 1;
+        if stats.expanded % 65_536 == 0 && !progress(stats.expanded as f64 / n as f64) {
+            return Err(Stopped);
+        }
+        if c == goal {
+            stats.cost = dist[c];
+            let mut path = vec![c];
+            let mut k = c;
+            while k != start {
+                k = parent[k] as usize;
+                path.push(k);
+            }
+            path.reverse();
+            return Ok(Some((path, stats)));
+        }
+        successors(g, moves, c, &mut succ);
+        let dc = dist[c];
+        for &(t, w) in &succ {
+            let d = dc + w;
+            if d < dist[t] && !closed[t] {
+                dist[t] = d;
+                parent[t] = c as u32;
+                heap.push(Reverse(((d + heur(t)).to_bits(), t as u32)));
+            }
+        }
+    }
+    Ok(None)
+}

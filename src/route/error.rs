@@ -1,0 +1,93 @@
+//! Errors of route checks and plans, and the reasons a plan can find no route.
+
+use std::fmt;
+
+/// Why a plan found no compliant route (a value the caller can act on, not a failure).
+#[derive(Clone, Debug, PartialEq)]
+pub enum NoRoute {
+    /// Ω at the start is already at or above the limit.
+    StartRestricted { value: f64, limit: f64 },
+    /// Ω at the goal is at or above the limit.
+    GoalRestricted { value: f64, limit: f64 },
+    /// Every path inside the search area meets Ω ≥ limit (the goal is walled off, or the
+    /// margin or the resolution is too small to see a way round).
+    Enclosed { cells: usize, resolution: f64 },
+}
+
+impl fmt::Display for NoRoute {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NoRoute::StartRestricted { value, limit } => write!(
+                f,
+                "the start is inside a restriction (value {value} is not below the limit {limit})"
+            ),
+            NoRoute::GoalRestricted { value, limit } => write!(
+                f,
+                "the goal is inside a restriction (value {value} is not below the limit {limit})"
+            ),
+            NoRoute::Enclosed { cells, resolution } => write!(
+                f,
+                "no compliant route within the search area ({cells} cells of {resolution}); \
+                 the goal may be walled off — a larger margin or a finer resolution may find one"
+            ),
+        }
+    }
+}
+
+/// An error of `check_route` or `plan_route`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RouteError {
+    /// The route is not a LineString, a Feature holding one or an array of positions.
+    NotARoute(String),
+    /// A route needs at least two positions.
+    TooFewPositions(usize),
+    /// Position `index` has a coordinate that is NaN or infinite.
+    NotFinite { index: usize },
+    /// Position `index` is outside the longitude/latitude range of `lonlat` mode.
+    OutOfRange { index: usize, x: f64, y: f64 },
+    /// An option is invalid (the message names it and the accepted range).
+    BadOption(String),
+    /// The planning grid would need more cells than allowed.
+    TooManyCells { cells: f64, max: usize },
+    /// The progress callback asked to stop.
+    Cancelled,
+    /// No compliant route exists (within the search area).
+    NoRoute(NoRoute),
+}
+
+impl fmt::Display for RouteError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RouteError::NotARoute(m) => write!(
+                f,
+                "expected a GeoJSON LineString, a Feature holding one or an array of \
+                 positions: {m}"
+            ),
+            RouteError::TooFewPositions(n) => {
+                write!(f, "a route needs at least 2 positions, found {n}")
+            }
+            RouteError::NotFinite { index } => {
+                write!(
+                    f,
+                    "position {index} has a coordinate that is not a finite number"
+                )
+            }
+            RouteError::OutOfRange { index, x, y } => write!(
+                f,
+                "position {index} [{x}, {y}] is not a longitude in [-180, 180] and a latitude in \
+                 [-{m}, {m}]; for plane coordinates load the field with coordinates: \"planar\"",
+                m = crate::geo::MAX_LATITUDE
+            ),
+            RouteError::BadOption(m) => write!(f, "invalid route option: {m}"),
+            RouteError::TooManyCells { cells, max } => write!(
+                f,
+                "the planning grid would have {cells:.0} cells, more than maxCells = {max}; \
+                 use a coarser resolution, a smaller margin or a larger maxCells"
+            ),
+            RouteError::Cancelled => write!(f, "route planning was cancelled"),
+            RouteError::NoRoute(r) => write!(f, "no route: {r}"),
+        }
+    }
+}
+
+impl std::error::Error for RouteError {}

@@ -1,0 +1,111 @@
+//! Routes as GeoJSON: reading a LineString (bare, in a Feature, or a plain array of positions)
+//! and writing a plan as a `Feature<LineString>` with the check's numbers in `properties`.
+
+use super::error::RouteError;
+use super::{Plan, RouteReport};
+use glam::DVec2;
+use serde_json::Value;
+
+/// One position `[x, y]` or `[x, y, z]` (the altitude is ignored); `what` names it in errors.
+pub fn read_position(v: &Value, what: &str) -> Result<DVec2, RouteError> {
+    let bad = || {
+        RouteError::NotARoute(format!(
+            "{what} is not a position [x, y], found {}",
+            brief(v)
+        ))
+    };
+    let a = v.as_array().ok_or_else(bad)?;
+    if !(2..=3).contains(&a.len()) {
+        return Err(bad());
+    }
+    let n = |k: usize| a.get(k).and_then(Value::as_f64).ok_or_else(bad);
+    Ok(DVec2::new(n(0)?, n(1)?))
+}
+
+fn brief(v: &Value) -> String {
+    let s = v.to_string();
+    match s.char_indices().nth(60) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s,
+    }
+}
+
+/// The positions of a route given as a LineString geometry, a Feature holding one, or an array
+/// of positions.
+pub fn read_route(v: &Value) -> Result<Vec<DVec2>, RouteError> {
+    let coords = match v {
+        Value::Array(_) => v,
+        Value::Object(o) => match o.get("type").and_then(Value::as_str) {
+            Some("LineString") => o
+                .get("coordinates")
+                .ok_or_else(|| RouteError::NotARoute("the LineString has no coordinates".into()))?,
+            Some("Feature") => {
+                let g = o
+                    .get("geometry")
+                    .filter(|g| !g.is_null())
+                    .ok_or_else(|| RouteError::NotARoute("the Feature has no geometry".into()))?;
+                if g.get("type").and_then(Value::as_str) != Some("LineString") {
+                    return Err(RouteError::NotARoute(format!(
+                        "the Feature's geometry is {}",
+                        g.get("type").map_or("untyped".into(), brief)
+                    )));
+                }
+                return read_route(g);
+            }
+            Some(t) => return Err(RouteError::NotARoute(format!("found a {t}"))),
+            None => return Err(RouteError::NotARoute("the object has no \"type\"".into())),
+        },
+        other => return Err(RouteError::NotARoute(format!("found {}", brief(other)))),
+    };
+    let list = coords
+        .as_array()
+        .ok_or_else(|| RouteError::NotARoute("coordinates are not an array".into()))?;
+    list.iter()
+        .enumerate()
+        .map(|(i, p)| read_position(p, &format!("position {i}")))
+        .collect()
+}
+
+/// A LineString geometry.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct LineGeometry {
+    #[serde(rename = "type")]
+    pub kind: &'static str,
+    pub coordinates: Vec<[f64; 2]>,
+}
+
+/// `properties` of a planned route: the check's numbers (camelCase) and the grid.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PlanProperties<'a> {
+    #[serde(flatten)]
+    pub report: &'a RouteReport,
+    pub cells: usize,
+    pub resolution: f64,
+}
+
+/// A plan as a GeoJSON `Feature<LineString>`, ready to serialise. (serde_json writes an
+/// infinite risk as `null`; the JS binding gives `Infinity`.)
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct PlanFeature<'a> {
+    #[serde(rename = "type")]
+    pub kind: &'static str,
+    pub geometry: LineGeometry,
+    pub properties: PlanProperties<'a>,
+}
+
+/// The GeoJSON feature of a plan.
+pub fn plan_feature(p: &Plan) -> PlanFeature<'_> {
+    PlanFeature {
+        kind: "Feature",
+        geometry: LineGeometry {
+            kind: "LineString",
+            coordinates: p.positions.iter().map(|q| [q.x, q.y]).collect(),
+        },
+        properties: PlanProperties {
+            report: &p.report,
+            cells: p.cells,
+            resolution: p.resolution,
+        },
+    }
+}

@@ -1,0 +1,404 @@
+//! One route segment against the field: candidate parts, exact maximum and violations, and the
+//! integrals of Ω and T(Ω) = Ω/(1 − Ω) along it.
+//!
+//! Positions on the segment are `p(t) = p0 + t·(p1 − p0)`, `t ∈ [0, 1]`, linear in input
+//! coordinates. Candidates are the parts whose cut-off box meets the segment's box (the same
+//! parts `value_at` can see). For [`Combine::Max`], Ω = exp(−min q) and everything follows from
+//! the pieces of `profile.rs`: the maximum and each unit's sub-level intervals in closed form
+//! (numerically outside ellipses). For [`Combine::Union`] the combined Ω is not a function of
+//! one unit: its maximum and the intervals where it reaches the limit are found by bracketing on
+//! a grid of 64 steps plus every piece's boundaries and minimum, refined to machine precision
+//! (`minimize.rs`).
+
+use super::minimize::{analyse, Analysis};
+use super::profile::{coefficients, profile, q_of, Kind, Line, Piece};
+use super::quad::{integrate, Integral};
+use crate::field::{Combine, Field};
+use crate::geo::{Aabb, Frame};
+use crate::math;
+use glam::DVec2;
+
+/// Grid steps of the numeric analyses (ellipse pieces, union maxima).
+const GRID: usize = 64;
+
+/// The limit a check tests against: `Ω ≥ limit` ⇔ `q ≤ q_lim` (as computed in floating point,
+/// `exp(−q) ≥ limit` decides).
+#[derive(Clone, Copy, Debug)]
+pub struct Limit {
+    pub limit: f64,
+    pub q_lim: f64,
+}
+
+impl Limit {
+    pub fn new(limit: f64) -> Limit {
+        Limit {
+            limit,
+            q_lim: (-math::ln(limit)).max(0.0),
+        }
+    }
+    fn reached(self, q: f64) -> bool {
+        math::exp(-q) >= self.limit
+    }
+}
+
+/// Where one unit reaches the limit on a segment, in `t`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SegViolation {
+    pub unit: u32,
+    pub lo: f64,
+    pub hi: f64,
+    pub peak: f64,
+}
+
+/// The numbers of one segment.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SegReport {
+    pub length: f64,
+    pub energy: f64,
+    pub risk: f64,
+    pub max_value: f64,
+    /// `t` of the maximum.
+    pub t_max: f64,
+    pub violations: Vec<SegViolation>,
+}
+
+/// Reusable buffers.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    cands: Vec<u32>,
+    pieces: Vec<Piece>,
+    /// Per piece: (t of its minimum, its minimum q).
+    minima: Vec<(f64, f64)>,
+    breaks: Vec<f64>,
+}
+
+/// Length of the segment `p0 → p1` (metres in `lonlat`, measured in the east–north frame at
+/// its midpoint; plane units in `planar`).
+pub fn seg_length(field: &Field, p0: DVec2, p1: DVec2) -> f64 {
+    let f = Frame::at(field.mode, 0.5 * (p0 + p1));
+    (f.to_local(p1) - f.to_local(p0)).length()
+}
+
+/// Minimum of a piece on its interval: `(t, q)`.
+fn piece_min(field: &Field, p: &Piece) -> (f64, f64) {
+    let Some(part) = field.parts.get(p.part as usize) else {
+        return (p.t0, f64::INFINITY);
+    };
+    match p.kind {
+        Kind::Linear { g0, gd } => {
+            let (a, b, _) = coefficients(g0, gd, &part.metric);
+            let t = if a > 0.0 {
+                (-b / a).clamp(p.t0, p.t1)
+            } else {
+                p.t0
+            };
+            (t, part.metric.q(g0 + gd * t))
+        }
+        Kind::Ellipse { .. } => {
+            let mut f = |t: f64| q_of(&p.kind, t, &part.shape, &part.metric);
+            let a = analyse(&mut f, p.t0, p.t1, GRID, &[], f64::NEG_INFINITY);
+            (a.t_min, a.f_min)
+        }
+    }
+}
+
+/// Sub-level intervals `{q ≤ q_lim}` of a piece whose minimum reaches the limit.
+fn piece_below(field: &Field, p: &Piece, min: (f64, f64), lim: Limit, out: &mut Vec<SegViolation>) {
+    let Some(part) = field.parts.get(p.part as usize) else {
+        return;
+    };
+    let unit = part.unit;
+    match p.kind {
+        Kind::Linear { g0, gd } => {
+            let (a, b, _) = coefficients(g0, gd, &part.metric);
+            let (lo, hi) = if a > 0.0 {
+                let tv = -b / a;
+                let qv = part.metric.q(g0 + gd * tv);
+                let w = ((lim.q_lim - qv).max(0.0) / a).sqrt();
+                let (lo, hi) = ((tv - w).max(p.t0), (tv + w).min(p.t1));
+                if lo <= hi {
+                    (lo, hi)
+                } else {
+                    (min.0, min.0)
+                }
+            } else {
+                (p.t0, p.t1)
+            };
+            out.push(SegViolation {
+                unit,
+                lo,
+                hi,
+                peak: math::exp(-min.1),
+            });
+        }
+        Kind::Ellipse { .. } => {
+            let mut f = |t: f64| q_of(&p.kind, t, &part.shape, &part.metric);
+            let a = analyse(&mut f, p.t0, p.t1, GRID, &[min.0], lim.q_lim);
+            let mut any = false;
+            for b in a.below {
+                any = true;
+                out.push(SegViolation {
+                    unit,
+                    lo: b.lo,
+                    hi: b.hi,
+                    peak: math::exp(-b.f_min),
+                });
+            }
+            if !any {
+                // exp(−q) rounds to the limit although q > q_lim: a single point.
+                out.push(SegViolation {
+                    unit,
+                    lo: min.0,
+                    hi: min.0,
+                    peak: math::exp(-min.1),
+                });
+            }
+        }
+    }
+}
+
+/// Merges the intervals of each unit (sorted by unit, then start), keeping the highest peak.
+fn merge(mut v: Vec<SegViolation>) -> Vec<SegViolation> {
+    v.sort_unstable_by(|a, b| a.unit.cmp(&b.unit).then(a.lo.total_cmp(&b.lo)));
+    let mut out: Vec<SegViolation> = Vec::with_capacity(v.len());
+    for x in v {
+        match out.last_mut() {
+            // Touching pieces meet at one t, computed two ways: allow a few ulps.
+            Some(last) if last.unit == x.unit && x.lo <= last.hi + 1e-12 => {
+                last.hi = last.hi.max(x.hi);
+                last.peak = last.peak.max(x.peak);
+            }
+            _ => out.push(x),
+        }
+    }
+    out.sort_unstable_by(|a, b| a.lo.total_cmp(&b.lo).then(a.unit.cmp(&b.unit)));
+    out
+}
+
+/// The per-unit minimum `q` at `t` of the gathered pieces, as `(unit, q)` pairs into `out`.
+fn unit_qs(field: &Field, pieces: &[Piece], t: f64, out: &mut Vec<(u32, f64)>) {
+    out.clear();
+    for p in pieces {
+        if t < p.t0 || t > p.t1 {
+            continue;
+        }
+        let Some(part) = field.parts.get(p.part as usize) else {
+            continue;
+        };
+        let q = q_of(&p.kind, t, &part.shape, &part.metric);
+        match out.last_mut() {
+            Some(last) if last.0 == part.unit => last.1 = last.1.min(q),
+            _ => out.push((part.unit, q)),
+        }
+    }
+}
+
+/// The smallest `q` at `t` over the pieces (`Combine::Max`).
+fn min_q(field: &Field, pieces: &[Piece], t: f64) -> f64 {
+    let mut q = f64::INFINITY;
+    for p in pieces {
+        if t >= p.t0 && t <= p.t1 {
+            if let Some(part) = field.parts.get(p.part as usize) {
+                q = q.min(q_of(&p.kind, t, &part.shape, &part.metric));
+            }
+        }
+    }
+    q
+}
+
+/// `(Ω, T(Ω))` at `t`, with `T = Ω/(1 − Ω)` computed from `q` without cancellation.
+fn values(field: &Field, pieces: &[Piece], t: f64, buf: &mut Vec<(u32, f64)>) -> [f64; 2] {
+    match field.combine {
+        Combine::Max => {
+            let q = min_q(field, pieces, t);
+            [math::exp(-q), 1.0 / math::exp_m1(q)]
+        }
+        Combine::Union => {
+            unit_qs(field, pieces, t, buf);
+            let log_keep: f64 = buf.iter().map(|&(_, q)| math::ln_1p(-math::exp(-q))).sum();
+            let omega = -math::exp_m1(log_keep);
+            [omega, omega / math::exp(log_keep)]
+        }
+    }
+}
+
+/// The first pass of [`gather`] looks at parts whose `q ≤ NEAR` box meets the segment's box.
+const NEAR: f64 = 8.0;
+
+/// Profiles the candidates whose `reach(q_reach)` box meets `bbox`, lowering `upper`.
+fn add_parts(
+    field: &Field,
+    p0: DVec2,
+    p1: DVec2,
+    bbox: Aabb,
+    q_reach: f64,
+    upper: &mut f64,
+    s: &mut Scratch,
+) {
+    for &i in &s.cands {
+        let Some(part) = field.parts.get(i as usize) else {
+            continue;
+        };
+        if !part.reach(q_reach.min(field.cutoff_q)).intersects(bbox) {
+            continue;
+        }
+        let start = s.pieces.len();
+        let line = Line::in_part(part, p0, p1 - p0, 0.0, 1.0);
+        profile(part, i, line, &mut s.pieces);
+        if let Some(new) = s.pieces.get(start..) {
+            *upper = upper.min(part_upper(field, new));
+        }
+        // Keep the pieces that come within the cut-off (the others are invisible to value_at).
+        let mut k = start;
+        while k < s.pieces.len() {
+            let m = piece_min(field, &s.pieces[k]);
+            if m.1 <= field.cutoff_q {
+                s.minima.push(m);
+                k += 1;
+            } else {
+                s.pieces.swap_remove(k);
+            }
+        }
+    }
+}
+
+/// An upper bound of a part's `q` over `[0, 1]`: its pieces cover the interval and each
+/// `Linear` piece is convex, so the largest end value bounds it (`∞` with an ellipse piece).
+fn part_upper(field: &Field, pieces: &[Piece]) -> f64 {
+    let mut u: f64 = 0.0;
+    for p in pieces {
+        let (Kind::Linear { .. }, Some(part)) = (p.kind, field.parts.get(p.part as usize)) else {
+            return f64::INFINITY;
+        };
+        for t in [p.t0, p.t1] {
+            u = u.max(q_of(&p.kind, t, &part.shape, &part.metric));
+        }
+    }
+    u
+}
+
+/// Gathers the pieces of every candidate part along `p0 → p1` into the scratch buffers.
+///
+/// For `Combine::Max`, a piece whose minimum exceeds an upper bound `U` of the envelope
+/// `min q` is never the maximum anywhere and is dropped (exactly: Ω is a max, not a sum) —
+/// unless it reaches the limit, so that every unit's violations are still reported.
+fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) {
+    let bbox = Aabb::point(p0).union(Aabb::point(p1));
+    field.index.query_box(bbox, &mut s.cands);
+    s.pieces.clear();
+    s.minima.clear();
+    let mut upper = f64::INFINITY;
+    // Pass 1: the parts that come within q ≤ NEAR of the segment's box. When they already
+    // bound the envelope at or below NEAR (and the limit is not beyond it), every other part has
+    // q > NEAR ≥ U all along the segment and cannot matter: pass 2 is skipped.
+    let max = field.combine == Combine::Max;
+    let near_done = max && lim.q_lim <= NEAR && {
+        add_parts(field, p0, p1, bbox, NEAR, &mut upper, s);
+        upper <= NEAR
+    };
+    if !near_done {
+        s.pieces.clear();
+        s.minima.clear();
+        upper = f64::INFINITY;
+        add_parts(field, p0, p1, bbox, field.cutoff_q, &mut upper, s);
+    }
+    let keep = |m: &(f64, f64)| field.combine != Combine::Max || m.1 <= upper || lim.reached(m.1);
+    // Pieces in part order, so that the pieces of a unit are adjacent.
+    let mut order: Vec<usize> = (0..s.pieces.len())
+        .filter(|&k| keep(&s.minima[k]))
+        .collect();
+    order.sort_by_key(|&k| (s.pieces[k].part, k));
+    let (p, m): (Vec<Piece>, Vec<(f64, f64)>) =
+        order.iter().map(|&k| (s.pieces[k], s.minima[k])).unzip();
+    s.pieces = p;
+    s.minima = m;
+}
+
+/// Analyses segment `p0 → p1`.
+pub fn analyse_segment(
+    field: &Field,
+    p0: DVec2,
+    p1: DVec2,
+    lim: Limit,
+    rel_tol: f64,
+    s: &mut Scratch,
+) -> SegReport {
+    let length = seg_length(field, p0, p1);
+    gather(field, p0, p1, lim, s);
+    let mut r = SegReport {
+        length,
+        ..SegReport::default()
+    };
+    if s.pieces.is_empty() {
+        return r;
+    }
+    s.breaks.clear();
+    s.breaks.extend([0.0, 1.0]);
+    for (p, m) in s.pieces.iter().zip(&s.minima) {
+        s.breaks.extend([p.t0, p.t1, m.0]);
+    }
+    s.breaks.retain(|t| (0.0..=1.0).contains(t));
+    s.breaks.sort_unstable_by(f64::total_cmp);
+    s.breaks.dedup();
+    match field.combine {
+        Combine::Max => max_exact(field, lim, s, &mut r),
+        Combine::Union => max_union(field, lim, s, &mut r),
+    }
+    if length > 0.0 {
+        let reaches_one = r.max_value >= 1.0;
+        let mut buf = Vec::new();
+        let pieces = &s.pieces;
+        let mut f = |t: f64| {
+            let v = values(field, pieces, t, &mut buf);
+            [v[0], if reaches_one { 0.0 } else { v[1] }]
+        };
+        let Integral { value, .. } = integrate(&mut f, &s.breaks, rel_tol, [1e-15, 1e-15]);
+        r.energy = value[0] * length;
+        r.risk = if reaches_one {
+            f64::INFINITY
+        } else {
+            value[1] * length
+        };
+    }
+    r
+}
+
+/// `Combine::Max`: maximum and violations in closed form from the pieces.
+fn max_exact(field: &Field, lim: Limit, s: &Scratch, r: &mut SegReport) {
+    let mut q_best = f64::INFINITY;
+    let mut v = Vec::new();
+    for (p, &m) in s.pieces.iter().zip(&s.minima) {
+        if m.1 < q_best {
+            q_best = m.1;
+            r.t_max = m.0;
+        }
+        if lim.reached(m.1) {
+            piece_below(field, p, m, lim, &mut v);
+        }
+    }
+    r.max_value = math::exp(-q_best);
+    r.violations = merge(v);
+}
+
+/// `Combine::Union`: maximum and violations of the combined Ω by bracketing and refinement.
+fn max_union(field: &Field, lim: Limit, s: &Scratch, r: &mut SegReport) {
+    let mut buf = Vec::new();
+    let pieces = &s.pieces;
+    let mut f = |t: f64| -values(field, pieces, t, &mut buf)[0];
+    let a: Analysis = analyse(&mut f, 0.0, 1.0, GRID, &s.breaks, -lim.limit);
+    r.max_value = -a.f_min;
+    r.t_max = a.t_min;
+    for b in a.below {
+        unit_qs(field, pieces, b.t_min, &mut buf);
+        let unit = buf
+            .iter()
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .map_or(0, |e| e.0);
+        r.violations.push(SegViolation {
+            unit,
+            lo: b.lo,
+            hi: b.hi,
+            peak: -b.f_min,
+        });
+    }
+}

@@ -1,0 +1,193 @@
+//! `Field::plan_route`: planned routes pass their own check; impossible cases give reasons.
+#![cfg(not(target_arch = "wasm32"))]
+
+use rgeofield::route::{CheckOptions, NoRoute, PlanOptions, RouteError};
+use rgeofield::{load_str, DVec2, Field, LoadOptions};
+
+fn larp() -> Field {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/data/larp/data.rgj"
+    ))
+    .or_else(|_| std::fs::read_to_string("/work/shared/data/larp/data.rgj"))
+    .expect("shared/data/larp/data.rgj");
+    load_str(&text, &LoadOptions::planar()).unwrap()
+}
+
+/// The plan's numbers are those of checking its positions again.
+fn assert_consistent(field: &Field, plan: &rgeofield::route::Plan, limit: f64, lambda: f64) {
+    let r = &plan.report;
+    assert!(r.compliant, "{r:?}");
+    assert!(r.max_value < limit && r.violations.is_empty());
+    let again = field
+        .check_route(
+            &plan.positions,
+            &CheckOptions {
+                limit,
+                lambda,
+                ..CheckOptions::default()
+            },
+        )
+        .unwrap();
+    assert_eq!(&again, r);
+    assert!((r.cost - (r.length + lambda * r.risk)).abs() <= 1e-9 * r.cost);
+}
+
+#[test]
+fn larp_room_from_20_20_to_60_60() {
+    let field = larp();
+    let (from, to) = (DVec2::new(20.0, 20.0), DVec2::new(60.0, 60.0));
+    let plan = field
+        .plan_route(from, to, &mut PlanOptions::default())
+        .unwrap();
+    assert_eq!(plan.positions.first(), Some(&from));
+    assert_eq!(plan.positions.last(), Some(&to));
+    assert_consistent(&field, &plan, 1.0, 1.0);
+    // The authors' Larp planner's route costs 73.77 here; refined grid routes reach ~72.9.
+    assert!(plan.report.cost < 73.77, "cost {}", plan.report.cost);
+    println!(
+        "larp: cost {} with {} waypoints",
+        plan.report.cost,
+        plan.positions.len()
+    );
+}
+
+#[test]
+fn lower_limits_and_lambdas_are_respected() {
+    let field = larp();
+    let (from, to) = (DVec2::new(20.0, 20.0), DVec2::new(60.0, 60.0));
+    for (limit, lambda) in [(0.9, 1.0), (0.5, 0.2), (1.0, 5.0), (1.0, 0.0)] {
+        let mut o = PlanOptions {
+            limit,
+            lambda,
+            ..PlanOptions::default()
+        };
+        let plan = field.plan_route(from, to, &mut o).unwrap();
+        assert_consistent(&field, &plan, limit, lambda);
+    }
+}
+
+#[test]
+fn a_straight_route_through_empty_space_is_straight() {
+    let field = load_str(
+        r#"{"type": "Point", "coordinates": [0, 0], "repulsion": [[1, 0], [0, 1]]}"#,
+        &LoadOptions::planar(),
+    )
+    .unwrap();
+    let (from, to) = (DVec2::new(100.0, 100.0), DVec2::new(137.0, 121.0));
+    let plan = field
+        .plan_route(from, to, &mut PlanOptions::default())
+        .unwrap();
+    assert_eq!(plan.positions, vec![from, to]);
+    assert_eq!(plan.report.cost, (to - from).length());
+}
+
+#[test]
+fn a_thin_wall_is_never_crossed() {
+    // A wall from (0, −50) to (0, 50) between start and goal: the plan goes round an end.
+    let field = load_str(
+        r#"{"type": "LineString", "coordinates": [[0, -50], [0, 50]], "repulsion": [[0.01, 0], [0, 0.01]]}"#,
+        &LoadOptions::planar(),
+    )
+    .unwrap();
+    let mut o = PlanOptions {
+        margin: Some(60.0),
+        ..PlanOptions::default()
+    };
+    let plan = field
+        .plan_route(DVec2::new(-20.0, 0.0), DVec2::new(20.0, 0.0), &mut o)
+        .unwrap();
+    assert_consistent(&field, &plan, 1.0, 1.0);
+    assert!(plan.report.length > 2.0 * (20f64.hypot(50.0)) - 1.0);
+}
+
+#[test]
+fn start_or_goal_inside_a_restriction() {
+    let field = larp();
+    let inside = DVec2::new(70.0, 10.0); // in the column rectangle
+    let e = field
+        .plan_route(inside, DVec2::new(60.0, 60.0), &mut PlanOptions::default())
+        .unwrap_err();
+    assert!(
+        matches!(e, RouteError::NoRoute(NoRoute::StartRestricted { .. })),
+        "{e}"
+    );
+    assert!(e.to_string().contains("start is inside"), "{e}");
+    let e = field
+        .plan_route(DVec2::new(20.0, 20.0), inside, &mut PlanOptions::default())
+        .unwrap_err();
+    assert!(
+        matches!(e, RouteError::NoRoute(NoRoute::GoalRestricted { .. })),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_walled_off_goal_has_no_route() {
+    // The goal is inside a closed square of walls.
+    let field = load_str(
+        r#"{"type": "LineString", "coordinates": [[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
+            "repulsion": [[0.25, 0], [0, 0.25]]}"#,
+        &LoadOptions::planar(),
+    )
+    .unwrap();
+    let e = field
+        .plan_route(
+            DVec2::new(-30.0, 0.0),
+            DVec2::ZERO,
+            &mut PlanOptions::default(),
+        )
+        .unwrap_err();
+    assert!(
+        matches!(e, RouteError::NoRoute(NoRoute::Enclosed { .. })),
+        "{e}"
+    );
+    assert!(e.to_string().contains("no compliant route"), "{e}");
+}
+
+#[test]
+fn cancelling_and_limits() {
+    let field = larp();
+    let mut calls = 0;
+    let mut stop = |_: f64| {
+        calls += 1;
+        false
+    };
+    let mut o = PlanOptions {
+        resolution: Some(0.01),
+        max_cells: 100_000_000,
+        progress: Some(&mut stop),
+        ..PlanOptions::default()
+    };
+    let e = field
+        .plan_route(DVec2::new(20.0, 20.0), DVec2::new(60.0, 60.0), &mut o)
+        .unwrap_err();
+    assert_eq!(e, RouteError::Cancelled);
+    assert!(calls >= 1);
+    let mut small = PlanOptions {
+        resolution: Some(0.001),
+        ..PlanOptions::default()
+    };
+    let e = field
+        .plan_route(DVec2::new(20.0, 20.0), DVec2::new(60.0, 60.0), &mut small)
+        .unwrap_err();
+    assert!(matches!(e, RouteError::TooManyCells { .. }), "{e}");
+}
+
+#[test]
+fn lonlat_plans_are_compliant() {
+    let doc = r#"{"type": "FeatureCollection", "features": [
+      {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [-86.92, 40.42]}},
+      {"type": "Feature", "properties": {}, "geometry": {"type": "Rectangle",
+         "coordinates": [[-86.905, 40.41], [-86.9, 40.43]]}}]}"#;
+    let field = load_str(doc, &LoadOptions::default()).unwrap();
+    let (from, to) = (DVec2::new(-86.94, 40.42), DVec2::new(-86.88, 40.421));
+    let plan = field
+        .plan_route(from, to, &mut PlanOptions::default())
+        .unwrap();
+    assert_consistent(&field, &plan, 1.0, 1.0);
+    let straight = field
+        .check_route(&[from, to], &CheckOptions::default())
+        .unwrap();
+    assert!(!straight.compliant && plan.report.cost < 1.2 * straight.length);
+}
