@@ -10,6 +10,8 @@
 #        pkg/rgeofield.js, rgeofield.d.ts      web build   (exports: browser, default)
 #        pkg/node/index.js, index.d.ts         Node build  (exports: node), wraps node/rgeofield.js
 #        pkg/rgeofield_bg.wasm                 one wasm, shared by both builds
+#        pkg/leaflet.js, leaflet.d.ts          the Leaflet layer (exports: ./leaflet), from the template
+#        pkg/sources.js, sources.d.ts          LAR-backend client, area loader (exports: ./sources)
 #   5. prints raw and gzipped sizes.
 #
 # Needs what scripts/setup.sh installs. Usage: bash scripts/build.sh
@@ -98,7 +100,18 @@ assemble_pkg() {
   cp "$STAGE/web/rgeofield.js" "$STAGE/web/rgeofield.d.ts" "$PKG/"
   cp "$STAGE/rgeofield_bg.opt.wasm" "$PKG/rgeofield_bg.wasm"
   node_glue
+  check_files
   echo "build.sh: assembled pkg/ (rgeofield $version)"
+}
+
+# Every entry of package.json "files" and every exports target must exist in pkg/.
+check_files() {
+  (cd "$PKG" && node -e '
+    const fs = require("fs"), pkg = JSON.parse(fs.readFileSync("package.json", "utf8"));
+    const targets = (v) => typeof v === "string" ? [v] : Object.values(v).flatMap(targets);
+    const missing = [...pkg.files, ...targets(pkg.exports)].filter((f) => !fs.existsSync(f));
+    if (missing.length) { console.error("build.sh: pkg/ lacks " + missing.join(", ")); process.exit(1); }') ||
+    die "pkg/package.json names files that were not assembled"
 }
 
 # size_line FILE: "FILE  raw bytes  gzip -9 bytes"
@@ -112,6 +125,8 @@ print_sizes() {
   size_line "$PKG/rgeofield_bg.wasm"
   size_line "$PKG/rgeofield.js"
   size_line "$PKG/node/rgeofield.js"
+  size_line "$PKG/leaflet.js"
+  size_line "$PKG/sources.js"
 }
 
 main() {

@@ -7,6 +7,9 @@
 #   wasm-browser  the wasm tests configured run_in_browser, in headless Chromium (tests/wasm_browser.rs)
 #   build         scripts/build.sh: the npm package in pkg/
 #   package       node --test tests/js/: the packed package installed into a fresh project
+#   e2e           node --test tests/e2e/: the LAR-backend client against the dev server, and the
+#                 demo page in headless Chromium (playwright-core) against the dev server on a free
+#                 loopback port, base map off; screenshot and timings in tests/artifacts/
 #
 # Each stage's output is shown and kept in target/test-logs/STAGE.log; a summary with the
 # pass counts and times of each stage ends the run. Exit status: 0 when every stage passed.
@@ -31,7 +34,7 @@ STAGES=(
   wasm-browser:cargo
   build:none
   package:node
-  # e2e:node        (later: Playwright against scripts/demo.sh's server)
+  e2e:node
 )
 
 # ---------------------------------------------------------------------------------------------
@@ -69,6 +72,11 @@ stage_build() {
 
 stage_package() {
   node --test --test-reporter=spec "$ROOT/tests/js/"
+}
+
+# One test file at a time: the browser tests and the client tests share two cores.
+stage_e2e() {
+  node --test --test-reporter=spec --test-concurrency=1 "$ROOT/tests/e2e/"
 }
 
 # ---------------------------------------------------------------------------------------------

@@ -2,18 +2,23 @@
 //
 //   /pkg/...            the npm package built by scripts/build.sh (../pkg)
 //   /vendor/leaflet/... Leaflet's dist/ folder from www/node_modules (for the map page)
+//   /locs/..., /adds/..., /test/...   the LAR-backend REST API over data/lafayette.rgeojson
+//                       (server/lar-backend.mjs; offline geocoder: data/places.json)
+//   /config.json        the page's server-side settings: {"tiles": URL template | "none" | null}
+//   /__fault            only with --faults: the test-only fault switch (server/faults.mjs)
 //   /...                the files of www/ (index.html for a folder)
 //
-// Routes are a table of path prefixes and handlers (ROUTES below): the LAR-backend endpoints
-// (`/locs/...`, `/adds/...`, `/test/...`) are meant to be added there as handlers of their own.
-//
-// Usage: node www/dev-server.mjs [--port 8080]   (or PORT=8080); scripts/demo.sh runs it.
-// Importable too: `startServer({ port: 0 })` resolves to { server, url } (for browser tests).
+// Usage: node www/dev-server.mjs [--port 8080] [--tiles URL|none] [--faults]
+//        (or PORT=8080, RGEOFIELD_TILES=..., RGEOFIELD_DEV_FAULTS=1); scripts/demo.sh runs it.
+// Importable too: `startServer({ port: 0, faults: true, tiles: "none" })` resolves to
+// { server, url } (for browser tests).
 import { createReadStream } from "node:fs";
 import { stat } from "node:fs/promises";
 import { createServer } from "node:http";
 import { extname, join, resolve, sep } from "node:path";
 import { fileURLToPath } from "node:url";
+import { faultSwitch } from "./server/faults.mjs";
+import { larBackend, loadDataset, loadGeocoder, sendJSON } from "./server/lar-backend.mjs";
 
 const WWW = fileURLToPath(new URL(".", import.meta.url));
 const ROOT = resolve(WWW, "..");
@@ -71,16 +76,32 @@ export function staticFiles(dir) {
   };
 }
 
-/** Path prefix → handler(req, res, restOfPath); the longest matching prefix wins. */
-export const ROUTES = [
-  ["/pkg/", staticFiles(join(ROOT, "pkg"))],
-  ["/vendor/leaflet/", staticFiles(join(WWW, "node_modules", "leaflet", "dist"))],
-  // ["/locs/", larLocations], ["/adds/", larAdditions], ["/test/", larTest],   (LAR backend, later)
-  ["/", staticFiles(WWW)],
-];
+export const DATASET = join(WWW, "data", "lafayette.rgeojson");
+export const PLACES = join(WWW, "data", "places.json");
+
+/**
+ * The routes: path prefix → handler(req, res, restOfPath); the longest matching prefix wins.
+ * `faults` mounts /__fault and puts the fault switch in front of the backend routes; `tiles` is
+ * what /config.json tells the page (null: the page's default, OpenStreetMap).
+ */
+export async function routes({ faults = false, tiles = null, dataset = DATASET, places = PLACES } = {}) {
+  const backend = larBackend(await loadDataset(dataset), await loadGeocoder(places));
+  const fault = faults ? faultSwitch() : null;
+  const guard = (handler) => (fault ? fault.wrap(handler) : handler);
+  return [
+    ["/pkg/", staticFiles(join(ROOT, "pkg"))],
+    ["/vendor/leaflet/", staticFiles(join(WWW, "node_modules", "leaflet", "dist"))],
+    ["/locs/", guard(backend.locs)],
+    ["/adds/", guard(backend.adds)],
+    ["/test/", guard(backend.test)],
+    ["/config.json", (req, res, rest) => (rest ? sendText(res, 404, `not found: ${req.url}`) : sendJSON(res, 200, { tiles }))],
+    ...(fault ? [["/__fault", fault.control]] : []),
+    ["/", staticFiles(WWW)],
+  ];
+}
 
 /** Finds the route of a request and calls it; errors become a 500 without stopping the server. */
-async function handle(req, res) {
+async function handle(routes, req, res) {
   let path;
   try {
     path = decodeURIComponent(new URL(req.url, "http://localhost").pathname);
@@ -88,7 +109,7 @@ async function handle(req, res) {
     return sendText(res, 400, "bad request path");
   }
   if (path.includes("\0")) return sendText(res, 400, "bad request path");
-  const route = ROUTES.filter(([prefix]) => path.startsWith(prefix)).sort((a, b) => b[0].length - a[0].length)[0];
+  const route = routes.filter(([prefix]) => path.startsWith(prefix)).sort((a, b) => b[0].length - a[0].length)[0];
   if (!route) return sendText(res, 404, `not found: ${req.url}`);
   try {
     await route[1](req, res, path.slice(route[0].length));
@@ -99,9 +120,13 @@ async function handle(req, res) {
   }
 }
 
-/** Starts the server on 127.0.0.1; resolves to { server, url } once it listens. */
-export function startServer({ port = 8080 } = {}) {
-  const server = createServer((req, res) => void handle(req, res));
+/**
+ * Starts the server on 127.0.0.1; resolves to { server, url } once it listens. Options: `port`
+ * (0 picks a free one) and those of routes().
+ */
+export async function startServer({ port = 8080, ...options } = {}) {
+  const table = await routes(options);
+  const server = createServer((req, res) => void handle(table, req, res));
   return new Promise((resolvePromise, reject) => {
     server.once("error", reject);
     server.listen(port, HOST, () => {
@@ -111,9 +136,24 @@ export function startServer({ port = 8080 } = {}) {
   });
 }
 
-function portFromArgs(argv) {
-  const i = argv.indexOf("--port");
-  const text = i >= 0 ? argv[i + 1] : (process.env.PORT ?? "8080");
+function optionsFromArgs(argv, env) {
+  const value = (flag) => {
+    const i = argv.indexOf(flag);
+    return i >= 0 ? argv[i + 1] : undefined;
+  };
+  const known = new Set(["--port", "--tiles", "--faults"]);
+  for (let i = 0; i < argv.length; i++) {
+    if (!known.has(argv[i])) throw new Error(`unknown argument "${argv[i]}"; usage: dev-server.mjs [--port N] [--tiles URL|none] [--faults]`);
+    if (argv[i] !== "--faults") i++;
+  }
+  return {
+    port: portFrom(value("--port") ?? env.PORT ?? "8080"),
+    tiles: value("--tiles") ?? env.RGEOFIELD_TILES ?? null,
+    faults: argv.includes("--faults") || env.RGEOFIELD_DEV_FAULTS === "1",
+  };
+}
+
+function portFrom(text) {
   const port = Number(text);
   if (!Number.isInteger(port) || port < 0 || port > 65535) {
     throw new Error(`invalid port "${text}": expected an integer in 0..65535`);
@@ -122,8 +162,10 @@ function portFromArgs(argv) {
 }
 
 async function main() {
-  const { server, url } = await startServer({ port: portFromArgs(process.argv.slice(2)) });
-  console.log(`dev-server: serving ${url} (www/ and /pkg/); Ctrl-C stops it`);
+  const options = optionsFromArgs(process.argv.slice(2), process.env);
+  const { server, url } = await startServer(options);
+  const notes = [options.tiles ? `base map: ${options.tiles}` : null, options.faults ? "fault switch on: /__fault" : null];
+  console.log(`dev-server: serving ${url} (the demo page, /pkg/, the LAR backend${notes.filter(Boolean).map((n) => `; ${n}`).join("")}); Ctrl-C stops it`);
   for (const signal of ["SIGINT", "SIGTERM"]) {
     process.on(signal, () => {
       server.close(() => process.exit(0));

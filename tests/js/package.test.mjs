@@ -15,10 +15,12 @@ before(async () => {
 });
 after(() => project?.cleanup());
 
-test("the tarball holds exactly the two builds, the wasm, the types and the README", () => {
+test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet and sources modules and the README", () => {
   const files = project.packed.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
     "README.md",
+    "leaflet.d.ts",
+    "leaflet.js",
     "node/index.d.ts",
     "node/index.js",
     "node/rgeofield.d.ts",
@@ -27,6 +29,8 @@ test("the tarball holds exactly the two builds, the wasm, the types and the READ
     "rgeofield.d.ts",
     "rgeofield.js",
     "rgeofield_bg.wasm",
+    "sources.d.ts",
+    "sources.js",
   ]);
 });
 

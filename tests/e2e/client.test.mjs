@@ -1,0 +1,359 @@
+// The data-source client (www/package/sources.js, shipped as rgeofield/sources) against the dev
+// server's LAR backend on loopback: the three endpoints, errors of every kind (with the fault
+// switch), the area cache, aborting, merging sources; and the dev server's command line.
+import assert from "node:assert/strict";
+import { execFile, spawn } from "node:child_process";
+import { createServer } from "node:net";
+import { promisify } from "node:util";
+import { after, before, beforeEach, describe, test } from "node:test";
+import {
+  AreaLoader,
+  haversine,
+  larBackend,
+  LAR_COLLECTIONS,
+  mergeDocuments,
+  parseSearch,
+  rgeojsonSource,
+  SourceError,
+} from "../../www/package/sources.js";
+import { startDevServer } from "./browser.mjs";
+
+let dev;
+const HOSPITALS = 2;
+const ALL = [0, 1, 2, 3, 4, 5, 6, 7, 8];
+const PURDUE = { lat: 40.4237, lon: -86.9212 };
+
+before(async () => {
+  dev = await startDevServer({ faults: true });
+});
+after(() => dev.close());
+beforeEach(() => fault("none"));
+
+async function fault(mode, extra = "") {
+  const response = await fetch(`${dev.url}__fault?mode=${mode}${extra}`, { method: "POST" });
+  assert.equal(response.status, 200, await response.text());
+}
+
+/** A fetch that counts the requests going through it. */
+function countingFetch() {
+  const urls = [];
+  const f = (url, init) => {
+    urls.push(String(url));
+    return fetch(url, init);
+  };
+  return Object.assign(f, { urls });
+}
+
+/** Rejects with the error a promise rejects with (assert.rejects cannot return it). */
+async function failure(promise) {
+  try {
+    await promise;
+  } catch (e) {
+    return e;
+  }
+  assert.fail("expected a rejection");
+}
+
+describe("LarBackend against the dev server", () => {
+  test("GET /locs: the LAR-backend shape, the requested collections only, in id order", async () => {
+    const backend = larBackend(dev.url, { dbs: [2, 0] });
+    const body = await backend.locations({ ...PURDUE, radius: 5000 });
+    assert.deepEqual(body.search, { longitude: -86.9212, latitude: 40.4237, radius: 5000 });
+    assert.deepEqual(Object.keys(body.dbs), ["AVIATIONFACILITIES", "HOSPITALS"]);
+    assert.ok(body.dbs.AVIATIONFACILITIES.length >= 2, "KLAF's runways are within 5 km of Purdue");
+    for (const entry of body.dbs.HOSPITALS) {
+      assert.equal(entry.type, undefined, "entries are features without type, as the prototype's");
+      assert.equal(typeof entry.properties.name, "string");
+      assert.ok(entry.geometry.repulsion, "the dataset gives every geometry its repulsion");
+    }
+  });
+
+  test("the radius filter is haversine metres: every point returned is inside, every point left out is outside", async () => {
+    const backend = larBackend(dev.url, { dbs: ALL });
+    const all = await backend.locations({ ...PURDUE, radius: 200000 });
+    const near = await backend.locations({ ...PURDUE, radius: 3000 });
+    const points = (doc) =>
+      Object.values(doc.dbs).flat().filter((f) => f.geometry.type === "Point").map((f) => f.properties.name);
+    const inside = new Set(points(near));
+    let checked = 0;
+    for (const f of Object.values(all.dbs).flat()) {
+      if (f.geometry.type !== "Point") continue;
+      const [lon, lat] = f.geometry.coordinates;
+      const d = haversine(PURDUE.lat, PURDUE.lon, lat, lon);
+      assert.equal(inside.has(f.properties.name), d <= 3000, `${f.properties.name} at ${d.toFixed(0)} m`);
+      checked += 1;
+    }
+    assert.ok(checked > 20 && inside.size > 2 && inside.size < checked);
+  });
+
+  test("any part of a geometry within the radius counts: I-65 between its vertices, a campus polygon from inside", async () => {
+    const backend = larBackend(dev.url, { dbs: [5, 8] });
+    // 400 m east of the middle of I-65's segment (-86.859, 40.494)–(-86.845, 40.435); its
+    // vertices are more than 3 km away.
+    const mid = { lat: 40.4645, lon: -86.852 + 400 / 84800 };
+    const reached = await backend.locations({ ...mid, radius: 500 });
+    assert.equal(reached.dbs.MAJORROADS.length, 1);
+    const missed = await backend.locations({ ...mid, radius: 250 });
+    assert.equal(missed.dbs.MAJORROADS.length, 0);
+    const union = await backend.locations({ lat: 40.4247, lon: -86.911, radius: 1 });
+    assert.deepEqual(union.dbs.CAMPUSBUILDINGS.map((f) => f.properties.name), ["Purdue Memorial Union"]);
+  });
+
+  test("GET /adds geocodes offline (case, punctuation and a state suffix do not matter)", async () => {
+    const backend = larBackend(dev.url, { dbs: [HOSPITALS] });
+    const body = await backend.address("Purdue University, West Lafayette, IN 47907".replace(", West Lafayette", ""));
+    assert.deepEqual(body.search, { longitude: -86.9212, latitude: 40.4237, radius: 2500 });
+    const lafayette = await backend.address("lafayette, indiana");
+    assert.ok(lafayette.dbs.HOSPITALS.some((f) => f.properties.name === "Franciscan Health Lafayette Central"));
+  });
+
+  test("an address the geocoder does not know is a 404 with a clear message", async () => {
+    const e = await failure(larBackend(dev.url).address("Atlantis"));
+    assert.ok(e instanceof SourceError);
+    assert.equal(e.kind, "http");
+    assert.equal(e.status, 404);
+    assert.match(e.message, /cannot geocode "Atlantis".*"purdue university"/);
+  });
+
+  test("GET /test answers and geocodes", async () => {
+    const body = await larBackend(dev.url).test("West Lafayette");
+    assert.equal(body.message, "It works!");
+    assert.equal(body.search.radius, 4000);
+  });
+
+  test("bad requests are 400s whose message reaches the caller", async () => {
+    const e = await failure(larBackend(dev.url, { dbs: [42] }).locations({ ...PURDUE, radius: 100 }));
+    assert.equal(e.status, 400);
+    assert.match(e.message, /unknown collection id 42; ids: 0 AVIATIONFACILITIES/);
+    const raw = await fetch(`${dev.url}locs/40.4,-86.9/0`);
+    assert.equal(raw.status, 400);
+    assert.match((await raw.json()).error, /three numbers/);
+    assert.equal((await fetch(`${dev.url}locs/40.4,-86.9,100/0`, { method: "POST" })).status, 405);
+  });
+
+  test("the client checks its arguments before any request", () => {
+    assert.throws(() => larBackend(dev.url, { dbs: [] }), /non-empty array/);
+    assert.throws(() => larBackend(dev.url).locations({ lat: 95, lon: 0, radius: 1 }), /latitude 95/);
+    assert.throws(() => larBackend(dev.url).locations({ lat: 0, lon: 0, radius: 0 }), /radius 0/);
+  });
+
+  test("LAR_COLLECTIONS is the backend's id order", async () => {
+    const body = await larBackend(dev.url).locations({ ...PURDUE, radius: 10 });
+    assert.deepEqual(Object.keys(body.dbs), [...LAR_COLLECTIONS]);
+  });
+});
+
+describe("failures become SourceErrors of the right kind", () => {
+  const circle = { ...PURDUE, radius: 1000 };
+
+  test("HTTP 500", async () => {
+    await fault("500");
+    const e = await failure(larBackend(dev.url).locations(circle));
+    assert.equal(e.kind, "http");
+    assert.equal(e.status, 500);
+    assert.match(e.message, /HTTP 500 Internal Server Error: injected fault/);
+  });
+
+  test("invalid JSON", async () => {
+    await fault("invalid-json");
+    const e = await failure(larBackend(dev.url).locations(circle));
+    assert.equal(e.kind, "json");
+    assert.match(e.message, /not valid JSON/);
+  });
+
+  test("no answer in time", async () => {
+    await fault("timeout");
+    const started = Date.now();
+    const e = await failure(larBackend(dev.url, { timeout: 300 }).locations(circle));
+    assert.equal(e.kind, "timeout");
+    assert.match(e.message, /no answer within 0.3 s/);
+    assert.ok(Date.now() - started < 5000);
+  });
+
+  test("nobody listening", async () => {
+    const closed = await startDevServer();
+    await closed.close();
+    const e = await failure(larBackend(closed.url).locations(circle));
+    assert.equal(e.kind, "network");
+  });
+
+  test("JSON of the wrong shape", async () => {
+    const e = await failure(larBackend(dev.url, { fetch: async () => new Response('{"dbs": [1]}') }).locations(circle));
+    assert.equal(e.kind, "json");
+    assert.match(e.message, /expected \{"search"/);
+  });
+
+  test("the caller's abort is an AbortError, not a SourceError", async () => {
+    await fault("timeout");
+    const controller = new AbortController();
+    const pending = larBackend(dev.url).locations(circle, { signal: controller.signal });
+    setTimeout(() => controller.abort(), 50);
+    const e = await failure(pending);
+    assert.equal(e.name, "AbortError");
+  });
+
+  test("the fault switch counts down", async () => {
+    await fault("500", "&count=1");
+    const backend = larBackend(dev.url);
+    assert.equal((await failure(backend.locations(circle))).status, 500);
+    assert.ok((await backend.locations(circle)).dbs);
+  });
+});
+
+describe("AreaLoader", () => {
+  /** Collects a loader's events as [type, detail]. */
+  function record(loader) {
+    const events = [];
+    for (const type of ["loading", "data", "error", "idle"]) {
+      loader.addEventListener(type, (e) => events.push([type, e.detail]));
+    }
+    return events;
+  }
+
+  test("loads a view, then answers views inside the fetched circle from its cache", async () => {
+    const f = countingFetch();
+    const loader = new AreaLoader([larBackend(dev.url, { dbs: ALL, fetch: f })], { margin: 1000, padding: 0.5 });
+    const events = record(loader);
+    await loader.load({ ...PURDUE, radius: 2000 });
+    assert.deepEqual(events.map(([t]) => t), ["loading", "data", "idle"]);
+    assert.equal(f.urls.length, 1);
+    assert.match(f.urls[0], /\/locs\/40\.423700,-86\.921200,4500\/0,1,2,3,4,5,6,7,8$/, "(2000 + 1000) · 1.5 m");
+    assert.ok(loader.document.dbs.HOSPITALS.length > 0);
+    // 1 km away and smaller: inside the 4.5 km circle.
+    await loader.load({ lat: PURDUE.lat + 0.009, lon: PURDUE.lon, radius: 1000 });
+    assert.equal(f.urls.length, 1, "no request for a cached area");
+    assert.equal(events.length, 3, "and no event");
+    // 20 km away: a new request; the merged document keeps both areas.
+    const before = Object.values(loader.document.dbs).flat().length;
+    await loader.load({ lat: PURDUE.lat + 0.18, lon: PURDUE.lon, radius: 2000 });
+    assert.equal(f.urls.length, 2);
+    assert.ok(Object.values(loader.document.dbs).flat().length >= before);
+  });
+
+  test("request() is debounced: a burst of view changes makes one request", async () => {
+    const f = countingFetch();
+    const loader = new AreaLoader([larBackend(dev.url, { fetch: f })], { debounce: 50 });
+    const idle = new Promise((done) => loader.addEventListener("idle", done, { once: true }));
+    for (let i = 0; i < 10; i++) loader.request({ lat: PURDUE.lat, lon: PURDUE.lon + i * 0.01, radius: 1000 });
+    await idle;
+    assert.equal(f.urls.length, 1);
+    assert.match(f.urls[0], /-86\.831200/, "the last view of the burst");
+  });
+
+  test("a new load aborts the one in flight; only the new one delivers data", async () => {
+    await fault("slow", "&delay=400&count=1");
+    const loader = new AreaLoader([larBackend(dev.url)]);
+    const events = record(loader);
+    const first = loader.load({ lat: 40.0, lon: -86.0, radius: 1000 });
+    await new Promise((done) => setTimeout(done, 50));
+    const second = loader.load({ ...PURDUE, radius: 1000 });
+    await Promise.all([first, second]);
+    const idles = events.filter(([t]) => t === "idle").map(([, d]) => d.aborted);
+    assert.deepEqual(idles.sort(), [false, true]);
+    assert.equal(events.filter(([t]) => t === "data").length, 1);
+    assert.equal(loader.document.dbs.HOSPITALS.length > 0, true);
+  });
+
+  test("a failed load reports the error and keeps the last good document", async () => {
+    const loader = new AreaLoader([larBackend(dev.url)]);
+    const events = record(loader);
+    await loader.load({ ...PURDUE, radius: 1000 });
+    const good = loader.document;
+    await fault("500");
+    await loader.load({ lat: 41.0, lon: -87.0, radius: 1000 });
+    const [, detail] = events.find(([t]) => t === "error");
+    assert.equal(detail.errors[0].status, 500);
+    assert.equal(loader.document, good);
+    assert.equal(loader.loading, false);
+  });
+
+  test("merges a plain RGeoJSON file with the backend, fetching the file once", async () => {
+    const f = countingFetch();
+    const file = rgeojsonSource(`${dev.url}data/demo.rgeojson`, { collection: "TEMPORARY", fetch: f });
+    const loader = new AreaLoader([larBackend(dev.url, { fetch: f }), file]);
+    await loader.load({ ...PURDUE, radius: 1000 });
+    await loader.load({ lat: 41.0, lon: -87.0, radius: 1000 });
+    assert.equal(f.urls.filter((u) => u.endsWith("demo.rgeojson")).length, 1);
+    assert.equal(loader.document.dbs.TEMPORARY.length, 6);
+    assert.ok(loader.document.dbs.HOSPITALS);
+  });
+
+  test("search(): coordinates are a circle; an address asks the backend and caches its answer", async () => {
+    const f = countingFetch();
+    const loader = new AreaLoader([larBackend(dev.url, { fetch: f })], { margin: 0 });
+    assert.deepEqual(await loader.search("40.5, -86.9, 1200"), { lat: 40.5, lon: -86.9, radius: 1200 });
+    assert.equal(f.urls.length, 0);
+    const circle = await loader.search("Ross-Ade Stadium");
+    assert.deepEqual(circle, { lat: 40.4353, lon: -86.9177, radius: 1000 });
+    assert.ok(loader.document.dbs.EVENTVENUES === undefined, "the default dbs are 0–4");
+    assert.ok(loader.document.dbs.HOSPITALS);
+    await loader.load({ ...circle, radius: 100 });
+    assert.equal(f.urls.length, 1, "the /adds answer covers the area");
+    await assert.rejects(loader.search("Atlantis"), /cannot geocode/);
+  });
+
+  test("rejects unknown options", () => {
+    assert.throws(() => new AreaLoader([], { debounse: 1 }), /unknown AreaLoader option "debounse"/);
+  });
+});
+
+describe("helpers", () => {
+  test("parseSearch: the prototype's lat,lon,radius, or an address", () => {
+    assert.deepEqual(parseSearch(" 40.42,-86.92,5000 "), { kind: "circle", lat: 40.42, lon: -86.92, radius: 5000 });
+    assert.deepEqual(parseSearch("40.42, -86.92"), { kind: "circle", lat: 40.42, lon: -86.92, radius: 3000 });
+    assert.deepEqual(parseSearch("Lafayette, IN"), { kind: "address", address: "Lafayette, IN" });
+    assert.deepEqual(parseSearch("1600 Main St, 5"), { kind: "address", address: "1600 Main St, 5" });
+    assert.throws(() => parseSearch("95,0,10"), /latitude 95/);
+    assert.throws(() => parseSearch("40,-86,-5"), /radius -5/);
+    assert.throws(() => parseSearch("  "), /lat,lon,radius or an address/);
+  });
+
+  test("mergeDocuments keeps collections in order and each feature once", () => {
+    const a = { geometry: { type: "Point", coordinates: [0, 0] } };
+    const b = { geometry: { type: "Point", coordinates: [1, 0] } };
+    const merged = mergeDocuments([{ dbs: { H: [a], F: [b] } }, { dbs: { H: [a, b] } }, { dbs: {} }]);
+    assert.deepEqual(merged, { dbs: { H: [a, b], F: [b] } });
+  });
+
+  test("haversine: one degree of latitude is about 111.2 km", () => {
+    assert.ok(Math.abs(haversine(40, -86, 41, -86) - 111195) < 5);
+  });
+
+  test("the fault switch does not exist unless asked for", async () => {
+    const plain = await startDevServer();
+    try {
+      assert.equal((await fetch(`${plain.url}__fault`)).status, 404);
+      assert.notEqual((await fetch(`${plain.url}__fault?mode=500`, { method: "POST" })).status, 200);
+      assert.equal((await fetch(`${plain.url}locs/40.4,-86.9,100/0`)).status, 200);
+    } finally {
+      await plain.close();
+    }
+  });
+});
+
+describe("the dev server's command line (what scripts/demo.sh runs)", () => {
+  test("serves on the port given, passes --tiles to the page, rejects unknown arguments", async () => {
+    const script = new URL("../../www/dev-server.mjs", import.meta.url).pathname;
+    const port = await new Promise((done) => {
+      const probe = createServer().listen(0, "127.0.0.1", () => {
+        const { port: free } = probe.address();
+        probe.close(() => done(free));
+      });
+    });
+    const child = spawn(process.execPath, [script, "--port", String(port), "--tiles", "none"], { stdio: ["ignore", "pipe", "inherit"] });
+    try {
+      const line = await new Promise((done, fail) => {
+        child.stdout.once("data", (d) => done(String(d)));
+        child.once("exit", (code) => fail(new Error(`dev-server exited with ${code}`)));
+      });
+      assert.match(line, new RegExp(`serving http://127\\.0\\.0\\.1:${port}/ .*base map: none`));
+      assert.deepEqual(await (await fetch(`http://127.0.0.1:${port}/config.json`)).json(), { tiles: "none" });
+      assert.equal((await fetch(`http://127.0.0.1:${port}/__fault`)).status, 404);
+    } finally {
+      child.kill("SIGTERM");
+    }
+    const bad = await promisify(execFile)(process.execPath, [script, "--prot", "1"]).catch((e) => e);
+    assert.equal(bad.code, 1);
+    assert.match(bad.stderr, /unknown argument "--prot"/);
+  });
+});

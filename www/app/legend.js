@@ -1,0 +1,43 @@
+// The colour legend, drawn by the library itself so that it matches the tiles for any ramp: a
+// planar field with one point and A = I has Ω(x, 0) = exp(-x²); one row rendered over x in
+// [0, SPAN] holds every value, and each legend pixel takes the pixel whose Ω is its value.
+import { Field } from "rgeofield";
+
+const SPAN = 4; // exp(-16) ≈ 1e-7: the far end is Ω = 0 for every 8-bit ramp
+const SAMPLES = 2048; // steps of at most ~0.002 in Ω, finer than one 8-bit level
+const TICKS = [0, 0.25, 0.5, 0.75, 1];
+
+/** RGBA colours of `width` evenly spaced values 0…1 under `ramp`. */
+export function rampColours(ramp, width) {
+  const probe = Field.fromRGeoJSON({ type: "Point", coordinates: [0, 0], repulsion: [[1, 0], [0, 1]] }, { coordinates: "planar" });
+  try {
+    const row = probe.renderArea(0, -1e-3, SPAN, 1e-3, SAMPLES, 1, { ramp });
+    const out = new Uint8ClampedArray(width * 4);
+    for (let j = 0; j < width; j++) {
+      const value = j / (width - 1);
+      const x = value > 0 ? Math.sqrt(-Math.log(value)) : SPAN;
+      const i = Math.min(SAMPLES - 1, Math.max(0, Math.round((x * SAMPLES) / SPAN - 0.5)));
+      out.set(row.subarray(4 * i, 4 * i + 4), 4 * j);
+    }
+    return out;
+  } finally {
+    probe.free();
+  }
+}
+
+/** Draws the bar (canvas) and its value labels (an element for the ticks). */
+export function drawLegend(canvas, ticks, ramp) {
+  const { width, height } = canvas;
+  const colours = rampColours(ramp, width);
+  const image = new ImageData(width, height);
+  for (let y = 0; y < height; y++) image.data.set(colours, y * width * 4);
+  canvas.getContext("2d").putImageData(image, 0, 0);
+  ticks.replaceChildren(
+    ...TICKS.map((t) => {
+      const span = document.createElement("span");
+      span.style.left = `${t * 100}%`;
+      span.textContent = String(t);
+      return span;
+    }),
+  );
+}

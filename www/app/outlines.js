@@ -1,0 +1,92 @@
+// Thin outlines of the restrictions the field is made of, above the overlay, each with its name
+// as a tooltip (a DOM node with textContent: names are never parsed as HTML). Features the field
+// rejected are drawn dashed in red, with the reason; geometries that cannot be drawn at all are
+// skipped (the panel lists them).
+import { circleMarker, layerGroup, polygon, polyline, rectangle } from "leaflet";
+import { labelOf } from "./panel.js";
+
+const PANE = "rgeofield-outlines";
+const STYLE = { pane: PANE, color: "#1d1d1d", weight: 1, opacity: 0.7, fill: false };
+const REJECTED = { ...STYLE, color: "#a4161a", opacity: 1, dashArray: "4 3" };
+const RAD = Math.PI / 180;
+const METRES_PER_DEGREE = 6371008.8 * RAD;
+
+const ll = ([lon, lat]) => [lat, lon];
+
+/** The boundary x̂ + B·u of an RGeoJSON ellipse (B in metres, east–north), as LatLngs. */
+function ellipseRing([lon, lat], [[b11, b12], [b21, b22]], n = 48) {
+  const kx = METRES_PER_DEGREE * Math.cos(lat * RAD);
+  const ring = [];
+  for (let i = 0; i < n; i++) {
+    const [u, v] = [Math.cos((2 * Math.PI * i) / n), Math.sin((2 * Math.PI * i) / n)];
+    ring.push([lat + (b21 * u + b22 * v) / METRES_PER_DEGREE, lon + (b11 * u + b12 * v) / kx]);
+  }
+  return ring;
+}
+
+/** Rings of a Polygon's coordinates, Larp's flat single ring too. */
+const rings = (c) => (typeof c[0][0] === "number" ? [c] : c).map((ring) => ring.map(ll));
+
+/** Leaflet layers drawing one RGeoJSON geometry. */
+function shapesOf(g, style) {
+  const c = g.coordinates;
+  switch (g.type) {
+    case "Point": return [circleMarker(ll(c), { ...style, radius: 3, fill: true, fillOpacity: 0.8 })];
+    case "MultiPoint": return c.flatMap((p) => shapesOf({ type: "Point", coordinates: p }, style));
+    case "LineString": return [polyline(c.map(ll), style)];
+    case "MultiLineString": return [polyline(c.map((line) => line.map(ll)), style)];
+    case "Rectangle": return [rectangle([ll(c[0]), ll(c[1])], style)];
+    case "MultiRectangle": return c.map((r) => rectangle([ll(r[0]), ll(r[1])], style));
+    case "Ellipse": return [polygon(ellipseRing(c, g.shape), style)];
+    case "MultiEllipse": return c.map((centre, i) => polygon(ellipseRing(centre, g.shape[i]), style));
+    case "Polygon": return [polygon(rings(c), style)];
+    case "MultiPolygon": return c.map((p) => polygon(rings(p), style));
+    case "GeometryCollection": return g.geometries.flatMap((child) => shapesOf(child, style));
+    default: return [];
+  }
+}
+
+function tooltip(feature, collection, reason) {
+  const el = document.createElement("span");
+  const name = feature?.properties?.name;
+  el.textContent = `${typeof name === "string" ? name : "(unnamed)"} · ${labelOf(collection)}${reason ? ` · rejected: ${reason}` : ""}`;
+  return el;
+}
+
+/** "COLLECTION[index]" → reason, from the field's issues ({path: "dbs.NAME[i]…", message}). */
+function rejectedOf(issues) {
+  const out = new Map();
+  for (const { path, message } of issues) {
+    const m = /^dbs\.([^[]+\[\d+\])/.exec(path);
+    if (m) out.set(m[1], message);
+  }
+  return out;
+}
+
+/** Creates the outlines' pane (above the overlay pane, below markers). */
+export function addOutlinePane(map) {
+  map.createPane(PANE).style.zIndex = 450;
+}
+
+/**
+ * A LayerGroup of the outlines of a LAR-backend-shaped document's collections `shown` (null:
+ * all); `issues` (the field's) mark the rejected features.
+ */
+export function outlinesOf(doc, shown, issues = []) {
+  const group = layerGroup();
+  const rejected = rejectedOf(issues);
+  for (const [collection, features] of Object.entries(doc?.dbs ?? {})) {
+    if (shown && !shown.includes(collection)) continue;
+    features.forEach((feature, i) => {
+      const reason = rejected.get(`${collection}[${i}]`);
+      let shapes;
+      try {
+        shapes = shapesOf(feature.geometry ?? feature, reason ? REJECTED : STYLE);
+      } catch {
+        return; // not drawable; the panel lists it
+      }
+      for (const shape of shapes) group.addLayer(shape.bindTooltip(tooltip(feature, collection, reason), { sticky: true }));
+    });
+  }
+  return group;
+}

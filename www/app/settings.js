@@ -1,0 +1,62 @@
+// The page's settings: the query string first, then the dev server's /config.json, then defaults.
+//
+//   ?tiles=none | URL template          base map ("{z}/{x}/{y}" etc. as in L.tileLayer); default OSM
+//   ?backend=URL | none                 the LAR backend (default: this server, "/")
+//   ?dbs=0,1,2                          collection ids to ask the backend for (default 0–8: the five
+//                                       LAR collections and the dev server's four extra ones)
+//   ?data=URL (repeatable) | none       plain RGeoJSON files merged in (default data/demo.rgeojson)
+//   ?view=lat,lon,zoom                  the first view (default Lafayette, IN)
+//   ?timeout=MS                         per backend request (default 10000)
+//   ?ramp=prototype|heat|viridis        the colour ramp
+export const OSM_TILES = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
+export const OSM_ATTRIBUTION = '&copy; <a href="https://www.openstreetmap.org/copyright">OpenStreetMap</a> contributors';
+
+const DEFAULTS = {
+  tiles: OSM_TILES,
+  backend: "/",
+  dbs: [0, 1, 2, 3, 4, 5, 6, 7, 8],
+  data: ["data/demo.rgeojson"],
+  view: { lat: 40.43, lon: -86.9, zoom: 13 },
+  timeout: 10000,
+  ramp: "prototype",
+};
+
+/** /config.json of the dev server, or {} (another server, or none). */
+async function serverConfig() {
+  try {
+    const response = await fetch("/config.json", { headers: { accept: "application/json" } });
+    return response.ok ? await response.json() : {};
+  } catch {
+    return {};
+  }
+}
+
+function parseView(text) {
+  const [lat, lon, zoom] = text.split(",").map(Number);
+  if (![lat, lon, zoom].every(Number.isFinite)) throw new Error(`?view must be lat,lon,zoom, found "${text}"`);
+  return { lat, lon, zoom };
+}
+
+function parseDbs(text) {
+  const ids = text.split(",").map(Number);
+  if (!ids.length || !ids.every((d) => Number.isInteger(d) && d >= 0)) throw new Error(`?dbs must be collection ids like 0,1,2, found "${text}"`);
+  return ids;
+}
+
+/** Reads the settings; throws an Error naming the bad parameter. */
+export async function readSettings(search = location.search) {
+  const q = new URLSearchParams(search);
+  const config = await serverConfig();
+  const s = { ...DEFAULTS };
+  s.tiles = q.get("tiles") ?? config.tiles ?? DEFAULTS.tiles;
+  if (q.has("backend")) s.backend = q.get("backend");
+  if (q.has("dbs")) s.dbs = parseDbs(q.get("dbs"));
+  if (q.has("data")) s.data = q.getAll("data").filter((d) => d !== "none");
+  if (q.has("view")) s.view = parseView(q.get("view"));
+  if (q.has("timeout")) {
+    s.timeout = Number(q.get("timeout"));
+    if (!(s.timeout > 0)) throw new Error(`?timeout must be a positive number of ms, found "${q.get("timeout")}"`);
+  }
+  if (q.has("ramp")) s.ramp = q.get("ramp");
+  return s;
+}

@@ -1,0 +1,142 @@
+// Types of rgeofield/sources (sources.js): where restrictions come from.
+
+/** A search circle: centre in degrees, radius in metres. */
+export interface Circle {
+  lat: number;
+  lon: number;
+  radius: number;
+}
+
+/** A LAR-backend answer (`search` is called `location` in its docs) or a merged document. */
+export interface LarDocument {
+  search?: { longitude: number; latitude: number; radius: number };
+  location?: { longitude: number; latitude: number; radius: number };
+  dbs: Record<string, unknown[]>;
+}
+
+/** LAR-backend collection names by id: 0 AVIATIONFACILITIES … 4 PUBLICSCHOOLS. */
+export const LAR_COLLECTIONS: readonly string[];
+/** The mean Earth radius used for search circles (m). */
+export const EARTH_RADIUS_M: number;
+/** The radius (m) of a search given as `lat,lon` only. */
+export const DEFAULT_SEARCH_RADIUS_M: number;
+
+/** Great-circle distance in metres between two positions in degrees. */
+export function haversine(lat1: number, lon1: number, lat2: number, lon2: number): number;
+/** The circle around a box: its centre and its farthest corner. */
+export function circleOfBounds(south: number, west: number, north: number, east: number): Circle;
+/**
+ * The search box's text: `lat,lon,radius` (or `lat,lon`) is a circle, anything else an address.
+ * Throws a RangeError for numbers out of range.
+ */
+export function parseSearch(text: string): ({ kind: "circle" } & Circle) | { kind: "address"; address: string };
+
+/** A failed request; `kind` says how it failed, `status` holds the HTTP status of "http". */
+export class SourceError extends Error {
+  readonly kind: "http" | "json" | "timeout" | "network";
+  readonly url: string | undefined;
+  readonly status: number | null;
+}
+
+/** What AreaLoader needs of a source. */
+export interface Source {
+  /** True when the cached data holds everything within `need`. */
+  has(need: Circle): boolean;
+  /** Fetches (`fetch`, a circle containing `need`) unless cached; resolves to true when it fetched. */
+  load(need: Circle, options?: { signal?: AbortSignal; fetch?: Circle }): Promise<boolean>;
+  /** The cached data as LAR-backend-shaped documents. */
+  documents(): LarDocument[];
+  clear(): void;
+}
+
+export interface RequestOptions {
+  signal?: AbortSignal;
+}
+
+export interface LarBackendOptions {
+  /** Collection ids to ask for (default [0, 1, 2, 3, 4]). */
+  dbs?: number[];
+  /** Milliseconds before a request counts as timed out (default 10000). */
+  timeout?: number;
+  /** Answers kept (default 16). */
+  cacheSize?: number;
+  fetch?: typeof fetch;
+}
+
+/** A client of the LAR-backend REST API. */
+export class LarBackend implements Source {
+  constructor(base: string | URL, options?: LarBackendOptions);
+  readonly base: URL;
+  readonly dbs: number[];
+  /** GET /locs/:lat,:lon,:radius/:dbs */
+  locations(circle: Circle, options?: RequestOptions & { dbs?: number[] }): Promise<LarDocument>;
+  /** GET /adds/:address/:dbs */
+  address(address: string, options?: RequestOptions & { dbs?: number[] }): Promise<LarDocument>;
+  /** GET /test/:address */
+  test(address: string, options?: RequestOptions): Promise<unknown>;
+  has(need: Circle): boolean;
+  load(need: Circle, options?: { signal?: AbortSignal; fetch?: Circle }): Promise<boolean>;
+  /** Adds an answer to the cache; its circle is the smaller of `asked` and the one it echoes. */
+  remember(answer: LarDocument, asked?: Circle | null): void;
+  documents(): LarDocument[];
+  clear(): void;
+}
+export function larBackend(base: string | URL, options?: LarBackendOptions): LarBackend;
+
+export interface RGeoJSONSourceOptions {
+  /** The collection its features form (default "RGEOJSON"). */
+  collection?: string;
+  timeout?: number;
+  fetch?: typeof fetch;
+}
+
+/** A plain RGeoJSON file, fetched once. */
+export class RGeoJSONSource implements Source {
+  constructor(url: string | URL, options?: RGeoJSONSourceOptions);
+  readonly url: URL;
+  readonly collection: string;
+  has(need?: Circle): boolean;
+  load(need?: Circle, options?: { signal?: AbortSignal }): Promise<boolean>;
+  documents(): LarDocument[];
+  clear(): void;
+}
+export function rgeojsonSource(url: string | URL, options?: RGeoJSONSourceOptions): RGeoJSONSource;
+
+/** One document of several: collections in order of first appearance, duplicates kept once. */
+export function mergeDocuments(documents: LarDocument[]): LarDocument;
+
+export interface AreaLoaderOptions {
+  /** ms of quiet after the last request() (default 250). */
+  debounce?: number;
+  /** m added around the view (default 2000). */
+  margin?: number;
+  /** Fetch a circle this much larger than needed (default 0.5). */
+  padding?: number;
+  /** Largest circle fetched, m (default 100000). */
+  maxRadius?: number;
+}
+export const AREA_LOADER_DEFAULTS: Readonly<Required<AreaLoaderOptions>>;
+
+/**
+ * Keeps a view's restrictions loaded from several sources. Events (CustomEvent `detail`):
+ * "loading" { area }, "data" { document }, "error" { errors, area }, "idle" { area, aborted }.
+ */
+export class AreaLoader extends EventTarget {
+  constructor(sources: Source[], options?: AreaLoaderOptions);
+  readonly sources: Source[];
+  readonly options: Required<AreaLoaderOptions>;
+  /** The merged document of everything cached. */
+  readonly document: LarDocument;
+  /** True while a load is in flight. */
+  readonly loading: boolean;
+  /** True while a request() waits out its debounce or a load is in flight. */
+  readonly busy: boolean;
+  /** Loads the view once requests pause for `debounce` ms. */
+  request(view: Circle): void;
+  /** Loads the view now, aborting the load in flight; never rejects. */
+  load(view: Circle): Promise<void>;
+  /** The search box: resolves to the circle to show. */
+  search(text: string, options?: RequestOptions): Promise<Circle>;
+  abort(): void;
+  clear(): void;
+}

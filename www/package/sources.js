@@ -1,0 +1,428 @@
+// rgeofield/sources: where restrictions come from, and keeping the visible area loaded.
+//
+//   larBackend(base)        the LAR-backend REST API: /locs/:lat,:lon,:radius/:dbs, /adds/:address/:dbs,
+//                           /test/:address; caches the circles it fetched
+//   rgeojsonSource(url)     a plain RGeoJSON file, fetched once; its features form one collection
+//   mergeDocuments(docs)    several sources as one LAR-backend-shaped document (one field)
+//   AreaLoader              fetches what a view needs (debounced), aborts stale requests, keeps the
+//                           last good document, reports loading and errors as events
+//   parseSearch, circleOfBounds, haversine   small helpers for the above
+//
+// No dependencies: `fetch`, `AbortController` and `EventTarget` (browsers, Node >= 20).
+
+/** LAR-backend collection names by id (DESIGN §1): `LAR_COLLECTIONS[id]`. */
+export const LAR_COLLECTIONS = Object.freeze([
+  "AVIATIONFACILITIES",
+  "FIRESTATIONS",
+  "HOSPITALS",
+  "LOCALLAWENFORCEMENT",
+  "PUBLICSCHOOLS",
+]);
+
+/** The mean Earth radius used for search circles (m). */
+export const EARTH_RADIUS_M = 6371008.8;
+
+const RAD = Math.PI / 180;
+
+/** Great-circle distance in metres between two positions given in degrees. */
+export function haversine(lat1, lon1, lat2, lon2) {
+  const s = Math.sin(((lat2 - lat1) * RAD) / 2);
+  const t = Math.sin(((lon2 - lon1) * RAD) / 2);
+  const h = s * s + Math.cos(lat1 * RAD) * Math.cos(lat2 * RAD) * t * t;
+  return 2 * EARTH_RADIUS_M * Math.asin(Math.min(1, Math.sqrt(h)));
+}
+
+/** The circle `{lat, lon, radius}` (degrees, metres) around a box: its centre and farthest corner. */
+export function circleOfBounds(south, west, north, east) {
+  const lat = (south + north) / 2;
+  const lon = (west + east) / 2;
+  const radius = Math.max(haversine(lat, lon, south, west), haversine(lat, lon, north, east),
+    haversine(lat, lon, south, east), haversine(lat, lon, north, west));
+  return { lat, lon, radius };
+}
+
+/** True when circle `outer` contains circle `inner` (both `{lat, lon, radius}`). */
+function covers(outer, inner) {
+  return haversine(outer.lat, outer.lon, inner.lat, inner.lon) + inner.radius <= outer.radius;
+}
+
+/** Reads a search circle `{lat, lon, radius}` and throws when it is out of range. */
+function checkCircle({ lat, lon, radius }) {
+  if (!Number.isFinite(lat) || Math.abs(lat) > 90) throw new RangeError(`latitude ${lat} is outside -90…90`);
+  if (!Number.isFinite(lon) || Math.abs(lon) > 180) throw new RangeError(`longitude ${lon} is outside -180…180`);
+  if (!Number.isFinite(radius) || radius <= 0) throw new RangeError(`radius ${radius} must be a positive number of metres`);
+  return { lat, lon, radius };
+}
+
+/** The radius (m) of a search given as `lat,lon` only. */
+export const DEFAULT_SEARCH_RADIUS_M = 3000;
+
+/**
+ * Reads the search box as the prototype did: `lat,lon,radius` (degrees, metres; `lat,lon` takes
+ * DEFAULT_SEARCH_RADIUS_M) gives `{ kind: "circle", lat, lon, radius }`; anything else is an
+ * address, `{ kind: "address", address }`. Numbers out of range throw a RangeError.
+ */
+export function parseSearch(text) {
+  const trimmed = String(text ?? "").trim();
+  if (!trimmed) throw new RangeError("type lat,lon,radius or an address");
+  const parts = trimmed.split(",").map((p) => p.trim());
+  const numeric = parts.every((p) => /^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(p));
+  if (numeric && (parts.length === 2 || parts.length === 3)) {
+    const [lat, lon, radius = DEFAULT_SEARCH_RADIUS_M] = parts.map(Number);
+    return { kind: "circle", ...checkCircle({ lat, lon, radius }) };
+  }
+  return { kind: "address", address: trimmed };
+}
+
+/**
+ * A failed request of a source. `kind`: "http" (the server answered with an error status;
+ * `status` holds it), "json" (the answer is not JSON or not the expected shape), "timeout",
+ * "network" (no answer at all). The message says which URL failed and why.
+ */
+export class SourceError extends Error {
+  constructor(message, { kind, url, status = null, cause } = {}) {
+    super(message, cause ? { cause } : undefined);
+    this.name = "SourceError";
+    this.kind = kind;
+    this.url = url;
+    this.status = status;
+  }
+}
+
+/**
+ * GETs JSON. Rejects with a SourceError, or with the caller's AbortError when `signal` aborted.
+ * The server's `{"error": "…"}` body, when there is one, is part of an HTTP error's message.
+ */
+async function getJSON(url, { signal, timeout, fetch }) {
+  const timer = AbortSignal.timeout(timeout);
+  const both = signal ? AbortSignal.any([signal, timer]) : timer;
+  const failed = (e) => {
+    if (signal?.aborted) return signal.reason ?? e;
+    if (timer.aborted) return new SourceError(`${url}: no answer within ${timeout / 1000} s`, { kind: "timeout", url });
+    return new SourceError(`${url}: cannot reach the server (${e.message ?? e})`, { kind: "network", url, cause: e });
+  };
+  let text;
+  let response;
+  try {
+    response = await fetch(url, { signal: both, headers: { accept: "application/json" } });
+    text = await response.text();
+  } catch (e) {
+    throw failed(e);
+  }
+  let body;
+  try {
+    body = JSON.parse(text);
+  } catch (e) {
+    if (response.ok) {
+      throw new SourceError(`${url}: the answer is not valid JSON (${e.message})`, { kind: "json", url, status: response.status });
+    }
+  }
+  if (!response.ok) {
+    const detail = typeof body?.error === "string" ? `: ${body.error}` : "";
+    throw new SourceError(`${url}: HTTP ${response.status} ${response.statusText}${detail}`.trimEnd(), {
+      kind: "http",
+      url,
+      status: response.status,
+    });
+  }
+  return body;
+}
+
+/** Checks the shape of a LAR-backend answer: an object with a `dbs` object of arrays. */
+function checkBackendAnswer(body, url) {
+  const dbs = body?.dbs;
+  const ok = dbs && typeof dbs === "object" && !Array.isArray(dbs) && Object.values(dbs).every(Array.isArray);
+  if (!ok) {
+    throw new SourceError(`${url}: expected {"search": …, "dbs": {NAME: [features]}}`, { kind: "json", url });
+  }
+  return body;
+}
+
+/** The search circle a LAR-backend answer echoes (`search`, or `location` as its docs call it). */
+function echoedCircle(body) {
+  const s = body?.search ?? body?.location;
+  const circle = { lat: Number(s?.latitude), lon: Number(s?.longitude), radius: Number(s?.radius) };
+  return Object.values(circle).every(Number.isFinite) ? circle : null;
+}
+
+/** Base URLs may be relative to the page (`"/"`); in Node they must be absolute. */
+function absolute(base) {
+  return new URL(base, globalThis.location?.href);
+}
+
+/**
+ * A client of the LAR-backend REST API at `base` (e.g. "http://127.0.0.1:8080/").
+ * Options: `dbs` collection ids to ask for (default 0–4), `timeout` per request in ms (10 000),
+ * `cacheSize` answers kept (16), `fetch` (default the global one).
+ */
+export class LarBackend {
+  constructor(base, { dbs = [0, 1, 2, 3, 4], timeout = 10000, cacheSize = 16, fetch = globalThis.fetch } = {}) {
+    if (!Array.isArray(dbs) || dbs.length === 0 || !dbs.every((d) => Number.isInteger(d) && d >= 0)) {
+      throw new TypeError(`dbs must be a non-empty array of collection ids (integers >= 0), found ${JSON.stringify(dbs)}`);
+    }
+    this.base = absolute(base);
+    this.dbs = dbs;
+    this.timeout = timeout;
+    this.cacheSize = cacheSize;
+    this._fetch = fetch;
+    this._cache = []; // [{ circle, body }], most recent last
+  }
+
+  /** `GET /locs/:lat,:lon,:radius/:dbs`: the collections' features within `radius` m. */
+  locations({ lat, lon, radius }, { signal, dbs = this.dbs } = {}) {
+    checkCircle({ lat, lon, radius });
+    const url = new URL(`locs/${lat.toFixed(6)},${lon.toFixed(6)},${Math.ceil(radius)}/${dbs.join(",")}`, this.base);
+    return this._get(url, signal).then((body) => checkBackendAnswer(body, url.href));
+  }
+
+  /** `GET /adds/:address/:dbs`: the backend geocodes the address and searches around it. */
+  address(address, { signal, dbs = this.dbs } = {}) {
+    const url = new URL(`adds/${encodeURIComponent(address)}/${dbs.join(",")}`, this.base);
+    return this._get(url, signal).then((body) => checkBackendAnswer(body, url.href));
+  }
+
+  /** `GET /test/:address`: checks that the backend answers (and, here, geocodes the address). */
+  test(address, { signal } = {}) {
+    return this._get(new URL(`test/${encodeURIComponent(address)}`, this.base), signal);
+  }
+
+  /**
+   * Makes sure the features within `need` are cached: fetches `fetch` (a circle containing `need`,
+   * default `need`) unless a cached answer's circle already contains `need`. Resolves to true when
+   * it fetched.
+   */
+  async load(need, { signal, fetch = need } = {}) {
+    if (this.has(need)) return false;
+    this.remember(await this.locations(fetch, { signal }), fetch);
+    return true;
+  }
+
+  /** True when a cached answer's circle contains the circle `need`. */
+  has(need) {
+    return this._cache.some((entry) => covers(entry.circle, need));
+  }
+
+  /** Adds an answer to the cache (e.g. one of `address()`); its circle is the one it echoes. */
+  remember(body, asked = null) {
+    const echoed = echoedCircle(body);
+    // A server may clip the radius: trust the smaller of the asked and the echoed circle.
+    const circle = echoed && (!asked || echoed.radius < asked.radius) ? echoed : asked;
+    this._cache.push({ circle: circle ?? { lat: 0, lon: 0, radius: 0 }, body });
+    if (this._cache.length > this.cacheSize) this._cache.shift();
+  }
+
+  /** The cached answers, oldest first. */
+  documents() {
+    return this._cache.map((entry) => entry.body);
+  }
+
+  clear() {
+    this._cache = [];
+  }
+
+  _get(url, signal) {
+    return getJSON(url.href, { signal, timeout: this.timeout, fetch: this._fetch });
+  }
+}
+
+/** `new LarBackend(base, options)`. */
+export function larBackend(base, options) {
+  return new LarBackend(base, options);
+}
+
+/**
+ * A plain RGeoJSON file (a FeatureCollection, a Feature, a geometry or an array of these), fetched
+ * once and cached; its features become the collection named `collection` (default "RGEOJSON").
+ * A file that is itself a LAR-backend answer keeps its own collections.
+ */
+export class RGeoJSONSource {
+  constructor(url, { collection = "RGEOJSON", timeout = 10000, fetch = globalThis.fetch } = {}) {
+    this.url = absolute(url);
+    this.collection = collection;
+    this.timeout = timeout;
+    this._fetch = fetch;
+    this._body = null;
+  }
+
+  /** Fetches the file unless it is cached; resolves to true when it fetched. */
+  async load(_need, { signal } = {}) {
+    if (this.has()) return false;
+    this._body = await getJSON(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch });
+    return true;
+  }
+
+  /** True once the file is cached (it holds every area). */
+  has() {
+    return this._body !== null;
+  }
+
+  documents() {
+    if (!this._body) return [];
+    if (this._body.dbs && !this._body.type) return [this._body];
+    return [{ dbs: { [this.collection]: featuresOf(this._body) } }];
+  }
+
+  clear() {
+    this._body = null;
+  }
+}
+
+/** `new RGeoJSONSource(url, options)`. */
+export function rgeojsonSource(url, options) {
+  return new RGeoJSONSource(url, options);
+}
+
+/** The features of a plain RGeoJSON value, as one list (arrays and FeatureCollections flattened). */
+function featuresOf(value) {
+  if (Array.isArray(value)) return value.flatMap(featuresOf);
+  if (value?.type === "FeatureCollection") return Array.isArray(value.features) ? value.features : [value];
+  return [value];
+}
+
+/**
+ * Merges LAR-backend-shaped documents into one `{ dbs: { NAME: [features] } }`, collections in
+ * order of first appearance; a feature present in several documents (overlapping searches) is
+ * kept once per collection.
+ */
+export function mergeDocuments(documents) {
+  const dbs = {};
+  const seen = {};
+  for (const doc of documents) {
+    for (const [name, features] of Object.entries(doc?.dbs ?? {})) {
+      dbs[name] ??= [];
+      seen[name] ??= new Set();
+      for (const feature of features) {
+        const key = JSON.stringify(feature);
+        if (seen[name].has(key)) continue;
+        seen[name].add(key);
+        dbs[name].push(feature);
+      }
+    }
+  }
+  return { dbs };
+}
+
+/** AreaLoader's defaults (see the class). */
+export const AREA_LOADER_DEFAULTS = Object.freeze({
+  debounce: 250, // ms of quiet after the last request() before fetching
+  margin: 2000, // m added around the view: restrictions just outside it still colour it
+  padding: 0.5, // fetch a circle this much larger, so that small pans need no request
+  maxRadius: 100000, // m; larger views fetch this circle around their centre
+});
+
+/**
+ * Keeps the restrictions of a view loaded from several sources (one field: the paper's regional
+ * databases). `request(view)` is debounced; a new load aborts the one in flight; what was fetched
+ * is cached by the sources, and the merged document of everything cached stays until new data
+ * replaces it (a failed load keeps it). Events (`addEventListener`), each a CustomEvent whose
+ * `detail` says more:
+ *
+ *   "loading"  a request went out           { area }
+ *   "data"     the merged document changed  { document }
+ *   "error"    some source failed           { errors: [SourceError], area }
+ *   "idle"     the load finished (any way)  { area, aborted }
+ *
+ * A source is any object with `has(need)` (is the circle cached?), `load(need, { signal, fetch })`
+ * (fetch the circle `fetch` ⊇ `need` unless cached), `documents()` (the cached data as LAR-shaped
+ * documents) and `clear()`; LarBackend and RGeoJSONSource are two. Each load asks for the view's
+ * circle plus `margin` (restrictions just outside still colour the view), fetches `padding` more,
+ * and skips sources whose cache already holds it.
+ */
+export class AreaLoader extends EventTarget {
+  constructor(sources, options = {}) {
+    super();
+    for (const key of Object.keys(options)) {
+      if (!(key in AREA_LOADER_DEFAULTS)) {
+        throw new TypeError(`unknown AreaLoader option "${key}"; expected one of ${Object.keys(AREA_LOADER_DEFAULTS).join(", ")}`);
+      }
+    }
+    this.sources = sources;
+    this.options = { ...AREA_LOADER_DEFAULTS, ...options };
+    this.document = { dbs: {} };
+    this.loading = false;
+    this._timer = null;
+    this._controller = null;
+  }
+
+  /** Loads the view `{lat, lon, radius}` (e.g. circleOfBounds of the map) once requests pause. */
+  request(view) {
+    clearTimeout(this._timer);
+    this._timer = setTimeout(() => {
+      this._timer = null;
+      void this.load(view);
+    }, this.options.debounce);
+  }
+
+  /** True while a request() waits out its debounce or a load is in flight. */
+  get busy() {
+    return this._timer !== null || this.loading;
+  }
+
+  /**
+   * Loads the view now (aborting the load in flight). Resolves when done; never rejects: failures
+   * become "error" events.
+   */
+  async load(view) {
+    this.abort();
+    const { margin, padding, maxRadius } = this.options;
+    const radius = Math.min(view.radius + margin, maxRadius);
+    const need = { lat: view.lat, lon: view.lon, radius };
+    const fetch = { ...need, radius: Math.min(radius * (1 + padding), maxRadius) };
+    const missing = this.sources.filter((source) => !source.has(need));
+    if (missing.length === 0) return; // everything is cached: nothing to tell
+    const controller = new AbortController();
+    this._controller = controller;
+    const { signal } = controller;
+    this.loading = true;
+    this._emit("loading", { area: fetch });
+    const results = await Promise.allSettled(missing.map((source) => source.load(need, { signal, fetch })));
+    if (signal.aborted) return this._emit("idle", { area: fetch, aborted: true });
+    this._controller = null;
+    this.loading = false;
+    if (results.some((r) => r.status === "fulfilled")) this._update();
+    const errors = results.filter((r) => r.status === "rejected").map((r) => r.reason);
+    if (errors.length) this._emit("error", { errors, area: fetch });
+    this._emit("idle", { area: fetch, aborted: false });
+  }
+
+  /**
+   * Runs the search box's text: `lat,lon,radius` resolves to that circle; an address is sent to
+   * the first source with an `address()` method (the LAR backend), whose answer is cached, and
+   * resolves to the circle the backend echoes. Rejects with a RangeError or a SourceError.
+   */
+  async search(text, { signal } = {}) {
+    const parsed = parseSearch(text);
+    if (parsed.kind === "circle") return { lat: parsed.lat, lon: parsed.lon, radius: parsed.radius };
+    const source = this.sources.find((s) => typeof s.address === "function");
+    if (!source) throw new RangeError(`no source can look up an address ("${parsed.address}"); type lat,lon,radius`);
+    const body = await source.address(parsed.address, { signal });
+    source.remember(body);
+    this._update();
+    const circle = echoedCircle(body);
+    if (!circle) throw new SourceError(`the answer for "${parsed.address}" has no search circle`, { kind: "json" });
+    return circle;
+  }
+
+  /** Aborts the load in flight and any pending request() (its "idle" event says aborted). */
+  abort() {
+    clearTimeout(this._timer);
+    this._timer = null;
+    this._controller?.abort();
+    this._controller = null;
+    this.loading = false;
+  }
+
+  /** Forgets every source's cache (the current document stays until the next load). */
+  clear() {
+    for (const source of this.sources) source.clear();
+  }
+
+  _update() {
+    this.document = mergeDocuments(this.sources.flatMap((s) => s.documents()));
+    this._emit("data", { document: this.document });
+  }
+
+  _emit(type, detail) {
+    this.dispatchEvent(new CustomEvent(type, { detail }));
+  }
+}
