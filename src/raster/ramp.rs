@@ -1,8 +1,10 @@
 //! Colour ramps: Ω ∈ [0, 1] → straight (not premultiplied) RGBA8, and the lookup table by
 //! `q = −ln Ω` that the renderer applies once per pixel.
 
-/// Entries of the lookup table over `q ∈ [0, q_cut]`.
-const LUT_SIZE: usize = 4096;
+/// Fewest entries of the lookup table over `q ∈ [0, q_cut]`.
+const LUT_MIN: usize = 4096;
+/// Most entries; a ramp that would need more (very steep stops, steps) is coloured exactly.
+const LUT_MAX: usize = 1 << 16;
 
 /// A colour ramp with its lookup table.
 #[derive(Clone, Debug, PartialEq)]
@@ -10,9 +12,10 @@ pub struct Ramp {
     kind: Kind,
     /// Beyond this `q` (Ω < e^(−q_cut)) every pixel has the colour of Ω = 0.
     q_cut: f64,
-    /// `lut[k]` = colour at `q = k·q_cut/(LUT_SIZE − 1)`, as little-endian RGBA.
+    /// `lut[k]` = colour at `q = k·q_cut/(lut.len() − 1)`, as little-endian RGBA; empty when
+    /// the ramp is too steep for a table and every pixel is coloured exactly.
     lut: Vec<u32>,
-    /// `(LUT_SIZE − 1)/q_cut`.
+    /// `(lut.len() − 1)/q_cut`.
     lut_scale: f32,
 }
 
@@ -105,30 +108,62 @@ impl Ramp {
             lut_scale: 0.0,
         };
         ramp.q_cut = crate::math::ln(ramp.invisible_below().recip());
-        let step = ramp.q_cut / (LUT_SIZE - 1) as f64;
-        ramp.lut_scale = (1.0 / step) as f32;
-        ramp.lut = (0..LUT_SIZE)
-            .map(|k| u32::from_le_bytes(ramp.colour(crate::math::exp(-(k as f64) * step))))
-            .collect();
+        // Nearest-entry error in colour is at most s·Ω·Δq/2 on a segment of slope s ending at
+        // Ω: keep it under half a level (so that the table stays within ±1 of exact).
+        let need = ramp.q_cut
+            * ramp
+                .segments()
+                .map(|(_, v1, s)| s * v1)
+                .fold(255.0, f64::max);
+        if need.is_finite() && need < LUT_MAX as f64 {
+            let size = (need.ceil() as usize + 1).max(LUT_MIN);
+            let step = ramp.q_cut / (size - 1) as f64;
+            ramp.lut_scale = (1.0 / step) as f32;
+            ramp.lut = (0..size)
+                .map(|k| u32::from_le_bytes(ramp.colour(crate::math::exp(-(k as f64) * step))))
+                .collect();
+        }
         ramp
     }
 
+    /// `(start, end, steepest channel slope)` of every piece of the ramp (∞ for a step).
+    fn segments(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+        let stops: &[(f64, [f64; 4])] = match &self.kind {
+            Kind::Prototype => &[
+                (0.0, [0.0, 255.0, 0.0, 150.0]),
+                (1.0, [255.0, 0.0, 0.0, 255.0]),
+            ],
+            Kind::Stops(s) => s,
+        };
+        stops.windows(2).map(|w| {
+            let ((v0, c0), (v1, c1)) = (w[0], w[1]);
+            let dc = (0..4).map(|i| (c1[i] - c0[i]).abs()).fold(0.0, f64::max);
+            let slope = if dc == 0.0 {
+                0.0
+            } else if v1 > v0 {
+                dc / (v1 - v0)
+            } else {
+                f64::INFINITY
+            };
+            (v0, v1, slope)
+        })
+    }
+
     /// An Ω below which the 8-bit colour equals that of Ω = 0: just under `1/(2·s)` for the
-    /// steepest channel slope `s` near 0 (taken ≥ 255.5, so never above ≈ 1/512).
+    /// steepest channel slope `s` of the pieces below it (taken ≥ 255.5, so never above
+    /// ≈ 1/512), and below any step of the ramp above 0.
     fn invisible_below(&self) -> f64 {
-        let slope = match &self.kind {
-            Kind::Prototype => 255.0,
-            Kind::Stops(s) => {
-                let (v0, c0) = s[0];
-                match s.iter().find(|(v, _)| *v > v0) {
-                    Some((v1, c1)) => (0..4)
-                        .map(|i| (c1[i] - c0[i]).abs() / (v1 - v0))
-                        .fold(0.0, f64::max),
-                    None => 0.0,
+        let mut t = 0.499 / 255.5;
+        for (v0, _, slope) in self.segments() {
+            if v0 < t && slope > 0.0 {
+                if slope.is_finite() {
+                    t = t.min(0.499 / slope);
+                } else if v0 > 0.0 {
+                    t = t.min(0.999 * v0);
                 }
             }
-        };
-        0.499 / slope.max(255.5)
+        }
+        t.max(1e-300)
     }
 
     /// The exact colour of Ω (f64 arithmetic, rounded as `Uint8ClampedArray` rounds).
@@ -170,8 +205,11 @@ impl Ramp {
     /// little-endian RGBA.
     #[inline]
     pub fn lut(&self, q: f32) -> u32 {
+        if self.lut.is_empty() {
+            return u32::from_le_bytes(self.colour(crate::math::exp(-f64::from(q))));
+        }
         // i32 conversion (saturating, NaN → 0) is one instruction; usize is not.
-        let k = ((q * self.lut_scale + 0.5) as i32).clamp(0, LUT_SIZE as i32 - 1);
+        let k = ((q * self.lut_scale + 0.5) as i32).clamp(0, self.lut.len() as i32 - 1);
         self.lut.get(k as usize).copied().unwrap_or(0)
     }
 }
