@@ -1,5 +1,7 @@
 //! Golden values in wasm in a headless browser: the bits must equal the native ones in
 //! `tests/golden/values.txt` (see `tests/common/mod.rs`).
+//! The renderer's bytes must hash as natively (`tests/golden/render_hashes.txt`, see
+//! `tests/common/render.rs`).
 //!
 //! Needs a WebDriver: `CHROMEDRIVER=/usr/bin/chromedriver` (Chromium's flags are in
 //! `webdriver.json`); scripts/test.sh runs it with `WASM_BINDGEN_TEST_ONLY_WEB=1`, and skips it
@@ -23,4 +25,19 @@ fn golden_values_match_native() {
 #[wasm_bindgen_test]
 fn comparison_reports_a_flipped_bit() {
     common::check_comparison_can_fail().unwrap();
+}
+
+/// The fast renderer's bytes for every reference-image case (`tests/common/render.rs`) hash as
+/// natively (`tests/golden/render_hashes.txt`).
+#[wasm_bindgen_test]
+fn render_hashes_match_native() {
+    match common::render::check_render_hashes(common::render::HASHES) {
+        Ok(n) => assert_eq!(n, common::render::CASES.len(), "one hash per render case"),
+        Err(report) => panic!("wasm (browser) renders differ from native:\n{report}"),
+    }
+}
+
+#[wasm_bindgen_test]
+fn render_hash_comparison_reports_a_changed_byte() {
+    common::render::check_hash_comparison_can_fail().unwrap();
 }

@@ -7,7 +7,12 @@
 //! runs all match the same file, native and wasm give identical bits.
 //!
 //! Regenerate the file (native only) with `RGEOFIELD_BLESS=1 cargo test --test golden`.
+//!
+//! The reference-image cases and their render hashes (`tests/golden/render_hashes.txt`) are in
+//! [`render`].
 #![allow(dead_code)] // each test crate uses a different part of this module
+
+pub mod render;
 
 use rgeofield::{load_str, Combine, DVec2, LoadOptions};
 use std::fmt::Write as _;
