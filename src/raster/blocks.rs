@@ -10,7 +10,7 @@
 //! bit for bit, to scanning every part over every pixel; dense scenes scan a small fraction.
 
 use super::grid::PixelGrid;
-use super::scan::{fill_interior, scan_part_in, Region};
+use super::scan::{fill_interior, scan_part_in, scan_part_rows, Region};
 use crate::field::shape::Shape;
 use crate::field::{Field, Part};
 use crate::geo::Aabb;
@@ -32,6 +32,8 @@ pub struct BlockScratch {
     /// Per candidate: its home blocks `(bx0, by0, bx1, by1)`, if any are in the image.
     home: Vec<Option<(usize, usize, usize, usize)>>,
     bound: Vec<f32>,
+    /// `row_bound[b·BLOCK + r]`: the largest `q` on row `r` of block `b` (pass 2's row cuts).
+    row_bound: Vec<f32>,
     touched: Vec<bool>,
     root: Vec<f64>,
     row_root: Vec<f64>,
@@ -244,19 +246,28 @@ impl BlockScratch {
         }
     }
 
-    /// `bound[b]` = the largest `q` over block `b`, for every touched block.
+    /// `bound[b]` = the largest `q` over block `b`, and `row_bound` per row of it, for every
+    /// touched block (untouched ones keep the cut-off).
     fn update_bounds(&mut self, blocks: &Blocks, q: &[f32]) {
         let w = blocks.w;
+        self.row_bound
+            .resize(self.bound.len() * BLOCK, f32::INFINITY);
         for (b, (bound, &t)) in self.bound.iter_mut().zip(&self.touched).enumerate() {
-            if t {
-                let r = blocks.region(b);
-                *bound = r.rows.fold(0.0f32, |m, j| {
-                    q.get(j * w + r.cols.start..j * w + r.cols.end)
-                        .unwrap_or(&[])
-                        .iter()
-                        .fold(m, |m, &v| if v > m { v } else { m })
-                });
+            let rows = &mut self.row_bound[b * BLOCK..(b + 1) * BLOCK];
+            if !t {
+                rows.fill(*bound);
+                continue;
             }
+            let r = blocks.region(b);
+            rows.fill(0.0);
+            for (k, j) in r.rows.enumerate() {
+                rows[k] = q
+                    .get(j * w + r.cols.start..j * w + r.cols.end)
+                    .unwrap_or(&[])
+                    .iter()
+                    .fold(0.0f32, |m, &v| if v > m { v } else { m });
+            }
+            *bound = rows.iter().fold(0.0f32, |m, &v| m.max(v));
         }
     }
 
@@ -335,7 +346,17 @@ impl BlockScratch {
                             rows: by * BLOCK..((by + 1) * BLOCK).min(h),
                             cols: *start * BLOCK..((*end + 1) * BLOCK).min(w),
                         };
-                        scan_part_in(p, grid, *cut, &region, q, xs);
+                        // Each row's cut is the largest bound of that row over the run.
+                        let mut cuts = [0.0f32; BLOCK];
+                        for b in by * blocks.nx + *start..=by * blocks.nx + *end {
+                            for (c, &u) in cuts
+                                .iter_mut()
+                                .zip(&self.row_bound[b * BLOCK..(b + 1) * BLOCK])
+                            {
+                                *c = c.max(u.min(self.bound[b]));
+                            }
+                        }
+                        scan_part_rows(p, grid, *cut, Some(&cuts), &region, q, xs);
                         run = None;
                     }
                     (None, false) => {}

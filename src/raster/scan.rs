@@ -274,7 +274,21 @@ pub fn scan_part_in(
     buf: &mut [f32],
     xs: &mut Vec<f64>,
 ) {
-    let Some((rows, scan)) = prepare(part, grid, q_cut, region) else {
+    scan_part_rows(part, grid, q_cut, None, region, buf, xs);
+}
+
+/// [`scan_part_in`] with a cut-off per row of the region (`row_cuts[j − region.rows.start]`,
+/// each at most `q_cut`): a row is skipped where the part's minimum on it is above its cut.
+pub fn scan_part_rows(
+    part: &Part,
+    grid: &PixelGrid,
+    q_cut: f64,
+    row_cuts: Option<&[f32]>,
+    region: &Region,
+    buf: &mut [f32],
+    xs: &mut Vec<f64>,
+) {
+    let Some((rows, mut scan)) = prepare(part, grid, q_cut, region) else {
         return;
     };
     let (o, sc, m) = (part.frame.origin, part.frame.scale, &part.metric);
@@ -286,6 +300,9 @@ pub fn scan_part_in(
         let (Some(&y), Some(row)) = (grid.rows.get(j), buf.get_mut(j * w..(j + 1) * w)) else {
             continue;
         };
+        if let Some(cut) = row_cuts.and_then(|c| c.get(j - region.rows.start)) {
+            scan.cut = f64::from(*cut);
+        }
         let n = sc.y * (y - o.y);
         match &part.shape {
             Shape::Point(p) => scan.point(row, f64::NEG_INFINITY, f64::INFINITY, p.c.x, n - p.c.y),
