@@ -16,6 +16,7 @@ import {
   showCounts,
   showProbe,
 } from "./app/panel.js";
+import { RoutePanel } from "./app/route.js";
 import { OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
 
 const $ = (id) => document.getElementById(id);
@@ -167,8 +168,9 @@ async function main() {
   wireOutlines(map, layer, toggles);
   wireControls(map, layer, settings);
   layer.addTo(map);
+  const route = new RoutePanel(map, layer);
   // For the browser tests (and the console): the live objects.
-  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings };
+  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route };
 }
 
 main().catch((e) => {

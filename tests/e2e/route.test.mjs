@@ -1,0 +1,194 @@
+// The page's Route panel end to end in headless Chromium (dev server, `?tiles=none`): plan between
+// typed positions in the worker, check a hand-drawn and a loaded route across the KLAF runway,
+// re-plan when λ and the limit change, cancel, and the page keeps drawing frames while planning.
+import assert from "node:assert/strict";
+import { after, before, describe, test } from "node:test";
+import { launchBrowser, startDevServer } from "./browser.mjs";
+
+/** Both north of the Wabash (a restricted line: a wall at any limit), either side of the runway. */
+const START = "40.4118,-86.965";
+const GOAL = "40.4118,-86.919";
+/** A straight north–south line across KLAF runway 10/28 (a Rectangle of AVIATIONFACILITIES). */
+const ACROSS_RUNWAY = [
+  [40.417, -86.935],
+  [40.4085, -86.935],
+];
+
+let dev;
+let chrome;
+let session;
+
+before(async () => {
+  dev = await startDevServer();
+  chrome = await launchBrowser();
+  const context = await chrome.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await context.newPage();
+  const problems = [];
+  page.on("console", (m) => m.type() === "error" && problems.push(`console: ${m.text()} (${m.location().url})`));
+  page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+  await page.goto(`${dev.url}?tiles=none`);
+  await page.waitForFunction(
+    () => {
+      const d = window.rgeofieldDemo;
+      return d?.layer.getField() && !d.loader.busy && !d.layer.isLoading() && document.getElementById("status").dataset.state === "ready";
+    },
+    null,
+    { timeout: 20000, polling: 50 },
+  );
+  session = { page, problems, close: () => context.close() };
+});
+after(async () => {
+  await session?.close();
+  await chrome?.close();
+  await dev?.close();
+});
+
+/** Waits for the route panel to finish (ready, error or cancelled; not busy or idle) and returns it. */
+async function routeDone(page) {
+  await page.waitForFunction(() => ["ready", "error", "cancelled"].includes(document.getElementById("route-status").dataset.state), null, {
+    timeout: 30000,
+    polling: 20,
+  });
+  return page.evaluate(() => {
+    const status = document.getElementById("route-status");
+    const results = Object.fromEntries([...document.querySelectorAll("#route-results b")].map((b) => [b.dataset.key, b.textContent]));
+    return {
+      state: status.dataset.state,
+      message: status.textContent,
+      results,
+      violations: [...document.querySelectorAll("#route-violations li")].map((li) => li.textContent),
+      planned: document.querySelectorAll("path.route-plan").length,
+      own: document.querySelectorAll("path.route-own").length,
+      red: document.querySelectorAll("path.route-violation").length,
+      chart: !document.getElementById("route-chart").hidden,
+      ms: window.rgeofieldDemo.route.shown?.ms,
+      points: window.rgeofieldDemo.route.shown?.route.length,
+      redLats: window.rgeofieldDemo.route.routeGroup
+        .getLayers()
+        .filter((l) => l.options.className === "route-violation")
+        .map((l) => l.getLatLngs().map((p) => p.lat)),
+    };
+  });
+}
+
+const number = (text) => Number.parseFloat(text);
+
+function screenPoint(page, latlon) {
+  return page.evaluate(([lat, lon]) => {
+    const { map } = window.rgeofieldDemo;
+    const p = map.latLngToContainerPoint([lat, lon]);
+    const box = map.getContainer().getBoundingClientRect();
+    return { x: box.left + p.x, y: box.top + p.y };
+  }, latlon);
+}
+
+describe("the route panel", () => {
+  let first;
+
+  test("plans between typed positions, in a worker, without blocking the page", async () => {
+    const { page } = session;
+    await page.fill("#route-start", START);
+    await page.fill("#route-goal", GOAL);
+    // Frames drawn while the worker plans: the page's thread stays free (the click is in the same
+    // task as the first look, so planning cannot end unseen).
+    const during = await page.evaluate(async () => {
+      const frames = [];
+      let planning = true;
+      const tick = (t) => {
+        frames.push(t);
+        if (planning) requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+      await new Promise((r) => requestAnimationFrame(r));
+      const busy = () => document.getElementById("route-status").dataset.state === "busy";
+      const began = performance.now();
+      document.getElementById("route-plan").click();
+      const start = frames.length;
+      while (busy() && performance.now() - began < 30000) await new Promise((r) => setTimeout(r, 5));
+      planning = false;
+      const seen = frames.slice(start - 1);
+      const gaps = seen.slice(1).map((t, i) => t - seen[i]);
+      return { frames: frames.length - start, ms: performance.now() - began, maxGap: Math.max(0, ...gaps) };
+    });
+    first = await routeDone(page);
+    assert.equal(first.state, "ready", first.message);
+    const what = `${during.frames} frames (longest gap ${during.maxGap.toFixed(0)} ms) during ${during.ms.toFixed(0)} ms of planning`;
+    console.log(`# plan: ${first.ms.toFixed(0)} ms in the worker; ${what}`);
+    assert.ok(during.frames >= (during.ms > 100 ? 2 : 1), what);
+    assert.ok(during.maxGap < 150, what);
+    assert.equal(first.planned, 1, "the planned route is on the map");
+    assert.equal(first.results.compliant, "yes");
+    for (const key of ["length", "energy", "risk", "cost", "maxValue"]) assert.ok(number(first.results[key]) > 0, `${key}: ${first.results[key]}`);
+    assert.ok(number(first.results.cost) >= number(first.results.length));
+    assert.equal(first.red, 0);
+    assert.ok(first.chart, "the Ω chart is shown");
+  });
+
+  test("changing the limit and λ re-plans", async () => {
+    const { page } = session;
+    await page.fill("#route-limit", "0.5");
+    await page.fill("#route-lambda", "5");
+    await page.waitForFunction(() => document.getElementById("route-status").dataset.state === "busy", null, { timeout: 5000, polling: 10 });
+    const second = await routeDone(page);
+    assert.equal(second.state, "ready", second.message);
+    assert.equal(second.results.compliant, "yes");
+    assert.ok(number(second.results.maxValue) < 0.5, `max Ω ${second.results.maxValue}`);
+    assert.ok(
+      second.results.length !== first.results.length || second.results.cost !== first.results.cost,
+      `the plan changed: ${JSON.stringify([first.results, second.results])}`,
+    );
+  });
+
+  test("Cancel stops a plan and the next one works", async () => {
+    const { page } = session;
+    await page.evaluate(() => {
+      document.getElementById("route-plan").click();
+      document.getElementById("route-cancel").click();
+    });
+    const cancelled = await routeDone(page);
+    assert.equal(cancelled.state, "cancelled");
+    await page.click("#route-plan");
+    assert.equal((await routeDone(page)).state, "ready");
+  });
+
+  test("a hand-drawn route across the runway is not compliant, its violation in red", async () => {
+    const { page } = session;
+    await page.click("#route-draw");
+    for (const at of ACROSS_RUNWAY) {
+      const { x, y } = await screenPoint(page, at);
+      await page.mouse.click(x, y);
+    }
+    await page.click("#route-finish");
+    const drawn = await routeDone(page);
+    assert.equal(drawn.state, "ready", drawn.message);
+    assert.equal(drawn.points, 2);
+    assert.equal(drawn.own, 1, "the drawn route is on the map");
+    assert.equal(drawn.planned, 0);
+    assert.equal(drawn.results.compliant, "no");
+    assert.ok(number(drawn.results.violations) >= 1);
+    assert.ok(drawn.red >= 1, "a red stretch on the map");
+    const RUNWAY_LAT = 40.41185;
+    assert.ok(
+      drawn.redLats.some(([a, b]) => Math.min(a, b) <= RUNWAY_LAT && RUNWAY_LAT <= Math.max(a, b)),
+      `a red stretch across the runway: ${JSON.stringify(drawn.redLats)}`,
+    );
+    assert.ok(drawn.violations.some((v) => /runway 10\/28 \(Aviation facilities\)/.test(v)), drawn.violations.join("\n"));
+  });
+
+  test("a loaded GeoJSON route is checked", async () => {
+    const { page } = session;
+    await page.click("#route-clear");
+    const feature = { type: "Feature", properties: {}, geometry: { type: "LineString", coordinates: ACROSS_RUNWAY.map(([lat, lon]) => [lon, lat]) } };
+    await page.setInputFiles("#route-file", { name: "route.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(feature)) });
+    const loaded = await routeDone(page);
+    assert.equal(loaded.state, "ready", loaded.message);
+    assert.equal(loaded.results.compliant, "no");
+    assert.ok(loaded.red >= 1);
+    await page.setInputFiles("#route-file", { name: "bad.geojson", mimeType: "application/geo+json", buffer: Buffer.from('{"type":"Point","coordinates":[0,0]}') });
+    await page.waitForFunction(() => document.getElementById("route-status").dataset.state === "error", null, { timeout: 5000 });
+  });
+
+  test("no console errors", () => {
+    assert.deepEqual(session.problems, []);
+  });
+});

@@ -1,0 +1,88 @@
+// The route worker: plans and checks routes off the page's thread (planning takes a good part of
+// a second). A module worker; import maps do not reach workers, so the package is imported by URL.
+//
+//   → { type: "data", doc }                               the field's RGeoJSON (replaces the last)
+//   → { type: "plan", id, from, to, options }             planRoute, then the check and the profile
+//   → { type: "check", id, route, options }               checkRoute and the profile
+//   ← { id, ok: true, route, report, profile, ms }  |  { id, ok: false, error }
+//
+// `route` is [[lon, lat], …]; `report` is checkRoute's answer (each violation with the unit's
+// `name`); `profile` is { d, omega }: Ω at
+// PROFILE_POINTS positions evenly spaced along the route (d in metres from the start).
+import init, { Field } from "/pkg/rgeofield.js";
+
+const PROFILE_POINTS = 200;
+const EARTH_RADIUS = 6371008.8;
+
+let field = null;
+
+/** Metres between two [lon, lat] positions (east–north frame at their middle). */
+function distance([x0, y0], [x1, y1]) {
+  const k = Math.PI / 180;
+  const dx = (x1 - x0) * k * Math.cos(((y0 + y1) / 2) * k);
+  return EARTH_RADIUS * Math.hypot(dx, (y1 - y0) * k);
+}
+
+/** Ω at PROFILE_POINTS positions evenly spaced along `coords`. */
+function profileOf(coords) {
+  const cumulative = [0];
+  for (let i = 1; i < coords.length; i++) cumulative.push(cumulative[i - 1] + distance(coords[i - 1], coords[i]));
+  const total = cumulative.at(-1);
+  const n = total > 0 ? PROFILE_POINTS : 1;
+  const d = new Float64Array(n);
+  const xy = new Float64Array(2 * n);
+  let seg = 1;
+  for (let i = 0; i < n; i++) {
+    const s = n === 1 ? 0 : (total * i) / (n - 1);
+    while (seg < coords.length - 1 && cumulative[seg] < s) seg++;
+    const [a, b] = [coords[seg - 1] ?? coords[0], coords[seg] ?? coords[0]];
+    const len = cumulative[seg] - cumulative[seg - 1] || 1;
+    const t = Math.min(1, Math.max(0, (s - cumulative[seg - 1]) / len));
+    d[i] = s;
+    xy[2 * i] = a[0] + t * (b[0] - a[0]);
+    xy[2 * i + 1] = a[1] + t * (b[1] - a[1]);
+  }
+  return { d, omega: field.sample(xy) };
+}
+
+function answer(id, route, options, start) {
+  const { limit, lambda } = options;
+  const report = field.checkRoute(route, { limit, lambda });
+  if (report.violations.length) {
+    const units = field.units;
+    for (const v of report.violations) {
+      const name = units[v.unit]?.properties?.name;
+      v.name = typeof name === "string" ? name : (units[v.unit]?.path ?? `unit ${v.unit}`);
+    }
+  }
+  return { id, ok: true, route, report, profile: profileOf(route), ms: performance.now() - start };
+}
+
+async function handle(message) {
+  await init();
+  const start = performance.now();
+  if (message.type === "data") {
+    const next = Field.fromRGeoJSON(message.doc); // a document that fails keeps the last field
+    field?.free();
+    field = next;
+    return null;
+  }
+  if (!field) throw new Error("no restrictions are loaded yet");
+  if (message.type === "plan") {
+    const feature = field.planRoute(message.from, message.to, message.options);
+    return answer(message.id, feature.geometry.coordinates, message.options, start);
+  }
+  if (message.type === "check") return answer(message.id, message.route, message.options, start);
+  throw new Error(`unknown request ${message.type}`);
+}
+
+// One request at a time, in order (a "data" message is applied before the requests after it).
+let queue = Promise.resolve();
+self.onmessage = ({ data }) => {
+  queue = queue
+    .then(() => handle(data))
+    .then(
+      (reply) => reply && self.postMessage(reply, [reply.profile.d.buffer, reply.profile.omega.buffer]),
+      (error) => data.id != null && self.postMessage({ id: data.id, ok: false, error: error?.message ?? String(error) }),
+    );
+};

@@ -1,0 +1,387 @@
+// The "Route" panel section: plan a route between a start and a goal, or check a route of one's
+// own (drawn on the map or loaded from a GeoJSON file), against the field the map shows.
+// Planning and checking run in a worker (app/route-worker.js), so the page never blocks; Cancel
+// terminates the worker and starts a fresh one. Everything from the data is set with textContent.
+import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leaflet";
+import { filterCollections } from "rgeofield/leaflet";
+import { labelOf } from "./panel.js";
+
+const $ = (id) => document.getElementById(id);
+const COLOURS = { plan: "#1f5fa8", own: "#7b2cbf", violation: "#d00000" };
+const EARTH_RADIUS = 6371008.8;
+
+/** Metres between two [lon, lat] positions (east–north frame at their middle, as the library). */
+function distance([x0, y0], [x1, y1]) {
+  const k = Math.PI / 180;
+  return EARTH_RADIUS * Math.hypot((x1 - x0) * k * Math.cos(((y0 + y1) / 2) * k), (y1 - y0) * k);
+}
+
+/** "lat,lon" → LatLng; throws with a reason. */
+export function parseLatLon(text, what) {
+  const m = /^\s*(-?\d+(?:\.\d*)?)\s*[,\s]\s*(-?\d+(?:\.\d*)?)\s*$/.exec(text);
+  const [lat, lon] = m ? [Number(m[1]), Number(m[2])] : [NaN, NaN];
+  if (!(Math.abs(lat) <= 90 && Math.abs(lon) <= 180)) throw new Error(`${what}: expected "lat,lon" in degrees, found "${text}"`);
+  return latLng(lat, lon);
+}
+
+/** The [lon, lat] positions of a GeoJSON LineString, a Feature or FeatureCollection holding one, or an array. */
+export function positionsOf(json) {
+  const line =
+    json?.type === "FeatureCollection"
+      ? json.features?.find((f) => f?.geometry?.type === "LineString")?.geometry
+      : json?.type === "Feature"
+        ? json.geometry
+        : json;
+  const coords = Array.isArray(line) ? line : line?.type === "LineString" ? line.coordinates : null;
+  if (!Array.isArray(coords) || coords.length < 2) throw new Error("expected a GeoJSON LineString (or a Feature holding one) with two or more positions");
+  return coords.map((p) => [Number(p[0]), Number(p[1])]);
+}
+
+const fmt = (x, digits = 3) => (Number.isFinite(x) ? x.toFixed(digits) : String(x));
+
+/** The worker, restartable: request() → Promise of its answer; cancel() rejects what is pending. */
+class RouteWorker {
+  constructor() {
+    this.doc = null;
+    this.pending = new Map();
+    this.nextId = 1;
+    this._start();
+  }
+
+  _start() {
+    this.worker = new Worker(new URL("./route-worker.js", import.meta.url), { type: "module" });
+    this.worker.onmessage = ({ data }) => {
+      const p = this.pending.get(data.id);
+      this.pending.delete(data.id);
+      if (p) data.ok ? p.resolve(data) : p.reject(new Error(data.error));
+    };
+    this.worker.onerror = (e) => {
+      e.preventDefault();
+      this._rejectAll(new Error(`the route worker failed: ${e.message ?? "could not start"}`));
+    };
+    if (this.doc) this.worker.postMessage({ type: "data", doc: this.doc });
+  }
+
+  _rejectAll(error) {
+    for (const p of this.pending.values()) p.reject(error);
+    this.pending.clear();
+  }
+
+  setData(doc) {
+    this.doc = doc;
+    this.worker.postMessage({ type: "data", doc });
+  }
+
+  request(message) {
+    const id = this.nextId++;
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject });
+      this.worker.postMessage({ ...message, id });
+    });
+  }
+
+  get busy() {
+    return this.pending.size > 0;
+  }
+
+  cancel() {
+    this.worker.terminate();
+    this._rejectAll(Object.assign(new Error("cancelled"), { name: "AbortError" }));
+    this._start();
+  }
+}
+
+/** Ω along the route on a canvas: the profile, the limit dashed, stretches at or above it in red. */
+function drawChart(canvas, { d, omega }, limit) {
+  const ratio = window.devicePixelRatio || 1;
+  const { width: w, height: h } = canvas.getBoundingClientRect();
+  canvas.width = Math.round(w * ratio);
+  canvas.height = Math.round(h * ratio);
+  const ctx = canvas.getContext("2d");
+  ctx.scale(ratio, ratio);
+  ctx.clearRect(0, 0, w, h);
+  const total = d.at(-1) || 1;
+  const x = (s) => 2 + ((w - 4) * s) / total;
+  const y = (v) => h - 2 - (h - 4) * Math.min(1, Math.max(0, v));
+  ctx.strokeStyle = "#bbb";
+  ctx.strokeRect(0.5, 0.5, w - 1, h - 1);
+  ctx.setLineDash([4, 3]);
+  ctx.strokeStyle = COLOURS.violation;
+  ctx.beginPath();
+  ctx.moveTo(0, y(limit));
+  ctx.lineTo(w, y(limit));
+  ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.lineWidth = 1.5;
+  for (let i = 1; i < d.length; i++) {
+    ctx.strokeStyle = Math.max(omega[i - 1], omega[i]) >= limit ? COLOURS.violation : COLOURS.plan;
+    ctx.beginPath();
+    ctx.moveTo(x(d[i - 1]), y(omega[i - 1]));
+    ctx.lineTo(x(d[i]), y(omega[i]));
+    ctx.stroke();
+  }
+  canvas.setAttribute("aria-label", `Ω along the route: ${d.length} samples over ${Math.round(total)} m, highest ${fmt(Math.max(...omega))}`);
+}
+
+export class RoutePanel {
+  constructor(map, layer) {
+    this.map = map;
+    this.layer = layer;
+    this.worker = new RouteWorker();
+    this.routeGroup = layerGroup().addTo(map);
+    this.markerGroup = layerGroup().addTo(map);
+    this.mode = null; // null | "pick" | "draw"
+    this.drawn = []; // LatLngs of the route being drawn
+    this.shown = null; // { kind: "plan" | "own", route, report, profile, ms } on the map now
+    this.generation = 0; // answers of older requests are ignored
+    this._wire();
+    this._syncData();
+    layer.on("fieldchange", () => this._syncData());
+  }
+
+  /** The worker gets the document the map's field is built from (the collections shown). */
+  _syncData() {
+    const doc = this.layer.getData();
+    if (doc) this.worker.setData(filterCollections(doc, this.layer.options.collections));
+  }
+
+  _wire() {
+    $("route-pick").addEventListener("click", () => this.setMode(this.mode === "pick" ? null : "pick"));
+    $("route-draw").addEventListener("click", () => this.setMode(this.mode === "draw" ? null : "draw"));
+    $("route-finish").addEventListener("click", () => this.finishDrawing());
+    $("route-plan").addEventListener("click", () => this.plan());
+    $("route-check").addEventListener("click", () => (this.mode === "draw" ? this.finishDrawing() : this.check()));
+    $("route-cancel").addEventListener("click", () => this.cancel());
+    $("route-clear").addEventListener("click", () => this.clear());
+    $("route-file").addEventListener("change", (e) => this.load(e.target.files[0]));
+    for (const id of ["route-start", "route-goal"]) {
+      $(id).addEventListener("keydown", (e) => e.key === "Enter" && this.plan());
+      $(id).addEventListener("change", () => this._markEnds());
+    }
+    let timer = null;
+    for (const id of ["route-lambda", "route-limit"]) {
+      $(id).addEventListener("input", () => {
+        clearTimeout(timer);
+        timer = setTimeout(() => this._optionsChanged(), 300);
+      });
+    }
+    this.map.on("click", (e) => this._onMapClick(e));
+    this.map.on("dblclick", () => this.mode === "draw" && this.finishDrawing());
+  }
+
+  setMode(mode) {
+    this.mode = mode;
+    this.map.getContainer().classList.toggle("route-picking", mode !== null);
+    $("route-pick").setAttribute("aria-pressed", String(mode === "pick"));
+    $("route-draw").setAttribute("aria-pressed", String(mode === "draw"));
+    $("route-finish").hidden = mode !== "draw";
+    if (mode === "draw") {
+      this.map.doubleClickZoom.disable();
+      this.drawn = [];
+      this.routeGroup.clearLayers();
+      this.drawLine = polyline([], { color: COLOURS.own, weight: 3, dashArray: "6 4", className: "route-drawing" }).addTo(this.routeGroup);
+    } else {
+      this.map.doubleClickZoom.enable();
+    }
+    const hints = {
+      pick: "Click the start, then the goal.",
+      draw: "Click to add points; double-click or Finish to check the route.",
+    };
+    $("route-hint").textContent = hints[mode] ?? "";
+  }
+
+  _onMapClick({ latlng }) {
+    if (this.mode === "pick") {
+      const text = `${latlng.lat.toFixed(5)},${latlng.lng.toFixed(5)}`;
+      if (!this.picked) {
+        this.picked = true;
+        $("route-start").value = text;
+        $("route-goal").value = "";
+        $("route-hint").textContent = "Now click the goal.";
+      } else {
+        this.picked = false;
+        $("route-goal").value = text;
+        this.setMode(null);
+        this.plan();
+      }
+      this._markEnds();
+    } else if (this.mode === "draw") {
+      const last = this.drawn.at(-1);
+      // The two clicks of a double-click land on the same spot: one vertex.
+      if (last && this.map.latLngToContainerPoint(last).distanceTo(this.map.latLngToContainerPoint(latlng)) < 4) return;
+      this.drawn.push(latlng);
+      this.drawLine.setLatLngs(this.drawn);
+    }
+  }
+
+  /** Markers at the start and goal typed or clicked (when they parse). */
+  _markEnds() {
+    this.markerGroup.clearLayers();
+    for (const [id, colour] of [["route-start", "#2b9348"], ["route-goal", "#222"]]) {
+      try {
+        const at = parseLatLon($(id).value, id);
+        circleMarker(at, { radius: 6, color: "#fff", weight: 2, fillColor: colour, fillOpacity: 1, className: id }).addTo(this.markerGroup);
+      } catch {
+        // not (yet) a position
+      }
+    }
+  }
+
+  finishDrawing() {
+    const points = this.drawn.map((p) => [p.lng, p.lat]);
+    this.setMode(null);
+    if (points.length < 2) return this._status("error", "A route needs two points or more: click Draw route and add them on the map.");
+    this.check(points);
+  }
+
+  _options() {
+    const lambda = Number($("route-lambda").value);
+    const limit = Number($("route-limit").value);
+    if (!(lambda >= 0)) throw new Error(`λ must be a number ≥ 0, found "${$("route-lambda").value}"`);
+    if (!(limit > 0 && limit <= 1)) throw new Error(`the limit must be in (0, 1], found "${$("route-limit").value}"`);
+    return { lambda, limit };
+  }
+
+  _optionsChanged() {
+    if (this.shown?.kind === "plan" || this.pendingKind === "plan") this.plan();
+    else if (this.shown?.kind === "own") this.check();
+  }
+
+  plan() {
+    let from, to, options;
+    try {
+      from = parseLatLon($("route-start").value, "start");
+      to = parseLatLon($("route-goal").value, "goal");
+      options = this._options();
+    } catch (e) {
+      return this._status("error", e.message);
+    }
+    this._markEnds();
+    return this._run("plan", { type: "plan", from: [from.lng, from.lat], to: [to.lng, to.lat], options });
+  }
+
+  /** Checks `route` ([lon, lat] positions), or the route on the map. */
+  check(route = this.shown?.route) {
+    if (!route) return this._status("error", "Nothing to check: draw a route, load one, or plan one first.");
+    let options;
+    try {
+      options = this._options();
+    } catch (e) {
+      return this._status("error", e.message);
+    }
+    return this._run(route === this.shown?.route ? this.shown.kind : "own", { type: "check", route, options });
+  }
+
+  async _run(kind, message) {
+    if (this.worker.busy) this.worker.cancel(); // a newer question replaces the one being worked on
+    const generation = ++this.generation;
+    this.pendingKind = kind;
+    const began = performance.now();
+    const verb = kind === "plan" && message.type === "plan" ? "Planning" : "Checking";
+    this._status("busy", `${verb}…`);
+    $("route-cancel").hidden = false;
+    const ticker = setInterval(() => this._status("busy", `${verb}… ${((performance.now() - began) / 1000).toFixed(1)} s`), 250);
+    try {
+      const reply = await this.worker.request(message);
+      if (generation !== this.generation) return;
+      this.show(kind, reply, message.options.limit);
+      this._status("ready", `${verb === "Planning" ? "Planned" : "Checked"} in ${Math.round(reply.ms)} ms (worker), ${Math.round(performance.now() - began)} ms in all.`);
+    } catch (e) {
+      if (generation !== this.generation) return;
+      this._status(e.name === "AbortError" ? "cancelled" : "error", e.name === "AbortError" ? "Cancelled." : `${verb} failed: ${e.message}`);
+    } finally {
+      clearInterval(ticker);
+      if (generation === this.generation) {
+        $("route-cancel").hidden = true;
+        this.pendingKind = null;
+      }
+    }
+  }
+
+  cancel() {
+    this.generation++;
+    this.worker.cancel();
+    this.pendingKind = null;
+    $("route-cancel").hidden = true;
+    this._status("cancelled", "Cancelled.");
+  }
+
+  clear() {
+    this.generation++;
+    if (this.worker.busy) this.worker.cancel();
+    this.setMode(null);
+    this.shown = null;
+    this.routeGroup.clearLayers();
+    $("route-results").replaceChildren();
+    $("route-violations").replaceChildren();
+    $("route-chart").hidden = true;
+    $("route-cancel").hidden = true;
+    this._status("idle", "");
+  }
+
+  async load(file) {
+    if (!file) return;
+    try {
+      const route = positionsOf(JSON.parse(await file.text()));
+      this.map.fitBounds(latLngBounds(route.map(([lon, lat]) => [lat, lon])), { padding: [30, 30] });
+      await this.check(route);
+    } catch (e) {
+      this._status("error", `${file.name}: ${e.message}`);
+    } finally {
+      $("route-file").value = "";
+    }
+  }
+
+  /** Draws the route, its violations in red, the numbers and the chart. */
+  show(kind, { route, report, profile, ms }, limit) {
+    this.shown = { kind, route, report, profile, ms };
+    this.routeGroup.clearLayers();
+    const ll = (p) => [p[1], p[0]];
+    polyline(route.map(ll), { color: COLOURS[kind], weight: 4, opacity: 0.9, className: `route-line route-${kind}` }).addTo(this.routeGroup);
+    for (const v of report.violations) {
+      const [a, b] = [route[v.segment], route[v.segment + 1]];
+      const length = distance(a, b) || 1;
+      const at = (s) => {
+        const t = Math.min(1, Math.max(0, s / length));
+        return [a[1] + t * (b[1] - a[1]), a[0] + t * (b[0] - a[0])];
+      };
+      polyline([at(v.enter), at(v.exit)], { color: COLOURS.violation, weight: 7, className: "route-violation" }).addTo(this.routeGroup);
+    }
+    const rows = [
+      ["kind", "route", kind === "plan" ? "planned" : "your route"],
+      ["length", "length", `${Math.round(report.length)} m`],
+      ["energy", "energy ∫Ω ds", `${fmt(report.energy, 1)} m`],
+      ["risk", "risk ∫T(Ω) ds", `${fmt(report.risk, 1)} m`],
+      ["cost", "cost ∫(1+λT) ds", `${fmt(report.cost, 1)} m`],
+      ["maxValue", "max Ω", fmt(report.maxValue)],
+      ["compliant", `compliant (Ω < ${limit})`, report.compliant ? "yes" : "no"],
+      ["violations", "violations", String(report.violations.length)],
+    ];
+    $("route-results").replaceChildren(
+      ...rows.map(([key, label, value]) => {
+        const li = document.createElement("li");
+        const b = document.createElement("b");
+        b.textContent = value;
+        b.dataset.key = key;
+        li.append(`${label}: `, b);
+        li.dataset.key = key;
+        if (key === "compliant") li.dataset.state = report.compliant ? "yes" : "no";
+        return li;
+      }),
+    );
+    $("route-violations").replaceChildren(
+      ...report.violations.map((v) => {
+        const li = document.createElement("li");
+        li.textContent = `segment ${v.segment + 1}, ${Math.round(v.enter)}–${Math.round(v.exit)} m: ${v.name} (${labelOf(v.collection)}), peak Ω ${fmt(v.peak)}`;
+        return li;
+      }),
+    );
+    $("route-chart").hidden = false;
+    drawChart($("route-chart"), profile, limit);
+  }
+
+  _status(state, message) {
+    $("route-status").dataset.state = state;
+    $("route-status").textContent = message;
+  }
+}
