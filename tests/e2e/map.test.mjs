@@ -1,6 +1,7 @@
 // The demo page end to end in headless Chromium, against the dev server on a free loopback port,
 // base map off (`?tiles=none`) unless a test says otherwise. Pixels are read back from the
-// overlay's tile canvases. Saves a screenshot to tests/artifacts/map.png and docs/screenshot.png,
+// overlay's tile canvases. Saves a screenshot to tests/artifacts/map.png (and to docs/screenshot.png
+// with RGEOFIELD_SCREENSHOT=1),
 // and prints the page's own timings (Performance API marks and measures).
 import assert from "node:assert/strict";
 import { copyFile, mkdir, writeFile } from "node:fs/promises";
@@ -158,9 +159,12 @@ describe("a normal session", () => {
     await mkdir(ARTIFACTS, { recursive: true });
     const shot = join(ARTIFACTS, "map.png");
     await page.screenshot({ path: shot });
-    await mkdir(join(ROOT, "docs"), { recursive: true });
-    await copyFile(shot, join(ROOT, "docs", "screenshot.png"));
-    t.diagnostic(`screenshot: ${shot} (copied to docs/screenshot.png)`);
+    // docs/screenshot.png is refreshed on request only, so that test runs leave the tree clean.
+    if (process.env.RGEOFIELD_SCREENSHOT === "1") {
+      await mkdir(join(ROOT, "docs"), { recursive: true });
+      await copyFile(shot, join(ROOT, "docs", "screenshot.png"));
+    }
+    t.diagnostic(`screenshot: ${shot}`);
 
     const perf = await page.evaluate(() => {
       const at = (name) => performance.getEntriesByName(name)[0]?.startTime ?? null;
