@@ -116,6 +116,15 @@ pub fn successors(g: &PlanGrid, moves: &[Move], c: usize, out: &mut Vec<(usize, 
     out.clear();
     let (nx, ny) = (g.nx as i64, g.ny as i64);
     let (x, y) = ((c % g.nx) as i64, (c / g.nx) as i64);
+    if x >= 2
+        && y >= 2
+        && x + 2 < nx
+        && y + 2 < ny
+        && g.cost.len() == g.nx * g.ny
+        && g.blocked.len() == g.nx * g.ny
+    {
+        return interior_successors(g, moves, c, out);
+    }
     let at = |dx: i32, dy: i32| -> Option<usize> {
         let (u, v) = (x + i64::from(dx), y + i64::from(dy));
         (u >= 0 && v >= 0 && u < nx && v < ny).then(|| (v * nx + u) as usize)
@@ -136,6 +145,25 @@ pub fn successors(g: &PlanGrid, moves: &[Move], c: usize, out: &mut Vec<(usize, 
         }
         cm /= m.mid.len() as f64;
         let w = (c0 + 4.0 * cm + cost(t)) / 6.0;
+        out.push((t, m.len * g.h * w));
+    }
+}
+
+/// [`successors`] of a cell at least two cells from every edge: every offset is in the grid.
+fn interior_successors(g: &PlanGrid, moves: &[Move], c: usize, out: &mut Vec<(usize, f64)>) {
+    let nx = g.nx as isize;
+    let at = |dx: i32, dy: i32| (c as isize + dy as isize * nx + dx as isize) as usize;
+    let (cost, blocked) = (&g.cost[..], &g.blocked[..]);
+    let c0 = f64::from(cost[c]);
+    'moves: for m in moves {
+        for &(a, b) in &m.crossed {
+            if blocked[at(a, b)] {
+                continue 'moves;
+            }
+        }
+        let t = at(m.dx, m.dy);
+        let cm: f64 = m.mid.iter().map(|&(a, b)| f64::from(cost[at(a, b)])).sum();
+        let w = (c0 + 4.0 * cm / m.mid.len() as f64 + f64::from(cost[t])) / 6.0;
         out.push((t, m.len * g.h * w));
     }
 }

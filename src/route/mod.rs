@@ -23,7 +23,9 @@
 
 mod astar;
 mod check;
+mod envelope;
 mod error;
+mod gather;
 mod geojson;
 mod grid;
 mod minimize;

@@ -40,23 +40,44 @@ impl Coster<'_> {
     pub fn seg(&mut self, a: DVec2, b: DVec2) -> Option<f64> {
         self.evaluations += 1;
         let (pa, pb) = (self.frame.to_input(a), self.frame.to_input(b));
-        let r = analyse_segment(self.field, pa, pb, self.lim, 1e-7, &mut self.scratch);
+        let r = analyse_segment(self.field, pa, pb, self.lim, 1e-6, &mut self.scratch);
         (r.max_value < self.lim.limit).then(|| super::check::cost_of(r.length, r.risk, self.lambda))
     }
 
     /// `f = 1 + λT(Ω)` and `∇f` per local unit at local position `x`.
     fn f_grad(&self, x: DVec2) -> (f64, DVec2) {
         let p = self.frame.to_input(x);
-        let omega = self.field.value_at(p);
+        let (omega, g) = self.omega_grad(p);
         let keep = 1.0 - omega;
         if keep <= 0.0 {
             return (f64::INFINITY, DVec2::ZERO);
         }
-        let g = self.field.gradient_at(p) * self.field.mode.units_per_input(p) / self.frame.scale;
         (
             1.0 + self.lambda * omega / keep,
             self.lambda * g / (keep * keep),
         )
+    }
+
+    /// Ω and `∇Ω` per local unit at input position `p` (one nearest-part look-up under the
+    /// max rule).
+    fn omega_grad(&self, p: DVec2) -> (f64, DVec2) {
+        let f = self.field;
+        if f.combine() != crate::Combine::Max {
+            let g = f.gradient_at(p) * f.mode.units_per_input(p) / self.frame.scale;
+            return (f.value_at(p), g);
+        }
+        let Some(part) = f.nearest(p).and_then(|(i, _)| f.parts.get(i)) else {
+            return (0.0, DVec2::ZERO);
+        };
+        let (q, gq) = part.q_grad_at(p);
+        let omega = crate::math::exp(-q);
+        // ∇σ = −σ∇q per input unit; per local unit divide by the frame's scale.
+        let g = if omega > 0.0 && gq.is_finite() {
+            -omega * gq / self.frame.scale
+        } else {
+            DVec2::ZERO
+        };
+        (omega, g)
     }
 
     /// Gradient of the cost of segments `a → x` and `x → b` with respect to `x`.

@@ -2,19 +2,21 @@
 //! integrals of Ω and T(Ω) = Ω/(1 − Ω) along it.
 //!
 //! Positions on the segment are `p(t) = p0 + t·(p1 − p0)`, `t ∈ [0, 1]`, linear in input
-//! coordinates. Candidates are the parts whose cut-off box meets the segment's box (the same
-//! parts `value_at` can see). For [`Combine::Max`], Ω = exp(−min q) and everything follows from
+//! coordinates. The pieces of the parts that can matter come from `gather.rs` (the parts
+//! `value_at` can see, less those provably never the envelope). For [`Combine::Max`], Ω = exp(−min q) and everything follows from
 //! the pieces of `profile.rs`: the maximum and each unit's sub-level intervals in closed form
 //! (numerically outside ellipses). For [`Combine::Union`] the combined Ω is not a function of
 //! one unit: its maximum and the intervals where it reaches the limit are found by bracketing on
 //! a grid of 64 steps plus every piece's boundaries and minimum, refined to machine precision
 //! (`minimize.rs`).
 
+use super::envelope::integrate_max;
+use super::gather::gather;
 use super::minimize::{analyse, Analysis};
-use super::profile::{coefficients, profile, q_of, Kind, Line, Piece};
-use super::quad::{integrate, Integral};
+use super::profile::{coefficients, q_of, Kind, Piece};
+use super::quad::integrate;
 use crate::field::{Combine, Field};
-use crate::geo::{Aabb, Frame};
+use crate::geo::Frame;
 use crate::math;
 use glam::DVec2;
 
@@ -36,7 +38,7 @@ impl Limit {
             q_lim: (-math::ln(limit)).max(0.0),
         }
     }
-    fn reached(self, q: f64) -> bool {
+    pub(super) fn reached(self, q: f64) -> bool {
         math::exp(-q) >= self.limit
     }
 }
@@ -65,10 +67,15 @@ pub struct SegReport {
 /// Reusable buffers.
 #[derive(Debug, Default)]
 pub struct Scratch {
-    cands: Vec<u32>,
-    pieces: Vec<Piece>,
+    pub(super) cands: Vec<u32>,
+    /// Candidates as (lower bound of q on the segment's box, part).
+    pub(super) bounds: Vec<(f64, u32)>,
+    pub(super) pieces: Vec<Piece>,
     /// Per piece: (t of its minimum, its minimum q).
-    minima: Vec<(f64, f64)>,
+    pub(super) minima: Vec<(f64, f64)>,
+    pub(super) order: Vec<usize>,
+    pub(super) kept_pieces: Vec<Piece>,
+    pub(super) kept_minima: Vec<(f64, f64)>,
     breaks: Vec<f64>,
 }
 
@@ -80,7 +87,7 @@ pub fn seg_length(field: &Field, p0: DVec2, p1: DVec2) -> f64 {
 }
 
 /// Minimum of a piece on its interval: `(t, q)`.
-fn piece_min(field: &Field, p: &Piece) -> (f64, f64) {
+pub(super) fn piece_min(field: &Field, p: &Piece) -> (f64, f64) {
     let Some(part) = field.parts.get(p.part as usize) else {
         return (p.t0, f64::INFINITY);
     };
@@ -222,98 +229,6 @@ fn values(field: &Field, pieces: &[Piece], t: f64, buf: &mut Vec<(u32, f64)>) ->
     }
 }
 
-/// The first pass of [`gather`] looks at parts whose `q ≤ NEAR` box meets the segment's box.
-const NEAR: f64 = 8.0;
-
-/// Profiles the candidates whose `reach(q_reach)` box meets `bbox`, lowering `upper`.
-fn add_parts(
-    field: &Field,
-    p0: DVec2,
-    p1: DVec2,
-    bbox: Aabb,
-    q_reach: f64,
-    upper: &mut f64,
-    s: &mut Scratch,
-) {
-    for &i in &s.cands {
-        let Some(part) = field.parts.get(i as usize) else {
-            continue;
-        };
-        if !part.reach(q_reach.min(field.cutoff_q)).intersects(bbox) {
-            continue;
-        }
-        let start = s.pieces.len();
-        let line = Line::in_part(part, p0, p1 - p0, 0.0, 1.0);
-        profile(part, i, line, &mut s.pieces);
-        if let Some(new) = s.pieces.get(start..) {
-            *upper = upper.min(part_upper(field, new));
-        }
-        // Keep the pieces that come within the cut-off (the others are invisible to value_at).
-        let mut k = start;
-        while k < s.pieces.len() {
-            let m = piece_min(field, &s.pieces[k]);
-            if m.1 <= field.cutoff_q {
-                s.minima.push(m);
-                k += 1;
-            } else {
-                s.pieces.swap_remove(k);
-            }
-        }
-    }
-}
-
-/// An upper bound of a part's `q` over `[0, 1]`: its pieces cover the interval and each
-/// `Linear` piece is convex, so the largest end value bounds it (`∞` with an ellipse piece).
-fn part_upper(field: &Field, pieces: &[Piece]) -> f64 {
-    let mut u: f64 = 0.0;
-    for p in pieces {
-        let (Kind::Linear { .. }, Some(part)) = (p.kind, field.parts.get(p.part as usize)) else {
-            return f64::INFINITY;
-        };
-        for t in [p.t0, p.t1] {
-            u = u.max(q_of(&p.kind, t, &part.shape, &part.metric));
-        }
-    }
-    u
-}
-
-/// Gathers the pieces of every candidate part along `p0 → p1` into the scratch buffers.
-///
-/// For `Combine::Max`, a piece whose minimum exceeds an upper bound `U` of the envelope
-/// `min q` is never the maximum anywhere and is dropped (exactly: Ω is a max, not a sum) —
-/// unless it reaches the limit, so that every unit's violations are still reported.
-fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) {
-    let bbox = Aabb::point(p0).union(Aabb::point(p1));
-    field.index.query_box(bbox, &mut s.cands);
-    s.pieces.clear();
-    s.minima.clear();
-    let mut upper = f64::INFINITY;
-    // Pass 1: the parts that come within q ≤ NEAR of the segment's box. When they already
-    // bound the envelope at or below NEAR (and the limit is not beyond it), every other part has
-    // q > NEAR ≥ U all along the segment and cannot matter: pass 2 is skipped.
-    let max = field.combine == Combine::Max;
-    let near_done = max && lim.q_lim <= NEAR && {
-        add_parts(field, p0, p1, bbox, NEAR, &mut upper, s);
-        upper <= NEAR
-    };
-    if !near_done {
-        s.pieces.clear();
-        s.minima.clear();
-        upper = f64::INFINITY;
-        add_parts(field, p0, p1, bbox, field.cutoff_q, &mut upper, s);
-    }
-    let keep = |m: &(f64, f64)| field.combine != Combine::Max || m.1 <= upper || lim.reached(m.1);
-    // Pieces in part order, so that the pieces of a unit are adjacent.
-    let mut order: Vec<usize> = (0..s.pieces.len())
-        .filter(|&k| keep(&s.minima[k]))
-        .collect();
-    order.sort_by_key(|&k| (s.pieces[k].part, k));
-    let (p, m): (Vec<Piece>, Vec<(f64, f64)>) =
-        order.iter().map(|&k| (s.pieces[k], s.minima[k])).unzip();
-    s.pieces = p;
-    s.minima = m;
-}
-
 /// Analyses segment `p0 → p1`.
 pub fn analyse_segment(
     field: &Field,
@@ -346,13 +261,25 @@ pub fn analyse_segment(
     }
     if length > 0.0 {
         let reaches_one = r.max_value >= 1.0;
-        let mut buf = Vec::new();
-        let pieces = &s.pieces;
-        let mut f = |t: f64| {
-            let v = values(field, pieces, t, &mut buf);
-            [v[0], if reaches_one { 0.0 } else { v[1] }]
+        let value = match field.combine {
+            Combine::Max => integrate_max(
+                field,
+                &s.pieces,
+                &s.minima,
+                &s.breaks,
+                rel_tol,
+                !reaches_one,
+            ),
+            Combine::Union => {
+                let mut buf = Vec::new();
+                let pieces = &s.pieces;
+                let mut f = |t: f64| {
+                    let v = values(field, pieces, t, &mut buf);
+                    [v[0], if reaches_one { 0.0 } else { v[1] }]
+                };
+                integrate(&mut f, &s.breaks, rel_tol, [1e-15, 1e-15]).value
+            }
         };
-        let Integral { value, .. } = integrate(&mut f, &s.breaks, rel_tol, [1e-15, 1e-15]);
         r.energy = value[0] * length;
         r.risk = if reaches_one {
             f64::INFINITY
