@@ -22,6 +22,10 @@ pub struct Metric {
     pub m11: f64,
     /// `(√A11, √A22)`: the half-extents of `{g : q(g) ≤ 1}` along x and y.
     pub half: DVec2,
+    /// `m01/m00` and `m11 − m01²/m00` (= 1/A11): along a line of constant y the vertex of `q`
+    /// in x is at `−k1·y` and its minimum is `dmin·y²` (the renderer's row constants).
+    pub k1: f64,
+    pub dmin: f64,
 }
 
 impl Metric {
@@ -69,11 +73,14 @@ impl Metric {
                 "repulsion {shown} is too small or too large to invert in double precision"
             ));
         }
+        let (m00, m01, m11) = (a22 / det, -b / det, a11 / det);
         Ok(Metric {
-            m00: a22 / det,
-            m01: -b / det,
-            m11: a11 / det,
+            m00,
+            m01,
+            m11,
             half: DVec2::new(a11.sqrt(), a22.sqrt()),
+            k1: m01 / m00,
+            dmin: m11 - m01 * m01 / m00,
         })
     }
 

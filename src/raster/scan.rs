@@ -100,6 +100,56 @@ impl Scan<'_> {
         self.vertex(row, lo, hi, self.a, i0, self.dmin * ny * ny);
     }
 
+    /// A point part over `rows`: the hot case, with nothing but the row's vertex and minimum
+    /// computed per row (`row_cuts` indexed from `first_row`).
+    #[allow(clippy::too_many_arguments)]
+    fn point_rows(
+        &mut self,
+        grid: &PixelGrid,
+        rows: std::ops::Range<usize>,
+        first_row: usize,
+        row_cuts: Option<&[f32]>,
+        (o, sc): (DVec2, DVec2),
+        c: DVec2,
+        buf: &mut [f32],
+    ) {
+        let w = grid.width;
+        let (lo, hi) = (self.lo, self.hi);
+        let wide = hi - lo > NARROW;
+        let (Some(ys), Some(lines)) = (
+            grid.rows.get(rows.clone()),
+            buf.get_mut(rows.start * w..rows.end * w),
+        ) else {
+            return;
+        };
+        let ex = self.e0 - c.x;
+        for ((k, &y), row) in (rows.start - first_row..)
+            .zip(ys)
+            .zip(lines.chunks_exact_mut(w))
+        {
+            let cut = row_cuts
+                .and_then(|r| r.get(k))
+                .map_or(self.cut, |&u| f64::from(u));
+            let ny = sc.y * (y - o.y) - c.y;
+            let q_min = self.dmin * ny * ny;
+            if q_min >= cut {
+                continue;
+            }
+            let i0 = -(ex + self.k1 * ny) * self.inv_de;
+            let (s, e) = if wide {
+                let half = ((cut - q_min) / self.a).sqrt();
+                (ceil(lo.max(i0 - half)), floor(hi.min(i0 + half)))
+            } else {
+                (lo, hi)
+            };
+            if s <= e {
+                if let Some(span) = row.get_mut(s as usize..=e as usize) {
+                    splat(span, self.a as f32, (i0 - s) as f32, q_min.max(0.0) as f32);
+                }
+            }
+        }
+    }
+
     /// A segment: end, interior and end pieces, split where the projection parameter
     /// `t(i) = t0 + i·dt` crosses 0 and 1. In the interior `g = s·ν` (ν the unit normal,
     /// `s` linear in `i`), so `q = κ·s²` with `κ = νᵀMν` and its minimum 0 where `s = 0`.
@@ -237,8 +287,9 @@ fn prepare<'p>(
         return None;
     }
     let reach = part.reach(q_cut);
-    let lo = ceil((reach.min.x - grid.x0) / grid.dx).max(region.cols.start as f64);
-    let hi = floor((reach.max.x - grid.x0) / grid.dx).min(region.cols.end as f64 - 1.0);
+    let inv_dx = 1.0 / grid.dx;
+    let lo = ceil((reach.min.x - grid.x0) * inv_dx).max(region.cols.start as f64);
+    let hi = floor((reach.max.x - grid.x0) * inv_dx).min(region.cols.end as f64 - 1.0);
     if !(lo <= hi) {
         return None;
     }
@@ -253,14 +304,14 @@ fn prepare<'p>(
     let scan = Scan {
         e0: sc.x * (grid.x0 - o.x),
         de,
-        inv_de: 1.0 / de,
+        inv_de: inv_dx / sc.x,
         lo,
         hi,
         cut: q_cut,
         m,
         a: m.m00 * de * de,
-        k1: m.m01 / m.m00,
-        dmin: m.m11 - m.m01 * m.m01 / m.m00,
+        k1: m.k1,
+        dmin: m.dmin,
     };
     Some((rows, scan))
 }
@@ -293,6 +344,10 @@ pub fn scan_part_rows(
     };
     let (o, sc, m) = (part.frame.origin, part.frame.scale, &part.metric);
     let w = grid.width;
+    if let Shape::Point(p) = &part.shape {
+        scan.point_rows(grid, rows, region.rows.start, row_cuts, (o, sc), p.c, buf);
+        return;
+    }
     // The reach in local units along each axis, and the local x of the columns scanned.
     let reach_local = m.half * q_cut.max(0.0).sqrt();
     let (e_lo, e_hi) = (scan.e0 + scan.lo * scan.de, scan.e0 + scan.hi * scan.de);
@@ -305,7 +360,7 @@ pub fn scan_part_rows(
         }
         let n = sc.y * (y - o.y);
         match &part.shape {
-            Shape::Point(p) => scan.point(row, f64::NEG_INFINITY, f64::INFINITY, p.c.x, n - p.c.y),
+            Shape::Point(_) => {} // `point_rows` above
             Shape::Segment(s) => scan.segment(row, s, n),
             Shape::Rect(r) => scan.rect(row, r.min, r.max, n),
             Shape::Ellipse(e) => scan.ellipse(row, e, n),
