@@ -45,9 +45,19 @@ fn floor(x: f64) -> f64 {
 /// The f32 kernel: `row[s + k] = min(row[s + k], a·(k − i0)² + q_min)`.
 #[inline]
 fn splat(span: &mut [f32], a: f32, i0: f32, q_min: f32) {
-    // An i32 counter converts to f32 in SIMD lanes (usize → f32 does not vectorise).
-    for (v, k) in span.iter_mut().zip(0i32..) {
-        let d = k as f32 - i0;
+    // Four lanes at a time with a lane offset vector (what f32x4 does), then the tail.
+    let mut chunks = span.chunks_exact_mut(4);
+    let mut d0 = -i0;
+    for c in &mut chunks {
+        let d = [d0, d0 + 1.0, d0 + 2.0, d0 + 3.0];
+        for (v, d) in c.iter_mut().zip(d) {
+            let q = a * d * d + q_min;
+            *v = if q < *v { q } else { *v };
+        }
+        d0 += 4.0;
+    }
+    for (v, k) in chunks.into_remainder().iter_mut().zip(0i32..) {
+        let d = d0 + k as f32;
         let q = a * d * d + q_min;
         *v = if q < *v { q } else { *v };
     }
