@@ -289,3 +289,38 @@ pub fn check_comparison_can_fail() -> Result<(), String> {
         )),
     }
 }
+
+/// The wasm tests of the golden files, written once for both wasm test binaries
+/// (`tests/wasm_node.rs`, `tests/wasm_browser.rs`); `$env` names the environment in messages.
+#[cfg(target_arch = "wasm32")]
+#[macro_export]
+macro_rules! wasm_golden_tests {
+    ($env:literal) => {
+        #[wasm_bindgen_test::wasm_bindgen_test]
+        fn golden_values_match_native() {
+            match common::check(common::GOLDEN) {
+                Ok(n) => assert!(n > 0, "the golden file has no entries"),
+                Err(report) => panic!("wasm ({}) differs from native:\n{report}", $env),
+            }
+        }
+
+        #[wasm_bindgen_test::wasm_bindgen_test]
+        fn comparison_reports_a_flipped_bit() {
+            common::check_comparison_can_fail().unwrap();
+        }
+
+        /// The fast renderer's bytes for every reference-image case hash as natively.
+        #[wasm_bindgen_test::wasm_bindgen_test]
+        fn render_hashes_match_native() {
+            match common::render::check_render_hashes(common::render::HASHES) {
+                Ok(n) => assert_eq!(n, common::render::CASES.len(), "one hash per render case"),
+                Err(report) => panic!("wasm ({}) renders differ from native:\n{report}", $env),
+            }
+        }
+
+        #[wasm_bindgen_test::wasm_bindgen_test]
+        fn render_hash_comparison_reports_a_changed_byte() {
+            common::render::check_hash_comparison_can_fail().unwrap();
+        }
+    };
+}
