@@ -10,7 +10,7 @@
 // Usage: node benches/render.mjs [--quick]   (build first: bash scripts/build.sh)
 
 import { Field } from "../pkg/node/index.js";
-import { KINDS, R, TILE, mercatorLat, mercatorY, scene, viewportTiles } from "./scenes.mjs";
+import { KINDS, R, TILE, mercatorLat, mercatorY, scene, viewportScene, viewportTiles } from "./scenes.mjs";
 
 const quick = process.argv.includes("--quick");
 const RUNS = quick ? 3 : 11;
@@ -159,11 +159,11 @@ for (const kind of KINDS.slice(1)) {
 }
 
 say("");
-say("| 1920×1080 viewport (z14, tiles of 256) | N | tiles | total ms |");
+say("| 1920×1080 viewport (z14, tiles of 256; units over the 3×3 benchmark tiles unless spread) | N | tiles | total ms |");
 say("|---|---|---|---|");
 const tiles = viewportTiles();
-for (const kind of ["Points", "Mixed"]) {
-  const field = Field.fromRGeoJSON(scene(kind, 10000));
+for (const kind of ["Points", "Mixed", "Points spread over the viewport"]) {
+  const field = Field.fromRGeoJSON(kind.startsWith("Points spread") ? viewportScene(10000) : scene(kind, 10000));
   const v = time(RUNS, () => {
     for (const [z, x, y] of tiles) field.renderTile(z, x, y);
   });

@@ -122,3 +122,20 @@ export function spreadQueries(nUnits, n) {
   }
   return xy;
 }
+
+/** n points uniform over the viewport of viewportTiles() (250 m kernels), seeded. */
+export function viewportScene(n) {
+  const tiles = viewportTiles();
+  const [x0, y0] = [Math.min(...tiles.map((t) => t[1])), Math.min(...tiles.map((t) => t[2]))];
+  const [x1, y1] = [Math.max(...tiles.map((t) => t[1])) + 1, Math.max(...tiles.map((t) => t[2])) + 1];
+  const rng = mulberry32(n * 31 + 7);
+  const m = 2 ** TILE.z;
+  const features = [];
+  for (let i = 0; i < n; i++) {
+    const u = (x0 + (x1 - x0) * rng()) / m;
+    const v = (y0 + (y1 - y0) * rng()) / m;
+    features.push({ type: "Feature", properties: {},
+      geometry: { type: "Point", coordinates: [u * 360 - 180, mercatorLat(v)], repulsion: [[62500, 0], [0, 62500]] } });
+  }
+  return { type: "FeatureCollection", features };
+}
