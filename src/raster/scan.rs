@@ -18,7 +18,7 @@ use glam::DVec2;
 
 /// Rows at most this many columns wide are evaluated whole instead of solving their span:
 /// writing a `q` above the cut is harmless, every pixel already holds one at or below it.
-const NARROW: f64 = 24.0;
+const NARROW: f64 = 96.0;
 
 /// `x.ceil()` for pixel positions (|x| < 2⁵³; ±∞ saturate), without a libm call natively.
 #[inline]
