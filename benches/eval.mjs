@@ -5,20 +5,10 @@
 
 import { Field } from "../pkg/node/index.js";
 import { spreadQueries, spreadScene } from "./scenes.mjs";
+import { time } from "./timing.mjs";
 
 const R = 6378137;
 const M = (R * Math.PI) / 180;
-const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
-function time(runs, f) {
-  const t = [];
-  let out;
-  for (let k = 0; k < runs; k++) {
-    const s = performance.now();
-    out = f();
-    t.push(performance.now() - s);
-  }
-  return { ms: median(t), out };
-}
 
 // Plain JS: Ω = max over points of exp(−|local g|²/250²), in each point's own frame.
 function bruteForce(points, xy) {

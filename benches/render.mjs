@@ -11,26 +11,13 @@
 
 import { Field } from "../pkg/node/index.js";
 import { KINDS, R, TILE, mercatorLat, mercatorY, scene, viewportScene, viewportTiles } from "./scenes.mjs";
+import { time } from "./timing.mjs";
 
 const quick = process.argv.includes("--quick");
 const RUNS = quick ? 3 : 11;
 const S = 256;
 const Q_CUT = Math.log(512);
 
-function median(xs) {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[s.length >> 1];
-}
-function time(runs, f) {
-  const t = [];
-  let out;
-  for (let k = 0; k < runs; k++) {
-    const s = process.hrtime.bigint();
-    out = f();
-    t.push(Number(process.hrtime.bigint() - s) / 1e6);
-  }
-  return { ms: median(t), out };
-}
 function maxDiff(a, b) {
   let d = 0;
   for (let k = 0; k < a.length; k++) d = Math.max(d, Math.abs(a[k] - b[k]));

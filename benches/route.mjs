@@ -5,6 +5,7 @@
 // Usage: node benches/route.mjs [--quick]   (build first: bash scripts/build.sh)
 
 import { Field } from "../pkg/node/index.js";
+import { time } from "./timing.mjs";
 
 const quick = process.argv.includes("--quick");
 const RUNS = quick ? 3 : 7;
@@ -21,20 +22,6 @@ function rng(seed) {
   return (lo, hi) => lo + (hi - lo) * next();
 }
 
-function median(xs) {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[s.length >> 1];
-}
-function time(runs, f) {
-  const t = [];
-  let out;
-  for (let k = 0; k < runs; k++) {
-    const s = process.hrtime.bigint();
-    out = f();
-    t.push(Number(process.hrtime.bigint() - s) / 1e6);
-  }
-  return [median(t), out];
-}
 
 function lonlatField(n, km, seed) {
   const r = rng(seed);
@@ -62,7 +49,7 @@ const rows = [];
   const { field, a, b } = lonlatField(2000, 10, 7);
   for (const cells of quick ? [1e4, 1e6] : [1e4, 1e5, 1e6]) {
     const resolution = (10000 * 0.98) / Math.sqrt(cells);
-    const [ms, plan] = time(RUNS, () => field.planRoute(a, b, { resolution, margin: 0, maxCells: 2e7 }));
+    const { ms, out: plan } = time(RUNS, () => field.planRoute(a, b, { resolution, margin: 0, maxCells: 2e7 }));
     rows.push(`| planRoute, 2 000 units | ${plan.properties.cells} cells (${resolution.toFixed(1)} m) | ${ms.toFixed(1)} ms | cost ${plan.properties.cost.toFixed(1)} m, ${plan.geometry.coordinates.length} waypoints |`);
   }
   field.free();
@@ -76,7 +63,7 @@ const rows = [];
     route.push([a[0] + (b[0] - a[0]) * t + r(-1e-4, 1e-4), a[1] + (b[1] - a[1]) * t + r(-1e-4, 1e-4)]);
   }
   const line = { type: "LineString", coordinates: route };
-  const [ms, rep] = time(RUNS * 3, () => field.checkRoute(line));
+  const { ms, out: rep } = time(RUNS * 3, () => field.checkRoute(line));
   rows.push(`| checkRoute, 10 000 units | 1 000 vertices | ${ms.toFixed(2)} ms | length ${rep.length.toFixed(0)} m, max ${rep.maxValue.toFixed(4)}, ${rep.violations.length} violations |`);
   field.free();
 }
