@@ -8,8 +8,9 @@ use crate::math;
 use std::f64::consts::PI;
 use std::fmt;
 
-/// Largest tile or image side accepted, in pixels.
-pub const MAX_SIZE: usize = 8192;
+/// Largest tile or image side accepted, in pixels: a 4096² image is 64 MiB of RGBA plus as much
+/// scratch, already a lot for a page's wasm memory (tiles are 256–768 px).
+pub const MAX_SIZE: usize = 4096;
 /// Deepest zoom level accepted.
 pub const MAX_ZOOM: u32 = 30;
 
@@ -162,6 +163,7 @@ mod tests {
             .contains("does not exist"));
         assert!(PixelGrid::tile(31, 0, 0, 256).is_err());
         assert!(PixelGrid::tile(1, 0, 0, 0).is_err());
+        assert!(PixelGrid::tile(1, 0, 0, MAX_SIZE + 1).unwrap_err().0.contains("outside"));
     }
 
     #[test]
