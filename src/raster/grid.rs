@@ -163,7 +163,10 @@ mod tests {
             .contains("does not exist"));
         assert!(PixelGrid::tile(31, 0, 0, 256).is_err());
         assert!(PixelGrid::tile(1, 0, 0, 0).is_err());
-        assert!(PixelGrid::tile(1, 0, 0, MAX_SIZE + 1).unwrap_err().0.contains("outside"));
+        assert!(PixelGrid::tile(1, 0, 0, MAX_SIZE + 1)
+            .unwrap_err()
+            .0
+            .contains("outside"));
     }
 
     #[test]
