@@ -192,7 +192,7 @@ pub fn render() -> Result<String, String> {
 }
 
 /// The compared part of each line: comments and decimals dropped.
-fn data_lines(text: &str) -> Vec<&str> {
+pub fn data_lines(text: &str) -> Vec<&str> {
     text.lines()
         .map(|l| l.split('#').next().unwrap_or("").trim())
         .filter(|l| !l.is_empty())

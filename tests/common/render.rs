@@ -387,16 +387,9 @@ pub fn render_hashes() -> Result<String, String> {
     Ok(out)
 }
 
-fn data_lines(text: &str) -> Vec<&str> {
-    text.lines()
-        .map(|l| l.split('#').next().unwrap_or("").trim())
-        .filter(|l| !l.is_empty())
-        .collect()
-}
-
 /// Compares hash texts; returns the number of cases, or a report naming every differing case.
 pub fn compare_hashes(golden: &str, actual: &str) -> Result<usize, String> {
-    let (want, got) = (data_lines(golden), data_lines(actual));
+    let (want, got) = (super::data_lines(golden), super::data_lines(actual));
     let mut report = String::new();
     for k in 0..want.len().max(got.len()) {
         let (w, g) = (want.get(k), got.get(k));
