@@ -4,7 +4,7 @@
 //!
 //! `cargo bench --bench route` (add `-- quick` for fewer repetitions).
 
-use rgeofield::route::{astar, successors, CheckOptions, Moves, PlanOptions};
+use rgeofield::route::{astar, search, successors, CheckOptions, Moves, PlanOptions};
 use rgeofield::{load_str, DVec2, Field, LoadOptions};
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -216,8 +216,8 @@ fn speed(quick: bool) -> String {
     let reps = if quick { 3 } else { 7 };
     let _ = writeln!(s, "### Planning speed (native, median of {reps})\n");
     let _ = writeln!(s, "10 km × 10 km near 40° N, 2 000 units (points and lines, 250 m kernel), corner to corner; margin 0, resolution varied.\n");
-    let _ = writeln!(s, "| cells | resolution | grid fill | our A* (16-nb) | pathfinding A* (same grid, costs) | A* ratio | full plan | cost ours / pathfinding |");
-    let _ = writeln!(s, "|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "| cells | resolution | grid fill | our A* (16-nb) | pathfinding A* (same grid, costs) | A* ratio | cost ours / pathfinding | coarse-to-fine search | its grid cost / A*'s | full plan |");
+    let _ = writeln!(s, "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let (field, a, b) = lonlat_field(2000, 10.0, 7);
     let side = 10_000.0 * 0.98;
     let sizes: &[f64] = if quick {
@@ -261,15 +261,17 @@ fn speed(quick: bool) -> String {
                 |&c| c == sb,
             )
         });
+        let (t_c2f, c2f) = time(r, || search(&g2, &moves, sa, sb, &mut |_| true).unwrap());
         let (t_plan, _) = time(r, || field.plan_route(a, b, &mut opts()).unwrap());
         let ours_cost = ours.map_or(f64::NAN, |o| o.1.cost);
         let pf_cost = pf.map_or(f64::NAN, |p| p.1 as f64 / 1e6);
         let _ = writeln!(
             s,
-            "| {} | {res:.1} m | {t_grid:.1} ms | {t_ours:.1} ms | {t_pf:.1} ms | {:.2} | {t_plan:.1} ms | {:.6} |",
+            "| {} | {res:.1} m | {t_grid:.1} ms | {t_ours:.1} ms | {t_pf:.1} ms | {:.2} | {:.6} | {t_c2f:.1} ms | {:.4} | {t_plan:.1} ms |",
             grid.nx * grid.ny,
             t_pf / t_ours,
-            ours_cost / pf_cost
+            ours_cost / pf_cost,
+            c2f.map_or(f64::NAN, |c| c.1.cost) / ours_cost
         );
     }
     s

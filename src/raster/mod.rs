@@ -78,18 +78,9 @@ impl Field {
         match self.combine {
             Combine::Max => {
                 let q_cut = ramp.q_cut();
-                self.candidates(grid, q_cut, &mut scratch.candidates);
-                scratch.q.clear();
-                scratch.q.resize(n, q_cut as f32);
-                blocks::scan_max(
-                    self,
-                    &scratch.candidates,
-                    grid,
-                    q_cut,
-                    &mut scratch.q,
-                    &mut scratch.xs,
-                    &mut scratch.blocks,
-                );
+                let mut q = std::mem::take(&mut scratch.q);
+                self.min_q_grid(grid, q_cut, scratch, &mut q);
+                scratch.q = q;
                 let cut = q_cut as f32;
                 let background = ramp.lut(cut);
                 for (px, &q) in out.chunks_exact_mut(4).zip(&scratch.q) {
@@ -99,6 +90,30 @@ impl Field {
             }
             Combine::Union => self.render_union(grid, ramp, scratch, out),
         }
+    }
+
+    /// The smallest `q` of any part at every pixel centre (row-major, top row first), `q_cut`
+    /// where none is below it; `Combine::Max` fields (the union rule does not reduce to a
+    /// minimum). The scan of [`Field::render_grid`], for other users of a gridded field.
+    pub(crate) fn min_q_grid(
+        &self,
+        grid: &PixelGrid,
+        q_cut: f64,
+        scratch: &mut Scratch,
+        q: &mut Vec<f32>,
+    ) {
+        self.candidates(grid, q_cut, &mut scratch.candidates);
+        q.clear();
+        q.resize(grid.width * grid.height(), q_cut as f32);
+        blocks::scan_max(
+            self,
+            &scratch.candidates,
+            grid,
+            q_cut,
+            q,
+            &mut scratch.xs,
+            &mut scratch.blocks,
+        );
     }
 
     /// Parts that can reach the grid with `q < q_cut`, each once.

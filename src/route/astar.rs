@@ -8,8 +8,6 @@
 //! admissible since every cost per unit length is at least 1.
 
 use super::grid::PlanGrid;
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
 
 /// Neighbourhood of the search.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -155,10 +153,13 @@ fn interior_successors(g: &PlanGrid, moves: &[Move], c: usize, out: &mut Vec<(us
     let at = |dx: i32, dy: i32| (c as isize + dy as isize * nx + dx as isize) as usize;
     let (cost, blocked) = (&g.cost[..], &g.blocked[..]);
     let c0 = f64::from(cost[c]);
+    let check = g.near_blocked.get(c).copied().unwrap_or(true);
     'moves: for m in moves {
-        for &(a, b) in &m.crossed {
-            if blocked[at(a, b)] {
-                continue 'moves;
+        if check {
+            for &(a, b) in &m.crossed {
+                if blocked[at(a, b)] {
+                    continue 'moves;
+                }
             }
         }
         let t = at(m.dx, m.dy);
@@ -178,6 +179,19 @@ pub fn astar(
     goal: usize,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
+    astar_within(g, moves, start, goal, None, progress)
+}
+
+/// [`astar`] over the cells where `allowed` is true (all cells without it); the start is
+/// always allowed.
+pub fn astar_within(
+    g: &PlanGrid,
+    moves: &[Move],
+    start: usize,
+    goal: usize,
+    allowed: Option<&[bool]>,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
     let n = g.nx * g.ny;
     let (gx, gy) = ((goal % g.nx) as f64, (goal / g.nx) as f64);
     let heur = |c: usize| {
@@ -187,15 +201,15 @@ pub fn astar(
     let mut dist = vec![f64::INFINITY; n];
     let mut parent = vec![u32::MAX; n];
     let mut closed = vec![false; n];
-    let mut heap = BinaryHeap::new();
+    let mut heap = RadixHeap::default();
     let mut succ = Vec::with_capacity(16);
     let mut stats = SearchStats::default();
     let Some(d0) = dist.get_mut(start) else {
         return Ok(None);
     };
     *d0 = 0.0;
-    heap.push(Reverse((heur(start).to_bits(), start as u32)));
-    while let Some(Reverse((_, c))) = heap.pop() {
+    heap.push(heur(start).to_bits(), start as u32);
+    while let Some(c) = heap.pop() {
         let c = c as usize;
         if std::mem::replace(&mut closed[c], true) {
             continue;
@@ -218,13 +232,68 @@ pub fn astar(
         successors(g, moves, c, &mut succ);
         let dc = dist[c];
         for &(t, w) in &succ {
+            if allowed.is_some_and(|a| !a.get(t).copied().unwrap_or(false)) {
+                continue;
+            }
             let d = dc + w;
             if d < dist[t] && !closed[t] {
                 dist[t] = d;
                 parent[t] = c as u32;
-                heap.push(Reverse(((d + heur(t)).to_bits(), t as u32)));
+                heap.push((d + heur(t)).to_bits(), t as u32);
             }
         }
     }
     Ok(None)
+}
+
+/// A monotone priority queue of `u64` keys (Ahuja et al.'s radix heap): a key lands in the
+/// bucket of the highest bit where it differs from the last key popped, so a push is O(1) and
+/// each entry moves down at most 64 times. Keys here are the bits of non-negative `f64`
+/// priorities, ordered like the numbers. The heuristic is consistent, so A* pops in
+/// non-decreasing priority; a key a rounding error below the last one popped is raised to it.
+struct RadixHeap {
+    last: u64,
+    buckets: [Vec<(u64, u32)>; 65],
+}
+
+impl Default for RadixHeap {
+    fn default() -> Self {
+        RadixHeap {
+            last: 0,
+            buckets: std::array::from_fn(|_| Vec::new()),
+        }
+    }
+}
+
+impl RadixHeap {
+    fn bucket(&self, key: u64) -> usize {
+        (64 - (key ^ self.last).leading_zeros()) as usize
+    }
+
+    fn push(&mut self, key: u64, value: u32) {
+        let key = key.max(self.last);
+        let b = self.bucket(key);
+        if let Some(v) = self.buckets.get_mut(b) {
+            v.push((key, value));
+        }
+    }
+
+    fn pop(&mut self) -> Option<u32> {
+        if self.buckets[0].is_empty() {
+            let i = self.buckets.iter().position(|b| !b.is_empty())?;
+            let moved = std::mem::take(&mut self.buckets[i]);
+            self.last = moved.iter().map(|e| e.0).min()?;
+            for &(k, v) in &moved {
+                let b = self.bucket(k);
+                if let Some(dst) = self.buckets.get_mut(b) {
+                    dst.push((k, v));
+                }
+            }
+            // Keep the allocation of the emptied bucket.
+            let mut moved = moved;
+            moved.clear();
+            self.buckets[i] = moved;
+        }
+        self.buckets[0].pop().map(|e| e.1)
+    }
 }

@@ -20,6 +20,7 @@ use crate::field::shape::{Segment, Shape};
 use crate::field::{Field, Part};
 use crate::geo::{Aabb, Frame};
 use crate::math;
+use crate::raster::{PixelGrid, Scratch};
 use glam::DVec2;
 
 /// Ω below this is ignored when filling the grid.
@@ -39,6 +40,9 @@ pub struct PlanGrid {
     /// `1 + λ·T(Ω)` at each cell centre (row-major, `j·nx + i`, j northwards).
     pub cost: Vec<f32>,
     pub blocked: Vec<bool>,
+    /// Whether some blocked cell lies within two cells (Chebyshev) of the cell: elsewhere no
+    /// move of the search can cross one. Conservative (clearing `blocked` later keeps it valid).
+    pub near_blocked: Vec<bool>,
 }
 
 impl PlanGrid {
@@ -72,26 +76,128 @@ impl PlanGrid {
             frame,
             cost: Vec::new(),
             blocked: vec![false; nx * ny],
+            near_blocked: Vec::new(),
         };
-        let q = g.scan_q(field);
-        g.cost = q
-            .iter()
-            .map(|&q| {
-                // 1 + λ·Ω/(1 − Ω) = 1 + λ/expm1(q).
-                let t = if q > 0.0 {
-                    1.0 / math::exp_m1(q)
-                } else {
-                    f64::INFINITY
-                };
-                (1.0 + lambda * t) as f32
-            })
-            .collect();
-        g.block(field, q_lim);
-        // Where the combination (not a single unit) reaches the limit at a centre.
-        for (b, &q) in g.blocked.iter_mut().zip(&q) {
-            *b |= math::exp(-q) >= math::exp(-q_lim);
+        if field.combine == crate::Combine::Max {
+            g.fill_max(field, q_lim, lambda);
+        } else {
+            let q = g.scan_q(field);
+            g.cost = q.iter().map(|&q| cell_cost(q, lambda)).collect();
+            // Where the combination (not a single unit) reaches the limit at a centre.
+            for (b, &q) in g.blocked.iter_mut().zip(&q) {
+                *b |= math::exp(-q) >= math::exp(-q_lim);
+            }
         }
+        g.block(field, q_lim);
+        g.near_blocked = dilate(&g.blocked, nx, ny, 2);
         g
+    }
+
+    /// `Combine::Max`: costs from the renderer's scan (the minimum `q` in `f32` with block-bound
+    /// pruning); a centre whose `q` reaches the limit is blocked.
+    fn fill_max(&mut self, field: &Field, q_lim: f64, lambda: f64) {
+        let q_cut = (-math::ln(PLAN_SIGMA_CUT)).min(field.cutoff_q);
+        let (x0, y0) = (self.centre(0, 0), self.centre(0, self.ny.saturating_sub(1)));
+        // Pixel rows run from the top (north): row r is grid row ny − 1 − r.
+        let pixels = PixelGrid {
+            width: self.nx,
+            x0: x0.x,
+            dx: self.h / self.frame.scale.x,
+            rows: (0..self.ny)
+                .map(|r| y0.y - r as f64 * self.h / self.frame.scale.y)
+                .collect(),
+        };
+        let mut q = Vec::new();
+        field.min_q_grid(&pixels, q_cut, &mut Scratch::default(), &mut q);
+        let cut = q_cut as f32;
+        // Conservative at the limit: f32 rounding never unblocks a centre.
+        let q_block = (q_lim * (1.0 + 1e-6)) as f32;
+        self.cost = vec![1.0; self.nx * self.ny];
+        for (r, row) in q.chunks_exact(self.nx).enumerate() {
+            let j = self.ny - 1 - r;
+            let span = j * self.nx..(j + 1) * self.nx;
+            let (Some(cost), Some(blocked)) =
+                (self.cost.get_mut(span.clone()), self.blocked.get_mut(span))
+            else {
+                continue;
+            };
+            for ((c, b), &q) in cost.iter_mut().zip(blocked.iter_mut()).zip(row) {
+                if q < cut {
+                    *c = cell_cost(f64::from(q), lambda);
+                    *b = q <= q_block;
+                }
+            }
+        }
+    }
+
+    /// The grid of `k × k` blocks of this one (the last row and column of blocks may hang over
+    /// the edge): each block's cost is the mean over its cells, and a block is blocked when
+    /// any of its cells is.
+    pub fn coarsen(&self, k: usize) -> PlanGrid {
+        let k = k.max(1);
+        let (nx, ny) = (self.nx.div_ceil(k), self.ny.div_ceil(k));
+        let mut sum = vec![0.0f64; nx * ny];
+        let mut count = vec![0u32; nx * ny];
+        let mut blocked = vec![false; nx * ny];
+        for (j, (cost, bl)) in self
+            .cost
+            .chunks_exact(self.nx)
+            .zip(self.blocked.chunks_exact(self.nx))
+            .enumerate()
+        {
+            let row = (j / k) * nx;
+            for (i, (&c, &b)) in cost.iter().zip(bl).enumerate() {
+                let cell = row + i / k;
+                if let (Some(s), Some(n), Some(x)) = (
+                    sum.get_mut(cell),
+                    count.get_mut(cell),
+                    blocked.get_mut(cell),
+                ) {
+                    *s += f64::from(c);
+                    *n += 1;
+                    *x |= b;
+                }
+            }
+        }
+        let cost = sum
+            .iter()
+            .zip(&count)
+            .map(|(&s, &n)| (s / f64::from(n.max(1))) as f32)
+            .collect();
+        let near_blocked = dilate(&blocked, nx, ny, 2);
+        PlanGrid {
+            nx,
+            ny,
+            h: self.h * k as f64,
+            lo: self.lo,
+            frame: self.frame,
+            cost,
+            blocked,
+            near_blocked,
+        }
+    }
+
+    /// The cells of this grid within `r` blocks (Chebyshev) of the blocks of `coarse` (made
+    /// by [`PlanGrid::coarsen`] with `k`) on `path`.
+    pub fn corridor(&self, coarse: &PlanGrid, k: usize, path: &[usize], r: usize) -> Vec<bool> {
+        let mut on = vec![false; coarse.nx * coarse.ny];
+        for &c in path {
+            if let Some(b) = on.get_mut(c) {
+                *b = true;
+            }
+        }
+        let near = dilate(&on, coarse.nx, coarse.ny, r);
+        let k = k.max(1);
+        let mut out = vec![false; self.nx * self.ny];
+        for (j, row) in out.chunks_exact_mut(self.nx).enumerate() {
+            let Some(src) = near.get((j / k) * coarse.nx..(j / k + 1) * coarse.nx) else {
+                continue;
+            };
+            for (i, v) in row.iter_mut().enumerate() {
+                *v = src.get(i / k).copied().unwrap_or(false);
+            }
+        }
+        out
     }
 
     /// The grid's box in input coordinates (cell corners).
@@ -223,6 +329,48 @@ impl PlanGrid {
             (a as usize, b as usize)
         }
     }
+}
+
+/// `mask` dilated by `r` cells in both axes (a square of side `2r + 1`), row-major `nx × ny`.
+fn dilate(mask: &[bool], nx: usize, ny: usize, r: usize) -> Vec<bool> {
+    if !mask.contains(&true) {
+        return vec![false; mask.len()];
+    }
+    // Rows, then columns: the count of set cells in a sliding window.
+    let mut rows = vec![false; mask.len()];
+    for (src, dst) in mask.chunks_exact(nx).zip(rows.chunks_exact_mut(nx)) {
+        let mut count = src.iter().take(r).filter(|&&b| b).count();
+        for i in 0..nx {
+            if let Some(&b) = src.get(i + r) {
+                count += usize::from(b);
+            }
+            dst[i] = count > 0;
+            if i >= r {
+                count -= usize::from(src[i - r]);
+            }
+        }
+    }
+    let mut out = vec![false; mask.len()];
+    for j in 0..ny {
+        let (lo, hi) = (j.saturating_sub(r), (j + r).min(ny - 1));
+        for k in lo..=hi {
+            let (src, dst) = (&rows[k * nx..(k + 1) * nx], &mut out[j * nx..(j + 1) * nx]);
+            for (d, &s) in dst.iter_mut().zip(src) {
+                *d |= s;
+            }
+        }
+    }
+    out
+}
+
+/// `1 + λ·T(Ω)` from `q`: `1 + λ·Ω/(1 − Ω) = 1 + λ/expm1(q)`.
+fn cell_cost(q: f64, lambda: f64) -> f32 {
+    let t = if q > 0.0 {
+        1.0 / math::exp_m1(q)
+    } else {
+        f64::INFINITY
+    };
+    (1.0 + lambda * t) as f32
 }
 
 /// Lowers `row[i]` to the piece's `q` for the columns of the piece where `q < q_cut`. With

@@ -41,6 +41,7 @@ pub use geojson::{
     plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
 };
 pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
+pub use plan::search;
 
 use crate::field::Field;
 use glam::DVec2;

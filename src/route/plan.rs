@@ -1,6 +1,6 @@
 //! `Field::plan_route`: grid A*, shortening, refinement, exact check.
 
-use super::astar::astar;
+use super::astar::{astar, astar_within, Move, SearchStats, Stopped};
 use super::check::{check, validate_limit_lambda, validate_positions};
 use super::error::{NoRoute, RouteError};
 use super::grid::PlanGrid;
@@ -13,6 +13,13 @@ use glam::DVec2;
 
 /// Cells along the longer side of the box when no resolution is given.
 const DEFAULT_CELLS: f64 = 256.0;
+/// Segment spacing of the first and the last refinement level, as divisions of the route.
+const COARSEST_DIVISIONS: f64 = 24.0;
+const FINEST_DIVISIONS: f64 = 96.0;
+/// A refinement level ends when a sweep gains less than this fraction of the cost (coarser
+/// levels only prepare the last one).
+const LEVEL_GAIN: f64 = 1e-4;
+const FINAL_GAIN: f64 = 1e-5;
 
 /// The grid of a plan: frame, corner, cell counts and size (validated options).
 pub fn layout(
@@ -88,7 +95,7 @@ pub fn plan(
     }
     let mut keep_going = |f: f64| o.progress.as_mut().is_none_or(|p| p(f));
     let found =
-        astar(&grid, &o.moves.list(), s, g, &mut keep_going).map_err(|_| RouteError::Cancelled)?;
+        search(&grid, &o.moves.list(), s, g, &mut keep_going).map_err(|_| RouteError::Cancelled)?;
     let Some((cells, stats)) = found else {
         return Err(RouteError::NoRoute(NoRoute::Enclosed {
             cells: nx * ny,
@@ -107,10 +114,25 @@ pub fn plan(
     let mut pts = corners(&grid, &cells, local(from), local(to));
     repair(&mut coster, &grid, &cells, &mut pts);
     if o.refine {
-        pts = shorten(&mut coster, &pts);
+        // Coarse to fine: shorten with shortcuts up to 1/24 of the route, refine at that
+        // spacing, then halve the spacing and refine again down to 1/96 (at least a cell).
         let total: f64 = pts.windows(2).map(|w| (w[1] - w[0]).length()).sum();
-        pts = subdivide(&pts, (total / 96.0).max(h));
-        refine(&mut coster, &mut pts, 0.5 * h, 40);
+        let finest = (total / FINEST_DIVISIONS).max(h);
+        let mut len = (total / COARSEST_DIVISIONS).max(finest);
+        pts = shorten(&mut coster, &subdivide(&pts, len), len);
+        loop {
+            pts = subdivide(&pts, len);
+            let gain = if len <= finest {
+                FINAL_GAIN
+            } else {
+                LEVEL_GAIN
+            };
+            refine(&mut coster, &mut pts, (0.1 * len).max(0.5 * h), 40, gain);
+            if len <= finest {
+                break;
+            }
+            len = (0.5 * len).max(finest);
+        }
         pts = drop_vertices(&mut coster, pts);
     }
     if !keep_going(1.0) {
@@ -132,6 +154,44 @@ pub fn plan(
         grid_cost: stats.cost,
         evaluations: coster.evaluations,
     })
+}
+
+/// Grids of at least this many cells are searched coarse to fine.
+const CORRIDOR_CELLS: usize = 1 << 18;
+/// Cells per side of a coarse block, and the corridor's half-width in blocks.
+const COARSE: usize = 4;
+const CORRIDOR_HALF_WIDTH: usize = 6;
+
+/// The lowest-cost path of free cells from `s` to `g`. On large grids, the search first runs on
+/// the grid of `COARSE × COARSE` blocks and then on the full grid within a corridor around the
+/// coarse path; when either finds nothing, on the whole grid (so "no path" is exact).
+pub fn search(
+    grid: &PlanGrid,
+    moves: &[Move],
+    s: usize,
+    g: usize,
+    keep_going: &mut dyn FnMut(f64) -> bool,
+) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
+    if grid.nx * grid.ny >= CORRIDOR_CELLS {
+        let mut coarse = grid.coarsen(COARSE);
+        let block = |c: usize| (c / grid.nx / COARSE) * coarse.nx + (c % grid.nx) / COARSE;
+        let (cs, cg) = (block(s), block(g));
+        for c in [cs, cg] {
+            if let Some(b) = coarse.blocked.get_mut(c) {
+                *b = false;
+            }
+        }
+        if let Some((path, first)) = astar(&coarse, moves, cs, cg, keep_going)? {
+            let allowed = grid.corridor(&coarse, COARSE, &path, CORRIDOR_HALF_WIDTH);
+            if let Some((cells, mut stats)) =
+                astar_within(grid, moves, s, g, Some(&allowed), keep_going)?
+            {
+                stats.expanded += first.expanded;
+                return Ok(Some((cells, stats)));
+            }
+        }
+    }
+    astar(grid, moves, s, g, keep_going)
 }
 
 /// The path's turning points (local coordinates), with the true start and goal at the ends.

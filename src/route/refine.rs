@@ -99,9 +99,10 @@ impl Coster<'_> {
     }
 }
 
-/// Greedy shortening: from each kept waypoint, the farthest later one (within a look-ahead)
-/// whose direct segment is compliant and no dearer than the path it replaces.
-pub fn shorten(c: &mut Coster, pts: &[DVec2]) -> Vec<DVec2> {
+/// Greedy shortening: from each kept waypoint, the farthest later one (within a look-ahead and
+/// at most `max_len` away) whose direct segment is compliant and no dearer than the path it
+/// replaces.
+pub fn shorten(c: &mut Coster, pts: &[DVec2], max_len: f64) -> Vec<DVec2> {
     const LOOK: usize = 48;
     let n = pts.len();
     let mut prefix = vec![0.0; n];
@@ -115,7 +116,7 @@ pub fn shorten(c: &mut Coster, pts: &[DVec2]) -> Vec<DVec2> {
         let mut best = i + 1;
         let mut fails = 0;
         let mut j = i + 2;
-        while j < n && j <= i + LOOK && fails < 6 {
+        while j < n && j <= i + LOOK && fails < 6 && (pts[j] - pts[i]).length() <= max_len {
             match c.seg(pts[i], pts[j]) {
                 Some(s) if s <= prefix[j] - prefix[i] + 1e-12 * prefix[j] => {
                     best = j;
@@ -144,8 +145,9 @@ pub fn subdivide(pts: &[DVec2], max_len: f64) -> Vec<DVec2> {
     out
 }
 
-/// Gauss–Seidel refinement of interior waypoints (local coordinates), `sweeps` at most.
-pub fn refine(c: &mut Coster, pts: &mut [DVec2], step: f64, sweeps: usize) {
+/// Gauss–Seidel refinement of interior waypoints (local coordinates): at most `sweeps` sweeps,
+/// ending when one gains less than `gain` (a fraction of the cost).
+pub fn refine(c: &mut Coster, pts: &mut [DVec2], step: f64, sweeps: usize, gain: f64) {
     let n = pts.len();
     if n < 3 {
         return;
@@ -182,7 +184,8 @@ pub fn refine(c: &mut Coster, pts: &mut [DVec2], step: f64, sweeps: usize) {
             steps[k] = if moved { (s * 1.5).min(4.0 * step) } else { s };
         }
         let after: f64 = seg.iter().sum();
-        if !(before - after > 1e-7 * after) {
+
+        if !(before - after > gain * after) {
             break;
         }
     }
