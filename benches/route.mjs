@@ -47,9 +47,9 @@ function lonlatField(n, km, seed) {
 const rows = [];
 {
   const { field, a, b } = lonlatField(2000, 10, 7);
-  for (const cells of quick ? [1e4, 1e6] : [1e4, 1e5, 1e6]) {
+  for (const cells of quick ? [1e4, 1e6] : [1e4, 1e5, 1e6, 1e7]) {
     const resolution = (10000 * 0.98) / Math.sqrt(cells);
-    const { ms, out: plan } = time(RUNS, () => field.planRoute(a, b, { resolution, margin: 0, maxCells: 2e7 }));
+    const { ms, out: plan } = time(cells > 5e6 ? 3 : RUNS, () => field.planRoute(a, b, { resolution, margin: 0, maxCells: 2e7 }));
     rows.push(`| planRoute, 2 000 units | ${plan.properties.cells} cells (${resolution.toFixed(1)} m) | ${ms.toFixed(1)} ms | cost ${plan.properties.cost.toFixed(1)} m, ${plan.geometry.coordinates.length} waypoints |`);
   }
   field.free();

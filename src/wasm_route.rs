@@ -6,7 +6,14 @@ use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
 const CHECK_OPTIONS: &[&str] = &["limit", "lambda", "tolerance"];
-const PLAN_OPTIONS: &[&str] = &["limit", "lambda", "resolution", "margin", "maxCells"];
+const PLAN_OPTIONS: &[&str] = &[
+    "limit",
+    "lambda",
+    "resolution",
+    "margin",
+    "maxCells",
+    "onProgress",
+];
 
 #[derive(Deserialize, Default)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
@@ -76,6 +83,22 @@ impl Field {
         to: JsValue,
         options: JsValue,
     ) -> Result<JsValue, JsError> {
+        // `onProgress` is a function, not data: taken out before the options are read.
+        let mut on_progress: Option<js_sys::Function> = None;
+        let options = match options.dyn_ref::<js_sys::Object>() {
+            Some(obj) if js_sys::Reflect::has(obj, &"onProgress".into()).unwrap_or(false) => {
+                let f = js_sys::Reflect::get(obj, &"onProgress".into()).unwrap_or_default();
+                if !f.is_undefined() {
+                    on_progress = Some(f.dyn_into().map_err(|_| {
+                        JsError::new("invalid planRoute option onProgress: expected a function")
+                    })?);
+                }
+                let copy = js_sys::Object::assign(&js_sys::Object::new(), obj);
+                let _ = js_sys::Reflect::delete_property(&copy, &"onProgress".into());
+                copy.into()
+            }
+            _ => options,
+        };
         let o: JsPlanOptions = options_from_js(options, "planRoute", PLAN_OPTIONS)?;
         let from = read_position(&json_of(&from, "a start position")?, "the start").map_err(err)?;
         let to = read_position(&json_of(&to, "a goal position")?, "the goal").map_err(err)?;
@@ -97,7 +120,32 @@ impl Field {
             max_cells,
             ..d
         };
-        let plan = self.inner.plan_route(from, to, &mut opts).map_err(err)?;
+        // The callback gets the fraction of the grid searched; `false` cancels, and an
+        // exception cancels and is passed on.
+        let mut thrown: Option<JsValue> = None;
+        let mut report = |fraction: f64| match &on_progress {
+            None => true,
+            Some(f) => match f.call1(&JsValue::NULL, &fraction.into()) {
+                Ok(v) => v != JsValue::FALSE,
+                Err(e) => {
+                    thrown = Some(e);
+                    false
+                }
+            },
+        };
+        if on_progress.is_some() {
+            opts.progress = Some(&mut report);
+        }
+        let result = self.inner.plan_route(from, to, &mut opts);
+        if let Some(e) = thrown {
+            return Err(JsError::new(&format!(
+                "planRoute: onProgress threw: {}",
+                e.as_string()
+                    .or_else(|| e.dyn_ref::<js_sys::Error>().map(|e| e.message().into()))
+                    .unwrap_or_else(|| "a non-error value".into())
+            )));
+        }
+        let plan = result.map_err(err)?;
         to_js(&plan_feature(&plan))
     }
 }

@@ -191,3 +191,79 @@ fn lonlat_plans_are_compliant() {
         .unwrap();
     assert!(!straight.compliant && plan.report.cost < 1.2 * straight.length);
 }
+
+/// A wall with a one-cell gap: every coarse block over the wall holds a blocked cell, so the
+/// coarse search finds nothing, and the full grid is searched: the gap is still found.
+#[test]
+fn a_gap_only_the_fine_grid_sees_is_found() {
+    use rgeofield::route::{astar, search, Moves, PlanGrid};
+    use rgeofield::{CoordMode, Frame};
+    let (nx, ny) = (640, 480);
+    let mut blocked = vec![false; nx * ny];
+    for j in 0..ny {
+        if j != 301 {
+            blocked[j * nx + 320] = true;
+        }
+    }
+    let grid = PlanGrid {
+        nx,
+        ny,
+        h: 1.0,
+        lo: DVec2::ZERO,
+        frame: Frame::at(CoordMode::Planar, DVec2::ZERO),
+        cost: vec![1.0; nx * ny],
+        blocked,
+        near_blocked: vec![true; nx * ny],
+    };
+    let moves = Moves::Sixteen.list();
+    let (s, g) = (10 * nx + 10, (ny - 10) * nx + nx - 10);
+    let found = search(&grid, &moves, s, g, &mut |_| true).unwrap().unwrap();
+    let full = astar(&grid, &moves, s, g, &mut |_| true).unwrap().unwrap();
+    assert!(found.0.contains(&(301 * nx + 320)), "through the gap");
+    assert!((found.1.cost - full.1.cost).abs() <= 1e-9 * full.1.cost);
+    // Without a gap there is no path, exactly.
+    let mut walled = grid.clone();
+    walled.blocked[301 * nx + 320] = true;
+    assert!(search(&walled, &moves, s, g, &mut |_| true)
+        .unwrap()
+        .is_none());
+}
+
+/// On a large open grid with a few dear regions the corridor search finds the full search's
+/// cost.
+#[test]
+fn the_corridor_search_matches_the_full_search() {
+    use rgeofield::route::{astar, search, Moves, PlanGrid};
+    use rgeofield::{CoordMode, Frame};
+    let (nx, ny) = (600, 600);
+    let mut cost = vec![1.0f32; nx * ny];
+    for (k, c) in cost.iter_mut().enumerate() {
+        let (x, y) = ((k % nx) as f32, (k / nx) as f32);
+        for (cx, cy) in [(200.0, 250.0), (380.0, 330.0), (300.0, 120.0)] {
+            let d2 = ((x - cx).powi(2) + (y - cy).powi(2)) / 2500.0;
+            *c += 4.0 * (-d2).exp();
+        }
+    }
+    let grid = PlanGrid {
+        nx,
+        ny,
+        h: 1.0,
+        lo: DVec2::ZERO,
+        frame: Frame::at(CoordMode::Planar, DVec2::ZERO),
+        cost,
+        blocked: vec![false; nx * ny],
+        near_blocked: vec![false; nx * ny],
+    };
+    let moves = Moves::Sixteen.list();
+    let (s, g) = (20 * nx + 20, (ny - 20) * nx + nx - 20);
+    let found = search(&grid, &moves, s, g, &mut |_| true).unwrap().unwrap();
+    let full = astar(&grid, &moves, s, g, &mut |_| true).unwrap().unwrap();
+    assert!(
+        found.1.expanded < full.1.expanded,
+        "the corridor saves work"
+    );
+    assert!(
+        (found.1.cost - full.1.cost).abs() <= 1e-9 * full.1.cost,
+        "{found:?} {full:?}"
+    );
+}

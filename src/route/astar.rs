@@ -297,3 +297,56 @@ impl RadixHeap {
         self.buckets[0].pop().map(|e| e.1)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn radix_heap_pops_in_priority_order() {
+        let mut h = RadixHeap::default();
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (mut popped, mut last) = (Vec::new(), 0.0f64);
+        let mut pending: Vec<(f64, u32)> = Vec::new();
+        for round in 0..200u32 {
+            // Push keys at or above the last one popped (as A* does), then pop a few.
+            for k in 0..(next() % 8) {
+                let key = last + (next() % 1000) as f64 * 0.01;
+                h.push(key.to_bits(), round * 8 + k as u32);
+                pending.push((key, round * 8 + k as u32));
+            }
+            for _ in 0..(next() % 6) {
+                let Some(v) = h.pop() else { break };
+                let i = pending.iter().position(|e| e.1 == v).unwrap();
+                let (key, _) = pending.swap_remove(i);
+                assert!(pending.iter().all(|e| e.0 >= key), "{key} popped too early");
+                assert!(key >= last);
+                last = key;
+                popped.push(v);
+            }
+        }
+        while let Some(v) = h.pop() {
+            let i = pending.iter().position(|e| e.1 == v).unwrap();
+            let (key, _) = pending.swap_remove(i);
+            assert!(key >= last && pending.iter().all(|e| e.0 >= key));
+            last = key;
+        }
+        assert!(pending.is_empty() && !popped.is_empty());
+    }
+
+    #[test]
+    fn keys_below_the_last_pop_are_raised_not_lost() {
+        let mut h = RadixHeap::default();
+        h.push(10.0f64.to_bits(), 1);
+        assert_eq!(h.pop(), Some(1));
+        h.push(9.999_999_999f64.to_bits(), 2);
+        h.push(11.0f64.to_bits(), 3);
+        assert_eq!((h.pop(), h.pop(), h.pop()), (Some(2), Some(3), None));
+    }
+}

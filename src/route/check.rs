@@ -65,7 +65,7 @@ pub fn cost_of(length: f64, risk: f64, lambda: f64) -> f64 {
 /// The report of the polyline `positions` (validated by the caller), segment by segment.
 pub fn check(field: &Field, positions: &[DVec2], o: &CheckOptions) -> RouteReport {
     let lim = Limit::new(o.limit);
-    let mut scratch = Scratch::default();
+    let mut scratch = Scratch::for_polyline();
     let mut report = RouteReport::default();
     for (segment, w) in positions.windows(2).enumerate() {
         let s: SegReport = analyse_segment(field, w[0], w[1], lim, o.rel_tol, &mut scratch);

@@ -133,8 +133,30 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
     let mut upper = f64::INFINITY;
     let mut done = false;
     if let (true, Some(near)) = (max && q_keep <= NEAR_Q, &field.near) {
-        near.query_box(bbox, &mut s.cands);
-        upper = add_parts(field, (p0, p1), bbox, NEAR_Q, prune, s);
+        upper = if s.chunk.margin > 0.0 {
+            let inside = s
+                .chunk
+                .bbox
+                .is_some_and(|c| c.contains(bbox.min) && c.contains(bbox.max));
+            if !inside {
+                let c = bbox.grow(DVec2::splat(s.chunk.margin * bbox.size().max_element()));
+                near.query_box(c, &mut s.cands);
+                s.chunk.cands.clear();
+                for &i in &s.cands {
+                    if let Some(part) = field.parts.get(i as usize) {
+                        let lb = box_lower_bound(part, c);
+                        if lb <= NEAR_Q {
+                            s.chunk.cands.push((lb, i));
+                        }
+                    }
+                }
+                s.chunk.bbox = Some(c);
+            }
+            add_chunk_parts(field, (p0, p1), bbox, q_keep, s)
+        } else {
+            near.query_box(bbox, &mut s.cands);
+            add_parts(field, (p0, p1), bbox, NEAR_Q, prune, s)
+        };
         done = upper <= NEAR_Q;
     }
     if !done {
@@ -157,4 +179,64 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
     }
     std::mem::swap(&mut s.pieces, &mut s.kept_pieces);
     std::mem::swap(&mut s.minima, &mut s.kept_minima);
+    s.chunk.prev = s
+        .pieces
+        .iter()
+        .zip(&s.minima)
+        .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
+        .map(|(p, _)| p.part);
+}
+
+/// [`add_parts`] (max rule, near index) over the chunk's candidates: the previous segment's
+/// nearest part first, then every candidate whose bound over the chunk's box (a lower bound of
+/// its bound over the segment's) does not exceed `max(U, q_keep)`, in increasing bound.
+/// The same parts are profiled as by `add_parts`, but most are passed over at one comparison.
+fn add_chunk_parts(
+    field: &Field,
+    (p0, p1): (DVec2, DVec2),
+    bbox: Aabb,
+    q_keep: f64,
+    s: &mut Scratch,
+) -> f64 {
+    let mut upper = f64::INFINITY;
+    let first = s.chunk.prev.filter(|&i| {
+        field
+            .parts
+            .get(i as usize)
+            .is_some_and(|p| box_lower_bound(p, bbox) <= NEAR_Q)
+    });
+    if let Some(i) = first {
+        upper = add_part(field, i, p0, p1, s);
+    }
+    let cap = |u: f64| u.max(q_keep);
+    s.bounds.clear();
+    for &(lb_chunk, i) in &s.chunk.cands {
+        if lb_chunk > cap(upper) || Some(i) == first {
+            continue;
+        }
+        if let Some(part) = field.parts.get(i as usize) {
+            let lb = box_lower_bound(part, bbox);
+            if lb <= NEAR_Q {
+                s.bounds.push((lb, i));
+            }
+        }
+    }
+    if first.is_none() {
+        if let Some(k) =
+            (0..s.bounds.len()).min_by(|&a, &b| s.bounds[a].0.total_cmp(&s.bounds[b].0))
+        {
+            let (_, i) = s.bounds.swap_remove(k);
+            upper = add_part(field, i, p0, p1, s);
+        }
+    }
+    s.bounds.retain(|e| e.0 <= cap(upper));
+    s.bounds.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    for k in 0..s.bounds.len() {
+        let (lb, i) = s.bounds[k];
+        if lb > cap(upper) {
+            break;
+        }
+        upper = upper.min(add_part(field, i, p0, p1, s));
+    }
+    upper
 }

@@ -2,9 +2,10 @@
 //! the box centre (metres in `lonlat`, plane units in `planar`), with the cost `1 + λ·T(Ω)` at
 //! every cell centre and a conservative *blocked* mask.
 //!
-//! Cell values come from a row-wise scan: along a row every part's `q` is the piecewise
-//! quadratic of `profile.rs`, so the columns where it matters are solved in closed form. Parts
-//! are ignored where `σ < 10⁻⁴` (the planner's cost then differs from the exact one by at most
+//! Cell values under the max rule come from the renderer's scan (the minimum `q` of every
+//! pixel centre, in `f32`, with block-bound pruning); under the union rule from a row-wise scan
+//! in `f64`: along a row every part's `q` is the piecewise quadratic of `profile.rs`, so the
+//! columns where it matters are solved in closed form. Parts are ignored where `σ < 10⁻⁴` (the planner's cost then differs from the exact one by at most
 //! `λ·10⁻⁴` per unit length; the final numbers come from the exact check).
 //!
 //! Blocked: a cell whose closed square meets `shape ⊕ box(E)`, where `E = {g : gᵀA⁻¹g ≤ q_lim}`
@@ -527,5 +528,64 @@ impl PlanGrid {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dilation_matches_brute_force() {
+        let (nx, ny) = (23, 17);
+        let mut state = 99u64;
+        let mask: Vec<bool> = (0..nx * ny)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1);
+                state >> 60 == 0
+            })
+            .collect();
+        assert!(mask.contains(&true));
+        for r in [0, 1, 2, 3] {
+            let d = dilate(&mask, nx, ny, r);
+            for j in 0..ny {
+                for i in 0..nx {
+                    let brute = (j.saturating_sub(r)..=(j + r).min(ny - 1)).any(|v| {
+                        (i.saturating_sub(r)..=(i + r).min(nx - 1)).any(|u| mask[v * nx + u])
+                    });
+                    assert_eq!(d[j * nx + i], brute, "r {r} at ({i}, {j})");
+                }
+            }
+        }
+        assert!(!dilate(&[false; 12], 4, 3, 2).contains(&true));
+    }
+
+    fn grid(nx: usize, ny: usize) -> PlanGrid {
+        PlanGrid {
+            nx,
+            ny,
+            h: 1.0,
+            lo: DVec2::ZERO,
+            frame: Frame::at(crate::CoordMode::Planar, DVec2::ZERO),
+            cost: vec![1.0; nx * ny],
+            blocked: vec![false; nx * ny],
+            near_blocked: vec![false; nx * ny],
+        }
+    }
+
+    #[test]
+    fn coarsening_averages_costs_and_keeps_every_blocked_cell() {
+        let mut g = grid(5, 3);
+        g.cost[1] = 3.0; // block (0, 0) of the 2 × 2 blocks: 1, 3, 1, 1
+        g.blocked[4] = true; // block (2, 0)
+        let c = g.coarsen(2);
+        assert_eq!((c.nx, c.ny, c.h), (3, 2, 2.0));
+        assert_eq!(c.cost[0], 1.5);
+        assert_eq!(c.blocked, vec![false, false, true, false, false, false]);
+        let corridor = g.corridor(&c, 2, &[0], 0);
+        let expect: Vec<bool> = (0..15).map(|k| k % 5 < 2 && k / 5 < 2).collect();
+        assert_eq!(corridor, expect);
     }
 }

@@ -77,6 +77,29 @@ pub struct Scratch {
     pub(super) kept_pieces: Vec<Piece>,
     pub(super) kept_minima: Vec<(f64, f64)>,
     breaks: Vec<f64>,
+    /// Near-index candidates shared by consecutive segments (see `gather.rs`).
+    pub(super) chunk: Chunk,
+}
+
+/// Candidates of the near index for a box around a run of segments, with each one's lower
+/// bound of `q` over that box; and the part nearest the last segment gathered, profiled first
+/// on the next one for a tight bound at once. `margin` (times the segment's extent) sizes the
+/// box; 0 keeps no box.
+#[derive(Debug, Default)]
+pub(super) struct Chunk {
+    pub margin: f64,
+    pub bbox: Option<crate::geo::Aabb>,
+    pub cands: Vec<(f64, u32)>,
+    pub prev: Option<u32>,
+}
+
+impl Scratch {
+    /// Buffers for checking a polyline: consecutive segments share their candidates.
+    pub fn for_polyline() -> Scratch {
+        let mut s = Scratch::default();
+        s.chunk.margin = 4.0;
+        s
+    }
 }
 
 /// Length of the segment `p0 → p1` (metres in `lonlat`, measured in the east–north frame at
@@ -327,5 +350,62 @@ fn max_union(field: &Field, lim: Limit, s: &Scratch, r: &mut SegReport) {
             hi: b.hi,
             peak: -b.f_min,
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{load_str, LoadOptions};
+
+    /// Consecutive segments sharing candidates (and the previous nearest part) give exactly the
+    /// numbers of segments gathered one by one.
+    #[test]
+    fn shared_candidates_change_nothing() {
+        let mut state = 7u64;
+        let mut r = |lo: f64, hi: f64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            lo + (hi - lo) * ((state >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        let mut features = Vec::new();
+        for k in 0..600 {
+            let (x, y) = (r(-87.0, -86.95), r(40.0, 40.04));
+            let g = if k % 3 == 0 {
+                format!(
+                    r#"{{"type": "LineString", "coordinates": [[{x}, {y}], [{}, {}]]}}"#,
+                    x + r(-0.002, 0.002),
+                    y + r(-0.002, 0.002)
+                )
+            } else {
+                format!(r#"{{"type": "Point", "coordinates": [{x}, {y}]}}"#)
+            };
+            features.push(format!(r#"{{"type": "Feature", "geometry": {g}}}"#));
+        }
+        let text = format!(
+            r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+            features.join(",")
+        );
+        let field = load_str(&text, &LoadOptions::default()).unwrap();
+        let route: Vec<DVec2> = (0..400)
+            .map(|k| {
+                let t = f64::from(k) / 399.0;
+                DVec2::new(
+                    -87.0 + 0.05 * t + r(-2e-4, 2e-4),
+                    40.0 + 0.04 * t + r(-2e-4, 2e-4),
+                )
+            })
+            .collect();
+        let lim = Limit::new(0.9);
+        let (mut one, mut shared) = (Scratch::default(), Scratch::for_polyline());
+        let mut violations = 0;
+        for w in route.windows(2) {
+            let a = analyse_segment(&field, w[0], w[1], lim, 1e-6, &mut one);
+            let b = analyse_segment(&field, w[0], w[1], lim, 1e-6, &mut shared);
+            assert_eq!(a, b);
+            violations += a.violations.len();
+        }
+        assert!(violations > 0, "the route should meet some units");
     }
 }

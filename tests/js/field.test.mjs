@@ -133,3 +133,34 @@ describe("queries", () => {
     field.free();
   });
 });
+
+describe("planRoute progress", () => {
+  const WALL = {
+    type: "FeatureCollection",
+    features: [{ type: "Feature", properties: {}, geometry: { type: "LineString", coordinates: [[50, 10], [50, 90]], repulsion: [[4, 0], [0, 4]] } }],
+  };
+
+  test("onProgress gets fractions in [0, 1], ending at 1", () => {
+    const field = rg.Field.fromRGeoJSON(WALL, PLANAR);
+    const seen = [];
+    const plan = field.planRoute([10, 50], [90, 50], { resolution: 0.25, margin: 50, onProgress: (f) => { seen.push(f); } });
+    assert.equal(plan.type, "Feature");
+    assert.ok(seen.length >= 1 && seen.every((f) => f >= 0 && f <= 1), `${seen}`);
+    assert.equal(seen.at(-1), 1);
+    field.free();
+  });
+
+  test("returning false cancels; a throw cancels and is reported; a non-function is refused", () => {
+    const field = rg.Field.fromRGeoJSON(WALL, PLANAR);
+    assert.throws(() => field.planRoute([10, 50], [90, 50], { margin: 50, onProgress: () => false }), /cancelled/);
+    assert.throws(
+      () => field.planRoute([10, 50], [90, 50], { margin: 50, onProgress: () => { throw new Error("stop here"); } }),
+      /onProgress threw: stop here/,
+    );
+    assert.throws(() => field.planRoute([10, 50], [90, 50], { onProgress: 3 }), /onProgress: expected a function/);
+    assert.throws(() => field.planRoute([10, 50], [90, 50], { onProgres: () => true }), /unknown planRoute option "onProgres"/);
+    // The field still plans afterwards.
+    assert.equal(field.planRoute([10, 50], [90, 50], { margin: 50 }).type, "Feature");
+    field.free();
+  });
+});

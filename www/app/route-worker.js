@@ -69,7 +69,8 @@ async function handle(message) {
   }
   if (!field) throw new Error("no restrictions are loaded yet");
   if (message.type === "plan") {
-    const feature = field.planRoute(message.from, message.to, message.options);
+    const onProgress = (fraction) => { self.postMessage({ id: message.id, progress: fraction }); };
+    const feature = field.planRoute(message.from, message.to, { ...message.options, onProgress });
     return answer(message.id, feature.geometry.coordinates, message.options, start);
   }
   if (message.type === "check") return answer(message.id, message.route, message.options, start);

@@ -51,6 +51,7 @@ class RouteWorker {
   _start() {
     this.worker = new Worker(new URL("./route-worker.js", import.meta.url), { type: "module" });
     this.worker.onmessage = ({ data }) => {
+      if (data.progress != null) return this.onProgress?.(data.progress); // search under way
       const p = this.pending.get(data.id);
       this.pending.delete(data.id);
       if (p) data.ok ? p.resolve(data) : p.reject(new Error(data.error));
@@ -280,7 +281,9 @@ export class RoutePanel {
     const verb = kind === "plan" && message.type === "plan" ? "Planning" : "Checking";
     this._status("busy", `${verb}…`);
     $("route-cancel").hidden = false;
-    const ticker = setInterval(() => this._status("busy", `${verb}… ${((performance.now() - began) / 1000).toFixed(1)} s`), 250);
+    let searched = "";
+    this.worker.onProgress = (f) => { searched = f < 1 ? ` · ${Math.round(100 * f)} % of the grid searched` : ""; };
+    const ticker = setInterval(() => this._status("busy", `${verb}… ${((performance.now() - began) / 1000).toFixed(1)} s${searched}`), 250);
     try {
       const reply = await this.worker.request(message);
       if (generation !== this.generation) return;
