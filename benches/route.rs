@@ -4,7 +4,7 @@
 //!
 //! `cargo bench --bench route` (add `-- quick` for fewer repetitions).
 
-use rgeofield::route::{astar, search, successors, CheckOptions, Moves, PlanOptions};
+use rgeofield::route::{astar, search, successors, CheckOptions, Ends, Moves, PlanOptions};
 use rgeofield::{load_str, DVec2, Field, LoadOptions};
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -261,7 +261,9 @@ fn speed(quick: bool) -> String {
                 |&c| c == sb,
             )
         });
-        let (t_c2f, c2f) = time(r, || search(&g2, &moves, sa, sb, &mut |_| true).unwrap());
+        let (t_c2f, c2f) = time(r, || {
+            search(&g2, &moves, &Ends::cells(&g2, sa, sb), &mut |_| true).unwrap()
+        });
         let (t_plan, _) = time(r, || field.plan_route(a, b, &mut opts()).unwrap());
         let ours_cost = ours.map_or(f64::NAN, |o| o.1.cost);
         let pf_cost = pf.map_or(f64::NAN, |p| p.1 as f64 / 1e6);

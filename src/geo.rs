@@ -10,6 +10,9 @@ use glam::DVec2;
 pub const EARTH_RADIUS: f64 = 6_378_137.0;
 /// Largest accepted |latitude| in degrees (Web Mercator's useful range).
 pub const MAX_LATITUDE: f64 = 85.06;
+/// Largest magnitude of a plane coordinate (`planar` mode): distances and their squares stay
+/// far from overflow (the squares of differences below 4·10²⁴).
+pub const MAX_PLANAR: f64 = 1e12;
 /// Metres per degree of latitude (and of longitude at the equator) on the sphere.
 pub const METRES_PER_DEGREE: f64 = EARTH_RADIUS * std::f64::consts::PI / 180.0;
 

@@ -51,6 +51,9 @@ const LOAD_OPTIONS: &[&str] = &[
     "combine",
     "cutoff",
     "maxDepth",
+    "maxBytes",
+    "maxFeatures",
+    "maxPositions",
 ];
 const RENDER_OPTIONS: &[&str] = &["size", "ramp"];
 
@@ -64,6 +67,9 @@ struct JsLoadOptions {
     combine: Option<String>,
     cutoff: Option<f64>,
     max_depth: Option<usize>,
+    max_bytes: Option<usize>,
+    max_features: Option<usize>,
+    max_positions: Option<usize>,
 }
 
 impl JsLoadOptions {
@@ -94,6 +100,15 @@ impl JsLoadOptions {
         }
         if let Some(d) = self.max_depth {
             o.max_depth = d;
+        }
+        if let Some(b) = self.max_bytes {
+            o.max_bytes = b;
+        }
+        if let Some(f) = self.max_features {
+            o.max_features = f;
+        }
+        if let Some(p) = self.max_positions {
+            o.max_positions = p;
         }
         Ok(o)
     }

@@ -796,3 +796,112 @@ fn mangled_documents_never_panic() {
         }
     }
 }
+
+#[test]
+fn a_repeated_key_is_an_error_not_the_last_one_wins() {
+    let text = r#"{"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [0, 0]},
+         "geometry": {"type": "Point", "coordinates": [5, 5]}}]}"#;
+    match load_str(text, &LoadOptions::planar()) {
+        Err(LoadError::NotJson(m)) => {
+            assert!(
+                m.contains("\"geometry\" appears twice") && m.contains("line 3"),
+                "{m}"
+            )
+        }
+        other => panic!("expected a JSON error, got {other:?}"),
+    }
+}
+
+#[test]
+fn documents_past_max_bytes_or_max_features_are_refused_whole() {
+    let point = r#"{"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [0, 0]}}"#;
+    let doc = |n: usize| {
+        format!(
+            r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+            vec![point; n].join(",")
+        )
+    };
+    let small = LoadOptions {
+        max_bytes: 1000,
+        ..LoadOptions::planar()
+    };
+    assert!(load_str(&doc(5), &small).is_ok());
+    for e in [
+        load_str(&doc(20), &small).unwrap_err(),
+        load_bytes(doc(20).as_bytes(), &small).unwrap_err(),
+    ] {
+        let m = e.to_string();
+        assert!(
+            matches!(e, LoadError::Limit(_)) && m.contains("maxBytes = 1000"),
+            "{m}"
+        );
+    }
+    let few = LoadOptions {
+        max_features: 10,
+        ..LoadOptions::planar()
+    };
+    assert_eq!(load_str(&doc(10), &few).unwrap().unit_count(), 10);
+    let e = load_str(&doc(11), &few).unwrap_err();
+    assert!(
+        matches!(e, LoadError::Limit(_))
+            && e.to_string()
+                .contains("11 features, more than maxFeatures = 10"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_feature_past_max_positions_is_rejected_the_others_load() {
+    let line = |n: usize| {
+        let c: Vec<String> = (0..n).map(|k| format!("[{k}, 0]")).collect();
+        format!(
+            r#"{{"type": "Feature", "properties": {{}}, "geometry": {{"type": "LineString", "coordinates": [{}]}}}}"#,
+            c.join(",")
+        )
+    };
+    let text = format!(
+        r#"{{"type": "FeatureCollection", "features": [{}, {}, {}]}}"#,
+        line(40),
+        line(70),
+        line(50)
+    );
+    let opts = LoadOptions {
+        max_positions: 100,
+        ..LoadOptions::planar()
+    };
+    let f = load_str(&text, &opts).unwrap();
+    assert_eq!(f.unit_count(), 2);
+    let issues = f.issues();
+    assert_eq!(issues.len(), 1);
+    assert_eq!(issues[0].path, "features[1].geometry");
+    assert!(
+        issues[0].message.contains("70 positions")
+            && issues[0].message.contains("maxPositions = 100")
+            && issues[0].message.contains("40 loaded before it"),
+        "{}",
+        issues[0].message
+    );
+}
+
+#[test]
+fn a_million_position_line_is_refused_by_default_without_building_it() {
+    let mut text = String::from(r#"{"type": "LineString", "coordinates": ["#);
+    for k in 0..1_000_001 {
+        if k > 0 {
+            text.push(',');
+        }
+        text.push_str("[1,2]");
+    }
+    text.push_str("]}");
+    match load_str(&text, &LoadOptions::planar()) {
+        Err(LoadError::NothingLoaded(issues)) => {
+            assert!(
+                issues[0].message.contains("1000001 positions"),
+                "{:?}",
+                issues
+            )
+        }
+        other => panic!("expected the line to be rejected, got {other:?}"),
+    }
+}

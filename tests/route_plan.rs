@@ -196,7 +196,7 @@ fn lonlat_plans_are_compliant() {
 /// coarse search finds nothing, and the full grid is searched: the gap is still found.
 #[test]
 fn a_gap_only_the_fine_grid_sees_is_found() {
-    use rgeofield::route::{astar, search, Moves, PlanGrid};
+    use rgeofield::route::{astar, search, Ends, Moves, PlanGrid};
     use rgeofield::{CoordMode, Frame};
     let (nx, ny) = (640, 480);
     let mut blocked = vec![false; nx * ny];
@@ -217,23 +217,27 @@ fn a_gap_only_the_fine_grid_sees_is_found() {
     };
     let moves = Moves::Sixteen.list();
     let (s, g) = (10 * nx + 10, (ny - 10) * nx + nx - 10);
-    let found = search(&grid, &moves, s, g, &mut |_| true).unwrap().unwrap();
+    let found = search(&grid, &moves, &Ends::cells(&grid, s, g), &mut |_| true)
+        .unwrap()
+        .unwrap();
     let full = astar(&grid, &moves, s, g, &mut |_| true).unwrap().unwrap();
     assert!(found.0.contains(&(301 * nx + 320)), "through the gap");
     assert!((found.1.cost - full.1.cost).abs() <= 1e-9 * full.1.cost);
     // Without a gap there is no path, exactly.
     let mut walled = grid.clone();
     walled.blocked[301 * nx + 320] = true;
-    assert!(search(&walled, &moves, s, g, &mut |_| true)
-        .unwrap()
-        .is_none());
+    assert!(
+        search(&walled, &moves, &Ends::cells(&walled, s, g), &mut |_| true)
+            .unwrap()
+            .is_none()
+    );
 }
 
 /// On a large open grid with a few dear regions the corridor search finds the full search's
 /// cost.
 #[test]
 fn the_corridor_search_matches_the_full_search() {
-    use rgeofield::route::{astar, search, Moves, PlanGrid};
+    use rgeofield::route::{astar, search, Ends, Moves, PlanGrid};
     use rgeofield::{CoordMode, Frame};
     let (nx, ny) = (600, 600);
     let mut cost = vec![1.0f32; nx * ny];
@@ -256,7 +260,9 @@ fn the_corridor_search_matches_the_full_search() {
     };
     let moves = Moves::Sixteen.list();
     let (s, g) = (20 * nx + 20, (ny - 20) * nx + nx - 20);
-    let found = search(&grid, &moves, s, g, &mut |_| true).unwrap().unwrap();
+    let found = search(&grid, &moves, &Ends::cells(&grid, s, g), &mut |_| true)
+        .unwrap()
+        .unwrap();
     let full = astar(&grid, &moves, s, g, &mut |_| true).unwrap().unwrap();
     assert!(
         found.1.expanded < full.1.expanded,

@@ -191,6 +191,24 @@ impl Reader {
     }
 }
 
+/// The positions a geometry holds (arrays of numbers under `coordinates`, through
+/// GeometryCollections), whatever its validity: the size it would load at.
+pub fn count_positions(v: &Value) -> usize {
+    fn leaves(v: &Value) -> usize {
+        match v {
+            Value::Array(a) if a.first().is_some_and(Value::is_number) => 1,
+            Value::Array(a) => a.iter().map(leaves).fold(0, usize::saturating_add),
+            _ => 0,
+        }
+    }
+    let coordinates = v.get("coordinates").map_or(0, leaves);
+    let members = match v.get("geometries") {
+        Some(Value::Array(g)) => g.iter().map(count_positions).fold(0, usize::saturating_add),
+        _ => 0,
+    };
+    coordinates.saturating_add(members)
+}
+
 fn unknown_type(path: &Path, kind: &str) -> Issue {
     path.key("type").issue(format!(
         "unknown geometry type \"{kind}\"; expected one of {}",

@@ -8,6 +8,7 @@ mod container;
 mod geometry;
 mod path;
 mod read;
+mod strict;
 
 pub use geometry::GEOMETRY_TYPES;
 
@@ -22,6 +23,12 @@ use serde_json::Value;
 pub const DEFAULT_CUTOFF: f64 = 1e-12;
 /// Default deepest GeometryCollection nesting.
 pub const DEFAULT_MAX_DEPTH: usize = 32;
+/// Default largest document, in bytes of JSON text (64 MiB).
+pub const DEFAULT_MAX_BYTES: usize = 64 << 20;
+/// Default most features (and bare geometries) a document may hold.
+pub const DEFAULT_MAX_FEATURES: usize = 1_000_000;
+/// Default most positions the loaded features may hold together.
+pub const DEFAULT_MAX_POSITIONS: usize = 1_000_000;
 
 /// How a document is loaded.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,6 +47,15 @@ pub struct LoadOptions {
     pub cutoff: f64,
     /// Deepest GeometryCollection nesting accepted (default [`DEFAULT_MAX_DEPTH`]).
     pub max_depth: usize,
+    /// Largest JSON text accepted, in bytes (default [`DEFAULT_MAX_BYTES`]); a longer document
+    /// is refused before it is parsed.
+    pub max_bytes: usize,
+    /// Most features a document may hold (default [`DEFAULT_MAX_FEATURES`]); a document with
+    /// more is refused before any is read.
+    pub max_features: usize,
+    /// Most positions the loaded features may hold together (default
+    /// [`DEFAULT_MAX_POSITIONS`]); a feature that would pass it is rejected with an issue.
+    pub max_positions: usize,
 }
 
 impl Default for LoadOptions {
@@ -51,6 +67,9 @@ impl Default for LoadOptions {
             combine: Combine::Max,
             cutoff: DEFAULT_CUTOFF,
             max_depth: DEFAULT_MAX_DEPTH,
+            max_bytes: DEFAULT_MAX_BYTES,
+            max_features: DEFAULT_MAX_FEATURES,
+            max_positions: DEFAULT_MAX_POSITIONS,
         }
     }
 }
@@ -78,15 +97,29 @@ impl LoadOptions {
     }
 }
 
-/// Parses JSON text (a leading byte-order mark is ignored) and loads it.
+/// Parses JSON text (a leading byte-order mark is ignored; an object with a key twice is an
+/// error, not "the last one wins") and loads it.
 pub fn load_str(text: &str, options: &LoadOptions) -> Result<Field, LoadError> {
+    check_size(text.len(), options)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let value: Value = serde_json::from_str(text).map_err(|e| json_error(text, &e))?;
+    let value = strict::from_str(text).map_err(|e| json_error(text, &e))?;
     load_value(&value, options)
+}
+
+/// Refuses documents longer than `max_bytes`.
+fn check_size(len: usize, options: &LoadOptions) -> Result<(), LoadError> {
+    if len > options.max_bytes {
+        return Err(LoadError::Limit(format!(
+            "the document is {len} bytes long, more than maxBytes = {}",
+            options.max_bytes
+        )));
+    }
+    Ok(())
 }
 
 /// Loads bytes, which must be UTF-8 JSON.
 pub fn load_bytes(bytes: &[u8], options: &LoadOptions) -> Result<Field, LoadError> {
+    check_size(bytes.len(), options)?;
     match std::str::from_utf8(bytes) {
         Ok(text) => load_str(text, options),
         Err(e) => Err(LoadError::NotJson(format!(
@@ -128,6 +161,14 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
         per_collection.push((name.as_str(), m));
     }
     let contents = container::contents(root)?;
+    let received = contents.candidates.len() + contents.issues.len();
+    if received > options.max_features {
+        return Err(LoadError::Limit(format!(
+            "the document holds {received} features, more than maxFeatures = {}",
+            options.max_features
+        )));
+    }
+    let mut positions = 0usize;
     let reader = geometry::Reader {
         mode: options.coordinates,
         max_depth: options.max_depth,
@@ -166,7 +207,12 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
             .and_then(|c| per_collection.iter().find(|(n, _)| *n == c))
             .map_or(default, |(_, m)| *m);
         let first = parts.len();
-        match feature(&reader, cand, inherited, &mut parts) {
+        let budget = (positions, options.max_positions);
+        let loaded = feature(&reader, cand, inherited, budget, &mut parts).map(|(info, n)| {
+            positions += n;
+            info
+        });
+        match loaded {
             Ok(info) => {
                 let unit = units.len() as u32;
                 for p in &mut parts[first..] {
@@ -201,8 +247,9 @@ fn feature(
     reader: &geometry::Reader,
     cand: &container::Candidate,
     inherited: Metric,
+    (loaded, max_positions): (usize, usize),
     parts: &mut Vec<Part>,
-) -> Result<UnitInfo, Issue> {
+) -> Result<(UnitInfo, usize), Issue> {
     let root = Path::root(&cand.path);
     let Value::Object(obj) = cand.value else {
         return Err(root.issue(format!(
@@ -246,13 +293,20 @@ fn feature(
     } else {
         (cand.value, root)
     };
+    // Positions are counted before any part is built: nothing is allocated past the limit.
+    let n = geometry::count_positions(geometry);
+    if loaded.saturating_add(n) > max_positions {
+        return Err(geometry_path.issue(format!(
+            "the geometry's {n} positions would take the document past maxPositions = {max_positions} ({loaded} loaded before it)"
+        )));
+    }
     reader.geometry(geometry, &geometry_path, inherited, 0, parts)?;
     let kind = geometry
         .get("type")
         .and_then(Value::as_str)
         .unwrap_or("")
         .to_string();
-    Ok(UnitInfo {
+    let info = UnitInfo {
         path: cand.path.clone(),
         kind,
         collection: cand.collection.clone(),
@@ -266,7 +320,8 @@ fn feature(
         } else {
             Value::Null
         },
-    })
+    };
+    Ok((info, n))
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 
 use super::path::Path;
 use crate::error::Issue;
-use crate::geo::{CoordMode, MAX_LATITUDE};
+use crate::geo::{CoordMode, MAX_LATITUDE, MAX_PLANAR};
 use glam::DVec2;
 use serde_json::Value;
 
@@ -60,6 +60,12 @@ pub fn position(v: &Value, path: &Path, mode: CoordMode) -> Result<DVec2, Issue>
         number(z, &path.index(2))?;
     }
     let p = DVec2::new(xy[0], xy[1]);
+    if mode == CoordMode::Planar && p.abs().max_element() > MAX_PLANAR {
+        return Err(path.issue(format!(
+            "plane coordinates are at most {MAX_PLANAR:e} in magnitude, found [{:e}, {:e}]",
+            p.x, p.y
+        )));
+    }
     if mode == CoordMode::LonLat {
         const HINT: &str = "if these are plane coordinates, load with coordinates: \"planar\"";
         if !(-180.0..=180.0).contains(&p.x) {

@@ -179,58 +179,102 @@ pub fn astar(
     goal: usize,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
-    astar_within(g, moves, start, goal, None, progress)
+    let ends = Ends::cells(g, start, goal);
+    astar_within(g, moves, &ends, None, progress)
 }
 
-/// [`astar`] over the cells where `allowed` is true (all cells without it); the start is
-/// always allowed.
+/// Where a search starts and ends: cells entered at a cost (from the true start, off the
+/// grid's centres) and cells left at a cost (to the true goal), with the goal's position in
+/// cell units for the heuristic.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ends {
+    pub starts: Vec<(usize, f64)>,
+    /// Sorted by cell.
+    pub goals: Vec<(usize, f64)>,
+    /// The true goal in cell units (cell `(i, j)` has its centre at `(i, j)`).
+    pub goal_at: (f64, f64),
+}
+
+impl Ends {
+    /// From cell `start` to cell `goal` at no extra cost.
+    pub fn cells(g: &PlanGrid, start: usize, goal: usize) -> Ends {
+        Ends {
+            starts: vec![(start, 0.0)],
+            goals: vec![(goal, 0.0)],
+            goal_at: ((goal % g.nx.max(1)) as f64, (goal / g.nx.max(1)) as f64),
+        }
+    }
+}
+
+/// A* over the cells where `allowed` is true (all cells without it) between `ends`. The
+/// heuristic, the distance to the true goal, is admissible and consistent because every move
+/// and every end connection costs at least its length. The path runs from a start cell to a
+/// goal cell; its cost includes both end connections.
 pub fn astar_within(
     g: &PlanGrid,
     moves: &[Move],
-    start: usize,
-    goal: usize,
+    ends: &Ends,
     allowed: Option<&[bool]>,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
     let n = g.nx * g.ny;
-    let (gx, gy) = ((goal % g.nx) as f64, (goal / g.nx) as f64);
+    let (gx, gy) = ends.goal_at;
     let heur = |c: usize| {
         let (x, y) = ((c % g.nx) as f64, (c / g.nx) as f64);
         g.h * ((x - gx).powi(2) + (y - gy).powi(2)).sqrt()
     };
-    let mut dist = vec![f64::INFINITY; n];
-    let mut parent = vec![u32::MAX; n];
-    let mut closed = vec![false; n];
+    // Node n is the true goal, reached from the goal cells.
+    let target = n;
+    let mut dist = vec![f64::INFINITY; n + 1];
+    let mut parent = vec![u32::MAX; n + 1];
+    let mut closed = vec![false; n + 1];
     let mut heap = RadixHeap::default();
     let mut succ = Vec::with_capacity(16);
     let mut stats = SearchStats::default();
-    let Some(d0) = dist.get_mut(start) else {
-        return Ok(None);
-    };
-    *d0 = 0.0;
-    heap.push(heur(start).to_bits(), start as u32);
+    for &(s, cost) in &ends.starts {
+        if let Some(d) = dist.get_mut(s).filter(|_| s < n) {
+            if cost < *d {
+                *d = cost;
+                heap.push((cost + heur(s)).to_bits(), s as u32);
+            }
+        }
+    }
+    let (goal_lo, goal_hi) = (
+        ends.goals.first().map_or(usize::MAX, |e| e.0),
+        ends.goals.last().map_or(0, |e| e.0),
+    );
     while let Some(c) = heap.pop() {
         let c = c as usize;
         if std::mem::replace(&mut closed[c], true) {
             continue;
         }
-        stats.expanded += 1;
-        if stats.expanded % 65_536 == 0 && !progress(stats.expanded as f64 / n as f64) {
-            return Err(Stopped);
-        }
-        if c == goal {
+        if c == target {
             stats.cost = dist[c];
-            let mut path = vec![c];
-            let mut k = c;
-            while k != start {
-                k = parent[k] as usize;
-                path.push(k);
+            let mut path = Vec::new();
+            let mut k = parent[c];
+            while k != u32::MAX {
+                path.push(k as usize);
+                k = parent[k as usize];
             }
             path.reverse();
             return Ok(Some((path, stats)));
         }
-        successors(g, moves, c, &mut succ);
+        stats.expanded += 1;
+        if stats.expanded % 65_536 == 0 && !progress(stats.expanded as f64 / n as f64) {
+            return Err(Stopped);
+        }
         let dc = dist[c];
+        if (goal_lo..=goal_hi).contains(&c) {
+            if let Ok(k) = ends.goals.binary_search_by(|e| e.0.cmp(&c)) {
+                let d = dc + ends.goals[k].1;
+                if d < dist[target] {
+                    dist[target] = d;
+                    parent[target] = c as u32;
+                    heap.push(d.to_bits(), target as u32);
+                }
+            }
+        }
+        successors(g, moves, c, &mut succ);
         for &(t, w) in &succ {
             if allowed.is_some_and(|a| !a.get(t).copied().unwrap_or(false)) {
                 continue;

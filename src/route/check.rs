@@ -5,7 +5,7 @@ use super::error::RouteError;
 use super::segment::{analyse_segment, Limit, Scratch, SegReport};
 use super::{CheckOptions, RouteReport, Violation};
 use crate::field::Field;
-use crate::geo::{CoordMode, MAX_LATITUDE};
+use crate::geo::{CoordMode, MAX_LATITUDE, MAX_PLANAR};
 use glam::DVec2;
 
 /// Positions are finite and, in `lonlat` mode, valid longitudes and latitudes.
@@ -13,6 +13,13 @@ pub fn validate_positions(mode: CoordMode, positions: &[DVec2]) -> Result<(), Ro
     for (index, p) in positions.iter().enumerate() {
         if !p.is_finite() {
             return Err(RouteError::NotFinite { index });
+        }
+        if mode == CoordMode::Planar && p.abs().max_element() > MAX_PLANAR {
+            return Err(RouteError::TooFar {
+                index,
+                x: p.x,
+                y: p.y,
+            });
         }
         if mode == CoordMode::LonLat && (p.x.abs() > 180.0 || p.y.abs() > MAX_LATITUDE) {
             return Err(RouteError::OutOfRange {

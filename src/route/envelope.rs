@@ -1,24 +1,35 @@
 //! The integrals of Ω and T(Ω) along a segment under [`Combine::Max`](crate::Combine::Max),
-//! where Ω = exp(−min q) over the pieces: the segment is cut at the pieces' breaks and into at
-//! intervals at most `SPLIT` long (with more than a few pieces), and on each interval only the pieces that can be the
-//! envelope there are evaluated. A piece whose minimum on the interval exceeds the largest
-//! value some other piece takes on all of it (convex `Linear` pieces: the larger end value) is
-//! never the envelope there and is skipped: exactly, the integrand is unchanged.
+//! where Ω = exp(−min q) over the pieces. `[0, 1]` is halved recursively; each half keeps only
+//! the pieces that can be the envelope on it — a piece whose minimum there exceeds the largest
+//! value another piece takes on all of it (convex `Linear` pieces: the larger end value) is
+//! never the envelope there — so the candidate lists shrink as the intervals do, and the work
+//! is about (pieces) × log(pieces) rather than the square of it. An interval with few candidates
+//! is cut at their breaks (ends and minima) and integrated adaptively: exactly, the integrand is
+//! unchanged by the pruning.
 
 use super::profile::{coefficients, q_of, Kind, Piece};
 use super::quad::{integrate, Integral};
 use crate::field::{Field, Part};
 use crate::math;
 
-/// Intervals are at most this long in `t` when there are more than `FEW` pieces.
-const SPLIT: f64 = 1.0 / 16.0;
+/// An interval with at most this many candidates is integrated (more: halved again).
 const FEW: usize = 8;
+/// Halvings at most (intervals of 2⁻⁴⁰ are integrated whatever they hold).
+const MAX_DEPTH: u32 = 40;
+/// Candidates examined by the halvings at most, per piece (plus a constant): pieces that never
+/// separate (the same unit twice) cannot make the recursion run away.
+const WORK_PER_PIECE: usize = 32;
+/// A final interval holding more candidates than this is integrated as a whole, without
+/// cutting at each one's breaks.
+const MANY: usize = 64;
 
 /// One piece with its part, as the integrand needs it.
 #[derive(Clone, Copy)]
 struct Live<'f> {
     piece: Piece,
     part: &'f Part,
+    /// Where the piece has its minimum.
+    t_min: f64,
 }
 
 impl Live<'_> {
@@ -47,7 +58,6 @@ pub fn integrate_max(
     field: &Field,
     pieces: &[Piece],
     minima: &[(f64, f64)],
-    breaks: &[f64],
     rel_tol: f64,
     with_t: bool,
 ) -> [f64; 2] {
@@ -56,32 +66,81 @@ pub fn integrate_max(
         .zip(minima)
         .filter_map(|(p, m)| {
             let part = field.parts.get(p.part as usize)?;
-            Some((Live { piece: *p, part }, m.1))
+            Some((
+                Live {
+                    piece: *p,
+                    part,
+                    t_min: m.0,
+                },
+                m.1,
+            ))
         })
         .collect();
-    let mut live: Vec<Live> = Vec::with_capacity(all.len());
     let mut total = [0.0; 2];
-    for w in breaks.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        if b <= a || b.is_nan() || a.is_nan() {
-            continue;
+    let mut w = Work {
+        all: &all,
+        budget: WORK_PER_PIECE * all.len() + 4096,
+        rel_tol,
+        with_t,
+        live: Vec::new(),
+        breaks: Vec::new(),
+    };
+    let first: Vec<u32> = (0..all.len() as u32).collect();
+    w.interval(&first, 0.0, 1.0, 0, &mut total);
+    total
+}
+
+/// The recursion's shared state.
+struct Work<'a, 'f> {
+    all: &'a [(Live<'f>, f64)],
+    /// Candidates the halvings may still examine.
+    budget: usize,
+    rel_tol: f64,
+    with_t: bool,
+    live: Vec<Live<'f>>,
+    breaks: Vec<f64>,
+}
+
+impl Work<'_, '_> {
+    /// Adds the integrals over `[u, v]` to `total`; `cands` holds every piece that can be the
+    /// envelope there.
+    fn interval(&mut self, cands: &[u32], u: f64, v: f64, depth: u32, total: &mut [f64; 2]) {
+        let sel = select(self.all, cands, u, v);
+        self.budget = self.budget.saturating_sub(cands.len());
+        if sel.len() > FEW && depth < MAX_DEPTH && self.budget > 0 {
+            let m = 0.5 * (u + v);
+            self.interval(&sel, u, m, depth + 1, total);
+            self.interval(&sel, m, v, depth + 1, total);
+            return;
         }
-        let k = if all.len() > FEW {
-            ((b - a) / SPLIT).ceil().clamp(1.0, 64.0) as usize
-        } else {
-            1
-        };
-        for j in 0..k {
-            let u = a + (b - a) * (j as f64 / k as f64);
-            let v = if j + 1 == k {
-                b
-            } else {
-                a + (b - a) * ((j + 1) as f64 / k as f64)
-            };
-            select(&all, u, v, &mut live);
+        // Cut at the candidates' breaks inside (u, v) (unless there are many), then integrate
+        // each piece of it.
+        self.breaks.clear();
+        self.breaks.extend([u, v]);
+        for &i in sel.iter().filter(|_| sel.len() <= MANY) {
+            if let Some((l, _)) = self.all.get(i as usize) {
+                self.breaks.extend([l.piece.t0, l.piece.t1, l.t_min]);
+            }
+        }
+        self.breaks.retain(|&t| t >= u && t <= v);
+        self.breaks.sort_unstable_by(f64::total_cmp);
+        self.breaks.dedup();
+        let breaks = std::mem::take(&mut self.breaks);
+        for w in breaks.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if b.partial_cmp(&a) != Some(std::cmp::Ordering::Greater) {
+                continue;
+            }
+            let here = select(self.all, &sel, a, b);
+            self.live.clear();
+            self.live.extend(
+                here.iter()
+                    .filter_map(|&i| self.all.get(i as usize).map(|e| e.0)),
+            );
+            let (live, with_t) = (&self.live, self.with_t);
             let mut f = |t: f64| {
                 let mut q = f64::INFINITY;
-                for l in &live {
+                for l in live {
                     if t >= l.piece.t0 && t <= l.piece.t1 {
                         q = q.min(l.q(t));
                     }
@@ -91,28 +150,33 @@ pub fn integrate_max(
                     if with_t { 1.0 / math::exp_m1(q) } else { 0.0 },
                 ]
             };
-            let Integral { value, .. } = integrate(&mut f, &[u, v], rel_tol, [1e-15, 1e-15]);
+            let Integral { value, .. } = integrate(&mut f, &[a, b], self.rel_tol, [1e-15, 1e-15]);
             total[0] += value[0];
             total[1] += value[1];
         }
+        self.breaks = breaks;
     }
-    total
 }
 
-/// The pieces that may be the envelope somewhere on `[u, v]`, into `out`.
-fn select<'f>(all: &[(Live<'f>, f64)], u: f64, v: f64, out: &mut Vec<Live<'f>>) {
-    out.clear();
+/// The candidates (indices into `all`) that may be the envelope somewhere on `[u, v]`.
+fn select(all: &[(Live, f64)], cands: &[u32], u: f64, v: f64) -> Vec<u32> {
     let mut upper = f64::INFINITY;
-    for (l, _) in all {
-        if let Kind::Linear { .. } = l.piece.kind {
-            if l.piece.t0 <= u && l.piece.t1 >= v {
-                upper = upper.min(l.q(u).max(l.q(v)));
+    for &i in cands {
+        if let Some((l, _)) = all.get(i as usize) {
+            if let Kind::Linear { .. } = l.piece.kind {
+                if l.piece.t0 <= u && l.piece.t1 >= v {
+                    upper = upper.min(l.q(u).max(l.q(v)));
+                }
             }
         }
     }
-    for (l, min) in all {
-        if l.piece.t1 >= u && l.piece.t0 <= v && lower_on(l, *min, u, v) <= upper {
-            out.push(*l);
-        }
-    }
+    cands
+        .iter()
+        .copied()
+        .filter(|&i| {
+            all.get(i as usize).is_some_and(|(l, min)| {
+                l.piece.t1 >= u && l.piece.t0 <= v && lower_on(l, *min, u, v) <= upper
+            })
+        })
+        .collect()
 }

@@ -12,6 +12,9 @@ pub enum NoRoute {
     /// Every path inside the search area meets Ω ≥ limit (the goal is walled off, or the
     /// margin or the resolution is too small to see a way round).
     Enclosed { cells: usize, resolution: f64 },
+    /// The best route found still reaches the limit (possible under the union rule only,
+    /// whose sum of units can reach it between the grid's centres).
+    NotCompliant { max_value: f64, limit: f64 },
 }
 
 impl fmt::Display for NoRoute {
@@ -24,6 +27,11 @@ impl fmt::Display for NoRoute {
             NoRoute::GoalRestricted { value, limit } => write!(
                 f,
                 "the goal is inside a restriction (value {value} is not below the limit {limit})"
+            ),
+            NoRoute::NotCompliant { max_value, limit } => write!(
+                f,
+                "the best route found reaches {max_value} (limit {limit}) between grid cells; \
+                 a finer resolution may find a compliant one"
             ),
             NoRoute::Enclosed { cells, resolution } => write!(
                 f,
@@ -45,6 +53,8 @@ pub enum RouteError {
     NotFinite { index: usize },
     /// Position `index` is outside the longitude/latitude range of `lonlat` mode.
     OutOfRange { index: usize, x: f64, y: f64 },
+    /// A plane position farther from the origin than `MAX_PLANAR` in some coordinate.
+    TooFar { index: usize, x: f64, y: f64 },
     /// An option is invalid (the message names it and the accepted range).
     BadOption(String),
     /// The planning grid would need more cells than allowed.
@@ -72,6 +82,11 @@ impl fmt::Display for RouteError {
                     "position {index} has a coordinate that is not a finite number"
                 )
             }
+            RouteError::TooFar { index, x, y } => write!(
+                f,
+                "position {index} [{x:e}, {y:e}]: plane coordinates are at most {:e} in magnitude",
+                crate::geo::MAX_PLANAR
+            ),
             RouteError::OutOfRange { index, x, y } => write!(
                 f,
                 "position {index} [{x}, {y}] is not a longitude in [-180, 180] and a latitude in \

@@ -35,7 +35,7 @@ mod quad;
 mod refine;
 mod segment;
 
-pub use astar::{astar, successors, Move, Moves, SearchStats, Stopped};
+pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats, Stopped};
 pub use error::{NoRoute, RouteError};
 pub use geojson::{
     plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,

@@ -1,6 +1,6 @@
 //! `Field::plan_route`: grid A*, shortening, refinement, exact check.
 
-use super::astar::{astar, astar_within, Move, SearchStats, Stopped};
+use super::astar::{astar_within, Ends, Move, SearchStats, Stopped};
 use super::check::{check, validate_limit_lambda, validate_positions};
 use super::error::{NoRoute, RouteError};
 use super::grid::PlanGrid;
@@ -85,23 +85,7 @@ pub fn plan(
         }
     }
     let (frame, lo, nx, ny, h) = layout(field, from, to, o)?;
-    let mut grid = PlanGrid::build(field, frame, lo, (nx, ny, h), lim.q_lim, o.lambda);
-    let (s, g) = (grid.cell_of(from), grid.cell_of(to));
-    let (s, g) = (s.1 * nx + s.0, g.1 * nx + g.0);
-    for c in [s, g] {
-        if let Some(b) = grid.blocked.get_mut(c) {
-            *b = false;
-        }
-    }
-    let mut keep_going = |f: f64| o.progress.as_mut().is_none_or(|p| p(f));
-    let found =
-        search(&grid, &o.moves.list(), s, g, &mut keep_going).map_err(|_| RouteError::Cancelled)?;
-    let Some((cells, stats)) = found else {
-        return Err(RouteError::NoRoute(NoRoute::Enclosed {
-            cells: nx * ny,
-            resolution: h,
-        }));
-    };
+    let grid = PlanGrid::build(field, frame, lo, (nx, ny, h), lim.q_lim, o.lambda);
     let mut coster = Coster {
         field,
         frame,
@@ -110,9 +94,34 @@ pub fn plan(
         scratch: Scratch::default(),
         evaluations: 0,
     };
-    let local = |p: DVec2| frame.to_local(p);
-    let mut pts = corners(&grid, &cells, local(from), local(to));
-    repair(&mut coster, &grid, &cells, &mut pts);
+    // The true start and goal join the grid through exact, compliant segments to free cells
+    // near them: every leg of the path is then compliant by construction.
+    let (from_l, to_l) = (frame.to_local(from), frame.to_local(to));
+    let starts = connections(&mut coster, &grid, from_l, true);
+    let mut goals = connections(&mut coster, &grid, to_l, false);
+    goals.sort_unstable_by_key(|e| e.0);
+    let enclosed = || {
+        RouteError::NoRoute(NoRoute::Enclosed {
+            cells: nx * ny,
+            resolution: h,
+        })
+    };
+    if starts.is_empty() || goals.is_empty() {
+        return Err(enclosed());
+    }
+    let goal_at = (to_l - lo) / h - 0.5;
+    let ends = Ends {
+        starts,
+        goals,
+        goal_at: (goal_at.x, goal_at.y),
+    };
+    let mut keep_going = |f: f64| o.progress.as_mut().is_none_or(|p| p(f));
+    let found = search(&grid, &o.moves.list(), &ends, &mut keep_going)
+        .map_err(|_| RouteError::Cancelled)?;
+    let Some((cells, stats)) = found else {
+        return Err(enclosed());
+    };
+    let mut pts = corners(&grid, &cells, from_l, to_l);
     if o.refine {
         // Coarse to fine: shorten with shortcuts up to 1/24 of the route, refine at that
         // spacing, then halve the spacing and refine again down to 1/96 (at least a cell).
@@ -145,6 +154,13 @@ pub fn plan(
         rel_tol: 1e-6,
     };
     let report = check(field, &positions, &opts);
+    if !report.compliant {
+        // Only under the union rule, whose sum of units can reach the limit between centres.
+        return Err(RouteError::NoRoute(NoRoute::NotCompliant {
+            max_value: report.max_value,
+            limit: o.limit,
+        }));
+    }
     Ok(Plan {
         positions,
         report,
@@ -162,65 +178,98 @@ const CORRIDOR_CELLS: usize = 1 << 18;
 const COARSE: usize = 4;
 const CORRIDOR_HALF_WIDTH: usize = 6;
 
-/// The lowest-cost path of free cells from `s` to `g`. On large grids, the search first runs on
-/// the grid of `COARSE × COARSE` blocks and then on the full grid within a corridor around the
-/// coarse path; when either finds nothing, on the whole grid (so "no path" is exact).
+/// The lowest-cost path of free cells between `ends`. On large grids, the search first runs
+/// on the grid of `COARSE × COARSE` blocks and then on the full grid within a corridor around
+/// the coarse path; when either finds nothing, on the whole grid (so "no path" is exact).
 pub fn search(
     grid: &PlanGrid,
     moves: &[Move],
-    s: usize,
-    g: usize,
+    ends: &Ends,
     keep_going: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
     if grid.nx * grid.ny >= CORRIDOR_CELLS {
         let mut coarse = grid.coarsen(COARSE);
         let block = |c: usize| (c / grid.nx / COARSE) * coarse.nx + (c % grid.nx) / COARSE;
-        let (cs, cg) = (block(s), block(g));
-        for c in [cs, cg] {
+        let blocks = |v: &[(usize, f64)]| {
+            let mut b: Vec<(usize, f64)> = v.iter().map(|&(c, _)| (block(c), 0.0)).collect();
+            b.sort_unstable_by_key(|e| e.0);
+            b.dedup_by_key(|e| e.0);
+            b
+        };
+        let k = COARSE as f64;
+        let coarse_ends = Ends {
+            starts: blocks(&ends.starts),
+            goals: blocks(&ends.goals),
+            goal_at: (
+                (ends.goal_at.0 + 0.5) / k - 0.5,
+                (ends.goal_at.1 + 0.5) / k - 0.5,
+            ),
+        };
+        for &(c, _) in coarse_ends.starts.iter().chain(&coarse_ends.goals) {
             if let Some(b) = coarse.blocked.get_mut(c) {
                 *b = false;
             }
         }
-        if let Some((path, first)) = astar(&coarse, moves, cs, cg, keep_going)? {
+        if let Some((path, first)) = astar_within(&coarse, moves, &coarse_ends, None, keep_going)? {
             let allowed = grid.corridor(&coarse, COARSE, &path, CORRIDOR_HALF_WIDTH);
             if let Some((cells, mut stats)) =
-                astar_within(grid, moves, s, g, Some(&allowed), keep_going)?
+                astar_within(grid, moves, ends, Some(&allowed), keep_going)?
             {
                 stats.expanded += first.expanded;
                 return Ok(Some((cells, stats)));
             }
         }
     }
-    astar(grid, moves, s, g, keep_going)
+    astar_within(grid, moves, ends, None, keep_going)
 }
 
-/// The path's turning points (local coordinates), with the true start and goal at the ends.
+/// Free cells within `REACH` cells of `p` (local) joined to it by a compliant segment, with the
+/// segment's cost (`p` → centre for the start, centre → `p` for the goal).
+fn connections(c: &mut Coster, grid: &PlanGrid, p: DVec2, start: bool) -> Vec<(usize, f64)> {
+    const REACH: i64 = 2;
+    let (i, j) = grid.cell_of(grid.frame.to_input(p));
+    let mut out = Vec::new();
+    for dj in -REACH..=REACH {
+        for di in -REACH..=REACH {
+            let (u, v) = (i as i64 + di, j as i64 + dj);
+            if u < 0 || v < 0 || u >= grid.nx as i64 || v >= grid.ny as i64 {
+                continue;
+            }
+            let (u, v) = (u as usize, v as usize);
+            let cell = v * grid.nx + u;
+            if grid.blocked.get(cell).copied().unwrap_or(true) {
+                continue;
+            }
+            let centre = grid.frame.to_local(grid.centre(u, v));
+            let cost = if start {
+                c.seg(p, centre)
+            } else {
+                c.seg(centre, p)
+            };
+            if let Some(cost) = cost {
+                out.push((cell, cost));
+            }
+        }
+    }
+    out
+}
+
+/// The path's first and last cell centres and its turning points between (local
+/// coordinates), with the true start and goal at the ends.
 fn corners(grid: &PlanGrid, cells: &[usize], from: DVec2, to: DVec2) -> Vec<DVec2> {
     let centre = |c: usize| grid.frame.to_local(grid.centre(c % grid.nx, c / grid.nx));
     let mut pts = vec![from];
+    pts.extend(cells.first().map(|&c| centre(c)));
     for k in 1..cells.len().saturating_sub(1) {
         let (a, b, c) = (cells[k - 1] as i64, cells[k] as i64, cells[k + 1] as i64);
         if b - a != c - b {
             pts.push(centre(cells[k]));
         }
     }
-    pts.push(to);
-    pts
-}
-
-/// Replaces any non-compliant segment of `pts` by the cell centres of the path it stands for
-/// (the start and goal cells are free whatever they hold, so their first and last legs may
-/// need the centres).
-fn repair(c: &mut Coster, grid: &PlanGrid, cells: &[usize], pts: &mut Vec<DVec2>) {
-    let ok = pts.windows(2).all(|w| c.seg(w[0], w[1]).is_some());
-    if ok {
-        return;
+    if cells.len() > 1 {
+        pts.extend(cells.last().map(|&c| centre(c)));
     }
-    let centre = |k: usize| grid.frame.to_local(grid.centre(k % grid.nx, k / grid.nx));
-    let (from, to) = (pts[0], pts[pts.len() - 1]);
-    let mut all = vec![from];
-    all.extend(cells.iter().map(|&k| centre(k)));
-    all.push(to);
-    all.dedup();
-    *pts = all;
+    pts.push(to);
+    pts.dedup();
+    pts
 }

@@ -285,14 +285,7 @@ pub fn analyse_segment(
     if length > 0.0 {
         let reaches_one = r.max_value >= 1.0;
         let value = match field.combine {
-            Combine::Max => integrate_max(
-                field,
-                &s.pieces,
-                &s.minima,
-                &s.breaks,
-                rel_tol,
-                !reaches_one,
-            ),
+            Combine::Max => integrate_max(field, &s.pieces, &s.minima, rel_tol, !reaches_one),
             Combine::Union => {
                 let mut buf = Vec::new();
                 let pieces = &s.pieces;

@@ -1,0 +1,572 @@
+//! A mutation fuzzer over the whole pipeline: RGeoJSON bytes → load → evaluate → render →
+//! check → plan. Seeds are valid documents of every container and geometry type; each input is
+//! one to four mutations of a seed (byte flips, non-UTF-8 bytes, cuts, splices, repeated
+//! ranges, extreme numbers, swapped type names, repeated keys, a byte-order mark, deep
+//! nesting, huge coordinate arrays). Every input must end without a panic, with memory bounded
+//! by its size, and with every rejection carrying a message; what loads must keep the field's
+//! invariants (0 ≤ Ω ≤ 1, finite gradients, counts that add up, routes whose numbers make
+//! sense).
+//!
+//! The test command runs it for a few seconds (`RGEOFIELD_FUZZ_SECS`, default 4); a longer
+//! session: `RGEOFIELD_FUZZ_SECS=600 cargo test --release --test fuzz -- --nocapture`. The seed
+//! is `RGEOFIELD_FUZZ_SEED` (default: from the clock, printed). A failing input is written to
+//! `target/fuzz-failures/` and named in the panic message.
+#![cfg(not(target_arch = "wasm32"))]
+
+use rgeofield::raster::Ramp;
+use rgeofield::route::{CheckOptions, PlanOptions};
+use rgeofield::{load_bytes, Aabb, Combine, CoordMode, DVec2, Field, LoadOptions};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
+use std::time::{Duration, Instant};
+
+/// Counts live heap bytes and their peak (this test binary has one test, so nothing else
+/// allocates meanwhile but the harness).
+struct Counting;
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        let p = unsafe { System.alloc(l) };
+        if !p.is_null() {
+            let now = LIVE.fetch_add(l.size(), Relaxed) + l.size();
+            PEAK.fetch_max(now, Relaxed);
+        }
+        p
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) };
+        LIVE.fetch_sub(l.size(), Relaxed);
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
+        let q = unsafe { System.realloc(p, l, new) };
+        if !q.is_null() {
+            if new >= l.size() {
+                let now = LIVE.fetch_add(new - l.size(), Relaxed) + new - l.size();
+                PEAK.fetch_max(now, Relaxed);
+            } else {
+                LIVE.fetch_sub(l.size() - new, Relaxed);
+            }
+        }
+        q
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// Heap an input may take beyond what was live before it: a fixed allowance (grids, tiles,
+/// scratch) plus a multiple of its size (the parsed tree and the parts it loads to).
+fn memory_bound(input_len: usize) -> usize {
+    (64 << 20) + 400 * input_len
+}
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+    fn f(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    fn pick<'a, T>(&mut self, v: &'a [T]) -> &'a T {
+        &v[self.below(v.len())]
+    }
+}
+
+/// Valid documents: every geometry type, every container, lonlat-sized and planar-sized.
+fn seeds() -> Vec<String> {
+    let geometries = [
+        r#"{"type": "Point", "coordinates": [-86.91, 40.42]}"#,
+        r#"{"type": "Point", "coordinates": [-86.91, 40.42, 120], "repulsion": [[40000, 5000], [5000, 90000]]}"#,
+        r#"{"type": "MultiPoint", "coordinates": [[-86.91, 40.42], [-86.92, 40.43]]}"#,
+        r#"{"type": "LineString", "coordinates": [[-86.91, 40.42], [-86.90, 40.43], [-86.89, 40.41]]}"#,
+        r#"{"type": "MultiLineString", "coordinates": [[[-86.91, 40.42], [-86.90, 40.43]], [[-86.95, 40.40], [-86.94, 40.40]]]}"#,
+        r#"{"type": "Rectangle", "coordinates": [[-86.92, 40.41], [-86.91, 40.42]]}"#,
+        r#"{"type": "MultiRectangle", "coordinates": [[[-86.92, 40.41], [-86.91, 40.42]], [[-86.90, 40.40], [-86.89, 40.41]]]}"#,
+        r#"{"type": "Ellipse", "coordinates": [-86.91, 40.42], "shape": [[300, 100], [0, 150]]}"#,
+        r#"{"type": "MultiEllipse", "coordinates": [[-86.91, 40.42], [-86.90, 40.41]], "shape": [[200, 0], [0, 100]]}"#,
+        r#"{"type": "Polygon", "coordinates": [[[-86.92, 40.41], [-86.90, 40.41], [-86.91, 40.43], [-86.92, 40.41]]]}"#,
+        r#"{"type": "Polygon", "coordinates": [[[-86.92, 40.41], [-86.90, 40.41], [-86.90, 40.43], [-86.92, 40.43]], [[-86.915, 40.415], [-86.905, 40.415], [-86.91, 40.42]]]}"#,
+        r#"{"type": "MultiPolygon", "coordinates": [[[[-86.92, 40.41], [-86.90, 40.41], [-86.91, 40.43]]]]}"#,
+        r#"{"type": "GeometryCollection", "repulsion": [[10000, 0], [0, 10000]], "geometries": [{"type": "Point", "coordinates": [-86.91, 40.42]}, {"type": "GeometryCollection", "geometries": [{"type": "LineString", "coordinates": [[-86.91, 40.42], [-86.9, 40.4]]}]}]}"#,
+    ];
+    let feature = |g: &str, name: &str| {
+        format!(
+            r#"{{"type": "Feature", "id": 7, "properties": {{"name": "{name}", "n": 1.5}}, "geometry": {g}}}"#
+        )
+    };
+    let mut out: Vec<String> = geometries.iter().map(|g| g.to_string()).collect();
+    out.extend(geometries.iter().map(|g| feature(g, "a <b>&amp;")));
+    let all: Vec<String> = geometries.iter().map(|g| feature(g, "x")).collect();
+    out.push(format!(
+        r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+        all.join(",")
+    ));
+    out.push(format!("[{}]", all[..4].join(",")));
+    out.push(format!(
+        r#"{{"search": {{"longitude": -86.9, "latitude": 40.4, "radius": 10}}, "dbs": {{"HOSPITALS": [{}], "AIRPORTS": [{}]}}}}"#,
+        all[..3].join(","),
+        all[5..8].join(",")
+    ));
+    // Planar, Larp-sized.
+    out.push(r#"{"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [30, 40], "repulsion": [[25, 0], [0, 25]]}}, {"type": "Feature", "properties": {}, "geometry": {"type": "Rectangle", "coordinates": [[50, 50], [60, 58]], "repulsion": [[4, 0], [0, 9]]}}, {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [[10, 10], [20, 12], [15, 25]]}}]}"#.to_string());
+    out
+}
+
+const NUMBERS: &[&str] = &[
+    "0",
+    "-0",
+    "1",
+    "-1",
+    "2",
+    "1e308",
+    "-1e308",
+    "1.7976931348623157e308",
+    "5e-324",
+    "1e-320",
+    "1e400",
+    "-1e400",
+    "123456789012345678901234567890",
+    "0.1",
+    "180",
+    "-180",
+    "90.000001",
+    "85.06",
+    "NaN",
+    "Infinity",
+    "-Infinity",
+    "1e",
+    "--1",
+    "0x10",
+    "1_000",
+];
+const STRINGS: &[&str] = &[
+    "\"Point\"",
+    "\"MultiPoint\"",
+    "\"LineString\"",
+    "\"Rectangle\"",
+    "\"Ellipse\"",
+    "\"Polygon\"",
+    "\"MultiPolygon\"",
+    "\"GeometryCollection\"",
+    "\"Feature\"",
+    "\"FeatureCollection\"",
+    "\"Circle\"",
+    "\"\"",
+    "\"\\u0000\"",
+    "\"\\ud800\"",
+    "null",
+    "[]",
+    "{}",
+    "true",
+    "[[1, 2], [3, 4]]",
+    "[[0, 0], [0, 0]]",
+    "[[-1, 0], [0, 1]]",
+];
+
+/// Byte ranges `[start, end)` of tokens.
+type Ranges = Vec<(usize, usize)>;
+
+/// Byte ranges of number tokens and string tokens in `s`.
+fn tokens(s: &[u8]) -> (Ranges, Ranges) {
+    let (mut nums, mut strs) = (Vec::new(), Vec::new());
+    let mut i = 0;
+    while i < s.len() {
+        match s[i] {
+            b'"' => {
+                let start = i;
+                i += 1;
+                while i < s.len() && s[i] != b'"' {
+                    i += if s[i] == b'\\' { 2 } else { 1 };
+                }
+                strs.push((start, (i + 1).min(s.len())));
+            }
+            b'-' | b'0'..=b'9' => {
+                let start = i;
+                while i < s.len() && matches!(s[i], b'-' | b'+' | b'.' | b'e' | b'E' | b'0'..=b'9')
+                {
+                    i += 1;
+                }
+                nums.push((start, i));
+                continue;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    (nums, strs)
+}
+
+fn replace(s: &mut Vec<u8>, (a, b): (usize, usize), with: &[u8]) {
+    s.splice(a..b, with.iter().copied());
+}
+
+/// One random mutation of `s` (`other` is a second seed for splices).
+fn mutate(r: &mut Rng, s: &mut Vec<u8>, other: &[u8]) {
+    let n = s.len().max(1);
+    // Half the mutations keep the text JSON (numbers, strings, repeated members, big arrays),
+    // so that most inputs reach the loader's checks rather than the parser's.
+    let kind = if r.below(2) == 0 {
+        *r.pick(&[4, 5, 6, 7, 10, 11])
+    } else {
+        r.below(12)
+    };
+    match kind {
+        0 => {
+            let i = r.below(n);
+            if let Some(b) = s.get_mut(i) {
+                *b ^= 1 << r.below(8);
+            }
+        }
+        1 => {
+            // Bytes that are not UTF-8, or control characters.
+            let i = r.below(n);
+            const JUNK: [&[u8]; 5] = [b"\xff", b"\xc3", b"\xed\xa0\x80", b"\x00", b"\xef\xbb\xbf"];
+            let junk = *r.pick(&JUNK);
+            s.splice(i.min(s.len())..i.min(s.len()), junk.iter().copied());
+        }
+        2 => {
+            let a = r.below(n);
+            let b = (a + r.below(64)).min(s.len());
+            s.drain(a.min(b)..b);
+        }
+        3 => {
+            // Repeat a range (repeated keys, members, features).
+            let a = r.below(n);
+            let b = (a + r.below(200)).min(s.len());
+            let piece: Vec<u8> = s[a.min(b)..b].to_vec();
+            let at = r.below(n).min(s.len());
+            s.splice(at..at, piece);
+        }
+        4 | 5 => {
+            let (nums, _) = tokens(s);
+            if !nums.is_empty() {
+                let t = *r.pick(&nums);
+                replace(s, t, r.pick(NUMBERS).as_bytes());
+            }
+        }
+        6 | 7 => {
+            let (_, strs) = tokens(s);
+            if !strs.is_empty() {
+                let t = *r.pick(&strs);
+                replace(s, t, r.pick(STRINGS).as_bytes());
+            }
+        }
+        8 => {
+            // Splice: the start of one document and the end of another.
+            let a = r.below(n).min(s.len());
+            let b = r.below(other.len().max(1)).min(other.len());
+            s.truncate(a);
+            s.extend_from_slice(&other[b..]);
+        }
+        9 => {
+            // Deep nesting around the document or inside it.
+            let depth = *r.pick(&[3usize, 31, 33, 127, 129, 10_000]);
+            let at = r.below(n).min(s.len());
+            let open = if r.below(2) == 0 { "[" } else { "{\"a\":" };
+            let close = if open == "[" { "]" } else { "}" };
+            let mut mid = open.repeat(depth).into_bytes();
+            mid.extend(close.repeat(depth).into_bytes());
+            s.splice(at..at, mid);
+        }
+        10 => {
+            // A repeated key right after an opening brace.
+            let braces: Vec<usize> = (0..s.len()).filter(|&i| s[i] == b'{').collect();
+            if !braces.is_empty() {
+                let at = *r.pick(&braces) + 1;
+                let key = r.pick(&[
+                    "\"type\": \"Point\",",
+                    "\"coordinates\": [1, 2],",
+                    "\"geometry\": null,",
+                ]);
+                s.splice(at..at, key.bytes());
+            }
+        }
+        _ => {
+            // A large coordinate array in place of a number.
+            let (nums, _) = tokens(s);
+            if !nums.is_empty() {
+                let t = *r.pick(&nums);
+                let k = *r.pick(&[10usize, 1000, 20_000]);
+                let mut big = String::from("[");
+                for j in 0..k {
+                    if j > 0 {
+                        big.push(',');
+                    }
+                    big.push_str(&format!("[{}, {}]", r.f(-1.0, 1.0), j % 7));
+                }
+                big.push(']');
+                replace(s, t, big.as_bytes());
+            }
+        }
+    }
+}
+
+/// What one input did.
+#[derive(Default)]
+struct Tally {
+    inputs: usize,
+    loaded: usize,
+    partial: usize,
+    refused: usize,
+    not_json: usize,
+    issues: usize,
+    plans: usize,
+    slowest: (Duration, usize),
+    worst_memory: f64,
+}
+
+/// The box of all parts (input coordinates).
+fn extent(f: &Field) -> Option<Aabb> {
+    f.parts().iter().map(|p| p.bounds).reduce(Aabb::union)
+}
+
+/// Loads and exercises one input; `Err` describes a broken invariant.
+fn exercise(bytes: &[u8], opts: &LoadOptions, r: &mut Rng, t: &mut Tally) -> Result<(), String> {
+    let field = match load_bytes(bytes, opts) {
+        Ok(f) => f,
+        Err(e) => {
+            t.refused += 1;
+            t.not_json += usize::from(matches!(e, rgeofield::LoadError::NotJson(_)));
+            let m = e.to_string();
+            if m.trim().is_empty() {
+                return Err("a refusal without a message".into());
+            }
+            if let rgeofield::LoadError::NothingLoaded(issues) = &e {
+                if issues.is_empty() || issues.iter().any(|i| i.message.is_empty()) {
+                    return Err(format!("NothingLoaded with empty issues: {issues:?}"));
+                }
+            }
+            return Ok(());
+        }
+    };
+    t.loaded += 1;
+    let issues = field.issues();
+    t.issues += issues.len();
+    if !issues.is_empty() {
+        t.partial += 1;
+    }
+    if issues.iter().any(|i| i.message.trim().is_empty()) {
+        return Err(format!("an issue without a message: {issues:?}"));
+    }
+    let counts = field.collection_counts();
+    let loaded: usize = counts.iter().map(|c| c.loaded).sum();
+    let rejected: usize = counts.iter().map(|c| c.rejected).sum();
+    if loaded != field.unit_count() || rejected != issues.len() {
+        return Err(format!(
+            "counts do not add up: loaded {loaded} vs {} units, rejected {rejected} vs {} issues",
+            field.unit_count(),
+            issues.len()
+        ));
+    }
+    let Some(b) = extent(&field) else {
+        return Err("a field without parts loaded".into());
+    };
+    let lonlat = field.mode() == CoordMode::LonLat;
+    // Values and gradients at random points in and around the extent.
+    // At least a few kernels wide (about 1 km in lonlat, 10 units in planar).
+    let least = if field.mode() == CoordMode::LonLat {
+        0.01
+    } else {
+        10.0
+    };
+    let (c, size) = (b.centre(), b.size().max(DVec2::splat(least)));
+    let clamp = |p: DVec2| {
+        if lonlat {
+            DVec2::new(p.x.clamp(-180.0, 180.0), p.y.clamp(-85.0, 85.0))
+        } else {
+            p
+        }
+    };
+    let points: Vec<DVec2> = (0..24)
+        .map(|_| clamp(c + DVec2::new(r.f(-1.0, 1.0), r.f(-1.0, 1.0)) * size))
+        .collect();
+    for &p in &points {
+        let v = field.value_at(p);
+        if !(0.0..=1.0).contains(&v) {
+            return Err(format!("Ω = {v} at {p}"));
+        }
+        let g = field.gradient_at(p);
+        if !g.is_finite() {
+            return Err(format!("gradient {g} at {p}"));
+        }
+    }
+    // A small image of the extent.
+    let area = Aabb {
+        min: clamp(b.min - 0.25 * size),
+        max: clamp(b.max + 0.25 * size),
+    };
+    if area.size().x > 0.0 && area.size().y > 0.0 {
+        if let Ok(img) = field.render_area(area, 48, 32, &Ramp::prototype()) {
+            if img.len() != 48 * 32 * 4 {
+                return Err(format!("an image of {} bytes", img.len()));
+            }
+        }
+    }
+    if lonlat {
+        let _ = field.render_tile(3, 2, 3, 64, &Ramp::heat());
+    }
+    // A route across the extent, checked and planned on a small grid.
+    let (a, z) = (points[0], points[1]);
+    match field.check_route(&[a, c, z], &CheckOptions::default()) {
+        Ok(rep) => {
+            if !(rep.length >= 0.0
+                && rep.length.is_finite()
+                && (0.0..=1.0).contains(&rep.max_value))
+                || rep.energy.is_nan()
+                || rep.risk.is_nan()
+            {
+                return Err(format!("check report {rep:?}"));
+            }
+        }
+        Err(e) if e.to_string().is_empty() => return Err("a check error without a message".into()),
+        Err(_) => {}
+    }
+    // Planning costs tens of milliseconds: one input in eight.
+    if r.below(8) != 0 {
+        return Ok(());
+    }
+    let mut o = PlanOptions {
+        max_cells: 70_000,
+        limit: 0.9,
+        ..PlanOptions::default()
+    };
+    match field.plan_route(a, z, &mut o) {
+        Ok(plan) => {
+            t.plans += 1;
+            if !plan.report.compliant {
+                return Err(format!(
+                    "a planned route from {a:?} to {z:?} fails its check: {:?}",
+                    plan.report
+                ));
+            }
+        }
+        Err(e) if e.to_string().is_empty() => return Err("a plan error without a message".into()),
+        Err(_) => {}
+    }
+    Ok(())
+}
+
+#[test]
+fn fuzz_the_pipeline() {
+    let secs: f64 = std::env::var("RGEOFIELD_FUZZ_SECS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(4.0);
+    let seed: u64 = std::env::var("RGEOFIELD_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| {
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(1, |d| d.as_nanos() as u64)
+        });
+    println!("fuzz: seed {seed}, {secs} s (RGEOFIELD_FUZZ_SEED / RGEOFIELD_FUZZ_SECS)");
+    let seeds = seeds();
+    let mut r = Rng(seed | 1);
+    let mut t = Tally::default();
+    let end = Instant::now() + Duration::from_secs_f64(secs);
+    let mut slowest = Vec::new();
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/fuzz-failures");
+    // A fixed hostile case first: a million-position line (refused by maxPositions, never built).
+    let mut inputs: Vec<Vec<u8>> = vec![{
+        let mut s = String::from(r#"{"type": "LineString", "coordinates": ["#);
+        s.push_str(&vec!["[0.5,0.25]"; 1_000_001].join(","));
+        s.push_str("]}");
+        s.into_bytes()
+    }];
+    while Instant::now() < end || !inputs.is_empty() {
+        let input = inputs.pop().unwrap_or_else(|| {
+            let mut s = r.pick(&seeds).clone().into_bytes();
+            let other = r.pick(&seeds).clone().into_bytes();
+            for _ in 0..1 + r.below(4) {
+                mutate(&mut r, &mut s, &other);
+            }
+            s
+        });
+        let opts = LoadOptions {
+            coordinates: if r.below(3) == 0 {
+                CoordMode::Planar
+            } else {
+                CoordMode::LonLat
+            },
+            combine: if r.below(4) == 0 {
+                Combine::Union
+            } else {
+                Combine::Max
+            },
+            ..LoadOptions::default()
+        };
+        let before = LIVE.load(Relaxed);
+        PEAK.store(before, Relaxed);
+        let started = Instant::now();
+        let mut sub = Rng(r.next() | 1);
+        let outcome = catch_unwind(AssertUnwindSafe(|| {
+            exercise(&input, &opts, &mut sub, &mut t)
+        }));
+        let took = started.elapsed();
+        let used = PEAK.load(Relaxed).saturating_sub(before);
+        t.inputs += 1;
+        if took > t.slowest.0 {
+            t.slowest = (took, input.len());
+            slowest = input.clone();
+        }
+        t.worst_memory = t
+            .worst_memory
+            .max(used as f64 / memory_bound(input.len()) as f64);
+        let problem = match outcome {
+            Err(p) => Some(format!(
+                "panic: {}",
+                p.downcast_ref::<String>()
+                    .cloned()
+                    .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                    .unwrap_or_default()
+            )),
+            Ok(Err(e)) => Some(e),
+            Ok(Ok(())) if used > memory_bound(input.len()) => Some(format!(
+                "{used} bytes of heap for a {}-byte input (bound {})",
+                input.len(),
+                memory_bound(input.len())
+            )),
+            Ok(Ok(())) => None,
+        };
+        if let Some(problem) = problem {
+            let _ = std::fs::create_dir_all(dir);
+            let file = format!("{dir}/seed-{seed}-input-{}.json", t.inputs);
+            let _ = std::fs::write(&file, &input);
+            panic!(
+                "fuzz: {problem}\ninput ({:?}, {} bytes) saved as {file}",
+                opts.coordinates,
+                input.len()
+            );
+        }
+    }
+    let _ = std::fs::create_dir_all(dir);
+    let _ = std::fs::write(format!("{dir}/slowest.json"), &slowest);
+    println!(
+        "fuzz: {} inputs: {} loaded ({} with rejected features, {} issues), {} refused as documents ({} not JSON); {} routes planned; slowest {:.1} ms ({} bytes, saved as target/fuzz-failures/slowest.json); worst heap use {:.0} % of the bound",
+        t.inputs,
+        t.loaded,
+        t.partial,
+        t.issues,
+        t.refused,
+        t.not_json,
+        t.plans,
+        t.slowest.0.as_secs_f64() * 1e3,
+        t.slowest.1,
+        100.0 * t.worst_memory
+    );
+    assert!(
+        t.loaded > 0 && t.refused > 0,
+        "the mutations should both keep and break documents"
+    );
+}
