@@ -8,15 +8,22 @@
 //   /__fault            only with --faults: the test-only fault switch (server/faults.mjs)
 //   /...                the files of www/ (index.html for a folder)
 //
-// Usage: node www/dev-server.mjs [--port 8080] [--tiles URL|none] [--faults]
-//        (or PORT=8080, RGEOFIELD_TILES=..., RGEOFIELD_DEV_FAULTS=1); scripts/demo.sh runs it.
+// Every answer carries a Content-Security-Policy (contentSecurityPolicy below: scripts, styles,
+// workers and the wasm from this server only; no eval, only 'wasm-unsafe-eval') and
+// X-Content-Type-Options: nosniff.
+//
+// Usage: node www/dev-server.mjs [--port 8080] [--tiles URL|none] [--connect ORIGIN,…] [--faults]
+//        (or PORT=8080, RGEOFIELD_TILES=..., RGEOFIELD_CONNECT=..., RGEOFIELD_DEV_FAULTS=1);
+//        scripts/demo.sh runs it.
 // Importable too: `startServer({ port: 0, faults: true, tiles: "none" })` resolves to
-// { server, url } (for browser tests).
+// { server, url, policy } (for browser tests).
+import { createHash } from "node:crypto";
 import { createReadStream } from "node:fs";
-import { stat } from "node:fs/promises";
+import { readFile, stat } from "node:fs/promises";
 import { createServer } from "node:http";
 import { extname, join, resolve, sep } from "node:path";
 import { fileURLToPath } from "node:url";
+import { OSM_TILES } from "./app/settings.js"; // the page's default base map
 import { faultSwitch } from "./server/faults.mjs";
 import { larBackend, loadDataset, loadGeocoder, sendJSON } from "./server/lar-backend.mjs";
 
@@ -78,6 +85,50 @@ export function staticFiles(dir) {
 
 export const DATASET = join(WWW, "data", "lafayette.rgeojson");
 export const PLACES = join(WWW, "data", "places.json");
+export const PAGE = join(WWW, "index.html");
+
+
+/** Servers on this machine, any port: backends, files and tiles the page may be pointed at. */
+const LOOPBACK = ["http://127.0.0.1:*", "http://localhost:*"];
+
+/** 'sha256-…' sources of the inline <script> elements of an HTML file (the page's import map). */
+async function inlineScriptHashes(file) {
+  const html = await readFile(file, "utf8");
+  return [...html.matchAll(/<script\b(?![^>]*\bsrc\s*=)[^>]*>([\s\S]*?)<\/script>/gi)].map(
+    ([, body]) => `'sha256-${createHash("sha256").update(body, "utf8").digest("base64")}'`,
+  );
+}
+
+/** The origin of a URL template as a CSP source ("{s}.tile…" → "*.tile…"); null for this server's own. */
+function originOf(template) {
+  const m = /^(https?:)\/\/([^/?#]+)/i.exec(template);
+  return m ? `${m[1]}//${m[2].replace(/\{[^}]*\}/g, "*")}` : null;
+}
+
+/**
+ * The Content-Security-Policy of every answer. Scripts: this server's files, the page's inline
+ * import map by its hash, and WebAssembly ('wasm-unsafe-eval'; never 'unsafe-eval' or
+ * 'unsafe-inline'); styles: files only (the page sets styles through the CSSOM, never with
+ * style="" or <style>); images: this server, data:/blob:, the base map's origin (`tiles`, default
+ * OpenStreetMap's) and loopback servers; fetches: this server, loopback servers and the origins
+ * in `connect` (for a LAR backend elsewhere).
+ */
+export async function contentSecurityPolicy({ tiles = null, connect = [], page = PAGE } = {}) {
+  const tileOrigin = tiles === "none" ? null : originOf(tiles ?? OSM_TILES);
+  const list = (...sources) => sources.flat().filter(Boolean).join(" ");
+  return [
+    "default-src 'self'",
+    `script-src ${list("'self'", "'wasm-unsafe-eval'", await inlineScriptHashes(page))}`,
+    "worker-src 'self'",
+    `img-src ${list("'self'", "data:", "blob:", LOOPBACK, tileOrigin)}`,
+    "style-src 'self'",
+    `connect-src ${list("'self'", LOOPBACK, connect.map(originOf))}`,
+    "object-src 'none'",
+    "base-uri 'none'",
+    "form-action 'self'",
+    "frame-ancestors 'none'",
+  ].join("; ");
+}
 
 /**
  * The routes: path prefix → handler(req, res, restOfPath); the longest matching prefix wins.
@@ -121,17 +172,23 @@ async function handle(routes, req, res) {
 }
 
 /**
- * Starts the server on 127.0.0.1; resolves to { server, url } once it listens. Options: `port`
- * (0 picks a free one) and those of routes().
+ * Starts the server on 127.0.0.1; resolves to { server, url, policy } once it listens. Options:
+ * `port` (0 picks a free one), `connect` (origins the page may fetch from besides this server and
+ * loopback; see contentSecurityPolicy) and those of routes().
  */
-export async function startServer({ port = 8080, ...options } = {}) {
+export async function startServer({ port = 8080, connect = [], ...options } = {}) {
   const table = await routes(options);
-  const server = createServer((req, res) => void handle(table, req, res));
+  const policy = await contentSecurityPolicy({ tiles: options.tiles, connect });
+  const server = createServer((req, res) => {
+    res.setHeader("content-security-policy", policy);
+    res.setHeader("x-content-type-options", "nosniff");
+    void handle(table, req, res);
+  });
   return new Promise((resolvePromise, reject) => {
     server.once("error", reject);
     server.listen(port, HOST, () => {
       server.off("error", reject);
-      resolvePromise({ server, url: `http://${HOST}:${server.address().port}/` });
+      resolvePromise({ server, url: `http://${HOST}:${server.address().port}/`, policy });
     });
   });
 }
@@ -141,14 +198,19 @@ function optionsFromArgs(argv, env) {
     const i = argv.indexOf(flag);
     return i >= 0 ? argv[i + 1] : undefined;
   };
-  const known = new Set(["--port", "--tiles", "--faults"]);
+  const known = new Set(["--port", "--tiles", "--connect", "--faults"]);
   for (let i = 0; i < argv.length; i++) {
-    if (!known.has(argv[i])) throw new Error(`unknown argument "${argv[i]}"; usage: dev-server.mjs [--port N] [--tiles URL|none] [--faults]`);
+    if (!known.has(argv[i])) throw new Error(`unknown argument "${argv[i]}"; usage: dev-server.mjs [--port N] [--tiles URL|none] [--connect ORIGIN,…] [--faults]`);
     if (argv[i] !== "--faults") i++;
+  }
+  const connect = (value("--connect") ?? env.RGEOFIELD_CONNECT ?? "").split(",").map((s) => s.trim()).filter(Boolean);
+  for (const origin of connect) {
+    if (!originOf(origin)) throw new Error(`--connect: expected origins like https://backend.example:5000, found "${origin}"`);
   }
   return {
     port: portFrom(value("--port") ?? env.PORT ?? "8080"),
     tiles: value("--tiles") ?? env.RGEOFIELD_TILES ?? null,
+    connect,
     faults: argv.includes("--faults") || env.RGEOFIELD_DEV_FAULTS === "1",
   };
 }
@@ -164,7 +226,11 @@ function portFrom(text) {
 async function main() {
   const options = optionsFromArgs(process.argv.slice(2), process.env);
   const { server, url } = await startServer(options);
-  const notes = [options.tiles ? `base map: ${options.tiles}` : null, options.faults ? "fault switch on: /__fault" : null];
+  const notes = [
+    options.tiles ? `base map: ${options.tiles}` : null,
+    options.connect.length ? `may also fetch from ${options.connect.join(", ")}` : null,
+    options.faults ? "fault switch on: /__fault" : null,
+  ];
   console.log(`dev-server: serving ${url} (the demo page, /pkg/, the LAR backend${notes.filter(Boolean).map((n) => `; ${n}`).join("")}); Ctrl-C stops it`);
   for (const signal of ["SIGINT", "SIGTERM"]) {
     process.on(signal, () => {

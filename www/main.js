@@ -4,29 +4,37 @@
 import { latLng, map as leafletMap, tileLayer } from "leaflet";
 import init from "rgeofield";
 import { fieldLayer } from "rgeofield/leaflet";
-import { larBackend, rgeojsonSource } from "rgeofield/sources";
+import { LarBackend, larBackend, rgeojsonSource } from "rgeofield/sources";
 import { drawLegend } from "./app/legend.js";
 import { addOutlinePane, outlinesOf } from "./app/outlines.js";
 import {
   CollectionToggles,
+  featureAt,
   hideBanner,
+  loadFailureText,
+  rejectedText,
   setStatus,
   showBanner,
   showBaseMap,
   showCounts,
   showProbe,
+  wireBanner,
 } from "./app/panel.js";
 import { RoutePanel } from "./app/route.js";
 import { OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
 
 const $ = (id) => document.getElementById(id);
 
+/** Tile measures kept: the first ones (a long session would otherwise grow the timeline forever). */
+const TILE_MEASURES = 2000;
+
 /** Performance marks and measures (read by the browser tests; visible in devtools). */
 const perf = {
   firstData: false,
   firstTile: false,
+  tiles: 0,
   tile({ coords, start, duration, tile }) {
-    performance.measure("rgeofield:tile", { start, duration, detail: { ...coords, size: tile.width } });
+    if (this.tiles++ < TILE_MEASURES) performance.measure("rgeofield:tile", { start, duration, detail: { ...coords, size: tile.width } });
     if (!this.firstTile) {
       this.firstTile = true;
       performance.mark("rgeofield:first-overlay-tile");
@@ -36,13 +44,25 @@ const perf = {
 
 function sourcesOf(settings) {
   const sources = [];
+  const { timeout, maxBytes } = settings;
   if (settings.backend !== "none") {
-    sources.push(larBackend(settings.backend, { dbs: settings.dbs, timeout: settings.timeout }));
+    sources.push(larBackend(settings.backend, { dbs: settings.dbs, timeout, maxBytes }));
   }
   for (const url of settings.data) {
-    sources.push(rgeojsonSource(url, { collection: "TEMPORARY", timeout: settings.timeout }));
+    sources.push(rgeojsonSource(url, { collection: "TEMPORARY", timeout, maxBytes }));
   }
   return sources;
+}
+
+/**
+ * The issues of `field` whose features came from the LAR backend's answers (mergeDocuments keeps
+ * the feature objects, so identity says where each came from). The plain files' rejected
+ * features (data/demo.rgeojson has two on purpose) are listed in the Data section only.
+ */
+function backendIssues(backend, field, doc) {
+  if (!backend || field.issues.length === 0) return [];
+  const received = new Set(backend.documents().flatMap((d) => Object.values(d.dbs ?? {}).flat()));
+  return field.issues.filter(({ path }) => received.has(featureAt(doc, path)));
 }
 
 function addBaseMap(map, tiles) {
@@ -64,6 +84,9 @@ function addBaseMap(map, tiles) {
     .addTo(map);
 }
 
+/** More features than this are not outlined (one SVG path each would make the map crawl). */
+const OUTLINE_LIMIT = 5000;
+
 /** The outlines of what the field shows, re-drawn whenever the field changes. */
 function wireOutlines(map, layer, toggles) {
   addOutlinePane(map);
@@ -71,9 +94,16 @@ function wireOutlines(map, layer, toggles) {
   const redraw = () => {
     group?.remove();
     group = null;
+    $("outlines-note").textContent = "";
     if ($("outlines").checked && map.hasLayer(layer)) {
       const shown = toggles.hidden.size ? toggles.shown() : null;
-      group = outlinesOf(layer.getData(), shown, layer.getField()?.issues ?? []).addTo(map);
+      const doc = layer.getData();
+      const n = Object.entries(doc?.dbs ?? {}).reduce((sum, [name, list]) => sum + (!shown || shown.includes(name) ? list.length : 0), 0);
+      if (n > OUTLINE_LIMIT) {
+        $("outlines-note").textContent = `(not drawn: ${n} features, more than ${OUTLINE_LIMIT})`;
+        return;
+      }
+      group = outlinesOf(doc, shown, layer.getField()?.issues ?? []).addTo(map);
     }
   };
   layer.on("fieldchange add remove", redraw);
@@ -85,8 +115,9 @@ function wireLayer(map, layer, toggles) {
   const refresh = () => {
     const field = layer.getField();
     units = field ? field.units : [];
-    if (field) showCounts(field, layer.getData());
+    if (field) showCounts(field, layer.getData(), layer.options.collections);
   };
+  const retry = () => layer.reload();
   layer.on("fieldchange", refresh);
   layer.on("tiledraw", (e) => perf.tile(e));
   layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
@@ -95,15 +126,16 @@ function wireLayer(map, layer, toggles) {
       perf.firstData = true;
       performance.mark("rgeofield:first-data");
     }
-    hideBanner();
     const counts = Object.fromEntries(Object.entries(document.dbs).map(([name, list]) => [name, list.length]));
     const before = toggles.boxes.size;
     toggles.update(counts);
     if (toggles.hidden.size && toggles.boxes.size !== before) layer.setCollections(toggles.shown());
+    const rejected = backendIssues(layer.getLoader().sources.find((s) => s instanceof LarBackend), layer.getField(), layer.getData());
+    if (rejected.length) showBanner(rejectedText(rejected, layer.getData()), { kind: "warning", retry });
+    else hideBanner();
   });
   layer.on("dataerror", ({ errors }) => {
-    const reasons = errors.map((e) => e.message ?? String(e)).join("\n");
-    showBanner(`Loading restrictions failed; the map keeps the last field.\n${reasons}`);
+    showBanner(loadFailureText(errors), { retry });
     setStatus("error", "The last load failed (see the banner).");
   });
   layer.on("dataidle", ({ aborted }) => {
@@ -138,7 +170,7 @@ function wireControls(map, layer, settings) {
   };
   ramp.addEventListener("change", setRamp);
   setRamp();
-  $("banner-close").addEventListener("click", hideBanner);
+  wireBanner();
   $("search").addEventListener("submit", async (e) => {
     e.preventDefault();
     const text = $("search-text").value;
@@ -148,7 +180,7 @@ function wireControls(map, layer, settings) {
       map.fitBounds(latLng(lat, lon).toBounds(2 * radius));
       setStatus("ready", `Showing ${lat.toFixed(5)}, ${lon.toFixed(5)} within ${Math.round(radius)} m.`);
     } catch (error) {
-      showBanner(`Search failed: ${error.message}`);
+      showBanner(`Search failed: ${error.message}`, { retry: () => $("search").requestSubmit() });
       setStatus("error", "The search failed (see the banner).");
     }
   });

@@ -23,17 +23,17 @@ const FLAGS = [
   "--disable-sync",
 ];
 
-/** Starts www/dev-server.mjs in this process: { server, url, close() }. */
+/** Starts www/dev-server.mjs in this process: { server, url, policy (its CSP), close() }. */
 export async function startDevServer(options = {}) {
   if (!existsSync(join(ROOT, "pkg", "leaflet.js"))) throw new Error("pkg/ is missing or old: run scripts/build.sh first");
   const { startServer } = await import(join(ROOT, "www", "dev-server.mjs"));
-  const { server, url } = await startServer({ port: 0, ...options });
+  const { server, url, policy } = await startServer({ port: 0, ...options });
   const close = () =>
     new Promise((done) => {
       server.close(done);
       server.closeAllConnections();
     });
-  return { server, url, close };
+  return { server, url, policy, close };
 }
 
 /**

@@ -1,13 +1,17 @@
 // The data-source client (www/package/sources.js, shipped as rgeofield/sources) against the dev
 // server's LAR backend on loopback: the three endpoints, errors of every kind (with the fault
-// switch), the area cache, aborting, merging sources; and the dev server's command line.
+// switch: 500, cut-off JSON, no answer, the backend down, a partial and a huge answer), the size
+// limit, the area cache, reloading, aborting, merging sources; and the dev server's command line.
 import assert from "node:assert/strict";
 import { execFile, spawn } from "node:child_process";
 import { createServer } from "node:net";
 import { promisify } from "node:util";
 import { after, before, beforeEach, describe, test } from "node:test";
+import { HUGE_FEATURES, PARTIAL_FAULTS } from "../../www/server/faults.mjs";
 import {
   AreaLoader,
+  DEFAULT_MAX_BYTES,
+  formatBytes,
   haversine,
   larBackend,
   LAR_COLLECTIONS,
@@ -192,6 +196,93 @@ describe("failures become SourceErrors of the right kind", () => {
     assert.equal(e.name, "AbortError");
   });
 
+  test("the backend down: the connection is closed without an answer", async () => {
+    await fault("drop");
+    const e = await failure(larBackend(dev.url).locations(circle));
+    assert.ok(e instanceof SourceError);
+    assert.equal(e.kind, "network");
+    assert.match(e.message, /cannot reach the server/);
+  });
+
+  test("an answer over maxBytes is refused while it streams in: nothing much past the limit is read", async () => {
+    await fault("huge", "&features=100000"); // about 13 MiB, chunked, no Content-Length
+    let read = 0;
+    const counting = async (url, init) => {
+      const response = await fetch(url, init);
+      const counter = new TransformStream({
+        transform(chunk, out) {
+          read += chunk.byteLength;
+          out.enqueue(chunk);
+        },
+      });
+      return new Response(response.body.pipeThrough(counter), { status: response.status, headers: response.headers });
+    };
+    const e = await failure(larBackend(dev.url, { maxBytes: 2 ** 20, fetch: counting }).locations(circle));
+    assert.equal(e.kind, "size");
+    assert.match(e.message, /: the answer is over the limit of 1 MiB \(maxBytes\): 1(\.\d)? MiB had arrived when reading stopped; nothing of it was loaded$/);
+    assert.ok(read < 1.5 * 2 ** 20, `${read} bytes were read of an answer of about 13 MiB`);
+  });
+
+  test("the default limit is 32 MiB: the default huge answer (about 39 MiB) is refused", async () => {
+    assert.equal(DEFAULT_MAX_BYTES, 32 * 2 ** 20);
+    await fault("huge");
+    const e = await failure(larBackend(dev.url).locations(circle));
+    assert.equal(e.kind, "size");
+    assert.match(e.message, /over the limit of 32 MiB \(maxBytes\)/);
+  });
+
+  test("a declared Content-Length over the limit is refused before reading", async () => {
+    const e = await failure(larBackend(dev.url, { maxBytes: 100 }).locations(circle));
+    assert.equal(e.kind, "size");
+    assert.match(e.message, /: the answer is \d+ B \(Content-Length\), over the limit of 100 B \(maxBytes\); nothing of it was loaded$/);
+  });
+
+  test("a huge answer under the limit loads whole", async () => {
+    await fault("huge", "&features=20000");
+    const body = await larBackend(dev.url, { dbs: [0, 2] }).locations(circle);
+    assert.ok(HUGE_FEATURES > 20000);
+    assert.equal(body.dbs.AVIATIONFACILITIES.filter((f) => /^synthetic \d+$/.test(f.properties.name)).length, 20000);
+    assert.ok(Array.isArray(body.dbs.HOSPITALS));
+  });
+
+  test("maxBytes must be a positive number", () => {
+    assert.throws(() => larBackend(dev.url, { maxBytes: 0 }), /maxBytes must be a positive number of bytes/);
+    assert.throws(() => rgeojsonSource(`${dev.url}data/demo.rgeojson`, { maxBytes: "32MB" }), /maxBytes must be a positive number of bytes/);
+    assert.equal(larBackend(dev.url, { maxBytes: Infinity }).maxBytes, Infinity);
+    assert.deepEqual([97, 2048, 1.5 * 2 ** 20, 32 * 2 ** 20].map(formatBytes), ["97 B", "2 KiB", "1.5 MiB", "32 MiB"]);
+  });
+
+  test("a partial answer: valid, with bad features mixed in; the field rejects exactly those, with their reasons", async () => {
+    await fault("partial");
+    const backend = larBackend(dev.url, { dbs: ALL });
+    const body = await backend.locations({ ...PURDUE, radius: 5000 });
+    await fault("none");
+    const clean = await backend.locations({ ...PURDUE, radius: 5000 });
+    const names = Object.keys(body.dbs);
+    const { Field } = await import("../../pkg/node/index.js");
+    const field = Field.fromRGeoJSON(body);
+    try {
+      assert.equal(field.issues.length, PARTIAL_FAULTS.length);
+      PARTIAL_FAULTS.forEach(({ reason }, i) => {
+        const issue = field.issues.find((x) => x.path.startsWith(`dbs.${names[i]}[`));
+        assert.match(issue.message, reason, names[i]);
+        assert.equal(body.dbs[names[i]].length, clean.dbs[names[i]].length + 1);
+      });
+      for (const { name, loaded, rejected } of field.collections) {
+        assert.equal(loaded + rejected, body.dbs[name].length, `${name}: loaded + rejected = received`);
+        assert.equal(loaded, clean.dbs[name].length, `${name}: every good feature loads`);
+      }
+    } finally {
+      field.free();
+    }
+  });
+
+  test("the fault switch checks its parameters", async () => {
+    for (const query of ["mode=flood", "mode=huge&features=-1", "mode=500&count=1.5", "mode=slow&delay=x"]) {
+      assert.equal((await fetch(`${dev.url}__fault?${query}`, { method: "POST" })).status, 400, query);
+    }
+  });
+
   test("the fault switch counts down", async () => {
     await fault("500", "&count=1");
     const backend = larBackend(dev.url);
@@ -292,6 +383,31 @@ describe("AreaLoader", () => {
     await assert.rejects(loader.search("Atlantis"), /cannot geocode/);
   });
 
+  test("reload() asks again for the view, forgetting what is cached around it; a failed reload keeps the document", async () => {
+    const f = countingFetch();
+    const file = rgeojsonSource(`${dev.url}data/demo.rgeojson`, { collection: "TEMPORARY", fetch: f });
+    const loader = new AreaLoader([larBackend(dev.url, { fetch: f }), file]);
+    const locs = () => f.urls.filter((u) => u.includes("/locs/")).length;
+    await loader.load({ ...PURDUE, radius: 1000 });
+    await loader.load({ ...PURDUE, radius: 1000 });
+    assert.equal(locs(), 1, "the second load is answered from the cache");
+    const good = loader.document;
+
+    await fault("500");
+    const events = record(loader);
+    await loader.reload();
+    assert.equal(locs(), 2, "reload asked again");
+    assert.equal(events.find(([t]) => t === "error")[1].errors[0].status, 500);
+    assert.equal(loader.document, good, "the failed reload kept the document");
+
+    await fault("none");
+    await loader.reload();
+    assert.equal(locs(), 3);
+    assert.notEqual(loader.document, good);
+    assert.deepEqual(loader.document, good, "the same data, fetched again");
+    assert.equal(f.urls.filter((u) => u.endsWith("demo.rgeojson")).length, 1, "the plain file, cached, is not fetched again");
+  });
+
   test("rejects unknown options", () => {
     assert.throws(() => new AreaLoader([], { debounse: 1 }), /unknown AreaLoader option "debounse"/);
   });
@@ -332,7 +448,7 @@ describe("helpers", () => {
 });
 
 describe("the dev server's command line (what scripts/demo.sh runs)", () => {
-  test("serves on the port given, passes --tiles to the page, rejects unknown arguments", async () => {
+  test("serves on the port given, passes --tiles to the page and its CSP, --connect to the CSP, rejects unknown arguments", async () => {
     const script = new URL("../../www/dev-server.mjs", import.meta.url).pathname;
     const port = await new Promise((done) => {
       const probe = createServer().listen(0, "127.0.0.1", () => {
@@ -340,14 +456,20 @@ describe("the dev server's command line (what scripts/demo.sh runs)", () => {
         probe.close(() => done(free));
       });
     });
-    const child = spawn(process.execPath, [script, "--port", String(port), "--tiles", "none"], { stdio: ["ignore", "pipe", "inherit"] });
+    const tiles = "https://{s}.tiles.example/{z}/{x}/{y}.png";
+    const args = [script, "--port", String(port), "--tiles", tiles, "--connect", "https://lar.example:5000"];
+    const child = spawn(process.execPath, args, { stdio: ["ignore", "pipe", "inherit"] });
     try {
       const line = await new Promise((done, fail) => {
         child.stdout.once("data", (d) => done(String(d)));
         child.once("exit", (code) => fail(new Error(`dev-server exited with ${code}`)));
       });
-      assert.match(line, new RegExp(`serving http://127\\.0\\.0\\.1:${port}/ .*base map: none`));
-      assert.deepEqual(await (await fetch(`http://127.0.0.1:${port}/config.json`)).json(), { tiles: "none" });
+      assert.match(line, new RegExp(`serving http://127\\.0\\.0\\.1:${port}/ .*base map: https://\\{s\\}\\.tiles\\.example/.*may also fetch from https://lar\\.example:5000`));
+      const config = await fetch(`http://127.0.0.1:${port}/config.json`);
+      assert.deepEqual(await config.json(), { tiles });
+      const policy = config.headers.get("content-security-policy");
+      assert.match(policy, /img-src [^;]* https:\/\/\*\.tiles\.example(;|$)/);
+      assert.match(policy, /connect-src [^;]* https:\/\/lar\.example:5000(;|$)/);
       assert.equal((await fetch(`http://127.0.0.1:${port}/__fault`)).status, 404);
     } finally {
       child.kill("SIGTERM");
@@ -355,5 +477,8 @@ describe("the dev server's command line (what scripts/demo.sh runs)", () => {
     const bad = await promisify(execFile)(process.execPath, [script, "--prot", "1"]).catch((e) => e);
     assert.equal(bad.code, 1);
     assert.match(bad.stderr, /unknown argument "--prot"/);
+    const badOrigin = await promisify(execFile)(process.execPath, [script, "--connect", "lar.example"]).catch((e) => e);
+    assert.equal(badOrigin.code, 1);
+    assert.match(badOrigin.stderr, /--connect: expected origins like https:\/\/backend\.example:5000, found "lar\.example"/);
   });
 });

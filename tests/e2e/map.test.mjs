@@ -2,24 +2,36 @@
 // base map off (`?tiles=none`) unless a test says otherwise. Pixels are read back from the
 // overlay's tile canvases. Saves a screenshot to tests/artifacts/map.png (and to docs/screenshot.png
 // with RGEOFIELD_SCREENSHOT=1),
-// and prints the page's own timings (Performance API marks and measures).
+// and prints the page's own timings (Performance API marks and measures). Backend failures are
+// in faults.test.mjs, the Content-Security-Policy in csp.test.mjs, long sessions in
+// session.test.mjs, the Route panel in route.test.mjs.
 import assert from "node:assert/strict";
 import { copyFile, mkdir, writeFile } from "node:fs/promises";
 import { join } from "node:path";
 import { after, before, describe, test } from "node:test";
 import { ARTIFACTS, launchBrowser, ROOT, startDevServer } from "./browser.mjs";
-
-/** Points of the bundled dataset (www/data/lafayette.rgeojson) and one far from everything. */
-const HOSPITAL = [40.4272, -86.8807]; // Franciscan Health Lafayette Central, HOSPITALS, 400 m kernel
-const RUNWAY = [40.41185, -86.94]; // KLAF runway 10/28, AVIATIONFACILITIES
-const FAR = [40.47, -86.975]; // farmland north-west of West Lafayette
-const HOSPITAL_COUNT = 6;
+import {
+  accounting,
+  assertGreen,
+  assertNothingLost,
+  assertRed,
+  FAR,
+  HOSPITAL,
+  HOSPITAL_COUNT,
+  openPage as open,
+  pixelAt,
+  routeDone,
+  RUNWAY,
+  screenPoint,
+  settled,
+  unitSummary,
+} from "./page.mjs";
 
 let dev;
 let chrome;
 
 before(async () => {
-  dev = await startDevServer({ faults: true });
+  dev = await startDevServer();
   chrome = await launchBrowser();
 });
 after(async () => {
@@ -27,60 +39,7 @@ after(async () => {
   await dev?.close();
 });
 
-async function fault(mode, extra = "") {
-  const response = await fetch(`${dev.url}__fault?mode=${mode}${extra}`, { method: "POST" });
-  assert.equal(response.status, 200);
-}
-
-/**
- * Opens the page with `query` in a new browser context; collects console errors, page errors
- * and the URLs requested.
- */
-async function openPage(query, { deviceScaleFactor = 1, route } = {}) {
-  const context = await chrome.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor });
-  const page = await context.newPage();
-  const problems = [];
-  const requests = [];
-  page.on("console", (m) => m.type() === "error" && problems.push(`console: ${m.text()} (${m.location().url})`));
-  page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
-  page.on("request", (r) => requests.push(r.url()));
-  if (route) await page.route(...route);
-  await page.goto(`${dev.url}${query}`);
-  await settled(page);
-  return { page, problems, requests, close: () => context.close() };
-}
-
-/** Waits until nothing is loading and every tile on screen is drawn. */
-async function settled(page, timeout = 20000) {
-  await page.waitForFunction(
-    () => {
-      const d = window.rgeofieldDemo;
-      return d && d.layer.getField() && !d.loader.busy && !d.layer.isLoading() && !d.layer.isDrawing() &&
-        document.getElementById("status").dataset.state !== "loading";
-    },
-    null,
-    { timeout, polling: 50 },
-  );
-}
-
-/** [r, g, b, a] of the overlay at [lat, lon], read from the tile canvas under it (device pixels). */
-function pixelAt(page, latlon) {
-  return page.evaluate(([lat, lon]) => {
-    const { map } = window.rgeofieldDemo;
-    const p = map.latLngToContainerPoint([lat, lon]);
-    const box = map.getContainer().getBoundingClientRect();
-    const [x, y] = [box.left + p.x, box.top + p.y];
-    for (const canvas of document.querySelectorAll(".rgeofield-layer canvas")) {
-      const r = canvas.getBoundingClientRect();
-      if (x >= r.left && x < r.right && y >= r.top && y < r.bottom) {
-        const px = Math.floor(((x - r.left) * canvas.width) / r.width);
-        const py = Math.floor(((y - r.top) * canvas.height) / r.height);
-        return [...canvas.getContext("2d").getImageData(px, py, 1, 1).data];
-      }
-    }
-    return null;
-  }, latlon);
-}
+const openPage = (query, options) => open(chrome, dev, query, options);
 
 /** The page's tile measures (rgeofield:tile): count, size, median, p90 and max ms. */
 async function tileStats(page) {
@@ -92,35 +51,6 @@ async function tileStats(page) {
 
 const describeTiles = (t) =>
   `${t.count} tiles of ${t.size} px, median ${t.medianMs.toFixed(1)} ms, p90 ${t.p90Ms.toFixed(1)} ms, max ${t.maxMs.toFixed(1)} ms`;
-
-/** The viewport position of [lat, lon] (for the mouse). */
-function screenPoint(page, latlon) {
-  return page.evaluate(([lat, lon]) => {
-    const { map } = window.rgeofieldDemo;
-    const p = map.latLngToContainerPoint([lat, lon]);
-    const box = map.getContainer().getBoundingClientRect();
-    return { x: box.left + p.x, y: box.top + p.y };
-  }, latlon);
-}
-
-const reddish = ([r, g, , a]) => r >= 200 && g <= 60 && a >= 200;
-const greenish = ([r, g, , a]) => g >= 200 && r <= 40 && a >= 140 && a <= 160;
-
-async function assertRed(page, latlon, what) {
-  const px = await pixelAt(page, latlon);
-  assert.ok(px && reddish(px), `${what}: expected red-ish, found ${JSON.stringify(px)}`);
-}
-
-async function assertGreen(page, latlon, what) {
-  const px = await pixelAt(page, latlon);
-  assert.ok(px && greenish(px), `${what}: expected green-ish, found ${JSON.stringify(px)}`);
-}
-
-const unitSummary = (page) =>
-  page.evaluate(() => {
-    const field = window.rgeofieldDemo.layer.getField();
-    return { count: field.unitCount, collections: [...new Set(field.units.map((u) => u.collection))] };
-  });
 
 /** Centre of the lat/lon/radius of a /locs/ request URL. */
 function locsCentre(url) {
@@ -147,9 +77,16 @@ describe("a normal session", () => {
       return { width: c.width, css: c.getBoundingClientRect().width, opacity: getComputedStyle(c.closest(".rgeofield-layer")).opacity };
     });
     assert.deepEqual(tile, { width: 256, css: 256, opacity: "0.5" });
-    assert.match(await page.textContent("#counts"), /^\d+ units loaded, 2 rejected$/);
+    assert.match(await page.textContent("#counts"), /^\d+ units loaded, 2 rejected, of \d+ features received$/);
     assert.equal(await page.locator("#issues li").count(), 2);
     assert.match(await page.textContent("#issues"), /Rectangle needs at least 2 positions/);
+    // Nothing lost: per collection, units loaded + features rejected = features received.
+    const acc = await accounting(page);
+    assertNothingLost(acc);
+    assert.deepEqual(acc.rows.map((r) => r.name), ["AVIATIONFACILITIES", "FIRESTATIONS", "HOSPITALS", "LOCALLAWENFORCEMENT", "PUBLICSCHOOLS", "MAJORROADS", "WATERWAYS", "EVENTVENUES", "CAMPUSBUILDINGS", "TEMPORARY"]);
+    const temporary = acc.rows.find((r) => r.name === "TEMPORARY");
+    assert.deepEqual([temporary.label, temporary.received, temporary.loaded, temporary.rejected], ["Temporary restrictions", 6, 4, 2]);
+    assert.ok(acc.issues.every((text) => text.startsWith("dbs.TEMPORARY[")), "the two rejected are the demo file's");
     assert.deepEqual(await page.locator("#legend-ticks span").allTextContents(), ["0", "0.25", "0.5", "0.75", "1"]);
 
     // The screenshot with the pointer on a hospital: its tooltip and the probe show.
@@ -192,6 +129,10 @@ describe("a normal session", () => {
     const without = await unitSummary(page);
     assert.equal(without.count, before.count - HOSPITAL_COUNT);
     assert.ok(!without.collections.includes("HOSPITALS"));
+    const off = await accounting(page);
+    assertNothingLost(off);
+    assert.equal(off.rows.find((r) => r.name === "HOSPITALS").state, "off");
+    assert.match(off.counts, new RegExp(`\\(${HOSPITAL_COUNT} in collections switched off\\)$`));
     await assertGreen(page, HOSPITAL, "the hospital's collection is off");
     await assertRed(page, RUNWAY, "other collections stay");
     await page.click('input[data-collection="HOSPITALS"]');
@@ -275,81 +216,6 @@ describe("a normal session", () => {
   });
 });
 
-describe("backend failures", () => {
-  let s;
-  before(async () => {
-    s = await openPage("?tiles=none&timeout=1500");
-  });
-  after(async () => {
-    await fault("none");
-    await s?.close();
-  });
-
-  /** Forgets the backend's cache and pans a little: the page must ask the backend again. */
-  async function refetch(page, dx = 40) {
-    await page.evaluate((x) => {
-      const d = window.rgeofieldDemo;
-      d.loader.sources[0].clear();
-      d.map.panBy([x, 0], { animate: false });
-    }, dx);
-  }
-
-  const cases = [
-    ["500", /HTTP 500 Internal Server Error: injected fault/],
-    ["invalid-json", /the answer is not valid JSON/],
-    ["timeout", /no answer within 1\.5 s/],
-  ];
-  for (const [mode, message] of cases) {
-    test(`a backend answering ${mode} shows the banner and keeps the previous overlay`, async () => {
-      const { page } = s;
-      const before = await unitSummary(page);
-      await assertRed(page, HOSPITAL, "before");
-      await fault(mode);
-      await refetch(page);
-      await page.waitForFunction(() => !document.getElementById("banner").hidden, null, { timeout: 10000 });
-      await settled(page);
-      assert.match(await page.textContent("#banner-text"), message);
-      assert.match(await page.textContent("#banner-text"), /keeps the last field/);
-      assert.equal(await page.getAttribute("#status", "data-state"), "error");
-      assert.deepEqual(await unitSummary(page), before);
-      await assertRed(page, HOSPITAL, "the last field is still drawn");
-
-      await fault("none");
-      await refetch(page, -40);
-      await page.waitForFunction(() => document.getElementById("banner").hidden, null, { timeout: 10000 });
-      await settled(page);
-      assert.equal(await page.getAttribute("#status", "data-state"), "ready");
-    });
-  }
-
-  test("a slow backend shows the loading state", async () => {
-    const { page } = s;
-    await fault("slow", "&delay=1000&count=1");
-    await refetch(page);
-    await page.waitForFunction(
-      () => document.getElementById("status").dataset.state === "loading" && document.getElementById("map").classList.contains("is-loading"),
-      null,
-      { timeout: 5000, polling: 20 },
-    );
-    await assertRed(page, HOSPITAL, "the last field while loading");
-    await settled(page);
-    assert.equal(await page.evaluate(() => document.getElementById("map").classList.contains("is-loading")), false);
-  });
-
-  test("an address the backend cannot geocode shows its message", async () => {
-    const { page } = s;
-    await page.fill("#search-text", "Atlantis");
-    await page.press("#search-text", "Enter");
-    await page.waitForFunction(() => !document.getElementById("banner").hidden);
-    assert.match(await page.textContent("#banner-text"), /Search failed: .*HTTP 404.*cannot geocode "Atlantis"/);
-  });
-
-  test("the only console errors are the failed requests themselves", () => {
-    const other = s.problems.filter((p) => !/^console: Failed to load resource: the server responded with a status of (500|404)/.test(p));
-    assert.deepEqual(other, []);
-  });
-});
-
 describe("the rest of the page", () => {
   test("base-map tiles that fail are reported; the overlay still works", async () => {
     const closed = await startDevServer();
@@ -365,25 +231,75 @@ describe("the rest of the page", () => {
     }
   });
 
-  test("feature names and reasons are shown as text, never as HTML", async () => {
-    const evil = '<img src=x onerror="window.__pwned = 1">';
-    const body = JSON.stringify({
-      type: "FeatureCollection",
-      features: [
-        { type: "Feature", properties: { name: evil }, geometry: { type: "Point", coordinates: [-86.95, 40.46] } },
-        { type: "Feature", properties: { name: evil }, geometry: { type: "Rectangle", coordinates: [[-86.9, 40.4]] } },
+  test("names, collection names and reasons are shown as text, never as HTML", async () => {
+    const IMG = '<img src=x onerror="window.__xss=1">';
+    const SCRIPT = "<script>window.__xss=1</script>";
+    // A plain file in the LAR-backend shape, so that it keeps its own collection: named SCRIPT.
+    const file = JSON.stringify({
+      dbs: {
+        [SCRIPT]: [
+          { properties: { name: IMG }, geometry: { type: "Point", coordinates: [-86.95, 40.46], repulsion: [[40000, 0], [0, 40000]] } },
+          { properties: { name: SCRIPT }, geometry: { type: "Rectangle", coordinates: [[-86.9, 40.4]] } },
+          { properties: { name: "a geometry type that is markup" }, geometry: { type: IMG, coordinates: [-86.9, 40.4] } },
+          { properties: { name: SCRIPT }, geometry: { type: "Rectangle", coordinates: [[-86.965, 40.455], [-86.96, 40.458]] } },
+        ],
+      },
+    });
+    // And the backend's answers get a bad feature whose name and type are markup: the banner
+    // quotes it.
+    const evilAnswer = async (route) => {
+      const response = await route.fetch();
+      const body = await response.json();
+      body.dbs.HOSPITALS.push({ properties: { name: SCRIPT }, geometry: { type: SCRIPT, coordinates: [-86.9, 40.4] } });
+      await route.fulfill({ response, json: body });
+    };
+    // No Content-Security-Policy here: the page's own text handling must hold without it.
+    const s = await openPage("?tiles=none&data=evil.rgeojson", {
+      context: { bypassCSP: true },
+      routes: [
+        ["**/evil.rgeojson", (r) => r.fulfill({ body: file, contentType: "application/geo+json" })],
+        ["**/locs/**", evilAnswer],
       ],
     });
-    const s = await openPage("?tiles=none&data=evil.rgeojson", {
-      route: ["**/evil.rgeojson", (r) => r.fulfill({ body, contentType: "application/geo+json" })],
-    });
+    const { page } = s;
     try {
-      assert.equal(await s.page.textContent("#issues li"), `dbs.TEMPORARY[1].geometry.coordinates (${evil}): a Rectangle needs at least 2 positions, found 1`);
-      const p = await screenPoint(s.page, [40.46, -86.95]);
-      await s.page.mouse.move(p.x, p.y);
-      await s.page.waitForFunction(() => document.getElementById("probe-units").textContent.includes("<img"));
-      assert.equal(await s.page.evaluate(() => document.querySelectorAll("#panel img").length), 0);
-      assert.equal(await s.page.evaluate(() => window.__pwned), undefined);
+      const visible = (selector, text) => page.locator(selector, { hasText: text }).first().isVisible();
+      // The reasons: names and reasons quoting markup, as text.
+      const issues = await page.locator("#issues li").allTextContents();
+      assert.ok(issues.includes(`dbs.${SCRIPT}[1].geometry.coordinates (${SCRIPT}): a Rectangle needs at least 2 positions, found 1`), issues.join("\n"));
+      assert.ok(issues.some((t) => t.startsWith(`dbs.${SCRIPT}[2].geometry.type (a geometry type that is markup): unknown geometry type "${IMG}"`)), issues.join("\n"));
+      assert.ok(issues.some((t) => /^dbs\.HOSPITALS\[\d+\]\.geometry\.type \(/.test(t) && t.includes(`(${SCRIPT}): unknown geometry type "${SCRIPT}"`)), issues.join("\n"));
+      assert.ok(await visible("#issues li", `unknown geometry type "${IMG}"`));
+      // The banner quotes the backend's bad feature.
+      await page.waitForFunction(() => !document.getElementById("banner").hidden);
+      const banner = await page.textContent("#banner-text");
+      assert.ok(banner.includes(`(${SCRIPT}): unknown geometry type "${SCRIPT}"`), banner);
+      assert.ok(await visible("#banner-text", SCRIPT));
+      // The collection's name: its checkbox and its row of the counts.
+      assert.ok(await visible("#collection-list label", SCRIPT));
+      assert.ok(await visible("#collection-counts th", SCRIPT));
+      assertNothingLost(await accounting(page));
+      // The probe and the outline's tooltip.
+      const p = await screenPoint(page, [40.46, -86.95]);
+      await page.mouse.move(p.x, p.y);
+      await page.waitForFunction((img) => document.getElementById("probe-units").textContent.includes(img) && document.querySelector(".leaflet-tooltip")?.textContent.includes(img), IMG);
+      assert.ok(await visible(".leaflet-tooltip", IMG));
+      // The Route panel's violations: a loaded route across the rectangle named SCRIPT.
+      const across = { type: "LineString", coordinates: [[-86.9625, 40.45], [-86.9625, 40.463]] };
+      await page.setInputFiles("#route-file", { name: "across.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(across)) });
+      const checked = await routeDone(page);
+      assert.equal(checked.state, "ready", checked.message);
+      assert.ok(checked.violations.some((v) => v.includes(`: ${SCRIPT} (${SCRIPT}), peak Ω 1.000`)), checked.violations.join("\n"));
+      assert.ok(await visible("#route-violations li", SCRIPT));
+
+      // Nothing of it became markup, nothing ran.
+      const injected = await page.evaluate(() => ({
+        img: document.querySelectorAll("img").length,
+        script: [...document.querySelectorAll("script")].filter((e) => e.textContent.includes("__xss")).length,
+        xss: window.__xss,
+      }));
+      assert.deepEqual(injected, { img: 0, script: 0, xss: undefined });
+      assert.deepEqual(s.problems, []);
     } finally {
       await s.close();
     }

@@ -1,18 +1,20 @@
-// The demo's dev server (www/dev-server.mjs): what it serves, with which MIME types, and that it
-// stays inside its folders. Needs pkg/ (scripts/build.sh).
+// The demo's dev server (www/dev-server.mjs): what it serves, with which MIME types and which
+// Content-Security-Policy, and that it stays inside its folders. Needs pkg/ (scripts/build.sh).
 import assert from "node:assert/strict";
+import { createHash } from "node:crypto";
 import { readFile } from "node:fs/promises";
 import { request } from "node:http";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { startServer } from "../../www/dev-server.mjs";
+import { contentSecurityPolicy, startServer } from "../../www/dev-server.mjs";
 import { ROOT } from "./helpers.mjs";
 
 let server;
 let base;
+let policy;
 
 before(async () => {
-  ({ server, url: base } = await startServer({ port: 0 }));
+  ({ server, url: base, policy } = await startServer({ port: 0 }));
 });
 after(() => new Promise((done) => server.close(done)));
 
@@ -22,7 +24,7 @@ function get(path, method = "GET") {
     const req = request(new URL(base), { path, method }, (res) => {
       const chunks = [];
       res.on("data", (c) => chunks.push(c));
-      res.on("end", () => resolve({ status: res.statusCode, type: res.headers["content-type"], body: Buffer.concat(chunks) }));
+      res.on("end", () => resolve({ status: res.statusCode, type: res.headers["content-type"], headers: res.headers, body: Buffer.concat(chunks) }));
     });
     req.on("error", reject);
     req.end();
@@ -71,4 +73,48 @@ test("the demo data loads with the Node build", async () => {
   assert.ok(field.unitCount > 0);
   assert.equal(field.coordinates, "lonlat");
   field.free();
+});
+
+/** The directives of a policy: name → [sources]. */
+const directives = (text) => Object.fromEntries(text.split(";").map((d) => d.trim().split(/\s+/)).map(([name, ...sources]) => [name, sources]));
+
+test("every answer carries the Content-Security-Policy and nosniff: the page, its modules, the worker, the wasm, the API, errors", async () => {
+  for (const path of ["/", "/main.js", "/app/route-worker.js", "/style.css", "/pkg/rgeofield.js", "/pkg/rgeofield_bg.wasm", "/vendor/leaflet/leaflet.css", "/locs/40.4,-86.9,100/0", "/config.json", "/no/such/file.js"]) {
+    const { headers } = await get(path);
+    assert.equal(headers["content-security-policy"], policy, path);
+    assert.equal(headers["x-content-type-options"], "nosniff", path);
+  }
+});
+
+test("the policy: no eval or inline code but the page's import map (by its hash); WebAssembly; files from this server", async () => {
+  const d = directives(policy);
+  assert.doesNotMatch(policy, /'unsafe-eval'|'unsafe-inline'|'unsafe-hashes'|(?<!:)\*(?!\.)/, "no unsafe sources, no wildcard but ports and subdomains");
+  assert.deepEqual(d["default-src"], ["'self'"]);
+  assert.deepEqual(d["style-src"], ["'self'"]);
+  assert.deepEqual(d["worker-src"], ["'self'"]);
+  assert.deepEqual(d["object-src"], ["'none'"]);
+  assert.deepEqual(d["base-uri"], ["'none'"]);
+  assert.deepEqual(d["frame-ancestors"], ["'none'"]);
+  // The one inline script is the import map; its hash is in script-src, nothing else inline.
+  const html = await readFile(join(ROOT, "www/index.html"), "utf8");
+  const inline = [...html.matchAll(/<script(?![^>]*\bsrc=)[^>]*>([\s\S]*?)<\/script>/g)].map((m) => m[1]);
+  assert.equal(inline.length, 1);
+  assert.match(inline[0], /"imports"/);
+  const hash = `'sha256-${createHash("sha256").update(inline[0]).digest("base64")}'`;
+  assert.deepEqual(d["script-src"], ["'self'", "'wasm-unsafe-eval'", hash]);
+  // No style="" attributes or <style> elements in the page for the policy to block.
+  assert.doesNotMatch(html, /\sstyle\s*=|<style\b/i);
+  // Images: the default base map's origin (OpenStreetMap), data: (the favicon), loopback servers.
+  assert.deepEqual(d["img-src"], ["'self'", "data:", "blob:", "http://127.0.0.1:*", "http://localhost:*", "https://tile.openstreetmap.org"]);
+  assert.deepEqual(d["connect-src"], ["'self'", "http://127.0.0.1:*", "http://localhost:*"]);
+});
+
+test("the policy follows --tiles and --connect", async () => {
+  const none = directives(await contentSecurityPolicy({ tiles: "none" }));
+  assert.ok(!none["img-src"].some((s) => s.startsWith("https:")), "tiles=none: no tile origin");
+  const own = directives(await contentSecurityPolicy({ tiles: "https://{s}.tiles.example:8443/{z}/{x}/{y}.png", connect: ["https://lar.example/api/"] }));
+  assert.equal(own["img-src"].at(-1), "https://*.tiles.example:8443");
+  assert.equal(own["connect-src"].at(-1), "https://lar.example");
+  const relative = directives(await contentSecurityPolicy({ tiles: "/tiles/{z}/{x}/{y}.png" }));
+  assert.equal(relative["img-src"].at(-1), "http://localhost:*", "this server's own tiles need no extra source");
 });

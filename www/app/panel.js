@@ -32,13 +32,60 @@ export function setStatus(state, message) {
   $("map").classList.toggle("is-loading", state === "loading");
 }
 
-export function showBanner(message) {
+let retryBanner = null;
+
+/**
+ * Shows the banner: `kind` "error" (something failed) or "warning" (it loaded, with problems);
+ * with `retry` (a function) its Retry button is shown and calls it (the banner hides meanwhile).
+ */
+export function showBanner(message, { kind = "error", retry = null } = {}) {
   $("banner-text").textContent = message;
+  $("banner").dataset.kind = kind;
+  $("banner-retry").hidden = !retry;
+  retryBanner = retry;
   $("banner").hidden = false;
 }
 
 export function hideBanner() {
   $("banner").hidden = true;
+  retryBanner = null;
+}
+
+/** Wires the banner's buttons (once). */
+export function wireBanner() {
+  $("banner-close").addEventListener("click", hideBanner);
+  $("banner-retry").addEventListener("click", () => {
+    const retry = retryBanner;
+    hideBanner();
+    retry?.();
+  });
+}
+
+/** What went wrong, in words, for a SourceError `kind` (rgeofield/sources). */
+function failureInWords(error) {
+  switch (error?.kind) {
+    case "network": return "the server cannot be reached (it is down, or it closed the connection without an answer)";
+    case "timeout": return "the server did not answer in time";
+    case "http": return `the server answered with an error (HTTP ${error.status})`;
+    case "json": return "the answer was cut off or is not valid JSON";
+    case "size": return "the answer is too large to load";
+    default: return "the data cannot be used";
+  }
+}
+
+/** The banner's text for a failed load: what happened in words, then each error's message. */
+export function loadFailureText(errors) {
+  const words = [...new Set(errors.map(failureInWords))].join("; ");
+  const details = errors.map((e) => e?.message ?? String(e)).join("\n");
+  return `Loading restrictions failed: ${words}. The map keeps the last field.\n${details}`;
+}
+
+/** The banner's text when an answer held features that cannot be used (`issues` of those). */
+export function rejectedText(issues, doc) {
+  const shown = issues.slice(0, 5).map((issue) => issueText(issue, doc));
+  const more = issues.length > shown.length ? `\n… and ${issues.length - shown.length} more (see Data)` : "";
+  const n = issues.length === 1 ? "1 feature" : `${issues.length} features`;
+  return `The server's answer holds ${n} that cannot be used; ${issues.length === 1 ? "it is" : "they are"} not drawn, the rest loaded.\n${shown.join("\n")}${more}`;
 }
 
 /**
@@ -93,21 +140,59 @@ export class CollectionToggles {
 }
 
 /** The feature a field path such as "dbs.HOSPITALS[3].geometry" points at, if any. */
-function featureAt(doc, path) {
+export function featureAt(doc, path) {
   const m = /^dbs\.([^[]+)\[(\d+)\]/.exec(path);
   return m ? doc?.dbs?.[m[1]]?.[Number(m[2])] : undefined;
 }
 
-/** "N units loaded, M rejected" and the rejected features with their reasons. */
-export function showCounts(field, doc) {
+/** "path (name): reason" of a rejected feature. */
+function issueText({ path, message }, doc) {
+  const name = featureAt(doc, path)?.properties?.name;
+  return `${path}${typeof name === "string" ? ` (${name})` : ""}: ${message}`;
+}
+
+/** Rejected features listed one by one; past this many, the list says how many more there are. */
+const ISSUES_LISTED = 200;
+
+/**
+ * The accounting of the data: per collection of `doc` (what was received, LAR-shaped), the
+ * features received, the units loaded and the features rejected (field.collections), which add
+ * up; collections switched off (not in `shown`, an array, or null for all) are not in the field.
+ * Then the rejected features with their reasons. Returns the totals.
+ */
+export function showCounts(field, doc, shown = null) {
+  const byName = new Map((field.collections ?? []).map((c) => [c.name, c]));
+  const totals = { received: 0, loaded: 0, rejected: 0, off: 0, unaccounted: 0 };
+  const rows = Object.entries(doc?.dbs ?? {}).map(([name, list]) => {
+    const received = Array.isArray(list) ? list.length : 0;
+    const row = element("tr", undefined, { "data-collection": name });
+    const cell = (key, text) => element("td", String(text), { "data-key": key });
+    totals.received += received;
+    if (shown && !shown.includes(name)) {
+      totals.off += received;
+      row.dataset.state = "off";
+      row.append(element("th", labelOf(name), { scope: "row" }), cell("received", received), cell("loaded", "off"), cell("rejected", "off"));
+      return row;
+    }
+    const { loaded = 0, rejected = 0 } = byName.get(name) ?? {};
+    totals.loaded += loaded;
+    totals.rejected += rejected;
+    totals.unaccounted += received - loaded - rejected;
+    row.dataset.state = loaded + rejected === received ? (rejected ? "rejected" : "ok") : "mismatch";
+    row.append(element("th", labelOf(name), { scope: "row" }), cell("received", received), cell("loaded", loaded), cell("rejected", rejected));
+    if (row.dataset.state === "mismatch") row.title = `${received - loaded - rejected} features neither loaded nor rejected`;
+    return row;
+  });
+  $("collection-counts").tBodies[0].replaceChildren(...rows);
+  const off = totals.off ? ` (${totals.off} in collections switched off)` : "";
+  const lost = totals.unaccounted ? `; ${totals.unaccounted} unaccounted for` : "";
+  $("counts").textContent = `${field.unitCount} units loaded, ${field.issues.length} rejected, of ${totals.received} features received${off}${lost}`;
   const issues = field.issues;
-  $("counts").textContent = `${field.unitCount} units loaded, ${issues.length} rejected`;
-  $("issues").replaceChildren(
-    ...issues.map(({ path, message }) => {
-      const name = featureAt(doc, path)?.properties?.name;
-      return element("li", `${path}${typeof name === "string" ? ` (${name})` : ""}: ${message}`);
-    }),
-  );
+  const items = issues.slice(0, ISSUES_LISTED).map((issue) => element("li", issueText(issue, doc)));
+  if (issues.length > ISSUES_LISTED) items.push(element("li", `… and ${issues.length - ISSUES_LISTED} more rejected features`, { class: "more" }));
+  $("issues").replaceChildren(...items);
+  $("issues-title").hidden = issues.length === 0;
+  return totals;
 }
 
 /** Units with σ below this are not listed under the cursor (they show as 0.000). */

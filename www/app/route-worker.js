@@ -5,6 +5,7 @@
 //   → { type: "plan", id, from, to, options }             planRoute, then the check and the profile
 //   → { type: "check", id, route, options }               checkRoute and the profile
 //   ← { id, ok: true, route, report, profile, ms }  |  { id, ok: false, error }
+//   ← { id, progress }  (planning under way)  |  { violation }  (a CSP violation in the worker)
 //
 // `route` is [[lon, lat], …]; `report` is checkRoute's answer (each violation with the unit's
 // `name`); `profile` is { d, omega }: Ω at
@@ -76,6 +77,12 @@ async function handle(message) {
   if (message.type === "check") return answer(message.id, message.route, message.options, start);
   throw new Error(`unknown request ${message.type}`);
 }
+
+// A Content-Security-Policy violation in here (say, the wasm refused) is not seen by the page's
+// document: it is passed on, and the page logs it.
+self.addEventListener("securitypolicyviolation", (e) => {
+  self.postMessage({ violation: `${e.effectiveDirective} blocked ${e.blockedURI || "(inline)"}` });
+});
 
 // One request at a time, in order (a "data" message is applied before the requests after it).
 let queue = Promise.resolve();

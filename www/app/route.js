@@ -51,6 +51,7 @@ class RouteWorker {
   _start() {
     this.worker = new Worker(new URL("./route-worker.js", import.meta.url), { type: "module" });
     this.worker.onmessage = ({ data }) => {
+      if (data.violation) return console.error(`route worker: Content-Security-Policy violation: ${data.violation}`);
       if (data.progress != null) return this.onProgress?.(data.progress); // search under way
       const p = this.pending.get(data.id);
       this.pending.delete(data.id);

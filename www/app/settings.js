@@ -7,6 +7,8 @@
 //   ?data=URL (repeatable) | none       plain RGeoJSON files merged in (default data/demo.rgeojson)
 //   ?view=lat,lon,zoom                  the first view (default Lafayette, IN)
 //   ?timeout=MS                         per backend request (default 10000)
+//   ?maxbytes=N                         the largest answer read, bytes (default DEFAULT_MAX_BYTES of
+//                                       rgeofield/sources, 32 MiB)
 //   ?ramp=prototype|heat|viridis        the colour ramp
 export const OSM_TILES = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
 export const OSM_ATTRIBUTION = '&copy; <a href="https://www.openstreetmap.org/copyright">OpenStreetMap</a> contributors';
@@ -18,6 +20,7 @@ const DEFAULTS = {
   data: ["data/demo.rgeojson"],
   view: { lat: 40.43, lon: -86.9, zoom: 13 },
   timeout: 10000,
+  maxBytes: undefined, // the sources' own default, DEFAULT_MAX_BYTES
   ramp: "prototype",
 };
 
@@ -56,6 +59,10 @@ export async function readSettings(search = location.search) {
   if (q.has("timeout")) {
     s.timeout = Number(q.get("timeout"));
     if (!(s.timeout > 0)) throw new Error(`?timeout must be a positive number of ms, found "${q.get("timeout")}"`);
+  }
+  if (q.has("maxbytes")) {
+    s.maxBytes = Number(q.get("maxbytes"));
+    if (!(Number.isInteger(s.maxBytes) && s.maxBytes > 0)) throw new Error(`?maxbytes must be a positive number of bytes, found "${q.get("maxbytes")}"`);
   }
   if (q.has("ramp")) s.ramp = q.get("ramp");
   return s;

@@ -36,7 +36,8 @@ export interface TileDrawEvent extends LeafletEvent {
 }
 
 /**
- * The potential field as a GridLayer. Events: "fieldchange" { field }, "dataloading" { area },
+ * The potential field as a GridLayer. The canvas of a tile Leaflet unloads is shrunk to 0×0 and
+ * dropped from the draw queue at once. Events: "fieldchange" { field }, "dataloading" { area },
  * "dataload" { field, document }, "dataerror" { error, errors }, "dataidle" { aborted },
  * "tiledraw" (TileDrawEvent), and GridLayer's own.
  */
@@ -51,6 +52,8 @@ export class FieldLayer extends GridLayer {
   setRamp(ramp: Ramp): this;
   /** Re-draws every tile on screen in place. */
   rerender(): this;
+  /** With `sources`: asks them again for the view; the current field stays until an answer replaces it. */
+  reload(): this;
   /** True while tiles wait to be drawn. */
   isDrawing(): boolean;
   getField(): Field | null;

@@ -10,7 +10,10 @@
 //
 // A GridLayer: each tile is a canvas of 256·k pixels (k = devicePixelRatio) shown at 256 CSS
 // pixels, filled with Field.renderTile. Tiles are drawn one after another in short tasks, so that
-// panning stays smooth; new data re-draws the tiles on screen in place (no blank flash).
+// panning stays smooth; new data re-draws the tiles on screen in place (no blank flash). A tile
+// Leaflet prunes (tileunload) gives its pixels back at once: its canvas shrinks to 0×0 and the
+// draw queue lets go of it, so a long session keeps only the tiles on screen and Leaflet's
+// keepBuffer around them.
 //
 // Leaflet is a peer dependency, imported as the module "leaflet": bundlers resolve it; a page
 // without a bundler maps it with an import map to Leaflet's dist/leaflet-src.esm.js.
@@ -68,6 +71,7 @@ export const FieldLayer = GridLayer.extend({
     this._queue = [];
     this._drainTimer = null;
     this._drain = this._drain.bind(this);
+    this.on("tileunload", this._releaseTile, this);
     this._loader = this.options.sources ? new AreaLoader(this.options.sources, this.options.loaderOptions ?? {}) : null;
     this._loaderEvents = {
       loading: (e) => this.fire("dataloading", e.detail),
@@ -136,6 +140,15 @@ export const FieldLayer = GridLayer.extend({
     for (const { el, coords } of Object.values(this._tiles)) {
       if (!queued.has(el)) this._enqueue({ tile: el, coords: this._wrapCoords(coords), done: null });
     }
+    return this;
+  },
+
+  /**
+   * With `sources`: asks them again for the view (what they cached around it is dropped first;
+   * the current field stays until an answer replaces it). What a Retry button calls.
+   */
+  reload() {
+    if (this._loader && this._map) this._loader.reload(this._viewCircle());
     return this;
   },
 
@@ -209,6 +222,13 @@ export const FieldLayer = GridLayer.extend({
 
   _requestView() {
     this._loader.request(this._viewCircle());
+  },
+
+  /** tileunload: the canvas's backing store is freed now (not when the element is collected). */
+  _releaseTile({ tile }) {
+    tile.width = 0;
+    tile.height = 0;
+    if (this._queue.length) this._queue = this._queue.filter((job) => job.tile !== tile);
   },
 
   _enqueue(job) {

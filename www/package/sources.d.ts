@@ -20,6 +20,10 @@ export const LAR_COLLECTIONS: readonly string[];
 export const EARTH_RADIUS_M: number;
 /** The radius (m) of a search given as `lat,lon` only. */
 export const DEFAULT_SEARCH_RADIUS_M: number;
+/** The largest answer a source reads unless told otherwise: 32 MiB. */
+export const DEFAULT_MAX_BYTES: number;
+/** A byte count for people: "32 MiB", "1.5 MiB", "812 KiB", "97 B". */
+export function formatBytes(bytes: number): string;
 
 /** Great-circle distance in metres between two positions in degrees. */
 export function haversine(lat1: number, lon1: number, lat2: number, lon2: number): number;
@@ -31,9 +35,12 @@ export function circleOfBounds(south: number, west: number, north: number, east:
  */
 export function parseSearch(text: string): ({ kind: "circle" } & Circle) | { kind: "address"; address: string };
 
-/** A failed request; `kind` says how it failed, `status` holds the HTTP status of "http". */
+/**
+ * A failed request; `kind` says how it failed ("size": the answer is over the source's
+ * `maxBytes` and was not read past it), `status` holds the HTTP status of "http".
+ */
 export class SourceError extends Error {
-  readonly kind: "http" | "json" | "timeout" | "network";
+  readonly kind: "http" | "json" | "timeout" | "network" | "size";
   readonly url: string | undefined;
   readonly status: number | null;
 }
@@ -47,6 +54,8 @@ export interface Source {
   /** The cached data as LAR-backend-shaped documents. */
   documents(): LarDocument[];
   clear(): void;
+  /** Optional: drops what is cached around `circle`, so that AreaLoader.reload asks again. */
+  forget?(circle: Circle): void;
 }
 
 export interface RequestOptions {
@@ -58,6 +67,12 @@ export interface LarBackendOptions {
   dbs?: number[];
   /** Milliseconds before a request counts as timed out (default 10000). */
   timeout?: number;
+  /**
+   * The largest answer read, in bytes (default DEFAULT_MAX_BYTES, 32 MiB; Infinity: no limit).
+   * A larger one is refused while it streams in (nothing past the limit is kept): a SourceError
+   * of kind "size" naming its size and the limit.
+   */
+  maxBytes?: number;
   /** Answers kept (default 16). */
   cacheSize?: number;
   fetch?: typeof fetch;
@@ -68,6 +83,7 @@ export class LarBackend implements Source {
   constructor(base: string | URL, options?: LarBackendOptions);
   readonly base: URL;
   readonly dbs: number[];
+  readonly maxBytes: number;
   /** GET /locs/:lat,:lon,:radius/:dbs */
   locations(circle: Circle, options?: RequestOptions & { dbs?: number[] }): Promise<LarDocument>;
   /** GET /adds/:address/:dbs */
@@ -79,6 +95,8 @@ export class LarBackend implements Source {
   /** Adds an answer to the cache; its circle is the smaller of `asked` and the one it echoes. */
   remember(answer: LarDocument, asked?: Circle | null): void;
   documents(): LarDocument[];
+  /** Drops the cached answers whose circle overlaps `circle`. */
+  forget(circle: Circle): void;
   clear(): void;
 }
 export function larBackend(base: string | URL, options?: LarBackendOptions): LarBackend;
@@ -87,6 +105,8 @@ export interface RGeoJSONSourceOptions {
   /** The collection its features form (default "RGEOJSON"). */
   collection?: string;
   timeout?: number;
+  /** The largest file read, in bytes (default DEFAULT_MAX_BYTES, 32 MiB). */
+  maxBytes?: number;
   fetch?: typeof fetch;
 }
 
@@ -95,6 +115,7 @@ export class RGeoJSONSource implements Source {
   constructor(url: string | URL, options?: RGeoJSONSourceOptions);
   readonly url: URL;
   readonly collection: string;
+  readonly maxBytes: number;
   has(need?: Circle): boolean;
   load(need?: Circle, options?: { signal?: AbortSignal }): Promise<boolean>;
   documents(): LarDocument[];
@@ -131,10 +152,17 @@ export class AreaLoader extends EventTarget {
   readonly loading: boolean;
   /** True while a request() waits out its debounce or a load is in flight. */
   readonly busy: boolean;
+  /** The view of the latest load(), or null. */
+  readonly lastView: Circle | null;
   /** Loads the view once requests pause for `debounce` ms. */
   request(view: Circle): void;
   /** Loads the view now, aborting the load in flight; never rejects. */
   load(view: Circle): Promise<void>;
+  /**
+   * Loads the view again (default: the latest), asking afresh (sources with `forget` drop what
+   * they cached around it first); the current document stays until an answer replaces it.
+   */
+  reload(view?: Circle): Promise<void>;
   /** The search box: resolves to the circle to show. */
   search(text: string, options?: RequestOptions): Promise<Circle>;
   abort(): void;

@@ -6,7 +6,10 @@
 //   mergeDocuments(docs)    several sources as one LAR-backend-shaped document (one field)
 //   AreaLoader              fetches what a view needs (debounced), aborts stale requests, keeps the
 //                           last good document, reports loading and errors as events
-//   parseSearch, circleOfBounds, haversine   small helpers for the above
+//   parseSearch, circleOfBounds, haversine, formatBytes   small helpers for the above
+//
+// Every answer is read as it streams in, up to the source's `maxBytes` (DEFAULT_MAX_BYTES, 32 MiB):
+// a larger one is cancelled there and refused (SourceError kind "size"), never buffered whole.
 //
 // No dependencies: `fetch`, `AbortController` and `EventTarget` (browsers, Node >= 20).
 
@@ -46,6 +49,11 @@ function covers(outer, inner) {
   return haversine(outer.lat, outer.lon, inner.lat, inner.lon) + inner.radius <= outer.radius;
 }
 
+/** True when two circles overlap. */
+function overlaps(a, b) {
+  return haversine(a.lat, a.lon, b.lat, b.lon) < a.radius + b.radius;
+}
+
 /** Reads a search circle `{lat, lon, radius}` and throws when it is out of range. */
 function checkCircle({ lat, lon, radius }) {
   if (!Number.isFinite(lat) || Math.abs(lat) > 90) throw new RangeError(`latitude ${lat} is outside -90…90`);
@@ -77,7 +85,8 @@ export function parseSearch(text) {
 /**
  * A failed request of a source. `kind`: "http" (the server answered with an error status;
  * `status` holds it), "json" (the answer is not JSON or not the expected shape), "timeout",
- * "network" (no answer at all). The message says which URL failed and why.
+ * "network" (no answer at all), "size" (the answer is larger than the source's `maxBytes`; it was
+ * not read past the limit). The message says which URL failed and why.
  */
 export class SourceError extends Error {
   constructor(message, { kind, url, status = null, cause } = {}) {
@@ -89,15 +98,69 @@ export class SourceError extends Error {
   }
 }
 
+/** The largest answer a source reads by default: 32 MiB (some 250 000 small point features). */
+export const DEFAULT_MAX_BYTES = 32 * 1024 * 1024;
+
+/** "32 MiB", "1.5 MiB", "812 KiB", "97 B". */
+export function formatBytes(n) {
+  const units = [["GiB", 2 ** 30], ["MiB", 2 ** 20], ["KiB", 2 ** 10]];
+  for (const [unit, size] of units) {
+    if (n >= size) return `${Number((n / size).toFixed(1))} ${unit}`;
+  }
+  return `${n} B`;
+}
+
+/** Checks a `maxBytes` option: a positive number of bytes (Infinity: no limit). */
+function checkMaxBytes(maxBytes) {
+  if (!(typeof maxBytes === "number" && maxBytes > 0)) {
+    throw new TypeError(`maxBytes must be a positive number of bytes (Infinity: no limit), found ${JSON.stringify(maxBytes)}`);
+  }
+  return maxBytes;
+}
+
+/**
+ * The body of `response` as text, read chunk by chunk: once more than `maxBytes` arrived (or the
+ * Content-Length says there will be), reading stops, the rest of the body is cancelled (never
+ * buffered) and a SourceError of kind "size" names the size and the limit.
+ */
+async function readBody(response, url, maxBytes) {
+  const limit = `the limit of ${formatBytes(maxBytes)} (maxBytes)`;
+  const tooLarge = (what) => new SourceError(`${url}: ${what}; nothing of it was loaded`, { kind: "size", url, status: response.status });
+  const declared = Number(response.headers.get("content-length") ?? NaN);
+  if (declared > maxBytes) {
+    await response.body?.cancel().catch(() => {});
+    throw tooLarge(`the answer is ${formatBytes(declared)} (Content-Length), over ${limit}`);
+  }
+  if (!response.body) return "";
+  const reader = response.body.getReader();
+  const decoder = new TextDecoder();
+  const parts = [];
+  let size = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    size += value.byteLength;
+    if (size > maxBytes) {
+      await reader.cancel().catch(() => {});
+      throw tooLarge(`the answer is over ${limit}: ${formatBytes(size)} had arrived when reading stopped`);
+    }
+    parts.push(decoder.decode(value, { stream: true }));
+  }
+  parts.push(decoder.decode());
+  return parts.join("");
+}
+
 /**
  * GETs JSON. Rejects with a SourceError, or with the caller's AbortError when `signal` aborted.
  * The server's `{"error": "…"}` body, when there is one, is part of an HTTP error's message.
+ * Bodies larger than `maxBytes` are refused while they stream in.
  */
-async function getJSON(url, { signal, timeout, fetch }) {
+async function getJSON(url, { signal, timeout, fetch, maxBytes = DEFAULT_MAX_BYTES }) {
   const timer = AbortSignal.timeout(timeout);
   const both = signal ? AbortSignal.any([signal, timer]) : timer;
   const failed = (e) => {
     if (signal?.aborted) return signal.reason ?? e;
+    if (e instanceof SourceError) return e;
     if (timer.aborted) return new SourceError(`${url}: no answer within ${timeout / 1000} s`, { kind: "timeout", url });
     return new SourceError(`${url}: cannot reach the server (${e.message ?? e})`, { kind: "network", url, cause: e });
   };
@@ -105,7 +168,7 @@ async function getJSON(url, { signal, timeout, fetch }) {
   let response;
   try {
     response = await fetch(url, { signal: both, headers: { accept: "application/json" } });
-    text = await response.text();
+    text = await readBody(response, url, maxBytes);
   } catch (e) {
     throw failed(e);
   }
@@ -114,7 +177,7 @@ async function getJSON(url, { signal, timeout, fetch }) {
     body = JSON.parse(text);
   } catch (e) {
     if (response.ok) {
-      throw new SourceError(`${url}: the answer is not valid JSON (${e.message})`, { kind: "json", url, status: response.status });
+      throw new SourceError(`${url}: the answer is cut off or not valid JSON (${e.message})`, { kind: "json", url, status: response.status });
     }
   }
   if (!response.ok) {
@@ -153,16 +216,19 @@ function absolute(base) {
 /**
  * A client of the LAR-backend REST API at `base` (e.g. "http://127.0.0.1:8080/").
  * Options: `dbs` collection ids to ask for (default 0–4), `timeout` per request in ms (10 000),
- * `cacheSize` answers kept (16), `fetch` (default the global one).
+ * `maxBytes` the largest answer read (DEFAULT_MAX_BYTES, 32 MiB; larger ones are refused while
+ * they stream in, as SourceErrors of kind "size"), `cacheSize` answers kept (16), `fetch`
+ * (default the global one).
  */
 export class LarBackend {
-  constructor(base, { dbs = [0, 1, 2, 3, 4], timeout = 10000, cacheSize = 16, fetch = globalThis.fetch } = {}) {
+  constructor(base, { dbs = [0, 1, 2, 3, 4], timeout = 10000, maxBytes = DEFAULT_MAX_BYTES, cacheSize = 16, fetch = globalThis.fetch } = {}) {
     if (!Array.isArray(dbs) || dbs.length === 0 || !dbs.every((d) => Number.isInteger(d) && d >= 0)) {
       throw new TypeError(`dbs must be a non-empty array of collection ids (integers >= 0), found ${JSON.stringify(dbs)}`);
     }
     this.base = absolute(base);
     this.dbs = dbs;
     this.timeout = timeout;
+    this.maxBytes = checkMaxBytes(maxBytes);
     this.cacheSize = cacheSize;
     this._fetch = fetch;
     this._cache = []; // [{ circle, body }], most recent last
@@ -216,12 +282,17 @@ export class LarBackend {
     return this._cache.map((entry) => entry.body);
   }
 
+  /** Drops the cached answers whose circle overlaps `circle` (the next load asks again). */
+  forget(circle) {
+    this._cache = this._cache.filter((entry) => !overlaps(entry.circle, circle));
+  }
+
   clear() {
     this._cache = [];
   }
 
   _get(url, signal) {
-    return getJSON(url.href, { signal, timeout: this.timeout, fetch: this._fetch });
+    return getJSON(url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes });
   }
 }
 
@@ -233,13 +304,15 @@ export function larBackend(base, options) {
 /**
  * A plain RGeoJSON file (a FeatureCollection, a Feature, a geometry or an array of these), fetched
  * once and cached; its features become the collection named `collection` (default "RGEOJSON").
- * A file that is itself a LAR-backend answer keeps its own collections.
+ * A file that is itself a LAR-backend answer keeps its own collections. Options: `collection`,
+ * `timeout` (10 000 ms), `maxBytes` (DEFAULT_MAX_BYTES), `fetch`.
  */
 export class RGeoJSONSource {
-  constructor(url, { collection = "RGEOJSON", timeout = 10000, fetch = globalThis.fetch } = {}) {
+  constructor(url, { collection = "RGEOJSON", timeout = 10000, maxBytes = DEFAULT_MAX_BYTES, fetch = globalThis.fetch } = {}) {
     this.url = absolute(url);
     this.collection = collection;
     this.timeout = timeout;
+    this.maxBytes = checkMaxBytes(maxBytes);
     this._fetch = fetch;
     this._body = null;
   }
@@ -247,7 +320,7 @@ export class RGeoJSONSource {
   /** Fetches the file unless it is cached; resolves to true when it fetched. */
   async load(_need, { signal } = {}) {
     if (this.has()) return false;
-    this._body = await getJSON(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch });
+    this._body = await getJSON(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes });
     return true;
   }
 
@@ -324,7 +397,8 @@ export const AREA_LOADER_DEFAULTS = Object.freeze({
  *
  * A source is any object with `has(need)` (is the circle cached?), `load(need, { signal, fetch })`
  * (fetch the circle `fetch` ⊇ `need` unless cached), `documents()` (the cached data as LAR-shaped
- * documents) and `clear()`; LarBackend and RGeoJSONSource are two. Each load asks for the view's
+ * documents), `clear()` and optionally `forget(circle)` (drop what it cached there, for
+ * reload()); LarBackend and RGeoJSONSource are two. Each load asks for the view's
  * circle plus `margin` (restrictions just outside still colour the view), fetches `padding` more,
  * and skips sources whose cache already holds it.
  */
@@ -342,6 +416,7 @@ export class AreaLoader extends EventTarget {
     this.loading = false;
     this._timer = null;
     this._controller = null;
+    this.lastView = null;
   }
 
   /** Loads the view `{lat, lon, radius}` (e.g. circleOfBounds of the map) once requests pause. */
@@ -364,6 +439,7 @@ export class AreaLoader extends EventTarget {
    */
   async load(view) {
     this.abort();
+    this.lastView = view;
     const { margin, padding, maxRadius } = this.options;
     const radius = Math.min(view.radius + margin, maxRadius);
     const need = { lat: view.lat, lon: view.lon, radius };
@@ -383,6 +459,20 @@ export class AreaLoader extends EventTarget {
     const errors = results.filter((r) => r.status === "rejected").map((r) => r.reason);
     if (errors.length) this._emit("error", { errors, area: fetch });
     this._emit("idle", { area: fetch, aborted: false });
+  }
+
+  /**
+   * Loads the view again (default: the last one load() was given), asking afresh: sources with
+   * `forget` drop what they cached around it first (a LarBackend its answers overlapping it);
+   * the others (a plain file, one fetch for every area) are asked again only when they hold
+   * nothing. The current document stays until an answer replaces it, as with load(): a reload
+   * that fails keeps it. This is what a Retry button calls.
+   */
+  reload(view = this.lastView) {
+    if (!view) return Promise.resolve();
+    const need = { lat: view.lat, lon: view.lon, radius: Math.min(view.radius + this.options.margin, this.options.maxRadius) };
+    for (const source of this.sources) source.forget?.(need);
+    return this.load(view);
   }
 
   /**

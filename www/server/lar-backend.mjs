@@ -26,7 +26,7 @@ export function sendJSON(res, status, body) {
   res.end(text);
 }
 
-class RequestError extends Error {
+export class RequestError extends Error {
   constructor(status, message) {
     super(message);
     this.status = status;
@@ -126,7 +126,8 @@ function search(dataset, circle, dbs) {
 
 /**
  * Route handlers `{ locs, adds, test }` (each `(req, res, rest)`, rest = the decoded path after
- * the prefix) over a dataset and a geocoder.
+ * the prefix) over a dataset and a geocoder. Each has `answer(rest)` too: the body it would send
+ * (the fault switch alters it), throwing a RequestError (`status`, `message`) for a bad request.
  */
 export function larBackend(dataset, geocoder) {
   const geocode = (address) => {
@@ -136,17 +137,20 @@ export function larBackend(dataset, geocoder) {
     }
     return place;
   };
-  const handler = (answer) => async (req, res, rest) => {
-    if (req.method !== "GET" && req.method !== "HEAD") {
-      res.setHeader("allow", "GET, HEAD");
-      return sendJSON(res, 405, { error: "method not allowed: use GET" });
-    }
-    try {
-      sendJSON(res, 200, answer(rest));
-    } catch (e) {
-      if (!(e instanceof RequestError)) throw e;
-      sendJSON(res, e.status, { error: e.message });
-    }
+  const handler = (answer) => {
+    const handle = async (req, res, rest) => {
+      if (req.method !== "GET" && req.method !== "HEAD") {
+        res.setHeader("allow", "GET, HEAD");
+        return sendJSON(res, 405, { error: "method not allowed: use GET" });
+      }
+      try {
+        sendJSON(res, 200, answer(rest));
+      } catch (e) {
+        if (!(e instanceof RequestError)) throw e;
+        sendJSON(res, e.status, { error: e.message });
+      }
+    };
+    return Object.assign(handle, { answer });
   };
   return {
     locs: handler((rest) => {

@@ -1,0 +1,191 @@
+// Helpers of the browser tests that drive the demo page (map, faults, CSP, long sessions): open it,
+// wait until it is settled, read the overlay's pixels, the field's units, the Data section's
+// accounting and the Route panel's state, and set the dev server's fault switch.
+import assert from "node:assert/strict";
+
+/** Points of the bundled dataset (www/data/lafayette.rgeojson) and one far from everything. */
+export const HOSPITAL = [40.4272, -86.8807]; // Franciscan Health Lafayette Central, HOSPITALS, 400 m kernel
+export const RUNWAY = [40.41185, -86.94]; // KLAF runway 10/28, AVIATIONFACILITIES
+export const FAR = [40.47, -86.975]; // farmland north-west of West Lafayette
+export const HOSPITAL_COUNT = 6;
+
+/** A short route in the farmland near FAR (nothing restricted there): quick to plan. */
+export const FREE_START = "40.468,-86.985";
+export const FREE_GOAL = "40.474,-86.968";
+
+/** Sets the dev server's fault switch (`dev` from startDevServer({ faults: true })). */
+export async function setFault(dev, mode, extra = "") {
+  const response = await fetch(`${dev.url}__fault?mode=${mode}${extra}`, { method: "POST" });
+  assert.equal(response.status, 200, await response.text());
+}
+
+/**
+ * Opens the page at `dev.url + query` in a new browser context; collects console errors, page
+ * errors and the URLs requested. Options: deviceScaleFactor, route ([url, handler] for
+ * page.route) or routes (a list of them), context (more newContext options), init (a function
+ * run before the page's own scripts, as page.addInitScript), settle (default true: wait until
+ * settled).
+ */
+export async function openPage(chrome, dev, query, { deviceScaleFactor = 1, route, routes = [], context: more = {}, init, settle = true } = {}) {
+  const context = await chrome.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor, ...more });
+  const page = await context.newPage();
+  const problems = [];
+  const requests = [];
+  page.on("console", (m) => m.type() === "error" && problems.push(`console: ${m.text()} (${m.location().url})`));
+  page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+  page.on("request", (r) => requests.push(r.url()));
+  if (init) await page.addInitScript(init);
+  for (const r of route ? [route, ...routes] : routes) await page.route(...r);
+  await page.goto(`${dev.url}${query}`);
+  if (settle) await settled(page);
+  return { page, problems, requests, close: () => context.close() };
+}
+
+/** Waits until nothing is loading and every tile on screen is drawn. */
+export async function settled(page, timeout = 20000) {
+  await page.waitForFunction(
+    () => {
+      const d = window.rgeofieldDemo;
+      return d && d.layer.getField() && !d.loader.busy && !d.layer.isLoading() && !d.layer.isDrawing() &&
+        document.getElementById("status").dataset.state !== "loading";
+    },
+    null,
+    { timeout, polling: 50 },
+  );
+}
+
+/** [r, g, b, a] of the overlay at [lat, lon], read from the tile canvas under it (device pixels). */
+export function pixelAt(page, latlon) {
+  return page.evaluate(([lat, lon]) => {
+    const { map } = window.rgeofieldDemo;
+    const p = map.latLngToContainerPoint([lat, lon]);
+    const box = map.getContainer().getBoundingClientRect();
+    const [x, y] = [box.left + p.x, box.top + p.y];
+    for (const canvas of document.querySelectorAll(".rgeofield-layer canvas")) {
+      const r = canvas.getBoundingClientRect();
+      if (x >= r.left && x < r.right && y >= r.top && y < r.bottom) {
+        const px = Math.floor(((x - r.left) * canvas.width) / r.width);
+        const py = Math.floor(((y - r.top) * canvas.height) / r.height);
+        return [...canvas.getContext("2d").getImageData(px, py, 1, 1).data];
+      }
+    }
+    return null;
+  }, latlon);
+}
+
+/** The viewport position of [lat, lon] (for the mouse). */
+export function screenPoint(page, latlon) {
+  return page.evaluate(([lat, lon]) => {
+    const { map } = window.rgeofieldDemo;
+    const p = map.latLngToContainerPoint([lat, lon]);
+    const box = map.getContainer().getBoundingClientRect();
+    return { x: box.left + p.x, y: box.top + p.y };
+  }, latlon);
+}
+
+const reddish = ([r, g, , a]) => r >= 200 && g <= 60 && a >= 200;
+const greenish = ([r, g, , a]) => g >= 200 && r <= 40 && a >= 140 && a <= 160;
+
+export async function assertRed(page, latlon, what) {
+  const px = await pixelAt(page, latlon);
+  assert.ok(px && reddish(px), `${what}: expected red-ish, found ${JSON.stringify(px)}`);
+}
+
+export async function assertGreen(page, latlon, what) {
+  const px = await pixelAt(page, latlon);
+  assert.ok(px && greenish(px), `${what}: expected green-ish, found ${JSON.stringify(px)}`);
+}
+
+/** The field's unit count and its collections. */
+export const unitSummary = (page) =>
+  page.evaluate(() => {
+    const field = window.rgeofieldDemo.layer.getField();
+    return { count: field.unitCount, collections: [...new Set(field.units.map((u) => u.collection))] };
+  });
+
+/**
+ * The Data section as the page shows it (#counts, the per-collection table, the reasons listed),
+ * next to what the page really received (the layer's document) and what the field says, per
+ * collection.
+ */
+export const accounting = (page) =>
+  page.evaluate(() => {
+    const { layer } = window.rgeofieldDemo;
+    const doc = layer.getData();
+    const field = layer.getField();
+    const [issues, units] = [field.issues, field.units]; // each call converts them all: once
+    const cell = (tr, key) => tr.querySelector(`td[data-key="${key}"]`).textContent;
+    const rows = [...document.querySelectorAll("#collection-counts tbody tr")].map((tr) => {
+      const name = tr.dataset.collection;
+      const off = tr.dataset.state === "off";
+      return {
+        name,
+        state: tr.dataset.state,
+        label: tr.querySelector("th").textContent,
+        received: Number(cell(tr, "received")),
+        loaded: off ? cell(tr, "loaded") : Number(cell(tr, "loaded")),
+        rejected: off ? cell(tr, "rejected") : Number(cell(tr, "rejected")),
+        // What the page got, and what the field reports, independently of the table.
+        documentFeatures: doc.dbs[name].length,
+        fieldIssues: issues.filter((i) => i.path.startsWith(`dbs.${name}[`)).length,
+        fieldUnits: units.filter((u) => u.collection === name).length,
+      };
+    });
+    return {
+      counts: document.getElementById("counts").textContent,
+      rows,
+      issues: [...document.querySelectorAll("#issues li")].map((li) => li.textContent),
+      unitCount: field.unitCount,
+      issueCount: issues.length,
+    };
+  });
+
+/**
+ * Asserts that nothing is lost: every collection received is in the table; for each one switched
+ * on, units loaded + features rejected = features received, and the numbers are the field's and
+ * the document's; the totals line says the same; each rejected feature is listed with its reason.
+ */
+export function assertNothingLost(acc) {
+  assert.ok(acc.rows.length > 0, "the table lists the collections");
+  let received = 0;
+  let off = 0;
+  for (const row of acc.rows) {
+    assert.equal(row.received, row.documentFeatures, `${row.name}: received is what the page got`);
+    received += row.received;
+    if (row.state === "off") {
+      off += row.received;
+      continue;
+    }
+    assert.equal(row.loaded + row.rejected, row.received, `${row.name}: loaded ${row.loaded} + rejected ${row.rejected} = received ${row.received}`);
+    assert.equal(row.loaded, row.fieldUnits, `${row.name}: loaded = the field's units`);
+    assert.equal(row.rejected, row.fieldIssues, `${row.name}: rejected = the field's issues`);
+    assert.equal(row.state, row.rejected ? "rejected" : "ok", row.name);
+  }
+  const offText = off ? ` \\(${off} in collections switched off\\)` : "";
+  assert.match(acc.counts, new RegExp(`^${acc.unitCount} units loaded, ${acc.issueCount} rejected, of ${received} features received${offText}$`));
+  assert.equal(acc.unitCount + acc.issueCount + off, received);
+  if (acc.issueCount <= 200) assert.equal(acc.issues.length, acc.issueCount, "each rejected feature is listed");
+  for (const text of acc.issues) assert.match(text, /^dbs\.[^[]+\[\d+\][^:]*: \S/, "path: reason");
+}
+
+/** Waits for the route panel to finish (ready, error or cancelled) and returns what it shows. */
+export async function routeDone(page, timeout = 30000) {
+  await page.waitForFunction(() => ["ready", "error", "cancelled"].includes(document.getElementById("route-status").dataset.state), null, {
+    timeout,
+    polling: 20,
+  });
+  return page.evaluate(() => ({
+    state: document.getElementById("route-status").dataset.state,
+    message: document.getElementById("route-status").textContent,
+    planned: document.querySelectorAll("path.route-plan").length,
+    violations: [...document.querySelectorAll("#route-violations li")].map((li) => li.textContent),
+  }));
+}
+
+/** Plans the short FREE_START → FREE_GOAL route with the panel's buttons; returns routeDone's answer. */
+export async function planFreeRoute(page) {
+  await page.fill("#route-start", FREE_START);
+  await page.fill("#route-goal", FREE_GOAL);
+  await page.click("#route-plan"); // the panel says "busy" within the click: routeDone waits for this plan
+  return routeDone(page);
+}
