@@ -332,3 +332,10 @@ impl Field {
         Ok(Clamped(out))
     }
 }
+
+/// The size of this instance's WebAssembly memory in bytes (it grows, never shrinks): what a
+/// long session watches to see that memory stays flat.
+#[wasm_bindgen(js_name = memoryBytes)]
+pub fn memory_bytes() -> f64 {
+    core::arch::wasm32::memory_size(0) as f64 * 65_536.0
+}

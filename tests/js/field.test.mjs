@@ -164,3 +164,51 @@ describe("planRoute progress", () => {
     field.free();
   });
 });
+
+describe("long sessions", () => {
+  test("1 000 tiles, 30 plans and 200 fields loaded and freed leave wasm memory flat after a warm-up", () => {
+    const doc = {
+      type: "FeatureCollection",
+      features: Array.from({ length: 300 }, (_, k) => ({
+        type: "Feature",
+        properties: { k },
+        geometry: k % 3
+          ? { type: "Point", coordinates: [-86.95 + (k % 20) * 0.004, 40.40 + Math.floor(k / 20) * 0.003] }
+          : { type: "LineString", coordinates: [[-86.95 + (k % 20) * 0.004, 40.40], [-86.94 + (k % 20) * 0.004, 40.44]] },
+      })),
+    };
+    const field = rg.Field.fromRGeoJSON(doc);
+    const work = (k) => {
+      const z = 12 + (k % 4);
+      const n = 2 ** z;
+      const x = Math.floor(((-86.92 + 180) / 360) * n) + (k % 3) - 1;
+      const lat = (40.42 * Math.PI) / 180;
+      const y = Math.floor(((1 - Math.log(Math.tan(lat) + 1 / Math.cos(lat)) / Math.PI) / 2) * n) + ((k >> 2) % 3) - 1;
+      return field.renderTile(z, x, y, { size: k % 5 ? 256 : 512 });
+    };
+    const plan = () => field.planRoute([-86.96, 40.395], [-86.86, 40.45], { resolution: 40, limit: 0.95 });
+    for (let k = 0; k < 50; k++) work(k);
+    plan();
+    rg.Field.fromRGeoJSON(doc).free();
+    const warm = rg.memoryBytes();
+    assert.ok(warm > 0);
+    for (let k = 0; k < 1000; k++) assert.equal(work(k).length % 4, 0);
+    for (let k = 0; k < 30; k++) assert.equal(plan().type, "Feature");
+    for (let k = 0; k < 200; k++) rg.Field.fromRGeoJSON(doc).free();
+    assert.equal(rg.memoryBytes(), warm, "the wasm memory grew during the session");
+    field.free();
+  });
+});
+
+describe("resource limits", () => {
+  test("maxBytes, maxFeatures and maxPositions are options with clear errors", () => {
+    const doc = { type: "FeatureCollection", features: [POINT_25, POINT_25, { type: "LineString", coordinates: [[0, 0], [1, 1], [2, 0]] }] };
+    assert.throws(() => rg.Field.fromRGeoJSON(doc, { ...PLANAR, maxBytes: 50 }), /limit exceeded: the document is \d+ bytes long, more than maxBytes = 50/);
+    assert.throws(() => rg.Field.fromRGeoJSON(doc, { ...PLANAR, maxFeatures: 2 }), /3 features, more than maxFeatures = 2/);
+    const field = rg.Field.fromRGeoJSON(doc, { ...PLANAR, maxPositions: 3 });
+    assert.equal(field.unitCount, 2);
+    assert.match(field.issues[0].message, /3 positions would take the document past maxPositions = 3/);
+    field.free();
+    assert.throws(() => rg.Field.fromRGeoJSON(doc, { ...PLANAR, maxBytes: -1 }), /invalid load options/);
+  });
+});
