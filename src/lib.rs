@@ -59,6 +59,7 @@ pub mod geo;
 mod math;
 pub mod raster;
 mod rgeojson;
+pub mod time;
 
 pub mod route;
 #[cfg(target_arch = "wasm32")]

@@ -339,3 +339,54 @@ impl Field {
 pub fn memory_bytes() -> f64 {
     core::arch::wasm32::memory_size(0) as f64 * 65_536.0
 }
+
+/// A time from JavaScript: an RFC 3339 string, or milliseconds since the epoch (`Date.now()`,
+/// `date.getTime()`).
+#[derive(Deserialize, Clone, Debug)]
+#[serde(untagged)]
+pub(crate) enum JsTime {
+    Millis(f64),
+    Text(String),
+}
+
+impl JsTime {
+    /// Seconds since the epoch; `what` names the option in errors.
+    pub(crate) fn seconds(&self, what: &str) -> Result<f64, JsError> {
+        match self {
+            JsTime::Millis(ms) if ms.is_finite() => Ok(ms / 1000.0),
+            JsTime::Millis(ms) => Err(JsError::new(&format!(
+                "invalid option {what}: {ms} is not a time (milliseconds since 1970 or an RFC 3339 string)"
+            ))),
+            JsTime::Text(s) => crate::time::parse_rfc3339(s)
+                .map_err(|e| JsError::new(&format!("invalid option {what}: {e}"))),
+        }
+    }
+}
+
+/// Options of `Field.at`.
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct JsAtOptions {
+    time: Option<JsTime>,
+    altitude: Option<f64>,
+}
+
+#[wasm_bindgen]
+impl Field {
+    /// The field at `{ time, altitude }`: only the units active at that time (`properties.time`)
+    /// and altitude (`properties.altitude`, metres above ground). Either may be left out (every
+    /// time, every altitude). A new Field (free it too).
+    pub fn at(&self, options: JsValue) -> Result<Field, JsError> {
+        let o: JsAtOptions = options_from_js(options, "at", &["time", "altitude"])?;
+        let t = o.time.map(|t| t.seconds("time")).transpose()?;
+        if let Some(a) = o.altitude.filter(|a| !a.is_finite()) {
+            return Err(JsError::new(&format!(
+                "invalid option altitude: expected metres above ground, found {a}"
+            )));
+        }
+        Ok(Field {
+            inner: self.inner.at(t, o.altitude),
+            cache: RefCell::default(),
+        })
+    }
+}

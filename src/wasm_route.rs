@@ -1,11 +1,21 @@
 //! The JavaScript binding of routes (`checkRoute`, `planRoute`): translation only.
 
-use crate::route::{plan_feature, read_position, read_route, CheckOptions, PlanOptions};
-use crate::wasm::{options_from_js, to_js, Field};
+use crate::route::{
+    plan_feature, read_position, read_route, CheckOptions, PlanOptions, Timing, When,
+};
+use crate::wasm::{options_from_js, to_js, Field, JsTime};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
-const CHECK_OPTIONS: &[&str] = &["limit", "lambda", "tolerance"];
+const CHECK_OPTIONS: &[&str] = &[
+    "limit",
+    "lambda",
+    "tolerance",
+    "time",
+    "departure",
+    "speed",
+    "altitude",
+];
 const PLAN_OPTIONS: &[&str] = &[
     "limit",
     "lambda",
@@ -13,6 +23,8 @@ const PLAN_OPTIONS: &[&str] = &[
     "margin",
     "maxCells",
     "onProgress",
+    "time",
+    "altitude",
 ];
 
 #[derive(Deserialize, Default)]
@@ -21,6 +33,10 @@ struct JsCheckOptions {
     limit: Option<f64>,
     lambda: Option<f64>,
     tolerance: Option<f64>,
+    time: Option<JsTime>,
+    departure: Option<JsTime>,
+    speed: Option<f64>,
+    altitude: Option<f64>,
 }
 
 #[derive(Deserialize, Default)]
@@ -31,6 +47,8 @@ struct JsPlanOptions {
     resolution: Option<f64>,
     margin: Option<f64>,
     max_cells: Option<f64>,
+    time: Option<JsTime>,
+    altitude: Option<f64>,
 }
 
 /// A JS value as JSON (strings are parsed, objects stringified).
@@ -49,7 +67,8 @@ fn json_of(v: &JsValue, what: &str) -> Result<serde_json::Value, JsError> {
             })?
             .into(),
     };
-    serde_json::from_str(&text).map_err(|e| JsError::new(&format!("{what} is not JSON: {e}")))
+    crate::rgeojson::strict::from_str(&text)
+        .map_err(|e| JsError::new(&format!("{what} is not JSON: {e}")))
 }
 
 fn err(e: impl std::fmt::Display) -> JsError {
@@ -70,7 +89,27 @@ impl Field {
             rel_tol: o.tolerance.unwrap_or(d.rel_tol),
         };
         let positions = read_route(&json_of(&route, "a route")?).map_err(err)?;
-        let report = self.inner.check_route(&positions, &opts).map_err(err)?;
+        let when = match (&o.departure, o.speed, &o.time) {
+            (Some(_), _, Some(_)) => return Err(JsError::new(
+                "checkRoute: give time (one instant) or departure and speed (a flight), not both",
+            )),
+            (Some(d), Some(speed), None) => When::Flown(Timing {
+                departure: d.seconds("departure")?,
+                speed,
+            }),
+            (Some(_), None, None) => {
+                return Err(JsError::new(
+                    "checkRoute: departure needs speed (metres per second over the ground)",
+                ))
+            }
+            (None, Some(_), _) => return Err(JsError::new("checkRoute: speed needs departure")),
+            (None, None, t) => When::Fixed(t.as_ref().map(|t| t.seconds("time")).transpose()?),
+        };
+        let report = match (when, o.altitude) {
+            (When::Fixed(None), None) => self.inner.check_route(&positions, &opts),
+            (when, alt) => self.inner.check_route_timed(&positions, &opts, when, alt),
+        }
+        .map_err(err)?;
         to_js(&report)
     }
 
@@ -136,7 +175,12 @@ impl Field {
         if on_progress.is_some() {
             opts.progress = Some(&mut report);
         }
-        let result = self.inner.plan_route(from, to, &mut opts);
+        let t = o.time.map(|t| t.seconds("time")).transpose()?;
+        let snapshot = (t.is_some() || o.altitude.is_some()).then(|| self.inner.at(t, o.altitude));
+        let result = snapshot
+            .as_ref()
+            .unwrap_or(&self.inner)
+            .plan_route(from, to, &mut opts);
         if let Some(e) = thrown {
             return Err(JsError::new(&format!(
                 "planRoute: onProgress threw: {}",

@@ -43,6 +43,29 @@ pub struct UnitInfo {
     pub id: Option<serde_json::Value>,
     /// The feature's `properties` (`null` when absent).
     pub properties: serde_json::Value,
+    /// When the unit is active (`properties.time`); `None`: always.
+    #[serde(skip)]
+    pub time: Option<crate::time::TimeWindow>,
+    /// The operating-altitude band `[lower, upper]` in metres above ground
+    /// (`properties.altitude`); `None`: every altitude.
+    #[serde(skip)]
+    pub altitude: Option<(f64, f64)>,
+}
+
+impl UnitInfo {
+    /// Whether the unit counts at time `t` (seconds since the epoch) and altitude `alt`
+    /// (metres above ground); `None` for either: every time, every altitude.
+    pub fn active(&self, t: Option<f64>, alt: Option<f64>) -> bool {
+        let in_time = match (t, &self.time) {
+            (Some(t), Some(w)) => w.contains(t),
+            _ => true,
+        };
+        let in_band = match (alt, self.altitude) {
+            (Some(a), Some((lo, hi))) => lo <= a && a <= hi,
+            _ => true,
+        };
+        in_time && in_band
+    }
 }
 
 /// Loaded and rejected counts of one collection (the unnamed collection is `None`).
@@ -86,6 +109,23 @@ impl Field {
         issues: Vec<Issue>,
         counts: Vec<CollectionCount>,
     ) -> Field {
+        let cutoff_q = if cutoff > 0.0 {
+            -math::ln(cutoff)
+        } else {
+            f64::INFINITY
+        };
+        Field::assemble_q(mode, combine, cutoff_q, parts, units, issues, counts)
+    }
+
+    fn assemble_q(
+        mode: CoordMode,
+        combine: Combine,
+        cutoff_q: f64,
+        parts: Vec<Part>,
+        units: Vec<UnitInfo>,
+        issues: Vec<Issue>,
+        counts: Vec<CollectionCount>,
+    ) -> Field {
         let mut unit_parts = vec![0..0; units.len()];
         for (i, p) in parts.iter().enumerate() {
             if let Some(r) = unit_parts.get_mut(p.unit as usize) {
@@ -96,11 +136,6 @@ impl Field {
                 }
             }
         }
-        let cutoff_q = if cutoff > 0.0 {
-            -math::ln(cutoff)
-        } else {
-            f64::INFINITY
-        };
         let grid_at = |q: f64| {
             let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(q)).collect();
             GridIndex::build(&boxes)
@@ -123,6 +158,67 @@ impl Field {
             issues,
             counts,
         }
+    }
+
+    /// The field at time `t` (seconds since the epoch) and operating altitude `alt` (metres
+    /// above ground): the units active then and there, in their order (`None` for either:
+    /// every time, every altitude). A unit outside its window or band contributes nothing.
+    /// Issues and collection counts are the load's.
+    pub fn at(&self, t: Option<f64>, alt: Option<f64>) -> Field {
+        self.at_with_origin(t, alt).0
+    }
+
+    /// [`Field::at`], and for each of its units the index of the same unit here.
+    pub(crate) fn at_with_origin(&self, t: Option<f64>, alt: Option<f64>) -> (Field, Vec<u32>) {
+        let keep: Vec<bool> = self.units.iter().map(|u| u.active(t, alt)).collect();
+        if !keep.contains(&false) {
+            return (self.clone(), (0..self.units.len() as u32).collect());
+        }
+        let mut new_index = vec![u32::MAX; self.units.len()];
+        let mut units = Vec::new();
+        let mut origin = Vec::new();
+        for (i, u) in self.units.iter().enumerate() {
+            if keep.get(i).copied().unwrap_or(false) {
+                new_index[i] = units.len() as u32;
+                units.push(u.clone());
+                origin.push(i as u32);
+            }
+        }
+        let parts = self
+            .parts
+            .iter()
+            .filter_map(|p| {
+                let u = *new_index.get(p.unit as usize)?;
+                (u != u32::MAX).then(|| Part {
+                    unit: u,
+                    ..p.clone()
+                })
+            })
+            .collect();
+        let field = Field::assemble_q(
+            self.mode,
+            self.combine,
+            self.cutoff_q,
+            parts,
+            units,
+            self.issues.clone(),
+            self.counts.clone(),
+        );
+        (field, origin)
+    }
+
+    /// The instants in `[t0, t1]` where some unit's activity may change, sorted, at most `max`.
+    pub fn changes_between(&self, t0: f64, t1: f64, max: usize) -> Vec<f64> {
+        let mut out: Vec<f64> = self
+            .units
+            .iter()
+            .filter_map(|u| u.time.as_ref())
+            .flat_map(|w| w.changes_between(t0, t1, max))
+            .collect();
+        crate::math::sort_f64(&mut out);
+        out.dedup();
+        out.truncate(max);
+        out
     }
 
     /// The coordinate mode positions are read in.

@@ -252,7 +252,7 @@ impl Scan<'_> {
                 xs.push(a.x + (n - a.y) / (b.y - a.y) * (b.x - a.x));
             }
         }
-        xs.sort_unstable_by(f64::total_cmp);
+        crate::math::sort_f64(xs);
         for pair in xs.chunks_exact(2) {
             // Inside where x0 ≤ e(i) < x1.
             let s = ceil((pair[0] - self.e0) / self.de)

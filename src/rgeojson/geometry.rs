@@ -293,12 +293,17 @@ fn ring(v: &Value, path: &Path, mode: CoordMode) -> Result<Vec<DVec2>, Issue> {
     if r.len() > 3 && r.first() == r.last() {
         r.pop();
     }
-    let distinct = {
-        let mut d = r.clone();
-        d.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-        d.dedup();
-        d.len()
-    };
+    // Up to three distinct positions are enough to know (one pass, no copy).
+    let mut seen: Vec<DVec2> = Vec::with_capacity(3);
+    for &p in &r {
+        if seen.len() == 3 {
+            break;
+        }
+        if !seen.contains(&p) {
+            seen.push(p);
+        }
+    }
+    let distinct = seen.len();
     if distinct < 3 {
         return Err(path.issue(format!(
             "a polygon ring needs at least 3 distinct positions, found {distinct}"

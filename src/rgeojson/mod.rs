@@ -8,7 +8,7 @@ mod container;
 mod geometry;
 mod path;
 mod read;
-mod strict;
+pub(crate) mod strict;
 
 pub use geometry::GEOMETRY_TYPES;
 
@@ -300,6 +300,24 @@ fn feature(
             "the geometry's {n} positions would take the document past maxPositions = {max_positions} ({loaded} loaded before it)"
         )));
     }
+    // Time window and altitude band, read before the geometry (nothing to undo on an error).
+    let props = if is_feature {
+        obj.get("properties")
+    } else {
+        None
+    };
+    let props_path = root.key("properties");
+    let time = match props.and_then(|p| p.get("time")) {
+        None | Some(Value::Null) => None,
+        Some(v) => Some(crate::time::parse_time(v).map_err(|(rel, message)| Issue {
+            path: format!("{}.{rel}", props_path.render()),
+            message,
+        })?),
+    };
+    let altitude = match props.and_then(|p| p.get("altitude")) {
+        None | Some(Value::Null) => None,
+        Some(v) => Some(altitude_band(v, &props_path.key("altitude"))?),
+    };
     reader.geometry(geometry, &geometry_path, inherited, 0, parts)?;
     let kind = geometry
         .get("type")
@@ -320,8 +338,49 @@ fn feature(
         } else {
             Value::Null
         },
+        time,
+        altitude,
     };
     Ok((info, n))
+}
+
+/// `properties.altitude = { "lower": m, "upper": m }` (metres above ground; a missing bound is
+/// open) → `(lower, upper)`.
+fn altitude_band(v: &Value, path: &Path) -> Result<(f64, f64), Issue> {
+    let Value::Object(obj) = v else {
+        return Err(path.issue(format!(
+            "expected {{\"lower\": metres, \"upper\": metres}}, found {}",
+            describe(v)
+        )));
+    };
+    if let Some(k) = obj.keys().find(|k| *k != "lower" && *k != "upper") {
+        return Err(path.key(k).issue(format!(
+            "unknown member \"{k}\"; an altitude band has \"lower\" and \"upper\""
+        )));
+    }
+    let bound = |key: &str, open: f64| -> Result<f64, Issue> {
+        match obj.get(key) {
+            None | Some(Value::Null) => Ok(open),
+            Some(Value::Number(n)) if n.as_f64().is_some_and(f64::is_finite) => {
+                Ok(n.as_f64().unwrap_or(open))
+            }
+            Some(other) => Err(path.key(key).issue(format!(
+                "expected a number of metres above ground, found {}",
+                describe(other)
+            ))),
+        }
+    };
+    let (lo, hi) = (
+        bound("lower", f64::NEG_INFINITY)?,
+        bound("upper", f64::INFINITY)?,
+    );
+    if obj.is_empty() {
+        return Err(path.issue("an altitude band needs \"lower\", \"upper\" or both"));
+    }
+    if lo > hi {
+        return Err(path.issue(format!("lower ({lo} m) is above upper ({hi} m)")));
+    }
+    Ok((lo, hi))
 }
 
 #[cfg(test)]

@@ -123,7 +123,7 @@ impl Work<'_, '_> {
             }
         }
         self.breaks.retain(|&t| t >= u && t <= v);
-        self.breaks.sort_unstable_by(f64::total_cmp);
+        crate::math::sort_f64(&mut self.breaks);
         self.breaks.dedup();
         let breaks = std::mem::take(&mut self.breaks);
         for w in breaks.windows(2) {

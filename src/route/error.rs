@@ -96,8 +96,9 @@ impl fmt::Display for RouteError {
             RouteError::BadOption(m) => write!(f, "invalid route option: {m}"),
             RouteError::TooManyCells { cells, max } => write!(
                 f,
-                "the planning grid would have {cells:.0} cells, more than maxCells = {max}; \
-                 use a coarser resolution, a smaller margin or a larger maxCells"
+                "the planning grid would have {} cells, more than maxCells = {max}; \
+                 use a coarser resolution, a smaller margin or a larger maxCells",
+                cells.round()
             ),
             RouteError::Cancelled => write!(f, "route planning was cancelled"),
             RouteError::NoRoute(r) => write!(f, "no route: {r}"),

@@ -105,7 +105,7 @@ fn add_parts(
     }
     let cap = |u: f64| u.max(q_keep);
     s.bounds.retain(|e| e.0 <= cap(upper));
-    s.bounds.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    crate::math::sort_by_f64_key(&mut s.bounds);
     for k in 0..s.bounds.len() {
         let (lb, i) = s.bounds[k];
         if lb > cap(upper) {
@@ -170,7 +170,17 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
     s.order
         .extend((0..s.pieces.len()).filter(|&k| s.minima.get(k).is_some_and(keep)));
     let (pieces, minima) = (&s.pieces, &s.minima);
-    s.order.sort_unstable_by_key(|&k| (pieces[k].part, k));
+    // By part, then position: one u64 key (a plain integer sort, shared in the binary).
+    s.keys.clear();
+    s.keys.extend(
+        s.order
+            .iter()
+            .map(|&k| (u64::from(pieces[k].part) << 32) | k as u64),
+    );
+    s.keys.sort_unstable();
+    s.order.clear();
+    s.order
+        .extend(s.keys.iter().map(|&key| (key & 0xffff_ffff) as usize));
     s.kept_pieces.clear();
     s.kept_minima.clear();
     for &k in &s.order {
@@ -230,7 +240,7 @@ fn add_chunk_parts(
         }
     }
     s.bounds.retain(|e| e.0 <= cap(upper));
-    s.bounds.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    crate::math::sort_by_f64_key(&mut s.bounds);
     for k in 0..s.bounds.len() {
         let (lb, i) = s.bounds[k];
         if lb > cap(upper) {

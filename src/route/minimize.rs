@@ -94,7 +94,7 @@ pub fn analyse(
         .map(|i| t0 + (t1 - t0) * (i as f64 / n as f64))
         .collect();
     ts.extend(extra.iter().copied().filter(|t| *t > t0 && *t < t1));
-    ts.sort_unstable_by(f64::total_cmp);
+    crate::math::sort_f64(&mut ts);
     ts.dedup();
     let mut s: Vec<(f64, f64)> = ts.iter().map(|&t| (t, f(t))).collect();
     // Refine every local minimum of the samples on its bracket.

@@ -36,6 +36,7 @@ mod refine;
 mod segment;
 
 pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats, Stopped};
+pub use check::{Timing, When};
 pub use error::{NoRoute, RouteError};
 pub use geojson::{
     plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
@@ -221,5 +222,41 @@ impl Field {
         check::validate_positions(self.mode, positions)?;
         opts.validate()?;
         Ok(check::check(self, positions, opts))
+    }
+
+    /// [`Field::check_route`] at one instant, or for a drone leaving at a departure time at a
+    /// ground speed (each stretch measured in the field of the time it is flown), at altitude
+    /// `alt` (metres above ground; `None`: every unit counts).
+    pub fn check_route_timed(
+        &self,
+        positions: &[DVec2],
+        opts: &CheckOptions,
+        when: When,
+        alt: Option<f64>,
+    ) -> Result<RouteReport, RouteError> {
+        if positions.len() < 2 {
+            return Err(RouteError::TooFewPositions(positions.len()));
+        }
+        check::validate_positions(self.mode, positions)?;
+        opts.validate()?;
+        if let When::Flown(timing) = when {
+            if !(timing.speed > 0.0 && timing.speed.is_finite()) {
+                return Err(RouteError::BadOption(format!(
+                    "speed must be a finite number > 0, found {}",
+                    timing.speed
+                )));
+            }
+            if !timing.departure.is_finite() {
+                return Err(RouteError::BadOption(
+                    "departure must be a finite time".to_string(),
+                ));
+            }
+        }
+        if let Some(a) = alt.filter(|a| !a.is_finite()) {
+            return Err(RouteError::BadOption(format!(
+                "altitude must be a finite number of metres, found {a}"
+            )));
+        }
+        Ok(check::check_timed(self, positions, opts, when, alt))
     }
 }

@@ -99,7 +99,7 @@ pub fn plan(
     let (from_l, to_l) = (frame.to_local(from), frame.to_local(to));
     let starts = connections(&mut coster, &grid, from_l, true);
     let mut goals = connections(&mut coster, &grid, to_l, false);
-    goals.sort_unstable_by_key(|e| e.0);
+    crate::math::sort_by_index(&mut goals);
     let enclosed = || {
         RouteError::NoRoute(NoRoute::Enclosed {
             cells: nx * ny,
@@ -192,7 +192,7 @@ pub fn search(
         let block = |c: usize| (c / grid.nx / COARSE) * coarse.nx + (c % grid.nx) / COARSE;
         let blocks = |v: &[(usize, f64)]| {
             let mut b: Vec<(usize, f64)> = v.iter().map(|&(c, _)| (block(c), 0.0)).collect();
-            b.sort_unstable_by_key(|e| e.0);
+            crate::math::sort_by_index(&mut b);
             b.dedup_by_key(|e| e.0);
             b
         };

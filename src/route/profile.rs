@@ -137,7 +137,7 @@ impl Out<'_> {
                 .copied()
                 .filter(|t| *t > self.line.t_lo && *t < self.line.t_hi),
         );
-        ts.sort_unstable_by(f64::total_cmp);
+        crate::math::sort_f64(&mut ts);
         // Per axis: g = l − min below, 0 inside, l − max above.
         let axis = |l: f64, d: f64, lo: f64, hi: f64, mid: f64| -> (f64, f64) {
             if mid < lo {
@@ -216,7 +216,7 @@ impl Out<'_> {
             }
             self.segment(e);
         }
-        ts.sort_unstable_by(f64::total_cmp);
+        crate::math::sort_f64(&mut ts);
         let zero = Kind::Linear {
             g0: DVec2::ZERO,
             gd: DVec2::ZERO,

@@ -74,6 +74,7 @@ pub struct Scratch {
     /// Per piece: (t of its minimum, its minimum q).
     pub(super) minima: Vec<(f64, f64)>,
     pub(super) order: Vec<usize>,
+    pub(super) keys: Vec<u64>,
     pub(super) kept_pieces: Vec<Piece>,
     pub(super) kept_minima: Vec<(f64, f64)>,
     breaks: Vec<f64>,
@@ -271,13 +272,16 @@ pub fn analyse_segment(
         return r;
     }
     s.breaks.clear();
-    s.breaks.extend([0.0, 1.0]);
-    for (p, m) in s.pieces.iter().zip(&s.minima) {
-        s.breaks.extend([p.t0, p.t1, m.0]);
+    if field.combine == Combine::Union {
+        // The union's numeric analyses start from every piece's ends and minimum.
+        s.breaks.extend([0.0, 1.0]);
+        for (p, m) in s.pieces.iter().zip(&s.minima) {
+            s.breaks.extend([p.t0, p.t1, m.0]);
+        }
+        s.breaks.retain(|t| (0.0..=1.0).contains(t));
+        crate::math::sort_f64(&mut s.breaks);
+        s.breaks.dedup();
     }
-    s.breaks.retain(|t| (0.0..=1.0).contains(t));
-    s.breaks.sort_unstable_by(f64::total_cmp);
-    s.breaks.dedup();
     match field.combine {
         Combine::Max => max_exact(field, lim, s, &mut r),
         Combine::Union => max_union(field, lim, s, &mut r),

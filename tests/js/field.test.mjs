@@ -212,3 +212,41 @@ describe("resource limits", () => {
     assert.throws(() => rg.Field.fromRGeoJSON(doc, { ...PLANAR, maxBytes: -1 }), /invalid load options/);
   });
 });
+
+describe("time and altitude", () => {
+  const doc = {
+    type: "FeatureCollection",
+    features: [
+      { type: "Feature", properties: { time: { start: "2026-12-14T09:00:00Z", end: "2026-12-14T10:00:00Z" }, altitude: { lower: 0, upper: 120 } }, geometry: { type: "Point", coordinates: [0, 0] } },
+      { type: "Feature", properties: {}, geometry: { type: "Point", coordinates: [50, 0] } },
+    ],
+  };
+
+  test("at({ time, altitude }) keeps the units active then and there", () => {
+    const field = rg.Field.fromRGeoJSON(doc, PLANAR);
+    const open = field.at({ time: "2026-12-14T09:30:00Z" });
+    const closed = field.at({ time: Date.parse("2026-12-14T10:00:00Z") });
+    const high = field.at({ time: "2026-12-14T09:30:00Z", altitude: 300 });
+    assert.deepEqual([open.unitCount, closed.unitCount, high.unitCount], [2, 1, 1]);
+    assert.equal(open.valueAt(0, 0), 1);
+    assert.equal(closed.valueAt(0, 0), 0);
+    assert.equal(closed.valueAt(50, 0), 1);
+    assert.throws(() => field.at({ time: "noon" }), /invalid option time/);
+    assert.throws(() => field.at({ when: 1 }), /unknown at option "when"/);
+    for (const f of [open, closed, high, field]) f.free();
+  });
+
+  test("checkRoute with departure and speed measures each stretch when it is flown", () => {
+    const field = rg.Field.fromRGeoJSON(doc, PLANAR);
+    const route = [[-10, -0.5], [10, -0.5]]; // passes half a unit from the point at x = 0: Ω = e^-0.25
+    const t0 = Date.parse("2026-12-14T08:59:50Z");
+    // 20 units at 1 unit/s: at the point at 09:00:00, inside its window.
+    const inside = field.checkRoute(route, { departure: t0, speed: 1, limit: 0.5 });
+    const before = field.checkRoute(route, { departure: t0 - 60000, speed: 1, limit: 0.5 });
+    assert.equal(inside.compliant, false);
+    assert.equal(before.compliant, true);
+    assert.equal(field.checkRoute(route, { time: "2026-12-14T11:00:00Z", limit: 0.5 }).compliant, true);
+    assert.throws(() => field.checkRoute(route, { departure: t0 }), /departure needs speed/);
+    field.free();
+  });
+});
