@@ -141,10 +141,12 @@ pub fn check_timed(
     let mut fields: Vec<Option<Snapshot>> = (0..=cuts.len()).map(|_| None).collect();
     let mut report = RouteReport::default();
     let mut t = timing.departure;
+    let mut at: Vec<f64> = Vec::with_capacity(8);
     for (segment, (w, &len)) in positions.windows(2).zip(&lens).enumerate() {
         let (t0, t1) = (t, t + len / timing.speed);
         t = t1;
-        let mut at = vec![0.0];
+        at.clear();
+        at.push(0.0);
         if t1 > t0 {
             at.extend(
                 cuts.iter()

@@ -11,6 +11,7 @@ use super::profile::{coefficients, q_of, Kind, Piece};
 use super::quad::{integrate, Integral};
 use crate::field::{Field, Part};
 use crate::math;
+use std::ops::Range;
 
 /// An interval with at most this many candidates is integrated (more: halved again).
 const FEW: usize = 8;
@@ -60,6 +61,7 @@ pub fn integrate_max(
     minima: &[(f64, f64)],
     rel_tol: f64,
     with_t: bool,
+    (breaks, stack): (&mut Vec<f64>, &mut Vec<u32>),
 ) -> [f64; 2] {
     let all: Vec<(Live, f64)> = pieces
         .iter()
@@ -83,10 +85,15 @@ pub fn integrate_max(
         rel_tol,
         with_t,
         live: Vec::new(),
-        breaks: Vec::new(),
+        breaks: std::mem::take(breaks),
+        stack: std::mem::take(stack),
     };
-    let first: Vec<u32> = (0..all.len() as u32).collect();
-    w.interval(&first, 0.0, 1.0, 0, &mut total);
+    w.stack.clear();
+    w.stack.extend(0..all.len() as u32);
+    w.interval(0..all.len(), 0.0, 1.0, 0, &mut total);
+    // The buffers go back to the caller's scratch.
+    *breaks = std::mem::take(&mut w.breaks);
+    *stack = std::mem::take(&mut w.stack);
     total
 }
 
@@ -99,27 +106,33 @@ struct Work<'a, 'f> {
     with_t: bool,
     live: Vec<Live<'f>>,
     breaks: Vec<f64>,
+    /// Candidate lists of the recursion, each level's on top of its parent's.
+    stack: Vec<u32>,
 }
 
 impl Work<'_, '_> {
     /// Adds the integrals over `[u, v]` to `total`; `cands` holds every piece that can be the
     /// envelope there.
-    fn interval(&mut self, cands: &[u32], u: f64, v: f64, depth: u32, total: &mut [f64; 2]) {
-        let sel = select(self.all, cands, u, v);
+    fn interval(&mut self, cands: Range<usize>, u: f64, v: f64, depth: u32, total: &mut [f64; 2]) {
+        let sel = self.select(cands.clone(), u, v);
         self.budget = self.budget.saturating_sub(cands.len());
         if sel.len() > FEW && depth < MAX_DEPTH && self.budget > 0 {
             let m = 0.5 * (u + v);
-            self.interval(&sel, u, m, depth + 1, total);
-            self.interval(&sel, m, v, depth + 1, total);
+            self.interval(sel.clone(), u, m, depth + 1, total);
+            self.interval(sel.clone(), m, v, depth + 1, total);
+            self.stack.truncate(sel.start);
             return;
         }
         // Cut at the candidates' breaks inside (u, v) (unless there are many), then integrate
         // each piece of it.
         self.breaks.clear();
         self.breaks.extend([u, v]);
-        for &i in sel.iter().filter(|_| sel.len() <= MANY) {
-            if let Some((l, _)) = self.all.get(i as usize) {
-                self.breaks.extend([l.piece.t0, l.piece.t1, l.t_min]);
+        if sel.len() <= MANY {
+            for k in sel.clone() {
+                let i = self.stack.get(k).copied().unwrap_or(u32::MAX);
+                if let Some((l, _)) = self.all.get(i as usize) {
+                    self.breaks.extend([l.piece.t0, l.piece.t1, l.t_min]);
+                }
             }
         }
         self.breaks.retain(|&t| t >= u && t <= v);
@@ -131,12 +144,15 @@ impl Work<'_, '_> {
             if b.partial_cmp(&a) != Some(std::cmp::Ordering::Greater) {
                 continue;
             }
-            let here = select(self.all, &sel, a, b);
+            let here = self.select(sel.clone(), a, b);
             self.live.clear();
-            self.live.extend(
-                here.iter()
-                    .filter_map(|&i| self.all.get(i as usize).map(|e| e.0)),
-            );
+            for k in here.clone() {
+                let i = self.stack.get(k).copied().unwrap_or(u32::MAX);
+                if let Some(e) = self.all.get(i as usize) {
+                    self.live.push(e.0);
+                }
+            }
+            self.stack.truncate(here.start);
             let (live, with_t) = (&self.live, self.with_t);
             let mut f = |t: f64| {
                 let mut q = f64::INFINITY;
@@ -155,28 +171,34 @@ impl Work<'_, '_> {
             total[1] += value[1];
         }
         self.breaks = breaks;
+        self.stack.truncate(sel.start);
     }
-}
 
-/// The candidates (indices into `all`) that may be the envelope somewhere on `[u, v]`.
-fn select(all: &[(Live, f64)], cands: &[u32], u: f64, v: f64) -> Vec<u32> {
-    let mut upper = f64::INFINITY;
-    for &i in cands {
-        if let Some((l, _)) = all.get(i as usize) {
-            if let Kind::Linear { .. } = l.piece.kind {
-                if l.piece.t0 <= u && l.piece.t1 >= v {
-                    upper = upper.min(l.q(u).max(l.q(v)));
+    /// The candidates in `stack[cands]` that may be the envelope somewhere on `[u, v]`, pushed
+    /// onto the stack; returns where they are (the caller truncates the stack after use).
+    fn select(&mut self, cands: Range<usize>, u: f64, v: f64) -> Range<usize> {
+        let all = self.all;
+        let mut upper = f64::INFINITY;
+        for k in cands.clone() {
+            let i = self.stack.get(k).copied().unwrap_or(u32::MAX);
+            if let Some((l, _)) = all.get(i as usize) {
+                if let Kind::Linear { .. } = l.piece.kind {
+                    if l.piece.t0 <= u && l.piece.t1 >= v {
+                        upper = upper.min(l.q(u).max(l.q(v)));
+                    }
                 }
             }
         }
-    }
-    cands
-        .iter()
-        .copied()
-        .filter(|&i| {
-            all.get(i as usize).is_some_and(|(l, min)| {
+        let start = self.stack.len();
+        for k in cands {
+            let i = self.stack.get(k).copied().unwrap_or(u32::MAX);
+            let keep = all.get(i as usize).is_some_and(|(l, min)| {
                 l.piece.t1 >= u && l.piece.t0 <= v && lower_on(l, *min, u, v) <= upper
-            })
-        })
-        .collect()
+            });
+            if keep {
+                self.stack.push(i);
+            }
+        }
+        start..self.stack.len()
+    }
 }

@@ -78,6 +78,8 @@ pub struct Scratch {
     pub(super) kept_pieces: Vec<Piece>,
     pub(super) kept_minima: Vec<(f64, f64)>,
     breaks: Vec<f64>,
+    /// The envelope integral's candidate lists.
+    stack: Vec<u32>,
     /// Near-index candidates shared by consecutive segments (see `gather.rs`).
     pub(super) chunk: Chunk,
 }
@@ -289,7 +291,14 @@ pub fn analyse_segment(
     if length > 0.0 {
         let reaches_one = r.max_value >= 1.0;
         let value = match field.combine {
-            Combine::Max => integrate_max(field, &s.pieces, &s.minima, rel_tol, !reaches_one),
+            Combine::Max => integrate_max(
+                field,
+                &s.pieces,
+                &s.minima,
+                rel_tol,
+                !reaches_one,
+                (&mut s.breaks, &mut s.stack),
+            ),
             Combine::Union => {
                 let mut buf = Vec::new();
                 let pieces = &s.pieces;
