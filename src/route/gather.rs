@@ -98,10 +98,27 @@ fn add_parts(
         }
         return upper;
     };
-    // The part with the smallest bound first: it usually sets a tight U.
-    if let Some(k) = (0..s.bounds.len()).min_by(|&a, &b| s.bounds[a].0.total_cmp(&s.bounds[b].0)) {
-        let (_, i) = s.bounds.swap_remove(k);
-        upper = add_part(field, i, p0, p1, s);
+    profile_in_order(field, (p0, p1), q_keep, true, upper, s)
+}
+
+/// Profiles the candidates in `s.bounds` in increasing bound while the bound does not exceed
+/// `max(U, q_keep)`, starting from `upper` (with `pick_first`, the candidate with the smallest
+/// bound first: it usually sets a tight U at once). Returns `U`.
+fn profile_in_order(
+    field: &Field,
+    (p0, p1): (DVec2, DVec2),
+    q_keep: f64,
+    pick_first: bool,
+    mut upper: f64,
+    s: &mut Scratch,
+) -> f64 {
+    if pick_first {
+        if let Some(k) =
+            (0..s.bounds.len()).min_by(|&a, &b| s.bounds[a].0.total_cmp(&s.bounds[b].0))
+        {
+            let (_, i) = s.bounds.swap_remove(k);
+            upper = add_part(field, i, p0, p1, s);
+        }
     }
     let cap = |u: f64| u.max(q_keep);
     s.bounds.retain(|e| e.0 <= cap(upper));
@@ -231,22 +248,5 @@ fn add_chunk_parts(
             }
         }
     }
-    if first.is_none() {
-        if let Some(k) =
-            (0..s.bounds.len()).min_by(|&a, &b| s.bounds[a].0.total_cmp(&s.bounds[b].0))
-        {
-            let (_, i) = s.bounds.swap_remove(k);
-            upper = add_part(field, i, p0, p1, s);
-        }
-    }
-    s.bounds.retain(|e| e.0 <= cap(upper));
-    crate::math::sort_by_f64_key(&mut s.bounds);
-    for k in 0..s.bounds.len() {
-        let (lb, i) = s.bounds[k];
-        if lb > cap(upper) {
-            break;
-        }
-        upper = upper.min(add_part(field, i, p0, p1, s));
-    }
-    upper
+    profile_in_order(field, (p0, p1), q_keep, first.is_none(), upper, s)
 }
