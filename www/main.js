@@ -21,7 +21,8 @@ import {
   wireBanner,
 } from "./app/panel.js";
 import { RoutePanel } from "./app/route.js";
-import { OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
+import { DEMO, OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
+import { TimeControl } from "./app/time.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -51,6 +52,7 @@ function sourcesOf(settings) {
   for (const url of settings.data) {
     sources.push(rgeojsonSource(url, { collection: "TEMPORARY", timeout, maxBytes }));
   }
+  if (settings.demo) sources.push(rgeojsonSource(DEMO.data, { collection: DEMO.collection, timeout, maxBytes }));
   return sources;
 }
 
@@ -114,11 +116,15 @@ function wireLayer(map, layer, toggles) {
   let units = [];
   const refresh = () => {
     const field = layer.getField();
-    units = field ? field.units : [];
     if (field) showCounts(field, layer.getData(), layer.options.collections);
+  };
+  // The probe's units are those of the field drawn (the snapshot at the time and altitude chosen).
+  const shown = () => {
+    units = layer.getShownField()?.units ?? [];
   };
   const retry = () => layer.reload();
   layer.on("fieldchange", refresh);
+  layer.on("fieldchange shownchange", shown);
   layer.on("tiledraw", (e) => perf.tile(e));
   layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
   layer.on("dataload", ({ document }) => {
@@ -200,9 +206,10 @@ async function main() {
   wireOutlines(map, layer, toggles);
   wireControls(map, layer, settings);
   layer.addTo(map);
-  const route = new RoutePanel(map, layer);
+  const time = new TimeControl(layer, { start: settings.demo ? Date.parse(DEMO.start) : null });
+  const route = new RoutePanel(map, layer, time);
   // For the browser tests (and the console): the live objects.
-  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route };
+  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time };
 }
 
 main().catch((e) => {

@@ -14,6 +14,7 @@ const LABELS = {
   EVENTVENUES: "Event venues",
   CAMPUSBUILDINGS: "Campus buildings",
   TEMPORARY: "Temporary restrictions",
+  AGENTS: "Drones (demo tracks)",
 };
 
 export const labelOf = (name) => LABELS[name] ?? name ?? "(no collection)";

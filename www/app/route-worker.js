@@ -24,8 +24,11 @@ function distance([x0, y0], [x1, y1]) {
   return EARTH_RADIUS * Math.hypot(dx, (y1 - y0) * k);
 }
 
-/** Ω at PROFILE_POINTS positions evenly spaced along `coords`. */
-function profileOf(coords) {
+/**
+ * Ω at PROFILE_POINTS positions evenly spaced along `coords`: in the field at `altitude`, at the
+ * moment each is flown (`departure` + distance / `speed`), or at `time`.
+ */
+function profileOf(coords, { time, altitude, departure, speed } = {}) {
   const cumulative = [0];
   for (let i = 1; i < coords.length; i++) cumulative.push(cumulative[i - 1] + distance(coords[i - 1], coords[i]));
   const total = cumulative.at(-1);
@@ -43,12 +46,32 @@ function profileOf(coords) {
     xy[2 * i] = a[0] + t * (b[0] - a[0]);
     xy[2 * i + 1] = a[1] + t * (b[1] - a[1]);
   }
+  if (departure != null && speed > 0) {
+    const omega = new Float64Array(n);
+    const t0 = typeof departure === "number" ? departure : Date.parse(departure);
+    for (let i = 0; i < n; i++) {
+      const at = field.at(altitude == null ? { time: t0 + (1000 * d[i]) / speed } : { time: t0 + (1000 * d[i]) / speed, altitude });
+      omega[i] = at.valueAt(xy[2 * i], xy[2 * i + 1]);
+      at.free();
+    }
+    return { d, omega };
+  }
+  if (time != null || altitude != null) {
+    const at = field.at(time == null ? { altitude } : altitude == null ? { time } : { time, altitude });
+    const omega = at.sample(xy);
+    at.free();
+    return { d, omega };
+  }
   return { d, omega: field.sample(xy) };
 }
 
+/** The options of `options` named in `keys` that are set. */
+const pick = (options, keys) => Object.fromEntries(keys.filter((k) => options[k] != null).map((k) => [k, options[k]]));
+
 function answer(id, route, options, start) {
-  const { limit, lambda } = options;
-  const report = field.checkRoute(route, { limit, lambda });
+  // With a departure and speed, each stretch is checked at the moment it is flown.
+  const check = pick(options, options.departure != null ? ["limit", "lambda", "altitude", "departure", "speed"] : ["limit", "lambda", "altitude", "time"]);
+  const report = field.checkRoute(route, check);
   if (report.violations.length) {
     const units = field.units;
     for (const v of report.violations) {
@@ -56,7 +79,7 @@ function answer(id, route, options, start) {
       v.name = typeof name === "string" ? name : (units[v.unit]?.path ?? `unit ${v.unit}`);
     }
   }
-  return { id, ok: true, route, report, profile: profileOf(route), ms: performance.now() - start };
+  return { id, ok: true, route, report, profile: profileOf(route, check), ms: performance.now() - start };
 }
 
 async function handle(message) {
@@ -71,7 +94,8 @@ async function handle(message) {
   if (!field) throw new Error("no restrictions are loaded yet");
   if (message.type === "plan") {
     const onProgress = (fraction) => { self.postMessage({ id: message.id, progress: fraction }); };
-    const feature = field.planRoute(message.from, message.to, { ...message.options, onProgress });
+    const plan = pick(message.options, ["limit", "lambda", "time", "altitude"]);
+    const feature = field.planRoute(message.from, message.to, { ...plan, onProgress });
     return answer(message.id, feature.geometry.coordinates, message.options, start);
   }
   if (message.type === "check") return answer(message.id, message.route, message.options, start);

@@ -126,9 +126,11 @@ function drawChart(canvas, { d, omega }, limit) {
 }
 
 export class RoutePanel {
-  constructor(map, layer) {
+  /** `time`: the TimeControl (when() → { time, altitude }), or null. */
+  constructor(map, layer, time = null) {
     this.map = map;
     this.layer = layer;
+    this.time = time;
     this.worker = new RouteWorker();
     this.routeGroup = layerGroup().addTo(map);
     this.markerGroup = layerGroup().addTo(map);
@@ -161,7 +163,7 @@ export class RoutePanel {
       $(id).addEventListener("change", () => this._markEnds());
     }
     let timer = null;
-    for (const id of ["route-lambda", "route-limit"]) {
+    for (const id of ["route-lambda", "route-limit", "route-speed"]) {
       $(id).addEventListener("input", () => {
         clearTimeout(timer);
         timer = setTimeout(() => this._optionsChanged(), 300);
@@ -241,7 +243,22 @@ export class RoutePanel {
     const limit = Number($("route-limit").value);
     if (!(lambda >= 0)) throw new Error(`λ must be a number ≥ 0, found "${$("route-lambda").value}"`);
     if (!(limit > 0 && limit <= 1)) throw new Error(`the limit must be in (0, 1], found "${$("route-limit").value}"`);
-    return { lambda, limit };
+    const options = { lambda, limit };
+    const { time, altitude } = this.time?.when() ?? {};
+    if (altitude != null) options.altitude = altitude;
+    if (time != null) {
+      const speed = Number($("route-speed").value);
+      if (!(speed > 0)) throw new Error(`the speed must be a number of m/s > 0, found "${$("route-speed").value}"`);
+      // Planned in the field of that instant; checked stretch by stretch as the drone flies it.
+      options.time = time;
+      options.departure = time;
+      options.speed = speed;
+    }
+    $("route-when").textContent =
+      time == null && altitude == null
+        ? ""
+        : `${time == null ? "at any time" : `departing ${new Date(time).toISOString().replace(/\.\d+Z$/, "Z")} at ${options.speed} m/s`}, ${altitude == null ? "all altitudes" : `at ${altitude} m`}`;
+    return options;
   }
 
   _optionsChanged() {

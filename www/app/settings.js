@@ -10,8 +10,18 @@
 //   ?maxbytes=N                         the largest answer read, bytes (default DEFAULT_MAX_BYTES of
 //                                       rgeofield/sources, 32 MiB)
 //   ?ramp=prototype|heat|viridis        the colour ramp
+//   ?demo=agents                        demo mode: DEMO.data (three simulated drones' predicted
+//                                       tracks) merged in, the time control at DEMO.start
 export const OSM_TILES = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
 export const OSM_ATTRIBUTION = '&copy; <a href="https://www.openstreetmap.org/copyright">OpenStreetMap</a> contributors';
+
+/** The demo mode (?demo=agents): its data, collection, first instant and first view. */
+export const DEMO = Object.freeze({
+  data: "data/agents.rgeojson",
+  collection: "AGENTS",
+  start: "2026-06-01T14:00:00Z",
+  view: { lat: 40.475, lon: -86.975, zoom: 14 },
+});
 
 const DEFAULTS = {
   tiles: OSM_TILES,
@@ -22,6 +32,7 @@ const DEFAULTS = {
   timeout: 10000,
   maxBytes: undefined, // the sources' own default, DEFAULT_MAX_BYTES
   ramp: "prototype",
+  demo: false,
 };
 
 /** /config.json of the dev server, or {} (another server, or none). */
@@ -55,6 +66,11 @@ export async function readSettings(search = location.search) {
   if (q.has("backend")) s.backend = q.get("backend");
   if (q.has("dbs")) s.dbs = parseDbs(q.get("dbs"));
   if (q.has("data")) s.data = q.getAll("data").filter((d) => d !== "none");
+  if (q.has("demo")) {
+    if (q.get("demo") !== "agents") throw new Error(`?demo must be "agents", found "${q.get("demo")}"`);
+    s.demo = true;
+    s.view = DEMO.view;
+  }
   if (q.has("view")) s.view = parseView(q.get("view"));
   if (q.has("timeout")) {
     s.timeout = Number(q.get("timeout"));

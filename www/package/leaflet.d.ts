@@ -9,6 +9,12 @@ export type Ramp = "prototype" | "heat" | "viridis" | Array<[number, [number, nu
 /** RGeoJSON text or object (any container Field.fromRGeoJSON accepts), or a Field. */
 export type FieldData = string | object | Field;
 
+/** An instant (RFC 3339 text or ms since 1970) and an operating altitude in metres. */
+export interface FieldAt {
+  time?: string | number | null;
+  altitude?: number | null;
+}
+
 export interface FieldLayerOptions extends GridLayerOptions {
   /** Layer opacity, 0–1 (default 0.5). */
   opacity?: number;
@@ -24,6 +30,8 @@ export interface FieldLayerOptions extends GridLayerOptions {
   loaderOptions?: AreaLoaderOptions | null;
   /** Canvas pixels per CSS pixel; null (default) follows window.devicePixelRatio. */
   pixelRatio?: number | null;
+  /** Draw the field at this time and altitude (Field.at); null (default) draws every unit. */
+  at?: FieldAt | null;
 }
 
 /** "tiledraw": a tile was drawn (also when new data re-draws it). */
@@ -50,6 +58,11 @@ export class FieldLayer extends GridLayer {
   /** Draws only these collections (null: all). */
   setCollections(names: string[] | null): this;
   setRamp(ramp: Ramp): this;
+  /** Draws Field.at(at) of the data held (null: the whole field), re-drawing in place. */
+  setAt(at: FieldAt | null): this;
+  getAt(): FieldAt | null;
+  /** The Field drawn: getField().at(getAt()), or getField() without `at`. */
+  getShownField(): Field | null;
   /** Re-draws every tile on screen in place. */
   rerender(): this;
   /** With `sources`: asks them again for the view; the current field stays until an answer replaces it. */

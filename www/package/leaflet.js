@@ -45,6 +45,11 @@ export const FieldLayer = GridLayer.extend({
     collections: null,
     /** Options of Field.fromRGeoJSON (defaultRepulsion, collectionRepulsion, combine, cutoff). */
     fieldOptions: null,
+    /**
+     * `{ time, altitude }`: draw Field.at of it (the units active then and there; see setAt);
+     * null draws the whole field.
+     */
+    at: null,
     /** Sources (rgeofield/sources) to fetch the visible area from when the map stops moving. */
     sources: null,
     /** AreaLoader options for `sources`: debounce, margin, padding, maxRadius. */
@@ -68,6 +73,7 @@ export const FieldLayer = GridLayer.extend({
     this._data = null;
     this._field = null;
     this._ownsField = false;
+    this._shown = null; // Field.at(options.at) of _field, owned by the layer; null: _field itself
     this._queue = [];
     this._drainTimer = null;
     this._drain = this._drain.bind(this);
@@ -125,6 +131,29 @@ export const FieldLayer = GridLayer.extend({
     return this.rerender();
   },
 
+  /**
+   * Draws the field at `{ time, altitude }` (Field.at: times as RFC 3339 text or ms since 1970,
+   * altitude in metres; either may be left out), or the whole field with null. Re-draws in place
+   * from the data held (nothing is fetched); later data is shown at the same `at`. Throws, keeping
+   * what is shown, when Field.at rejects it.
+   */
+  setAt(at) {
+    const next = at && (at.time != null || at.altitude != null) ? { ...at } : null;
+    this._updateShown(next);
+    this.options.at = next;
+    return this.rerender();
+  },
+
+  /** The `{ time, altitude }` drawn (see setAt), or null. */
+  getAt() {
+    return this.options.at;
+  },
+
+  /** The Field drawn: getField().at(getAt()), or getField() itself without `at` (null without data). */
+  getShownField() {
+    return this._shown ?? this._field;
+  },
+
   /** Changes the colour ramp (see options.ramp); throws for a ramp the renderer rejects. */
   setRamp(ramp) {
     this._field?.renderTile(0, 0, 0, { size: 1, ramp });
@@ -172,16 +201,29 @@ export const FieldLayer = GridLayer.extend({
     return this._loader;
   },
 
-  /** Ω at a LatLng (0 without a field). */
+  /** Ω at a LatLng of the field drawn (getShownField(); 0 without a field). */
   valueAt(latlng) {
     const { lat, lng } = latlng.wrap();
-    return this._field ? this._field.valueAt(lng, lat) : 0;
+    const field = this.getShownField();
+    return field ? field.valueAt(lng, lat) : 0;
   },
 
-  /** `[{ unit, value }]` of the units reaching a LatLng, `unit` indexing getField().units. */
+  /**
+   * `[{ unit, value }]` of the units of the field drawn reaching a LatLng, `unit` indexing
+   * getShownField().units (getField().units without `at`).
+   */
   unitsAt(latlng) {
     const { lat, lng } = latlng.wrap();
-    return this._field ? this._field.unitsAt(lng, lat) : [];
+    const field = this.getShownField();
+    return field ? field.unitsAt(lng, lat) : [];
+  },
+
+  /** Replaces the snapshot drawn by `_field.at(at)` (none for null); fires "shownchange". */
+  _updateShown(at, field = this._field) {
+    const next = field && at ? field.at(at) : null; // may throw: nothing changed yet
+    this._shown?.free();
+    this._shown = next;
+    this.fire("shownchange", { field: next ?? field, at });
   },
 
   _setField(data) {
@@ -196,6 +238,14 @@ export const FieldLayer = GridLayer.extend({
       if (field.coordinates !== "lonlat") {
         field.free();
         throw new Error('a map layer needs a lonlat field; remove fieldOptions.coordinates = "planar"');
+      }
+    }
+    if (this.options.at) {
+      try {
+        this._updateShown(this.options.at, field);
+      } catch (e) {
+        if (!(data instanceof Field)) field.free();
+        throw e;
       }
     }
     if (this._ownsField) this._field.free();
@@ -251,7 +301,7 @@ export const FieldLayer = GridLayer.extend({
       const start = performance.now();
       try {
         const size = tile.width;
-        const rgba = this._field.renderTile(coords.z, coords.x, coords.y, { size, ramp: this.options.ramp });
+        const rgba = this.getShownField().renderTile(coords.z, coords.x, coords.y, { size, ramp: this.options.ramp });
         tile.getContext("2d").putImageData(new ImageData(rgba, size, size), 0, 0);
         this.fire("tiledraw", { tile, coords, start, duration: performance.now() - start });
       } catch (e) {

@@ -1,0 +1,171 @@
+// The "Time and altitude" section: a slider over a time window, Now, Any time, Play, and an
+// altitude selector. The overlay shows layer.setAt({ time, altitude }) (Field.at: only the units
+// active then and there); "any time" and "all" altitudes show the whole field. The window is the
+// span of the loaded data's absolute time windows (properties.time.start/end), or the next 24 h
+// when the data has none; the route panel reads when() for its plan and check.
+const $ = (id) => document.getElementById(id);
+
+/** Slider steps, seconds: the smallest giving at most MAX_STEPS positions over the window. */
+const STEPS = [1, 5, 10, 30, 60, 300, 900, 3600];
+const MAX_STEPS = 1500;
+/** ms between two steps of Play. */
+export const PLAY_INTERVAL = 250;
+const DAY = 24 * 3600 * 1000;
+
+/** [earliest, latest] ms of the absolute time windows in an RGeoJSON document (null: none). */
+export function spanOf(doc) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  const features = [...(Array.isArray(doc?.features) ? doc.features : []), ...Object.values(doc?.dbs ?? {}).flat()];
+  for (const f of features) {
+    const time = f?.properties?.time;
+    if (!time || typeof time !== "object") continue;
+    for (const key of ["start", "end"]) {
+      const t = typeof time[key] === "string" ? Date.parse(time[key]) : NaN;
+      if (Number.isFinite(t)) {
+        lo = Math.min(lo, t);
+        hi = Math.max(hi, t);
+      }
+    }
+  }
+  return lo <= hi ? [lo, hi] : null;
+}
+
+/** "2026-06-01 14:03:20 UTC (10:03:20 local)" */
+export function instantText(ms) {
+  const d = new Date(ms);
+  const utc = d.toISOString().replace("T", " ").replace(/\.\d+Z$/, " UTC");
+  const local = d.toLocaleTimeString([], { hour: "2-digit", minute: "2-digit", second: "2-digit", hour12: false });
+  return `${utc} (${local} local)`;
+}
+
+export class TimeControl {
+  /** `layer`: the FieldLayer; `start`: the instant shown first (ms), or null for any time. */
+  constructor(layer, { start = null } = {}) {
+    this.layer = layer;
+    this.instant = start; // ms, or null: any time
+    this.altitude = null; // metres, or null: all
+    this.window = null; // { start, end, step (ms), fromData }
+    this.timer = null;
+    this.listeners = new Set();
+    this._pending = null;
+    this._fitWindow();
+    this._wire();
+    layer.on("fieldchange", () => this._fitWindow());
+    this.apply();
+  }
+
+  /** What the route panel plans and checks with: { time: ms | null, altitude: m | null }. */
+  when() {
+    return { time: this.instant, altitude: this.altitude };
+  }
+
+  /** Calls fn() after each change of the time or the altitude. */
+  onChange(fn) {
+    this.listeners.add(fn);
+  }
+
+  _wire() {
+    $("time-slider").addEventListener("input", () => {
+      const w = this.window;
+      this.instant = w.start + Number($("time-slider").value) * w.step;
+      // Dragging fires many inputs: one snapshot per frame.
+      this._pending ??= requestAnimationFrame(() => {
+        this._pending = null;
+        this.apply();
+      });
+    });
+    $("time-now").addEventListener("click", () => this.setInstant(Date.now()));
+    $("time-any").addEventListener("click", () => {
+      this.stop();
+      this.setInstant(null);
+    });
+    $("time-play").addEventListener("click", () => (this.timer ? this.stop() : this.play()));
+    $("altitude").addEventListener("change", () => this.setAltitude($("altitude").value === "" ? null : Number($("altitude").value)));
+  }
+
+  /** The slider's window from the data (or the next 24 h); keeps the instant chosen. */
+  _fitWindow() {
+    const span = spanOf(this.layer.getData());
+    let start;
+    let end;
+    if (span) {
+      [start, end] = span;
+    } else if (this.window && !this.window.fromData) {
+      return; // keep the 24 h chosen at start
+    } else {
+      start = Math.floor(Date.now() / 60000) * 60000;
+      end = start + DAY;
+    }
+    const seconds = Math.max(1, (end - start) / 1000);
+    const step = 1000 * (STEPS.find((s) => seconds / s <= MAX_STEPS) ?? STEPS.at(-1));
+    start = Math.floor(start / step) * step;
+    const steps = Math.max(1, Math.ceil((end - start) / step));
+    const w = this.window;
+    if (w && w.start === start && w.step === step && w.steps === steps) return;
+    this.window = { start, end: start + steps * step, step, steps, fromData: !!span };
+    $("time-slider").max = String(steps);
+    $("time-window").textContent = `${span ? "the data's time windows" : "the next 24 h"}: ${instantText(this.window.start)} – ${instantText(this.window.end)}, steps of ${step / 1000} s`;
+    this._showInstant();
+  }
+
+  setInstant(ms) {
+    this.instant = ms == null ? null : Number(ms);
+    this.apply();
+  }
+
+  setAltitude(metres) {
+    this.altitude = metres == null ? null : Number(metres);
+    $("altitude").value = this.altitude == null ? "" : String(this.altitude);
+    this.apply();
+  }
+
+  /** Play: the instant advances one step every PLAY_INTERVAL ms, back to the start at the end. */
+  play() {
+    if (this.timer) return;
+    $("time-play").setAttribute("aria-pressed", "true");
+    $("time-play").textContent = "Pause";
+    const w = () => this.window;
+    if (this.instant == null || this.instant < w().start || this.instant >= w().end) this.setInstant(w().start);
+    this.timer = setInterval(() => {
+      const next = this.instant + w().step;
+      this.setInstant(next > w().end ? w().start : next);
+    }, PLAY_INTERVAL);
+  }
+
+  stop() {
+    clearInterval(this.timer);
+    this.timer = null;
+    $("time-play").setAttribute("aria-pressed", "false");
+    $("time-play").textContent = "Play";
+  }
+
+  _showInstant() {
+    const label = $("time-label");
+    const w = this.window;
+    if (this.instant == null) {
+      label.dataset.state = "any";
+      label.textContent = "any time";
+      $("time-slider").value = "0";
+      return;
+    }
+    const outside = this.instant < w.start || this.instant > w.end;
+    label.dataset.state = outside ? "outside" : "at";
+    label.textContent = instantText(this.instant) + (outside ? " (outside the window)" : "");
+    $("time-slider").value = String(Math.min(w.steps, Math.max(0, Math.round((this.instant - w.start) / w.step))));
+  }
+
+  /** Shows the field at the instant and altitude chosen (the whole field for any time, all). */
+  apply() {
+    this._showInstant();
+    const at = this.instant == null && this.altitude == null ? null : {};
+    if (at && this.instant != null) at.time = this.instant;
+    if (at && this.altitude != null) at.altitude = this.altitude;
+    try {
+      this.layer.setAt(at);
+    } catch (e) {
+      console.warn(`rgeofield: cannot show the field at ${JSON.stringify(at)}: ${e.message}`);
+    }
+    for (const fn of this.listeners) fn(this.when());
+  }
+}
