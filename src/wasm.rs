@@ -57,6 +57,23 @@ const LOAD_OPTIONS: &[&str] = &[
 ];
 const RENDER_OPTIONS: &[&str] = &["size", "ramp"];
 
+/// A JS string as it is, an object as `JSON.stringify` writes it; `expected` and `what` name
+/// the value in the errors (nothing given; an object that cannot be stringified).
+pub(crate) fn text_of(v: &JsValue, expected: &str, what: &str) -> Result<String, JsError> {
+    match v.as_string() {
+        Some(s) => Ok(s),
+        None if v.is_undefined() || v.is_null() => {
+            Err(JsError::new(&format!("expected {expected}, found nothing")))
+        }
+        None => js_sys::JSON::stringify(v).map(String::from).map_err(|e| {
+            JsError::new(&format!(
+                "{what} cannot be read as JSON: {}",
+                js_sys::Error::from(e).message()
+            ))
+        }),
+    }
+}
+
 /// Options of `Field.fromRGeoJSON`, as JavaScript spells them.
 #[derive(Deserialize, Default)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
@@ -164,22 +181,7 @@ impl Field {
     pub fn from_rgeojson(input: JsValue, options: JsValue) -> Result<Field, JsError> {
         let options =
             options_from_js::<JsLoadOptions>(options, "load", LOAD_OPTIONS)?.into_core()?;
-        let text = match input.as_string() {
-            Some(s) => s,
-            None if input.is_undefined() || input.is_null() => {
-                return Err(JsError::new(
-                    "expected RGeoJSON text or an object, found nothing",
-                ))
-            }
-            None => js_sys::JSON::stringify(&input)
-                .map_err(|e| {
-                    JsError::new(&format!(
-                        "the input object cannot be read as JSON: {}",
-                        js_sys::Error::from(e).message()
-                    ))
-                })?
-                .into(),
-        };
+        let text = text_of(&input, "RGeoJSON text or an object", "the input object")?;
         crate::load_str(&text, &options)
             .map(|inner| Field {
                 inner,

@@ -3,7 +3,7 @@
 use crate::route::{
     plan_feature, read_position, read_route, CheckOptions, PlanOptions, Timing, When,
 };
-use crate::wasm::{options_from_js, to_js, Field, JsTime};
+use crate::wasm::{options_from_js, text_of, to_js, Field, JsTime};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
@@ -53,20 +53,7 @@ struct JsPlanOptions {
 
 /// A JS value as JSON (strings are parsed, objects stringified).
 fn json_of(v: &JsValue, what: &str) -> Result<serde_json::Value, JsError> {
-    let text: String = match v.as_string() {
-        Some(s) => s,
-        None if v.is_undefined() || v.is_null() => {
-            return Err(JsError::new(&format!("expected {what}, found nothing")))
-        }
-        None => js_sys::JSON::stringify(v)
-            .map_err(|e| {
-                JsError::new(&format!(
-                    "{what} cannot be read as JSON: {}",
-                    js_sys::Error::from(e).message()
-                ))
-            })?
-            .into(),
-    };
+    let text = text_of(v, what, what)?;
     crate::rgeojson::strict::from_str(&text)
         .map_err(|e| JsError::new(&format!("{what} is not JSON: {e}")))
 }

@@ -192,12 +192,31 @@ fn lonlat_plans_are_compliant() {
     assert!(!straight.compliant && plan.report.cost < 1.2 * straight.length);
 }
 
+/// A planar grid of unit cells from the origin (every cell counted as near a blocked one, so
+/// every move is tested for crossings).
+fn unit_grid(
+    nx: usize,
+    ny: usize,
+    cost: Vec<f32>,
+    blocked: Vec<bool>,
+) -> rgeofield::route::PlanGrid {
+    rgeofield::route::PlanGrid {
+        nx,
+        ny,
+        h: 1.0,
+        lo: DVec2::ZERO,
+        frame: rgeofield::Frame::at(rgeofield::CoordMode::Planar, DVec2::ZERO),
+        cost,
+        blocked,
+        near_blocked: vec![true; nx * ny],
+    }
+}
+
 /// A wall with a one-cell gap: every coarse block over the wall holds a blocked cell, so the
 /// coarse search finds nothing, and the full grid is searched: the gap is still found.
 #[test]
 fn a_gap_only_the_fine_grid_sees_is_found() {
-    use rgeofield::route::{astar, search, Ends, Moves, PlanGrid};
-    use rgeofield::{CoordMode, Frame};
+    use rgeofield::route::{astar, search, Ends, Moves};
     let (nx, ny) = (640, 480);
     let mut blocked = vec![false; nx * ny];
     for j in 0..ny {
@@ -205,16 +224,7 @@ fn a_gap_only_the_fine_grid_sees_is_found() {
             blocked[j * nx + 320] = true;
         }
     }
-    let grid = PlanGrid {
-        nx,
-        ny,
-        h: 1.0,
-        lo: DVec2::ZERO,
-        frame: Frame::at(CoordMode::Planar, DVec2::ZERO),
-        cost: vec![1.0; nx * ny],
-        blocked,
-        near_blocked: vec![true; nx * ny],
-    };
+    let grid = unit_grid(nx, ny, vec![1.0; nx * ny], blocked);
     let moves = Moves::Sixteen.list();
     let (s, g) = (10 * nx + 10, (ny - 10) * nx + nx - 10);
     let found = search(&grid, &moves, &Ends::cells(&grid, s, g), &mut |_| true)
@@ -237,8 +247,7 @@ fn a_gap_only_the_fine_grid_sees_is_found() {
 /// cost.
 #[test]
 fn the_corridor_search_matches_the_full_search() {
-    use rgeofield::route::{astar, search, Ends, Moves, PlanGrid};
-    use rgeofield::{CoordMode, Frame};
+    use rgeofield::route::{astar, search, Ends, Moves};
     let (nx, ny) = (600, 600);
     let mut cost = vec![1.0f32; nx * ny];
     for (k, c) in cost.iter_mut().enumerate() {
@@ -248,16 +257,7 @@ fn the_corridor_search_matches_the_full_search() {
             *c += 4.0 * (-d2).exp();
         }
     }
-    let grid = PlanGrid {
-        nx,
-        ny,
-        h: 1.0,
-        lo: DVec2::ZERO,
-        frame: Frame::at(CoordMode::Planar, DVec2::ZERO),
-        cost,
-        blocked: vec![false; nx * ny],
-        near_blocked: vec![false; nx * ny],
-    };
+    let grid = unit_grid(nx, ny, cost, vec![false; nx * ny]);
     let moves = Moves::Sixteen.list();
     let (s, g) = (20 * nx + 20, (ny - 20) * nx + nx - 20);
     let found = search(&grid, &moves, &Ends::cells(&grid, s, g), &mut |_| true)

@@ -4,6 +4,7 @@
 import assert from "node:assert/strict";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
+import { screenPoint } from "./page.mjs";
 
 /** Both north of the Wabash (a restricted line: a wall at any limit), either side of the runway. */
 const START = "40.4118,-86.965";
@@ -72,15 +73,6 @@ async function routeDone(page) {
 }
 
 const number = (text) => Number.parseFloat(text);
-
-function screenPoint(page, latlon) {
-  return page.evaluate(([lat, lon]) => {
-    const { map } = window.rgeofieldDemo;
-    const p = map.latLngToContainerPoint([lat, lon]);
-    const box = map.getContainer().getBoundingClientRect();
-    return { x: box.left + p.x, y: box.top + p.y };
-  }, latlon);
-}
 
 describe("the route panel", () => {
   let first;
