@@ -174,6 +174,29 @@ impl GridIndex {
     }
 }
 
+/// The index value queries consult: the static grid of the loaded parts, and the live grid of
+/// temporary parts (updated in place by `Field::upsert` and `Field::remove`).
+#[derive(Clone, Debug, Default)]
+pub struct Index {
+    pub(crate) base: GridIndex,
+    pub(crate) live: super::live_grid::LiveGrid,
+}
+
+impl Index {
+    /// Calls `f` once for every part whose box may contain `p`.
+    #[inline]
+    pub fn for_each_at(&self, p: DVec2, mut f: impl FnMut(u32)) {
+        self.base.for_each_at(p, &mut f);
+        self.live.for_each_at(p, f);
+    }
+
+    /// Every part whose cells meet box `b`, each once (in no particular order), into `out`.
+    pub fn query_box(&self, b: Aabb, out: &mut Vec<u32>) {
+        self.base.query_box(b, out);
+        self.live.query_box(b, out);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

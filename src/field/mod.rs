@@ -2,12 +2,15 @@
 
 mod combine;
 mod index;
+pub(crate) mod live;
+mod live_grid;
 mod metric;
 mod part;
 pub mod shape;
 
 pub use combine::Combine;
-pub use index::GridIndex;
+pub use index::{GridIndex, Index};
+pub use live::{LiveReader, Touched};
 pub use metric::Metric;
 pub use part::Part;
 
@@ -50,16 +53,25 @@ pub struct UnitInfo {
     /// (`properties.altitude`); `None`: every altitude.
     #[serde(skip)]
     pub altitude: Option<(f64, f64)>,
+    /// A temporary unit's expiry (seconds since the epoch): inactive from then on.
+    #[serde(skip)]
+    pub expires: Option<f64>,
+    /// The slot of a temporary unit removed since (reused by a later upsert).
+    #[serde(skip)]
+    pub removed: bool,
 }
 
 impl UnitInfo {
     /// Whether the unit counts at time `t` (seconds since the epoch) and altitude `alt`
     /// (metres above ground); `None` for either: every time, every altitude.
     pub fn active(&self, t: Option<f64>, alt: Option<f64>) -> bool {
+        if self.removed {
+            return false;
+        }
         let in_time = match (t, &self.time) {
             (Some(t), Some(w)) => w.contains(t),
             _ => true,
-        };
+        } && !matches!((t, self.expires), (Some(t), Some(e)) if t >= e);
         let in_band = match (alt, self.altitude) {
             (Some(a), Some((lo, hi))) => lo <= a && a <= hi,
             _ => true,
@@ -88,13 +100,15 @@ pub struct Field {
     pub(crate) units: Vec<UnitInfo>,
     /// `unit_parts[u]` is the range of `parts` belonging to unit `u`.
     pub(crate) unit_parts: Vec<Range<u32>>,
-    pub(crate) index: GridIndex,
+    pub(crate) index: Index,
     /// A finer index at `q ≤ NEAR_Q`, consulted first (present when the cut-off is further).
-    pub(crate) near: Option<GridIndex>,
+    pub(crate) near: Option<Index>,
     /// Value queries ignore a part where `q > cutoff_q` (∞: exact, no cut-off).
     pub(crate) cutoff_q: f64,
     pub(crate) issues: Vec<Issue>,
     pub(crate) counts: Vec<CollectionCount>,
+    /// Temporary units (`upsert`, `remove`, `expire`).
+    pub(crate) live: live::Live,
 }
 
 impl Field {
@@ -140,12 +154,19 @@ impl Field {
             let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(q)).collect();
             GridIndex::build(&boxes)
         };
-        let index = if cutoff_q.is_finite() {
-            grid_at(cutoff_q)
-        } else {
-            GridIndex::everywhere(parts.len())
+        let base = parts.len() as u32;
+        let index = Index {
+            base: if cutoff_q.is_finite() {
+                grid_at(cutoff_q)
+            } else {
+                GridIndex::everywhere(parts.len())
+            },
+            live: live_grid::LiveGrid::new(base, DVec2::ZERO),
         };
-        let near = (cutoff_q > NEAR_Q).then(|| grid_at(NEAR_Q));
+        let near = (cutoff_q > NEAR_Q).then(|| Index {
+            base: grid_at(NEAR_Q),
+            live: live_grid::LiveGrid::new(base, DVec2::ZERO),
+        });
         Field {
             mode,
             combine,
@@ -157,6 +178,7 @@ impl Field {
             cutoff_q,
             issues,
             counts,
+            live: live::Live::new(base),
         }
     }
 
@@ -204,6 +226,8 @@ impl Field {
             self.issues.clone(),
             self.counts.clone(),
         );
+        let mut field = field;
+        field.live.reader = self.live.reader;
         (field, origin)
     }
 
@@ -212,8 +236,16 @@ impl Field {
         let mut out: Vec<f64> = self
             .units
             .iter()
-            .filter_map(|u| u.time.as_ref())
-            .flat_map(|w| w.changes_between(t0, t1, max))
+            .filter(|u| !u.removed)
+            .flat_map(|u| {
+                let expiry = u.expires.filter(|&e| t0 <= e && e <= t1);
+                u.time
+                    .as_ref()
+                    .map(|w| w.changes_between(t0, t1, max))
+                    .unwrap_or_default()
+                    .into_iter()
+                    .chain(expiry)
+            })
             .collect();
         crate::math::sort_f64(&mut out);
         out.dedup();
@@ -244,12 +276,14 @@ impl Field {
         self.combine
     }
 
-    /// Number of loaded units (features; a Multi* or GeometryCollection counts once).
+    /// Number of units (features; a Multi* or GeometryCollection counts once), loaded and
+    /// temporary.
     pub fn unit_count(&self) -> usize {
-        self.units.len()
+        self.units.len() - self.live.free_slots()
     }
 
-    /// The loaded units, in input order.
+    /// The units: the loaded ones in input order, then temporary ones (a removed temporary
+    /// unit leaves a slot with `removed` set, which a later upsert reuses).
     pub fn units(&self) -> &[UnitInfo] {
         &self.units
     }
@@ -311,7 +345,7 @@ impl Field {
 
     /// [`Field::nearest`] within one index, in two cheap passes: the part with the smallest
     /// box lower bound is evaluated first, then only parts whose bound is below the best `q`.
-    fn nearest_in(&self, index: &GridIndex, x: DVec2) -> Option<(usize, f64)> {
+    fn nearest_in(&self, index: &Index, x: DVec2) -> Option<(usize, f64)> {
         let (mut first, mut first_lb) = (None, f64::INFINITY);
         index.for_each_at(x, |i| {
             if let Some(p) = self.parts.get(i as usize) {

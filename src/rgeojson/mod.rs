@@ -231,7 +231,7 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
     if units.is_empty() && !issues.is_empty() {
         return Err(LoadError::NothingLoaded(issues));
     }
-    Ok(Field::assemble(
+    let mut field = Field::assemble(
         options.coordinates,
         options.combine,
         options.cutoff,
@@ -239,7 +239,121 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
         units,
         issues,
         counts,
-    ))
+    );
+    field.live.reader = Some(crate::field::LiveReader {
+        mode: options.coordinates,
+        metric: default,
+        max_depth: options.max_depth,
+        max_positions: options.max_positions,
+    });
+    Ok(field)
+}
+
+/// One temporary feature (`Field::upsert`) → its units, each with its parts; `root` names it in
+/// paths. A predicted track (`properties.times`) becomes one point unit per vertex.
+pub(crate) fn read_live(
+    v: &Value,
+    root: &str,
+    r: &crate::field::LiveReader,
+) -> Result<crate::field::live::LiveUnits, Issue> {
+    let reader = geometry::Reader {
+        mode: r.mode,
+        max_depth: r.max_depth,
+    };
+    let cand = container::Candidate {
+        path: root.to_string(),
+        value: v,
+        collection: None,
+    };
+    let times = v.get("properties").and_then(|p| p.get("times"));
+    let mut parts = Vec::new();
+    let (info, _) = feature(&reader, &cand, r.metric, (0, r.max_positions), &mut parts)?;
+    let Some(times) = times.filter(|t| !t.is_null()) else {
+        return Ok(vec![(info, parts)]);
+    };
+    let path = Path::root(root);
+    let props = path.key("properties");
+    let times_path = props.key("times");
+    if info.time.is_some() {
+        return Err(times_path.issue(
+            "a track's vertices carry their own times: give properties.times or properties.time, not both",
+        ));
+    }
+    let geometry = v.get("geometry").unwrap_or(v);
+    let coords = match (
+        geometry.get("type").and_then(Value::as_str),
+        geometry.get("coordinates"),
+    ) {
+        (Some("LineString"), Some(Value::Array(c))) => c,
+        _ => {
+            return Err(times_path.issue(format!(
+            "properties.times gives the times of a LineString's vertices, but the geometry is a {}",
+            info.kind
+        )))
+        }
+    };
+    let Value::Array(list) = times else {
+        return Err(times_path.issue(format!(
+            "expected an array of RFC 3339 times, one per vertex, found {}",
+            describe(times)
+        )));
+    };
+    if list.len() != coords.len() {
+        return Err(times_path.issue(format!(
+            "{} times for {} vertices: give one time per vertex",
+            list.len(),
+            coords.len()
+        )));
+    }
+    let mut at = Vec::with_capacity(list.len());
+    for (i, t) in list.iter().enumerate() {
+        let p = times_path.index(i);
+        let s = t
+            .as_str()
+            .ok_or_else(|| p.issue(format!("expected an RFC 3339 time, found {}", describe(t))))?;
+        let secs = crate::time::parse_rfc3339(s).map_err(|m| p.issue(m))?;
+        if at.last().is_some_and(|&prev| secs <= prev) {
+            return Err(p.issue("a track's times must increase from vertex to vertex"));
+        }
+        at.push(secs);
+    }
+    let repulsion = geometry.get("repulsion");
+    let mut out = Vec::with_capacity(coords.len());
+    for (i, (c, &t)) in coords.iter().zip(&at).enumerate() {
+        let mut point = serde_json::Map::new();
+        point.insert("type".into(), Value::String("Point".into()));
+        point.insert("coordinates".into(), c.clone());
+        if let Some(a) = repulsion {
+            point.insert("repulsion".into(), a.clone());
+        }
+        let vpath = format!("{root}.geometry.coordinates[{i}]");
+        let mut vparts = Vec::new();
+        reader.geometry(
+            &Value::Object(point),
+            &Path::root(&vpath),
+            r.metric,
+            0,
+            &mut vparts,
+        )?;
+        let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
+        // Half-way to the neighbours' times; the ends reach as far out as their one neighbour.
+        let half_before = prev.map(|&p| 0.5 * (t - p));
+        let half_after = next.map(|&n| 0.5 * (n - t));
+        let (b, a) = (
+            half_before.or(half_after).unwrap_or(0.0),
+            half_after.or(half_before).unwrap_or(0.0),
+        );
+        let mut vinfo = info.clone();
+        vinfo.path = vpath;
+        vinfo.kind = "Point".into();
+        vinfo.time = Some(crate::time::TimeWindow {
+            start: Some(t - b),
+            end: Some(t + a),
+            weekly: None,
+        });
+        out.push((vinfo, vparts));
+    }
+    Ok(out)
 }
 
 /// One candidate → its parts (appended) and its description.
@@ -340,6 +454,8 @@ fn feature(
         },
         time,
         altitude,
+        expires: None,
+        removed: false,
     };
     Ok((info, n))
 }

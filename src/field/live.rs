@@ -1,0 +1,396 @@
+//! Temporary units: added, moved and removed by id without re-reading the rest of the field.
+//!
+//! A temporary unit's parts are appended to the field's parts and inserted into the live grids
+//! of both indices ([`super::live_grid::LiveGrid`]); a removal takes them out of the grids and
+//! leaves their slots dead until a compaction (run when dead parts outnumber live temporary
+//! ones, so its cost is amortised over the changes that made them). Unit slots are reused: a
+//! unit's number stays valid while it lives.
+
+use super::live_grid::LiveGrid;
+use super::{Field, Metric, Part, UnitInfo, NEAR_Q};
+use crate::error::Issue;
+use crate::geo::{Aabb, CoordMode};
+
+/// The unit number of a dead part.
+const DEAD: u32 = u32::MAX;
+
+/// Dead parts tolerated before a compaction, beyond as many as there are live temporary parts.
+const SLACK: usize = 4096;
+
+/// How temporary features are read: the load's coordinate mode, default repulsion and limits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LiveReader {
+    pub mode: CoordMode,
+    /// Repulsion of a geometry without its own (the load's `defaultRepulsion`).
+    pub metric: Metric,
+    pub max_depth: usize,
+    /// Most positions one temporary feature may hold.
+    pub max_positions: usize,
+}
+
+/// One upserted id: its unit slots, in the order read.
+#[derive(Clone, Debug)]
+struct Entry {
+    id: String,
+    units: Vec<u32>,
+}
+
+/// The temporary units of a field.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Live {
+    /// How features are read (`None`: the field takes no temporary units).
+    pub(crate) reader: Option<LiveReader>,
+    /// By id, sorted.
+    entries: Vec<Entry>,
+    free_units: Vec<u32>,
+    /// Parts `[..first_part)` are the loaded ones (never removed).
+    first_part: u32,
+    live_parts: usize,
+    dead_parts: usize,
+}
+
+impl Live {
+    pub(crate) fn new(first_part: u32) -> Live {
+        Live {
+            first_part,
+            ..Live::default()
+        }
+    }
+
+    pub(crate) fn free_slots(&self) -> usize {
+        self.free_units.len()
+    }
+
+    fn find(&self, id: &str) -> Result<usize, usize> {
+        self.entries.binary_search_by(|e| e.id.as_str().cmp(id))
+    }
+}
+
+/// Where a change can alter the field: boxes in input coordinates, outside which σ of every
+/// part added or removed is below e⁻⁸ ≈ 3.4·10⁻⁴ (every built-in ramp draws nothing there).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Touched {
+    pub boxes: Vec<Aabb>,
+}
+
+impl Touched {
+    /// The Web Mercator tiles `(x, y)` at zoom `z` (0–30) that meet the boxes (`lonlat`),
+    /// each once, in row order.
+    pub fn tiles(&self, z: u32) -> Vec<(u32, u32)> {
+        let z = z.min(30);
+        let n = 1u32 << z;
+        let tile = |lon: f64, lat: f64| {
+            let x = (lon + 180.0) / 360.0 * f64::from(n);
+            let y = crate::raster::mercator_y(lat) * f64::from(n);
+            let c = |v: f64| (v.floor().max(0.0) as u32).min(n - 1);
+            (c(x), c(y))
+        };
+        // One u64 key per tile, row first: a plain integer sort.
+        let mut keys: Vec<u64> = Vec::new();
+        for b in &self.boxes {
+            let (x0, y0) = tile(b.min.x, b.max.y);
+            let (x1, y1) = tile(b.max.x, b.min.y);
+            for y in y0..=y1 {
+                keys.extend((x0..=x1).map(|x| (u64::from(y) << 32) | u64::from(x)));
+            }
+        }
+        keys.sort_unstable();
+        keys.dedup();
+        keys.iter()
+            .map(|&k| ((k & 0xffff_ffff) as u32, (k >> 32) as u32))
+            .collect()
+    }
+
+    fn add(&mut self, p: &Part) {
+        self.boxes.push(p.reach(NEAR_Q));
+    }
+}
+
+impl Field {
+    /// Adds temporary unit(s) `id` from one RGeoJSON feature, replacing what `id` held before;
+    /// the rest of the field is not read again. From `expires` on (seconds since the epoch)
+    /// the units are inactive at any time asked (and [`Field::expire`] drops them).
+    ///
+    /// A feature whose `properties.times` lists one RFC 3339 time per vertex of its LineString
+    /// (increasing) is a predicted track: it becomes one point unit per vertex, each active from
+    /// half-way to the previous vertex's time to half-way to the next one's.
+    ///
+    /// A rejected feature leaves the field as it was; the issue's path is within the feature.
+    pub fn upsert(
+        &mut self,
+        id: &str,
+        feature: &serde_json::Value,
+        expires: Option<f64>,
+    ) -> Result<Touched, Issue> {
+        let Some(reader) = self.live.reader else {
+            return Err(Issue {
+                path: String::new(),
+                message: "this field takes no temporary units".into(),
+            });
+        };
+        if let Some(e) = expires.filter(|e| !e.is_finite()) {
+            return Err(Issue {
+                path: String::new(),
+                message: format!("expires must be a time, found {e}"),
+            });
+        }
+        let read = crate::rgeojson::read_live(feature, &format!("upsert[{id:?}]"), &reader)?;
+        let mut touched = self.remove(id).unwrap_or_default();
+        let mut slots = Vec::with_capacity(read.len());
+        for (mut info, parts) in read {
+            info.expires = expires;
+            let slot = match self.live.free_units.pop() {
+                Some(s) => s,
+                None => {
+                    self.units.push(info.clone());
+                    self.unit_parts.push(0..0);
+                    self.units.len() as u32 - 1
+                }
+            };
+            if let Some(u) = self.units.get_mut(slot as usize) {
+                *u = info;
+            }
+            let first = self.parts.len() as u32;
+            for mut p in parts {
+                p.unit = slot;
+                let i = self.parts.len() as u32;
+                self.index.live.insert(i, p.reach(self.cutoff_q));
+                if let Some(near) = &mut self.near {
+                    near.live.insert(i, p.reach(NEAR_Q));
+                }
+                touched.add(&p);
+                self.parts.push(p);
+            }
+            if let Some(r) = self.unit_parts.get_mut(slot as usize) {
+                *r = first..self.parts.len() as u32;
+            }
+            self.live.live_parts += (self.parts.len() as u32 - first) as usize;
+            slots.push(slot);
+        }
+        if let Err(at) = self.live.find(id) {
+            self.live.entries.insert(
+                at,
+                Entry {
+                    id: id.to_string(),
+                    units: slots,
+                },
+            );
+        }
+        self.compact_if_needed();
+        Ok(touched)
+    }
+
+    /// Removes temporary units `id`; `None` when no such id is held.
+    pub fn remove(&mut self, id: &str) -> Option<Touched> {
+        let at = self.live.find(id).ok()?;
+        let entry = self.live.entries.remove(at);
+        let mut touched = Touched::default();
+        for slot in entry.units {
+            self.drop_unit(slot, &mut touched);
+        }
+        Some(touched)
+    }
+
+    /// Removes every temporary unit whose expiry is at or before `now` (seconds since the
+    /// epoch); the ids dropped whole are listed in the result's order of ids.
+    pub fn expire(&mut self, now: f64) -> (Vec<String>, Touched) {
+        let mut touched = Touched::default();
+        let mut dropped = Vec::new();
+        let entries = std::mem::take(&mut self.live.entries);
+        let mut kept = Vec::with_capacity(entries.len());
+        for e in entries {
+            let expired = e.units.iter().all(|&u| {
+                self.units
+                    .get(u as usize)
+                    .and_then(|u| u.expires)
+                    .is_some_and(|x| x <= now)
+            });
+            if expired {
+                for &slot in &e.units {
+                    self.drop_unit(slot, &mut touched);
+                }
+                dropped.push(e.id);
+            } else {
+                kept.push(e);
+            }
+        }
+        self.live.entries = kept;
+        self.compact_if_needed();
+        (dropped, touched)
+    }
+
+    /// The ids of the temporary units held, sorted.
+    pub fn live_ids(&self) -> impl Iterator<Item = &str> {
+        self.live.entries.iter().map(|e| e.id.as_str())
+    }
+
+    fn drop_unit(&mut self, slot: u32, touched: &mut Touched) {
+        let range = self
+            .unit_parts
+            .get_mut(slot as usize)
+            .map(std::mem::take)
+            .unwrap_or(0..0);
+        for i in range {
+            self.index.live.remove(i);
+            if let Some(near) = &mut self.near {
+                near.live.remove(i);
+            }
+            if let Some(p) = self.parts.get_mut(i as usize) {
+                touched.add(p);
+                p.unit = DEAD;
+                self.live.live_parts -= 1;
+                self.live.dead_parts += 1;
+            }
+        }
+        if let Some(u) = self.units.get_mut(slot as usize) {
+            u.removed = true;
+            u.properties = serde_json::Value::Null;
+            u.time = None;
+        }
+        self.live.free_units.push(slot);
+    }
+
+    fn compact_if_needed(&mut self) {
+        if self.live.dead_parts > SLACK + self.live.live_parts {
+            self.compact();
+        }
+    }
+
+    /// Drops dead parts and re-builds the live grids from the live ones (cells re-tuned to
+    /// their sizes). Loaded parts keep their numbers.
+    pub(crate) fn compact(&mut self) {
+        let first = self.live.first_part as usize;
+        let mut renumber = vec![DEAD; self.parts.len().saturating_sub(first)];
+        let tail = self.parts.split_off(first.min(self.parts.len()));
+        for (k, p) in tail.into_iter().enumerate() {
+            if p.unit != DEAD {
+                if let Some(r) = renumber.get_mut(k) {
+                    *r = self.parts.len() as u32;
+                }
+                self.parts.push(p);
+            }
+        }
+        for r in &mut self.unit_parts {
+            if (r.start as usize) >= first && r.start < r.end {
+                let (s, e) = (r.start as usize - first, r.end as usize - first - 1);
+                if let (Some(&a), Some(&b)) = (renumber.get(s), renumber.get(e)) {
+                    *r = a..b + 1;
+                }
+            }
+        }
+        let base = self.live.first_part;
+        let boxes = |q: f64| -> Vec<(u32, Aabb)> {
+            (base..self.parts.len() as u32)
+                .filter_map(|i| Some((i, self.parts.get(i as usize)?.reach(q))))
+                .collect()
+        };
+        self.index.live = LiveGrid::build(base, &boxes(self.cutoff_q));
+        if self.near.is_some() {
+            let near = LiveGrid::build(base, &boxes(NEAR_Q));
+            if let Some(n) = &mut self.near {
+                n.live = near;
+            }
+        }
+        self.live.dead_parts = 0;
+    }
+
+    /// True when the field holds no temporary units.
+    pub fn is_static(&self) -> bool {
+        self.live.entries.is_empty()
+    }
+}
+
+/// `UnitInfo` and parts of temporary units, as the loader reads them (one per unit).
+pub(crate) type LiveUnits = Vec<(UnitInfo, Vec<Part>)>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{load_str, LoadOptions};
+    use glam::DVec2;
+    use serde_json::json;
+
+    fn field() -> Field {
+        load_str(
+            r#"{"type": "Point", "coordinates": [-100, 0], "repulsion": [[4, 0], [0, 4]]}"#,
+            &LoadOptions::planar(),
+        )
+        .unwrap()
+    }
+
+    fn point(x: f64, y: f64) -> serde_json::Value {
+        json!({"type": "Feature", "properties": {"who": "a"},
+               "geometry": {"type": "Point", "coordinates": [x, y], "repulsion": [[1, 0], [0, 1]]}})
+    }
+
+    #[test]
+    fn upsert_moves_and_remove_clears() {
+        let mut f = field();
+        let t = f.upsert("a", &point(10.0, 0.0), None).unwrap();
+        assert_eq!(f.unit_count(), 2);
+        assert_eq!(f.value_at(DVec2::new(10.0, 0.0)), 1.0);
+        assert!(t.boxes.iter().any(|b| b.contains(DVec2::new(10.0, 0.0))));
+        let moved = f.upsert("a", &point(20.0, 0.0), None).unwrap();
+        assert_eq!(f.unit_count(), 2, "the slot is reused");
+        assert!(f.value_at(DVec2::new(10.0, 0.0)) < 1e-12);
+        assert_eq!(f.value_at(DVec2::new(20.0, 0.0)), 1.0);
+        // The move touches where it was and where it is.
+        assert!(moved
+            .boxes
+            .iter()
+            .any(|b| b.contains(DVec2::new(10.0, 0.0))));
+        assert!(moved
+            .boxes
+            .iter()
+            .any(|b| b.contains(DVec2::new(20.0, 0.0))));
+        assert!(f.remove("a").is_some());
+        assert!(f.remove("a").is_none());
+        assert_eq!(f.unit_count(), 1);
+        assert!(f.value_at(DVec2::new(20.0, 0.0)) < 1e-12);
+        assert!(f.is_static());
+    }
+
+    #[test]
+    fn a_rejected_feature_changes_nothing() {
+        let mut f = field();
+        f.upsert("a", &point(10.0, 0.0), None).unwrap();
+        let bad = json!({"type": "Feature", "properties": {},
+                         "geometry": {"type": "Point", "coordinates": [1]}});
+        let e = f.upsert("a", &bad, None).unwrap_err();
+        assert_eq!(e.path, "upsert[\"a\"].geometry.coordinates");
+        assert_eq!(f.value_at(DVec2::new(10.0, 0.0)), 1.0, "the old unit stays");
+    }
+
+    #[test]
+    fn expiry_deactivates_then_drops() {
+        let mut f = field();
+        f.upsert("a", &point(10.0, 0.0), Some(100.0)).unwrap();
+        f.upsert("b", &point(30.0, 0.0), Some(200.0)).unwrap();
+        let x = DVec2::new(10.0, 0.0);
+        assert_eq!(f.at(Some(99.0), None).value_at(x), 1.0);
+        assert!(
+            f.at(Some(100.0), None).value_at(x) < 1e-12,
+            "expired at its instant"
+        );
+        assert_eq!(f.changes_between(0.0, 300.0, 10), vec![100.0, 200.0]);
+        let (gone, touched) = f.expire(150.0);
+        assert_eq!(gone, vec!["a".to_string()]);
+        assert!(touched.boxes.iter().any(|b| b.contains(x)));
+        assert!(f.value_at(x) < 1e-12);
+        assert_eq!(f.live_ids().collect::<Vec<_>>(), vec!["b"]);
+    }
+
+    #[test]
+    fn tiles_cover_the_boxes_once() {
+        let t = Touched {
+            boxes: vec![
+                Aabb::point(DVec2::new(-0.1, 0.1)).grow(DVec2::splat(0.01)),
+                Aabb::point(DVec2::new(0.1, -0.1)).grow(DVec2::splat(0.01)),
+            ],
+        };
+        assert_eq!(t.tiles(0), vec![(0, 0)]);
+        assert_eq!(t.tiles(1), vec![(0, 0), (1, 1)]);
+        let z10 = t.tiles(10);
+        assert_eq!(z10, vec![(511, 511), (512, 512)]);
+    }
+}

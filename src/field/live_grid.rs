@@ -1,0 +1,394 @@
+//! A spatial hash over boxes that is updated in place: the index of temporary units' parts.
+//!
+//! The static [`super::GridIndex`] is a compressed grid built once over the loaded parts; it
+//! cannot take an insertion. Temporary parts go here instead: each is stored in the buckets of
+//! the cells its box covers (cells hashed into a power-of-two table), so an insertion or a
+//! removal touches only those cells. A part's cell span is kept, so that queries skip hash
+//! collisions exactly and a box query reports each part once. A part covering more than
+//! [`MAX_CELLS`] cells (or an unbounded box) is kept in a short `wide` list checked everywhere.
+
+use crate::geo::Aabb;
+use glam::DVec2;
+
+/// Parts spanning more cells than this go to the `wide` list.
+const MAX_CELLS: i64 = 64;
+
+/// The cells `x0..=x1 × y0..=y1` of one part (`x0 > x1`: in the wide list).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Span {
+    x0: i64,
+    y0: i64,
+    x1: i64,
+    y1: i64,
+}
+
+const WIDE: Span = Span {
+    x0: 1,
+    y0: 0,
+    x1: 0,
+    y1: 0,
+};
+
+impl Span {
+    fn contains(&self, x: i64, y: i64) -> bool {
+        self.x0 <= x && x <= self.x1 && self.y0 <= y && y <= self.y1
+    }
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct LiveGrid {
+    /// Items are numbered from `base` (the first temporary part); `spans[i − base]`.
+    base: u32,
+    /// Cell size; zero until the first bounded box sets it.
+    cell: DVec2,
+    buckets: Vec<Vec<u32>>,
+    spans: Vec<Option<Span>>,
+    wide: Vec<u32>,
+    /// Items held, and bucket entries held (the table doubles when entries pass 2 per bucket).
+    items: usize,
+    entries: usize,
+}
+
+fn bucket_of(x: i64, y: i64, mask: usize) -> usize {
+    let h = (x as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ (y as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+    ((h ^ (h >> 31)) as usize) & mask
+}
+
+impl LiveGrid {
+    /// An empty grid for items numbered from `base`, with cells of `cell` (zero: chosen from
+    /// the first box).
+    pub fn new(base: u32, cell: DVec2) -> LiveGrid {
+        LiveGrid {
+            base,
+            cell,
+            ..LiveGrid::default()
+        }
+    }
+
+    /// A grid holding `items` with cells of half their median box (as the static index).
+    pub fn build(base: u32, items: &[(u32, Aabb)]) -> LiveGrid {
+        let mut sizes: Vec<DVec2> = items
+            .iter()
+            .map(|(_, b)| b.size())
+            .filter(|s| s.is_finite())
+            .collect();
+        let mid = sizes.len() / 2;
+        let mut half = |axis: fn(&DVec2) -> f64| {
+            if sizes.is_empty() {
+                return 0.0;
+            }
+            sizes.select_nth_unstable_by(mid, |a, b| axis(a).total_cmp(&axis(b)));
+            0.5 * sizes.get(mid).map_or(0.0, axis)
+        };
+        let cell = DVec2::new(half(|s| s.x), half(|s| s.y));
+        let mut g = LiveGrid::new(base, cell);
+        for &(i, b) in items {
+            g.insert(i, b);
+        }
+        g
+    }
+
+    /// Items held.
+    #[cfg(test)]
+    pub fn len(&self) -> usize {
+        self.items
+    }
+
+    fn cell_of(&self, p: DVec2) -> (i64, i64) {
+        let c = (p / self.cell).floor();
+        // Saturating casts; the ±2⁵⁰ clamp keeps spans' areas from overflowing.
+        let lim = (1i64 << 50) as f64;
+        (c.x.clamp(-lim, lim) as i64, c.y.clamp(-lim, lim) as i64)
+    }
+
+    fn span_of(&mut self, b: Aabb) -> Span {
+        if !(b.min.is_finite() && b.max.is_finite()) {
+            return WIDE;
+        }
+        if !(self.cell.x > 0.0 && self.cell.y > 0.0) {
+            // The first bounded box sets the cell: half its size (a point: a small cell).
+            let tiny = 1e-9 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
+            self.cell = (0.5 * b.size()).max(DVec2::splat(tiny));
+        }
+        let (x0, y0) = self.cell_of(b.min);
+        let (x1, y1) = self.cell_of(b.max);
+        if (x1 - x0 + 1).saturating_mul(y1 - y0 + 1) > MAX_CELLS {
+            return WIDE;
+        }
+        Span { x0, y0, x1, y1 }
+    }
+
+    /// Adds item `i` (≥ `base`, not held) with box `b`.
+    pub fn insert(&mut self, i: u32, b: Aabb) {
+        let Some(k) = i.checked_sub(self.base).map(|k| k as usize) else {
+            return;
+        };
+        if self.spans.len() <= k {
+            self.spans.resize(k + 1, None);
+        }
+        if self.spans.get(k).copied().flatten().is_some() {
+            self.remove(i);
+        }
+        let span = self.span_of(b);
+        if let Some(slot) = self.spans.get_mut(k) {
+            *slot = Some(span);
+        }
+        self.items += 1;
+        if span == WIDE {
+            self.wide.push(i);
+            return;
+        }
+        let cells = ((span.x1 - span.x0 + 1) * (span.y1 - span.y0 + 1)) as usize;
+        if self.buckets.is_empty() || self.entries + cells > 2 * self.buckets.len() {
+            self.grow(self.entries + cells);
+        }
+        let mask = self.buckets.len() - 1;
+        for y in span.y0..=span.y1 {
+            for x in span.x0..=span.x1 {
+                if let Some(bucket) = self.buckets.get_mut(bucket_of(x, y, mask)) {
+                    // Two cells of one item may share a bucket: it is stored there once.
+                    if !bucket.contains(&i) {
+                        bucket.push(i);
+                        self.entries += 1;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Removes item `i`; false when it is not held.
+    pub fn remove(&mut self, i: u32) -> bool {
+        let Some(k) = i.checked_sub(self.base).map(|k| k as usize) else {
+            return false;
+        };
+        let Some(span) = self.spans.get_mut(k).and_then(Option::take) else {
+            return false;
+        };
+        self.items -= 1;
+        if span == WIDE {
+            if let Some(pos) = self.wide.iter().position(|&j| j == i) {
+                self.wide.swap_remove(pos);
+            }
+            return true;
+        }
+        let mask = self.buckets.len().wrapping_sub(1);
+        for y in span.y0..=span.y1 {
+            for x in span.x0..=span.x1 {
+                if let Some(bucket) = self.buckets.get_mut(bucket_of(x, y, mask)) {
+                    if let Some(pos) = bucket.iter().position(|&j| j == i) {
+                        bucket.swap_remove(pos);
+                        self.entries -= 1;
+                    }
+                }
+            }
+        }
+        true
+    }
+
+    /// Doubles the table until `entries` fit at two per bucket, re-hashing what is held.
+    fn grow(&mut self, entries: usize) {
+        let mut n = self.buckets.len().max(64);
+        while entries > 2 * n {
+            n *= 2;
+        }
+        if n == self.buckets.len() {
+            return;
+        }
+        let mask = n - 1;
+        let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); n];
+        let mut count = 0;
+        for (k, span) in self.spans.iter().enumerate() {
+            let Some(span) = span.filter(|s| *s != WIDE) else {
+                continue;
+            };
+            let i = self.base + k as u32;
+            for y in span.y0..=span.y1 {
+                for x in span.x0..=span.x1 {
+                    if let Some(bucket) = buckets.get_mut(bucket_of(x, y, mask)) {
+                        if !bucket.contains(&i) {
+                            bucket.push(i);
+                            count += 1;
+                        }
+                    }
+                }
+            }
+        }
+        self.buckets = buckets;
+        self.entries = count;
+    }
+
+    /// Calls `f` once for every item whose box may contain `p`.
+    #[inline]
+    pub fn for_each_at(&self, p: DVec2, mut f: impl FnMut(u32)) {
+        if self.items == 0 {
+            return;
+        }
+        if !self.buckets.is_empty() && p.is_finite() {
+            let (x, y) = self.cell_of(p);
+            if let Some(bucket) = self.buckets.get(bucket_of(x, y, self.buckets.len() - 1)) {
+                for &i in bucket {
+                    if self.span(i).is_some_and(|s| s.contains(x, y)) {
+                        f(i);
+                    }
+                }
+            }
+        }
+        for &i in &self.wide {
+            f(i);
+        }
+    }
+
+    fn span(&self, i: u32) -> Option<Span> {
+        self.spans
+            .get(i.checked_sub(self.base)? as usize)
+            .copied()
+            .flatten()
+    }
+
+    /// Appends every item whose cells meet box `b`, each once, to `out`.
+    pub fn query_box(&self, b: Aabb, out: &mut Vec<u32>) {
+        if self.items == 0 {
+            return;
+        }
+        out.extend_from_slice(&self.wide);
+        if self.buckets.is_empty() || !(b.min.is_finite() && b.max.is_finite()) {
+            // An unbounded query meets everything held.
+            if !(b.min.is_finite() && b.max.is_finite()) {
+                out.extend(self.held().filter(|&(_, s)| s != WIDE).map(|(i, _)| i));
+            }
+            return;
+        }
+        let (x0, y0) = self.cell_of(b.min);
+        let (x1, y1) = self.cell_of(b.max);
+        let cells = (x1 - x0 + 1).saturating_mul(y1 - y0 + 1);
+        if cells > self.entries as i64 {
+            // A query larger than what is held: test every span instead of every cell.
+            out.extend(
+                self.held()
+                    .filter(|&(_, s)| {
+                        s != WIDE && s.x0 <= x1 && x0 <= s.x1 && s.y0 <= y1 && y0 <= s.y1
+                    })
+                    .map(|(i, _)| i),
+            );
+            return;
+        }
+        let mask = self.buckets.len() - 1;
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                let Some(bucket) = self.buckets.get(bucket_of(x, y, mask)) else {
+                    continue;
+                };
+                // Reported from the first of its cells inside the query.
+                out.extend(bucket.iter().copied().filter(|&i| {
+                    self.span(i)
+                        .is_some_and(|s| s.contains(x, y) && s.x0.max(x0) == x && s.y0.max(y0) == y)
+                }));
+            }
+        }
+    }
+
+    /// Items held with their spans.
+    fn held(&self) -> impl Iterator<Item = (u32, Span)> + '_ {
+        self.spans
+            .iter()
+            .enumerate()
+            .filter_map(|(k, s)| s.map(|s| (self.base + k as u32, s)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn boxes(n: u32) -> Vec<(u32, Aabb)> {
+        (0..n)
+            .map(|i| {
+                let c = DVec2::new(f64::from(i * 37 % 101), f64::from(i * 53 % 97));
+                let half = DVec2::new(1.0 + f64::from(i % 7), 0.5 + f64::from(i % 3));
+                (100 + i, Aabb::point(c).grow(half))
+            })
+            .chain([(100 + n, Aabb::point(DVec2::ZERO).grow(DVec2::splat(1e4)))])
+            .collect()
+    }
+
+    fn found_at(g: &LiveGrid, p: DVec2) -> Vec<u32> {
+        let mut v = Vec::new();
+        g.for_each_at(p, |i| v.push(i));
+        v
+    }
+
+    /// After every change, point and box queries find exactly what a plain scan finds.
+    #[test]
+    fn queries_match_a_scan_through_insertions_and_removals() {
+        let all = boxes(300);
+        let mut g = LiveGrid::new(100, DVec2::ZERO);
+        let mut held: Vec<(u32, Aabb)> = Vec::new();
+        for (step, &(i, b)) in all.iter().enumerate() {
+            g.insert(i, b);
+            held.push((i, b));
+            if step % 3 == 2 {
+                let (j, _) = held.remove(step % held.len());
+                assert!(g.remove(j));
+                assert!(!g.remove(j), "removed twice");
+            }
+            if step % 25 != 0 {
+                continue;
+            }
+            for k in 0..60u32 {
+                let p = DVec2::new(
+                    f64::from(k * 13 % 120) - 10.0,
+                    f64::from(k * 29 % 110) - 5.0,
+                );
+                let mut f = found_at(&g, p);
+                let n = f.len();
+                f.sort_unstable();
+                f.dedup();
+                assert_eq!(f.len(), n, "an item twice at {p}");
+                for &(i, b) in &held {
+                    if b.contains(p) {
+                        assert!(f.contains(&i), "item {i} missed at {p}");
+                    }
+                }
+                let q = Aabb::point(p).grow(DVec2::new(7.0, 3.0));
+                let mut out = Vec::new();
+                g.query_box(q, &mut out);
+                let n = out.len();
+                out.sort_unstable();
+                out.dedup();
+                assert_eq!(out.len(), n, "an item twice in {q:?}");
+                for &(i, b) in &held {
+                    if b.intersects(q) {
+                        assert!(out.binary_search(&i).is_ok(), "item {i} missed in {q:?}");
+                    }
+                }
+                assert!(
+                    out.iter().all(|i| held.iter().any(|h| h.0 == *i)),
+                    "a removed item reported"
+                );
+            }
+        }
+        assert_eq!(g.len(), held.len());
+    }
+
+    #[test]
+    fn unbounded_boxes_and_queries() {
+        let mut g = LiveGrid::new(0, DVec2::ZERO);
+        g.insert(
+            0,
+            Aabb::point(DVec2::ZERO).grow(DVec2::splat(f64::INFINITY)),
+        );
+        g.insert(1, Aabb::point(DVec2::new(5.0, 5.0)).grow(DVec2::ONE));
+        assert_eq!(found_at(&g, DVec2::new(-1e9, 3.0)), vec![0]);
+        let mut out = Vec::new();
+        g.query_box(
+            Aabb::point(DVec2::ZERO).grow(DVec2::splat(f64::INFINITY)),
+            &mut out,
+        );
+        out.sort_unstable();
+        assert_eq!(out, vec![0, 1]);
+        assert!(g.remove(0));
+        assert!(found_at(&g, DVec2::new(-1e9, 3.0)).is_empty());
+        assert!(!g.remove(7), "an item never held");
+    }
+}
