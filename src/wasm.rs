@@ -7,7 +7,6 @@ use crate::{Aabb, Combine, LoadOptions};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
-use std::collections::BTreeMap;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::Clamped;
 
@@ -80,7 +79,9 @@ pub(crate) fn text_of(v: &JsValue, expected: &str, what: &str) -> Result<String,
 struct JsLoadOptions {
     coordinates: Option<String>,
     default_repulsion: Option<[[f64; 2]; 2]>,
-    collection_repulsion: Option<BTreeMap<String, [[f64; 2]; 2]>>,
+    /// `{ name: matrix }`, read entry by entry below (a map type would add a B-tree to the wasm).
+    #[serde(default, with = "serde_wasm_bindgen::preserve")]
+    collection_repulsion: JsValue,
     combine: Option<String>,
     cutoff: Option<f64>,
     max_depth: Option<usize>,
@@ -107,11 +108,22 @@ impl JsLoadOptions {
             })?;
         }
         o.default_repulsion = self.default_repulsion;
-        o.collection_repulsion = self
-            .collection_repulsion
-            .unwrap_or_default()
-            .into_iter()
-            .collect();
+        if !(self.collection_repulsion.is_undefined() || self.collection_repulsion.is_null()) {
+            let Some(obj) = self.collection_repulsion.dyn_ref::<js_sys::Object>() else {
+                return Err(JsError::new(
+                    "invalid option collectionRepulsion: expected an object { collection: [[a11, a12], [a21, a22]] }",
+                ));
+            };
+            for entry in js_sys::Object::entries(obj).iter() {
+                let pair = js_sys::Array::from(&entry);
+                let name = pair.get(0).as_string().unwrap_or_default();
+                let m: [[f64; 2]; 2] =
+                    serde_wasm_bindgen::from_value(pair.get(1)).map_err(|e| {
+                        JsError::new(&format!("invalid option collectionRepulsion.{name}: {e}"))
+                    })?;
+                o.collection_repulsion.push((name, m));
+            }
+        }
         if let Some(c) = self.cutoff {
             o.cutoff = c;
         }
@@ -202,10 +214,17 @@ impl Field {
         to_js(self.inner.issues())
     }
 
-    /// `[{ path, kind, collection, id, properties }]`, one per loaded unit.
+    /// `[{ path, kind, collection, id, properties }]`, one per unit (loaded, then temporary;
+    /// `null` in the slot of a temporary unit removed since).
     #[wasm_bindgen(getter)]
     pub fn units(&self) -> Result<JsValue, JsError> {
-        to_js(self.inner.units())
+        let units: Vec<Option<&crate::UnitInfo>> = self
+            .inner
+            .units()
+            .iter()
+            .map(|u| (!u.removed).then_some(u))
+            .collect();
+        to_js(&units)
     }
 
     /// `[{ name, loaded, rejected }]` per collection (`name` null outside LAR-backend input).
@@ -357,7 +376,8 @@ impl JsTime {
         match self {
             JsTime::Millis(ms) if ms.is_finite() => Ok(ms / 1000.0),
             JsTime::Millis(ms) => Err(JsError::new(&format!(
-                "invalid option {what}: {ms} is not a time (milliseconds since 1970 or an RFC 3339 string)"
+                "invalid option {what}: {} is not a time (milliseconds since 1970 or an RFC 3339 string)",
+                crate::math::num(*ms)
             ))),
             JsTime::Text(s) => crate::time::parse_rfc3339(s)
                 .map_err(|e| JsError::new(&format!("invalid option {what}: {e}"))),
@@ -383,12 +403,90 @@ impl Field {
         let t = o.time.map(|t| t.seconds("time")).transpose()?;
         if let Some(a) = o.altitude.filter(|a| !a.is_finite()) {
             return Err(JsError::new(&format!(
-                "invalid option altitude: expected metres above ground, found {a}"
+                "invalid option altitude: expected metres above ground, found {}",
+                crate::math::num(a)
             )));
         }
         Ok(Field {
             inner: self.inner.at(t, o.altitude),
             cache: RefCell::default(),
         })
+    }
+}
+
+/// What a change touched: `{ ids, bounds: [[west, south, east, north], …] }` (input
+/// coordinates; `ids` only from `expire`).
+#[derive(Serialize)]
+struct JsTouched {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ids: Option<Vec<String>>,
+    bounds: Vec<[f64; 4]>,
+}
+
+fn touched_js(t: &crate::field::Touched, ids: Option<Vec<String>>) -> Result<JsValue, JsError> {
+    to_js(&JsTouched {
+        ids,
+        bounds: t
+            .boxes
+            .iter()
+            .map(|b| [b.min.x, b.min.y, b.max.x, b.max.y])
+            .collect(),
+    })
+}
+
+/// Options of `Field.upsert`.
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct JsUpsertOptions {
+    expires: Option<JsTime>,
+}
+
+#[wasm_bindgen]
+impl Field {
+    /// Adds or replaces temporary unit(s) `id` from one RGeoJSON feature (text or object);
+    /// `{ expires }` (RFC 3339 or ms) ends them. Returns `{ bounds }`: where the field changed.
+    /// Throws, changing nothing, for a feature that cannot be loaded.
+    pub fn upsert(
+        &mut self,
+        id: &str,
+        feature: JsValue,
+        options: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let o: JsUpsertOptions = options_from_js(options, "upsert", &["expires"])?;
+        let expires = o.expires.map(|t| t.seconds("expires")).transpose()?;
+        let text = text_of(
+            &feature,
+            "an RGeoJSON feature (text or object)",
+            "the feature",
+        )?;
+        let touched = self
+            .inner
+            .upsert_text(id, &text, expires)
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        touched_js(&touched, None)
+    }
+
+    /// Removes temporary unit(s) `id`: `{ bounds }` where the field changed, or null when `id`
+    /// is not held.
+    pub fn remove(&mut self, id: &str) -> Result<JsValue, JsError> {
+        match self.inner.remove(id) {
+            Some(t) => touched_js(&t, None),
+            None => Ok(JsValue::NULL),
+        }
+    }
+
+    /// Drops the temporary units expired at `time` (RFC 3339 or ms): `{ ids, bounds }`.
+    pub fn expire(&mut self, time: JsValue) -> Result<JsValue, JsError> {
+        let t: JsTime = serde_wasm_bindgen::from_value(time).map_err(|_| {
+            JsError::new("expire takes a time: milliseconds since 1970 or an RFC 3339 string")
+        })?;
+        let (ids, touched) = self.inner.expire(t.seconds("time")?);
+        touched_js(&touched, Some(ids))
+    }
+
+    /// The ids of the temporary units held, sorted.
+    #[wasm_bindgen(getter, js_name = liveIds)]
+    pub fn live_ids(&self) -> Vec<String> {
+        self.inner.live_ids().map(String::from).collect()
     }
 }

@@ -132,7 +132,8 @@ impl Field {
         let max_cells = match o.max_cells {
             Some(m) if !(m >= 1.0 && m.is_finite() && m.fract() == 0.0) => {
                 return Err(JsError::new(&format!(
-                    "invalid planRoute option maxCells: expected a positive integer, found {m}"
+                    "invalid planRoute option maxCells: expected a positive integer, found {}",
+                    crate::math::num(m)
                 )))
             }
             Some(m) => m as usize,

@@ -25,13 +25,11 @@ pub struct GridIndex {
     first: Vec<(u32, u32)>,
 }
 
+/// The median (sorted with the crate's one f64 sort: a selection would be one more routine
+/// in the wasm for no measurable gain at index build).
 fn median(mut v: Vec<f64>) -> f64 {
-    if v.is_empty() {
-        return 0.0;
-    }
-    let mid = v.len() / 2;
-    v.select_nth_unstable_by(mid, f64::total_cmp);
-    v[mid]
+    crate::math::sort_f64(&mut v);
+    v.get(v.len() / 2).copied().unwrap_or(0.0)
 }
 
 impl GridIndex {

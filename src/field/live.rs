@@ -94,7 +94,7 @@ impl Touched {
                 keys.extend((x0..=x1).map(|x| (u64::from(y) << 32) | u64::from(x)));
             }
         }
-        keys.sort_unstable();
+        crate::math::sort_u64(&mut keys);
         keys.dedup();
         keys.iter()
             .map(|&k| ((k & 0xffff_ffff) as u32, (k >> 32) as u32))
@@ -131,7 +131,7 @@ impl Field {
         if let Some(e) = expires.filter(|e| !e.is_finite()) {
             return Err(Issue {
                 path: String::new(),
-                message: format!("expires must be a time, found {e}"),
+                message: format!("expires must be a time, found {}", crate::math::num(e)),
             });
         }
         let read = crate::rgeojson::read_live(feature, &format!("upsert[{id:?}]"), &reader)?;
@@ -178,6 +178,21 @@ impl Field {
         }
         self.compact_if_needed();
         Ok(touched)
+    }
+
+    /// [`Field::upsert`] of a feature given as JSON text (an object with a key twice is an
+    /// error, as in a load).
+    pub fn upsert_text(
+        &mut self,
+        id: &str,
+        text: &str,
+        expires: Option<f64>,
+    ) -> Result<Touched, Issue> {
+        let value = crate::rgeojson::strict::from_str(text).map_err(|e| Issue {
+            path: format!("upsert[{id:?}]"),
+            message: format!("the feature is not JSON: {e}"),
+        })?;
+        self.upsert(id, &value, expires)
     }
 
     /// Removes temporary units `id`; `None` when no such id is held.

@@ -68,20 +68,17 @@ impl LiveGrid {
 
     /// A grid holding `items` with cells of half their median box (as the static index).
     pub fn build(base: u32, items: &[(u32, Aabb)]) -> LiveGrid {
-        let mut sizes: Vec<DVec2> = items
-            .iter()
-            .map(|(_, b)| b.size())
-            .filter(|s| s.is_finite())
-            .collect();
-        let mid = sizes.len() / 2;
-        let mut half = |axis: fn(&DVec2) -> f64| {
-            if sizes.is_empty() {
-                return 0.0;
-            }
-            sizes.select_nth_unstable_by(mid, |a, b| axis(a).total_cmp(&axis(b)));
-            0.5 * sizes.get(mid).map_or(0.0, axis)
+        // Half the median size per axis (the crate's one f64 sort, shared in the wasm).
+        let half_median = |axis: fn(DVec2) -> f64| {
+            let mut v: Vec<f64> = items
+                .iter()
+                .map(|(_, b)| axis(b.size()))
+                .filter(|s| s.is_finite())
+                .collect();
+            crate::math::sort_f64(&mut v);
+            0.5 * v.get(v.len() / 2).copied().unwrap_or(0.0)
         };
-        let cell = DVec2::new(half(|s| s.x), half(|s| s.y));
+        let cell = DVec2::new(half_median(|s| s.x), half_median(|s| s.y));
         let mut g = LiveGrid::new(base, cell);
         for &(i, b) in items {
             g.insert(i, b);

@@ -2,14 +2,7 @@
 
 use glam::{DMat2, DVec2};
 
-/// A number for messages: plain when moderate, scientific otherwise (no 200-digit decimals).
-pub fn num(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e15).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
+pub use crate::math::num;
 
 /// A validated repulsion matrix: symmetric positive definite, stored with its inverse.
 ///

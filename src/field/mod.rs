@@ -305,16 +305,23 @@ impl Field {
     }
 
     /// `q` of every unit near `x` (its smallest `q` over its parts), as `(unit, q)`, sorted by unit.
-    fn unit_qs(&self, x: DVec2) -> Vec<(u32, f64)> {
-        let mut out: Vec<(u32, f64)> = Vec::new();
+    fn unit_qs(&self, x: DVec2) -> Vec<(usize, f64)> {
+        let mut out: Vec<(usize, f64)> = Vec::new();
         self.index.for_each_at(x, |i| {
             if let Some(p) = self.parts.get(i as usize) {
-                out.push((p.unit, p.q_at(x)));
+                out.push((p.unit as usize, p.q_at(x)));
             }
         });
         out.retain(|e| e.1 <= self.cutoff_q);
-        out.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
-        out.dedup_by_key(|e| e.0);
+        math::sort_by_index(&mut out);
+        // Each unit once, with its smallest q.
+        out.dedup_by(|later, kept| {
+            let same = later.0 == kept.0;
+            if same {
+                kept.1 = kept.1.min(later.1);
+            }
+            same
+        });
         out
     }
 
@@ -375,7 +382,7 @@ impl Field {
     pub fn unit_values_at(&self, x: DVec2) -> Vec<(usize, f64)> {
         self.unit_qs(x)
             .into_iter()
-            .map(|(u, q)| (u as usize, math::exp(-q)))
+            .map(|(u, q)| (u, math::exp(-q)))
             .filter(|&(_, s)| s > 0.0)
             .collect()
     }
@@ -435,7 +442,7 @@ impl Field {
             }
         });
         best.retain(|e| e.1 <= self.cutoff_q);
-        best.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        math::sort_small_by(&mut best, |a, b| (a.0, a.1) < (b.0, b.1));
         best.dedup_by_key(|e| e.0);
         match self.combine {
             Combine::Max => DVec2::ZERO,

@@ -4,7 +4,7 @@
 //! y (latitude is not linear in Mercator y), listed from the top (north) down.
 
 use crate::geo::Aabb;
-use crate::math;
+use crate::math::{self, num};
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -92,7 +92,10 @@ impl PixelGrid {
         if !(s.x > 0.0 && s.y > 0.0 && s.x.is_finite() && s.y.is_finite()) {
             return Err(RenderError(format!(
                 "area [{}, {}]–[{}, {}] must have a finite, positive width and height",
-                bounds.min.x, bounds.min.y, bounds.max.x, bounds.max.y
+                num(bounds.min.x),
+                num(bounds.min.y),
+                num(bounds.max.x),
+                num(bounds.max.y)
             )));
         }
         let dx = s.x / width as f64;

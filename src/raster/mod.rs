@@ -23,6 +23,7 @@ pub struct Scratch {
     q: Vec<f32>,
     acc: Vec<f32>,
     candidates: Vec<u32>,
+    keys: Vec<u64>,
     xs: Vec<f64>,
     blocks: blocks::BlockScratch,
 }
@@ -140,7 +141,15 @@ impl Field {
         let n = grid.width * grid.height();
         self.candidates(grid, UNION_Q_CUT, &mut scratch.candidates);
         // Parts of a unit are contiguous: sorted candidates group by unit.
-        scratch.candidates.sort_unstable();
+        scratch.keys.clear();
+        scratch
+            .keys
+            .extend(scratch.candidates.iter().map(|&i| u64::from(i)));
+        math::sort_u64(&mut scratch.keys);
+        scratch.candidates.clear();
+        scratch
+            .candidates
+            .extend(scratch.keys.iter().map(|&k| k as u32));
         scratch.acc.clear();
         scratch.acc.resize(n, 0.0);
         scratch.q.clear();

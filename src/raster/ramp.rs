@@ -85,15 +85,22 @@ impl Ramp {
         }
         for (k, (v, c)) in stops.iter().enumerate() {
             if !(0.0..=1.0).contains(v) {
-                return Err(format!("stop {k}: value {v} is outside [0, 1]"));
+                return Err(format!(
+                    "stop {k}: value {} is outside [0, 1]",
+                    crate::math::num(*v)
+                ));
             }
             if let Some(ch) = c.iter().find(|ch| !(0.0..=255.0).contains(*ch)) {
-                return Err(format!("stop {k}: channel {ch} is outside [0, 255]"));
+                return Err(format!(
+                    "stop {k}: channel {} is outside [0, 255]",
+                    crate::math::num(*ch)
+                ));
             }
             if k > 0 && stops[k - 1].0 > *v {
                 return Err(format!(
-                    "stop {k}: values must be ascending ({} then {v})",
-                    stops[k - 1].0
+                    "stop {k}: values must be ascending ({} then {})",
+                    crate::math::num(stops[k - 1].0),
+                    crate::math::num(*v)
                 ));
             }
         }

@@ -229,6 +229,12 @@ fn frame_of(mode: CoordMode, points: impl IntoIterator<Item = DVec2>) -> Frame {
     Frame::at(mode, centre)
 }
 
+/// The part of a point at `c` with repulsion `metric`.
+pub fn point_part(c: DVec2, mode: CoordMode, metric: Metric) -> Part {
+    let (f, s) = point(c, mode);
+    Part::new(f, s, metric)
+}
+
 fn point(c: DVec2, mode: CoordMode) -> (Frame, Shape) {
     (Frame::at(mode, c), Shape::Point(Point { c: DVec2::ZERO }))
 }

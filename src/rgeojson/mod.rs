@@ -150,7 +150,7 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
     if !(options.cutoff >= 0.0 && options.cutoff < 1.0) {
         return Err(LoadError::BadOption(format!(
             "cutoff must be in [0, 1), found {}",
-            options.cutoff
+            crate::math::num(options.cutoff)
         )));
     }
     let default = options.default_metric()?;
@@ -317,24 +317,15 @@ pub(crate) fn read_live(
         }
         at.push(secs);
     }
-    let repulsion = geometry.get("repulsion");
+    // Every segment part carries the line's repulsion.
+    let metric = parts.first().map_or(r.metric, |p| p.metric);
+    let geometry_path = path.key("geometry");
+    let coords_path = geometry_path.key("coordinates");
     let mut out = Vec::with_capacity(coords.len());
     for (i, (c, &t)) in coords.iter().zip(&at).enumerate() {
-        let mut point = serde_json::Map::new();
-        point.insert("type".into(), Value::String("Point".into()));
-        point.insert("coordinates".into(), c.clone());
-        if let Some(a) = repulsion {
-            point.insert("repulsion".into(), a.clone());
-        }
-        let vpath = format!("{root}.geometry.coordinates[{i}]");
-        let mut vparts = Vec::new();
-        reader.geometry(
-            &Value::Object(point),
-            &Path::root(&vpath),
-            r.metric,
-            0,
-            &mut vparts,
-        )?;
+        let vertex = read::position(c, &coords_path.index(i), r.mode)?;
+        let vparts = vec![geometry::point_part(vertex, r.mode, metric)];
+        let vpath = coords_path.index(i).render();
         let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
         // Half-way to the neighbours' times; the ends reach as far out as their one neighbour.
         let half_before = prev.map(|&p| 0.5 * (t - p));
@@ -494,7 +485,11 @@ fn altitude_band(v: &Value, path: &Path) -> Result<(f64, f64), Issue> {
         return Err(path.issue("an altitude band needs \"lower\", \"upper\" or both"));
     }
     if lo > hi {
-        return Err(path.issue(format!("lower ({lo} m) is above upper ({hi} m)")));
+        return Err(path.issue(format!(
+            "lower ({} m) is above upper ({} m)",
+            crate::math::num(lo),
+            crate::math::num(hi)
+        )));
     }
     Ok((lo, hi))
 }

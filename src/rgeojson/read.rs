@@ -3,6 +3,7 @@
 use super::path::Path;
 use crate::error::Issue;
 use crate::geo::{CoordMode, MAX_LATITUDE, MAX_PLANAR};
+use crate::math::num;
 use glam::DVec2;
 use serde_json::Value;
 
@@ -62,19 +63,25 @@ pub fn position(v: &Value, path: &Path, mode: CoordMode) -> Result<DVec2, Issue>
     let p = DVec2::new(xy[0], xy[1]);
     if mode == CoordMode::Planar && p.abs().max_element() > MAX_PLANAR {
         return Err(path.issue(format!(
-            "plane coordinates are at most {MAX_PLANAR:e} in magnitude, found [{:e}, {:e}]",
-            p.x, p.y
+            "plane coordinates are at most {} in magnitude, found [{}, {}]",
+            num(MAX_PLANAR),
+            num(p.x),
+            num(p.y)
         )));
     }
     if mode == CoordMode::LonLat {
         const HINT: &str = "if these are plane coordinates, load with coordinates: \"planar\"";
         if !(-180.0..=180.0).contains(&p.x) {
-            return Err(path.issue(format!("longitude {} is outside [-180, 180]; {HINT}", p.x)));
+            return Err(path.issue(format!(
+                "longitude {} is outside [-180, 180]; {HINT}",
+                num(p.x)
+            )));
         }
         if !(-MAX_LATITUDE..=MAX_LATITUDE).contains(&p.y) {
             return Err(path.issue(format!(
-                "latitude {} is outside [-{MAX_LATITUDE}, {MAX_LATITUDE}] (Web Mercator); {HINT}",
-                p.y
+                "latitude {} is outside [-{m}, {m}] (Web Mercator); {HINT}",
+                num(p.y),
+                m = num(MAX_LATITUDE)
             )));
         }
     }

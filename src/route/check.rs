@@ -36,12 +36,14 @@ pub fn validate_positions(mode: CoordMode, positions: &[DVec2]) -> Result<(), Ro
 pub fn validate_limit_lambda(limit: f64, lambda: f64) -> Result<(), RouteError> {
     if !(limit > 0.0 && limit <= 1.0) {
         return Err(RouteError::BadOption(format!(
-            "limit must be in (0, 1], found {limit}"
+            "limit must be in (0, 1], found {}",
+            crate::math::num(limit)
         )));
     }
     if !(lambda >= 0.0 && lambda.is_finite()) {
         return Err(RouteError::BadOption(format!(
-            "lambda must be a finite number ≥ 0, found {lambda}"
+            "lambda must be a finite number ≥ 0, found {}",
+            crate::math::num(lambda)
         )));
     }
     Ok(())
@@ -53,7 +55,7 @@ impl CheckOptions {
         if !(self.rel_tol > 0.0 && self.rel_tol < 1.0) {
             return Err(RouteError::BadOption(format!(
                 "tolerance must be in (0, 1), found {}",
-                self.rel_tol
+                crate::math::num(self.rel_tol)
             )));
         }
         Ok(())

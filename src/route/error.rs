@@ -65,6 +65,8 @@ pub enum RouteError {
     NoRoute(NoRoute),
 }
 
+use crate::math::num;
+
 impl fmt::Display for RouteError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -84,21 +86,25 @@ impl fmt::Display for RouteError {
             }
             RouteError::TooFar { index, x, y } => write!(
                 f,
-                "position {index} [{x:e}, {y:e}]: plane coordinates are at most {:e} in magnitude",
-                crate::geo::MAX_PLANAR
+                "position {index} [{}, {}]: plane coordinates are at most {} in magnitude",
+                num(*x),
+                num(*y),
+                num(crate::geo::MAX_PLANAR)
             ),
             RouteError::OutOfRange { index, x, y } => write!(
                 f,
-                "position {index} [{x}, {y}] is not a longitude in [-180, 180] and a latitude in \
+                "position {index} [{}, {}] is not a longitude in [-180, 180] and a latitude in \
                  [-{m}, {m}]; for plane coordinates load the field with coordinates: \"planar\"",
-                m = crate::geo::MAX_LATITUDE
+                num(*x),
+                num(*y),
+                m = num(crate::geo::MAX_LATITUDE)
             ),
             RouteError::BadOption(m) => write!(f, "invalid route option: {m}"),
             RouteError::TooManyCells { cells, max } => write!(
                 f,
                 "the planning grid would have {} cells, more than maxCells = {max}; \
                  use a coarser resolution, a smaller margin or a larger maxCells",
-                cells.round()
+                num(cells.round())
             ),
             RouteError::Cancelled => write!(f, "route planning was cancelled"),
             RouteError::NoRoute(r) => write!(f, "no route: {r}"),

@@ -194,7 +194,7 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
             .iter()
             .map(|&k| (u64::from(pieces[k].part) << 32) | k as u64),
     );
-    s.keys.sort_unstable();
+    crate::math::sort_u64(&mut s.keys);
     s.order.clear();
     s.order
         .extend(s.keys.iter().map(|&key| (key & 0xffff_ffff) as usize));

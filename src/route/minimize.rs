@@ -112,7 +112,8 @@ pub fn analyse(
         }
     }
     s.extend(refined);
-    s.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    // Sorted samples with a few refinements appended: nearly sorted, and short.
+    crate::math::sort_small_by(&mut s, |a, b| a.0 < b.0);
     let mut out = Analysis {
         t_min: t0,
         f_min: f64::INFINITY,

@@ -243,7 +243,7 @@ impl Field {
             if !(timing.speed > 0.0 && timing.speed.is_finite()) {
                 return Err(RouteError::BadOption(format!(
                     "speed must be a finite number > 0, found {}",
-                    timing.speed
+                    crate::math::num(timing.speed)
                 )));
             }
             if !timing.departure.is_finite() {
@@ -254,7 +254,8 @@ impl Field {
         }
         if let Some(a) = alt.filter(|a| !a.is_finite()) {
             return Err(RouteError::BadOption(format!(
-                "altitude must be a finite number of metres, found {a}"
+                "altitude must be a finite number of metres, found {}",
+                crate::math::num(a)
             )));
         }
         Ok(check::check_timed(self, positions, opts, when, alt))

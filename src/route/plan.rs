@@ -34,7 +34,8 @@ pub fn layout(
     let size = (b - a).abs();
     let positive = |v: Option<f64>, name: &str| match v {
         Some(x) if !(x > 0.0 && x.is_finite()) => Err(RouteError::BadOption(format!(
-            "{name} must be a finite number > 0, found {x}"
+            "{name} must be a finite number > 0, found {}",
+            crate::math::num(x)
         ))),
         _ => Ok(v),
     };
@@ -42,7 +43,8 @@ pub fn layout(
     let margin = match o.margin {
         Some(m) if !(m >= 0.0 && m.is_finite()) => {
             return Err(RouteError::BadOption(format!(
-                "margin must be a finite number ≥ 0, found {m}"
+                "margin must be a finite number ≥ 0, found {}",
+                crate::math::num(m)
             )))
         }
         m => m,

@@ -192,7 +192,8 @@ fn piece_below(field: &Field, p: &Piece, min: (f64, f64), lim: Limit, out: &mut 
 
 /// Merges the intervals of each unit (sorted by unit, then start), keeping the highest peak.
 fn merge(mut v: Vec<SegViolation>) -> Vec<SegViolation> {
-    v.sort_unstable_by(|a, b| a.unit.cmp(&b.unit).then(a.lo.total_cmp(&b.lo)));
+    // A segment has a few violations at most: a small sort.
+    math::sort_small_by(&mut v, |a, b| (a.unit, a.lo) < (b.unit, b.lo));
     let mut out: Vec<SegViolation> = Vec::with_capacity(v.len());
     for x in v {
         match out.last_mut() {
@@ -204,7 +205,7 @@ fn merge(mut v: Vec<SegViolation>) -> Vec<SegViolation> {
             _ => out.push(x),
         }
     }
-    out.sort_unstable_by(|a, b| a.lo.total_cmp(&b.lo).then(a.unit.cmp(&b.unit)));
+    math::sort_small_by(&mut out, |a, b| (a.lo, a.unit) < (b.lo, b.unit));
     out
 }
 
