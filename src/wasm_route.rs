@@ -24,6 +24,8 @@ const PLAN_OPTIONS: &[&str] = &[
     "maxCells",
     "onProgress",
     "time",
+    "departure",
+    "speed",
     "altitude",
 ];
 
@@ -48,7 +50,37 @@ struct JsPlanOptions {
     margin: Option<f64>,
     max_cells: Option<f64>,
     time: Option<JsTime>,
+    departure: Option<JsTime>,
+    speed: Option<f64>,
     altitude: Option<f64>,
+}
+
+/// `time` (one instant), or `departure` and `speed` (a flight), or neither; `what` names the
+/// method in errors.
+fn when_of(
+    time: &Option<JsTime>,
+    departure: &Option<JsTime>,
+    speed: Option<f64>,
+    what: &str,
+) -> Result<When, JsError> {
+    Ok(match (departure, speed, time) {
+        (Some(_), _, Some(_)) => {
+            return Err(JsError::new(&format!(
+                "{what}: give time (one instant) or departure and speed (a flight), not both"
+            )))
+        }
+        (Some(d), Some(speed), None) => When::Flown(Timing {
+            departure: d.seconds("departure")?,
+            speed,
+        }),
+        (Some(_), None, None) => {
+            return Err(JsError::new(&format!(
+                "{what}: departure needs speed (metres per second over the ground)"
+            )))
+        }
+        (None, Some(_), _) => return Err(JsError::new(&format!("{what}: speed needs departure"))),
+        (None, None, t) => When::Fixed(t.as_ref().map(|t| t.seconds("time")).transpose()?),
+    })
 }
 
 /// A JS value as JSON (strings are parsed, objects stringified).
@@ -76,22 +108,7 @@ impl Field {
             rel_tol: o.tolerance.unwrap_or(d.rel_tol),
         };
         let positions = read_route(&json_of(&route, "a route")?).map_err(err)?;
-        let when = match (&o.departure, o.speed, &o.time) {
-            (Some(_), _, Some(_)) => return Err(JsError::new(
-                "checkRoute: give time (one instant) or departure and speed (a flight), not both",
-            )),
-            (Some(d), Some(speed), None) => When::Flown(Timing {
-                departure: d.seconds("departure")?,
-                speed,
-            }),
-            (Some(_), None, None) => {
-                return Err(JsError::new(
-                    "checkRoute: departure needs speed (metres per second over the ground)",
-                ))
-            }
-            (None, Some(_), _) => return Err(JsError::new("checkRoute: speed needs departure")),
-            (None, None, t) => When::Fixed(t.as_ref().map(|t| t.seconds("time")).transpose()?),
-        };
+        let when = when_of(&o.time, &o.departure, o.speed, "checkRoute")?;
         let report = match (when, o.altitude) {
             (When::Fixed(None), None) => self.inner.check_route(&positions, &opts),
             (when, alt) => self.inner.check_route_timed(&positions, &opts, when, alt),
@@ -163,12 +180,10 @@ impl Field {
         if on_progress.is_some() {
             opts.progress = Some(&mut report);
         }
-        let t = o.time.map(|t| t.seconds("time")).transpose()?;
-        let snapshot = (t.is_some() || o.altitude.is_some()).then(|| self.inner.at(t, o.altitude));
-        let result = snapshot
-            .as_ref()
-            .unwrap_or(&self.inner)
-            .plan_route(from, to, &mut opts);
+        let when = when_of(&o.time, &o.departure, o.speed, "planRoute")?;
+        let result = self
+            .inner
+            .plan_route_timed(from, to, &mut opts, when, o.altitude);
         if let Some(e) = thrown {
             return Err(JsError::new(&format!(
                 "planRoute: onProgress threw: {}",

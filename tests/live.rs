@@ -360,3 +360,106 @@ fn churn_leaves_nothing_behind() {
     assert_eq!(f.unit_count(), base.unit_count());
     assert_same(&f, &base, "after churn");
 }
+
+/// An agent reports a predicted track north along x = 500 (10 m/s, a vertex every 100 m);
+/// a drone flies east along y = 500 at 10 m/s and crosses the track at x = 500.
+fn crossing_agent() -> Field {
+    let mut f = load_str(
+        r#"{"type": "Point", "coordinates": [5000, 5000]}"#,
+        &LoadOptions::planar(),
+    )
+    .unwrap();
+    let coords: Vec<Value> = (0..=10).map(|k| json!([500, 100 * k])).collect();
+    let times: Vec<String> = (0..=10).map(|k| clock(100 + 10 * k)).collect();
+    let track = json!({"type": "Feature", "properties": {"times": times},
+        "geometry": {"type": "LineString", "coordinates": coords, "repulsion": [[900, 0], [0, 900]]}});
+    f.upsert("agent", &track, Some(secs(400))).unwrap();
+    f
+}
+
+#[test]
+fn a_flight_meeting_a_live_track_fails_one_after_it_passes() {
+    use rgeofield::route::{Timing, When};
+    let f = crossing_agent();
+    let route = [DVec2::new(0.0, 500.0), DVec2::new(1000.0, 500.0)];
+    let o = CheckOptions {
+        limit: 0.5,
+        ..CheckOptions::default()
+    };
+    let flown = |departure: u32| {
+        let when = When::Flown(Timing {
+            departure: secs(departure),
+            speed: 10.0,
+        });
+        f.check_route_timed(&route, &o, when, None).unwrap()
+    };
+    // The agent is at (500, 500) at 14:02:30; leaving at 14:01:40 the drone is there then too.
+    let met = flown(100);
+    assert!(!met.compliant, "{met:?}");
+    assert!(
+        met.violations
+            .iter()
+            .all(|v| v.enter > 400.0 && v.exit < 600.0),
+        "{met:?}"
+    );
+    // Two minutes later the agent has passed; two minutes earlier it is not there yet.
+    assert!(flown(220).compliant);
+    assert!(flown(0).compliant);
+    assert!(flown(220).violations.is_empty());
+}
+
+#[test]
+fn flights_are_planned_around_a_live_track_only_when_they_would_meet_it() {
+    use rgeofield::route::{PlanOptions, Timing, When};
+    let f = crossing_agent();
+    let (from, to) = (DVec2::new(0.0, 500.0), DVec2::new(1000.0, 500.0));
+    let plan = |departure: u32| {
+        let mut o = PlanOptions {
+            limit: 0.5,
+            lambda: 0.0,
+            ..PlanOptions::default()
+        };
+        let when = When::Flown(Timing {
+            departure: secs(departure),
+            speed: 10.0,
+        });
+        f.plan_route_timed(from, to, &mut o, when, None).unwrap()
+    };
+    // Leaving to meet the agent: a detour (around the unit, ≈ 25 m in radius at the limit),
+    // compliant flown, where the straight route is not.
+    let around = plan(100);
+    assert!(around.report.compliant, "{:?}", around.report);
+    assert!(
+        around.report.length > 1001.0,
+        "length {}",
+        around.report.length
+    );
+    // Leaving after it has passed: straight through its track.
+    let after = plan(220);
+    assert!(after.report.compliant);
+    assert!(
+        after.report.length < 1000.01,
+        "length {}",
+        after.report.length
+    );
+    // At an instant the agent is away from the route: straight too; at the crossing instant it
+    // is in the way.
+    let mut o = PlanOptions {
+        limit: 0.5,
+        lambda: 0.0,
+        ..PlanOptions::default()
+    };
+    let still = f
+        .plan_route_timed(from, to, &mut o, When::Fixed(Some(secs(400))), None)
+        .unwrap();
+    assert!(still.report.length < 1000.01);
+    let mut o = PlanOptions {
+        limit: 0.5,
+        lambda: 0.0,
+        ..PlanOptions::default()
+    };
+    let blocked = f
+        .plan_route_timed(from, to, &mut o, When::Fixed(Some(secs(150))), None)
+        .unwrap();
+    assert!(blocked.report.length > 1001.0 && blocked.report.compliant);
+}

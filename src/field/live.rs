@@ -12,7 +12,7 @@ use crate::error::Issue;
 use crate::geo::{Aabb, CoordMode};
 
 /// The unit number of a dead part.
-const DEAD: u32 = u32::MAX;
+pub(crate) const DEAD: u32 = u32::MAX;
 
 /// Dead parts tolerated before a compaction, beyond as many as there are live temporary parts.
 const SLACK: usize = 4096;

@@ -34,7 +34,7 @@ fn dsigma(q: f64, grad_q: DVec2) -> DVec2 {
 }
 
 /// What is known of one loaded unit (one feature, or one bare geometry).
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct UnitInfo {
     /// JSON path of the feature in the input, e.g. `features[4]`.
     pub path: String,
@@ -62,6 +62,21 @@ pub struct UnitInfo {
 }
 
 impl UnitInfo {
+    /// The instants in `[t0, t1]` where the unit may switch on or off (its window, schedule and
+    /// expiry), at most `max` of the window's.
+    pub fn changes_between(&self, t0: f64, t1: f64, max: usize) -> Vec<f64> {
+        if self.removed {
+            return Vec::new();
+        }
+        let mut out = self
+            .time
+            .as_ref()
+            .map(|w| w.changes_between(t0, t1, max))
+            .unwrap_or_default();
+        out.extend(self.expires.filter(|&e| t0 <= e && e <= t1));
+        out
+    }
+
     /// Whether the unit counts at time `t` (seconds since the epoch) and altitude `alt`
     /// (metres above ground); `None` for either: every time, every altitude.
     pub fn active(&self, t: Option<f64>, alt: Option<f64>) -> bool {
@@ -193,6 +208,11 @@ impl Field {
     /// [`Field::at`], and for each of its units the index of the same unit here.
     pub(crate) fn at_with_origin(&self, t: Option<f64>, alt: Option<f64>) -> (Field, Vec<u32>) {
         let keep: Vec<bool> = self.units.iter().map(|u| u.active(t, alt)).collect();
+        self.filtered(&keep)
+    }
+
+    /// The field of the units `keep` marks, in their order, and for each the index here.
+    pub(crate) fn filtered(&self, keep: &[bool]) -> (Field, Vec<u32>) {
         if !keep.contains(&false) {
             return (self.clone(), (0..self.units.len() as u32).collect());
         }
@@ -231,21 +251,82 @@ impl Field {
         (field, origin)
     }
 
+    /// Whether some unit has a time window or an expiry.
+    pub fn is_time_dependent(&self) -> bool {
+        self.units
+            .iter()
+            .any(|u| !u.removed && (u.time.is_some() || u.expires.is_some()))
+    }
+
+    /// A field of the parts `near` (indices here) of the units `keep` accepts, for evaluation
+    /// only (its units carry no descriptions), and for each of its units the index here.
+    pub(crate) fn local(
+        &self,
+        near: &[u32],
+        keep: impl Fn(&UnitInfo) -> bool,
+    ) -> (Field, Vec<u32>) {
+        let mut origin: Vec<u32> = Vec::new();
+        let mut parts: Vec<Part> = Vec::new();
+        for &i in near {
+            let Some(p) = self.parts.get(i as usize) else {
+                continue;
+            };
+            if !self.units.get(p.unit as usize).is_some_and(&keep) {
+                continue;
+            }
+            let k = match origin.iter().position(|&u| u == p.unit) {
+                Some(k) => k,
+                None => {
+                    origin.push(p.unit);
+                    origin.len() - 1
+                }
+            };
+            parts.push(Part {
+                unit: k as u32,
+                ..p.clone()
+            });
+        }
+        // Parts of a unit must be contiguous: group them by unit (a stable order by unit).
+        let mut keys: Vec<u64> = parts
+            .iter()
+            .enumerate()
+            .map(|(j, p)| (u64::from(p.unit) << 32) | j as u64)
+            .collect();
+        math::sort_u64(&mut keys);
+        let parts: Vec<Part> = keys
+            .iter()
+            .filter_map(|&k| parts.get((k & 0xffff_ffff) as usize).cloned())
+            .collect();
+        let units = vec![UnitInfo::default(); origin.len()];
+        let field = Field::assemble_q(
+            self.mode,
+            self.combine,
+            self.cutoff_q,
+            parts,
+            units,
+            Vec::new(),
+            Vec::new(),
+        );
+        (field, origin)
+    }
+
+    /// Parts whose cut-off box meets `b`, each once, into `out`.
+    pub(crate) fn near_parts(&self, b: Aabb, out: &mut Vec<u32>) {
+        self.index.query_box(b, out);
+        let q = self.cutoff_q;
+        out.retain(|&i| {
+            self.parts
+                .get(i as usize)
+                .is_some_and(|p| p.unit != live::DEAD && p.reach(q).intersects(b))
+        });
+    }
+
     /// The instants in `[t0, t1]` where some unit's activity may change, sorted, at most `max`.
     pub fn changes_between(&self, t0: f64, t1: f64, max: usize) -> Vec<f64> {
         let mut out: Vec<f64> = self
             .units
             .iter()
-            .filter(|u| !u.removed)
-            .flat_map(|u| {
-                let expiry = u.expires.filter(|&e| t0 <= e && e <= t1);
-                u.time
-                    .as_ref()
-                    .map(|w| w.changes_between(t0, t1, max))
-                    .unwrap_or_default()
-                    .into_iter()
-                    .chain(expiry)
-            })
+            .flat_map(|u| u.changes_between(t0, t1, max))
             .collect();
         crate::math::sort_f64(&mut out);
         out.dedup();

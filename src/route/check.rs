@@ -5,7 +5,7 @@ use super::error::RouteError;
 use super::segment::{analyse_segment, Limit, Scratch};
 use super::{CheckOptions, RouteReport, Violation};
 use crate::field::Field;
-use crate::geo::{CoordMode, MAX_LATITUDE, MAX_PLANAR};
+use crate::geo::{Aabb, CoordMode, MAX_LATITUDE, MAX_PLANAR};
 use glam::DVec2;
 
 /// Positions are finite and, in `lonlat` mode, valid longitudes and latitudes.
@@ -93,12 +93,12 @@ pub enum When {
     Flown(Timing),
 }
 
-/// Time-aware checks cut a route at no more than this many instants where units switch.
+/// A time-aware check cuts one segment at no more than this many instants where units switch.
 const MAX_CUTS: usize = 4096;
 
 /// The report of `positions` at one instant, or flown from a departure at a ground speed: each
-/// stretch is measured in the field of the instant the drone flies it (the route is cut where
-/// any unit's window opens or closes), at operating altitude `alt`. Unit indices are the
+/// stretch is measured in the field of the instant the drone flies it (a segment is cut where
+/// a unit near it switches on or off), at operating altitude `alt`. Unit indices are the
 /// field's.
 pub fn check_timed(
     field: &Field,
@@ -107,101 +107,149 @@ pub fn check_timed(
     when: When,
     alt: Option<f64>,
 ) -> RouteReport {
-    let lim = Limit::new(o.limit);
-    let lens: Vec<f64> = positions
-        .windows(2)
-        .map(|w| super::segment::seg_length(field, w[0], w[1]))
-        .collect();
-    let total: f64 = lens.iter().sum();
-    let (timing, cuts) = match when {
-        When::Flown(timing) => {
-            let t_end = timing.departure + total / timing.speed;
-            let cuts: Vec<f64> = field
-                .changes_between(timing.departure, t_end, MAX_CUTS)
-                .into_iter()
-                .filter(|&c| c > timing.departure && c < t_end)
-                .collect();
-            (timing, cuts)
+    let mut report = match when {
+        When::Flown(timing) if field.is_time_dependent() => {
+            check_flown(field, positions, o, timing, alt)
         }
-        // One instant for the whole route: no cuts, and an infinite speed keeps every
-        // position at that instant.
-        When::Fixed(t) => (
-            Timing {
-                departure: t.unwrap_or(f64::NAN),
-                speed: f64::INFINITY,
-            },
-            Vec::new(),
-        ),
+        // Nothing changes with time: the field at any instant.
+        When::Flown(_) => check_at(field, positions, o, None, alt),
+        When::Fixed(t) => check_at(field, positions, o, t, alt),
     };
-    let instant = |mid: f64| match when {
-        When::Fixed(t) => t,
-        When::Flown(_) => Some(mid),
+    report.cost = cost_of(report.length, report.risk, o.lambda);
+    report.compliant = report.max_value < o.limit;
+    report
+}
+
+/// Adds one stretch `[fa, fb]` of segment `segment` (of length `len`), measured in `snap`, whose
+/// unit `k` is unit `origin[k]` of `field` (`origin` empty: the same numbers).
+#[allow(clippy::too_many_arguments)]
+fn add_stretch(
+    report: &mut RouteReport,
+    field: &Field,
+    snap: &Field,
+    origin: &[u32],
+    (segment, len): (usize, f64),
+    (pa, pb, fa): (DVec2, DVec2, f64),
+    o: &CheckOptions,
+    scratch: &mut Scratch,
+) {
+    let s = analyse_segment(snap, pa, pb, Limit::new(o.limit), o.rel_tol, scratch);
+    report.length += s.length;
+    report.energy += s.energy;
+    report.risk += s.risk;
+    report.max_value = report.max_value.max(s.max_value);
+    for v in s.violations {
+        let unit = origin
+            .get(v.unit as usize)
+            .map_or(v.unit as usize, |&u| u as usize);
+        report.violations.push(Violation {
+            segment,
+            unit,
+            collection: field.units().get(unit).and_then(|u| u.collection.clone()),
+            enter: fa * len + v.lo * s.length,
+            exit: fa * len + v.hi * s.length,
+            peak: v.peak,
+        });
+    }
+}
+
+/// Every segment in the field at instant `t` and altitude `alt` (one snapshot; none when both
+/// are `None`).
+fn check_at(
+    field: &Field,
+    positions: &[DVec2],
+    o: &CheckOptions,
+    t: Option<f64>,
+    alt: Option<f64>,
+) -> RouteReport {
+    let snapshot = (t.is_some() || alt.is_some()).then(|| field.at_with_origin(t, alt));
+    let (snap, origin) = match &snapshot {
+        Some((f, origin)) => (f, origin.as_slice()),
+        None => (field, &[][..]),
     };
-    // One field (and scratch) per stretch of time between cuts, made when first needed.
-    // With the field's index of each of its units.
-    type Snapshot = (Option<Field>, Vec<u32>, Scratch);
-    let mut fields: Vec<Option<Snapshot>> = (0..=cuts.len()).map(|_| None).collect();
+    let mut scratch = Scratch::for_polyline();
     let mut report = RouteReport::default();
+    for (segment, w) in positions.windows(2).enumerate() {
+        let len = super::segment::seg_length(field, w[0], w[1]);
+        add_stretch(
+            &mut report,
+            field,
+            snap,
+            origin,
+            (segment, len),
+            (w[0], w[1], 0.0),
+            o,
+            &mut scratch,
+        );
+    }
+    report
+}
+
+/// Flown at `timing`: each segment in a field of the units near it, cut where one of them
+/// switches while the drone is on it, each stretch in the units active at its middle instant.
+fn check_flown(
+    field: &Field,
+    positions: &[DVec2],
+    o: &CheckOptions,
+    timing: Timing,
+    alt: Option<f64>,
+) -> RouteReport {
+    let mut report = RouteReport::default();
+    let mut scratch = Scratch::default();
+    let mut near: Vec<u32> = Vec::new();
+    let mut units: Vec<u64> = Vec::new();
+    let mut cuts: Vec<f64> = Vec::new();
     let mut t = timing.departure;
-    let mut at: Vec<f64> = Vec::with_capacity(8);
-    for (segment, (w, &len)) in positions.windows(2).zip(&lens).enumerate() {
+    for (segment, w) in positions.windows(2).enumerate() {
+        let len = super::segment::seg_length(field, w[0], w[1]);
         let (t0, t1) = (t, t + len / timing.speed);
         t = t1;
-        at.clear();
-        at.push(0.0);
-        if t1 > t0 {
-            at.extend(
-                cuts.iter()
-                    .filter(|&&c| c > t0 && c < t1)
-                    .map(|&c| (c - t0) / (t1 - t0)),
-            );
+        // The units whose parts can reach the segment, each once.
+        let bbox = Aabb::point(w[0]).union(Aabb::point(w[1]));
+        field.near_parts(bbox, &mut near);
+        units.clear();
+        units.extend(
+            near.iter()
+                .filter_map(|&i| Some(u64::from(field.parts().get(i as usize)?.unit))),
+        );
+        crate::math::sort_u64(&mut units);
+        units.dedup();
+        cuts.clear();
+        for &u in &units {
+            if let Some(info) = field.units().get(u as usize) {
+                cuts.extend(
+                    info.changes_between(t0, t1, MAX_CUTS)
+                        .into_iter()
+                        .filter(|&c| c > t0 && c < t1),
+                );
+            }
         }
-        at.push(1.0);
-        for f in at.windows(2) {
-            let (fa, fb) = (f[0], f[1]);
+        crate::math::sort_f64(&mut cuts);
+        cuts.dedup();
+        cuts.truncate(MAX_CUTS);
+        let mut fa = 0.0;
+        let ends = cuts.iter().map(|&c| (c - t0) / (t1 - t0)).chain([1.0]);
+        for fb in ends {
             // The vertices themselves at the ends (w0 + (w1 − w0) need not round to w1).
             let lerp = |f: f64| match f {
                 0.0 => w[0],
                 1.0 => w[1],
                 f => w[0] + (w[1] - w[0]) * f,
             };
-            let (pa, pb) = (lerp(fa), lerp(fb));
             let mid = t0 + 0.5 * (fa + fb) * (t1 - t0);
-            let k = cuts.partition_point(|&c| c <= mid);
-            let Some(slot) = fields.get_mut(k) else {
-                continue;
-            };
-            let (snap, origin, scratch) = slot.get_or_insert_with(|| match (instant(mid), alt) {
-                // Every unit counts: the field itself, not a copy.
-                (None, None) => (None, Vec::new(), Scratch::for_polyline()),
-                (t, a) => {
-                    let (f, origin) = field.at_with_origin(t, a);
-                    (Some(f), origin, Scratch::for_polyline())
-                }
-            });
-            let snap = snap.as_ref().unwrap_or(field);
-            let s = analyse_segment(snap, pa, pb, lim, o.rel_tol, scratch);
-            report.length += s.length;
-            report.energy += s.energy;
-            report.risk += s.risk;
-            report.max_value = report.max_value.max(s.max_value);
-            for v in s.violations {
-                let info = snap.units().get(v.unit as usize);
-                let unit = origin
-                    .get(v.unit as usize)
-                    .map_or(v.unit as usize, |&u| u as usize);
-                report.violations.push(Violation {
-                    segment,
-                    unit,
-                    collection: info.and_then(|u| u.collection.clone()),
-                    enter: fa * len + v.lo * s.length,
-                    exit: fa * len + v.hi * s.length,
-                    peak: v.peak,
-                });
-            }
+            let (snap, origin) = field.local(&near, |u| u.active(Some(mid), alt));
+            add_stretch(
+                &mut report,
+                field,
+                &snap,
+                &origin,
+                (segment, len),
+                (lerp(fa), lerp(fb), fa),
+                o,
+                &mut scratch,
+            );
+            fa = fb;
         }
     }
-    report.cost = cost_of(report.length, report.risk, o.lambda);
-    report.compliant = report.max_value < o.limit;
     report
 }

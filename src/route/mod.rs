@@ -34,6 +34,7 @@ mod profile;
 mod quad;
 mod refine;
 mod segment;
+mod timed;
 
 pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats, Stopped};
 pub use check::{Timing, When};
@@ -239,25 +240,31 @@ impl Field {
         }
         check::validate_positions(self.mode, positions)?;
         opts.validate()?;
-        if let When::Flown(timing) = when {
-            if !(timing.speed > 0.0 && timing.speed.is_finite()) {
-                return Err(RouteError::BadOption(format!(
-                    "speed must be a finite number > 0, found {}",
-                    crate::math::num(timing.speed)
-                )));
-            }
-            if !timing.departure.is_finite() {
-                return Err(RouteError::BadOption(
-                    "departure must be a finite time".to_string(),
-                ));
-            }
-        }
-        if let Some(a) = alt.filter(|a| !a.is_finite()) {
-            return Err(RouteError::BadOption(format!(
-                "altitude must be a finite number of metres, found {}",
-                crate::math::num(a)
-            )));
-        }
+        validate_when(when, alt)?;
         Ok(check::check_timed(self, positions, opts, when, alt))
     }
+}
+
+/// A flight's speed is finite and > 0, its departure finite; an altitude finite.
+fn validate_when(when: When, alt: Option<f64>) -> Result<(), RouteError> {
+    if let When::Flown(timing) = when {
+        if !(timing.speed > 0.0 && timing.speed.is_finite()) {
+            return Err(RouteError::BadOption(format!(
+                "speed must be a finite number > 0, found {}",
+                crate::math::num(timing.speed)
+            )));
+        }
+        if !timing.departure.is_finite() {
+            return Err(RouteError::BadOption(
+                "departure must be a finite time".to_string(),
+            ));
+        }
+    }
+    if let Some(a) = alt.filter(|a| !a.is_finite()) {
+        return Err(RouteError::BadOption(format!(
+            "altitude must be a finite number of metres, found {}",
+            crate::math::num(a)
+        )));
+    }
+    Ok(())
 }
