@@ -83,11 +83,19 @@ pub fn sort_u64(v: &mut [u64]) {
     v.sort_unstable();
 }
 
-/// Sorts `(key, value)` pairs by key (`total_cmp`). One sort for every such list in the crate:
-/// each distinct comparison closure is a whole sort routine in the wasm.
-#[inline(never)]
-pub fn sort_by_f64_key(v: &mut [(f64, u32)]) {
-    v.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+/// The bits of the largest `f32` not above `x ≥ 0` (NaN: infinity), as a key that sorts as
+/// the numbers do: for ordering non-negative bounds through [`sort_u64`].
+pub fn key_below(x: f64) -> u32 {
+    if x.is_nan() {
+        return f32::INFINITY.to_bits();
+    }
+    let f = x.max(0.0) as f32;
+    let bits = f.to_bits();
+    if f64::from(f) > x && bits > 0 {
+        bits - 1
+    } else {
+        bits
+    }
 }
 
 /// Sorts `(index, value)` pairs by index, equal indices in their order (indices below 2³²),
@@ -112,4 +120,47 @@ pub fn sort_by_index(v: &mut [(usize, f64)]) {
 #[inline(never)]
 pub fn sort_f64(v: &mut [f64]) {
     v.sort_unstable_by(f64::total_cmp);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_below_sort_as_their_numbers_and_never_exceed_them() {
+        let xs = [
+            0.0,
+            1e-300,
+            0.1,
+            0.3,
+            1.0 / 3.0,
+            1.0,
+            8.0,
+            27.6,
+            1e30,
+            1e39,
+            f64::MAX,
+            f64::INFINITY,
+        ];
+        for w in xs.windows(2) {
+            assert!(key_below(w[0]) <= key_below(w[1]), "{} {}", w[0], w[1]);
+        }
+        for &x in &xs {
+            assert!(f64::from(f32::from_bits(key_below(x))) <= x, "{x}");
+        }
+        assert_eq!(key_below(f64::NAN), f32::INFINITY.to_bits());
+        let mut v = vec![(3, 0.5), (1, 2.0), (3, 0.25), (1, 1.0)];
+        sort_by_index(&mut v);
+        assert_eq!(
+            v,
+            vec![(1, 2.0), (1, 1.0), (3, 0.5), (3, 0.25)],
+            "by index, ties in order"
+        );
+        let mut w = vec![5, 1, 4, 2];
+        sort_small_by(&mut w, |a, b| a < b);
+        assert_eq!(w, vec![1, 2, 4, 5]);
+        assert_eq!(num(250.0), "250");
+        assert_eq!(num(0.1), "0.1");
+        assert_eq!(num(f64::NEG_INFINITY), "-inf");
+    }
 }

@@ -16,7 +16,7 @@ use crate::error::{Issue, LoadError};
 use crate::field::{CollectionCount, Combine, Field, Metric, Part, UnitInfo};
 use crate::geo::CoordMode;
 use path::Path;
-use read::describe;
+pub(crate) use read::describe;
 use serde_json::Value;
 
 /// Default value cut-off: value queries ignore a unit where its σ is below this.

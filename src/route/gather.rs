@@ -122,13 +122,27 @@ fn profile_in_order(
     }
     let cap = |u: f64| u.max(q_keep);
     s.bounds.retain(|e| e.0 <= cap(upper));
-    crate::math::sort_by_f64_key(&mut s.bounds);
-    for k in 0..s.bounds.len() {
-        let (lb, i) = s.bounds[k];
-        if lb > cap(upper) {
+    // In increasing bound, by keys of the bounds rounded down to f32 (with the position):
+    // the crate's one integer sort. Past a key above the cap every bound is above it too.
+    s.keys.clear();
+    s.keys.extend(
+        s.bounds
+            .iter()
+            .enumerate()
+            .map(|(k, e)| (u64::from(crate::math::key_below(e.0)) << 32) | k as u64),
+    );
+    crate::math::sort_u64(&mut s.keys);
+    for j in 0..s.keys.len() {
+        let key = s.keys[j];
+        if f64::from(f32::from_bits((key >> 32) as u32)) > cap(upper) {
             break;
         }
-        upper = upper.min(add_part(field, i, p0, p1, s));
+        let Some(&(lb, i)) = s.bounds.get((key & 0xffff_ffff) as usize) else {
+            continue;
+        };
+        if lb <= cap(upper) {
+            upper = upper.min(add_part(field, i, p0, p1, s));
+        }
     }
     upper
 }

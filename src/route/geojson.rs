@@ -22,11 +22,14 @@ pub fn read_position(v: &Value, what: &str) -> Result<DVec2, RouteError> {
     Ok(DVec2::new(n(0)?, n(1)?))
 }
 
+/// What a value is, for "found …" (as the loader says it: no JSON writer in the wasm for this).
 fn brief(v: &Value) -> String {
-    let s = v.to_string();
-    match s.char_indices().nth(60) {
-        Some((i, _)) => format!("{}…", &s[..i]),
-        None => s,
+    match v {
+        Value::Array(a) if a.len() <= 4 => {
+            let items: Vec<String> = a.iter().map(crate::rgeojson::describe).collect();
+            format!("[{}]", items.join(", "))
+        }
+        other => crate::rgeojson::describe(other),
     }
 }
 
