@@ -250,3 +250,73 @@ describe("time and altitude", () => {
     field.free();
   });
 });
+
+describe("temporary units", () => {
+  const T = Date.parse("2026-06-01T14:00:00Z");
+  const iso = (ms) => new Date(ms).toISOString();
+  // An agent flying north along x = 500 at 10 m/s: a vertex every 100 m, 10 s apart.
+  const track = (x) => ({
+    type: "Feature",
+    properties: { agent: "A", times: Array.from({ length: 11 }, (_, k) => iso(T + 10000 * k)) },
+    geometry: { type: "LineString", coordinates: Array.from({ length: 11 }, (_, k) => [x, 100 * k]), repulsion: [[900, 0], [0, 900]] },
+  });
+  const base = () => rg.Field.fromRGeoJSON({ type: "Point", coordinates: [5000, 5000] }, PLANAR);
+
+  test("upsert adds, moves and reports where the field changed; remove and expire clear", () => {
+    const field = base();
+    const added = field.upsert("A", track(500), { expires: T + 200000 });
+    assert.equal(field.unitCount, 12, "one point unit per vertex");
+    assert.deepEqual(field.liveIds, ["A"]);
+    assert.equal(added.bounds.length, 11);
+    const [w, s, e, n] = added.bounds[5];
+    assert.ok(w < 500 && e > 500 && s < 500 && n > 500, JSON.stringify(added.bounds[5]));
+    const at = (ms, x, y) => {
+      const f = field.at({ time: ms });
+      const v = f.valueAt(x, y);
+      f.free();
+      return v;
+    };
+    assert.equal(at(T + 50000, 500, 500), 1, "vertex 5 at its time");
+    assert.equal(at(T + 50000, 500, 900), 0, "vertex 9 not yet");
+    const moved = field.upsert("A", JSON.stringify(track(700)), { expires: "2026-06-01T14:03:20Z" });
+    assert.equal(moved.bounds.length, 22, "where it was and where it is");
+    assert.equal(at(T + 50000, 500, 500), 0);
+    assert.equal(at(T + 50000, 700, 500), 1);
+    assert.equal(field.units.filter((u) => u !== null).length, 12);
+    assert.equal(field.expire(T + 100000).ids.length, 0);
+    assert.deepEqual(field.expire(T + 200000).ids, ["A"]);
+    assert.equal(field.unitCount, 1);
+    assert.equal(field.remove("A"), null);
+    field.free();
+  });
+
+  test("a bad feature throws with its path and changes nothing", () => {
+    const field = base();
+    field.upsert("A", track(500));
+    const bad = track(600);
+    bad.properties.times[3] = bad.properties.times[2];
+    assert.throws(() => field.upsert("A", bad), /upsert\["A"\]\.properties\.times\[3\]: a track's times must increase/);
+    assert.throws(() => field.upsert("A", "{"), /not JSON/);
+    assert.throws(() => field.upsert("A", track(500), { expires: "soon" }), /invalid option expires/);
+    assert.throws(() => field.upsert("A", track(500), { ttl: 1 }), /unknown upsert option "ttl"/);
+    assert.equal(field.unitCount, 12);
+    assert.equal(field.at({ time: T + 50000 }).valueAt(500, 500), 1, "the track held before stays");
+    field.free();
+  });
+
+  test("planRoute for a flight goes around an agent it would meet, straight after it passed", () => {
+    const field = base();
+    field.upsert("A", track(500));
+    const options = (departure) => ({ departure, speed: 10, limit: 0.5, lambda: 0 });
+    // Leaving at T from (0, 500) the drone reaches x = 500 at T + 50 s, as the agent does.
+    const straight = field.checkRoute([[0, 500], [1000, 500]], options(T));
+    assert.equal(straight.compliant, false);
+    const around = field.planRoute([0, 500], [1000, 500], options(T));
+    const after = field.planRoute([0, 500], [1000, 500], options(T + 120000));
+    assert.equal(around.properties.compliant, true);
+    assert.ok(around.properties.length > 1001, `${around.properties.length}`);
+    assert.ok(after.properties.length < 1000.01, `${after.properties.length}`);
+    assert.throws(() => field.planRoute([0, 500], [1000, 500], { speed: 10 }), /speed needs departure/);
+    field.free();
+  });
+});
