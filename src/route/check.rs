@@ -170,13 +170,13 @@ fn check_at(
     let mut scratch = Scratch::for_polyline();
     let mut report = RouteReport::default();
     for (segment, w) in positions.windows(2).enumerate() {
-        let len = super::segment::seg_length(field, w[0], w[1]);
+        // Whole segments: `enter` and `exit` need no length of their own (fa = 0).
         add_stretch(
             &mut report,
             field,
             snap,
             origin,
-            (segment, len),
+            (segment, 0.0),
             (w[0], w[1], 0.0),
             o,
             &mut scratch,
