@@ -3,6 +3,8 @@
 // 3×3 z14 tiles around Lafayette). Measures the upsert cost per agent, the tiles the updates
 // touch per second (what a map redraws), expiry, and — as the baseline, in the same process —
 // re-loading the whole document, which is what a client without upsert would do per update.
+// The upsert time includes the binding's JSON.stringify of the feature object and the
+// returned bounds; not building the object.
 // Usage: node benches/live.mjs [--quick]   (build first: bash scripts/build.sh)
 
 import { Field } from "../pkg/node/index.js";
@@ -66,8 +68,9 @@ for (let s = 0; s < SECONDS; s++) {
     a.lon += (SPEED * Math.sin(a.heading)) / k;
     a.lat += (SPEED * Math.cos(a.heading)) / M;
     a.heading += 0.05 * (rng() - 0.5);
+    const feature = track(a, now); // what the agent sends, built outside the timing
     const t = process.hrtime.bigint();
-    const touched = field.upsert(a.id, track(a, now), { expires: now + STEP_S * 1000 * VERTICES });
+    const touched = field.upsert(a.id, feature, { expires: now + STEP_S * 1000 * VERTICES });
     perAgent.push(Number(process.hrtime.bigint() - t) / 1e3);
     bounds.push(...touched.bounds);
   }

@@ -54,13 +54,15 @@ fn window(start: Option<u32>, end: Option<u32>) -> Value {
     Value::Object(w)
 }
 
-fn random_update(r: &mut Rng) -> Update {
+/// A random temporary feature; `lines_only`: a three-vertex LineString (a unit of two parts,
+/// whose dead slots a later one cannot take: the churn that needs compactions).
+fn random_update(r: &mut Rng, lines_only: bool) -> Update {
     let (x, y) = (r.real(0.0, 100.0), r.real(0.0, 100.0));
     let a = r.real(1.0, 30.0);
     let half_a = a / 2.0; // exact
     let expires = (r.below(3) == 0).then(|| 2 * r.below(1500) as u32 + 2);
     let repulsion = json!([[a, 0], [0, half_a]]);
-    let kind = r.below(4);
+    let kind = if lines_only { 2 } else { r.below(4) };
     if kind == 3 {
         // A predicted track: vertices every 2·k s.
         let n = 2 + r.below(9) as usize;
@@ -206,7 +208,12 @@ fn assert_same(live: &Field, full: &Field, what: &str) {
 /// incrementally indexed field answers as the field loaded whole from the units it holds.
 #[test]
 fn incremental_updates_equal_a_whole_load() {
-    for (seed, combine, steps) in [(7u64, "max", 300), (99, "union", 200), (12345, "max", 3000)] {
+    for (seed, combine, steps, lines_only) in [
+        (7u64, "max", 300, false),
+        (99, "union", 200, false),
+        (12345, "max", 3000, false),
+        (4242, "max", 3000, true),
+    ] {
         let mut r = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
         let mut live = load_str(
             &format!(r#"{{"type": "FeatureCollection", "features": {STATIC}}}"#),
@@ -235,7 +242,7 @@ fn incremental_updates_equal_a_whole_load() {
                 _ => {
                     // Mostly moves of the agents already there.
                     let id = format!("agent-{}", r.below(40));
-                    let u = random_update(&mut r);
+                    let u = random_update(&mut r, lines_only);
                     live.upsert(&id, &u.feature, u.expires.map(secs)).unwrap();
                     held.retain(|(h, _)| *h != id);
                     held.push((id, u));
@@ -350,7 +357,7 @@ fn churn_leaves_nothing_behind() {
     let mut f = base.clone();
     let mut r = Rng(3);
     for k in 0..6000 {
-        let u = random_update(&mut r);
+        let u = random_update(&mut r, k % 2 == 0);
         f.upsert(&format!("a{}", k % 25), &u.feature, None).unwrap();
     }
     for k in 0..25 {

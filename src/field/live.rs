@@ -43,6 +43,8 @@ pub(crate) struct Live {
     /// By id, sorted.
     entries: Vec<Entry>,
     free_units: Vec<u32>,
+    /// Dead temporary parts, reusable by one-part units.
+    free_parts: Vec<u32>,
     /// Parts `[..first_part)` are the loaded ones (never removed).
     first_part: u32,
     live_parts: usize,
@@ -150,21 +152,38 @@ impl Field {
             if let Some(u) = self.units.get_mut(slot as usize) {
                 *u = info;
             }
-            let first = self.parts.len() as u32;
-            for mut p in parts {
+            // A one-part unit takes a dead part's slot if there is one (a track's vertices
+            // are: agents moving never grow the parts); others are appended, contiguous.
+            let reuse = match parts.len() {
+                1 => self.live.free_parts.pop(),
+                _ => None,
+            };
+            let first = reuse.unwrap_or(self.parts.len() as u32);
+            for (k, mut p) in parts.into_iter().enumerate() {
                 p.unit = slot;
-                let i = self.parts.len() as u32;
+                let i = first + k as u32;
                 self.index.live.insert(i, p.reach(self.cutoff_q));
                 if let Some(near) = &mut self.near {
                     near.live.insert(i, p.reach(NEAR_Q));
                 }
                 touched.add(&p);
-                self.parts.push(p);
+                match self.parts.get_mut(i as usize) {
+                    Some(old) => *old = p,
+                    None => self.parts.push(p),
+                }
+                self.live.live_parts += 1;
             }
+            if reuse.is_some() {
+                self.live.dead_parts -= 1;
+            }
+            let end = if reuse.is_some() {
+                first + 1
+            } else {
+                self.parts.len() as u32
+            };
             if let Some(r) = self.unit_parts.get_mut(slot as usize) {
-                *r = first..self.parts.len() as u32;
+                *r = first..end;
             }
-            self.live.live_parts += (self.parts.len() as u32 - first) as usize;
             slots.push(slot);
         }
         if let Err(at) = self.live.find(id) {
@@ -255,6 +274,7 @@ impl Field {
                 p.unit = DEAD;
                 self.live.live_parts -= 1;
                 self.live.dead_parts += 1;
+                self.live.free_parts.push(i);
             }
         }
         if let Some(u) = self.units.get_mut(slot as usize) {
@@ -307,6 +327,7 @@ impl Field {
             }
         }
         self.live.dead_parts = 0;
+        self.live.free_parts.clear();
     }
 
     /// True when the field holds no temporary units.

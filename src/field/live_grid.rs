@@ -43,6 +43,8 @@ pub struct LiveGrid {
     cell: DVec2,
     buckets: Vec<Vec<u32>>,
     spans: Vec<Option<Span>>,
+    /// Per item: `(bucket, position)` of each of its entries.
+    slots: Vec<Vec<(u32, u32)>>,
     wide: Vec<u32>,
     /// Items held, and bucket entries held (the table doubles when entries pass 2 per bucket).
     items: usize,
@@ -116,45 +118,63 @@ impl LiveGrid {
         Span { x0, y0, x1, y1 }
     }
 
-    /// Adds item `i` (≥ `base`, not held) with box `b`.
+    /// Adds item `i` (≥ `base`) with box `b` (replacing its box if held).
     pub fn insert(&mut self, i: u32, b: Aabb) {
         let Some(k) = i.checked_sub(self.base).map(|k| k as usize) else {
             return;
         };
         if self.spans.len() <= k {
             self.spans.resize(k + 1, None);
+            self.slots.resize_with(k + 1, Vec::new);
         }
         if self.spans.get(k).copied().flatten().is_some() {
             self.remove(i);
         }
         let span = self.span_of(b);
+        if span != WIDE {
+            // Grown before the item is held: growing re-places what is held.
+            let cells = ((span.x1 - span.x0 + 1) * (span.y1 - span.y0 + 1)) as usize;
+            if self.buckets.is_empty() || self.entries + cells > 2 * self.buckets.len() {
+                self.grow(self.entries + cells);
+            }
+        }
         if let Some(slot) = self.spans.get_mut(k) {
             *slot = Some(span);
         }
         self.items += 1;
         if span == WIDE {
             self.wide.push(i);
-            return;
+        } else {
+            self.place(i, span);
         }
-        let cells = ((span.x1 - span.x0 + 1) * (span.y1 - span.y0 + 1)) as usize;
-        if self.buckets.is_empty() || self.entries + cells > 2 * self.buckets.len() {
-            self.grow(self.entries + cells);
-        }
+    }
+
+    /// Puts item `i` in the buckets of `span`'s cells, once per bucket (two cells of one item
+    /// may share a bucket), recording where.
+    fn place(&mut self, i: u32, span: Span) {
+        let k = (i - self.base) as usize;
         let mask = self.buckets.len() - 1;
+        let Some(slots) = self.slots.get_mut(k) else {
+            return;
+        };
+        slots.clear();
         for y in span.y0..=span.y1 {
             for x in span.x0..=span.x1 {
-                if let Some(bucket) = self.buckets.get_mut(bucket_of(x, y, mask)) {
-                    // Two cells of one item may share a bucket: it is stored there once.
-                    if !bucket.contains(&i) {
-                        bucket.push(i);
-                        self.entries += 1;
-                    }
+                let b = bucket_of(x, y, mask) as u32;
+                if slots.iter().any(|&(sb, _)| sb == b) {
+                    continue;
+                }
+                if let Some(bucket) = self.buckets.get_mut(b as usize) {
+                    slots.push((b, bucket.len() as u32));
+                    bucket.push(i);
+                    self.entries += 1;
                 }
             }
         }
     }
 
-    /// Removes item `i`; false when it is not held.
+    /// Removes item `i`; false when it is not held. O(buckets of the item): each entry is
+    /// swap-removed at its recorded place, and the entry moved into it re-pointed.
     pub fn remove(&mut self, i: u32) -> bool {
         let Some(k) = i.checked_sub(self.base).map(|k| k as usize) else {
             return false;
@@ -169,21 +189,40 @@ impl LiveGrid {
             }
             return true;
         }
-        let mask = self.buckets.len().wrapping_sub(1);
-        for y in span.y0..=span.y1 {
-            for x in span.x0..=span.x1 {
-                if let Some(bucket) = self.buckets.get_mut(bucket_of(x, y, mask)) {
-                    if let Some(pos) = bucket.iter().position(|&j| j == i) {
-                        bucket.swap_remove(pos);
-                        self.entries -= 1;
-                    }
+        let slots = self
+            .slots
+            .get_mut(k)
+            .map(std::mem::take)
+            .unwrap_or_default();
+        for &(b, pos) in &slots {
+            let Some(bucket) = self.buckets.get_mut(b as usize) else {
+                continue;
+            };
+            if bucket.get(pos as usize) != Some(&i) {
+                continue;
+            }
+            bucket.swap_remove(pos as usize);
+            self.entries -= 1;
+            if let Some(&moved) = bucket.get(pos as usize) {
+                let m = (moved - self.base) as usize;
+                if let Some(s) = self
+                    .slots
+                    .get_mut(m)
+                    .and_then(|s| s.iter_mut().find(|s| s.0 == b))
+                {
+                    s.1 = pos;
                 }
             }
+        }
+        // Keep the allocation for the next item placed in this slot list.
+        if let Some(s) = self.slots.get_mut(k) {
+            *s = slots;
+            s.clear();
         }
         true
     }
 
-    /// Doubles the table until `entries` fit at two per bucket, re-hashing what is held.
+    /// Doubles the table until `entries` fit at two per bucket, re-placing what is held.
     fn grow(&mut self, entries: usize) {
         let mut n = self.buckets.len().max(64);
         while entries > 2 * n {
@@ -192,27 +231,12 @@ impl LiveGrid {
         if n == self.buckets.len() {
             return;
         }
-        let mask = n - 1;
-        let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); n];
-        let mut count = 0;
-        for (k, span) in self.spans.iter().enumerate() {
-            let Some(span) = span.filter(|s| *s != WIDE) else {
-                continue;
-            };
-            let i = self.base + k as u32;
-            for y in span.y0..=span.y1 {
-                for x in span.x0..=span.x1 {
-                    if let Some(bucket) = buckets.get_mut(bucket_of(x, y, mask)) {
-                        if !bucket.contains(&i) {
-                            bucket.push(i);
-                            count += 1;
-                        }
-                    }
-                }
-            }
+        self.buckets = vec![Vec::new(); n];
+        self.entries = 0;
+        let held: Vec<(u32, Span)> = self.held().filter(|&(_, s)| s != WIDE).collect();
+        for (i, span) in held {
+            self.place(i, span);
         }
-        self.buckets = buckets;
-        self.entries = count;
     }
 
     /// Calls `f` once for every item whose box may contain `p`.
