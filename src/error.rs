@@ -66,3 +66,24 @@ impl fmt::Display for LoadError {
 }
 
 impl std::error::Error for LoadError {}
+
+/// A string quoted for a message (quotes, backslashes and control characters escaped as in
+/// JSON), shortened when long.
+pub(crate) fn quoted(s: &str) -> String {
+    const MAX_CHARS: usize = 60;
+    let mut out = String::from("\"");
+    for (k, c) in s.chars().enumerate() {
+        if k == MAX_CHARS {
+            out.push('…');
+            break;
+        }
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if c.is_control() => out.push_str(&format!("\\u{:04x}", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}

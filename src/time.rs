@@ -320,26 +320,7 @@ fn byte_in(b: &[u8], i: usize, set: &[u8]) -> bool {
     b.get(i).is_some_and(|c| set.contains(c))
 }
 
-/// A string quoted for a message (quotes, backslashes and control characters escaped as in
-/// JSON), shortened when long.
-fn quoted(s: &str) -> String {
-    const MAX_CHARS: usize = 60;
-    let mut out = String::from("\"");
-    for (k, c) in s.chars().enumerate() {
-        if k == MAX_CHARS {
-            out.push('…');
-            break;
-        }
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            c if c.is_control() => out.push_str(&format!("\\u{:04x}", u32::from(c))),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
-}
+use crate::error::quoted;
 
 /// What a JSON value is, for "found …" in messages.
 fn found(v: &Value) -> String {

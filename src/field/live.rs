@@ -136,7 +136,11 @@ impl Field {
                 message: format!("expires must be a time, found {}", crate::math::num(e)),
             });
         }
-        let read = crate::rgeojson::read_live(feature, &format!("upsert[{id:?}]"), &reader)?;
+        let read = crate::rgeojson::read_live(
+            feature,
+            &format!("upsert[{}]", crate::error::quoted(id)),
+            &reader,
+        )?;
         let mut touched = self.remove(id).unwrap_or_default();
         let mut slots = Vec::with_capacity(read.len());
         for (mut info, parts) in read {
@@ -208,7 +212,7 @@ impl Field {
         expires: Option<f64>,
     ) -> Result<Touched, Issue> {
         let value = crate::rgeojson::strict::from_str(text).map_err(|e| Issue {
-            path: format!("upsert[{id:?}]"),
+            path: format!("upsert[{}]", crate::error::quoted(id)),
             message: format!("the feature is not JSON: {e}"),
         })?;
         self.upsert(id, &value, expires)
