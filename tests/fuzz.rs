@@ -431,6 +431,41 @@ fn exercise(bytes: &[u8], opts: &LoadOptions, r: &mut Rng, t: &mut Tally) -> Res
         Err(e) if e.to_string().is_empty() => return Err("a check error without a message".into()),
         Err(_) => {}
     }
+    // The same features as temporary units of a copy: upserted (errors must name their
+    // path), some removed or expired, then values and a flown check.
+    let mut live = field.clone();
+    if let Ok(doc) = serde_json::from_slice::<serde_json::Value>(bytes) {
+        let features = doc
+            .get("features")
+            .and_then(|f| f.as_array())
+            .cloned()
+            .unwrap_or_default();
+        for (k, f) in features.iter().take(8).enumerate() {
+            let expires = (k % 3 == 0).then_some(1.8e9 + k as f64);
+            if let Err(e) = live.upsert(&format!("f{}", k % 5), f, expires) {
+                if e.message.trim().is_empty() || !e.path.starts_with("upsert[") {
+                    return Err(format!("upsert issue {e:?}"));
+                }
+            }
+        }
+        let _ = live.remove("f1");
+        let _ = live.expire(1.8e9 + 3.0);
+        for &p in &points[..6] {
+            let v = live.value_at(p);
+            if !(0.0..=1.0).contains(&v) {
+                return Err(format!("Ω = {v} at {p} with temporary units"));
+            }
+        }
+        let when = rgeofield::route::When::Flown(rgeofield::route::Timing {
+            departure: 1.8e9 - 20.0,
+            speed: if lonlat { 30.0 } else { 0.5 },
+        });
+        if let Ok(rep) = live.check_route_timed(&[a, c, z], &CheckOptions::default(), when, None) {
+            if !(rep.length.is_finite() && (0.0..=1.0).contains(&rep.max_value)) {
+                return Err(format!("flown check report {rep:?}"));
+            }
+        }
+    }
     // Planning costs tens of milliseconds: one input in eight.
     if r.below(8) != 0 {
         return Ok(());
