@@ -20,7 +20,9 @@ import {
   showProbe,
   wireBanner,
 } from "./app/panel.js";
+import { AgentSimulation } from "./app/agents.js";
 import { RoutePanel } from "./app/route.js";
+import { syntheticSource } from "./app/scene.js";
 import { DEMO, OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
 import { TimeControl } from "./app/time.js";
 
@@ -53,6 +55,7 @@ function sourcesOf(settings) {
     sources.push(rgeojsonSource(url, { collection: "TEMPORARY", timeout, maxBytes }));
   }
   if (settings.demo) sources.push(rgeojsonSource(DEMO.data, { collection: DEMO.collection, timeout, maxBytes }));
+  if (settings.static) sources.push(syntheticSource(settings.static, settings.view));
   return sources;
 }
 
@@ -113,18 +116,20 @@ function wireOutlines(map, layer, toggles) {
 }
 
 function wireLayer(map, layer, toggles) {
-  let units = [];
+  let units = null;
   const refresh = () => {
     const field = layer.getField();
     if (field) showCounts(field, layer.getData(), layer.options.collections);
   };
-  // The probe's units are those of the field drawn (the snapshot at the time and altitude chosen).
+  // The probe's units are those of the field drawn (the snapshot at the time and altitude chosen),
+  // read when the probe needs them (converting every unit at each change of the temporary ones
+  // would cost more than the change).
   const shown = () => {
-    units = layer.getShownField()?.units ?? [];
+    units = null;
   };
   const retry = () => layer.reload();
   layer.on("fieldchange", refresh);
-  layer.on("fieldchange shownchange", shown);
+  layer.on("fieldchange shownchange livechange", shown);
   layer.on("tiledraw", (e) => perf.tile(e));
   layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
   layer.on("dataload", ({ document }) => {
@@ -153,7 +158,9 @@ function wireLayer(map, layer, toggles) {
     latest = e.latlng;
     pending ??= requestAnimationFrame(() => {
       pending = null;
-      showProbe(latest, layer.valueAt(latest), layer.unitsAt(latest), units);
+      const [value, at] = [layer.valueAt(latest), layer.unitsAt(latest)];
+      units ??= layer.getShownField()?.units ?? [];
+      showProbe(latest, value, at, units);
     });
   });
 }
@@ -206,10 +213,31 @@ async function main() {
   wireOutlines(map, layer, toggles);
   wireControls(map, layer, settings);
   layer.addTo(map);
-  const time = new TimeControl(layer, { start: settings.demo ? Date.parse(DEMO.start) : null });
+  const sim = settings.demo ? new AgentSimulation(layer, { count: settings.agents, start: settings.start }) : null;
+  const time = new TimeControl(layer, { start: settings.demo ? settings.start : null, clock: sim });
   const route = new RoutePanel(map, layer, time);
+  if (sim) startAgents(layer, sim, time, settings);
   // For the browser tests (and the console): the live objects.
-  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time };
+  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time, sim };
+}
+
+/** The simulated agents report once the first field is there; `?play=1` runs their clock. */
+function startAgents(layer, sim, time, settings) {
+  let last = { at: performance.now(), upserts: 0 };
+  const note = () => {
+    const now = performance.now();
+    const rate = ((sim.upserts - last.upserts) * 1000) / Math.max(1, now - last.at);
+    last = { at: now, upserts: sim.upserts };
+    $("agents-note").textContent = `${sim.agents.length} simulated agents, ${layer.getLive().size} reporting; ${sim.running ? `${Math.round(rate)} reports/s` : "clock stopped (Play runs it)"}`;
+  };
+  const first = () => {
+    layer.off("fieldchange", first);
+    sim.reportAll(settings.start);
+    note();
+    if (settings.play) time.play();
+  };
+  layer.on("fieldchange", first);
+  setInterval(note, 1000);
 }
 
 main().catch((e) => {

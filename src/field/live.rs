@@ -45,16 +45,18 @@ pub(crate) struct Live {
     free_units: Vec<u32>,
     /// Dead temporary parts, reusable by one-part units.
     free_parts: Vec<u32>,
-    /// Parts `[..first_part)` are the loaded ones (never removed).
-    first_part: u32,
+    /// Parts `[..first_part)` and units `[..first_unit)` are the loaded ones (never removed).
+    pub(crate) first_part: u32,
+    pub(crate) first_unit: usize,
     live_parts: usize,
     dead_parts: usize,
 }
 
 impl Live {
-    pub(crate) fn new(first_part: u32) -> Live {
+    pub(crate) fn new(first_part: u32, first_unit: usize) -> Live {
         Live {
             first_part,
+            first_unit,
             ..Live::default()
         }
     }
@@ -283,7 +285,7 @@ impl Field {
         }
         if let Some(u) = self.units.get_mut(slot as usize) {
             u.removed = true;
-            u.properties = serde_json::Value::Null;
+            u.properties = std::sync::Arc::default();
             u.time = None;
         }
         self.live.free_units.push(slot);

@@ -44,8 +44,9 @@ pub struct UnitInfo {
     pub collection: Option<String>,
     /// The feature's `id`, if any.
     pub id: Option<serde_json::Value>,
-    /// The feature's `properties` (`null` when absent).
-    pub properties: serde_json::Value,
+    /// The feature's `properties` (`null` when absent); shared by the snapshots of a field and
+    /// by the vertex units of a track.
+    pub properties: std::sync::Arc<serde_json::Value>,
     /// When the unit is active (`properties.time`); `None`: always.
     #[serde(skip)]
     pub time: Option<crate::time::TimeWindow>,
@@ -155,7 +156,8 @@ impl Field {
         issues: Vec<Issue>,
         counts: Vec<CollectionCount>,
     ) -> Field {
-        let mut unit_parts = vec![0..0; units.len()];
+        let n_units = units.len();
+        let mut unit_parts = vec![0..0; n_units];
         for (i, p) in parts.iter().enumerate() {
             if let Some(r) = unit_parts.get_mut(p.unit as usize) {
                 if r.start == r.end {
@@ -193,7 +195,7 @@ impl Field {
             cutoff_q,
             issues,
             counts,
-            live: live::Live::new(base),
+            live: live::Live::new(base, n_units),
         }
     }
 
@@ -216,38 +218,78 @@ impl Field {
         if !keep.contains(&false) {
             return (self.clone(), (0..self.units.len() as u32).collect());
         }
-        let mut new_index = vec![u32::MAX; self.units.len()];
-        let mut units = Vec::new();
-        let mut origin = Vec::new();
-        for (i, u) in self.units.iter().enumerate() {
-            if keep.get(i).copied().unwrap_or(false) {
-                new_index[i] = units.len() as u32;
-                units.push(u.clone());
-                origin.push(i as u32);
+        let kept = |u: usize| keep.get(u).copied().unwrap_or(false);
+        // Every loaded unit kept: their parts and static grids are copied as they are (no index
+        // is built for them) and only the kept temporary units are indexed anew.
+        let (first_unit, first_part) = (self.live.first_unit, self.live.first_part);
+        let share = (0..first_unit).all(kept);
+        let mut parts: Vec<Part> = Vec::new();
+        let mut units: Vec<UnitInfo> = Vec::new();
+        let mut unit_parts: Vec<Range<u32>> = Vec::new();
+        let mut origin: Vec<u32> = Vec::new();
+        if share {
+            parts.extend_from_slice(self.parts.get(..first_part as usize).unwrap_or(&[]));
+            units.extend_from_slice(self.units.get(..first_unit).unwrap_or(&[]));
+            unit_parts.extend_from_slice(self.unit_parts.get(..first_unit).unwrap_or(&[]));
+            origin.extend(0..first_unit as u32);
+        }
+        let from = if share { first_unit } else { 0 };
+        for (u, info) in self.units.iter().enumerate().skip(from) {
+            if kept(u) {
+                let unit = units.len() as u32;
+                let start = parts.len() as u32;
+                parts.extend(
+                    self.unit_parts(u)
+                        .iter()
+                        .map(|p| Part { unit, ..p.clone() }),
+                );
+                unit_parts.push(start..parts.len() as u32);
+                units.push(info.clone());
+                origin.push(u as u32);
             }
         }
-        let parts = self
-            .parts
-            .iter()
-            .filter_map(|p| {
-                let u = *new_index.get(p.unit as usize)?;
-                (u != u32::MAX).then(|| Part {
-                    unit: u,
-                    ..p.clone()
-                })
-            })
-            .collect();
-        let field = Field::assemble_q(
-            self.mode,
-            self.combine,
-            self.cutoff_q,
+        if !share {
+            let mut field = Field::assemble_q(
+                self.mode,
+                self.combine,
+                self.cutoff_q,
+                parts,
+                units,
+                self.issues.clone(),
+                self.counts.clone(),
+            );
+            field.live.reader = self.live.reader;
+            return (field, origin);
+        }
+        let live_grid = |q: f64| {
+            let items: Vec<(u32, Aabb)> = (first_part..parts.len() as u32)
+                .filter_map(|i| Some((i, parts.get(i as usize)?.reach(q))))
+                .collect();
+            live_grid::LiveGrid::build(first_part, &items)
+        };
+        let index = Index {
+            base: self.index.base.clone(),
+            live: live_grid(self.cutoff_q),
+        };
+        let near = self.near.as_ref().map(|n| Index {
+            base: n.base.clone(),
+            live: live_grid(NEAR_Q),
+        });
+        let mut live = live::Live::new(first_part, first_unit);
+        live.reader = self.live.reader;
+        let field = Field {
+            mode: self.mode,
+            combine: self.combine,
             parts,
             units,
-            self.issues.clone(),
-            self.counts.clone(),
-        );
-        let mut field = field;
-        field.live.reader = self.live.reader;
+            unit_parts,
+            index,
+            near,
+            cutoff_q: self.cutoff_q,
+            issues: self.issues.clone(),
+            counts: self.counts.clone(),
+            live,
+        };
         (field, origin)
     }
 

@@ -320,13 +320,13 @@ pub(crate) fn read_live(
     // Each vertex's unit keeps the feature's properties but the track's times (ten copies of
     // ten times would be most of an agent's update).
     let mut info = info;
-    if let Value::Object(m) = &info.properties {
+    if let Value::Object(m) = &*info.properties {
         // By insertion (the parser's own map insert; collecting would add a sort to the wasm).
         let mut kept = serde_json::Map::new();
         for (k, v) in m.iter().filter(|(k, _)| k.as_str() != "times") {
             kept.insert(k.clone(), v.clone());
         }
-        info.properties = Value::Object(kept);
+        info.properties = std::sync::Arc::new(Value::Object(kept));
     }
     // Every segment part carries the line's repulsion.
     let metric = parts.first().map_or(r.metric, |p| p.metric);
@@ -449,11 +449,11 @@ fn feature(
         } else {
             None
         },
-        properties: if is_feature {
+        properties: std::sync::Arc::new(if is_feature {
             obj.get("properties").cloned().unwrap_or(Value::Null)
         } else {
             Value::Null
-        },
+        }),
         time,
         altitude,
         expires: None,

@@ -1,7 +1,9 @@
 // The route worker: plans and checks routes off the page's thread (planning takes a good part of
 // a second). A module worker; import maps do not reach workers, so the package is imported by URL.
 //
-//   → { type: "data", doc }                               the field's RGeoJSON (replaces the last)
+//   → { type: "data", doc }                               the field's RGeoJSON (replaces the last;
+//                                                          the temporary units held are kept)
+//   → { type: "live", upserts: [[id, feature, options]], removes: [id] }   temporary units
 //   → { type: "plan", id, from, to, options }             planRoute, then the check and the profile
 //   → { type: "check", id, route, options }               checkRoute and the profile
 //   ← { id, ok: true, route, report, profile, ms }  |  { id, ok: false, error }
@@ -16,6 +18,8 @@ const PROFILE_POINTS = 200;
 const EARTH_RADIUS = 6371008.8;
 
 let field = null;
+/** The temporary units: id → [feature, options], applied again to each new field. */
+const live = new Map();
 
 /** Metres between two [lon, lat] positions (east–north frame at their middle). */
 function distance([x0, y0], [x1, y1]) {
@@ -65,6 +69,15 @@ function profileOf(coords, { time, altitude, departure, speed } = {}) {
   return { d, omega: field.sample(xy) };
 }
 
+/** Field.upsert; the layer took the feature, so a refusal here is only logged (the unit is left out). */
+function upsert(f, id, feature, options) {
+  try {
+    f.upsert(id, feature, options ?? undefined);
+  } catch (e) {
+    console.warn(`route worker: temporary unit ${id} left out: ${e.message}`);
+  }
+}
+
 /** The options of `options` named in `keys` that are set. */
 const pick = (options, keys) => Object.fromEntries(keys.filter((k) => options[k] != null).map((k) => [k, options[k]]));
 
@@ -87,14 +100,27 @@ async function handle(message) {
   const start = performance.now();
   if (message.type === "data") {
     const next = Field.fromRGeoJSON(message.doc); // a document that fails keeps the last field
+    for (const [id, [feature, options]] of live) upsert(next, id, feature, options);
     field?.free();
     field = next;
+    return null;
+  }
+  if (message.type === "live") {
+    for (const id of message.removes) {
+      live.delete(id);
+      field?.remove(id);
+    }
+    for (const [id, feature, options] of message.upserts) {
+      live.set(id, [feature, options]);
+      if (field) upsert(field, id, feature, options);
+    }
     return null;
   }
   if (!field) throw new Error("no restrictions are loaded yet");
   if (message.type === "plan") {
     const onProgress = (fraction) => { self.postMessage({ id: message.id, progress: fraction }); };
-    const plan = pick(message.options, ["limit", "lambda", "time", "altitude"]);
+    // A departure and speed: planned in the field of the moment each stretch is flown.
+    const plan = pick(message.options, message.options.departure != null ? ["limit", "lambda", "departure", "speed", "altitude"] : ["limit", "lambda", "time", "altitude"]);
     const feature = field.planRoute(message.from, message.to, { ...plan, onProgress });
     return answer(message.id, feature.geometry.coordinates, message.options, start);
   }

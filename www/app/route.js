@@ -2,6 +2,8 @@
 // own (drawn on the map or loaded from a GeoJSON file), against the field the map shows.
 // Planning and checking run in a worker (app/route-worker.js), so the page never blocks; Cancel
 // terminates the worker and starts a fresh one. Everything from the data is set with textContent.
+// The worker holds its own Field: the layer's document, and before each request the layer's
+// temporary units changed since the last one (so a plan is made in the live field).
 import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leaflet";
 import { filterCollections } from "rgeofield/leaflet";
 import { labelOf } from "./panel.js";
@@ -43,6 +45,7 @@ const fmt = (x, digits = 3) => (Number.isFinite(x) ? x.toFixed(digits) : String(
 class RouteWorker {
   constructor() {
     this.doc = null;
+    this.sent = new Map(); // temporary id → the layer's version of it the worker holds
     this.pending = new Map();
     this.nextId = 1;
     this._start();
@@ -61,7 +64,22 @@ class RouteWorker {
       e.preventDefault();
       this._rejectAll(new Error(`the route worker failed: ${e.message ?? "could not start"}`));
     };
+    this.sent.clear();
     if (this.doc) this.worker.postMessage({ type: "data", doc: this.doc });
+  }
+
+  /** Sends the temporary features of `live` (FieldLayer.getLive()) changed since the last call. */
+  syncLive(live) {
+    const upserts = [];
+    for (const [id, { feature, options, version }] of live) {
+      if (this.sent.get(id) !== version) {
+        upserts.push([id, feature, options ?? null]);
+        this.sent.set(id, version);
+      }
+    }
+    const removes = [...this.sent.keys()].filter((id) => !live.has(id));
+    for (const id of removes) this.sent.delete(id);
+    if (upserts.length || removes.length) this.worker.postMessage({ type: "live", upserts, removes });
   }
 
   _rejectAll(error) {
@@ -249,8 +267,7 @@ export class RoutePanel {
     if (time != null) {
       const speed = Number($("route-speed").value);
       if (!(speed > 0)) throw new Error(`the speed must be a number of m/s > 0, found "${$("route-speed").value}"`);
-      // Planned in the field of that instant; checked stretch by stretch as the drone flies it.
-      options.time = time;
+      // Planned and checked stretch by stretch in the field of the moment the drone flies it.
       options.departure = time;
       options.speed = speed;
     }
@@ -293,6 +310,7 @@ export class RoutePanel {
 
   async _run(kind, message) {
     if (this.worker.busy) this.worker.cancel(); // a newer question replaces the one being worked on
+    this.worker.syncLive(this.layer.getLive());
     const generation = ++this.generation;
     this.pendingKind = kind;
     const began = performance.now();

@@ -10,8 +10,15 @@
 //   ?maxbytes=N                         the largest answer read, bytes (default DEFAULT_MAX_BYTES of
 //                                       rgeofield/sources, 32 MiB)
 //   ?ramp=prototype|heat|viridis        the colour ramp
-//   ?demo=agents                        demo mode: DEMO.data (three simulated drones' predicted
-//                                       tracks) merged in, the time control at DEMO.start
+//   ?demo=agents                        demo mode: DEMO.data (three drones' filed tracks) merged
+//                                       in, the time control at DEMO.start, and simulated agents
+//                                       (app/agents.js) reporting through layer.upsert while the
+//                                       clock runs (Play)
+//   &agents=N                           how many simulated agents (default 5; demo mode only)
+//   &play=1                             start the simulation's clock at once (demo mode only)
+//   &start=RFC3339                      the simulation's first instant (default DEMO.start)
+//   ?static=N                           N synthetic static units around the first view merged in
+//                                       (app/scene.js; the benchmark's large field)
 export const OSM_TILES = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
 export const OSM_ATTRIBUTION = '&copy; <a href="https://www.openstreetmap.org/copyright">OpenStreetMap</a> contributors';
 
@@ -21,7 +28,12 @@ export const DEMO = Object.freeze({
   collection: "AGENTS",
   start: "2026-06-01T14:00:00Z",
   view: { lat: 40.475, lon: -86.975, zoom: 14 },
+  agents: 5,
 });
+
+/** The most agents (?agents) and synthetic units (?static) a page takes. */
+const MAX_AGENTS = 100000;
+const MAX_STATIC = 1000000;
 
 const DEFAULTS = {
   tiles: OSM_TILES,
@@ -33,6 +45,10 @@ const DEFAULTS = {
   maxBytes: undefined, // the sources' own default, DEFAULT_MAX_BYTES
   ramp: "prototype",
   demo: false,
+  agents: 0,
+  play: false,
+  start: null, // ms: the simulation's first instant (DEMO.start in demo mode)
+  static: 0,
 };
 
 /** /config.json of the dev server, or {} (another server, or none). */
@@ -49,6 +65,12 @@ function parseView(text) {
   const [lat, lon, zoom] = text.split(",").map(Number);
   if (![lat, lon, zoom].every(Number.isFinite)) throw new Error(`?view must be lat,lon,zoom, found "${text}"`);
   return { lat, lon, zoom };
+}
+
+function parseCount(q, key, max) {
+  const n = Number(q.get(key));
+  if (!(Number.isInteger(n) && n >= 0 && n <= max)) throw new Error(`?${key} must be a whole number from 0 to ${max}, found "${q.get(key)}"`);
+  return n;
 }
 
 function parseDbs(text) {
@@ -70,7 +92,19 @@ export async function readSettings(search = location.search) {
     if (q.get("demo") !== "agents") throw new Error(`?demo must be "agents", found "${q.get("demo")}"`);
     s.demo = true;
     s.view = DEMO.view;
+    s.agents = DEMO.agents;
+    s.start = Date.parse(DEMO.start);
   }
+  for (const key of ["agents", "play", "start"]) {
+    if (q.has(key) && !s.demo) throw new Error(`?${key} needs ?demo=agents`);
+  }
+  if (q.has("agents")) s.agents = parseCount(q, "agents", MAX_AGENTS);
+  if (q.has("play")) s.play = q.get("play") !== "0";
+  if (q.has("start")) {
+    s.start = Date.parse(q.get("start"));
+    if (!Number.isFinite(s.start)) throw new Error(`?start must be an RFC 3339 time like ${DEMO.start}, found "${q.get("start")}"`);
+  }
+  if (q.has("static")) s.static = parseCount(q, "static", MAX_STATIC);
   if (q.has("view")) s.view = parseView(q.get("view"));
   if (q.has("timeout")) {
     s.timeout = Number(q.get("timeout"));

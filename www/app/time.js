@@ -3,6 +3,11 @@
 // active then and there); "any time" and "all" altitudes show the whole field. The window is the
 // span of the loaded data's absolute time windows (properties.time.start/end), or the next 24 h
 // when the data has none; the route panel reads when() for its plan and check.
+//
+// With a clock (the demo's AgentSimulation: now, running, start(ms), stop(), onTick(fn)), Play
+// runs the clock at real speed from the instant shown and the instant follows it, a second at a
+// time (the field is shown at the simulation's time); Now is the clock's time; moving the slider
+// while playing moves the clock there.
 const $ = (id) => document.getElementById(id);
 
 /** Slider steps, seconds: the smallest giving at most MAX_STEPS positions over the window. */
@@ -40,9 +45,13 @@ export function instantText(ms) {
 }
 
 export class TimeControl {
-  /** `layer`: the FieldLayer; `start`: the instant shown first (ms), or null for any time. */
-  constructor(layer, { start = null } = {}) {
+  /**
+   * `layer`: the FieldLayer; `start`: the instant shown first (ms), or null for any time;
+   * `clock`: a simulation clock Play runs and the instant follows, or null.
+   */
+  constructor(layer, { start = null, clock = null } = {}) {
     this.layer = layer;
+    this.clock = clock;
     this.instant = start; // ms, or null: any time
     this.altitude = null; // metres, or null: all
     this.window = null; // { start, end, step (ms), fromData }
@@ -52,7 +61,20 @@ export class TimeControl {
     this._fitWindow();
     this._wire();
     layer.on("fieldchange", () => this._fitWindow());
+    clock?.onTick((ms) => this._follow(ms));
     this.apply();
+  }
+
+  /** True while Play runs. */
+  get playing() {
+    return this.timer !== null;
+  }
+
+  /** The clock moved: while playing, the instant follows it in whole seconds. */
+  _follow(ms) {
+    if (!this.playing) return;
+    const second = Math.floor(ms / 1000) * 1000;
+    if (second !== this.instant) this.setInstant(second);
   }
 
   /** What the route panel plans and checks with: { time: ms | null, altitude: m | null }. */
@@ -69,13 +91,14 @@ export class TimeControl {
     $("time-slider").addEventListener("input", () => {
       const w = this.window;
       this.instant = w.start + Number($("time-slider").value) * w.step;
+      if (this.clock && this.playing) this.clock.start(this.instant);
       // Dragging fires many inputs: one snapshot per frame.
       this._pending ??= requestAnimationFrame(() => {
         this._pending = null;
         this.apply();
       });
     });
-    $("time-now").addEventListener("click", () => this.setInstant(Date.now()));
+    $("time-now").addEventListener("click", () => this.setInstant(this.clock ? Math.floor(this.clock.now / 1000) * 1000 : Date.now()));
     $("time-any").addEventListener("click", () => {
       this.stop();
       this.setInstant(null);
@@ -120,12 +143,22 @@ export class TimeControl {
     this.apply();
   }
 
-  /** Play: the instant advances one step every PLAY_INTERVAL ms, back to the start at the end. */
+  /**
+   * Play: the instant advances one step every PLAY_INTERVAL ms, back to the start at the end;
+   * with a clock, the clock runs from the instant shown (the window's start at any time) and the
+   * instant follows it.
+   */
   play() {
     if (this.timer) return;
     $("time-play").setAttribute("aria-pressed", "true");
     $("time-play").textContent = "Pause";
     const w = () => this.window;
+    if (this.clock) {
+      this.timer = "clock";
+      if (this.instant == null) this.setInstant(w().start);
+      this.clock.start(this.instant);
+      return;
+    }
     if (this.instant == null || this.instant < w().start || this.instant >= w().end) this.setInstant(w().start);
     this.timer = setInterval(() => {
       const next = this.instant + w().step;
@@ -134,7 +167,8 @@ export class TimeControl {
   }
 
   stop() {
-    clearInterval(this.timer);
+    if (this.timer === "clock") this.clock.stop();
+    else clearInterval(this.timer);
     this.timer = null;
     $("time-play").setAttribute("aria-pressed", "false");
     $("time-play").textContent = "Play";

@@ -32,6 +32,60 @@ export interface FieldLayerOptions extends GridLayerOptions {
   pixelRatio?: number | null;
   /** Draw the field at this time and altitude (Field.at); null (default) draws every unit. */
   at?: FieldAt | null;
+  /**
+   * ms at least between two re-draws of temporary changes (default 100); a busy layer waits
+   * longer (4 times the cost of the last batch), gathering the changes meanwhile.
+   */
+  liveInterval?: number;
+}
+
+/** A lon/lat box `[west, south, east, north]` in degrees. */
+export type LonLatBox = [number, number, number, number];
+
+/** Options of FieldLayer.upsert (Field.upsert's). */
+export interface UpsertOptions {
+  /** From this instant on (ms since 1970 or RFC 3339) the units are inactive; expire() drops them. */
+  expires?: string | number;
+}
+
+/** What a temporary change touched: outside these boxes the drawn field cannot change (σ < e⁻⁸). */
+export interface LiveChange {
+  bounds: LonLatBox[];
+}
+
+/** What expire dropped: the ids and where. */
+export interface ExpireResult extends LiveChange {
+  ids: string[];
+}
+
+/** A temporary feature the layer holds (and applies again to the fields of later data). */
+export interface LiveEntry {
+  /** As given to upsert: an RGeoJSON Feature, as an object or as JSON text. */
+  readonly feature: string | object;
+  readonly options: UpsertOptions | null | undefined;
+  /** The boxes its last upsert returned. */
+  readonly bounds: LonLatBox[];
+  /** Grows with every upsert of any id: tells a copy (a worker's field) what changed. */
+  readonly version: number;
+}
+
+/**
+ * "redraw": a batch of changes (upsert, remove, expire, redrawBounds, a move of the time drawn
+ * that switches temporary units) queued the tiles on screen it touches.
+ */
+export interface RedrawEvent extends LeafletEvent {
+  /** Tiles queued (on screen; touched tiles off screen are drawn when they come into view). */
+  tiles: number;
+  bounds: LonLatBox[];
+  /** performance.now() when the batch began, and ms of its rebuild of the snapshot and queueing. */
+  start: number;
+  duration: number;
+}
+
+/** "livechange": upsert, remove or expire changed these ids (fired at once; the tiles follow). */
+export interface LiveChangeEvent extends LeafletEvent {
+  ids: string[];
+  bounds: LonLatBox[];
 }
 
 /** "tiledraw": a tile was drawn (also when new data re-draws it). */
@@ -47,11 +101,16 @@ export interface TileDrawEvent extends LeafletEvent {
  * The potential field as a GridLayer. The canvas of a tile Leaflet unloads is shrunk to 0×0 and
  * dropped from the draw queue at once. Events: "fieldchange" { field }, "dataloading" { area },
  * "dataload" { field, document }, "dataerror" { error, errors }, "dataidle" { aborted },
- * "tiledraw" (TileDrawEvent), and GridLayer's own.
+ * "tiledraw" (TileDrawEvent), "shownchange" { field, at }, "livechange" (LiveChangeEvent),
+ * "redraw" (RedrawEvent), and GridLayer's own.
  */
 export class FieldLayer extends GridLayer {
   constructor(data?: FieldData | null, options?: FieldLayerOptions);
   options: FieldLayerOptions;
+  /** Tiles drawn since the layer was made (every renderTile: new tiles, re-draws, refreshes). */
+  readonly drawnTiles: number;
+  /** Tiles queued again by redrawBounds and its callers (upsert, remove, expire, a time move). */
+  readonly redrawnTiles: number;
   createTile(coords: Coords, done: DoneCallback): HTMLCanvasElement;
   /** Replaces the data and re-draws; throws (keeping the old field) when it cannot be loaded. */
   setData(data: FieldData): this;
@@ -61,13 +120,30 @@ export class FieldLayer extends GridLayer {
   /** Draws Field.at(at) of the data held (null: the whole field), re-drawing in place. */
   setAt(at: FieldAt | null): this;
   getAt(): FieldAt | null;
-  /** The Field drawn: getField().at(getAt()), or getField() without `at`. */
+  /** The Field drawn: getField().at(getAt()) (rebuilt first when temporary units changed since), or getField() without `at`. */
   getShownField(): Field | null;
   /** Re-draws every tile on screen in place. */
   rerender(): this;
+  /**
+   * Adds or replaces the temporary unit(s) `id` from one RGeoJSON Feature (Field.upsert) and
+   * re-draws only the tiles meeting the boxes returned; throws, changing nothing, for a feature
+   * the field rejects or before the layer has a field. Kept and applied to later fields.
+   */
+  upsert(id: string, feature: string | object, options?: UpsertOptions | null): LiveChange;
+  /** Removes the temporary unit(s) `id`: where the field changed, or null when not held. */
+  removeUnit(id: string): LiveChange | null;
+  /** Drops the temporary units expired at `time` (ms since 1970 or RFC 3339). */
+  expire(time: string | number): ExpireResult;
+  /** The temporary features held, by id. */
+  getLive(): ReadonlyMap<string, LiveEntry>;
+  /**
+   * Re-draws the tiles meeting these boxes (world copies included), batched with the other
+   * changes of the next liveInterval ms; the snapshot of `at` is rebuilt first when stale.
+   */
+  redrawBounds(bounds: LonLatBox[]): this;
   /** With `sources`: asks them again for the view; the current field stays until an answer replaces it. */
   reload(): this;
-  /** True while tiles wait to be drawn. */
+  /** True while tiles wait to be drawn, or temporary changes wait for their re-draw. */
   isDrawing(): boolean;
   getField(): Field | null;
   getData(): object | null;
@@ -80,6 +156,13 @@ export class FieldLayer extends GridLayer {
 
 /** `new FieldLayer(data, options)`. */
 export function fieldLayer(data?: FieldData | null, options?: FieldLayerOptions): FieldLayer;
+
+/**
+ * The instants (ms) at which the units of an RGeoJSON document switch on or off (`properties.time`
+ * start and end, sorted); `always` when they may switch at any time (weekly windows, times this
+ * cannot read).
+ */
+export function timeEdges(doc: unknown): { edges: number[]; always: boolean };
 
 /** Keeps the named collections of a LAR-backend-shaped document (all when null). */
 export function filterCollections<T>(doc: T, names: string[] | null): T | LarDocument;

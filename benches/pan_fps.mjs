@@ -1,0 +1,137 @@
+// Frames per second while panning the demo page, with and without live agents, in headless
+// Chromium (playwright-core driving /usr/bin/chromium; the dev server on 127.0.0.1; no base map).
+//
+//   bash scripts/build.sh          # once: pkg/ (the wasm, the layer) is what the dev server serves
+//   node benches/pan_fps.mjs [--seconds 12] [--agents 1000] [--static 10000]
+//
+// Each scene opens www/index.html?demo=agents&agents=N&static=S&play=1 (backend and plain files
+// off, so the field is the S synthetic units plus the 63 filed demo tracks; the simulation's clock
+// starts at 15:00Z, after those tracks' windows, and runs at real speed; each agent reports a
+// 10-vertex track once a second through layer.upsert), waits until every agent has reported,
+// then pans the map continuously (map.panBy of 4 px every animation frame, the direction turning
+// once every 8 s, so new tiles keep coming in at the edges) for --seconds and measures in the
+// page: the timestamps of requestAnimationFrame (frames), the layer's tile counters (drawnTiles:
+// every tile drawn, new ones included; redrawnTiles: re-queued by changes), its batches ("redraw"
+// events) and snapshot rebuilds ("shownchange"), the simulation's reports, and long animation
+// frames (PerformanceObserver, when the browser has it).
+// The baseline is the same page with 0 agents, in the same run. Prints one table.
+import { launchBrowser, startDevServer } from "../tests/e2e/browser.mjs";
+
+const arg = (name, fallback) => {
+  const i = process.argv.indexOf(`--${name}`);
+  return i > 0 ? Number(process.argv[i + 1]) : fallback;
+};
+const SECONDS = arg("seconds", 12);
+const AGENTS = arg("agents", 1000);
+const STATIC = arg("static", 10000);
+const START = "2026-06-01T15:00:00Z";
+
+/** Runs in the page: pans for `ms`, returns the measures. */
+function panAndMeasure(ms) {
+  const { map, layer, sim } = window.rgeofieldDemo;
+  const frames = [];
+  const long = [];
+  let observer = null;
+  if (PerformanceObserver.supportedEntryTypes?.includes("long-animation-frame")) {
+    observer = new PerformanceObserver((list) => long.push(...list.getEntries().map((e) => e.duration)));
+    observer.observe({ type: "long-animation-frame" });
+  }
+  const redraws = [];
+  let rebuilds = 0;
+  const onRedraw = (e) => redraws.push(e.duration);
+  const onShown = () => rebuilds++;
+  layer.on("redraw", onRedraw);
+  layer.on("shownchange", onShown);
+  const before = { drawn: layer.drawnTiles, redrawn: layer.redrawnTiles, upserts: sim.upserts };
+  return new Promise((done) => {
+    const t0 = performance.now();
+    const step = (t) => {
+      frames.push(t);
+      const angle = (2 * Math.PI * (t - t0)) / 8000;
+      map.panBy([4 * Math.cos(angle), 4 * Math.sin(angle)], { animate: false });
+      if (t - t0 < ms) return requestAnimationFrame(step);
+      observer?.disconnect();
+      layer.off("redraw", onRedraw);
+      layer.off("shownchange", onShown);
+      const seconds = (frames.at(-1) - frames[0]) / 1000;
+      done({
+        frames,
+        seconds,
+        drawn: (layer.drawnTiles - before.drawn) / seconds,
+        redrawn: (layer.redrawnTiles - before.redrawn) / seconds,
+        upserts: (sim.upserts - before.upserts) / seconds,
+        long: observer ? long : null,
+        batches: redraws.length / seconds,
+        rebuilds: rebuilds / seconds,
+        tiles: Object.keys(layer._tiles).length,
+      });
+    };
+    requestAnimationFrame(step);
+  });
+}
+
+function summary(name, m) {
+  const gaps = m.frames.slice(1).map((t, i) => t - m.frames[i]).sort((a, b) => a - b);
+  // The worst 1-second window: the fewest frames that begin within any second of the run.
+  let worst = Infinity;
+  for (let i = 0, j = 0; i < m.frames.length && m.frames[i] + 1000 <= m.frames.at(-1); i++) {
+    while (j < m.frames.length && m.frames[j] < m.frames[i] + 1000) j++;
+    worst = Math.min(worst, j - i);
+  }
+  const p95 = gaps[Math.floor(0.95 * (gaps.length - 1))];
+  return {
+    scene: name,
+    "mean fps": (gaps.length / m.seconds).toFixed(1),
+    "worst 1 s (frames)": String(worst),
+    "p95 frame (ms)": p95.toFixed(1),
+    "max frame (ms)": gaps.at(-1).toFixed(1),
+    "long frames": m.long ? String(m.long.length) : "n/a",
+    "tiles drawn/s": m.drawn.toFixed(1),
+    "of them re-drawn/s": m.redrawn.toFixed(1),
+    "batches/s": m.batches.toFixed(1),
+    "snapshots/s": m.rebuilds.toFixed(1),
+    "upserts/s": m.upserts.toFixed(0),
+  };
+}
+
+async function scene(chrome, dev, agents) {
+  const context = await chrome.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const problems = [];
+  page.on("pageerror", (e) => problems.push(e.message));
+  page.on("console", (m) => m.type() === "error" && problems.push(m.text()));
+  const query = `?tiles=none&backend=none&data=none&demo=agents&agents=${agents}&static=${STATIC}&play=1&start=${START}`;
+  await page.goto(`${dev.url}${query}`);
+  // Every agent has reported (at least one full round), and the tiles of the first view are drawn.
+  await page.waitForFunction((n) => {
+    const d = window.rgeofieldDemo;
+    return d?.sim?.running && d.sim.upserts >= 2 * n && !d.layer.isLoading();
+  }, agents, { timeout: 120000, polling: 100 });
+  await page.waitForTimeout(2000);
+  const m = await page.evaluate(panAndMeasure, SECONDS * 1000);
+  await context.close();
+  if (problems.length) throw new Error(`the page reported: ${problems.join("; ")}`);
+  return m;
+}
+
+const dev = await startDevServer({ tiles: "none" });
+const chrome = await launchBrowser();
+try {
+  const rows = [];
+  for (const agents of [0, AGENTS]) {
+    const name = `${agents} agents, ${STATIC} static units`;
+    process.stderr.write(`${name}: panning ${SECONDS} s…\n`);
+    const m = await scene(chrome, dev, agents);
+    rows.push(summary(name, m));
+  }
+  const keys = Object.keys(rows[0]);
+  const width = keys.map((k) => Math.max(k.length, ...rows.map((r) => r[k].length)));
+  const line = (cells) => `| ${cells.map((c, i) => (i === 0 ? c.padEnd(width[i]) : c.padStart(width[i]))).join(" | ")} |`;
+  console.log(line(keys));
+  console.log(`|${width.map((w, i) => (i === 0 ? `${"-".repeat(w + 1)}-` : `${"-".repeat(w + 1)}:`)).join("|")}|`);
+  for (const r of rows) console.log(line(keys.map((k) => r[k])));
+  console.log(`\nChromium headless (software compositing), 1280×800 CSS px, devicePixelRatio 1; ${SECONDS} s of panning per scene; ${new Date().toISOString().slice(0, 10)}.`);
+} finally {
+  await chrome.close();
+  await dev.close();
+}
