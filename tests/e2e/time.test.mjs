@@ -176,7 +176,9 @@ describe("time and altitude", () => {
   test("a route meeting a drone is non-compliant; departing two minutes later it is compliant", async () => {
     const { page } = session;
     await chooseAltitude(page, "");
-    await page.fill("#route-speed", "10");
+    // 10 m/s, the default (filling the field would start a re-plan 300 ms later, racing the
+    // requests below).
+    assert.equal(await page.inputValue("#route-speed"), "10");
     const dLat = 450 / 110950; // 450 m either side of the track point, north–south across Alpha's eastbound track
     const route = [
       [ALPHA.lon, ALPHA.lat - dLat],
