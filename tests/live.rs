@@ -16,23 +16,14 @@ fn secs(s: u32) -> f64 {
     parse_rfc3339(&clock(s)).unwrap()
 }
 
-struct Rng(u64);
+#[path = "common/rng.rs"]
+mod rng;
+use rng::Rng;
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    /// In `[lo, hi)`, a multiple of 1/64: its JSON text reads back exactly, so that the whole
-    /// load sees the same numbers.
-    fn real(&mut self, lo: f64, hi: f64) -> f64 {
-        (64.0 * (lo + (hi - lo) * (self.next() >> 11) as f64 / (1u64 << 53) as f64)).floor() / 64.0
-    }
+/// In `[lo, hi)`, a multiple of 1/64: its JSON text reads back exactly, so that the whole load
+/// sees the same numbers.
+fn real(r: &mut Rng, lo: f64, hi: f64) -> f64 {
+    (64.0 * r.f(lo, hi)).floor() / 64.0
 }
 
 /// A temporary feature as upserted, and the plain features (time windows spelled out) a whole
@@ -57,15 +48,15 @@ fn window(start: Option<u32>, end: Option<u32>) -> Value {
 /// A random temporary feature; `lines_only`: a three-vertex LineString (a unit of two parts,
 /// whose dead slots a later one cannot take: the churn that needs compactions).
 fn random_update(r: &mut Rng, lines_only: bool) -> Update {
-    let (x, y) = (r.real(0.0, 100.0), r.real(0.0, 100.0));
-    let a = r.real(1.0, 30.0);
+    let (x, y) = (real(r, 0.0, 100.0), real(r, 0.0, 100.0));
+    let a = real(r, 1.0, 30.0);
     let half_a = a / 2.0; // exact
     let expires = (r.below(3) == 0).then(|| 2 * r.below(1500) as u32 + 2);
     let repulsion = json!([[a, 0], [0, half_a]]);
     let kind = if lines_only { 2 } else { r.below(4) };
     if kind == 3 {
         // A predicted track: vertices every 2·k s.
-        let n = 2 + r.below(9) as usize;
+        let n = 2 + r.below(9);
         let step = 2 * (1 + r.below(20) as u32);
         let half = step / 2;
         // Windows start half a step before the first vertex: t0 ≥ half keeps them after 14:00.
@@ -224,7 +215,7 @@ fn incremental_updates_equal_a_whole_load() {
         for step in 0..steps {
             match r.below(10) {
                 0 if !held.is_empty() => {
-                    let (id, _) = held.remove(r.below(held.len() as u64) as usize);
+                    let (id, _) = held.remove(r.below(held.len()));
                     assert!(live.remove(&id).is_some(), "{id} was held");
                 }
                 1 => {

@@ -6,21 +6,9 @@
 use rgeofield::raster::{PixelGrid, Ramp};
 use rgeofield::{load_str, Aabb, DVec2, Field, LoadOptions};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn f(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
+#[path = "common/rng.rs"]
+mod rng;
+use rng::Rng;
 
 /// A random symmetric positive definite repulsion, principal lengths in [1, 6].
 fn repulsion(r: &mut Rng) -> String {

@@ -31,19 +31,9 @@ const ALL_TYPES: &str = r#"{"type": "FeatureCollection", "features": [
    "repulsion": [[2, 0.5], [0.5, 5]]}}
 ]}"#;
 
-/// A small deterministic generator (xorshift).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+#[path = "common/rng.rs"]
+mod rng;
+use rng::Rng;
 
 fn dense_max(field: &Field, a: DVec2, b: DVec2, n: usize) -> f64 {
     (0..=n)
@@ -60,8 +50,8 @@ fn exact_maxima_bound_dense_sampling_for_every_unit_type() {
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
         let opts = CheckOptions::default();
         for k in 0..300 {
-            let a = DVec2::new(rng.range(-30.0, 30.0), rng.range(-30.0, 30.0));
-            let b = DVec2::new(rng.range(-30.0, 30.0), rng.range(-30.0, 30.0));
+            let a = DVec2::new(rng.f(-30.0, 30.0), rng.f(-30.0, 30.0));
+            let b = DVec2::new(rng.f(-30.0, 30.0), rng.f(-30.0, 30.0));
             let r = field.check_route(&[a, b], &opts).unwrap();
             let sampled = dense_max(&field, a, b, 20_000);
             assert!(
