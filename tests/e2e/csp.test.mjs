@@ -6,7 +6,7 @@
 import assert from "node:assert/strict";
 import { after, before, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
-import { HOSPITAL, openPage, planFreeRoute, routeDone, RUNWAY, screenPoint, settled } from "./page.mjs";
+import { HOSPITAL, openPage, planFreeRoute, recordViolations, routeDone, RUNWAY, screenPoint, settled } from "./page.mjs";
 
 let dev;
 let chrome;
@@ -20,13 +20,6 @@ after(async () => {
   await dev?.close();
 });
 
-/** Runs in the page before its own scripts: records every securitypolicyviolation event. */
-function recordViolations() {
-  window.__violations = [];
-  document.addEventListener("securitypolicyviolation", (e) => {
-    window.__violations.push(`${e.effectiveDirective} blocked ${e.blockedURI || "(inline)"} at ${e.sourceFile}:${e.lineNumber}`);
-  });
-}
 
 const violations = (page) => page.evaluate(() => window.__violations);
 const cspMessages = (problems) => problems.filter((p) => /Content.Security.Policy|Refused to/i.test(p));

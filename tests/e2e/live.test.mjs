@@ -8,7 +8,7 @@
 import assert from "node:assert/strict";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
-import { assertGreen, assertRed, openPage, pixelAt, routeDone, settled } from "./page.mjs";
+import { assertGreen, assertRed, openPage, pixelAt, recordViolations, routeDone, settled } from "./page.mjs";
 
 const T0 = Date.parse("2026-06-01T14:00:00Z"); // the demo's first instant
 const KERNEL = [[14400, 0], [0, 14400]]; // 120 m, as the agents'
@@ -16,11 +16,6 @@ const KERNEL = [[14400, 0], [0, 14400]]; // 120 m, as the agents'
 let dev;
 let chrome;
 let session;
-
-function recordViolations() {
-  window.__violations = [];
-  document.addEventListener("securitypolicyviolation", (e) => window.__violations.push(`${e.effectiveDirective} blocked ${e.blockedURI || "(inline)"}`));
-}
 
 before(async () => {
   dev = await startDevServer();

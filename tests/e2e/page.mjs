@@ -189,3 +189,11 @@ export async function planFreeRoute(page) {
   await page.click("#route-plan"); // the panel says "busy" within the click: routeDone waits for this plan
   return routeDone(page);
 }
+
+/** Runs in the page before its own scripts: records every securitypolicyviolation event in window.__violations. */
+export function recordViolations() {
+  window.__violations = [];
+  document.addEventListener("securitypolicyviolation", (e) => {
+    window.__violations.push(`${e.effectiveDirective} blocked ${e.blockedURI || "(inline)"} at ${e.sourceFile}:${e.lineNumber}`);
+  });
+}

@@ -10,7 +10,7 @@ import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, ROOT, startDevServer } from "./browser.mjs";
-import { assertGreen, assertRed, openPage, routeDone, settled } from "./page.mjs";
+import { assertGreen, assertRed, openPage, recordViolations, routeDone, settled } from "./page.mjs";
 
 const AGENTS = JSON.parse(readFileSync(join(ROOT, "www", "data", "agents.rgeojson"), "utf8"));
 /** The agent feature named `name`: its [lat, lon], its time (ms, the middle of its window), its band. */
@@ -28,12 +28,6 @@ const CHARLIE = agent("Drone Charlie at 14:03:00Z"); // 0–60 m
 let dev;
 let chrome;
 let session;
-
-/** Runs in the page before its own scripts: records every securitypolicyviolation event. */
-function recordViolations() {
-  window.__violations = [];
-  document.addEventListener("securitypolicyviolation", (e) => window.__violations.push(`${e.effectiveDirective} blocked ${e.blockedURI || "(inline)"}`));
-}
 
 before(async () => {
   dev = await startDevServer();
