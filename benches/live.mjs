@@ -7,7 +7,7 @@
 // returned bounds; not building the object.
 // Usage: node benches/live.mjs [--quick]   (build first: bash scripts/build.sh)
 
-import { Field } from "../pkg/node/index.js";
+import { Field, memoryBytes } from "../pkg/node/index.js";
 import { median } from "./timing.mjs";
 import { R, TILE, mulberry32, mercatorY, position, scene } from "./scenes.mjs";
 
@@ -55,6 +55,7 @@ function tilesOf(bounds, z) {
   return tiles.size;
 }
 
+const memoryAtStart = memoryBytes();
 const perAgent = [];
 const perSecond = [];
 const tiles = { 14: [], 16: [] };
@@ -80,6 +81,15 @@ for (let s = 0; s < SECONDS; s++) {
   field.expire(now);
   expiry.push(Number(process.hrtime.bigint() - t) / 1e6);
 }
+// A longer run for memory: as many simulated seconds again, without timing (an hour's worth of
+// updates in the full run would take minutes): the instance's memory must not keep growing.
+const memoryAfterFirst = memoryBytes();
+for (let s = SECONDS; s < 2 * SECONDS + (quick ? 0 : 50); s++) {
+  const now = T0 + 1000 * s;
+  for (const a of agents) field.upsert(a.id, track(a, now), { expires: now + STEP_S * 1000 * VERTICES });
+  field.expire(now);
+}
+const memoryAtEnd = memoryBytes();
 if (field.liveIds.length !== AGENTS || field.unitCount !== STATIC + AGENTS * VERTICES) {
   throw new Error(`expected ${AGENTS} agents and ${STATIC + AGENTS * VERTICES} units, found ${field.liveIds.length} and ${field.unitCount}`);
 }
@@ -118,6 +128,7 @@ rendered(field);
 const tileLive = median([0, 1, 2].map(() => rendered(field)));
 const tileStatic = median([0, 1, 2].map(() => rendered(staticOnly)));
 
+const mib = (b) => `${(b / 2 ** 20).toFixed(2)} MiB`;
 const p95 = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(0.95 * (xs.length - 1))];
 const f1 = (x) => x.toFixed(1);
 console.log(`${AGENTS} agents × ${VERTICES}-vertex tracks at 1 Hz over ${STATIC} static units, ${SECONDS} s simulated`);
@@ -131,4 +142,5 @@ console.log(`| tiles invalidated per second, z14 (area: 9 tiles) | ${median(tile
 console.log(`| tiles invalidated per second, z16 (area: 144 tiles) | ${median(tiles[16])} |`);
 console.log(`| baseline: re-load the whole document (${whole.features.length} features), median | ${f1(median(reloads))} ms |`);
 console.log(`| re-load / upsert of one agent | ${f1(median(reloads) / (median(perAgent) / 1e3))}× |`);
+console.log(`| wasm memory: at start / after ${SECONDS} s / after ${2 * SECONDS + (quick ? 0 : 50)} s of updates | ${mib(memoryAtStart)} / ${mib(memoryAfterFirst)} / ${mib(memoryAtEnd)} |`);
 console.log(`| z16 tile with the agents held / static field only | ${tileLive.toFixed(2)} / ${tileStatic.toFixed(2)} ms |`);

@@ -143,7 +143,20 @@ impl Field {
             &format!("upsert[{}]", crate::error::quoted(id)),
             &reader,
         )?;
-        let mut touched = self.remove(id).unwrap_or_default();
+        // An id held already keeps its entry (no shifting of the sorted list): its units go.
+        let mut touched = Touched::default();
+        let held = self.live.find(id);
+        if let Ok(at) = held {
+            let old = self
+                .live
+                .entries
+                .get_mut(at)
+                .map(|e| std::mem::take(&mut e.units))
+                .unwrap_or_default();
+            for slot in old {
+                self.drop_unit(slot, &mut touched);
+            }
+        }
         let mut slots = Vec::with_capacity(read.len());
         for (mut info, parts) in read {
             info.expires = expires;
@@ -192,14 +205,19 @@ impl Field {
             }
             slots.push(slot);
         }
-        if let Err(at) = self.live.find(id) {
-            self.live.entries.insert(
+        match held {
+            Ok(at) => {
+                if let Some(e) = self.live.entries.get_mut(at) {
+                    e.units = slots;
+                }
+            }
+            Err(at) => self.live.entries.insert(
                 at,
                 Entry {
                     id: id.to_string(),
                     units: slots,
                 },
-            );
+            ),
         }
         self.compact_if_needed();
         Ok(touched)
@@ -283,10 +301,9 @@ impl Field {
                 self.live.free_parts.push(i);
             }
         }
+        // The slot's description stays until a later unit takes the slot (`removed` hides it).
         if let Some(u) = self.units.get_mut(slot as usize) {
             u.removed = true;
-            u.properties = std::sync::Arc::default();
-            u.time = None;
         }
         self.live.free_units.push(slot);
     }

@@ -336,7 +336,8 @@ pub(crate) fn read_live(
     for (i, (c, &t)) in coords.iter().zip(&at).enumerate() {
         let vertex = read::position(c, &coords_path.index(i), r.mode)?;
         let vparts = vec![geometry::point_part(vertex, r.mode, metric)];
-        let vpath = coords_path.index(i).render();
+        // As coords_path.index(i).render(), without walking the path for every vertex.
+        let vpath = format!("{root}.geometry.coordinates[{i}]");
         let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
         // Half-way to the neighbours' times; the ends reach as far out as their one neighbour.
         let half_before = prev.map(|&p| 0.5 * (t - p));
