@@ -1,7 +1,7 @@
 //! `Field::plan_route`: planned routes pass their own check; impossible cases give reasons.
 #![cfg(not(target_arch = "wasm32"))]
 
-use rgeofield::route::{CheckOptions, NoRoute, PlanOptions, RouteError};
+use rgeofield::route::{CheckOptions, NoRoute, PlanOptions, RouteError, PLAN_SIGMA_CUT};
 use rgeofield::{load_str, DVec2, Field, LoadOptions};
 
 fn larp() -> Field {
@@ -272,4 +272,52 @@ fn the_corridor_search_matches_the_full_search() {
         (found.1.cost - full.1.cost).abs() <= 1e-9 * full.1.cost,
         "{found:?} {full:?}"
     );
+}
+
+/// Under the union rule a unit counts once however many parts it has: the planning grid's
+/// cost at each cell centre is that of the field's value there (cost = 1 + λ·Ω/(1 − Ω)) — also
+/// next to the joints of a many-segment line and among the points of a MultiPoint, where the
+/// parts' boxes overlap and the index may report one unit's parts apart.
+#[test]
+fn union_grid_counts_each_unit_once() {
+    let mut o = LoadOptions::planar();
+    o.combine = rgeofield::Combine::Union;
+    let field = load_str(
+        r#"{"type": "FeatureCollection", "features": [
+          {"type": "Feature", "properties": {}, "geometry": {"type": "LineString",
+           "coordinates": [[10, 10], [20, 14], [30, 10], [40, 16], [50, 10]], "repulsion": [[9, 0], [0, 9]]}},
+          {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPoint",
+           "coordinates": [[25, 30], [27, 31], [29, 30]], "repulsion": [[16, 0], [0, 16]]}}
+        ]}"#,
+        &o,
+    )
+    .unwrap();
+    let opts = PlanOptions {
+        lambda: 1.0,
+        resolution: Some(0.5),
+        ..PlanOptions::default()
+    };
+    let grid = field
+        .plan_grid(DVec2::new(0.0, 0.0), DVec2::new(60.0, 40.0), &opts)
+        .unwrap();
+    let (mut compared, mut wrong) = (0, Vec::new());
+    for j in 0..grid.ny {
+        for i in 0..grid.nx {
+            let x = grid.centre(i, j);
+            let v = field.value_at(x);
+            if !(1e-3..0.99).contains(&v) {
+                continue;
+            }
+            let c = f64::from(grid.cost[j * grid.nx + i]) - 1.0;
+            let from_grid = c / (1.0 + c);
+            compared += 1;
+            // The fill is f32 and skips a unit where its σ < PLAN_SIGMA_CUT (two units here); a
+            // unit counted twice is off by far more.
+            if (from_grid - v).abs() > 1e-6 * v + 2.0 * PLAN_SIGMA_CUT {
+                wrong.push((x, v, from_grid));
+            }
+        }
+    }
+    assert!(compared > 1000, "{compared} cells compared");
+    assert!(wrong.is_empty(), "{} of {compared} cells disagree with the field (centre, Ω, Ω of the grid's cost), e.g. {:?}", wrong.len(), &wrong[..wrong.len().min(3)]);
 }

@@ -221,6 +221,13 @@ impl PlanGrid {
                 .get(i as usize)
                 .is_some_and(|p| p.reach(q_cut).intersects(b))
         });
+        if field.combine == crate::Combine::Union {
+            // The union fill takes each unit's parts together: in part order (a unit's parts
+            // are contiguous), not in the index's order, which can split a unit in two.
+            let mut keys: Vec<u64> = c.iter().map(|&i| u64::from(i)).collect();
+            math::sort_u64(&mut keys);
+            c = keys.into_iter().map(|k| k as u32).collect();
+        }
         c
     }
 
