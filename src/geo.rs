@@ -101,6 +101,27 @@ impl Aabb {
             && self.min.y <= o.max.y
             && o.min.y <= self.max.y
     }
+
+    /// Whether the closed box meets the segment `a → b` (slab clipping).
+    pub fn meets_segment(self, a: DVec2, b: DVec2) -> bool {
+        let d = b - a;
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for (p, dp, lo, hi) in [
+            (a.x, d.x, self.min.x, self.max.x),
+            (a.y, d.y, self.min.y, self.max.y),
+        ] {
+            if dp == 0.0 {
+                if p < lo || p > hi {
+                    return false;
+                }
+            } else {
+                let (u, v) = ((lo - p) / dp, (hi - p) / dp);
+                t0 = t0.max(u.min(v));
+                t1 = t1.min(u.max(v));
+            }
+        }
+        t0 <= t1
+    }
 }
 
 /// The affine map from input coordinates to a part's local frame:

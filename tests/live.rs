@@ -461,3 +461,52 @@ fn flights_are_planned_around_a_live_track_only_when_they_would_meet_it() {
         .unwrap();
     assert!(blocked.report.length > 1001.0 && blocked.report.compliant);
 }
+
+/// With a coarse load cutoff the renderer reads every part slot: removed ones must not show.
+#[test]
+fn removed_units_are_not_drawn_whatever_the_cutoff() {
+    let ramp = Ramp::named("prototype").unwrap();
+    let area = Aabb {
+        min: DVec2::new(-20.0, -20.0),
+        max: DVec2::new(20.0, 20.0),
+    };
+    for combine in ["max", "union"] {
+        let mut o = options(combine);
+        o.cutoff = 0.01;
+        let doc = r#"{"type": "Point", "coordinates": [100, 100]}"#;
+        let empty = load_str(doc, &o).unwrap();
+        let mut f = load_str(doc, &o).unwrap();
+        let point = json!({"type": "Feature", "properties": {},
+            "geometry": {"type": "Point", "coordinates": [0, 0], "repulsion": [[25, 0], [0, 25]]}});
+        f.upsert("a", &point, None).unwrap();
+        assert_ne!(
+            f.render_area(area, 32, 32, &ramp).unwrap(),
+            empty.render_area(area, 32, 32, &ramp).unwrap()
+        );
+        f.remove("a").unwrap();
+        assert_eq!(
+            f.render_area(area, 32, 32, &ramp).unwrap(),
+            empty.render_area(area, 32, 32, &ramp).unwrap(),
+            "{combine}: a removed unit is still drawn"
+        );
+    }
+}
+
+#[test]
+fn a_flight_that_would_never_arrive_is_an_error() {
+    use rgeofield::route::{Timing, When};
+    let f = crossing_agent();
+    let when = When::Flown(Timing {
+        departure: secs(100),
+        speed: 1e-310,
+    });
+    let e = f
+        .check_route_timed(
+            &[DVec2::ZERO, DVec2::new(1000.0, 0.0)],
+            &CheckOptions::default(),
+            when,
+            None,
+        )
+        .unwrap_err();
+    assert!(e.to_string().contains("larger speed"), "{e}");
+}

@@ -79,8 +79,9 @@ pub struct Touched {
 
 impl Touched {
     /// The Web Mercator tiles `(x, y)` at zoom `z` (0–30) that meet the boxes (`lonlat`),
-    /// each once, in row order.
-    pub fn tiles(&self, z: u32) -> Vec<(u32, u32)> {
+    /// each once, in row order; at most `max` of them (a large change at a deep zoom meets
+    /// billions), the first rows first.
+    pub fn tiles(&self, z: u32, max: usize) -> Vec<(u32, u32)> {
         let z = z.min(30);
         let n = 1u32 << z;
         let tile = |lon: f64, lat: f64| {
@@ -95,11 +96,25 @@ impl Touched {
             let (x0, y0) = tile(b.min.x, b.max.y);
             let (x1, y1) = tile(b.max.x, b.min.y);
             for y in y0..=y1 {
-                keys.extend((x0..=x1).map(|x| (u64::from(y) << 32) | u64::from(x)));
+                let room = (2 * max).saturating_sub(keys.len());
+                keys.extend(
+                    (x0..=x1)
+                        .take(room)
+                        .map(|x| (u64::from(y) << 32) | u64::from(x)),
+                );
+                if keys.len() >= 2 * max {
+                    break;
+                }
+            }
+            if keys.len() >= 2 * max {
+                crate::math::sort_u64(&mut keys);
+                keys.dedup();
+                keys.truncate(max);
             }
         }
         crate::math::sort_u64(&mut keys);
         keys.dedup();
+        keys.truncate(max);
         keys.iter()
             .map(|&k| ((k & 0xffff_ffff) as u32, (k >> 32) as u32))
             .collect()
@@ -282,6 +297,7 @@ impl Field {
         self.live.entries.iter().map(|e| e.id.as_str())
     }
 
+    #[inline(never)]
     fn drop_unit(&mut self, slot: u32, touched: &mut Touched) {
         let range = self
             .unit_parts
@@ -328,7 +344,9 @@ impl Field {
                 self.parts.push(p);
             }
         }
-        for r in &mut self.unit_parts {
+        // Loaded units keep their parts (they come first).
+        let first_unit = self.live.first_unit;
+        for r in self.unit_parts.iter_mut().skip(first_unit) {
             if (r.start as usize) >= first && r.start < r.end {
                 let (s, e) = (r.start as usize - first, r.end as usize - first - 1);
                 if let (Some(&a), Some(&b)) = (renumber.get(s), renumber.get(e)) {
@@ -447,9 +465,14 @@ mod tests {
                 Aabb::point(DVec2::new(0.1, -0.1)).grow(DVec2::splat(0.01)),
             ],
         };
-        assert_eq!(t.tiles(0), vec![(0, 0)]);
-        assert_eq!(t.tiles(1), vec![(0, 0), (1, 1)]);
-        let z10 = t.tiles(10);
+        assert_eq!(t.tiles(0, 10), vec![(0, 0)]);
+        assert_eq!(t.tiles(1, 10), vec![(0, 0), (1, 1)]);
+        let z10 = t.tiles(10, 10);
         assert_eq!(z10, vec![(511, 511), (512, 512)]);
+        let world = Touched {
+            boxes: vec![Aabb::point(DVec2::ZERO).grow(DVec2::new(180.0, 85.0))],
+        };
+        assert_eq!(world.tiles(30, 1000).len(), 1000, "capped, not 2⁶⁰ tiles");
+        assert_eq!(world.tiles(2, 1000).len(), 16);
     }
 }

@@ -43,12 +43,24 @@ pub struct LiveGrid {
     cell: DVec2,
     buckets: Vec<Vec<u32>>,
     spans: Vec<Option<Span>>,
-    /// Per item: `(bucket, position)` of each of its entries.
+    /// Per item: `(bucket, position)` of each of its entries, and its box.
     slots: Vec<Vec<(u32, u32)>>,
+    boxes: Vec<Aabb>,
+    /// Bounded items in the wide list (cells too small for them), items held at the last
+    /// tuning of the cells, and insertions since.
+    wide_bounded: usize,
+    tuned_items: usize,
+    inserts_since_tuning: usize,
+    /// Set while `build` inserts (no tuning from within a tuning).
+    building: bool,
     wide: Vec<u32>,
     /// Items held, and bucket entries held (the table doubles when entries pass 2 per bucket).
     items: usize,
     entries: usize,
+}
+
+fn bounded(b: Aabb) -> bool {
+    b.min.is_finite() && b.max.is_finite()
 }
 
 fn bucket_of(x: i64, y: i64, mask: usize) -> usize {
@@ -82,9 +94,13 @@ impl LiveGrid {
         };
         let cell = DVec2::new(half_median(|s| s.x), half_median(|s| s.y));
         let mut g = LiveGrid::new(base, cell);
+        g.tuned_items = items.len();
+        g.building = true;
         for &(i, b) in items {
             g.insert(i, b);
         }
+        g.building = false;
+        g.inserts_since_tuning = 0;
         g
     }
 
@@ -126,6 +142,7 @@ impl LiveGrid {
         if self.spans.len() <= k {
             self.spans.resize(k + 1, None);
             self.slots.resize_with(k + 1, Vec::new);
+            self.boxes.resize(k + 1, Aabb::point(DVec2::ZERO));
         }
         if self.spans.get(k).copied().flatten().is_some() {
             self.remove(i);
@@ -141,12 +158,37 @@ impl LiveGrid {
         if let Some(slot) = self.spans.get_mut(k) {
             *slot = Some(span);
         }
+        if let Some(slot) = self.boxes.get_mut(k) {
+            *slot = b;
+        }
         self.items += 1;
         if span == WIDE {
             self.wide.push(i);
+            self.wide_bounded += usize::from(bounded(b));
         } else {
             self.place(i, span);
         }
+        self.inserts_since_tuning += 1;
+        // The cells were set by the first box: tuned again to the median box held whenever the
+        // items have doubled, or many bounded items are too wide for them (once per as many
+        // insertions as items held, so the cost stays amortised).
+        let doubled = self.items >= 64 && self.items >= 2 * self.tuned_items;
+        let too_wide = self.wide_bounded > 32
+            && 4 * self.wide_bounded > self.items
+            && self.inserts_since_tuning >= self.items;
+        if (doubled || too_wide) && !self.building {
+            self.retune();
+        }
+    }
+
+    /// Cells of half the median box held, everything placed again.
+    #[inline(never)]
+    fn retune(&mut self) {
+        let items: Vec<(u32, Aabb)> = self
+            .held()
+            .filter_map(|(i, _)| Some((i, *self.boxes.get((i - self.base) as usize)?)))
+            .collect();
+        *self = LiveGrid::build(self.base, &items);
     }
 
     /// Puts item `i` in the buckets of `span`'s cells, once per bucket (two cells of one item
@@ -187,6 +229,8 @@ impl LiveGrid {
             if let Some(pos) = self.wide.iter().position(|&j| j == i) {
                 self.wide.swap_remove(pos);
             }
+            let b = self.boxes.get(k).copied();
+            self.wide_bounded -= usize::from(b.is_some_and(bounded));
             return true;
         }
         let slots = self
@@ -390,6 +434,51 @@ mod tests {
             }
         }
         assert_eq!(g.len(), held.len());
+    }
+
+    /// A tiny first box sets tiny cells; the items that follow are tuned for (not all left in
+    /// the list checked everywhere), and queries stay exact throughout.
+    #[test]
+    fn cells_follow_the_boxes_held() {
+        let mut g = LiveGrid::new(0, DVec2::ZERO);
+        g.insert(0, Aabb::point(DVec2::ZERO).grow(DVec2::splat(1e-6)));
+        let boxes: Vec<(u32, Aabb)> = (1..2000u32)
+            .map(|i| {
+                let c = DVec2::new(f64::from(i % 50) * 10.0, f64::from(i / 50) * 10.0);
+                (i, Aabb::point(c).grow(DVec2::splat(6.0)))
+            })
+            .collect();
+        for &(i, b) in &boxes {
+            g.insert(i, b);
+        }
+        assert!(
+            g.wide.len() < 100,
+            "{} of {} items checked everywhere",
+            g.wide.len(),
+            g.items
+        );
+        for &(i, b) in boxes.iter().step_by(37) {
+            let found = found_at(&g, b.centre());
+            assert!(found.contains(&i), "item {i} missed");
+            assert!(found.len() < 40, "{} candidates at one point", found.len());
+        }
+        // Huge boxes first, then small ones: tuned as well.
+        let mut h = LiveGrid::new(0, DVec2::ZERO);
+        h.insert(0, Aabb::point(DVec2::ZERO).grow(DVec2::splat(1e6)));
+        for &(i, b) in &boxes {
+            h.insert(i, b);
+        }
+        let found = found_at(&h, DVec2::new(250.0, 200.0));
+        assert!(found.len() < 40, "{} candidates at one point", found.len());
+        // Unbounded boxes (an exact field) all stay in the list, without tuning forever.
+        let mut u = LiveGrid::new(0, DVec2::ZERO);
+        for i in 0..500u32 {
+            u.insert(
+                i,
+                Aabb::point(DVec2::ZERO).grow(DVec2::splat(f64::INFINITY)),
+            );
+        }
+        assert_eq!(found_at(&u, DVec2::new(3.0, 4.0)).len(), 500);
     }
 
     #[test]

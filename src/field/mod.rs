@@ -81,7 +81,7 @@ impl UnitInfo {
     /// Whether the unit counts at time `t` (seconds since the epoch) and altitude `alt`
     /// (metres above ground); `None` for either: every time, every altitude.
     pub fn active(&self, t: Option<f64>, alt: Option<f64>) -> bool {
-        if self.removed {
+        if self.removed || t.is_some_and(f64::is_nan) {
             return false;
         }
         let in_time = match (t, &self.time) {
@@ -307,38 +307,31 @@ impl Field {
         near: &[u32],
         keep: impl Fn(&UnitInfo) -> bool,
     ) -> (Field, Vec<u32>) {
-        let mut origin: Vec<u32> = Vec::new();
-        let mut parts: Vec<Part> = Vec::new();
-        for &i in near {
-            let Some(p) = self.parts.get(i as usize) else {
-                continue;
-            };
-            if !self.units.get(p.unit as usize).is_some_and(&keep) {
-                continue;
-            }
-            let k = match origin.iter().position(|&u| u == p.unit) {
-                Some(k) => k,
-                None => {
-                    origin.push(p.unit);
-                    origin.len() - 1
-                }
-            };
-            parts.push(Part {
-                unit: k as u32,
-                ..p.clone()
-            });
-        }
-        // Parts of a unit must be contiguous: group them by unit (a stable order by unit).
-        let mut keys: Vec<u64> = parts
+        // By unit, then part (one integer sort): the parts of a unit contiguous, units numbered
+        // in order.
+        let mut keys: Vec<u64> = near
             .iter()
-            .enumerate()
-            .map(|(j, p)| (u64::from(p.unit) << 32) | j as u64)
+            .filter_map(|&i| {
+                let p = self.parts.get(i as usize)?;
+                let info = self.units.get(p.unit as usize)?;
+                keep(info).then_some((u64::from(p.unit) << 32) | u64::from(i))
+            })
             .collect();
         math::sort_u64(&mut keys);
-        let parts: Vec<Part> = keys
-            .iter()
-            .filter_map(|&k| parts.get((k & 0xffff_ffff) as usize).cloned())
-            .collect();
+        let mut origin: Vec<u32> = Vec::new();
+        let mut parts: Vec<Part> = Vec::with_capacity(keys.len());
+        for &k in &keys {
+            let (unit, i) = ((k >> 32) as u32, (k & 0xffff_ffff) as usize);
+            if origin.last() != Some(&unit) {
+                origin.push(unit);
+            }
+            if let Some(p) = self.parts.get(i) {
+                parts.push(Part {
+                    unit: origin.len() as u32 - 1,
+                    ..p.clone()
+                });
+            }
+        }
         let units = vec![UnitInfo::default(); origin.len()];
         let field = Field::assemble_q(
             self.mode,
@@ -352,14 +345,15 @@ impl Field {
         (field, origin)
     }
 
-    /// Parts whose cut-off box meets `b`, each once, into `out`.
-    pub(crate) fn near_parts(&self, b: Aabb, out: &mut Vec<u32>) {
-        self.index.query_box(b, out);
+    /// Parts whose cut-off box meets the segment `a → b`, each once, into `out`.
+    pub(crate) fn near_segment(&self, a: DVec2, b: DVec2, out: &mut Vec<u32>) {
+        self.index
+            .query_box(Aabb::point(a).union(Aabb::point(b)), out);
         let q = self.cutoff_q;
         out.retain(|&i| {
             self.parts
                 .get(i as usize)
-                .is_some_and(|p| p.unit != live::DEAD && p.reach(q).intersects(b))
+                .is_some_and(|p| p.is_live() && p.reach(q).meets_segment(a, b))
         });
     }
 

@@ -36,6 +36,12 @@ impl Part {
         }
     }
 
+    /// False for the slot of a removed temporary part (see `Field::remove`).
+    #[inline]
+    pub fn is_live(&self) -> bool {
+        self.unit != super::live::DEAD
+    }
+
     /// `q = gᵀA⁻¹g` at input position `x`.
     #[inline]
     pub fn q_at(&self, x: DVec2) -> f64 {

@@ -128,10 +128,11 @@ impl Field {
             out.clear();
             out.extend(0..self.parts.len() as u32);
         }
+        // (Every part, for a cut beyond the index's: removed temporary parts are out too.)
         out.retain(|&i| {
             self.parts
                 .get(i as usize)
-                .is_some_and(|p| p.reach(q_cut).intersects(area))
+                .is_some_and(|p| p.is_live() && p.reach(q_cut).intersects(area))
         });
     }
 

@@ -340,18 +340,23 @@ pub(crate) fn read_live(
         let vpath = format!("{root}.geometry.coordinates[{i}]");
         let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
         // Half-way to the neighbours' times; the ends reach as far out as their one neighbour.
-        let half_before = prev.map(|&p| 0.5 * (t - p));
-        let half_after = next.map(|&n| 0.5 * (n - t));
-        let (b, a) = (
-            half_before.or(half_after).unwrap_or(0.0),
-            half_after.or(half_before).unwrap_or(0.0),
-        );
+        // The instant half-way between two vertices is computed once, from the earlier one,
+        // for both windows: they meet exactly (no instant where neither vertex is active).
+        let mid = |a: f64, b: f64| a + 0.5 * (b - a);
+        let start = prev.map(|&p| mid(p, t));
+        let end = next.map(|&n| mid(t, n));
+        let (start, end) = match (start, end) {
+            (Some(s), Some(e)) => (s, e),
+            (None, Some(e)) => (t - (e - t), e),
+            (Some(s), None) => (s, t + (t - s)),
+            (None, None) => (t, t),
+        };
         let mut vinfo = info.clone();
         vinfo.path = vpath;
         vinfo.kind = "Point".into();
         vinfo.time = Some(crate::time::TimeWindow {
-            start: Some(t - b),
-            end: Some(t + a),
+            start: Some(start),
+            end: Some(end),
             weekly: None,
         });
         out.push((vinfo, vparts));

@@ -5,7 +5,7 @@ use super::error::RouteError;
 use super::segment::{analyse_segment, Limit, Scratch};
 use super::{CheckOptions, RouteReport, Violation};
 use crate::field::Field;
-use crate::geo::{Aabb, CoordMode, MAX_LATITUDE, MAX_PLANAR};
+use crate::geo::{CoordMode, MAX_LATITUDE, MAX_PLANAR};
 use glam::DVec2;
 
 /// Positions are finite and, in `lonlat` mode, valid longitudes and latitudes.
@@ -123,6 +123,7 @@ pub fn check_timed(
 /// Adds one stretch `[fa, fb]` of segment `segment` (of length `len`), measured in `snap`, whose
 /// unit `k` is unit `origin[k]` of `field` (`origin` empty: the same numbers).
 #[allow(clippy::too_many_arguments)]
+#[inline(never)]
 fn add_stretch(
     report: &mut RouteReport,
     field: &Field,
@@ -185,6 +186,17 @@ fn check_at(
     report
 }
 
+/// Sorts and dedups `cuts`, keeping the earliest [`MAX_CUTS`]; `truncated` records a loss.
+#[inline(never)]
+fn bound_cuts(cuts: &mut Vec<f64>, truncated: &mut bool) {
+    crate::math::sort_f64(cuts);
+    cuts.dedup();
+    if cuts.len() > MAX_CUTS {
+        cuts.truncate(MAX_CUTS);
+        *truncated = true;
+    }
+}
+
 /// Flown at `timing`: each segment in a field of the units near it, cut where one of them
 /// switches while the drone is on it, each stretch in the units active at its middle instant.
 fn check_flown(
@@ -205,8 +217,7 @@ fn check_flown(
         let (t0, t1) = (t, t + len / timing.speed);
         t = t1;
         // The units whose parts can reach the segment, each once.
-        let bbox = Aabb::point(w[0]).union(Aabb::point(w[1]));
-        field.near_parts(bbox, &mut near);
+        field.near_segment(w[0], w[1], &mut near);
         units.clear();
         units.extend(
             near.iter()
@@ -215,6 +226,8 @@ fn check_flown(
         crate::math::sort_u64(&mut units);
         units.dedup();
         cuts.clear();
+        // The earliest MAX_CUTS switches, kept bounded while gathered.
+        let mut truncated = false;
         for &u in &units {
             if let Some(info) = field.units().get(u as usize) {
                 cuts.extend(
@@ -223,10 +236,11 @@ fn check_flown(
                         .filter(|&c| c > t0 && c < t1),
                 );
             }
+            if cuts.len() > 2 * MAX_CUTS {
+                bound_cuts(&mut cuts, &mut truncated);
+            }
         }
-        crate::math::sort_f64(&mut cuts);
-        cuts.dedup();
-        cuts.truncate(MAX_CUTS);
+        bound_cuts(&mut cuts, &mut truncated);
         let mut fa = 0.0;
         let ends = cuts.iter().map(|&c| (c - t0) / (t1 - t0)).chain([1.0]);
         for fb in ends {
@@ -237,7 +251,16 @@ fn check_flown(
                 f => w[0] + (w[1] - w[0]) * f,
             };
             let mid = t0 + 0.5 * (fa + fb) * (t1 - t0);
-            let (snap, origin) = field.local(&near, |u| u.active(Some(mid), alt));
+            // Past the last cut kept, other switches may follow: every unit active at some
+            // instant of that stretch counts (conservative, never optimistic).
+            let (ta, tb) = (t0 + fa * (t1 - t0), t0 + fb * (t1 - t0));
+            let last = truncated && fb == 1.0;
+            let (snap, origin) = field.local(&near, |u| {
+                u.active(Some(mid), alt)
+                    || (last
+                        && u.active(None, alt)
+                        && (u.active(Some(ta), alt) || !u.changes_between(ta, tb, 1).is_empty()))
+            });
             add_stretch(
                 &mut report,
                 field,

@@ -241,7 +241,27 @@ impl Field {
         check::validate_positions(self.mode, positions)?;
         opts.validate()?;
         validate_when(when, alt)?;
+        if let When::Flown(t) = when {
+            let total: f64 = positions
+                .windows(2)
+                .map(|w| segment::seg_length(self, w[0], w[1]))
+                .sum();
+            flight_ends(t, total)?;
+        }
         Ok(check::check_timed(self, positions, opts, when, alt))
+    }
+}
+
+/// A flight of `length` at `t` arrives at a finite time.
+fn flight_ends(t: Timing, length: f64) -> Result<(), RouteError> {
+    if (t.departure + length / t.speed).is_finite() {
+        Ok(())
+    } else {
+        Err(RouteError::BadOption(format!(
+            "a flight of {} at speed {} would not arrive at a representable time; give a larger speed",
+            crate::math::num(length),
+            crate::math::num(t.speed)
+        )))
     }
 }
 

@@ -48,6 +48,8 @@ impl Field {
             When::Fixed(t) => self.at(t, alt).plan_route(from, to, opts)?,
             When::Flown(timing) => {
                 let mut budget = 2.0 * seg_length(self, from, to);
+                // Re-planning may grow the budget: leave room for it.
+                super::flight_ends(timing, 4.0 * budget)?;
                 let mut attempt = 0;
                 loop {
                     let plan = self
@@ -61,6 +63,14 @@ impl Field {
                 }
             }
         };
+        if let When::Flown(timing) = when {
+            let length = plan
+                .positions
+                .windows(2)
+                .map(|w| seg_length(self, w[0], w[1]))
+                .sum();
+            super::flight_ends(timing, length)?;
+        }
         plan.report = check_timed(self, &plan.positions, &check, when, alt);
         if !plan.report.compliant {
             return Err(RouteError::NoRoute(NoRoute::NotCompliant {
