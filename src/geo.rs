@@ -102,9 +102,8 @@ impl Aabb {
             && o.min.y <= self.max.y
     }
 
-    /// Whether the closed box meets the segment `a → b` (slab clipping).
-    pub fn meets_segment(self, a: DVec2, b: DVec2) -> bool {
-        let d = b - a;
+    /// Whether the closed box meets the segment `a + t·d`, `t ∈ [0, 1]` (slab clipping).
+    pub fn meets_segment(self, a: DVec2, d: DVec2) -> bool {
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
         for (p, dp, lo, hi) in [
             (a.x, d.x, self.min.x, self.max.x),

@@ -353,7 +353,7 @@ impl Field {
         out.retain(|&i| {
             self.parts
                 .get(i as usize)
-                .is_some_and(|p| p.is_live() && p.reach(q).meets_segment(a, b))
+                .is_some_and(|p| p.is_live() && p.reach(q).meets_segment(a, b - a))
         });
     }
 

@@ -436,27 +436,9 @@ fn flush_union(acc: &mut [f64], unit_q: &mut [f64], touched: &mut Vec<usize>) {
     touched.clear();
 }
 
-/// Whether the closed box `b` (a part's local frame) meets segment `s`.
-fn box_meets_segment(b: Aabb, a: DVec2, d: DVec2) -> bool {
-    // Slab clipping of a + t·d, t ∈ [0, 1].
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, dp, lo, hi) in [(a.x, d.x, b.min.x, b.max.x), (a.y, d.y, b.min.y, b.max.y)] {
-        if dp == 0.0 {
-            if p < lo || p > hi {
-                return false;
-            }
-        } else {
-            let (u, v) = ((lo - p) / dp, (hi - p) / dp);
-            t0 = t0.max(u.min(v));
-            t1 = t1.min(u.max(v));
-        }
-    }
-    t0 <= t1
-}
-
 /// Whether the closed box `b` meets the shape (all in the part's local frame).
 fn box_meets_shape(b: Aabb, shape: &Shape) -> bool {
-    let seg = |s: &Segment| box_meets_segment(b, s.a, s.d);
+    let seg = |s: &Segment| b.meets_segment(s.a, s.d);
     match shape {
         Shape::Point(p) => b.contains(p.c),
         Shape::Segment(s) => seg(s),

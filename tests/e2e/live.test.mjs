@@ -6,27 +6,13 @@
 // batch, world copies included; remove and expire clear the unit; a bad feature throws and
 // changes nothing; the route panel plans and checks in the live field. No assertion on time.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { launchBrowser, startDevServer } from "./browser.mjs";
-import { assertGreen, assertRed, openPage, pixelAt, recordViolations, routeDone, settled } from "./page.mjs";
+import { describe, test } from "node:test";
+import { assertGreen, assertRed, pixelAt, recordViolations, routeDone, settled, sharedPage } from "./page.mjs";
 
 const T0 = Date.parse("2026-06-01T14:00:00Z"); // the demo's first instant
 const KERNEL = [[14400, 0], [0, 14400]]; // 120 m, as the agents'
 
-let dev;
-let chrome;
-let session;
-
-before(async () => {
-  dev = await startDevServer();
-  chrome = await launchBrowser();
-  session = await openPage(chrome, dev, "?tiles=none&demo=agents", { init: recordViolations });
-});
-after(async () => {
-  await session?.close();
-  await chrome?.close();
-  await dev?.close();
-});
+const session = sharedPage("?tiles=none&demo=agents", { init: recordViolations });
 
 /** The centre [lat, lon] of the Web Mercator tile at zoom z holding [lat, lon], and its x, y. */
 function tileCentre(z, [lat, lon]) {

@@ -2,6 +2,8 @@
 // wait until it is settled, read the overlay's pixels, the field's units, the Data section's
 // accounting and the Route panel's state, and set the dev server's fault switch.
 import assert from "node:assert/strict";
+import { after, before } from "node:test";
+import { launchBrowser, startDevServer } from "./browser.mjs";
 
 /** Points of the bundled dataset (www/data/lafayette.rgeojson) and one far from everything. */
 export const HOSPITAL = [40.4272, -86.8807]; // Franciscan Health Lafayette Central, HOSPITALS, 400 m kernel
@@ -196,4 +198,26 @@ export function recordViolations() {
   document.addEventListener("securitypolicyviolation", (e) => {
     window.__violations.push(`${e.effectiveDirective} blocked ${e.blockedURI || "(inline)"} at ${e.sourceFile}:${e.lineNumber}`);
   });
+}
+
+/**
+ * One page for a whole test file: the dev server, the browser and the page (openPage's
+ * `query` and options) are opened before its tests and closed after them. The object returned
+ * gets openPage's fields ({ page, problems, requests, close }) once the page is open.
+ */
+export function sharedPage(query, options) {
+  const shared = {};
+  let dev;
+  let chrome;
+  before(async () => {
+    dev = await startDevServer();
+    chrome = await launchBrowser();
+    Object.assign(shared, await openPage(chrome, dev, query, options));
+  });
+  after(async () => {
+    await shared.close?.();
+    await chrome?.close();
+    await dev?.close();
+  });
+  return shared;
 }

@@ -8,9 +8,9 @@
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { after, before, describe, test } from "node:test";
-import { launchBrowser, ROOT, startDevServer } from "./browser.mjs";
-import { assertGreen, assertRed, openPage, recordViolations, routeDone, settled } from "./page.mjs";
+import { describe, test } from "node:test";
+import { ROOT } from "./browser.mjs";
+import { assertGreen, assertRed, recordViolations, routeDone, settled, sharedPage } from "./page.mjs";
 
 const AGENTS = JSON.parse(readFileSync(join(ROOT, "www", "data", "agents.rgeojson"), "utf8"));
 /** The agent feature named `name`: its [lat, lon], its time (ms, the middle of its window), its band. */
@@ -25,20 +25,7 @@ const ALPHA = agent("Drone Alpha at 14:04:00Z"); // no altitude band: every heig
 const BRAVO = agent("Drone Bravo at 14:02:30Z"); // 50–150 m
 const CHARLIE = agent("Drone Charlie at 14:03:00Z"); // 0–60 m
 
-let dev;
-let chrome;
-let session;
-
-before(async () => {
-  dev = await startDevServer();
-  chrome = await launchBrowser();
-  session = await openPage(chrome, dev, "?tiles=none&demo=agents", { init: recordViolations });
-});
-after(async () => {
-  await session?.close();
-  await chrome?.close();
-  await dev?.close();
-});
+const session = sharedPage("?tiles=none&demo=agents", { init: recordViolations });
 
 /** Moves the slider to the position of `ms` (as a user dragging it: input events), waits until drawn. */
 async function slideTo(page, ms) {
