@@ -94,6 +94,16 @@ if (field.liveIds.length !== AGENTS || field.unitCount !== STATIC + AGENTS * VER
   throw new Error(`expected ${AGENTS} agents and ${STATIC + AGENTS * VERTICES} units, found ${field.liveIds.length} and ${field.unitCount}`);
 }
 
+// The same updates as JSON text (what a WebSocket message already is): no stringify in the binding.
+const asText = [];
+for (let r = 0; r < 3; r++) {
+  const now = T0 + 1000 * (2 * SECONDS + 60 + r);
+  const texts = agents.map((a) => JSON.stringify(track(a, now)));
+  const t = process.hrtime.bigint();
+  agents.forEach((a, k) => field.upsert(a.id, texts[k], { expires: now + STEP_S * 1000 * VERTICES }));
+  asText.push(Number(process.hrtime.bigint() - t) / 1e6);
+}
+
 // Baseline: the whole document (static units and every agent's track, as timed points) loaded
 // again, once per update without upsert.
 const now = T0 + 1000 * SECONDS;
@@ -137,6 +147,7 @@ console.log("|---|---:|");
 console.log(`| upsert per agent, median | ${f1(median(perAgent))} µs |`);
 console.log(`| upsert per agent, p95 | ${f1(p95(perAgent))} µs |`);
 console.log(`| all ${AGENTS} upserts of one second, median | ${f1(median(perSecond))} ms |`);
+console.log(`| all ${AGENTS} upserts given as JSON text, median of 3 | ${f1(median(asText))} ms |`);
 console.log(`| expire per second, median | ${median(expiry).toFixed(2)} ms |`);
 console.log(`| tiles invalidated per second, z14 (area: 9 tiles) | ${median(tiles[14])} |`);
 console.log(`| tiles invalidated per second, z16 (area: 144 tiles) | ${median(tiles[16])} |`);
