@@ -1,4 +1,4 @@
-//! The JavaScript binding (DESIGN §6). Translation only: convert arguments, call one core
+//! The JavaScript binding (format §6). Translation only: convert arguments, call one core
 //! function, convert the result; typed core errors become JS `Error`s here.
 
 use crate::geo::CoordMode;

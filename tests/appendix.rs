@@ -1,5 +1,5 @@
 //! The nine RGeoJSON examples of the paper's appendix (typed in as `tests/fixtures/appendix/`),
-//! loaded in `planar` mode, against values computed by hand from DESIGN §3.
+//! loaded in `planar` mode, against values computed by hand from format §3.
 //!
 //! Every example has repulsion A = 25·I (a 5-unit kernel), so `q = |g|²/25`, except the
 //! GeometryCollection's line, which has its own A = 10·I.

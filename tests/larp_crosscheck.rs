@@ -1,5 +1,5 @@
 //! Cross-check against Larp's own test files (`../shared/data/larp/`, planar): the library's Ω
-//! must equal, to 1e-12, an independent implementation of DESIGN §3 written here in plain f64
+//! must equal, to 1e-12, an independent implementation of format §3 written here in plain f64
 //! arithmetic (no types of the crate), on a 0.5-step grid.
 //!
 //! The shared files live outside the crate. When they are absent the tests fail, unless
@@ -78,7 +78,7 @@ fn sign(v: f64) -> f64 {
     }
 }
 
-/// DESIGN §3, line segment: clamped Euclidean projection; a zero-length segment is a point.
+/// format §3, line segment: clamped Euclidean projection; a zero-length segment is a point.
 fn segment_g(x: V, p1: V, p2: V) -> V {
     let d = sub(p2, p1);
     let len2 = d[0] * d[0] + d[1] * d[1];
@@ -90,7 +90,7 @@ fn segment_g(x: V, p1: V, p2: V) -> V {
     [x[0] - (p1[0] + t * d[0]), x[1] - (p1[1] + t * d[1])]
 }
 
-/// DESIGN §3, rectangle, exactly as written there: sign(x − x̂1) ⊙ ½(|x − x̂1| + |x − x̂2| − |x̂1 − x̂2|).
+/// format §3, rectangle, exactly as written there: sign(x − x̂1) ⊙ ½(|x − x̂1| + |x − x̂2| − |x̂1 − x̂2|).
 fn rect_g(x: V, p1: V, p2: V) -> V {
     let c = |i: usize| {
         sign(x[i] - p1[i])
@@ -100,7 +100,7 @@ fn rect_g(x: V, p1: V, p2: V) -> V {
     [c(0), c(1)]
 }
 
-/// DESIGN §3, ellipse: max(1 − 1/‖B⁻¹(x − x̂)‖, 0)·(x − x̂).
+/// format §3, ellipse: max(1 − 1/‖B⁻¹(x − x̂)‖, 0)·(x − x̂).
 fn ellipse_g(x: V, c: V, b_inv: M) -> V {
     let v = sub(x, c);
     let w = mul(b_inv, v);
@@ -127,7 +127,7 @@ fn inside(x: V, rings: &[Vec<V>]) -> bool {
     odd
 }
 
-/// DESIGN §3, polygon: 0 inside, else the smallest q over every edge of every ring.
+/// format §3, polygon: 0 inside, else the smallest q over every edge of every ring.
 fn polygon_q(x: V, rings: &[Vec<V>], a_inv: M) -> f64 {
     if inside(x, rings) {
         return 0.0;

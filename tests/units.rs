@@ -1,9 +1,9 @@
-//! Behaviour of each unit type and of each accepted container (DESIGN §1–3), one behaviour per
-//! test. Values are computed by hand from DESIGN §3.
+//! Behaviour of each unit type and of each accepted container (format §1–3), one behaviour per
+//! test. Values are computed by hand from format §3.
 
 use rgeofield::{load_str, load_value, Combine, DVec2, Field, LoadOptions};
 
-/// R of DESIGN §2, written out here rather than taken from the crate.
+/// R of format §2, written out here rather than taken from the crate.
 const R: f64 = 6_378_137.0;
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -107,7 +107,7 @@ fn line_on_beside_and_beyond_its_ends() {
 
 #[test]
 fn line_projection_is_euclidean_even_with_anisotropic_repulsion() {
-    // DESIGN §3: t is the Euclidean projection parameter, g = x − (x̂1 + t d), q = gᵀA⁻¹g.
+    // format §3: t is the Euclidean projection parameter, g = x − (x̂1 + t d), q = gᵀA⁻¹g.
     let f = planar(
         r#"{"type": "LineString", "coordinates": [[0, 0], [4, 4]], "repulsion": [[4, 1.5], [1.5, 2]]}"#,
     );
@@ -856,7 +856,7 @@ fn default_cutoff_is_exact_above_it() {
 
 #[test]
 fn far_queries_stay_in_range() {
-    // DESIGN §6 / `Field`: evaluation always returns a value in [0, 1] and never NaN, also in
+    // format §6 / `Field`: evaluation always returns a value in [0, 1] and never NaN, also in
     // exact mode (cutoff 0) and far from an anisotropic unit, where g·g overflows.
     let doc = r#"{"type": "Point", "coordinates": [0, 0], "repulsion": [[4, 1.5], [1.5, 2]]}"#;
     for combine in [Combine::Max, Combine::Union] {

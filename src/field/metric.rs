@@ -22,7 +22,7 @@ pub struct Metric {
 }
 
 impl Metric {
-    /// Validates `A = [[a11, a12], [a21, a22]]` (row-major) as DESIGN §3 states: every entry
+    /// Validates `A = [[a11, a12], [a21, a22]]` (row-major) as format §3 states: every entry
     /// finite, symmetric to within 1e-9 of its largest entry, positive definite.
     pub fn new(a: [[f64; 2]; 2]) -> Result<Metric, String> {
         let [[a11, a12], [a21, a22]] = a;

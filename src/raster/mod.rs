@@ -1,5 +1,5 @@
 //! Rasterisation of a field into straight-RGBA8 images: Web Mercator tiles (`lonlat`) and
-//! arbitrary rectangles (either mode), sampled at pixel centres (DESIGN §4).
+//! arbitrary rectangles (either mode), sampled at pixel centres (format §4).
 
 mod blocks;
 mod grid;

@@ -21,7 +21,7 @@ pub struct Ramp {
 
 #[derive(Clone, Debug, PartialEq)]
 enum Kind {
-    /// DESIGN §4: `R = 255Ω, G = 255(1 − Ω), B = 0, A = 255Ω + 150(1 − Ω)`.
+    /// format §4: `R = 255Ω, G = 255(1 − Ω), B = 0, A = 255Ω + 150(1 − Ω)`.
     Prototype,
     /// Linear interpolation between colour stops `(Ω, [r, g, b, a])`, Ω ascending.
     Stops(Vec<(f64, [f64; 4])>),

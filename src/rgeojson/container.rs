@@ -1,4 +1,4 @@
-//! Containers: which values of a document are features (DESIGN §1).
+//! Containers: which values of a document are features (format §1).
 //!
 //! Accepted: a bare geometry, a `Feature`, a `FeatureCollection`, a JSON array of any of these,
 //! and a LAR-backend response (`{"search" | "location": …, "dbs": {NAME: [feature, …]}}`).

@@ -1,4 +1,4 @@
-//! RGeoJSON geometry objects → unit parts in local frames (DESIGN §1–3).
+//! RGeoJSON geometry objects → unit parts in local frames (format §1–3).
 
 use super::path::Path;
 use super::read::{array, describe, is_matrix, matrix, position, positions};

@@ -1,4 +1,4 @@
-//! RGeoJSON → [`Field`]: JSON parsing, containers, features, geometries (DESIGN §1–3).
+//! RGeoJSON → [`Field`]: JSON parsing, containers, features, geometries (format §1–3).
 //!
 //! Parsing is loose (a first pass over `serde_json::Value`, since RGeoJSON adds geometry types
 //! that strict GeoJSON readers reject); validation is strict and per feature: a feature is

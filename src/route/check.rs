@@ -1,5 +1,5 @@
 //! `Field::check_route`: a polyline against the field — length, integrals, exact maximum and
-//! violations (DESIGN §5).
+//! violations (format §5).
 
 use super::error::RouteError;
 use super::segment::{analyse_segment, Limit, Scratch};

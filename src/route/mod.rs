@@ -1,4 +1,4 @@
-//! Routes through the field: exact compliance checks and low-cost planning (DESIGN §5).
+//! Routes through the field: exact compliance checks and low-cost planning (format §5).
 //!
 //! - [`Field::check_route`] measures a polyline: its length, `energy = ∫Ω ds`,
 //!   `risk = ∫T(Ω) ds` with `T(Ω) = Ω/(1 − Ω)`, `cost = ∫(1 + λT) ds`, the maximum of Ω and

@@ -167,7 +167,7 @@ export function filterCollections(doc, names) {
 export const FieldLayer = GridLayer.extend({
   // @section Options: every default in one place.
   options: {
-    /** Opacity of the layer, 0–1 (DESIGN §4: 0.5). */
+    /** Opacity of the layer, 0–1 (format §4: 0.5). */
     opacity: 0.5,
     /** Colour ramp: "prototype" | "heat" | "viridis" | [[value, [r, g, b, a]], …]. */
     ramp: "prototype",

@@ -13,7 +13,7 @@
 //
 // No dependencies: `fetch`, `AbortController` and `EventTarget` (browsers, Node >= 20).
 
-/** LAR-backend collection names by id (DESIGN §1): `LAR_COLLECTIONS[id]`. */
+/** LAR-backend collection names by id (format §1): `LAR_COLLECTIONS[id]`. */
 export const LAR_COLLECTIONS = Object.freeze([
   "AVIATIONFACILITIES",
   "FIRESTATIONS",

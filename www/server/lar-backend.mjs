@@ -1,4 +1,4 @@
-// The LAR-backend REST API over a bundled dataset, for the dev server (DESIGN §1):
+// The LAR-backend REST API over a bundled dataset, for the dev server (format §1):
 //
 //   GET /locs/:lat,:lon,:radius/:dbs   features of collections :dbs (comma-separated ids) with any
 //                                      part within :radius metres (haversine) of :lat,:lon

@@ -1,7 +1,7 @@
 //! The geometric shapes of units, each in its own local frame (metres or plane units).
 //!
 //! Every shape gives a displacement `g(x)` from its nearest restricted point; the unit's field
-//! is `σ = exp(−q)`, `q = gᵀA⁻¹g` (DESIGN §3).
+//! is `σ = exp(−q)`, `q = gᵀA⁻¹g` (format §3).
 
 mod ellipse;
 mod point;
