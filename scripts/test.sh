@@ -2,6 +2,8 @@
 # Runs every test of rgeofield, in order, stopping at the first stage that fails:
 #
 #   setup         scripts/setup.sh (installs what is missing; quiet when nothing is)
+#   lint          cargo fmt --check; cargo clippy (native, all targets; wasm, the library) with
+#                 warnings as errors; scripts/check-msrv.mjs (rust-version covers Cargo.lock)
 #   native        cargo test: unit, integration and doc-tests (incl. tests/golden.rs)
 #   wasm-node     the wasm tests in Node.js (wasm-bindgen-test-runner; tests/wasm_node.rs …)
 #   wasm-browser  the wasm tests configured run_in_browser, in headless Chromium (tests/wasm_browser.rs)
@@ -29,6 +31,7 @@ unset RGEOFIELD_BLESS # tests compare with the golden files; they never rewrite 
 
 STAGES=(
   setup:none
+  lint:none
   native:cargo
   wasm-node:cargo
   wasm-browser:cargo
@@ -42,6 +45,13 @@ STAGES=(
 
 stage_setup() {
   bash "$ROOT/scripts/setup.sh"
+}
+
+stage_lint() {
+  cargo fmt --check
+  cargo clippy --all-targets -- -D warnings
+  cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
+  node "$ROOT/scripts/check-msrv.mjs"
 }
 
 stage_native() {
