@@ -139,3 +139,52 @@ export function viewportScene(n) {
   }
   return { type: "FeatureCollection", features };
 }
+
+// xorshift64 as in benches/route.rs (BigInt for the 64-bit state).
+export function xorshift(seed) {
+  let s = BigInt.asUintN(64, BigInt(seed) | 1n);
+  const next = () => {
+    s ^= BigInt.asUintN(64, s << 13n);
+    s ^= s >> 7n;
+    s ^= BigInt.asUintN(64, s << 17n);
+    return Number(s >> 11n) / 2 ** 53;
+  };
+  return (lo, hi) => lo + (hi - lo) * next();
+}
+
+/**
+ * The route benchmarks' scene (as benches/route.rs): n units (4 points to 1 short line) over a
+ * km × km square near 40° N, loaded with `Field` (the class of the package measured), and a
+ * start and a goal near opposite corners where Ω ≤ 0.5.
+ */
+export function lonlatField(Field, n, km, seed) {
+  const r = xorshift(seed);
+  const [lon0, lat0] = [-86.9, 40.4];
+  const dlat = (km * 1000) / 111319.49;
+  const dlon = dlat / Math.cos((40.4 * Math.PI) / 180);
+  const features = [];
+  for (let k = 0; k < n; k++) {
+    const x = lon0 + r(0.05, 0.95) * dlon, y = lat0 + r(0.05, 0.95) * dlat;
+    const geometry = k % 5 === 0
+      ? { type: "LineString", coordinates: [[x, y], [x + r(-0.003, 0.003), y + r(-0.003, 0.003)]] }
+      : { type: "Point", coordinates: [x, y] };
+    features.push({ type: "Feature", properties: {}, geometry });
+  }
+  const field = Field.fromRGeoJSON({ type: "FeatureCollection", features });
+  let a = [lon0 + 0.01 * dlon, lat0 + 0.01 * dlat];
+  let b = [lon0 + 0.99 * dlon, lat0 + 0.99 * dlat];
+  while (field.valueAt(...a) > 0.5) a[0] += 0.001 * dlon;
+  while (field.valueAt(...b) > 0.5) b[0] -= 0.001 * dlon;
+  return { field, a, b };
+}
+
+/** A `vertices`-vertex LineString from a to b, each vertex jittered by up to 1e-4° (seeded). */
+export function routeAcross(a, b, vertices, seed) {
+  const r = xorshift(seed);
+  const route = [];
+  for (let k = 0; k < vertices; k++) {
+    const t = k / (vertices - 1);
+    route.push([a[0] + (b[0] - a[0]) * t + r(-1e-4, 1e-4), a[1] + (b[1] - a[1]) * t + r(-1e-4, 1e-4)]);
+  }
+  return { type: "LineString", coordinates: route };
+}
