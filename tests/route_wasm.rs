@@ -1,37 +1,41 @@
-//! Routes in wasm (Node): the core check and planner give the native results.
+//! Routes in wasm (Node): the core check and planner give the native results on the planning
+//! room (`tests/fixtures/route/room.rgeojson`, see `tests/common/room.rs`).
 #![cfg(target_arch = "wasm32")]
 
+mod common;
+
+use common::room::{self, Obstacles};
 use rgeofield::route::{CheckOptions, PlanOptions};
-use rgeofield::{load_str, DVec2, LoadOptions};
+use rgeofield::DVec2;
 use wasm_bindgen_test::wasm_bindgen_test;
 
-const LARP: &str = include_str!("../../shared/data/larp/data.rgj");
-
 #[wasm_bindgen_test]
-fn larp_plan_is_compliant_and_cheap() {
-    let field = load_str(LARP, &LoadOptions::planar()).unwrap();
+fn room_plan_is_compliant_and_within_1_percent_of_the_reference() {
+    let field = room::field();
+    let (from, to) = room::ends();
     let plan = field
-        .plan_route(
-            DVec2::new(20.0, 20.0),
-            DVec2::new(60.0, 60.0),
-            &mut PlanOptions::default(),
-        )
+        .plan_route(from, to, &mut PlanOptions::default())
         .unwrap();
     assert!(plan.report.compliant);
-    // Larp's own planner reaches 73.77 here; a fine Dijkstra route shortened and refined, 72.91.
+    let obstacles = Obstacles::of_room();
+    for w in plan.positions.windows(2) {
+        assert!(!obstacles.crossed_by(w[0], w[1]), "{w:?} crosses a wall");
+    }
+    let (reference, _) = room::reference(&field, (from, to), 1.0, 1.0).unwrap();
+    let cost = plan.report.cost;
     assert!(
-        plan.report.cost <= 72.91 * 1.001 && plan.report.cost > 72.0,
-        "{}",
-        plan.report.cost
+        cost <= 1.01 * reference && cost >= reference / 1.04,
+        "plan {cost}, reference {reference}"
     );
 }
 
 #[wasm_bindgen_test]
 fn crossing_a_wall_is_a_violation() {
-    let field = load_str(LARP, &LoadOptions::planar()).unwrap();
+    let field = room::field();
+    // Westwards through the west partition (x = 35).
     let r = field
         .check_route(
-            &[DVec2::new(20.0, 50.0), DVec2::new(5.0, 50.0)],
+            &[DVec2::new(40.0, 20.0), DVec2::new(30.0, 20.0)],
             &CheckOptions::default(),
         )
         .unwrap();

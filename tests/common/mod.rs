@@ -1,4 +1,4 @@
-//! Golden values shared by the native test (`tests/golden.rs`) and the wasm tests
+//! Golden values shared by the native test (`tests/native/field/golden.rs`) and the wasm tests
 //! (`tests/wasm_node.rs`, `tests/wasm_browser.rs`).
 //!
 //! A fixed set of documents is evaluated on fixed grids with the public core API
@@ -6,13 +6,15 @@
 //! entry a line and compared with `tests/golden/values.txt`: when the native run and both wasm
 //! runs all match the same file, native and wasm give identical bits.
 //!
-//! Regenerate the file (native only) with `RGEOFIELD_BLESS=1 cargo test --test golden`.
+//! Regenerate the file (native only) with `RGEOFIELD_BLESS=1 cargo test --test native field::golden`.
 //!
 //! The reference-image cases and their render hashes (`tests/golden/render_hashes.txt`) are in
 //! [`render`].
 #![allow(dead_code)] // each test crate uses a different part of this module
 
 pub mod render;
+pub mod rng;
+pub mod room;
 
 use rgeofield::{load_str, Combine, DVec2, LoadOptions};
 use std::fmt::Write as _;
@@ -155,7 +157,7 @@ pub fn render() -> Result<String, String> {
     out.push_str(
         "# rgeofield golden values: bit patterns of Field::value_at and Field::gradient_at.\n",
     );
-    out.push_str("# Written by `RGEOFIELD_BLESS=1 cargo test --test golden`; checked natively and in wasm.\n");
+    out.push_str("# Written by `RGEOFIELD_BLESS=1 cargo test --test native field::golden`; checked natively and in wasm.\n");
     out.push_str("# name i j x y value dvalue/dx dvalue/dy (f64 bits, hex) # (x, y) value in decimal, for people\n");
     for case in CASES {
         let field =

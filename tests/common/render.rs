@@ -1,4 +1,4 @@
-//! The reference-image cases, shared by the native image test (`tests/render_images.rs`) and
+//! The reference-image cases, shared by the native image test (`tests/native/raster/images.rs`) and
 //! the wasm tests (`tests/wasm_node.rs`, `tests/wasm_browser.rs`).
 //!
 //! Each case is a fixture document (`tests/fixtures/render/`), how it is loaded, what is
@@ -10,7 +10,7 @@
 //! compare their hashes with that file, so native and wasm produce identical bytes.
 //!
 //! Regenerate the PNGs and the hashes (native only) with
-//! `RGEOFIELD_BLESS=1 cargo test --release --test render_images`.
+//! `RGEOFIELD_BLESS=1 cargo test --release --test native raster::images`.
 //!
 //! This module does not use the `png` crate (native-only): the wasm tests compile it too.
 
@@ -375,8 +375,8 @@ pub fn render_hashes() -> Result<String, String> {
     out.push_str(
         "# rgeofield render hashes: FNV-1a 64 of the fast-path RGBA8 bytes of each case in\n",
     );
-    out.push_str("# tests/common/render.rs. Written by `RGEOFIELD_BLESS=1 cargo test --release --test render_images`;\n");
-    out.push_str("# checked natively (tests/render_images.rs) and in wasm (tests/wasm_node.rs, tests/wasm_browser.rs).\n");
+    out.push_str("# tests/common/render.rs. Written by `RGEOFIELD_BLESS=1 cargo test --release --test native raster::images`;\n");
+    out.push_str("# checked natively (tests/native/raster/images.rs) and in wasm (tests/wasm_node.rs, tests/wasm_browser.rs).\n");
     out.push_str("# name width height fnv1a64\n");
     for case in CASES {
         let field = case.field()?;

@@ -1,16 +1,14 @@
 //! Reference images of the renderer: the fast path (`Field::render_tile` / `render_area`) must
 //! match stored PNGs (`tests/images/`) to ±1 per channel. The PNGs are written from the exact
 //! f64 reference path (`Field::render_reference`) by
-//! `RGEOFIELD_BLESS=1 cargo test --release --test render_images`, which also rewrites the
+//! `RGEOFIELD_BLESS=1 cargo test --release --test native raster::images`, which also rewrites the
 //! fast-path hashes in `tests/golden/render_hashes.txt` that the wasm tests compare with.
 //!
 //! The cases are listed in `tests/common/render.rs`. Besides the images: what each image must
 //! show (probes of Ω at chosen places, so a wrong image cannot be blessed unnoticed), seams
 //! between adjacent tiles, round kernels at 70° N, and 512-px tiles against their quadrants.
 //! On a mismatch the fast image and a diff are written to `$CARGO_TARGET_TMPDIR/render_images/`.
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+use crate::common;
 
 use common::render::{self as cases, case_named, probes, RenderCase, CASES};
 use rgeofield::raster::{PixelGrid, Ramp};
@@ -167,7 +165,7 @@ fn stored_image(case: &RenderCase, field: &Field) -> Image {
     read_png(&path).unwrap_or_else(|e| {
         panic!(
             "{}: cannot read the reference image ({e}); create it with \
-             RGEOFIELD_BLESS=1 cargo test --release --test render_images",
+             RGEOFIELD_BLESS=1 cargo test --release --test native raster::images",
             case.name
         )
     })
@@ -283,7 +281,7 @@ fn render_hashes_match_golden() {
         std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     match cases::compare_hashes(&golden, &actual) {
         Ok(n) => assert_eq!(n, CASES.len(), "one hash per case"),
-        Err(report) => panic!("{report}If intended, regenerate with RGEOFIELD_BLESS=1 cargo test --release --test render_images"),
+        Err(report) => panic!("{report}If intended, regenerate with RGEOFIELD_BLESS=1 cargo test --release --test native raster::images"),
     }
 }
 

@@ -1,37 +1,40 @@
-//! Cross-check against Larp's own test files (`../shared/data/larp/`, planar): the library's Ω
-//! must equal, to 1e-12, an independent implementation of format §3 written here in plain f64
-//! arithmetic (no types of the crate), on a 0.5-step grid.
+//! Cross-check against Larp's own test files (planar): the library's Ω must equal, to 1e-12,
+//! an independent implementation of format §3 written here in plain f64 arithmetic (no types
+//! of the crate), on a 0.5-step grid. The Larp room's planned route is in
+//! `tests/native/route/plan.rs`.
 //!
-//! The shared files live outside the crate. When they are absent the tests fail, unless
-//! `RGEOFIELD_SKIP_SHARED=1` is set (then they pass without checking anything).
+//! Opt-in: Larp's files (GPL-3.0) are not part of this repository. Set `RGEOFIELD_LARP_DIR` to
+//! a folder holding Larp's `data.rgj` and `data.geojson` to run these checks; without it each
+//! test says on stderr that it was skipped and passes without checking anything. With the
+//! variable set, a missing file is a failure naming it.
 
 use rgeofield::{load_str, DVec2, LoadOptions};
 use serde_json::Value;
-use std::path::PathBuf;
+use std::io::Write as _;
+use std::path::Path;
 
-fn shared(name: &str) -> Option<String> {
-    let path: PathBuf = [
-        env!("CARGO_MANIFEST_DIR"),
-        "..",
-        "shared",
-        "data",
-        "larp",
-        name,
-    ]
-    .iter()
-    .collect();
+/// The variable naming the folder with Larp's files.
+pub const LARP_DIR: &str = "RGEOFIELD_LARP_DIR";
+
+/// Larp's file `name` from the folder [`LARP_DIR`] names, or `None` when the variable is not
+/// set (or empty): then the skip is written to stderr directly, past the test harness's
+/// output capture, so that `cargo test` shows it.
+pub fn file(name: &str) -> Option<String> {
+    let dir = std::env::var_os(LARP_DIR).filter(|d| !d.is_empty());
+    let Some(dir) = dir else {
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped: {LARP_DIR} is not set, so the Larp cross-check ({name}) did not run; set \
+             it to a folder holding Larp's data.rgj and data.geojson to run it"
+        );
+        return None;
+    };
+    let path = Path::new(&dir).join(name);
     match std::fs::read_to_string(&path) {
         Ok(text) => Some(text),
-        Err(_) if std::env::var("RGEOFIELD_SKIP_SHARED").as_deref() == Ok("1") => {
-            eprintln!(
-                "skipping: {} is absent and RGEOFIELD_SKIP_SHARED=1",
-                path.display()
-            );
-            None
-        }
         Err(e) => panic!(
-            "cannot read the shared Larp file {} ({e}); check out the shared data beside the \
-             crate, or set RGEOFIELD_SKIP_SHARED=1 to skip this test",
+            "{LARP_DIR} is set, but Larp's {name} cannot be read at {} ({e}); the folder must \
+             hold data.rgj and data.geojson",
             path.display()
         ),
     }
@@ -260,8 +263,8 @@ fn crosscheck(text: &str, expected_units: usize, (x0, x1): (f64, f64), (y0, y1):
 }
 
 #[test]
-fn larp_rgj_matches_design_formulas_on_a_grid() {
-    let Some(text) = shared("data.rgj") else {
+fn larp_rgj_matches_the_format_formulas_on_a_grid() {
+    let Some(text) = file("data.rgj") else {
         return;
     };
     crosscheck(&text, 7, (0.0, 100.0), (0.0, 100.0));
@@ -269,7 +272,7 @@ fn larp_rgj_matches_design_formulas_on_a_grid() {
 
 #[test]
 fn larp_geojson_loads_polygon_and_multipolygon() {
-    let Some(text) = shared("data.geojson") else {
+    let Some(text) = file("data.geojson") else {
         return;
     };
     crosscheck(&text, 6, (0.0, 100.0), (-40.0, 100.0));

@@ -8,11 +8,9 @@
 //! sense).
 //!
 //! The test command runs it for a few seconds (`RGEOFIELD_FUZZ_SECS`, default 4); a longer
-//! session: `RGEOFIELD_FUZZ_SECS=600 cargo test --release --test fuzz -- --nocapture`. The seed
+//! session: `RGEOFIELD_FUZZ_SECS=600 cargo test --release --test native fuzz -- --nocapture`. The seed
 //! is `RGEOFIELD_FUZZ_SEED` (default: from the clock, printed). A failing input is written to
 //! `target/fuzz-failures/` and named in the panic message.
-#![cfg(not(target_arch = "wasm32"))]
-
 use rgeofield::raster::Ramp;
 use rgeofield::route::{CheckOptions, PlanOptions};
 use rgeofield::{load_bytes, Aabb, Combine, CoordMode, DVec2, Field, LoadOptions};
@@ -63,9 +61,7 @@ fn memory_bound(input_len: usize) -> usize {
     (64 << 20) + 400 * input_len
 }
 
-#[path = "common/rng.rs"]
-mod rng;
-use rng::Rng;
+use crate::common::rng::Rng;
 
 /// Valid documents: every geometry type, every container, lonlat-sized and planar-sized.
 fn seeds() -> Vec<String> {

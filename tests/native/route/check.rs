@@ -1,6 +1,4 @@
 //! `Field::check_route`: exact maxima and violations, integrals, lengths, errors.
-#![cfg(not(target_arch = "wasm32"))]
-
 use rgeofield::route::{CheckOptions, RouteError};
 use rgeofield::{load_str, Combine, DVec2, Field, LoadOptions};
 
@@ -31,9 +29,7 @@ const ALL_TYPES: &str = r#"{"type": "FeatureCollection", "features": [
    "repulsion": [[2, 0.5], [0.5, 5]]}}
 ]}"#;
 
-#[path = "common/rng.rs"]
-mod rng;
-use rng::Rng;
+use crate::common::rng::Rng;
 
 fn dense_max(field: &Field, a: DVec2, b: DVec2, n: usize) -> f64 {
     (0..=n)

@@ -1,10 +1,8 @@
 //! Golden values, native side: the same computation as `tests/wasm_node.rs` and
 //! `tests/wasm_browser.rs`, compared with the same file (see `tests/common/mod.rs`).
 //!
-//! `RGEOFIELD_BLESS=1 cargo test --test golden` rewrites `tests/golden/values.txt`.
-#![cfg(not(target_arch = "wasm32"))]
-
-mod common;
+//! `RGEOFIELD_BLESS=1 cargo test --test native field::golden` rewrites `tests/golden/values.txt`.
+use crate::common;
 
 use std::path::Path;
 
@@ -28,7 +26,7 @@ fn golden_values_match() {
     match common::compare(&golden, &actual) {
         Ok(n) => eprintln!("{n} golden entries match"),
         Err(report) => panic!(
-            "{report}\nIf the change is intended, regenerate with RGEOFIELD_BLESS=1 cargo test --test golden \
+            "{report}\nIf the change is intended, regenerate with RGEOFIELD_BLESS=1 cargo test --test native field::golden \
              and check that the wasm tests still match."
         ),
     }

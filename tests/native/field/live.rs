@@ -16,9 +16,7 @@ fn secs(s: u32) -> f64 {
     parse_rfc3339(&clock(s)).unwrap()
 }
 
-#[path = "common/rng.rs"]
-mod rng;
-use rng::Rng;
+use crate::common::rng::Rng;
 
 /// In `[lo, hi)`, a multiple of 1/64: its JSON text reads back exactly, so that the whole load
 /// sees the same numbers.

@@ -6,9 +6,7 @@
 use rgeofield::raster::{PixelGrid, Ramp};
 use rgeofield::{load_str, Aabb, DVec2, Field, LoadOptions};
 
-#[path = "common/rng.rs"]
-mod rng;
-use rng::Rng;
+use crate::common::rng::Rng;
 
 /// A random symmetric positive definite repulsion, principal lengths in [1, 6].
 fn repulsion(r: &mut Rng) -> String {

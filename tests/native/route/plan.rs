@@ -1,18 +1,9 @@
 //! `Field::plan_route`: planned routes pass their own check; impossible cases give reasons.
-#![cfg(not(target_arch = "wasm32"))]
+//! The room scene and its reference cost are in `tests/common/room.rs`.
 
-use rgeofield::route::{CheckOptions, NoRoute, PlanOptions, RouteError, PLAN_SIGMA_CUT};
+use crate::common::room::{self, Obstacles};
+use rgeofield::route::{CheckOptions, Moves, NoRoute, PlanOptions, RouteError, PLAN_SIGMA_CUT};
 use rgeofield::{load_str, DVec2, Field, LoadOptions};
-
-fn larp() -> Field {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/data/larp/data.rgj"
-    ))
-    .or_else(|_| std::fs::read_to_string("/work/shared/data/larp/data.rgj"))
-    .expect("shared/data/larp/data.rgj");
-    load_str(&text, &LoadOptions::planar()).unwrap()
-}
 
 /// The plan's numbers are those of checking its positions again.
 fn assert_consistent(field: &Field, plan: &rgeofield::route::Plan, limit: f64, lambda: f64) {
@@ -33,9 +24,69 @@ fn assert_consistent(field: &Field, plan: &rgeofield::route::Plan, limit: f64, l
     assert!((r.cost - (r.length + lambda * r.risk)).abs() <= 1e-9 * r.cost);
 }
 
+/// The reference grid's step: 0.5 over the 100 × 80 room.
+const REFERENCE_STEP: f64 = 0.5;
+
+#[test]
+fn the_room_plan_is_within_1_percent_of_an_independent_reference() {
+    let field = room::field();
+    let (from, to) = room::ends();
+    let plan = field
+        .plan_route(from, to, &mut PlanOptions::default())
+        .unwrap();
+    assert_eq!(plan.positions.first(), Some(&from));
+    assert_eq!(plan.positions.last(), Some(&to));
+    assert_consistent(&field, &plan, 1.0, 1.0);
+    let obstacles = Obstacles::of_room();
+    for w in plan.positions.windows(2) {
+        assert!(!obstacles.crossed_by(w[0], w[1]), "{w:?} crosses a wall");
+    }
+    // The check's exact cost equals the test's own integral of the same polyline.
+    let mine = room::cost_of(&field, &plan.positions, 1.0);
+    let cost = plan.report.cost;
+    assert!(
+        (mine - cost).abs() <= 1e-4 * cost,
+        "check {cost}, Simpson {mine}"
+    );
+    let (reference, path) = room::reference(&field, (from, to), REFERENCE_STEP, 1.0)
+        .expect("the reference grid finds a route");
+    println!(
+        "room: plan cost {cost} ({} waypoints), reference {reference} ({} grid nodes)",
+        plan.positions.len(),
+        path.len()
+    );
+    assert!(
+        cost <= 1.01 * reference,
+        "plan {cost}, reference {reference}"
+    );
+    // A 16-neighbour grid path is at most 2.75 % longer than the straight one it stands for;
+    // a plan cheaper than that allows means the reference (or the check) is wrong.
+    assert!(
+        cost >= reference / 1.04,
+        "plan {cost}, reference {reference}"
+    );
+    // The 1 % bar tells routes apart: the raw 8-neighbour grid path (about 6 % dearer) fails it.
+    let mut raw = PlanOptions {
+        moves: Moves::Eight,
+        refine: false,
+        ..PlanOptions::default()
+    };
+    let raw = field.plan_route(from, to, &mut raw).unwrap().report.cost;
+    assert!(
+        raw > 1.01 * reference,
+        "raw grid path {raw}, reference {reference}"
+    );
+}
+
+/// Opt-in (`RGEOFIELD_LARP_DIR`, see `tests/native/field/larp.rs`): Larp's room from (20, 20)
+/// to (60, 60). The authors' Larp planner's route costs 73.77 there; a fine 16-neighbour
+/// Dijkstra route shortened and refined, 72.91 (the best known).
 #[test]
 fn larp_room_from_20_20_to_60_60() {
-    let field = larp();
+    let Some(text) = crate::field::larp::file("data.rgj") else {
+        return;
+    };
+    let field = load_str(&text, &LoadOptions::planar()).unwrap();
     let (from, to) = (DVec2::new(20.0, 20.0), DVec2::new(60.0, 60.0));
     let plan = field
         .plan_route(from, to, &mut PlanOptions::default())
@@ -43,19 +94,46 @@ fn larp_room_from_20_20_to_60_60() {
     assert_eq!(plan.positions.first(), Some(&from));
     assert_eq!(plan.positions.last(), Some(&to));
     assert_consistent(&field, &plan, 1.0, 1.0);
-    // The authors' Larp planner's route costs 73.77 here; refined grid routes reach ~72.9.
-    assert!(plan.report.cost < 73.77, "cost {}", plan.report.cost);
-    println!(
-        "larp: cost {} with {} waypoints",
-        plan.report.cost,
-        plan.positions.len()
+    let cost = plan.report.cost;
+    assert!(cost < 73.77, "cost {cost}");
+    assert!(cost <= 72.91 * 1.001 && cost > 72.0, "cost {cost}");
+    println!("larp: cost {cost} with {} waypoints", plan.positions.len());
+}
+
+#[test]
+fn the_room_reference_sees_every_wall() {
+    let field = room::field();
+    let (from, to) = room::ends();
+    let obstacles = Obstacles::of_room();
+    assert_eq!(
+        obstacles.count(),
+        (6, 3),
+        "segments and rectangles of the room"
     );
+    // The straight route crosses both partitions: the check and the obstacle test agree.
+    assert!(obstacles.crossed_by(from, to));
+    let straight = field
+        .check_route(&[from, to], &CheckOptions::default())
+        .unwrap();
+    assert!(!straight.compliant && straight.risk.is_infinite());
+    let (reference, path) = room::reference(&field, (from, to), 1.0, 1.0).unwrap();
+    for w in path.windows(2) {
+        assert!(!obstacles.crossed_by(w[0], w[1]), "{w:?}");
+    }
+    let check = field.check_route(&path, &CheckOptions::default()).unwrap();
+    assert!(check.compliant, "{check:?}");
+    assert!(
+        (check.cost - reference).abs() <= 1e-4 * reference,
+        "{check:?} {reference}"
+    );
+    // The detour round both partitions is far longer than the straight line.
+    assert!(reference > 1.3 * from.distance(to), "{reference}");
 }
 
 #[test]
 fn lower_limits_and_lambdas_are_respected() {
-    let field = larp();
-    let (from, to) = (DVec2::new(20.0, 20.0), DVec2::new(60.0, 60.0));
+    let field = room::field();
+    let (from, to) = room::ends();
     for (limit, lambda) in [(0.9, 1.0), (0.5, 0.2), (1.0, 5.0), (1.0, 0.0)] {
         let mut o = PlanOptions {
             limit,
@@ -103,10 +181,11 @@ fn a_thin_wall_is_never_crossed() {
 
 #[test]
 fn start_or_goal_inside_a_restriction() {
-    let field = larp();
-    let inside = DVec2::new(70.0, 10.0); // in the column rectangle
+    let field = room::field();
+    let (from, to) = room::ends();
+    let inside = room::inside_the_column();
     let e = field
-        .plan_route(inside, DVec2::new(60.0, 60.0), &mut PlanOptions::default())
+        .plan_route(inside, to, &mut PlanOptions::default())
         .unwrap_err();
     assert!(
         matches!(e, RouteError::NoRoute(NoRoute::StartRestricted { .. })),
@@ -114,7 +193,7 @@ fn start_or_goal_inside_a_restriction() {
     );
     assert!(e.to_string().contains("start is inside"), "{e}");
     let e = field
-        .plan_route(DVec2::new(20.0, 20.0), inside, &mut PlanOptions::default())
+        .plan_route(from, inside, &mut PlanOptions::default())
         .unwrap_err();
     assert!(
         matches!(e, RouteError::NoRoute(NoRoute::GoalRestricted { .. })),
@@ -147,30 +226,27 @@ fn a_walled_off_goal_has_no_route() {
 
 #[test]
 fn cancelling_and_limits() {
-    let field = larp();
+    let field = room::field();
+    let (from, to) = room::ends();
     let mut calls = 0;
     let mut stop = |_: f64| {
         calls += 1;
         false
     };
     let mut o = PlanOptions {
-        resolution: Some(0.01),
+        resolution: Some(0.02),
         max_cells: 100_000_000,
         progress: Some(&mut stop),
         ..PlanOptions::default()
     };
-    let e = field
-        .plan_route(DVec2::new(20.0, 20.0), DVec2::new(60.0, 60.0), &mut o)
-        .unwrap_err();
+    let e = field.plan_route(from, to, &mut o).unwrap_err();
     assert_eq!(e, RouteError::Cancelled);
     assert!(calls >= 1);
     let mut small = PlanOptions {
         resolution: Some(0.001),
         ..PlanOptions::default()
     };
-    let e = field
-        .plan_route(DVec2::new(20.0, 20.0), DVec2::new(60.0, 60.0), &mut small)
-        .unwrap_err();
+    let e = field.plan_route(from, to, &mut small).unwrap_err();
     assert!(matches!(e, RouteError::TooManyCells { .. }), "{e}");
 }
 
@@ -216,7 +292,7 @@ fn unit_grid(
 /// coarse search finds nothing, and the full grid is searched: the gap is still found.
 #[test]
 fn a_gap_only_the_fine_grid_sees_is_found() {
-    use rgeofield::route::{astar, search, Ends, Moves};
+    use rgeofield::route::{astar, search, Ends};
     let (nx, ny) = (640, 480);
     let mut blocked = vec![false; nx * ny];
     for j in 0..ny {
@@ -247,7 +323,7 @@ fn a_gap_only_the_fine_grid_sees_is_found() {
 /// cost.
 #[test]
 fn the_corridor_search_matches_the_full_search() {
-    use rgeofield::route::{astar, search, Ends, Moves};
+    use rgeofield::route::{astar, search, Ends};
     let (nx, ny) = (600, 600);
     let mut cost = vec![1.0f32; nx * ny];
     for (k, c) in cost.iter_mut().enumerate() {

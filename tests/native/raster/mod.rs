@@ -1,0 +1,4 @@
+//! `src/raster/`: tiles and pixel grids (format §4).
+
+mod images;
+mod reference;

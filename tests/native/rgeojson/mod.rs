@@ -1,0 +1,5 @@
+//! `src/rgeojson/`: reading documents (format §1–2).
+
+mod appendix;
+mod bad_input;
+// mod table;

@@ -1,0 +1,4 @@
+//! `src/route/`: route checks and planning (format §5).
+
+mod check;
+mod plan;
