@@ -99,15 +99,18 @@ fn optimality(quick: bool) -> String {
         "| case | 8-neighbour A*, no refinement | planned (16-nb + shorten + refine) | reference (8× finer grid + refine) | planned / reference | time planned |"
     );
     let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|");
-    let larp_text = std::fs::read_to_string("../shared/data/larp/data.rgj")
-        .or_else(|_| std::fs::read_to_string("/work/shared/data/larp/data.rgj"))
-        .expect("larp data");
-    let mut cases: Vec<(String, String, DVec2, DVec2)> = vec![(
-        "Larp room (20,20)→(60,60)".into(),
-        larp_text,
-        DVec2::new(20.0, 20.0),
-        DVec2::new(60.0, 60.0),
-    )];
+    let mut cases: Vec<(String, String, DVec2, DVec2)> = Vec::new();
+    // Larp's room (GPL-3.0, not in the repository) when RGEOFIELD_LARP_DIR names its folder.
+    match std::env::var_os("RGEOFIELD_LARP_DIR") {
+        Some(dir) => cases.push((
+            "Larp room (20,20)→(60,60)".into(),
+            std::fs::read_to_string(std::path::Path::new(&dir).join("data.rgj"))
+                .expect("Larp's data.rgj in RGEOFIELD_LARP_DIR"),
+            DVec2::new(20.0, 20.0),
+            DVec2::new(60.0, 60.0),
+        )),
+        None => eprintln!("route: RGEOFIELD_LARP_DIR is not set; the Larp room is left out"),
+    }
     let seeds: &[u64] = if quick { &[1, 2] } else { &[1, 2, 3, 4, 5] };
     for &seed in seeds {
         cases.push((

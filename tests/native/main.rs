@@ -23,5 +23,5 @@ mod fuzz;
 mod raster;
 mod rgeojson;
 mod route;
-// mod self_contained;
+mod self_contained;
 mod time;
