@@ -2,4 +2,5 @@
 
 mod appendix;
 mod bad_input;
-// mod table;
+mod limits;
+mod table;
