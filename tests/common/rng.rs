@@ -1,11 +1,17 @@
-//! The tests' small deterministic generator (xorshift64), shared by the property, fuzz, check
-//! and temporary-unit tests: `#[path = "common/rng.rs"] mod rng;`.
+//! The tests' one deterministic generator (xorshift64), used by every test that draws
+//! pseudo-random cases (`use crate::common::rng::Rng;` in the native tests).
 
 /// xorshift64; seed with any non-zero value.
 pub struct Rng(pub u64);
 
 #[allow(dead_code)] // each test file uses some of these
 impl Rng {
+    /// A generator from a small seed (1, 2, …): spread over 64 bits first, since xorshift's
+    /// first outputs from a small state are small too.
+    pub fn seeded(seed: u64) -> Rng {
+        Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+
     pub fn next(&mut self) -> u64 {
         self.0 ^= self.0 << 13;
         self.0 ^= self.0 >> 7;

@@ -7,6 +7,7 @@
 //! In `lonlat` the gradient is per metre east/north at the evaluated point:
 //! `dΩ/de = (∂Ω/∂λ)/(R·cos φ·π/180)`, `dΩ/dn = (∂Ω/∂φ)/(R·π/180)`.
 
+use crate::common::rng::Rng;
 use rgeofield::field::shape::{Segment, Shape};
 use rgeofield::field::Part;
 use rgeofield::{load_value, Combine, DVec2, Field, LoadOptions};
@@ -18,22 +19,6 @@ const LON0: f64 = -86.92;
 const LAT0: f64 = 40.42;
 /// One plane unit of the test geometries is this many metres in `lonlat` mode.
 const METRES: f64 = 100.0;
-
-/// A deterministic linear congruential generator (Knuth's MMIX constants).
-struct Lcg(u64);
-
-impl Lcg {
-    fn unit(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
-}
 
 #[derive(Clone, Copy, PartialEq)]
 enum Mode {
@@ -305,7 +290,7 @@ fn fd_gradient(f: &Field, x: DVec2, m: Mode) -> DVec2 {
 /// Compares analytic and FD gradients at `n` random points around the field's restrictions;
 /// returns how many points were compared.
 fn check(name: &str, f: &Field, m: Mode, seed: u64, n: usize) -> usize {
-    let mut rng = Lcg(seed);
+    let mut rng = Rng::seeded(seed);
     let margin = 2e-3 * m.scale();
     // The restricted sets' box, grown by 4 plane units (where Ω is still well above 1e-8).
     let boxes = f
@@ -320,7 +305,7 @@ fn check(name: &str, f: &Field, m: Mode, seed: u64, n: usize) -> usize {
     let (min, max) = (all.min + lo, all.max + hi);
     let mut compared = 0;
     for _ in 0..n {
-        let x = DVec2::new(rng.range(min.x, max.x), rng.range(min.y, max.y));
+        let x = DVec2::new(rng.f(min.x, max.x), rng.f(min.y, max.y));
         // Union evaluates Ω = 1 − ∏(1 − σ), which is accurate to ~1e-16 absolute, not relative:
         // finite differences of a tiny Ω would measure that rounding, not the gradient.
         let floor = if f.combine() == Combine::Union {

@@ -203,7 +203,7 @@ fn incremental_updates_equal_a_whole_load() {
         (12345, "max", 3000, false),
         (4242, "max", 3000, true),
     ] {
-        let mut r = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+        let mut r = Rng::seeded(seed);
         let mut live = load_str(
             &format!(r#"{{"type": "FeatureCollection", "features": {STATIC}}}"#),
             &options(combine),

@@ -1,6 +1,7 @@
 //! Behaviour of each unit type and of each accepted container (format §1–3), one behaviour per
 //! test. Values are computed by hand from format §3.
 
+use crate::common::rng::Rng;
 use rgeofield::{load_str, load_value, Combine, DVec2, Field, LoadOptions};
 
 /// R of format §2, written out here rather than taken from the crate.
@@ -801,21 +802,13 @@ fn empty_array_and_empty_backend_response_are_empty_fields() {
 // ---------------------------------------------------------------------------------------------
 // Evaluation limits
 
-/// A deterministic linear congruential generator.
-fn lcg(seed: &mut u64) -> f64 {
-    *seed = seed
-        .wrapping_mul(6_364_136_223_846_793_005)
-        .wrapping_add(1_442_695_040_888_963_407);
-    (*seed >> 11) as f64 / (1u64 << 53) as f64
-}
-
 #[test]
 fn default_cutoff_is_exact_above_it() {
     // 300 small units and one huge polygon (indexed everywhere), with and without the cut-off.
-    let mut seed = 42;
+    let mut r = Rng::seeded(42);
     let mut features = Vec::new();
     for i in 0..300 {
-        let (lon, lat) = (-87.0 + 0.2 * lcg(&mut seed), 40.3 + 0.2 * lcg(&mut seed));
+        let (lon, lat) = (r.f(-87.0, -86.8), r.f(40.3, 40.5));
         features.push(match i % 3 {
             0 => format!(r#"{{"type": "Point", "coordinates": [{lon}, {lat}]}}"#),
             1 => format!(
@@ -843,7 +836,7 @@ fn default_cutoff_is_exact_above_it() {
     .unwrap();
     assert_eq!(cut.unit_count(), 301);
     for _ in 0..4000 {
-        let p = DVec2::new(-87.05 + 0.3 * lcg(&mut seed), 40.25 + 0.3 * lcg(&mut seed));
+        let p = DVec2::new(r.f(-87.05, -86.75), r.f(40.25, 40.55));
         let (c, x) = (cut.value_at(p), exact.value_at(p));
         if x >= rgeofield::DEFAULT_CUTOFF {
             assert_eq!(c, x, "at {p}");
