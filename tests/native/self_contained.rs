@@ -31,7 +31,10 @@ fn problem(line: &str, depth: usize) -> Option<String> {
     for token in line.split(separators).filter(|t| !t.is_empty()) {
         let url = token.contains("://") && !token.contains("file://");
         if !url {
-            if let Some(d) = machine_folders().iter().find(|d| token.contains(d.as_str())) {
+            if let Some(d) = machine_folders()
+                .iter()
+                .find(|d| token.contains(d.as_str()))
+            {
                 return Some(format!("machine-specific path {d} in {token:?}"));
             }
         }

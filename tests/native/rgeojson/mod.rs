@@ -2,5 +2,6 @@
 
 mod appendix;
 mod bad_input;
+mod containers;
 mod limits;
 mod table;
