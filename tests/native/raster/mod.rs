@@ -2,3 +2,4 @@
 
 mod images;
 mod reference;
+mod tiles;
