@@ -1,12 +1,16 @@
-//! Golden values shared by the native test (`tests/native/field/golden.rs`) and the wasm tests
-//! (`tests/wasm_node.rs`, `tests/wasm_browser.rs`).
+//! Helpers shared by the native test binary (`tests/native/`) and the wasm ones
+//! (`tests/wasm_node.rs`, `tests/wasm_browser.rs`, `tests/route_wasm.rs`): the golden values
+//! (this file), the reference-image cases ([`render`]), the one generator ([`rng`]) and the
+//! planning room with its reference cost ([`room`]).
 //!
-//! A fixed set of documents is evaluated on fixed grids with the public core API
-//! (`load_str`, `Field::value_at`, `Field::gradient_at`). The f64 bit patterns are written one
-//! entry a line and compared with `tests/golden/values.txt`: when the native run and both wasm
-//! runs all match the same file, native and wasm give identical bits.
+//! Golden values: a fixed set of documents is evaluated on fixed grids with the public core
+//! API (`load_str`, `Field::value_at`, `Field::gradient_at`). The f64 bit patterns are written
+//! one entry a line and compared with `tests/golden/values.txt`: when the native run
+//! (`tests/native/field/golden.rs`) and both wasm runs all match the same file, native and
+//! wasm give identical bits.
 //!
-//! Regenerate the file (native only) with `RGEOFIELD_BLESS=1 cargo test --test native field::golden`.
+//! Regenerate the file (native only) with
+//! `RGEOFIELD_BLESS=1 cargo test --test native field::golden`.
 //!
 //! The reference-image cases and their render hashes (`tests/golden/render_hashes.txt`) are in
 //! [`render`].

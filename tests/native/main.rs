@@ -1,14 +1,16 @@
 //! The native test binary: one module per part of the crate, laid out as `src/` is.
 //!
-//! | test module      | what it tests (source)                                                |
-//! |------------------|-----------------------------------------------------------------------|
-//! | `field`          | units, Ω and its gradient, golden values, live units (`src/field/`)  |
-//! | `rgeojson`       | documents: the appendix examples, the bad-input table (`src/rgeojson/`) |
-//! | `raster`         | reference images and the f64 reference renderer (`src/raster/`)      |
-//! | `route`          | route checks and planning (`src/route/`)                             |
-//! | `time`           | time windows, schedules, altitude bands (`src/time.rs`)              |
-//! | `fuzz`           | the whole pipeline on mutated documents (the crate as a whole)       |
-//! | `self_contained` | the repository: no machine-specific paths, nothing outside the crate |
+//! | test module      | what it tests (source)                                                 |
+//! |------------------|------------------------------------------------------------------------|
+//! | `field`          | unit types, gradients, evaluation limits, golden values, properties,   |
+//! |                  | temporary units, the opt-in Larp cross-check (`src/field/`)            |
+//! | `rgeojson`       | the appendix examples, containers and options, the bad-input tables,   |
+//! |                  | load limits (`src/rgeojson/`)                                          |
+//! | `raster`         | reference images, tiles and ramps, the f64 reference (`src/raster/`)   |
+//! | `route`          | route checks and planning, the authored room (`src/route/`)            |
+//! | `time`           | time windows, schedules, altitude bands (`src/time.rs`)                |
+//! | `fuzz`           | the whole pipeline on mutated documents (the crate as a whole)         |
+//! | `self_contained` | the repository: no machine-specific paths, nothing outside the crate   |
 //!
 //! Helpers shared with the wasm test binaries (golden values, render cases, the generator, the
 //! planning room) are in `tests/common/`. Run one part with a filter:

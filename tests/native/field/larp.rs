@@ -6,7 +6,8 @@
 //! Opt-in: Larp's files (GPL-3.0) are not part of this repository. Set `RGEOFIELD_LARP_DIR` to
 //! a folder holding Larp's `data.rgj` and `data.geojson` to run these checks; without it each
 //! test says on stderr that it was skipped and passes without checking anything. With the
-//! variable set, a missing file is a failure naming it.
+//! variable set, a missing file is a failure naming it. A relative folder is taken from the
+//! crate root (where cargo runs the tests).
 
 use rgeofield::{load_str, DVec2, LoadOptions};
 use serde_json::Value;
