@@ -4,7 +4,8 @@
 #   setup         scripts/setup.sh (installs what is missing; quiet when nothing is)
 #   lint          cargo fmt --check; cargo clippy (native, all targets; wasm, the library) with
 #                 warnings as errors; scripts/check-msrv.mjs (rust-version covers Cargo.lock)
-#   native        cargo test: unit, integration and doc-tests (incl. tests/golden.rs)
+#   native        cargo test: unit tests, the native test binary tests/native/ (its modules follow src/),
+#                 doc-tests
 #   wasm-node     the wasm tests in Node.js (wasm-bindgen-test-runner; tests/wasm_node.rs …)
 #   wasm-browser  the wasm tests configured run_in_browser, in headless Chromium (tests/wasm_browser.rs)
 #   build         scripts/build.sh: the npm package in pkg/
