@@ -3,8 +3,12 @@
 //! In [`CoordMode::LonLat`] every unit part is evaluated in a local east–north frame at the centre
 //! of its bounding box: `Δe = R·cos φr·(λ − λr)·π/180`, `Δn = R·(φ − φr)·π/180` (metres), with
 //! R = [`EARTH_RADIUS`]. In [`CoordMode::Planar`] positions are used as they are.
+//!
+//! Web Mercator (tiles of `lonlat` fields) maps a latitude to `y ∈ [0, 1]`, 0 at the top.
 
+use crate::math;
 use glam::DVec2;
+use std::f64::consts::PI;
 
 /// Sphere radius of the local frames and of Web Mercator, in metres (WGS 84 semi-major axis).
 pub const EARTH_RADIUS: f64 = 6_378_137.0;
@@ -40,12 +44,33 @@ impl CoordMode {
     pub fn units_per_input(self, p: DVec2) -> DVec2 {
         match self {
             CoordMode::LonLat => DVec2::new(
-                METRES_PER_DEGREE * crate::math::cos(p.y.to_radians()),
+                METRES_PER_DEGREE * math::cos(p.y.to_radians()),
                 METRES_PER_DEGREE,
             ),
             CoordMode::Planar => DVec2::ONE,
         }
     }
+}
+
+/// Latitude (degrees) of Web Mercator y ∈ [0, 1] (0 at the top).
+pub fn mercator_lat(v: f64) -> f64 {
+    math::atan(math::sinh(PI * (1.0 - 2.0 * v))).to_degrees()
+}
+
+/// Web Mercator y ∈ [0, 1] of a latitude in degrees.
+pub fn mercator_y(lat: f64) -> f64 {
+    let s = math::sin(lat.to_radians());
+    0.5 - math::ln((1.0 + s) / (1.0 - s)) / (4.0 * PI)
+}
+
+/// The Web Mercator tile `(x, y)` at zoom `z` (0–30; Leaflet's and OSM's numbering, y down)
+/// holding `[longitude, latitude]` `p`, clamped to the world's tiles.
+pub fn mercator_tile(p: DVec2, z: u32) -> (u32, u32) {
+    let n = 1u32 << z.min(30);
+    let x = (p.x + 180.0) / 360.0 * f64::from(n);
+    let y = mercator_y(p.y) * f64::from(n);
+    let c = |v: f64| (v.floor().max(0.0) as u32).min(n - 1);
+    (c(x), c(y))
 }
 
 /// An axis-aligned box `[min, max]`.
@@ -172,6 +197,15 @@ mod tests {
         assert!((e.x - METRES_PER_DEGREE * 40f64.to_radians().cos()).abs() < 1e-6);
         let back = f.to_input(e);
         assert!((back - DVec2::new(-85.9, 40.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn mercator_round_trip() {
+        for lat in [-85.0, -40.0, 0.0, 12.5, 40.4, 85.0] {
+            assert!((mercator_lat(mercator_y(lat)) - lat).abs() < 1e-9);
+        }
+        assert_eq!(mercator_tile(DVec2::new(0.1, -0.1), 1), (1, 1));
+        assert_eq!(mercator_tile(DVec2::new(180.0, 89.0), 2), (3, 0), "clamped");
     }
 
     #[test]

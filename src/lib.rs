@@ -59,6 +59,8 @@ pub mod geo;
 mod math;
 pub mod raster;
 mod rgeojson;
+mod scan;
+mod strict_json;
 pub mod time;
 
 pub mod route;

@@ -86,7 +86,7 @@ fn when_of(
 /// A JS value as JSON (strings are parsed, objects stringified).
 fn json_of(v: &JsValue, what: &str) -> Result<serde_json::Value, JsError> {
     let text = text_of(v, what, what)?;
-    crate::rgeojson::strict::from_str(&text)
+    crate::strict_json::from_str(&text)
         .map_err(|e| JsError::new(&format!("{what} is not JSON: {e}")))
 }
 

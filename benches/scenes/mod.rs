@@ -3,7 +3,7 @@
 
 #![allow(dead_code)]
 
-use rgeofield::raster::{mercator_lat, mercator_y};
+use rgeofield::geo::{mercator_lat, mercator_y};
 
 /// The benchmark tile.
 pub const TILE: (u32, u32, u32) = (14, 4236, 6177);

@@ -5,11 +5,15 @@
 //! leaves their slots dead until a compaction (run when dead parts outnumber live temporary
 //! ones, so its cost is amortised over the changes that made them). Unit slots are reused: a
 //! unit's number stays valid while it lives.
+//!
+//! The units come read already (`rgeojson` reads a temporary feature, with the [`LiveReader`]
+//! the load left in the field, and calls [`Field::upsert_units`]).
 
 use super::live_grid::LiveGrid;
 use super::{Field, Metric, Part, UnitInfo, NEAR_Q};
 use crate::error::Issue;
-use crate::geo::{Aabb, CoordMode};
+use crate::geo::{mercator_tile, Aabb, CoordMode};
+use glam::DVec2;
 
 /// The unit number of a dead part.
 pub(crate) const DEAD: u32 = u32::MAX;
@@ -18,6 +22,8 @@ pub(crate) const DEAD: u32 = u32::MAX;
 const SLACK: usize = 4096;
 
 /// How temporary features are read: the load's coordinate mode, default repulsion and limits.
+/// The loader gives it to the field it builds ([`super::Contents`]); the field keeps it for the
+/// reading of later upserts ([`Field::live_reader`]) and never looks into it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LiveReader {
     pub mode: CoordMode,
@@ -39,29 +45,30 @@ struct Entry {
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Live {
     /// How features are read (`None`: the field takes no temporary units).
-    pub(crate) reader: Option<LiveReader>,
+    pub(super) reader: Option<LiveReader>,
     /// By id, sorted.
     entries: Vec<Entry>,
     free_units: Vec<u32>,
     /// Dead temporary parts, reusable by one-part units.
     free_parts: Vec<u32>,
     /// Parts `[..first_part)` and units `[..first_unit)` are the loaded ones (never removed).
-    pub(crate) first_part: u32,
-    pub(crate) first_unit: usize,
+    pub(super) first_part: u32,
+    pub(super) first_unit: usize,
     live_parts: usize,
     dead_parts: usize,
 }
 
 impl Live {
-    pub(crate) fn new(first_part: u32, first_unit: usize) -> Live {
+    pub(super) fn new(first_part: u32, first_unit: usize, reader: Option<LiveReader>) -> Live {
         Live {
+            reader,
             first_part,
             first_unit,
             ..Live::default()
         }
     }
 
-    pub(crate) fn free_slots(&self) -> usize {
+    pub(super) fn free_slots(&self) -> usize {
         self.free_units.len()
     }
 
@@ -82,14 +89,7 @@ impl Touched {
     /// each once, in row order; at most `max` of them (a large change at a deep zoom meets
     /// billions), the first rows first.
     pub fn tiles(&self, z: u32, max: usize) -> Vec<(u32, u32)> {
-        let z = z.min(30);
-        let n = 1u32 << z;
-        let tile = |lon: f64, lat: f64| {
-            let x = (lon + 180.0) / 360.0 * f64::from(n);
-            let y = crate::raster::mercator_y(lat) * f64::from(n);
-            let c = |v: f64| (v.floor().max(0.0) as u32).min(n - 1);
-            (c(x), c(y))
-        };
+        let tile = |lon: f64, lat: f64| mercator_tile(DVec2::new(lon, lat), z);
         // One u64 key per tile, row first: a plain integer sort.
         let mut keys: Vec<u64> = Vec::new();
         for b in &self.boxes {
@@ -125,39 +125,33 @@ impl Touched {
     }
 }
 
+/// Refuses an expiry that is not a time (an upsert checks it before reading the feature).
+pub(crate) fn check_expiry(expires: Option<f64>) -> Result<(), Issue> {
+    match expires.filter(|e| !e.is_finite()) {
+        Some(e) => Err(Issue {
+            path: String::new(),
+            message: format!("expires must be a time, found {}", crate::math::num(e)),
+        }),
+        None => Ok(()),
+    }
+}
+
 impl Field {
-    /// Adds temporary unit(s) `id` from one RGeoJSON feature, replacing what `id` held before;
-    /// the rest of the field is not read again. From `expires` on (seconds since the epoch)
-    /// the units are inactive at any time asked (and [`Field::expire`] drops them).
-    ///
-    /// A feature whose `properties.times` lists one RFC 3339 time per vertex of its LineString
-    /// (increasing) is a predicted track: it becomes one point unit per vertex, each active from
-    /// half-way to the previous vertex's time to half-way to the next one's.
-    ///
-    /// A rejected feature leaves the field as it was; the issue's path is within the feature.
-    pub fn upsert(
+    /// How this field's temporary features are read (`None`: it takes none).
+    pub(crate) fn live_reader(&self) -> Option<&LiveReader> {
+        self.live.reader.as_ref()
+    }
+
+    /// Adds the temporary units `read` (each with its parts, as the loader read them) under
+    /// `id`, replacing what `id` held before; the rest of the field is not touched. From
+    /// `expires` on (seconds since the epoch, finite: see [`check_expiry`]) the units are
+    /// inactive at any time asked (and [`Field::expire`] drops them).
+    pub(crate) fn upsert_units(
         &mut self,
         id: &str,
-        feature: &serde_json::Value,
+        read: LiveUnits,
         expires: Option<f64>,
-    ) -> Result<Touched, Issue> {
-        let Some(reader) = self.live.reader else {
-            return Err(Issue {
-                path: String::new(),
-                message: "this field takes no temporary units".into(),
-            });
-        };
-        if let Some(e) = expires.filter(|e| !e.is_finite()) {
-            return Err(Issue {
-                path: String::new(),
-                message: format!("expires must be a time, found {}", crate::math::num(e)),
-            });
-        }
-        let read = crate::rgeojson::read_live(
-            feature,
-            &format!("upsert[{}]", crate::error::quoted(id)),
-            &reader,
-        )?;
+    ) -> Touched {
         // An id held already keeps its entry (no shifting of the sorted list): its units go.
         let mut touched = Touched::default();
         let held = self.live.find(id);
@@ -175,50 +169,7 @@ impl Field {
         let mut slots = Vec::with_capacity(read.len());
         for (mut info, parts) in read {
             info.expires = expires;
-            let slot = match self.live.free_units.pop() {
-                Some(s) => s,
-                None => {
-                    self.units.push(info.clone());
-                    self.unit_parts.push(0..0);
-                    self.units.len() as u32 - 1
-                }
-            };
-            if let Some(u) = self.units.get_mut(slot as usize) {
-                *u = info;
-            }
-            // A one-part unit takes a dead part's slot if there is one (a track's vertices
-            // are: agents moving never grow the parts); others are appended, contiguous.
-            let reuse = match parts.len() {
-                1 => self.live.free_parts.pop(),
-                _ => None,
-            };
-            let first = reuse.unwrap_or(self.parts.len() as u32);
-            for (k, mut p) in parts.into_iter().enumerate() {
-                p.unit = slot;
-                let i = first + k as u32;
-                self.index.live.insert(i, p.reach(self.cutoff_q));
-                if let Some(near) = &mut self.near {
-                    near.live.insert(i, p.reach(NEAR_Q));
-                }
-                touched.add(&p);
-                match self.parts.get_mut(i as usize) {
-                    Some(old) => *old = p,
-                    None => self.parts.push(p),
-                }
-                self.live.live_parts += 1;
-            }
-            if reuse.is_some() {
-                self.live.dead_parts -= 1;
-            }
-            let end = if reuse.is_some() {
-                first + 1
-            } else {
-                self.parts.len() as u32
-            };
-            if let Some(r) = self.unit_parts.get_mut(slot as usize) {
-                *r = first..end;
-            }
-            slots.push(slot);
+            slots.push(self.insert_unit(info, parts, &mut touched));
         }
         match held {
             Ok(at) => {
@@ -235,22 +186,56 @@ impl Field {
             ),
         }
         self.compact_if_needed();
-        Ok(touched)
+        touched
     }
 
-    /// [`Field::upsert`] of a feature given as JSON text (an object with a key twice is an
-    /// error, as in a load).
-    pub fn upsert_text(
-        &mut self,
-        id: &str,
-        text: &str,
-        expires: Option<f64>,
-    ) -> Result<Touched, Issue> {
-        let value = crate::rgeojson::strict::from_str(text).map_err(|e| Issue {
-            path: format!("upsert[{}]", crate::error::quoted(id)),
-            message: format!("the feature is not JSON: {e}"),
-        })?;
-        self.upsert(id, &value, expires)
+    /// Puts one temporary unit in a free slot (or a new one) and its parts in the live grids;
+    /// returns the slot.
+    fn insert_unit(&mut self, info: UnitInfo, parts: Vec<Part>, touched: &mut Touched) -> u32 {
+        let slot = match self.live.free_units.pop() {
+            Some(s) => s,
+            None => {
+                self.units.push(info.clone());
+                self.unit_parts.push(0..0);
+                self.units.len() as u32 - 1
+            }
+        };
+        if let Some(u) = self.units.get_mut(slot as usize) {
+            *u = info;
+        }
+        // A one-part unit takes a dead part's slot if there is one (a track's vertices
+        // are: agents moving never grow the parts); others are appended, contiguous.
+        let reuse = match parts.len() {
+            1 => self.live.free_parts.pop(),
+            _ => None,
+        };
+        let first = reuse.unwrap_or(self.parts.len() as u32);
+        for (k, mut p) in parts.into_iter().enumerate() {
+            p.unit = slot;
+            let i = first + k as u32;
+            self.index.live.insert(i, p.reach(self.cutoff_q));
+            if let Some(near) = &mut self.near {
+                near.live.insert(i, p.reach(NEAR_Q));
+            }
+            touched.add(&p);
+            match self.parts.get_mut(i as usize) {
+                Some(old) => *old = p,
+                None => self.parts.push(p),
+            }
+            self.live.live_parts += 1;
+        }
+        if reuse.is_some() {
+            self.live.dead_parts -= 1;
+        }
+        let end = if reuse.is_some() {
+            first + 1
+        } else {
+            self.parts.len() as u32
+        };
+        if let Some(r) = self.unit_parts.get_mut(slot as usize) {
+            *r = first..end;
+        }
+        slot
     }
 
     /// Removes temporary units `id`; `None` when no such id is held.
@@ -332,7 +317,7 @@ impl Field {
 
     /// Drops dead parts and re-builds the live grids from the live ones (cells re-tuned to
     /// their sizes). Loaded parts keep their numbers.
-    pub(crate) fn compact(&mut self) {
+    fn compact(&mut self) {
         let first = self.live.first_part as usize;
         let mut renumber = vec![DEAD; self.parts.len().saturating_sub(first)];
         let tail = self.parts.split_off(first.min(self.parts.len()));
@@ -383,79 +368,6 @@ pub(crate) type LiveUnits = Vec<(UnitInfo, Vec<Part>)>;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{load_str, LoadOptions};
-    use glam::DVec2;
-    use serde_json::json;
-
-    fn field() -> Field {
-        load_str(
-            r#"{"type": "Point", "coordinates": [-100, 0], "repulsion": [[4, 0], [0, 4]]}"#,
-            &LoadOptions::planar(),
-        )
-        .unwrap()
-    }
-
-    fn point(x: f64, y: f64) -> serde_json::Value {
-        json!({"type": "Feature", "properties": {"who": "a"},
-               "geometry": {"type": "Point", "coordinates": [x, y], "repulsion": [[1, 0], [0, 1]]}})
-    }
-
-    #[test]
-    fn upsert_moves_and_remove_clears() {
-        let mut f = field();
-        let t = f.upsert("a", &point(10.0, 0.0), None).unwrap();
-        assert_eq!(f.unit_count(), 2);
-        assert_eq!(f.value_at(DVec2::new(10.0, 0.0)), 1.0);
-        assert!(t.boxes.iter().any(|b| b.contains(DVec2::new(10.0, 0.0))));
-        let moved = f.upsert("a", &point(20.0, 0.0), None).unwrap();
-        assert_eq!(f.unit_count(), 2, "the slot is reused");
-        assert!(f.value_at(DVec2::new(10.0, 0.0)) < 1e-12);
-        assert_eq!(f.value_at(DVec2::new(20.0, 0.0)), 1.0);
-        // The move touches where it was and where it is.
-        assert!(moved
-            .boxes
-            .iter()
-            .any(|b| b.contains(DVec2::new(10.0, 0.0))));
-        assert!(moved
-            .boxes
-            .iter()
-            .any(|b| b.contains(DVec2::new(20.0, 0.0))));
-        assert!(f.remove("a").is_some());
-        assert!(f.remove("a").is_none());
-        assert_eq!(f.unit_count(), 1);
-        assert!(f.value_at(DVec2::new(20.0, 0.0)) < 1e-12);
-        assert!(f.is_static());
-    }
-
-    #[test]
-    fn a_rejected_feature_changes_nothing() {
-        let mut f = field();
-        f.upsert("a", &point(10.0, 0.0), None).unwrap();
-        let bad = json!({"type": "Feature", "properties": {},
-                         "geometry": {"type": "Point", "coordinates": [1]}});
-        let e = f.upsert("a", &bad, None).unwrap_err();
-        assert_eq!(e.path, "upsert[\"a\"].geometry.coordinates");
-        assert_eq!(f.value_at(DVec2::new(10.0, 0.0)), 1.0, "the old unit stays");
-    }
-
-    #[test]
-    fn expiry_deactivates_then_drops() {
-        let mut f = field();
-        f.upsert("a", &point(10.0, 0.0), Some(100.0)).unwrap();
-        f.upsert("b", &point(30.0, 0.0), Some(200.0)).unwrap();
-        let x = DVec2::new(10.0, 0.0);
-        assert_eq!(f.at(Some(99.0), None).value_at(x), 1.0);
-        assert!(
-            f.at(Some(100.0), None).value_at(x) < 1e-12,
-            "expired at its instant"
-        );
-        assert_eq!(f.changes_between(0.0, 300.0, 10), vec![100.0, 200.0]);
-        let (gone, touched) = f.expire(150.0);
-        assert_eq!(gone, vec!["a".to_string()]);
-        assert!(touched.boxes.iter().any(|b| b.contains(x)));
-        assert!(f.value_at(x) < 1e-12);
-        assert_eq!(f.live_ids().collect::<Vec<_>>(), vec!["b"]);
-    }
 
     #[test]
     fn tiles_cover_the_boxes_once() {

@@ -1,15 +1,22 @@
 //! The potential field: validated units, their spatial index, values and gradients.
+//!
+//! A field is built from units already read ([`Contents`]); reading documents and temporary
+//! features is the loader's (`rgeojson`), drawing them the renderer's.
 
+mod build;
 mod combine;
 mod index;
-pub(crate) mod live;
+mod live;
 mod live_grid;
 mod metric;
 mod part;
 pub mod shape;
+mod snapshot;
 
+pub(crate) use build::{cutoff_q, Contents};
 pub use combine::Combine;
 pub use index::{GridIndex, Index};
+pub(crate) use live::{check_expiry, LiveUnits};
 pub use live::{LiveReader, Touched};
 pub use metric::Metric;
 pub use part::Part;
@@ -110,241 +117,24 @@ pub struct CollectionCount {
 /// evaluation cannot fail and always returns a value in `[0, 1]`.
 #[derive(Clone, Debug)]
 pub struct Field {
-    pub(crate) mode: CoordMode,
-    pub(crate) combine: Combine,
-    pub(crate) parts: Vec<Part>,
-    pub(crate) units: Vec<UnitInfo>,
+    mode: CoordMode,
+    combine: Combine,
+    parts: Vec<Part>,
+    units: Vec<UnitInfo>,
     /// `unit_parts[u]` is the range of `parts` belonging to unit `u`.
-    pub(crate) unit_parts: Vec<Range<u32>>,
-    pub(crate) index: Index,
+    unit_parts: Vec<Range<u32>>,
+    index: Index,
     /// A finer index at `q ≤ NEAR_Q`, consulted first (present when the cut-off is further).
-    pub(crate) near: Option<Index>,
+    near: Option<Index>,
     /// Value queries ignore a part where `q > cutoff_q` (∞: exact, no cut-off).
-    pub(crate) cutoff_q: f64,
-    pub(crate) issues: Vec<Issue>,
-    pub(crate) counts: Vec<CollectionCount>,
+    cutoff_q: f64,
+    issues: Vec<Issue>,
+    counts: Vec<CollectionCount>,
     /// Temporary units (`upsert`, `remove`, `expire`).
-    pub(crate) live: live::Live,
+    live: live::Live,
 }
 
 impl Field {
-    /// Assembles a field from parts grouped by unit (parts of unit `u` have `unit == u` and
-    /// are contiguous) and builds the index for value queries with cut-off `σ ≥ cutoff`.
-    pub(crate) fn assemble(
-        mode: CoordMode,
-        combine: Combine,
-        cutoff: f64,
-        parts: Vec<Part>,
-        units: Vec<UnitInfo>,
-        issues: Vec<Issue>,
-        counts: Vec<CollectionCount>,
-    ) -> Field {
-        let cutoff_q = if cutoff > 0.0 {
-            -math::ln(cutoff)
-        } else {
-            f64::INFINITY
-        };
-        Field::assemble_q(mode, combine, cutoff_q, parts, units, issues, counts)
-    }
-
-    fn assemble_q(
-        mode: CoordMode,
-        combine: Combine,
-        cutoff_q: f64,
-        parts: Vec<Part>,
-        units: Vec<UnitInfo>,
-        issues: Vec<Issue>,
-        counts: Vec<CollectionCount>,
-    ) -> Field {
-        let n_units = units.len();
-        let mut unit_parts = vec![0..0; n_units];
-        for (i, p) in parts.iter().enumerate() {
-            if let Some(r) = unit_parts.get_mut(p.unit as usize) {
-                if r.start == r.end {
-                    *r = i as u32..i as u32 + 1;
-                } else {
-                    r.end = i as u32 + 1;
-                }
-            }
-        }
-        let grid_at = |q: f64| {
-            let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(q)).collect();
-            GridIndex::build(&boxes)
-        };
-        let base = parts.len() as u32;
-        let index = Index {
-            base: if cutoff_q.is_finite() {
-                grid_at(cutoff_q)
-            } else {
-                GridIndex::everywhere(parts.len())
-            },
-            live: live_grid::LiveGrid::new(base, DVec2::ZERO),
-        };
-        let near = (cutoff_q > NEAR_Q).then(|| Index {
-            base: grid_at(NEAR_Q),
-            live: live_grid::LiveGrid::new(base, DVec2::ZERO),
-        });
-        Field {
-            mode,
-            combine,
-            parts,
-            units,
-            unit_parts,
-            index,
-            near,
-            cutoff_q,
-            issues,
-            counts,
-            live: live::Live::new(base, n_units),
-        }
-    }
-
-    /// The field at time `t` (seconds since the epoch) and operating altitude `alt` (metres
-    /// above ground): the units active then and there, in their order (`None` for either:
-    /// every time, every altitude). A unit outside its window or band contributes nothing.
-    /// Issues and collection counts are the load's.
-    pub fn at(&self, t: Option<f64>, alt: Option<f64>) -> Field {
-        self.at_with_origin(t, alt).0
-    }
-
-    /// [`Field::at`], and for each of its units the index of the same unit here.
-    pub(crate) fn at_with_origin(&self, t: Option<f64>, alt: Option<f64>) -> (Field, Vec<u32>) {
-        let keep: Vec<bool> = self.units.iter().map(|u| u.active(t, alt)).collect();
-        self.filtered(&keep)
-    }
-
-    /// The field of the units `keep` marks, in their order, and for each the index here.
-    pub(crate) fn filtered(&self, keep: &[bool]) -> (Field, Vec<u32>) {
-        if !keep.contains(&false) {
-            return (self.clone(), (0..self.units.len() as u32).collect());
-        }
-        let kept = |u: usize| keep.get(u).copied().unwrap_or(false);
-        // Every loaded unit kept: their parts and static grids are copied as they are (no index
-        // is built for them) and only the kept temporary units are indexed anew.
-        let (first_unit, first_part) = (self.live.first_unit, self.live.first_part);
-        let share = (0..first_unit).all(kept);
-        let mut parts: Vec<Part> = Vec::new();
-        let mut units: Vec<UnitInfo> = Vec::new();
-        let mut unit_parts: Vec<Range<u32>> = Vec::new();
-        let mut origin: Vec<u32> = Vec::new();
-        if share {
-            parts.extend_from_slice(self.parts.get(..first_part as usize).unwrap_or(&[]));
-            units.extend_from_slice(self.units.get(..first_unit).unwrap_or(&[]));
-            unit_parts.extend_from_slice(self.unit_parts.get(..first_unit).unwrap_or(&[]));
-            origin.extend(0..first_unit as u32);
-        }
-        let from = if share { first_unit } else { 0 };
-        for (u, info) in self.units.iter().enumerate().skip(from) {
-            if kept(u) {
-                let unit = units.len() as u32;
-                let start = parts.len() as u32;
-                parts.extend(
-                    self.unit_parts(u)
-                        .iter()
-                        .map(|p| Part { unit, ..p.clone() }),
-                );
-                unit_parts.push(start..parts.len() as u32);
-                units.push(info.clone());
-                origin.push(u as u32);
-            }
-        }
-        if !share {
-            let mut field = Field::assemble_q(
-                self.mode,
-                self.combine,
-                self.cutoff_q,
-                parts,
-                units,
-                self.issues.clone(),
-                self.counts.clone(),
-            );
-            field.live.reader = self.live.reader;
-            return (field, origin);
-        }
-        let live_grid = |q: f64| {
-            let items: Vec<(u32, Aabb)> = (first_part..parts.len() as u32)
-                .filter_map(|i| Some((i, parts.get(i as usize)?.reach(q))))
-                .collect();
-            live_grid::LiveGrid::build(first_part, &items)
-        };
-        let index = Index {
-            base: self.index.base.clone(),
-            live: live_grid(self.cutoff_q),
-        };
-        let near = self.near.as_ref().map(|n| Index {
-            base: n.base.clone(),
-            live: live_grid(NEAR_Q),
-        });
-        let mut live = live::Live::new(first_part, first_unit);
-        live.reader = self.live.reader;
-        let field = Field {
-            mode: self.mode,
-            combine: self.combine,
-            parts,
-            units,
-            unit_parts,
-            index,
-            near,
-            cutoff_q: self.cutoff_q,
-            issues: self.issues.clone(),
-            counts: self.counts.clone(),
-            live,
-        };
-        (field, origin)
-    }
-
-    /// Whether some unit has a time window or an expiry.
-    pub fn is_time_dependent(&self) -> bool {
-        self.units
-            .iter()
-            .any(|u| !u.removed && (u.time.is_some() || u.expires.is_some()))
-    }
-
-    /// A field of the parts `near` (indices here) of the units `keep` accepts, for evaluation
-    /// only (its units carry no descriptions), and for each of its units the index here.
-    pub(crate) fn local(
-        &self,
-        near: &[u32],
-        keep: impl Fn(&UnitInfo) -> bool,
-    ) -> (Field, Vec<u32>) {
-        // By unit, then part (one integer sort): the parts of a unit contiguous, units numbered
-        // in order.
-        let mut keys: Vec<u64> = near
-            .iter()
-            .filter_map(|&i| {
-                let p = self.parts.get(i as usize)?;
-                let info = self.units.get(p.unit as usize)?;
-                keep(info).then_some((u64::from(p.unit) << 32) | u64::from(i))
-            })
-            .collect();
-        math::sort_u64(&mut keys);
-        let mut origin: Vec<u32> = Vec::new();
-        let mut parts: Vec<Part> = Vec::with_capacity(keys.len());
-        for &k in &keys {
-            let (unit, i) = ((k >> 32) as u32, (k & 0xffff_ffff) as usize);
-            if origin.last() != Some(&unit) {
-                origin.push(unit);
-            }
-            if let Some(p) = self.parts.get(i) {
-                parts.push(Part {
-                    unit: origin.len() as u32 - 1,
-                    ..p.clone()
-                });
-            }
-        }
-        let units = vec![UnitInfo::default(); origin.len()];
-        let field = Field::assemble_q(
-            self.mode,
-            self.combine,
-            self.cutoff_q,
-            parts,
-            units,
-            Vec::new(),
-            Vec::new(),
-        );
-        (field, origin)
-    }
-
     /// Parts whose cut-off box meets the segment `a → b`, each once, into `out`.
     pub(crate) fn near_segment(&self, a: DVec2, b: DVec2, out: &mut Vec<u32>) {
         self.index
@@ -355,19 +145,6 @@ impl Field {
                 .get(i as usize)
                 .is_some_and(|p| p.is_live() && p.reach(q).meets_segment(a, b - a))
         });
-    }
-
-    /// The instants in `[t0, t1]` where some unit's activity may change, sorted, at most `max`.
-    pub fn changes_between(&self, t0: f64, t1: f64, max: usize) -> Vec<f64> {
-        let mut out: Vec<f64> = self
-            .units
-            .iter()
-            .flat_map(|u| u.changes_between(t0, t1, max))
-            .collect();
-        crate::math::sort_f64(&mut out);
-        out.dedup();
-        out.truncate(max);
-        out
     }
 
     /// The coordinate mode positions are read in.
@@ -386,6 +163,22 @@ impl Field {
     /// The σ below which value queries may ignore a unit (0: none is ignored).
     pub fn cutoff(&self) -> f64 {
         math::exp(-self.cutoff_q)
+    }
+
+    /// The same cut-off as `q = −ln σ`: value queries ignore a part where `q > cutoff_q`
+    /// (∞: none is ignored).
+    pub(crate) fn cutoff_q(&self) -> f64 {
+        self.cutoff_q
+    }
+
+    /// The index of every live part's box at the cut-off.
+    pub(crate) fn index(&self) -> &Index {
+        &self.index
+    }
+
+    /// The finer index of every live part's box at `q ≤ NEAR_Q`, when the cut-off is further.
+    pub(crate) fn near_index(&self) -> Option<&Index> {
+        self.near.as_ref()
     }
 
     /// The combination rule.
@@ -559,7 +352,13 @@ impl Field {
             }
         });
         best.retain(|e| e.1 <= self.cutoff_q);
-        math::sort_small_by(&mut best, |a, b| (a.0, a.1) < (b.0, b.1));
+        // By unit, then q (no NaN is left: the cut-off test drops it); stable, so that at equal
+        // q the first part found stays, and dedup keeps each unit's smallest q.
+        best.sort_by(|a, b| {
+            (a.0, a.1)
+                .partial_cmp(&(b.0, b.1))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
         best.dedup_by_key(|e| e.0);
         match self.combine {
             Combine::Max => DVec2::ZERO,

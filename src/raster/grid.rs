@@ -1,11 +1,9 @@
-//! Pixel geometry: where the centre of every pixel is, in input coordinates.
-//!
-//! Columns are evenly spaced in x (longitude is linear in Web Mercator x); rows carry their own
-//! y (latitude is not linear in Mercator y), listed from the top (north) down.
+//! The images a caller may ask for: Web Mercator tiles and rectangles, as pixel grids
+//! ([`PixelGrid`], whose geometry the scan layer owns), within the size and zoom limits.
 
-use crate::geo::Aabb;
-use crate::math::{self, num};
-use std::f64::consts::PI;
+use crate::geo::{mercator_lat, Aabb};
+use crate::math::num;
+use crate::scan::PixelGrid;
 use std::fmt;
 
 /// Largest tile or image side accepted, in pixels: a 4096² image is 64 MiB of RGBA plus as much
@@ -26,17 +24,6 @@ impl fmt::Display for RenderError {
 
 impl std::error::Error for RenderError {}
 
-/// The pixel centres of an image.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PixelGrid {
-    pub width: usize,
-    /// x of the centre of column 0, and the step between columns (> 0).
-    pub x0: f64,
-    pub dx: f64,
-    /// y of the centre of each row, from the top; strictly decreasing.
-    pub rows: Vec<f64>,
-}
-
 fn check_size(w: usize, h: usize) -> Result<(), RenderError> {
     if w == 0 || h == 0 || w > MAX_SIZE || h > MAX_SIZE {
         return Err(RenderError(format!(
@@ -46,17 +33,7 @@ fn check_size(w: usize, h: usize) -> Result<(), RenderError> {
     Ok(())
 }
 
-/// Latitude (degrees) of Web Mercator y ∈ [0, 1] (0 at the top).
-pub fn mercator_lat(v: f64) -> f64 {
-    math::atan(math::sinh(PI * (1.0 - 2.0 * v))).to_degrees()
-}
-
-/// Web Mercator y ∈ [0, 1] of a latitude in degrees.
-pub fn mercator_y(lat: f64) -> f64 {
-    let s = math::sin(lat.to_radians());
-    0.5 - math::ln((1.0 + s) / (1.0 - s)) / (4.0 * PI)
-}
-
+// The grids of requests, checked against the limits above.
 impl PixelGrid {
     /// Tile `z/x/y` (Leaflet's and OSM's numbering, y down) of `size × size` pixels, in
     /// longitude/latitude.
@@ -109,33 +86,6 @@ impl PixelGrid {
                 .collect(),
         })
     }
-
-    pub fn height(&self) -> usize {
-        self.rows.len()
-    }
-
-    /// x of the centre of column `i`.
-    #[inline]
-    pub fn x(&self, i: usize) -> f64 {
-        self.x0 + i as f64 * self.dx
-    }
-
-    /// The box of all pixel centres.
-    pub fn centres(&self) -> Aabb {
-        let top = self.rows.first().copied().unwrap_or(0.0);
-        let bottom = self.rows.last().copied().unwrap_or(0.0);
-        Aabb {
-            min: glam::DVec2::new(self.x0, bottom),
-            max: glam::DVec2::new(self.x(self.width.saturating_sub(1)), top),
-        }
-    }
-
-    /// Rows whose centre y lies in `[lo, hi]`.
-    pub fn rows_between(&self, lo: f64, hi: f64) -> std::ops::Range<usize> {
-        let start = self.rows.partition_point(|&y| y > hi);
-        let end = self.rows.partition_point(|&y| y >= lo);
-        start..end.max(start)
-    }
 }
 
 #[cfg(test)]
@@ -152,13 +102,6 @@ mod tests {
     }
 
     #[test]
-    fn mercator_round_trip() {
-        for lat in [-85.0, -40.0, 0.0, 12.5, 40.4, 85.0] {
-            assert!((mercator_lat(mercator_y(lat)) - lat).abs() < 1e-9);
-        }
-    }
-
-    #[test]
     fn rejects_bad_tiles() {
         assert!(PixelGrid::tile(2, 4, 0, 256)
             .unwrap_err()
@@ -170,20 +113,5 @@ mod tests {
             .unwrap_err()
             .0
             .contains("outside"));
-    }
-
-    #[test]
-    fn rows_between_selects_by_centre() {
-        let g = PixelGrid::area(
-            Aabb {
-                min: glam::DVec2::ZERO,
-                max: glam::DVec2::splat(10.0),
-            },
-            10,
-            10,
-        )
-        .unwrap();
-        assert_eq!(g.rows_between(2.0, 5.0), 5..8); // centres 4.5, 3.5, 2.5
-        assert_eq!(g.rows_between(20.0, 30.0), 0..0);
     }
 }

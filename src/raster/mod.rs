@@ -1,17 +1,17 @@
 //! Rasterisation of a field into straight-RGBA8 images: Web Mercator tiles (`lonlat`) and
 //! arbitrary rectangles (either mode), sampled at pixel centres (format §4).
 
-mod blocks;
 mod grid;
 mod ramp;
-mod scan;
 
-pub use grid::{mercator_lat, mercator_y, PixelGrid, RenderError, MAX_SIZE, MAX_ZOOM};
+pub use crate::scan::PixelGrid;
+pub use grid::{RenderError, MAX_SIZE, MAX_ZOOM};
 pub use ramp::{clamp_u8, Ramp};
 
 use crate::field::{Combine, Field};
 use crate::geo::{Aabb, CoordMode};
 use crate::math;
+use crate::scan::{self, ScanScratch};
 use glam::DVec2;
 
 /// With [`Combine::Union`] a unit is skipped only where σ < 1e-5 (many faint units add up).
@@ -22,10 +22,8 @@ const UNION_Q_CUT: f64 = 11.512_925_464_970_229;
 pub struct Scratch {
     q: Vec<f32>,
     acc: Vec<f32>,
-    candidates: Vec<u32>,
     keys: Vec<u64>,
-    xs: Vec<f64>,
-    blocks: blocks::BlockScratch,
+    scan: ScanScratch,
 }
 
 impl Field {
@@ -76,12 +74,10 @@ impl Field {
         let n = grid.width * grid.height();
         out.clear();
         out.resize(4 * n, 0);
-        match self.combine {
+        match self.combine() {
             Combine::Max => {
                 let q_cut = ramp.q_cut();
-                let mut q = std::mem::take(&mut scratch.q);
-                self.min_q_grid(grid, q_cut, scratch, &mut q);
-                scratch.q = q;
+                scan::min_q_grid(self, grid, q_cut, &mut scratch.scan, &mut scratch.q);
                 let cut = q_cut as f32;
                 let background = ramp.lut(cut);
                 for (px, &q) in out.chunks_exact_mut(4).zip(&scratch.q) {
@@ -93,74 +89,29 @@ impl Field {
         }
     }
 
-    /// The smallest `q` of any part at every pixel centre (row-major, top row first), `q_cut`
-    /// where none is below it; `Combine::Max` fields (the union rule does not reduce to a
-    /// minimum). The scan of [`Field::render_grid`], for other users of a gridded field.
-    pub(crate) fn min_q_grid(
-        &self,
-        grid: &PixelGrid,
-        q_cut: f64,
-        scratch: &mut Scratch,
-        q: &mut Vec<f32>,
-    ) {
-        self.candidates(grid, q_cut, &mut scratch.candidates);
-        q.clear();
-        q.resize(grid.width * grid.height(), q_cut as f32);
-        blocks::scan_max(
-            self,
-            &scratch.candidates,
-            grid,
-            q_cut,
-            q,
-            &mut scratch.xs,
-            &mut scratch.blocks,
-        );
-    }
-
-    /// Parts that can reach the grid with `q < q_cut`, each once.
-    fn candidates(&self, grid: &PixelGrid, q_cut: f64, out: &mut Vec<u32>) {
-        let area = grid.centres();
-        if let (Some(near), true) = (&self.near, q_cut <= crate::field::NEAR_Q) {
-            near.query_box(area, out);
-        } else if q_cut <= self.cutoff_q {
-            self.index.query_box(area, out);
-        } else {
-            out.clear();
-            out.extend(0..self.parts.len() as u32);
-        }
-        // (Every part, for a cut beyond the index's: removed temporary parts are out too.)
-        out.retain(|&i| {
-            self.parts
-                .get(i as usize)
-                .is_some_and(|p| p.is_live() && p.reach(q_cut).intersects(area))
-        });
-    }
-
     /// Union: per unit, the minimum q over its parts, then `Ω = 1 − ∏(1 − σ)` through a
     /// per-pixel sum of `ln(1 − σ)`.
     fn render_union(&self, grid: &PixelGrid, ramp: &Ramp, scratch: &mut Scratch, out: &mut [u8]) {
         let n = grid.width * grid.height();
-        self.candidates(grid, UNION_Q_CUT, &mut scratch.candidates);
+        let cands = &mut scratch.scan.candidates;
+        scan::candidates(self, grid, UNION_Q_CUT, cands);
         // Parts of a unit are contiguous: sorted candidates group by unit.
         scratch.keys.clear();
-        scratch
-            .keys
-            .extend(scratch.candidates.iter().map(|&i| u64::from(i)));
+        scratch.keys.extend(cands.iter().map(|&i| u64::from(i)));
         math::sort_u64(&mut scratch.keys);
-        scratch.candidates.clear();
-        scratch
-            .candidates
-            .extend(scratch.keys.iter().map(|&k| k as u32));
+        cands.clear();
+        cands.extend(scratch.keys.iter().map(|&k| k as u32));
         scratch.acc.clear();
         scratch.acc.resize(n, 0.0);
         scratch.q.clear();
         scratch.q.resize(n, UNION_Q_CUT as f32);
         let w = grid.width;
-        let cands = &scratch.candidates;
+        let (cands, xs) = (&scratch.scan.candidates, &mut scratch.scan.xs);
+        let parts = self.parts();
         let unit_of = |k: usize| {
             cands
                 .get(k)
-                .and_then(|&i| self.parts.get(i as usize))
+                .and_then(|&i| parts.get(i as usize))
                 .map(|p| p.unit)
         };
         let mut k = 0;
@@ -173,8 +124,8 @@ impl Field {
             let group = &cands[start..k];
             let mut reach: Option<Aabb> = None;
             for &i in group {
-                if let Some(p) = self.parts.get(i as usize) {
-                    scan::scan_part(p, grid, UNION_Q_CUT, &mut scratch.q, &mut scratch.xs);
+                if let Some(p) = parts.get(i as usize) {
+                    scan::scan_part(p, grid, UNION_Q_CUT, &mut scratch.q, xs);
                     let r = p.reach(UNION_Q_CUT);
                     reach = Some(reach.map_or(r, |b| b.union(r)));
                 }

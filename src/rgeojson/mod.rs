@@ -6,14 +6,17 @@
 
 mod container;
 mod geometry;
+mod live;
 mod path;
 mod read;
-pub(crate) mod strict;
+mod time;
 
 pub use geometry::GEOMETRY_TYPES;
 
 use crate::error::{Issue, LoadError};
-use crate::field::{CollectionCount, Combine, Field, Metric, Part, UnitInfo};
+use crate::field::{
+    cutoff_q, CollectionCount, Combine, Contents, Field, LiveReader, Metric, Part, UnitInfo,
+};
 use crate::geo::CoordMode;
 use path::Path;
 pub(crate) use read::describe;
@@ -102,7 +105,7 @@ impl LoadOptions {
 pub fn load_str(text: &str, options: &LoadOptions) -> Result<Field, LoadError> {
     check_size(text.len(), options)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let value = strict::from_str(text).map_err(|e| json_error(text, &e))?;
+    let value = crate::strict_json::from_str(text).map_err(|e| json_error(text, &e))?;
     load_value(&value, options)
 }
 
@@ -231,137 +234,21 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
     if units.is_empty() && !issues.is_empty() {
         return Err(LoadError::NothingLoaded(issues));
     }
-    let mut field = Field::assemble(
-        options.coordinates,
-        options.combine,
-        options.cutoff,
+    Ok(Field::assemble(Contents {
+        mode: options.coordinates,
+        combine: options.combine,
+        cutoff_q: cutoff_q(options.cutoff),
         parts,
         units,
         issues,
         counts,
-    );
-    field.live.reader = Some(crate::field::LiveReader {
-        mode: options.coordinates,
-        metric: default,
-        max_depth: options.max_depth,
-        max_positions: options.max_positions,
-    });
-    Ok(field)
-}
-
-/// One temporary feature (`Field::upsert`) → its units, each with its parts; `root` names it in
-/// paths. A predicted track (`properties.times`) becomes one point unit per vertex.
-pub(crate) fn read_live(
-    v: &Value,
-    root: &str,
-    r: &crate::field::LiveReader,
-) -> Result<crate::field::live::LiveUnits, Issue> {
-    let reader = geometry::Reader {
-        mode: r.mode,
-        max_depth: r.max_depth,
-    };
-    let cand = container::Candidate {
-        path: root.to_string(),
-        value: v,
-        collection: None,
-    };
-    let times = v.get("properties").and_then(|p| p.get("times"));
-    let mut parts = Vec::new();
-    let (info, _) = feature(&reader, &cand, r.metric, (0, r.max_positions), &mut parts)?;
-    let Some(times) = times.filter(|t| !t.is_null()) else {
-        return Ok(vec![(info, parts)]);
-    };
-    let path = Path::root(root);
-    let props = path.key("properties");
-    let times_path = props.key("times");
-    if info.time.is_some() {
-        return Err(times_path.issue(
-            "a track's vertices carry their own times: give properties.times or properties.time, not both",
-        ));
-    }
-    let geometry = v.get("geometry").unwrap_or(v);
-    let coords = match (
-        geometry.get("type").and_then(Value::as_str),
-        geometry.get("coordinates"),
-    ) {
-        (Some("LineString"), Some(Value::Array(c))) => c,
-        _ => {
-            return Err(times_path.issue(format!(
-            "properties.times gives the times of a LineString's vertices, but the geometry is a {}",
-            info.kind
-        )))
-        }
-    };
-    let Value::Array(list) = times else {
-        return Err(times_path.issue(format!(
-            "expected an array of RFC 3339 times, one per vertex, found {}",
-            describe(times)
-        )));
-    };
-    if list.len() != coords.len() {
-        return Err(times_path.issue(format!(
-            "{} times for {} vertices: give one time per vertex",
-            list.len(),
-            coords.len()
-        )));
-    }
-    let mut at = Vec::with_capacity(list.len());
-    for (i, t) in list.iter().enumerate() {
-        let p = times_path.index(i);
-        let s = t
-            .as_str()
-            .ok_or_else(|| p.issue(format!("expected an RFC 3339 time, found {}", describe(t))))?;
-        let secs = crate::time::parse_rfc3339(s).map_err(|m| p.issue(m))?;
-        if at.last().is_some_and(|&prev| secs <= prev) {
-            return Err(p.issue("a track's times must increase from vertex to vertex"));
-        }
-        at.push(secs);
-    }
-    // Each vertex's unit keeps the feature's properties but the track's times (ten copies of
-    // ten times would be most of an agent's update).
-    let mut info = info;
-    if let Value::Object(m) = &*info.properties {
-        // By insertion (the parser's own map insert; collecting would add a sort to the wasm).
-        let mut kept = serde_json::Map::new();
-        for (k, v) in m.iter().filter(|(k, _)| k.as_str() != "times") {
-            kept.insert(k.clone(), v.clone());
-        }
-        info.properties = std::sync::Arc::new(Value::Object(kept));
-    }
-    // Every segment part carries the line's repulsion.
-    let metric = parts.first().map_or(r.metric, |p| p.metric);
-    let geometry_path = path.key("geometry");
-    let coords_path = geometry_path.key("coordinates");
-    let mut out = Vec::with_capacity(coords.len());
-    for (i, (c, &t)) in coords.iter().zip(&at).enumerate() {
-        let vertex = read::position(c, &coords_path.index(i), r.mode)?;
-        let vparts = vec![geometry::point_part(vertex, r.mode, metric)];
-        // As coords_path.index(i).render(), without walking the path for every vertex.
-        let vpath = format!("{root}.geometry.coordinates[{i}]");
-        let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
-        // Half-way to the neighbours' times; the ends reach as far out as their one neighbour.
-        // The instant half-way between two vertices is computed once, from the earlier one,
-        // for both windows: they meet exactly (no instant where neither vertex is active).
-        let mid = |a: f64, b: f64| a + 0.5 * (b - a);
-        let start = prev.map(|&p| mid(p, t));
-        let end = next.map(|&n| mid(t, n));
-        let (start, end) = match (start, end) {
-            (Some(s), Some(e)) => (s, e),
-            (None, Some(e)) => (t - (e - t), e),
-            (Some(s), None) => (s, t + (t - s)),
-            (None, None) => (t, t),
-        };
-        let mut vinfo = info.clone();
-        vinfo.path = vpath;
-        vinfo.kind = "Point".into();
-        vinfo.time = Some(crate::time::TimeWindow {
-            start: Some(start),
-            end: Some(end),
-            weekly: None,
-        });
-        out.push((vinfo, vparts));
-    }
-    Ok(out)
+        reader: Some(LiveReader {
+            mode: options.coordinates,
+            metric: default,
+            max_depth: options.max_depth,
+            max_positions: options.max_positions,
+        }),
+    }))
 }
 
 /// One candidate → its parts (appended) and its description.
@@ -431,7 +318,7 @@ fn feature(
     let props_path = root.key("properties");
     let time = match props.and_then(|p| p.get("time")) {
         None | Some(Value::Null) => None,
-        Some(v) => Some(crate::time::parse_time(v).map_err(|(rel, message)| Issue {
+        Some(v) => Some(time::parse_time(v).map_err(|(rel, message)| Issue {
             path: format!("{}.{rel}", props_path.render()),
             message,
         })?),

@@ -67,7 +67,7 @@ pub fn integrate_max(
         .iter()
         .zip(minima)
         .filter_map(|(p, m)| {
-            let part = field.parts.get(p.part as usize)?;
+            let part = field.parts().get(p.part as usize)?;
             Some((
                 Live {
                     piece: *p,

@@ -30,7 +30,7 @@ fn box_lower_bound(part: &Part, b: Aabb) -> f64 {
 fn part_upper(field: &Field, pieces: &[Piece]) -> f64 {
     let mut u: f64 = 0.0;
     for p in pieces {
-        let (Kind::Linear { .. }, Some(part)) = (p.kind, field.parts.get(p.part as usize)) else {
+        let (Kind::Linear { .. }, Some(part)) = (p.kind, field.parts().get(p.part as usize)) else {
             return f64::INFINITY;
         };
         for t in [p.t0, p.t1] {
@@ -43,7 +43,7 @@ fn part_upper(field: &Field, pieces: &[Piece]) -> f64 {
 /// Profiles part `i` along the segment, keeping the pieces within the cut-off; returns the
 /// part's upper bound on the segment.
 fn add_part(field: &Field, i: u32, p0: DVec2, p1: DVec2, s: &mut Scratch) -> f64 {
-    let Some(part) = field.parts.get(i as usize) else {
+    let Some(part) = field.parts().get(i as usize) else {
         return f64::INFINITY;
     };
     let start = s.pieces.len();
@@ -61,7 +61,7 @@ fn add_part(field: &Field, i: u32, p0: DVec2, p1: DVec2, s: &mut Scratch) -> f64
     let mut k = start;
     while k < s.pieces.len() {
         let m = piece_min(field, &s.pieces[k]);
-        if m.1 <= field.cutoff_q {
+        if m.1 <= field.cutoff_q() {
             s.minima.push(m);
             k += 1;
         } else {
@@ -83,7 +83,7 @@ fn add_parts(
 ) -> f64 {
     s.bounds.clear();
     for &i in &s.cands {
-        if let Some(part) = field.parts.get(i as usize) {
+        if let Some(part) = field.parts().get(i as usize) {
             let lb = box_lower_bound(part, bbox);
             if lb <= q_reach {
                 s.bounds.push((lb, i));
@@ -154,7 +154,7 @@ fn profile_in_order(
 /// reaches the limit, so that every unit's violations are still reported.
 pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) {
     let bbox = Aabb::point(p0).union(Aabb::point(p1));
-    let max = field.combine == Combine::Max;
+    let max = field.combine() == Combine::Max;
     // Parts whose q may still reach the limit are always profiled (exp(−q) rounds to the
     // limit a little above q_lim).
     let q_keep = lim.q_lim * (1.0 + 1e-12) + 1e-12;
@@ -163,7 +163,7 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
     s.minima.clear();
     let mut upper = f64::INFINITY;
     let mut done = false;
-    if let (true, Some(near)) = (max && q_keep <= NEAR_Q, &field.near) {
+    if let (true, Some(near)) = (max && q_keep <= NEAR_Q, field.near_index()) {
         upper = if s.chunk.margin > 0.0 {
             let inside = s
                 .chunk
@@ -174,7 +174,7 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
                 near.query_box(c, &mut s.cands);
                 s.chunk.cands.clear();
                 for &i in &s.cands {
-                    if let Some(part) = field.parts.get(i as usize) {
+                    if let Some(part) = field.parts().get(i as usize) {
                         let lb = box_lower_bound(part, c);
                         if lb <= NEAR_Q {
                             s.chunk.cands.push((lb, i));
@@ -193,8 +193,8 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
     if !done {
         s.pieces.clear();
         s.minima.clear();
-        field.index.query_box(bbox, &mut s.cands);
-        upper = add_parts(field, (p0, p1), bbox, field.cutoff_q, prune, s);
+        field.index().query_box(bbox, &mut s.cands);
+        upper = add_parts(field, (p0, p1), bbox, field.cutoff_q(), prune, s);
     }
     let keep = |m: &(f64, f64)| !max || m.1 <= upper || lim.reached(m.1);
     s.order.clear();
@@ -242,7 +242,7 @@ fn add_chunk_parts(
     let mut upper = f64::INFINITY;
     let first = s.chunk.prev.filter(|&i| {
         field
-            .parts
+            .parts()
             .get(i as usize)
             .is_some_and(|p| box_lower_bound(p, bbox) <= NEAR_Q)
     });
@@ -255,7 +255,7 @@ fn add_chunk_parts(
         if lb_chunk > cap(upper) || Some(i) == first {
             continue;
         }
-        if let Some(part) = field.parts.get(i as usize) {
+        if let Some(part) = field.parts().get(i as usize) {
             let lb = box_lower_bound(part, bbox);
             if lb <= NEAR_Q {
                 s.bounds.push((lb, i));

@@ -2,11 +2,12 @@
 //! the box centre (metres in `lonlat`, plane units in `planar`), with the cost `1 + λ·T(Ω)` at
 //! every cell centre and a conservative *blocked* mask.
 //!
-//! Cell values under the max rule come from the renderer's scan (the minimum `q` of every
-//! pixel centre, in `f32`, with block-bound pruning); under the union rule from a row-wise scan
-//! in `f64`: along a row every part's `q` is the piecewise quadratic of `profile.rs`, so the
-//! columns where it matters are solved in closed form. Parts are ignored where `σ < 10⁻⁴` (the planner's cost then differs from the exact one by at most
-//! `λ·10⁻⁴` per unit length; the final numbers come from the exact check).
+//! Cell values under the max rule come from the scan layer, as the renderer's do (the minimum
+//! `q` of every pixel centre, in `f32`, with block-bound pruning); under the union rule from a
+//! row-wise scan in `f64`: along a row every part's `q` is the piecewise quadratic of
+//! `profile.rs`, so the columns where it matters are solved in closed form. Parts are ignored
+//! where `σ < 10⁻⁴` (the planner's cost then differs from the exact one by at most `λ·10⁻⁴` per
+//! unit length; the final numbers come from the exact check).
 //!
 //! Blocked: a cell whose closed square meets `shape ⊕ box(E)`, where `E = {g : gᵀA⁻¹g ≤ q_lim}`
 //! is the sub-level ellipse of the limit. Since `g(x) = x − p` for a point `p` of the shape,
@@ -21,7 +22,7 @@ use crate::field::shape::{Segment, Shape};
 use crate::field::{Field, Part};
 use crate::geo::{Aabb, Frame};
 use crate::math;
-use crate::raster::{PixelGrid, Scratch};
+use crate::scan::{self, PixelGrid, ScanScratch};
 use glam::DVec2;
 
 /// Ω below this is ignored when filling the grid.
@@ -79,7 +80,7 @@ impl PlanGrid {
             blocked: vec![false; nx * ny],
             near_blocked: Vec::new(),
         };
-        if field.combine == crate::Combine::Max {
+        if field.combine() == crate::Combine::Max {
             g.fill_max(field, q_lim, lambda);
         } else {
             let q = g.scan_q(field);
@@ -94,10 +95,10 @@ impl PlanGrid {
         g
     }
 
-    /// `Combine::Max`: costs from the renderer's scan (the minimum `q` in `f32` with block-bound
+    /// `Combine::Max`: costs from the scan of the renderer (the minimum `q` in `f32` with block-bound
     /// pruning); a centre whose `q` reaches the limit is blocked.
     fn fill_max(&mut self, field: &Field, q_lim: f64, lambda: f64) {
-        let q_cut = (-math::ln(PLAN_SIGMA_CUT)).min(field.cutoff_q);
+        let q_cut = (-math::ln(PLAN_SIGMA_CUT)).min(field.cutoff_q());
         let (x0, y0) = (self.centre(0, 0), self.centre(0, self.ny.saturating_sub(1)));
         // Pixel rows run from the top (north): row r is grid row ny − 1 − r.
         let pixels = PixelGrid {
@@ -109,7 +110,7 @@ impl PlanGrid {
                 .collect(),
         };
         let mut q = Vec::new();
-        field.min_q_grid(&pixels, q_cut, &mut Scratch::default(), &mut q);
+        scan::min_q_grid(field, &pixels, q_cut, &mut ScanScratch::default(), &mut q);
         let cut = q_cut as f32;
         // Conservative at the limit: f32 rounding never unblocks a centre.
         let q_block = (q_lim * (1.0 + 1e-6)) as f32;
@@ -214,14 +215,14 @@ impl PlanGrid {
     fn candidates(&self, field: &Field, q_cut: f64) -> Vec<u32> {
         let b = self.input_box();
         let mut c = Vec::new();
-        field.index.query_box(b, &mut c);
+        field.index().query_box(b, &mut c);
         c.retain(|&i| {
             field
-                .parts
+                .parts()
                 .get(i as usize)
                 .is_some_and(|p| p.reach(q_cut).intersects(b))
         });
-        if field.combine == crate::Combine::Union {
+        if field.combine() == crate::Combine::Union {
             // The union fill takes each unit's parts together: in part order (a unit's parts
             // are contiguous), not in the index's order, which can split a unit in two.
             let mut keys: Vec<u64> = c.iter().map(|&i| u64::from(i)).collect();
@@ -234,9 +235,9 @@ impl PlanGrid {
     /// Minimum `q` at every cell centre (∞ where no part reaches `σ ≥ PLAN_SIGMA_CUT`).
     /// Union fields are filled from the per-unit values (`1 − ∏(1 − σ)` as an equivalent q).
     fn scan_q(&self, field: &Field) -> Vec<f64> {
-        let q_cut = (-math::ln(PLAN_SIGMA_CUT)).min(field.cutoff_q);
+        let q_cut = (-math::ln(PLAN_SIGMA_CUT)).min(field.cutoff_q());
         let n = self.nx * self.ny;
-        let union = field.combine == crate::Combine::Union;
+        let union = field.combine() == crate::Combine::Union;
         // Max: running minimum of q. Union: running sum of ln(1 − σ) per cell, per unit min q
         // first (units are contiguous in part order).
         let mut acc = vec![if union { 0.0 } else { f64::INFINITY }; n];
@@ -246,7 +247,7 @@ impl PlanGrid {
         let mut pieces = Vec::new();
         let mut last_unit = None;
         for &pi in &cands {
-            let Some(part) = field.parts.get(pi as usize) else {
+            let Some(part) = field.parts().get(pi as usize) else {
                 continue;
             };
             if union && last_unit != Some(part.unit) {
@@ -488,7 +489,7 @@ impl PlanGrid {
         let cands = self.candidates(field, reach_q);
         let grow_l = 0.5 * self.h;
         for &pi in &cands {
-            let Some(part) = field.parts.get(pi as usize) else {
+            let Some(part) = field.parts().get(pi as usize) else {
                 continue;
             };
             let e_half = part.metric.half * reach_q.sqrt();

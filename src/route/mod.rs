@@ -195,7 +195,7 @@ impl Field {
         to: DVec2,
         opts: &PlanOptions,
     ) -> Result<PlanGrid, RouteError> {
-        check::validate_positions(self.mode, &[from, to])?;
+        check::validate_positions(self.mode(), &[from, to])?;
         check::validate_limit_lambda(opts.limit, opts.lambda)?;
         let (frame, lo, nx, ny, h) = plan::layout(self, from, to, opts)?;
         let q_lim = segment::Limit::new(opts.limit).q_lim;
@@ -220,7 +220,7 @@ impl Field {
         if positions.len() < 2 {
             return Err(RouteError::TooFewPositions(positions.len()));
         }
-        check::validate_positions(self.mode, positions)?;
+        check::validate_positions(self.mode(), positions)?;
         opts.validate()?;
         Ok(check::check(self, positions, opts))
     }
@@ -238,7 +238,7 @@ impl Field {
         if positions.len() < 2 {
             return Err(RouteError::TooFewPositions(positions.len()));
         }
-        check::validate_positions(self.mode, positions)?;
+        check::validate_positions(self.mode(), positions)?;
         opts.validate()?;
         validate_when(when, alt)?;
         if let When::Flown(t) = when {

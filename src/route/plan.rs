@@ -28,7 +28,7 @@ pub fn layout(
     to: DVec2,
     o: &PlanOptions,
 ) -> Result<(Frame, DVec2, usize, usize, f64), RouteError> {
-    let frame = Frame::at(field.mode, 0.5 * (from + to));
+    let frame = Frame::at(field.mode(), 0.5 * (from + to));
     let (a, b) = (frame.to_local(from), frame.to_local(to));
     let d = (b - a).length();
     let size = (b - a).abs();
@@ -72,7 +72,7 @@ pub fn plan(
     to: DVec2,
     o: &mut PlanOptions,
 ) -> Result<Plan, RouteError> {
-    validate_positions(field.mode, &[from, to])?;
+    validate_positions(field.mode(), &[from, to])?;
     validate_limit_lambda(o.limit, o.lambda)?;
     let lim = Limit::new(o.limit);
     for (p, start) in [(from, true), (to, false)] {

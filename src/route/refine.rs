@@ -63,10 +63,10 @@ impl Coster<'_> {
     fn omega_grad(&self, p: DVec2) -> (f64, DVec2) {
         let f = self.field;
         if f.combine() != crate::Combine::Max {
-            let g = f.gradient_at(p) * f.mode.units_per_input(p) / self.frame.scale;
+            let g = f.gradient_at(p) * f.mode().units_per_input(p) / self.frame.scale;
             return (f.value_at(p), g);
         }
-        let Some(part) = f.nearest(p).and_then(|(i, _)| f.parts.get(i)) else {
+        let Some(part) = f.nearest(p).and_then(|(i, _)| f.parts().get(i)) else {
             return (0.0, DVec2::ZERO);
         };
         let (q, gq) = part.q_grad_at(p);

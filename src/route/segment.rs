@@ -108,13 +108,13 @@ impl Scratch {
 /// Length of the segment `p0 → p1` (metres in `lonlat`, measured in the east–north frame at
 /// its midpoint; plane units in `planar`).
 pub fn seg_length(field: &Field, p0: DVec2, p1: DVec2) -> f64 {
-    let f = Frame::at(field.mode, 0.5 * (p0 + p1));
+    let f = Frame::at(field.mode(), 0.5 * (p0 + p1));
     (f.to_local(p1) - f.to_local(p0)).length()
 }
 
 /// Minimum of a piece on its interval: `(t, q)`.
 pub(super) fn piece_min(field: &Field, p: &Piece) -> (f64, f64) {
-    let Some(part) = field.parts.get(p.part as usize) else {
+    let Some(part) = field.parts().get(p.part as usize) else {
         return (p.t0, f64::INFINITY);
     };
     match p.kind {
@@ -137,7 +137,7 @@ pub(super) fn piece_min(field: &Field, p: &Piece) -> (f64, f64) {
 
 /// Sub-level intervals `{q ≤ q_lim}` of a piece whose minimum reaches the limit.
 fn piece_below(field: &Field, p: &Piece, min: (f64, f64), lim: Limit, out: &mut Vec<SegViolation>) {
-    let Some(part) = field.parts.get(p.part as usize) else {
+    let Some(part) = field.parts().get(p.part as usize) else {
         return;
     };
     let unit = part.unit;
@@ -216,7 +216,7 @@ fn unit_qs(field: &Field, pieces: &[Piece], t: f64, out: &mut Vec<(u32, f64)>) {
         if t < p.t0 || t > p.t1 {
             continue;
         }
-        let Some(part) = field.parts.get(p.part as usize) else {
+        let Some(part) = field.parts().get(p.part as usize) else {
             continue;
         };
         let q = q_of(&p.kind, t, &part.shape, &part.metric);
@@ -232,7 +232,7 @@ fn min_q(field: &Field, pieces: &[Piece], t: f64) -> f64 {
     let mut q = f64::INFINITY;
     for p in pieces {
         if t >= p.t0 && t <= p.t1 {
-            if let Some(part) = field.parts.get(p.part as usize) {
+            if let Some(part) = field.parts().get(p.part as usize) {
                 q = q.min(q_of(&p.kind, t, &part.shape, &part.metric));
             }
         }
@@ -242,7 +242,7 @@ fn min_q(field: &Field, pieces: &[Piece], t: f64) -> f64 {
 
 /// `(Ω, T(Ω))` at `t`, with `T = Ω/(1 − Ω)` computed from `q` without cancellation.
 fn values(field: &Field, pieces: &[Piece], t: f64, buf: &mut Vec<(u32, f64)>) -> [f64; 2] {
-    match field.combine {
+    match field.combine() {
         Combine::Max => {
             let q = min_q(field, pieces, t);
             [math::exp(-q), 1.0 / math::exp_m1(q)]
@@ -275,7 +275,7 @@ pub fn analyse_segment(
         return r;
     }
     s.breaks.clear();
-    if field.combine == Combine::Union {
+    if field.combine() == Combine::Union {
         // The union's numeric analyses start from every piece's ends and minimum.
         s.breaks.extend([0.0, 1.0]);
         for (p, m) in s.pieces.iter().zip(&s.minima) {
@@ -285,13 +285,13 @@ pub fn analyse_segment(
         crate::math::sort_f64(&mut s.breaks);
         s.breaks.dedup();
     }
-    match field.combine {
+    match field.combine() {
         Combine::Max => max_exact(field, lim, s, &mut r),
         Combine::Union => max_union(field, lim, s, &mut r),
     }
     if length > 0.0 {
         let reaches_one = r.max_value >= 1.0;
-        let value = match field.combine {
+        let value = match field.combine() {
             Combine::Max => integrate_max(
                 field,
                 &s.pieces,

@@ -35,7 +35,7 @@ impl Field {
         when: When,
         alt: Option<f64>,
     ) -> Result<Plan, RouteError> {
-        validate_positions(self.mode, &[from, to])?;
+        validate_positions(self.mode(), &[from, to])?;
         validate_limit_lambda(opts.limit, opts.lambda)?;
         super::validate_when(when, alt)?;
         let check = CheckOptions {
@@ -93,16 +93,16 @@ impl Field {
     ) -> Field {
         let (t0, v) = (timing.departure, timing.speed);
         let dist = |p: DVec2, b: &Aabb| seg_length(self, p, p.clamp(b.min, b.max));
-        let keep: Vec<bool> = (0..self.units.len())
+        let keep: Vec<bool> = (0..self.units().len())
             .map(|u| {
-                let Some(info) = self.units.get(u).filter(|i| i.active(None, alt)) else {
+                let Some(info) = self.units().get(u).filter(|i| i.active(None, alt)) else {
                     return false;
                 };
                 if info.time.is_none() && info.expires.is_none() {
                     return true;
                 }
                 self.unit_parts(u).iter().any(|p| {
-                    let b = p.reach(self.cutoff_q);
+                    let b = p.reach(self.cutoff_q());
                     let (a, z) = (t0 + dist(from, &b) / v, t0 + (budget - dist(to, &b)) / v);
                     a <= z
                         && (info.active(Some(a), alt) || !info.changes_between(a, z, 1).is_empty())

@@ -9,8 +9,8 @@
 //! part with `q > U` across a block can never be the minimum there. The result is identical,
 //! bit for bit, to scanning every part over every pixel; dense scenes scan a small fraction.
 
-use super::grid::PixelGrid;
-use super::scan::{fill_interior, scan_part_in, scan_part_rows, Region};
+use super::part::{fill_interior, scan_part_in, scan_part_rows, Region};
+use super::pixels::PixelGrid;
 use crate::field::shape::Shape;
 use crate::field::{Field, Part};
 use crate::geo::Aabb;

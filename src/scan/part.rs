@@ -11,7 +11,7 @@
 // `!(a <= b)` is deliberate throughout: a NaN bound must skip the span, not scan it.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::grid::PixelGrid;
+use super::pixels::PixelGrid;
 use crate::field::shape::{Ellipse, Segment, Shape};
 use crate::field::{Metric, Part};
 use glam::DVec2;

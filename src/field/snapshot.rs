@@ -1,0 +1,127 @@
+//! Fields made from a field: the units active at a time and altitude ([`Field::at`]), and the
+//! parts near a place for evaluation only ([`Field::local`]).
+
+use super::build::{Contents, Loaded};
+use super::{Field, Part, UnitInfo};
+use crate::math;
+
+impl Field {
+    /// The field at time `t` (seconds since the epoch) and operating altitude `alt` (metres
+    /// above ground): the units active then and there, in their order (`None` for either:
+    /// every time, every altitude). A unit outside its window or band contributes nothing.
+    /// Issues and collection counts are the load's.
+    pub fn at(&self, t: Option<f64>, alt: Option<f64>) -> Field {
+        self.at_with_origin(t, alt).0
+    }
+
+    /// [`Field::at`], and for each of its units the index of the same unit here.
+    pub(crate) fn at_with_origin(&self, t: Option<f64>, alt: Option<f64>) -> (Field, Vec<u32>) {
+        let keep: Vec<bool> = self.units.iter().map(|u| u.active(t, alt)).collect();
+        self.filtered(&keep)
+    }
+
+    /// The field of the units `keep` marks, in their order, and for each the index here.
+    ///
+    /// When every loaded unit is kept, their parts and static grids are taken as they are (no
+    /// index is built for them) and the kept temporary units stay temporary; otherwise every
+    /// kept unit counts as loaded in the new field.
+    pub(crate) fn filtered(&self, keep: &[bool]) -> (Field, Vec<u32>) {
+        if !keep.contains(&false) {
+            return (self.clone(), (0..self.units.len() as u32).collect());
+        }
+        let kept = |u: usize| keep.get(u).copied().unwrap_or(false);
+        let (first_unit, first_part) = (self.live.first_unit, self.live.first_part);
+        let share = (0..first_unit).all(kept);
+        let mut parts: Vec<Part> = Vec::new();
+        let mut units: Vec<UnitInfo> = Vec::new();
+        let mut origin: Vec<u32> = Vec::new();
+        if share {
+            parts.extend_from_slice(self.parts.get(..first_part as usize).unwrap_or(&[]));
+            units.extend_from_slice(self.units.get(..first_unit).unwrap_or(&[]));
+            origin.extend(0..first_unit as u32);
+        }
+        let from = if share { first_unit } else { 0 };
+        for (u, info) in self.units.iter().enumerate().skip(from) {
+            if kept(u) {
+                let unit = units.len() as u32;
+                parts.extend(
+                    self.unit_parts(u)
+                        .iter()
+                        .map(|p| Part { unit, ..p.clone() }),
+                );
+                units.push(info.clone());
+                origin.push(u as u32);
+            }
+        }
+        let loaded = share.then(|| Loaded::of(self));
+        (
+            Field::build(self.contents_with(parts, units), loaded),
+            origin,
+        )
+    }
+
+    /// Whether some unit has a time window or an expiry.
+    pub fn is_time_dependent(&self) -> bool {
+        self.units
+            .iter()
+            .any(|u| !u.removed && (u.time.is_some() || u.expires.is_some()))
+    }
+
+    /// The instants in `[t0, t1]` where some unit's activity may change, sorted, at most `max`.
+    pub fn changes_between(&self, t0: f64, t1: f64, max: usize) -> Vec<f64> {
+        let mut out: Vec<f64> = self
+            .units
+            .iter()
+            .flat_map(|u| u.changes_between(t0, t1, max))
+            .collect();
+        math::sort_f64(&mut out);
+        out.dedup();
+        out.truncate(max);
+        out
+    }
+
+    /// A field of the parts `near` (indices here) of the units `keep` accepts, for evaluation
+    /// only (its units carry no descriptions), and for each of its units the index here.
+    pub(crate) fn local(
+        &self,
+        near: &[u32],
+        keep: impl Fn(&UnitInfo) -> bool,
+    ) -> (Field, Vec<u32>) {
+        // By unit, then part (one integer sort): the parts of a unit contiguous, units numbered
+        // in order.
+        let mut keys: Vec<u64> = near
+            .iter()
+            .filter_map(|&i| {
+                let p = self.parts.get(i as usize)?;
+                let info = self.units.get(p.unit as usize)?;
+                keep(info).then_some((u64::from(p.unit) << 32) | u64::from(i))
+            })
+            .collect();
+        math::sort_u64(&mut keys);
+        let mut origin: Vec<u32> = Vec::new();
+        let mut parts: Vec<Part> = Vec::with_capacity(keys.len());
+        for &k in &keys {
+            let (unit, i) = ((k >> 32) as u32, (k & 0xffff_ffff) as usize);
+            if origin.last() != Some(&unit) {
+                origin.push(unit);
+            }
+            if let Some(p) = self.parts.get(i) {
+                parts.push(Part {
+                    unit: origin.len() as u32 - 1,
+                    ..p.clone()
+                });
+            }
+        }
+        let contents = Contents {
+            mode: self.mode,
+            combine: self.combine,
+            cutoff_q: self.cutoff_q,
+            parts,
+            units: vec![UnitInfo::default(); origin.len()],
+            issues: Vec::new(),
+            counts: Vec::new(),
+            reader: None,
+        };
+        (Field::assemble(contents), origin)
+    }
+}

@@ -1,0 +1,241 @@
+//! Temporary features → units: [`Field::upsert`] reads one feature (or a predicted track, one
+//! point unit per vertex) with the reader the load left in the field, and hands the units to
+//! the field (format §8).
+
+use super::path::Path;
+use super::{container, describe, feature, geometry, read};
+use crate::error::{quoted, Issue};
+use crate::field::{check_expiry, Field, LiveReader, LiveUnits, Touched};
+use crate::time::{parse_rfc3339, TimeWindow};
+use serde_json::Value;
+
+impl Field {
+    /// Adds temporary unit(s) `id` from one RGeoJSON feature, replacing what `id` held before;
+    /// the rest of the field is not read again. From `expires` on (seconds since the epoch)
+    /// the units are inactive at any time asked (and [`Field::expire`] drops them).
+    ///
+    /// A feature whose `properties.times` lists one RFC 3339 time per vertex of its LineString
+    /// (increasing) is a predicted track: it becomes one point unit per vertex, each active from
+    /// half-way to the previous vertex's time to half-way to the next one's.
+    ///
+    /// A rejected feature leaves the field as it was; the issue's path is within the feature.
+    pub fn upsert(
+        &mut self,
+        id: &str,
+        feature: &Value,
+        expires: Option<f64>,
+    ) -> Result<Touched, Issue> {
+        let Some(&reader) = self.live_reader() else {
+            return Err(Issue {
+                path: String::new(),
+                message: "this field takes no temporary units".into(),
+            });
+        };
+        check_expiry(expires)?;
+        let read = read_live(feature, &format!("upsert[{}]", quoted(id)), &reader)?;
+        Ok(self.upsert_units(id, read, expires))
+    }
+
+    /// [`Field::upsert`] of a feature given as JSON text (an object with a key twice is an
+    /// error, as in a load).
+    pub fn upsert_text(
+        &mut self,
+        id: &str,
+        text: &str,
+        expires: Option<f64>,
+    ) -> Result<Touched, Issue> {
+        let value = crate::strict_json::from_str(text).map_err(|e| Issue {
+            path: format!("upsert[{}]", quoted(id)),
+            message: format!("the feature is not JSON: {e}"),
+        })?;
+        self.upsert(id, &value, expires)
+    }
+}
+
+/// One temporary feature (`Field::upsert`) → its units, each with its parts; `root` names it in
+/// paths. A predicted track (`properties.times`) becomes one point unit per vertex.
+fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> {
+    let reader = geometry::Reader {
+        mode: r.mode,
+        max_depth: r.max_depth,
+    };
+    let cand = container::Candidate {
+        path: root.to_string(),
+        value: v,
+        collection: None,
+    };
+    let times = v.get("properties").and_then(|p| p.get("times"));
+    let mut parts = Vec::new();
+    let (info, _) = feature(&reader, &cand, r.metric, (0, r.max_positions), &mut parts)?;
+    let Some(times) = times.filter(|t| !t.is_null()) else {
+        return Ok(vec![(info, parts)]);
+    };
+    let path = Path::root(root);
+    let props = path.key("properties");
+    let times_path = props.key("times");
+    if info.time.is_some() {
+        return Err(times_path.issue(
+            "a track's vertices carry their own times: give properties.times or properties.time, not both",
+        ));
+    }
+    let geometry = v.get("geometry").unwrap_or(v);
+    let coords = match (
+        geometry.get("type").and_then(Value::as_str),
+        geometry.get("coordinates"),
+    ) {
+        (Some("LineString"), Some(Value::Array(c))) => c,
+        _ => {
+            return Err(times_path.issue(format!(
+            "properties.times gives the times of a LineString's vertices, but the geometry is a {}",
+            info.kind
+        )))
+        }
+    };
+    let Value::Array(list) = times else {
+        return Err(times_path.issue(format!(
+            "expected an array of RFC 3339 times, one per vertex, found {}",
+            describe(times)
+        )));
+    };
+    if list.len() != coords.len() {
+        return Err(times_path.issue(format!(
+            "{} times for {} vertices: give one time per vertex",
+            list.len(),
+            coords.len()
+        )));
+    }
+    let mut at = Vec::with_capacity(list.len());
+    for (i, t) in list.iter().enumerate() {
+        let p = times_path.index(i);
+        let s = t
+            .as_str()
+            .ok_or_else(|| p.issue(format!("expected an RFC 3339 time, found {}", describe(t))))?;
+        let secs = parse_rfc3339(s).map_err(|e| p.issue(e.to_string()))?;
+        if at.last().is_some_and(|&prev| secs <= prev) {
+            return Err(p.issue("a track's times must increase from vertex to vertex"));
+        }
+        at.push(secs);
+    }
+    // Each vertex's unit keeps the feature's properties but the track's times (ten copies of
+    // ten times would be most of an agent's update).
+    let mut info = info;
+    if let Value::Object(m) = &*info.properties {
+        let kept: serde_json::Map<String, Value> = m
+            .iter()
+            .filter(|(k, _)| k.as_str() != "times")
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect();
+        info.properties = std::sync::Arc::new(Value::Object(kept));
+    }
+    // Every segment part carries the line's repulsion.
+    let metric = parts.first().map_or(r.metric, |p| p.metric);
+    let geometry_path = path.key("geometry");
+    let coords_path = geometry_path.key("coordinates");
+    let mut out = Vec::with_capacity(coords.len());
+    for (i, (c, &t)) in coords.iter().zip(&at).enumerate() {
+        let vertex = read::position(c, &coords_path.index(i), r.mode)?;
+        let vparts = vec![geometry::point_part(vertex, r.mode, metric)];
+        // As coords_path.index(i).render(), without walking the path for every vertex.
+        let vpath = format!("{root}.geometry.coordinates[{i}]");
+        let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
+        // Half-way to the neighbours' times; the ends reach as far out as their one neighbour.
+        // The instant half-way between two vertices is computed once, from the earlier one,
+        // for both windows: they meet exactly (no instant where neither vertex is active).
+        let mid = |a: f64, b: f64| a + 0.5 * (b - a);
+        let start = prev.map(|&p| mid(p, t));
+        let end = next.map(|&n| mid(t, n));
+        let (start, end) = match (start, end) {
+            (Some(s), Some(e)) => (s, e),
+            (None, Some(e)) => (t - (e - t), e),
+            (Some(s), None) => (s, t + (t - s)),
+            (None, None) => (t, t),
+        };
+        let mut vinfo = info.clone();
+        vinfo.path = vpath;
+        vinfo.kind = "Point".into();
+        vinfo.time = Some(TimeWindow {
+            start: Some(start),
+            end: Some(end),
+            weekly: None,
+        });
+        out.push((vinfo, vparts));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{load_str, Field, LoadOptions};
+    use glam::DVec2;
+    use serde_json::json;
+
+    fn field() -> Field {
+        load_str(
+            r#"{"type": "Point", "coordinates": [-100, 0], "repulsion": [[4, 0], [0, 4]]}"#,
+            &LoadOptions::planar(),
+        )
+        .unwrap()
+    }
+
+    fn point(x: f64, y: f64) -> serde_json::Value {
+        json!({"type": "Feature", "properties": {"who": "a"},
+               "geometry": {"type": "Point", "coordinates": [x, y], "repulsion": [[1, 0], [0, 1]]}})
+    }
+
+    #[test]
+    fn upsert_moves_and_remove_clears() {
+        let mut f = field();
+        let t = f.upsert("a", &point(10.0, 0.0), None).unwrap();
+        assert_eq!(f.unit_count(), 2);
+        assert_eq!(f.value_at(DVec2::new(10.0, 0.0)), 1.0);
+        assert!(t.boxes.iter().any(|b| b.contains(DVec2::new(10.0, 0.0))));
+        let moved = f.upsert("a", &point(20.0, 0.0), None).unwrap();
+        assert_eq!(f.unit_count(), 2, "the slot is reused");
+        assert!(f.value_at(DVec2::new(10.0, 0.0)) < 1e-12);
+        assert_eq!(f.value_at(DVec2::new(20.0, 0.0)), 1.0);
+        // The move touches where it was and where it is.
+        assert!(moved
+            .boxes
+            .iter()
+            .any(|b| b.contains(DVec2::new(10.0, 0.0))));
+        assert!(moved
+            .boxes
+            .iter()
+            .any(|b| b.contains(DVec2::new(20.0, 0.0))));
+        assert!(f.remove("a").is_some());
+        assert!(f.remove("a").is_none());
+        assert_eq!(f.unit_count(), 1);
+        assert!(f.value_at(DVec2::new(20.0, 0.0)) < 1e-12);
+        assert!(f.is_static());
+    }
+
+    #[test]
+    fn a_rejected_feature_changes_nothing() {
+        let mut f = field();
+        f.upsert("a", &point(10.0, 0.0), None).unwrap();
+        let bad = json!({"type": "Feature", "properties": {},
+                         "geometry": {"type": "Point", "coordinates": [1]}});
+        let e = f.upsert("a", &bad, None).unwrap_err();
+        assert_eq!(e.path, "upsert[\"a\"].geometry.coordinates");
+        assert_eq!(f.value_at(DVec2::new(10.0, 0.0)), 1.0, "the old unit stays");
+    }
+
+    #[test]
+    fn expiry_deactivates_then_drops() {
+        let mut f = field();
+        f.upsert("a", &point(10.0, 0.0), Some(100.0)).unwrap();
+        f.upsert("b", &point(30.0, 0.0), Some(200.0)).unwrap();
+        let x = DVec2::new(10.0, 0.0);
+        assert_eq!(f.at(Some(99.0), None).value_at(x), 1.0);
+        assert!(
+            f.at(Some(100.0), None).value_at(x) < 1e-12,
+            "expired at its instant"
+        );
+        assert_eq!(f.changes_between(0.0, 300.0, 10), vec![100.0, 200.0]);
+        let (gone, touched) = f.expire(150.0);
+        assert_eq!(gone, vec!["a".to_string()]);
+        assert!(touched.boxes.iter().any(|b| b.contains(x)));
+        assert!(f.value_at(x) < 1e-12);
+        assert_eq!(f.live_ids().collect::<Vec<_>>(), vec!["b"]);
+    }
+}
