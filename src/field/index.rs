@@ -176,8 +176,8 @@ impl GridIndex {
 /// temporary parts (updated in place by `Field::upsert` and `Field::remove`).
 #[derive(Clone, Debug, Default)]
 pub struct Index {
-    pub(crate) base: GridIndex,
-    pub(crate) live: super::live_grid::LiveGrid,
+    pub(super) base: GridIndex,
+    pub(super) live: super::live_grid::LiveGrid,
 }
 
 impl Index {

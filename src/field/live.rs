@@ -43,7 +43,7 @@ struct Entry {
 
 /// The temporary units of a field.
 #[derive(Clone, Debug, Default)]
-pub(crate) struct Live {
+pub(super) struct Live {
     /// How features are read (`None`: the field takes no temporary units).
     pub(super) reader: Option<LiveReader>,
     /// By id, sorted.
