@@ -5,7 +5,7 @@
 use super::path::Path;
 use super::{container, describe, feature, geometry, read};
 use crate::error::{quoted, Issue};
-use crate::field::{check_expiry, Field, LiveReader, LiveUnits, Touched};
+use crate::field::{check_expiry, Field, LiveReader, LiveUnits, Metric, Touched, UnitInfo};
 use crate::time::{parse_rfc3339, TimeWindow};
 use serde_json::Value;
 
@@ -67,9 +67,26 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
     let times = v.get("properties").and_then(|p| p.get("times"));
     let mut parts = Vec::new();
     let (info, _) = feature(&reader, &cand, r.metric, (0, r.max_positions), &mut parts)?;
-    let Some(times) = times.filter(|t| !t.is_null()) else {
-        return Ok(vec![(info, parts)]);
-    };
+    match times.filter(|t| !t.is_null()) {
+        None => Ok(vec![(info, parts)]),
+        // Every segment part carries the line's repulsion.
+        Some(times) => {
+            let metric = parts.first().map_or(r.metric, |p| p.metric);
+            track(v, root, r, info, metric, times)
+        }
+    }
+}
+
+/// A LineString feature read as `info`, with `properties.times`: one point unit of `metric`
+/// per vertex, active around the vertex's time.
+fn track(
+    v: &Value,
+    root: &str,
+    r: &LiveReader,
+    info: UnitInfo,
+    metric: Metric,
+    times: &Value,
+) -> Result<LiveUnits, Issue> {
     let path = Path::root(root);
     let props = path.key("properties");
     let times_path = props.key("times");
@@ -91,17 +108,53 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
         )))
         }
     };
+    let at = track_times(times, coords.len(), &times_path)?;
+    // Each vertex's unit keeps the feature's properties but the track's times (ten copies of
+    // ten times would be most of an agent's update).
+    let mut info = info;
+    if let Value::Object(m) = &*info.properties {
+        let kept: serde_json::Map<String, Value> = m
+            .iter()
+            .filter(|(k, _)| k.as_str() != "times")
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect();
+        info.properties = std::sync::Arc::new(Value::Object(kept));
+    }
+    let geometry_path = path.key("geometry");
+    let coords_path = geometry_path.key("coordinates");
+    let mut out = Vec::with_capacity(coords.len());
+    for (i, c) in coords.iter().enumerate() {
+        let vertex = read::position(c, &coords_path.index(i), r.mode)?;
+        let vparts = vec![geometry::point_part(vertex, r.mode, metric)];
+        let (start, end) = vertex_window(&at, i);
+        let mut vinfo = info.clone();
+        // As coords_path.index(i).render(), without walking the path for every vertex.
+        vinfo.path = format!("{root}.geometry.coordinates[{i}]");
+        vinfo.kind = "Point".into();
+        vinfo.time = Some(TimeWindow {
+            start: Some(start),
+            end: Some(end),
+            weekly: None,
+        });
+        out.push((vinfo, vparts));
+    }
+    Ok(out)
+}
+
+/// `properties.times` of a track of `vertices` vertices: one RFC 3339 time per vertex,
+/// increasing, as seconds since the epoch.
+fn track_times(times: &Value, vertices: usize, times_path: &Path) -> Result<Vec<f64>, Issue> {
     let Value::Array(list) = times else {
         return Err(times_path.issue(format!(
             "expected an array of RFC 3339 times, one per vertex, found {}",
             describe(times)
         )));
     };
-    if list.len() != coords.len() {
+    if list.len() != vertices {
         return Err(times_path.issue(format!(
             "{} times for {} vertices: give one time per vertex",
             list.len(),
-            coords.len()
+            vertices
         )));
     }
     let mut at = Vec::with_capacity(list.len());
@@ -116,51 +169,25 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
         }
         at.push(secs);
     }
-    // Each vertex's unit keeps the feature's properties but the track's times (ten copies of
-    // ten times would be most of an agent's update).
-    let mut info = info;
-    if let Value::Object(m) = &*info.properties {
-        let kept: serde_json::Map<String, Value> = m
-            .iter()
-            .filter(|(k, _)| k.as_str() != "times")
-            .map(|(k, v)| (k.clone(), v.clone()))
-            .collect();
-        info.properties = std::sync::Arc::new(Value::Object(kept));
+    Ok(at)
+}
+
+/// The window `[start, end)` of vertex `i` of a track whose vertices are at times `at`:
+/// half-way to the neighbours' times; the ends reach as far out as their one neighbour.
+fn vertex_window(at: &[f64], i: usize) -> (f64, f64) {
+    let t = at.get(i).copied().unwrap_or(0.0);
+    let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
+    // The instant half-way between two vertices is computed once, from the earlier one, for
+    // both windows: they meet exactly (no instant where neither vertex is active).
+    let mid = |a: f64, b: f64| a + 0.5 * (b - a);
+    let start = prev.map(|&p| mid(p, t));
+    let end = next.map(|&n| mid(t, n));
+    match (start, end) {
+        (Some(s), Some(e)) => (s, e),
+        (None, Some(e)) => (t - (e - t), e),
+        (Some(s), None) => (s, t + (t - s)),
+        (None, None) => (t, t),
     }
-    // Every segment part carries the line's repulsion.
-    let metric = parts.first().map_or(r.metric, |p| p.metric);
-    let geometry_path = path.key("geometry");
-    let coords_path = geometry_path.key("coordinates");
-    let mut out = Vec::with_capacity(coords.len());
-    for (i, (c, &t)) in coords.iter().zip(&at).enumerate() {
-        let vertex = read::position(c, &coords_path.index(i), r.mode)?;
-        let vparts = vec![geometry::point_part(vertex, r.mode, metric)];
-        // As coords_path.index(i).render(), without walking the path for every vertex.
-        let vpath = format!("{root}.geometry.coordinates[{i}]");
-        let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
-        // Half-way to the neighbours' times; the ends reach as far out as their one neighbour.
-        // The instant half-way between two vertices is computed once, from the earlier one,
-        // for both windows: they meet exactly (no instant where neither vertex is active).
-        let mid = |a: f64, b: f64| a + 0.5 * (b - a);
-        let start = prev.map(|&p| mid(p, t));
-        let end = next.map(|&n| mid(t, n));
-        let (start, end) = match (start, end) {
-            (Some(s), Some(e)) => (s, e),
-            (None, Some(e)) => (t - (e - t), e),
-            (Some(s), None) => (s, t + (t - s)),
-            (None, None) => (t, t),
-        };
-        let mut vinfo = info.clone();
-        vinfo.path = vpath;
-        vinfo.kind = "Point".into();
-        vinfo.time = Some(TimeWindow {
-            start: Some(start),
-            end: Some(end),
-            weekly: None,
-        });
-        out.push((vinfo, vparts));
-    }
-    Ok(out)
 }
 
 #[cfg(test)]
