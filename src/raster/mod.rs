@@ -1,5 +1,9 @@
 //! Rasterisation of a field into straight-RGBA8 images: Web Mercator tiles (`lonlat`) and
 //! arbitrary rectangles (either mode), sampled at pixel centres (format §4).
+//!
+//! The smallest `q` at every pixel (the maximum rule) comes from the scan layer (`crate::scan`),
+//! which the route planner's grid shares; here are the image requests, the colours and the
+//! union rule's accumulation.
 
 mod grid;
 mod ramp;
