@@ -125,3 +125,83 @@ impl Field {
         (Field::assemble(contents), origin)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::shape::{Point, Shape};
+    use super::super::{cutoff_q, Combine, Metric};
+    use super::*;
+    use crate::geo::{CoordMode, Frame};
+    use glam::DVec2;
+
+    /// A planar point unit `unit` at `c` with repulsion `s²·I`.
+    fn point(unit: u32, c: DVec2, s: f64) -> Part {
+        let metric = Metric::isotropic(s).unwrap();
+        let frame = Frame::at(CoordMode::Planar, c);
+        let shape = Shape::Point(Point { c: DVec2::ZERO });
+        Part {
+            unit,
+            ..Part::new(frame, shape, metric)
+        }
+    }
+
+    /// Two loaded units at x = 0 and 10, then temporary ones at x = 20 and 30.
+    fn field() -> Field {
+        let mut f = Field::assemble(Contents {
+            mode: CoordMode::Planar,
+            combine: Combine::Max,
+            cutoff_q: cutoff_q(1e-12),
+            parts: vec![point(0, DVec2::ZERO, 1.0), point(1, DVec2::X * 10.0, 1.0)],
+            units: vec![UnitInfo::default(); 2],
+            issues: Vec::new(),
+            counts: Vec::new(),
+            reader: None,
+        });
+        for (id, x) in [("a", 20.0), ("b", 30.0)] {
+            let unit = (UnitInfo::default(), vec![point(0, DVec2::X * x, 1.0)]);
+            f.upsert_units(id, vec![unit], None);
+        }
+        f
+    }
+
+    fn values(f: &Field) -> Vec<f64> {
+        (0..=40)
+            .map(|k| f.value_at(DVec2::new(f64::from(k), 0.5)))
+            .collect()
+    }
+
+    #[test]
+    fn snapshots_share_or_rebuild_the_loaded_grids_and_agree_either_way() {
+        let f = field();
+        assert_eq!(f.unit_count(), 4);
+        // Every loaded unit kept: the temporary ones stay temporary in the snapshot.
+        let (kept, origin) = f.filtered(&[true, true, false, true]);
+        assert_eq!(origin, vec![0, 1, 3]);
+        assert_eq!(kept.live.first_unit, 2, "loaded units shared");
+        assert_eq!(kept.unit_parts(2)[0].unit, 2, "renumbered");
+        // A loaded unit dropped: every kept unit counts as loaded.
+        let (rebuilt, origin) = f.filtered(&[false, true, true, true]);
+        assert_eq!(origin, vec![1, 2, 3]);
+        assert_eq!(rebuilt.live.first_unit, 3);
+        // Both agree with the field holding the same units from the start.
+        let expect = |xs: &[f64]| {
+            let parts = xs
+                .iter()
+                .enumerate()
+                .map(|(u, &x)| point(u as u32, DVec2::X * x, 1.0))
+                .collect();
+            values(&Field::assemble(Contents {
+                units: vec![UnitInfo::default(); xs.len()],
+                ..f.contents_with(parts, Vec::new())
+            }))
+        };
+        assert_eq!(values(&kept), expect(&[0.0, 10.0, 30.0]));
+        assert_eq!(values(&rebuilt), expect(&[10.0, 20.0, 30.0]));
+        // A snapshot takes temporary units as its source does.
+        let mut later = kept;
+        let unit = (UnitInfo::default(), vec![point(0, DVec2::X * 40.0, 1.0)]);
+        later.upsert_units("c", vec![unit], None);
+        assert_eq!(later.value_at(DVec2::X * 40.0), 1.0);
+        assert_eq!(later.unit_count(), 4);
+    }
+}
