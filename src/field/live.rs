@@ -22,8 +22,8 @@ pub(crate) const DEAD: u32 = u32::MAX;
 const SLACK: usize = 4096;
 
 /// How temporary features are read: the load's coordinate mode, default repulsion and limits.
-/// The loader gives it to the field it builds ([`super::Contents`]); the field keeps it for the
-/// reading of later upserts ([`Field::live_reader`]) and never looks into it.
+/// The loader gives it to the field it builds (`Contents`); the field keeps it for the
+/// reading of later upserts (`Field::live_reader`) and never looks into it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LiveReader {
     pub mode: CoordMode,

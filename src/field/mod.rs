@@ -1,6 +1,6 @@
 //! The potential field: validated units, their spatial index, values and gradients.
 //!
-//! A field is built from units already read ([`Contents`]); reading documents and temporary
+//! A field is built from units already read (`Contents`); reading documents and temporary
 //! features is the loader's (`rgeojson`), drawing them the renderer's.
 
 mod build;
