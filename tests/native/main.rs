@@ -8,8 +8,9 @@
 //! |                  | load limits (`src/rgeojson/`)                                          |
 //! | `raster`         | reference images, tiles and ramps, the f64 reference (`src/raster/`)   |
 //! | `route`          | route checks and planning, the authored room (`src/route/`)            |
-//! | `time`           | time windows, schedules, altitude bands (`src/time.rs`)                |
+//! | `time`           | time windows, schedules, altitude bands (`src/time/`)                  |
 //! | `fuzz`           | the whole pipeline on mutated documents (the crate as a whole)         |
+//! | `layering`       | imports in `src/` go one way, leaf utilities up to the binding         |
 //! | `self_contained` | the repository: no machine-specific paths, nothing outside the crate   |
 //!
 //! Helpers shared with the wasm test binaries (golden values, render cases, the generator, the
@@ -22,6 +23,7 @@ mod common;
 
 mod field;
 mod fuzz;
+mod layering;
 mod raster;
 mod rgeojson;
 mod route;
