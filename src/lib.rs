@@ -65,6 +65,8 @@ pub mod route;
 #[cfg(target_arch = "wasm32")]
 mod wasm;
 #[cfg(target_arch = "wasm32")]
+mod wasm_api;
+#[cfg(target_arch = "wasm32")]
 mod wasm_route;
 
 pub use error::{Issue, LoadError};

@@ -73,6 +73,24 @@ pub(crate) fn text_of(v: &JsValue, expected: &str, what: &str) -> Result<String,
     }
 }
 
+/// The options of `Field.fromRGeoJSON`, read and checked.
+pub(crate) fn load_options(options: JsValue) -> Result<LoadOptions, JsError> {
+    options_from_js::<JsLoadOptions>(options, "load", LOAD_OPTIONS)?.into_core()
+}
+
+/// The options of `renderTile` and `renderArea` that do not depend on the call: unknown keys,
+/// types, the ramp and the tile size.
+pub(crate) fn check_render_options(options: JsValue) -> Result<(), JsError> {
+    let o: JsRenderOptions = options_from_js(options, "render", RENDER_OPTIONS)?;
+    if let Some(ramp) = &o.ramp {
+        ramp.to_core()?;
+    }
+    if let Some(size) = o.size {
+        crate::raster::PixelGrid::tile(0, 0, 0, size).map_err(|e| JsError::new(&e.0))?;
+    }
+    Ok(())
+}
+
 /// Options of `Field.fromRGeoJSON`, as JavaScript spells them.
 #[derive(Deserialize, Default)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
@@ -191,8 +209,7 @@ impl Field {
     /// features are listed in `issues`.
     #[wasm_bindgen(js_name = fromRGeoJSON)]
     pub fn from_rgeojson(input: JsValue, options: JsValue) -> Result<Field, JsError> {
-        let options =
-            options_from_js::<JsLoadOptions>(options, "load", LOAD_OPTIONS)?.into_core()?;
+        let options = load_options(options)?;
         let text = text_of(&input, "RGeoJSON text or an object", "the input object")?;
         crate::load_str(&text, &options)
             .map(|inner| Field {
@@ -393,22 +410,28 @@ struct JsAtOptions {
     altitude: Option<f64>,
 }
 
+/// `Field.at`'s options: the instant (seconds) and the altitude.
+pub(crate) fn at_options(options: JsValue) -> Result<(Option<f64>, Option<f64>), JsError> {
+    let o: JsAtOptions = options_from_js(options, "at", &["time", "altitude"])?;
+    let t = o.time.map(|t| t.seconds("time")).transpose()?;
+    if let Some(a) = o.altitude.filter(|a| !a.is_finite()) {
+        return Err(JsError::new(&format!(
+            "invalid option altitude: expected metres above ground, found {}",
+            crate::math::num(a)
+        )));
+    }
+    Ok((t, o.altitude))
+}
+
 #[wasm_bindgen]
 impl Field {
     /// The field at `{ time, altitude }`: only the units active at that time (`properties.time`)
     /// and altitude (`properties.altitude`, metres above ground). Either may be left out (every
     /// time, every altitude). A new Field (free it too).
     pub fn at(&self, options: JsValue) -> Result<Field, JsError> {
-        let o: JsAtOptions = options_from_js(options, "at", &["time", "altitude"])?;
-        let t = o.time.map(|t| t.seconds("time")).transpose()?;
-        if let Some(a) = o.altitude.filter(|a| !a.is_finite()) {
-            return Err(JsError::new(&format!(
-                "invalid option altitude: expected metres above ground, found {}",
-                crate::math::num(a)
-            )));
-        }
+        let (t, altitude) = at_options(options)?;
         Ok(Field {
-            inner: self.inner.at(t, o.altitude),
+            inner: self.inner.at(t, altitude),
             cache: RefCell::default(),
         })
     }
@@ -423,7 +446,10 @@ struct JsTouched {
     bounds: Vec<[f64; 4]>,
 }
 
-fn touched_js(t: &crate::field::Touched, ids: Option<Vec<String>>) -> Result<JsValue, JsError> {
+pub(crate) fn touched_js(
+    t: &crate::field::Touched,
+    ids: Option<Vec<String>>,
+) -> Result<JsValue, JsError> {
     to_js(&JsTouched {
         ids,
         bounds: t

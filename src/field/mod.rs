@@ -7,12 +7,14 @@ mod live_grid;
 mod metric;
 mod part;
 pub mod shape;
+mod touched;
 
 pub use combine::Combine;
 pub use index::{GridIndex, Index};
 pub use live::{LiveReader, Touched};
 pub use metric::Metric;
 pub use part::Part;
+pub use touched::{touched_tiles, MAX_SWITCHED_BOXES, MAX_TOUCHED_TILES};
 
 use crate::error::Issue;
 use crate::geo::{Aabb, CoordMode};

@@ -21,6 +21,7 @@
 //! assert!((r.violations[0].enter - 10f64.hypot(0.15)).abs() < 1e-9); // crossing at x = 0
 //! ```
 
+mod along;
 mod astar;
 mod check;
 mod envelope;
@@ -36,6 +37,7 @@ mod refine;
 mod segment;
 mod timed;
 
+pub use along::{profile_samples, RouteProfile, PROFILE_SAMPLES};
 pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats, Stopped};
 pub use check::{Timing, When};
 pub use error::{NoRoute, RouteError};
@@ -144,6 +146,13 @@ impl Default for PlanOptions<'_> {
     }
 }
 
+impl PlanOptions<'_> {
+    /// `limit ∈ (0, 1]` and `λ ≥ 0`.
+    pub(crate) fn validate(&self) -> Result<(), RouteError> {
+        check::validate_limit_lambda(self.limit, self.lambda)
+    }
+}
+
 impl std::fmt::Debug for PlanOptions<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("PlanOptions")
@@ -196,7 +205,7 @@ impl Field {
         opts: &PlanOptions,
     ) -> Result<PlanGrid, RouteError> {
         check::validate_positions(self.mode, &[from, to])?;
-        check::validate_limit_lambda(opts.limit, opts.lambda)?;
+        opts.validate()?;
         let (frame, lo, nx, ny, h) = plan::layout(self, from, to, opts)?;
         let q_lim = segment::Limit::new(opts.limit).q_lim;
         Ok(PlanGrid::build(
@@ -266,7 +275,7 @@ fn flight_ends(t: Timing, length: f64) -> Result<(), RouteError> {
 }
 
 /// A flight's speed is finite and > 0, its departure finite; an altitude finite.
-fn validate_when(when: When, alt: Option<f64>) -> Result<(), RouteError> {
+pub(crate) fn validate_when(when: When, alt: Option<f64>) -> Result<(), RouteError> {
     if let When::Flown(timing) = when {
         if !(timing.speed > 0.0 && timing.speed.is_finite()) {
             return Err(RouteError::BadOption(format!(
