@@ -2,6 +2,25 @@
 //!
 //! Two concerns, two types: [`LoadError`] is fatal for a whole document (not JSON, nothing
 //! usable in it, bad options); [`Issue`] records one rejected feature while the others load.
+//!
+//! ## Kinds
+//!
+//! Every error type of the crate has a `kind()`: a stable name that applications branch on
+//! (JavaScript gets it as the `kind` property of the `Error` thrown; format §6). Messages are
+//! for people and may change; kinds do not.
+//!
+//! | kind             | meaning                                                                |
+//! |------------------|------------------------------------------------------------------------|
+//! | `json`           | a text given as JSON is not JSON (a document, route, position, feature) |
+//! | `not-rgeojson`   | JSON, but none of the accepted containers                              |
+//! | `nothing-loaded` | every feature of the document was rejected (the message says why)      |
+//! | `option`         | an option is unknown, of the wrong type, out of range, or combined with one it excludes |
+//! | `limit`          | a resource limit was reached (`maxBytes`, `maxFeatures`, `maxCells`)   |
+//! | `input`          | an argument other than the options is unusable: a route or position, tile coordinates, an area, a time, a temporary feature |
+//! | `no-route`       | the plan found no compliant route (start or goal restricted, goal walled off) |
+//! | `not-compliant`  | the best route found still reaches the limit (union rule only)         |
+//! | `cancelled`      | `onProgress` returned `false` or threw                                 |
+//! | `internal`       | a result could not be handed over (a bug: please report it)            |
 
 use std::fmt;
 
@@ -15,6 +34,14 @@ pub struct Issue {
     pub path: String,
     /// A sentence a person can act on.
     pub message: String,
+}
+
+impl Issue {
+    /// `"input"`, as the error of a temporary feature that cannot be loaded (see the
+    /// [module notes](self)).
+    pub fn kind(&self) -> &'static str {
+        "input"
+    }
 }
 
 impl fmt::Display for Issue {
@@ -41,6 +68,27 @@ pub enum LoadError {
     BadOption(String),
     /// A configured resource limit was exceeded.
     Limit(String),
+    /// A load option cannot be read or is invalid.
+    Options(crate::options::OptionError),
+}
+
+impl LoadError {
+    /// The error's kind (see the [module notes](self)).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            LoadError::NotJson(_) => "json",
+            LoadError::NotRGeoJson(_) => "not-rgeojson",
+            LoadError::NothingLoaded(_) => "nothing-loaded",
+            LoadError::BadOption(_) | LoadError::Options(_) => "option",
+            LoadError::Limit(_) => "limit",
+        }
+    }
+}
+
+impl From<crate::options::OptionError> for LoadError {
+    fn from(e: crate::options::OptionError) -> LoadError {
+        LoadError::Options(e)
+    }
 }
 
 impl fmt::Display for LoadError {
@@ -61,6 +109,7 @@ impl fmt::Display for LoadError {
             }
             LoadError::BadOption(m) => write!(f, "invalid option: {m}"),
             LoadError::Limit(m) => write!(f, "limit exceeded: {m}"),
+            LoadError::Options(e) => e.fmt(f),
         }
     }
 }

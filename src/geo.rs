@@ -27,13 +27,9 @@ pub enum CoordMode {
 }
 
 impl CoordMode {
-    /// Parses `"lonlat"` or `"planar"`.
+    /// Parses `"lonlat"` or `"planar"` (as `FromStr` does, in `rgeojson/options.rs`).
     pub fn parse(name: &str) -> Option<CoordMode> {
-        match name {
-            "lonlat" => Some(CoordMode::LonLat),
-            "planar" => Some(CoordMode::Planar),
-            _ => None,
-        }
+        name.parse().ok()
     }
 
     /// Metres (or plane units) per input unit along x and y at position `p`.

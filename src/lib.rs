@@ -5,7 +5,7 @@
 //! line, rectangle, ellipse or polygon with a 2×2 repulsion matrix A — whose field is
 //! `σ = exp(−gᵀA⁻¹g)`; the shared field Ω is the maximum over units.
 //!
-//! The core is pure Rust; `wasm.rs` is the only module that knows about JavaScript.
+//! The core is pure Rust; `wasm/` is the only module that knows about JavaScript.
 //!
 //! ## A tour
 //!
@@ -57,6 +57,7 @@ mod error;
 pub mod field;
 pub mod geo;
 mod math;
+pub mod options;
 pub mod raster;
 mod rgeojson;
 pub mod time;
@@ -64,15 +65,14 @@ pub mod time;
 pub mod route;
 #[cfg(target_arch = "wasm32")]
 mod wasm;
-#[cfg(target_arch = "wasm32")]
-mod wasm_api;
-#[cfg(target_arch = "wasm32")]
-mod wasm_route;
 
 pub use error::{Issue, LoadError};
 pub use field::{CollectionCount, Combine, Field, Metric, UnitInfo};
 pub use geo::{Aabb, CoordMode, Frame, EARTH_RADIUS};
-pub use rgeojson::{load_bytes, load_str, load_value, LoadOptions, DEFAULT_CUTOFF, GEOMETRY_TYPES};
+pub use rgeojson::{
+    load_bytes, load_str, load_value, LoadInput, LoadOptions, DEFAULT_CUTOFF, GEOMETRY_TYPES,
+    LOAD_OPTIONS,
+};
 
 /// Re-exported so that callers use the same vector type as the API.
 pub use glam::DVec2;

@@ -12,12 +12,8 @@ pub enum Combine {
 }
 
 impl Combine {
-    /// Parses `"max"` or `"union"`.
+    /// Parses `"max"` or `"union"` (as `FromStr` does, in `rgeojson/options.rs`).
     pub fn parse(name: &str) -> Option<Combine> {
-        match name {
-            "max" => Some(Combine::Max),
-            "union" => Some(Combine::Union),
-            _ => None,
-        }
+        name.parse().ok()
     }
 }

@@ -3,28 +3,16 @@
 //! Columns are evenly spaced in x (longitude is linear in Web Mercator x); rows carry their own
 //! y (latitude is not linear in Mercator y), listed from the top (north) down.
 
+use super::RenderError;
 use crate::geo::Aabb;
-use crate::math::{self, num};
+use crate::math;
 use std::f64::consts::PI;
-use std::fmt;
 
 /// Largest tile or image side accepted, in pixels: a 4096² image is 64 MiB of RGBA plus as much
 /// scratch, already a lot for a page's wasm memory (tiles are 256–768 px).
 pub const MAX_SIZE: usize = 4096;
 /// Deepest zoom level accepted.
 pub const MAX_ZOOM: u32 = 30;
-
-/// A request that cannot be rendered (rendering valid requests cannot fail).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct RenderError(pub String);
-
-impl fmt::Display for RenderError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for RenderError {}
 
 /// The pixel centres of an image.
 #[derive(Clone, Debug, PartialEq)]
@@ -37,11 +25,12 @@ pub struct PixelGrid {
     pub rows: Vec<f64>,
 }
 
-fn check_size(w: usize, h: usize) -> Result<(), RenderError> {
+pub(super) fn check_size(w: usize, h: usize) -> Result<(), RenderError> {
     if w == 0 || h == 0 || w > MAX_SIZE || h > MAX_SIZE {
-        return Err(RenderError(format!(
-            "image size {w}×{h} is outside 1…{MAX_SIZE} pixels per side"
-        )));
+        return Err(RenderError::Size {
+            width: w,
+            height: h,
+        });
     }
     Ok(())
 }
@@ -63,13 +52,11 @@ impl PixelGrid {
     pub fn tile(z: u32, x: u32, y: u32, size: usize) -> Result<PixelGrid, RenderError> {
         check_size(size, size)?;
         if z > MAX_ZOOM {
-            return Err(RenderError(format!("zoom {z} is above {MAX_ZOOM}")));
+            return Err(RenderError::Zoom(z));
         }
         let n = 1u64 << z;
         if u64::from(x) >= n || u64::from(y) >= n {
-            return Err(RenderError(format!(
-                "tile {z}/{x}/{y} does not exist: x and y must be below 2^{z} = {n}"
-            )));
+            return Err(RenderError::NoSuchTile { z, x, y });
         }
         let world = (n as f64) * size as f64;
         let dx = 360.0 / world;
@@ -90,13 +77,7 @@ impl PixelGrid {
         check_size(width, height)?;
         let s = bounds.size();
         if !(s.x > 0.0 && s.y > 0.0 && s.x.is_finite() && s.y.is_finite()) {
-            return Err(RenderError(format!(
-                "area [{}, {}]–[{}, {}] must have a finite, positive width and height",
-                num(bounds.min.x),
-                num(bounds.min.y),
-                num(bounds.max.x),
-                num(bounds.max.y)
-            )));
+            return Err(RenderError::Area(bounds));
         }
         let dx = s.x / width as f64;
         let dy = s.y / height as f64;
@@ -162,13 +143,13 @@ mod tests {
     fn rejects_bad_tiles() {
         assert!(PixelGrid::tile(2, 4, 0, 256)
             .unwrap_err()
-            .0
+            .to_string()
             .contains("does not exist"));
         assert!(PixelGrid::tile(31, 0, 0, 256).is_err());
         assert!(PixelGrid::tile(1, 0, 0, 0).is_err());
         assert!(PixelGrid::tile(1, 0, 0, MAX_SIZE + 1)
             .unwrap_err()
-            .0
+            .to_string()
             .contains("outside"));
     }
 

@@ -2,11 +2,15 @@
 //! arbitrary rectangles (either mode), sampled at pixel centres (format §4).
 
 mod blocks;
+mod error;
 mod grid;
+mod options;
 mod ramp;
 mod scan;
 
-pub use grid::{mercator_lat, mercator_y, PixelGrid, RenderError, MAX_SIZE, MAX_ZOOM};
+pub use error::{RampError, RenderError};
+pub use grid::{mercator_lat, mercator_y, PixelGrid, MAX_SIZE, MAX_ZOOM};
+pub use options::{RampSpec, RenderInput, RENDER_OPTIONS};
 pub use ramp::{clamp_u8, Ramp};
 
 use crate::field::{Combine, Field};
@@ -40,9 +44,7 @@ impl Field {
         ramp: &Ramp,
     ) -> Result<Vec<u8>, RenderError> {
         if self.mode() != CoordMode::LonLat {
-            return Err(RenderError(
-                "tiles need a lonlat field; render a planar field with render_area".into(),
-            ));
+            return Err(RenderError::NotLonLat);
         }
         let grid = PixelGrid::tile(z, x, y, size)?;
         let mut out = Vec::new();

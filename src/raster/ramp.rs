@@ -1,6 +1,8 @@
 //! Colour ramps: Ω ∈ [0, 1] → straight (not premultiplied) RGBA8, and the lookup table by
 //! `q = −ln Ω` that the renderer applies once per pixel.
 
+use super::error::RampError;
+
 /// Fewest entries of the lookup table over `q ∈ [0, q_cut]`.
 const LUT_MIN: usize = 4096;
 /// Most entries; a ramp that would need more (very steep stops, steps) is coloured exactly.
@@ -36,6 +38,20 @@ pub fn clamp_u8(v: f64) -> u8 {
     v.clamp(0.0, 255.0).round_ties_even() as u8
 }
 
+impl std::str::FromStr for Ramp {
+    type Err = RampError;
+
+    /// `"prototype"`, `"heat"` or `"viridis"`.
+    fn from_str(name: &str) -> Result<Ramp, RampError> {
+        match name {
+            "prototype" => Ok(Ramp::prototype()),
+            "heat" => Ok(Ramp::heat()),
+            "viridis" => Ok(Ramp::viridis()),
+            _ => Err(RampError::Unknown(name.to_string())),
+        }
+    }
+}
+
 impl Ramp {
     /// The prototype front end's red-to-green ramp (the default).
     pub fn prototype() -> Ramp {
@@ -64,45 +80,33 @@ impl Ramp {
         ]))
     }
 
-    /// A named ramp: `"prototype"`, `"heat"` or `"viridis"`.
+    /// A named ramp: `"prototype"`, `"heat"` or `"viridis"` (also `name.parse::<Ramp>()`).
     pub fn named(name: &str) -> Option<Ramp> {
-        match name {
-            "prototype" => Some(Ramp::prototype()),
-            "heat" => Some(Ramp::heat()),
-            "viridis" => Some(Ramp::viridis()),
-            _ => None,
-        }
+        name.parse().ok()
     }
 
     /// Your own stops `(Ω, [r, g, b, a])`: at least two, Ω ascending in [0, 1], channels in
     /// [0, 255]. Below the first and above the last stop the end colours hold.
-    pub fn from_stops(stops: &[(f64, [f64; 4])]) -> Result<Ramp, String> {
+    pub fn from_stops(stops: &[(f64, [f64; 4])]) -> Result<Ramp, RampError> {
         if stops.len() < 2 {
-            return Err(format!(
-                "a ramp needs at least 2 colour stops, found {}",
-                stops.len()
-            ));
+            return Err(RampError::TooFewStops(stops.len()));
         }
-        for (k, (v, c)) in stops.iter().enumerate() {
-            if !(0.0..=1.0).contains(v) {
-                return Err(format!(
-                    "stop {k}: value {} is outside [0, 1]",
-                    crate::math::num(*v)
-                ));
+        let mut before: Option<f64> = None;
+        for (stop, &(value, c)) in stops.iter().enumerate() {
+            if !(0.0..=1.0).contains(&value) {
+                return Err(RampError::Value { stop, value });
             }
-            if let Some(ch) = c.iter().find(|ch| !(0.0..=255.0).contains(*ch)) {
-                return Err(format!(
-                    "stop {k}: channel {} is outside [0, 255]",
-                    crate::math::num(*ch)
-                ));
+            if let Some(&channel) = c.iter().find(|ch| !(0.0..=255.0).contains(*ch)) {
+                return Err(RampError::Channel { stop, channel });
             }
-            if k > 0 && stops[k - 1].0 > *v {
-                return Err(format!(
-                    "stop {k}: values must be ascending ({} then {})",
-                    crate::math::num(stops[k - 1].0),
-                    crate::math::num(*v)
-                ));
+            if let Some(before) = before.filter(|&b| b > value) {
+                return Err(RampError::NotAscending {
+                    stop,
+                    before,
+                    value,
+                });
             }
+            before = Some(value);
         }
         Ok(Ramp::build(Kind::Stops(stops.to_vec())))
     }
@@ -261,10 +265,37 @@ mod tests {
     }
 
     #[test]
+    fn names_parse() {
+        assert_eq!("heat".parse::<Ramp>(), Ok(Ramp::heat()));
+        assert_eq!("viridis".parse::<Ramp>(), Ok(Ramp::viridis()));
+        assert_eq!("prototype".parse::<Ramp>(), Ok(Ramp::prototype()));
+        let e = "hot".parse::<Ramp>().unwrap_err();
+        assert_eq!(e, RampError::Unknown("hot".into()));
+        assert_eq!(e.kind(), "option");
+        assert!(e
+            .to_string()
+            .starts_with("unknown ramp \"hot\"; expected \"prototype\""));
+    }
+
+    #[test]
     fn stops_validate() {
-        assert!(Ramp::from_stops(&[(0.0, [0.0; 4])]).is_err());
-        assert!(Ramp::from_stops(&[(0.5, [0.0; 4]), (0.2, [0.0; 4])]).is_err());
-        assert!(Ramp::from_stops(&[(0.0, [0.0; 4]), (1.0, [300.0, 0.0, 0.0, 0.0])]).is_err());
+        let e = |stops: &[(f64, [f64; 4])]| Ramp::from_stops(stops).unwrap_err();
+        assert_eq!(e(&[(0.0, [0.0; 4])]), RampError::TooFewStops(1));
+        assert_eq!(
+            e(&[(0.5, [0.0; 4]), (0.2, [0.0; 4])]).to_string(),
+            "invalid ramp: stop 1: values must be ascending (0.5 then 0.2)"
+        );
+        assert_eq!(
+            e(&[(0.0, [0.0; 4]), (1.0, [300.0, 0.0, 0.0, 0.0])]),
+            RampError::Channel {
+                stop: 1,
+                channel: 300.0
+            }
+        );
+        assert_eq!(
+            e(&[(0.0, [0.0; 4]), (f64::NAN, [0.0; 4])]).to_string(),
+            "invalid ramp: stop 1: value NaN is outside [0, 1]"
+        );
         let r = Ramp::from_stops(&[
             (0.0, [0.0, 0.0, 0.0, 0.0]),
             (1.0, [255.0, 255.0, 255.0, 255.0]),

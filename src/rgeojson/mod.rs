@@ -6,96 +6,19 @@
 
 mod container;
 mod geometry;
+mod options;
 mod path;
 mod read;
 pub(crate) mod strict;
 
 pub use geometry::GEOMETRY_TYPES;
+pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
 
 use crate::error::{Issue, LoadError};
-use crate::field::{CollectionCount, Combine, Field, Metric, Part, UnitInfo};
-use crate::geo::CoordMode;
+use crate::field::{CollectionCount, Field, Metric, Part, UnitInfo};
 use path::Path;
 pub(crate) use read::describe;
 use serde_json::Value;
-
-/// Default value cut-off: value queries ignore a unit where its σ is below this.
-pub const DEFAULT_CUTOFF: f64 = 1e-12;
-/// Default deepest GeometryCollection nesting.
-pub const DEFAULT_MAX_DEPTH: usize = 32;
-/// Default largest document, in bytes of JSON text (64 MiB).
-pub const DEFAULT_MAX_BYTES: usize = 64 << 20;
-/// Default most features (and bare geometries) a document may hold.
-pub const DEFAULT_MAX_FEATURES: usize = 1_000_000;
-/// Default most positions the loaded features may hold together.
-pub const DEFAULT_MAX_POSITIONS: usize = 1_000_000;
-
-/// How a document is loaded.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LoadOptions {
-    /// How positions are read (default `lonlat`).
-    pub coordinates: CoordMode,
-    /// Repulsion for geometries without one; `None`: 250²·I m² (`lonlat`) or I (`planar`).
-    pub default_repulsion: Option<[[f64; 2]; 2]>,
-    /// Repulsion for geometries without one, per LAR-backend collection (wins over the default).
-    pub collection_repulsion: Vec<(String, [[f64; 2]; 2])>,
-    /// Combination rule (default max).
-    pub combine: Combine,
-    /// A unit contributes to value and gradient queries only where its σ ≥ `cutoff`: with the
-    /// max rule Ω is exact where Ω ≥ `cutoff` and 0 below it. 0 makes every query exact (and
-    /// far from all units O(units)). Default [`DEFAULT_CUTOFF`] (1e-12).
-    pub cutoff: f64,
-    /// Deepest GeometryCollection nesting accepted (default [`DEFAULT_MAX_DEPTH`]).
-    pub max_depth: usize,
-    /// Largest JSON text accepted, in bytes (default [`DEFAULT_MAX_BYTES`]); a longer document
-    /// is refused before it is parsed.
-    pub max_bytes: usize,
-    /// Most features a document may hold (default [`DEFAULT_MAX_FEATURES`]); a document with
-    /// more is refused before any is read.
-    pub max_features: usize,
-    /// Most positions the loaded features may hold together (default
-    /// [`DEFAULT_MAX_POSITIONS`]); a feature that would pass it is rejected with an issue.
-    pub max_positions: usize,
-}
-
-impl Default for LoadOptions {
-    fn default() -> Self {
-        LoadOptions {
-            coordinates: CoordMode::LonLat,
-            default_repulsion: None,
-            collection_repulsion: Vec::new(),
-            combine: Combine::Max,
-            cutoff: DEFAULT_CUTOFF,
-            max_depth: DEFAULT_MAX_DEPTH,
-            max_bytes: DEFAULT_MAX_BYTES,
-            max_features: DEFAULT_MAX_FEATURES,
-            max_positions: DEFAULT_MAX_POSITIONS,
-        }
-    }
-}
-
-impl LoadOptions {
-    /// Options for plane coordinates.
-    pub fn planar() -> LoadOptions {
-        LoadOptions {
-            coordinates: CoordMode::Planar,
-            ..LoadOptions::default()
-        }
-    }
-
-    fn default_metric(&self) -> Result<Metric, LoadError> {
-        match self.default_repulsion {
-            Some(a) => {
-                Metric::new(a).map_err(|m| LoadError::BadOption(format!("defaultRepulsion: {m}")))
-            }
-            None => match self.coordinates {
-                CoordMode::LonLat => Metric::isotropic(250.0),
-                CoordMode::Planar => Metric::isotropic(1.0),
-            }
-            .map_err(LoadError::BadOption),
-        }
-    }
-}
 
 /// Parses JSON text (a leading byte-order mark is ignored; an object with a key twice is an
 /// error, not "the last one wins") and loads it.
@@ -147,19 +70,7 @@ fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
 
 /// Loads an already parsed document.
 pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadError> {
-    if !(options.cutoff >= 0.0 && options.cutoff < 1.0) {
-        return Err(LoadError::BadOption(format!(
-            "cutoff must be in [0, 1), found {}",
-            crate::math::num(options.cutoff)
-        )));
-    }
-    let default = options.default_metric()?;
-    let mut per_collection = Vec::new();
-    for (name, a) in &options.collection_repulsion {
-        let m = Metric::new(*a)
-            .map_err(|m| LoadError::BadOption(format!("collectionRepulsion.{name}: {m}")))?;
-        per_collection.push((name.as_str(), m));
-    }
+    let (default, per_collection) = options.metrics()?;
     let contents = container::contents(root)?;
     let received = contents.candidates.len() + contents.issues.len();
     if received > options.max_features {

@@ -1,6 +1,7 @@
 //! Unit tests of the reading stages: value readers, containers, the JSON error hint, defaults.
 
 use super::*;
+use crate::geo::CoordMode;
 use serde_json::json;
 
 fn root() -> Path<'static> {

@@ -1,5 +1,6 @@
 //! Errors of route checks and plans, and the reasons a plan can find no route.
 
+use crate::options::OptionError;
 use std::fmt;
 
 /// Why a plan found no compliant route (a value the caller can act on, not a failure).
@@ -63,6 +64,36 @@ pub enum RouteError {
     Cancelled,
     /// No compliant route exists (within the search area).
     NoRoute(NoRoute),
+    /// An option cannot be read, is invalid or is combined with one it excludes.
+    Options(OptionError),
+    /// The text given as `what` (a route, a start or goal position) is not JSON.
+    NotJson { what: &'static str, detail: String },
+}
+
+impl RouteError {
+    /// The error's kind (see [`crate::error`]): `"option"`, `"limit"` (`maxCells`), `"json"`,
+    /// `"input"` (the route or a position), `"no-route"`, `"not-compliant"` or `"cancelled"`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            RouteError::NotARoute(_)
+            | RouteError::TooFewPositions(_)
+            | RouteError::NotFinite { .. }
+            | RouteError::OutOfRange { .. }
+            | RouteError::TooFar { .. } => "input",
+            RouteError::BadOption(_) | RouteError::Options(_) => "option",
+            RouteError::TooManyCells { .. } => "limit",
+            RouteError::Cancelled => "cancelled",
+            RouteError::NoRoute(NoRoute::NotCompliant { .. }) => "not-compliant",
+            RouteError::NoRoute(_) => "no-route",
+            RouteError::NotJson { .. } => "json",
+        }
+    }
+}
+
+impl From<OptionError> for RouteError {
+    fn from(e: OptionError) -> RouteError {
+        RouteError::Options(e)
+    }
 }
 
 use crate::math::num;
@@ -108,6 +139,8 @@ impl fmt::Display for RouteError {
             ),
             RouteError::Cancelled => write!(f, "route planning was cancelled"),
             RouteError::NoRoute(r) => write!(f, "no route: {r}"),
+            RouteError::Options(e) => e.fmt(f),
+            RouteError::NotJson { what, detail } => write!(f, "{what} is not JSON: {detail}"),
         }
     }
 }

@@ -112,3 +112,12 @@ pub fn plan_feature(p: &Plan) -> PlanFeature<'_> {
         },
     }
 }
+
+/// JSON text (strict: an object with a key twice is an error) read as `what` — a route, a
+/// start or goal position — for [`read_route`] and [`read_position`].
+pub fn json_text(text: &str, what: &'static str) -> Result<Value, RouteError> {
+    crate::rgeojson::strict::from_str(text).map_err(|e| RouteError::NotJson {
+        what,
+        detail: e.to_string(),
+    })
+}

@@ -30,6 +30,7 @@ mod gather;
 mod geojson;
 mod grid;
 mod minimize;
+mod options;
 mod plan;
 mod profile;
 mod quad;
@@ -42,9 +43,10 @@ pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats,
 pub use check::{Timing, When};
 pub use error::{NoRoute, RouteError};
 pub use geojson::{
-    plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
+    json_text, plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
 };
 pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
+pub use options::{CheckInput, CheckRequest, PlanInput, PlanRequest, CHECK_OPTIONS, PLAN_OPTIONS};
 pub use plan::search;
 
 use crate::field::Field;

@@ -1,0 +1,238 @@
+//! What the option readers of every call share (format §6): the option error, times as callers
+//! give them, and the options of `at` (an instant and an operating altitude, format §7).
+//!
+//! Each call's options are a struct that deserialises from the names JavaScript uses
+//! (camelCase, every member optional) and resolves — defaults applied, values checked, members
+//! combined — into what the core function takes: [`AtInput`] here, `LoadInput`
+//! (`rgeojson/options.rs`), `RenderInput` (`raster/options.rs`), `CheckInput` and `PlanInput`
+//! (`route/options.rs`). Each has one list of its option names, which the binding checks keys
+//! against (serde reads only the members it knows, so a misspelt option would pass silently).
+
+use crate::math::num;
+use std::fmt;
+
+/// An option that cannot be used: unknown, of the wrong type, out of range, or in a
+/// combination that means nothing. Its [`OptionError::kind`] is `"option"`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum OptionError {
+    /// `key` is not an option of `call`, whose options are `expected`.
+    Unknown {
+        call: &'static str,
+        key: String,
+        expected: &'static [&'static str],
+    },
+    /// The options of `call` cannot be read as such (a member of the wrong type); `detail` is
+    /// the reader's message.
+    Unreadable { call: &'static str, detail: String },
+    /// Option `name` has a value it cannot take; `reason` says what was expected.
+    Invalid { name: String, reason: String },
+    /// `time` and `departure` both given to `call`.
+    TimeAndFlight { call: &'static str },
+    /// `departure` without `speed`.
+    DepartureWithoutSpeed { call: &'static str },
+    /// `speed` without `departure`.
+    SpeedWithoutDeparture { call: &'static str },
+    /// `planRoute`'s `maxCells` is not a positive integer.
+    MaxCells(f64),
+    /// `planRoute`'s `onProgress` is not a function.
+    NotAFunction,
+}
+
+impl OptionError {
+    /// `"option"`; see [`crate::error`] for the list of kinds.
+    pub fn kind(&self) -> &'static str {
+        "option"
+    }
+
+    /// [`OptionError::Invalid`].
+    pub fn invalid(name: impl Into<String>, reason: impl fmt::Display) -> OptionError {
+        OptionError::Invalid {
+            name: name.into(),
+            reason: reason.to_string(),
+        }
+    }
+}
+
+impl fmt::Display for OptionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            OptionError::Unknown {
+                call,
+                key,
+                expected,
+            } => write!(
+                f,
+                "unknown {call} option \"{key}\"; expected one of {}",
+                expected.join(", ")
+            ),
+            OptionError::Unreadable { call, detail } => {
+                write!(f, "invalid {call} options: {detail}")
+            }
+            OptionError::Invalid { name, reason } => write!(f, "invalid option {name}: {reason}"),
+            OptionError::TimeAndFlight { call } => write!(
+                f,
+                "{call}: give time (one instant) or departure and speed (a flight), not both"
+            ),
+            OptionError::DepartureWithoutSpeed { call } => write!(
+                f,
+                "{call}: departure needs speed (metres per second over the ground)"
+            ),
+            OptionError::SpeedWithoutDeparture { call } => {
+                write!(f, "{call}: speed needs departure")
+            }
+            OptionError::MaxCells(m) => write!(
+                f,
+                "invalid planRoute option maxCells: expected a positive integer, found {}",
+                num(*m)
+            ),
+            OptionError::NotAFunction => {
+                write!(
+                    f,
+                    "invalid planRoute option onProgress: expected a function"
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for OptionError {}
+
+/// A name that is none of the accepted ones (`FromStr` of `CoordMode`, `Combine`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnknownName {
+    pub name: String,
+    /// The accepted names, as a message lists them.
+    pub expected: &'static str,
+}
+
+impl UnknownName {
+    pub(crate) fn new(name: &str, expected: &'static str) -> UnknownName {
+        UnknownName {
+            name: name.to_string(),
+            expected,
+        }
+    }
+}
+
+impl fmt::Display for UnknownName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\"{}\"; expected {}", self.name, self.expected)
+    }
+}
+
+impl std::error::Error for UnknownName {}
+
+/// A time as callers give it: an RFC 3339 string, or milliseconds since the epoch
+/// (`Date.now()`, `date.getTime()`).
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(untagged)]
+pub enum Instant {
+    Millis(f64),
+    Text(String),
+}
+
+impl Instant {
+    /// Seconds since the epoch; `name` names the option in errors.
+    pub fn seconds(&self, name: &str) -> Result<f64, OptionError> {
+        match self {
+            Instant::Millis(ms) if ms.is_finite() => Ok(ms / 1000.0),
+            Instant::Millis(ms) => Err(OptionError::invalid(
+                name,
+                format!(
+                    "{} is not a time (milliseconds since 1970 or an RFC 3339 string)",
+                    num(*ms)
+                ),
+            )),
+            Instant::Text(s) => {
+                crate::time::parse_rfc3339(s).map_err(|e| OptionError::invalid(name, e))
+            }
+        }
+    }
+}
+
+/// An optional instant in seconds.
+pub(crate) fn seconds_of(t: &Option<Instant>, name: &str) -> Result<Option<f64>, OptionError> {
+    t.as_ref().map(|t| t.seconds(name)).transpose()
+}
+
+/// The option names of `Field.at`.
+pub const AT_OPTIONS: &[&str] = &["time", "altitude"];
+
+/// The options of `Field.at`: the instant and the operating altitude (metres above ground);
+/// neither given: every time, every altitude.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct AtInput {
+    pub time: Option<Instant>,
+    pub altitude: Option<f64>,
+}
+
+impl AtInput {
+    /// `(time in seconds, altitude)`, checked.
+    pub fn resolve(&self) -> Result<(Option<f64>, Option<f64>), OptionError> {
+        let t = seconds_of(&self.time, "time")?;
+        if let Some(a) = self.altitude.filter(|a| !a.is_finite()) {
+            return Err(OptionError::invalid(
+                "altitude",
+                format!("expected metres above ground, found {}", num(a)),
+            ));
+        }
+        Ok((t, self.altitude))
+    }
+}
+
+/// The option names of `Field.upsert`.
+pub const UPSERT_OPTIONS: &[&str] = &["expires"];
+
+/// The options of `Field.upsert`: when the temporary units end (none: never).
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct UpsertInput {
+    pub expires: Option<Instant>,
+}
+
+impl UpsertInput {
+    /// The expiry in seconds since the epoch.
+    pub fn resolve(&self) -> Result<Option<f64>, OptionError> {
+        seconds_of(&self.expires, "expires")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn instants_read_as_seconds() {
+        assert_eq!(Instant::Millis(1500.0).seconds("time"), Ok(1.5));
+        let t = Instant::Text("1970-01-01T00:01:00Z".into()).seconds("time");
+        assert_eq!(t, Ok(60.0));
+        let e = Instant::Millis(f64::NAN).seconds("expires").unwrap_err();
+        assert_eq!(e.kind(), "option");
+        assert!(
+            e.to_string()
+                .starts_with("invalid option expires: NaN is not a time"),
+            "{e}"
+        );
+        let e = Instant::Text("noon".into()).seconds("time").unwrap_err();
+        assert!(e.to_string().starts_with("invalid option time: "), "{e}");
+    }
+
+    #[test]
+    fn at_options_resolve() {
+        let o = AtInput {
+            time: Some(Instant::Millis(2000.0)),
+            altitude: Some(30.0),
+        };
+        assert_eq!(o.resolve(), Ok((Some(2.0), Some(30.0))));
+        assert_eq!(AtInput::default().resolve(), Ok((None, None)));
+        let high = AtInput {
+            altitude: Some(f64::INFINITY),
+            ..AtInput::default()
+        };
+        assert_eq!(
+            high.resolve().unwrap_err().to_string(),
+            "invalid option altitude: expected metres above ground, found inf"
+        );
+    }
+}

@@ -1,0 +1,105 @@
+//! The options of `renderTile` and `renderArea` (format §4, §6): an image size and a ramp.
+
+use super::{grid::check_size, Ramp, RampError, RenderError};
+
+/// The option names of `renderTile` and `renderArea`.
+pub const RENDER_OPTIONS: &[&str] = &["size", "ramp"];
+
+/// The tile side without a `size` option, in pixels.
+pub const DEFAULT_TILE_SIZE: usize = 256;
+
+/// A ramp as callers give it: a name, or colour stops `[[value, [r, g, b, a]], …]`.
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(untagged)]
+pub enum RampSpec {
+    Named(String),
+    Stops(Vec<(f64, [f64; 4])>),
+}
+
+impl Default for RampSpec {
+    /// The `"prototype"` ramp.
+    fn default() -> Self {
+        RampSpec::Named("prototype".into())
+    }
+}
+
+impl RampSpec {
+    /// The ramp it names or describes.
+    pub fn to_ramp(&self) -> Result<Ramp, RampError> {
+        match self {
+            RampSpec::Named(n) => n.parse(),
+            RampSpec::Stops(s) => Ramp::from_stops(s),
+        }
+    }
+}
+
+/// The options of a render, as callers give them.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct RenderInput {
+    /// A tile's side in pixels (default 256; 512 for devicePixelRatio 2); tiles only.
+    pub size: Option<usize>,
+    pub ramp: Option<RampSpec>,
+}
+
+impl RenderInput {
+    /// The ramp asked for (default `"prototype"`), not built yet.
+    pub fn ramp_spec(&self) -> RampSpec {
+        self.ramp.clone().unwrap_or_default()
+    }
+
+    /// The tile side, checked.
+    pub fn tile_size(&self) -> Result<usize, RenderError> {
+        let size = self.size.unwrap_or(DEFAULT_TILE_SIZE);
+        check_size(size, size)?;
+        Ok(size)
+    }
+
+    /// No `size` (an area's size is its width and height).
+    pub fn check_area(&self) -> Result<(), RenderError> {
+        match self.size {
+            Some(_) => Err(RenderError::SizeForArea),
+            None => Ok(()),
+        }
+    }
+
+    /// Every check that does not depend on the call: the ramp builds, the size is a tile side.
+    pub fn validate(&self) -> Result<(), RenderError> {
+        self.ramp_spec().to_ramp()?;
+        self.tile_size().map(drop)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_and_checks() {
+        let o = RenderInput::default();
+        assert_eq!(o.tile_size(), Ok(256));
+        assert_eq!(o.ramp_spec().to_ramp(), Ok(Ramp::prototype()));
+        assert_eq!(o.validate(), Ok(()));
+        assert_eq!(o.check_area(), Ok(()));
+        let big = RenderInput {
+            size: Some(5000),
+            ..o.clone()
+        };
+        let e = big.validate().unwrap_err();
+        assert_eq!(e.kind(), "option");
+        assert_eq!(
+            e.to_string(),
+            "image size 5000×5000 is outside 1…4096 pixels per side"
+        );
+        assert_eq!(big.check_area(), Err(RenderError::SizeForArea));
+        let hot = RenderInput {
+            ramp: Some(RampSpec::Named("hot".into())),
+            ..o
+        };
+        assert_eq!(
+            hot.validate(),
+            Err(RenderError::Ramp(RampError::Unknown("hot".into())))
+        );
+        assert_eq!(RenderError::Zoom(31).kind(), "input");
+    }
+}

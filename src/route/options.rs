@@ -1,0 +1,234 @@
+//! The options of route checks and plans as callers give them (format §5, §6, §7): names,
+//! defaults, checks, and `time` / `departure` + `speed` combined into a [`When`].
+
+use super::along::profile_samples;
+use super::{CheckOptions, PlanOptions, RouteError, Timing, When};
+use crate::options::{seconds_of, Instant, OptionError};
+
+/// The option names of `checkRoute`.
+pub const CHECK_OPTIONS: &[&str] = &[
+    "limit",
+    "lambda",
+    "tolerance",
+    "time",
+    "departure",
+    "speed",
+    "altitude",
+    "profile",
+];
+
+/// The option names of `planRoute` (`onProgress` is a function, which the caller takes out
+/// before the rest is read).
+pub const PLAN_OPTIONS: &[&str] = &[
+    "limit",
+    "lambda",
+    "resolution",
+    "margin",
+    "maxCells",
+    "onProgress",
+    "time",
+    "departure",
+    "speed",
+    "altitude",
+];
+
+/// The options of `checkRoute`, as callers give them.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct CheckInput {
+    pub limit: Option<f64>,
+    pub lambda: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub time: Option<Instant>,
+    pub departure: Option<Instant>,
+    pub speed: Option<f64>,
+    pub altitude: Option<f64>,
+    /// Samples of the route's profile (none: no profile).
+    pub profile: Option<f64>,
+}
+
+/// A check asked for: its options, when and at what altitude it is flown, and the profile.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CheckRequest {
+    pub options: CheckOptions,
+    pub when: When,
+    pub altitude: Option<f64>,
+    pub profile: Option<usize>,
+}
+
+impl CheckInput {
+    /// Defaults applied, every option checked.
+    pub fn resolve(&self) -> Result<CheckRequest, RouteError> {
+        let d = CheckOptions::default();
+        let options = CheckOptions {
+            limit: self.limit.unwrap_or(d.limit),
+            lambda: self.lambda.unwrap_or(d.lambda),
+            rel_tol: self.tolerance.unwrap_or(d.rel_tol),
+        };
+        let when = when_of(&self.time, &self.departure, self.speed, "checkRoute")?;
+        options.validate()?;
+        super::validate_when(when, self.altitude)?;
+        let profile = self.profile.map(profile_samples).transpose()?;
+        Ok(CheckRequest {
+            options,
+            when,
+            altitude: self.altitude,
+            profile,
+        })
+    }
+}
+
+/// The options of `planRoute`, as callers give them (`onProgress` apart).
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PlanInput {
+    pub limit: Option<f64>,
+    pub lambda: Option<f64>,
+    pub resolution: Option<f64>,
+    pub margin: Option<f64>,
+    pub max_cells: Option<f64>,
+    pub time: Option<Instant>,
+    pub departure: Option<Instant>,
+    pub speed: Option<f64>,
+    pub altitude: Option<f64>,
+}
+
+/// A plan asked for: its options (no progress callback yet), when and at what altitude.
+#[derive(Debug)]
+pub struct PlanRequest<'a> {
+    pub options: PlanOptions<'a>,
+    pub when: When,
+    pub altitude: Option<f64>,
+}
+
+impl PlanInput {
+    /// Defaults applied, every option checked.
+    pub fn resolve<'a>(&self) -> Result<PlanRequest<'a>, RouteError> {
+        let d = PlanOptions::default();
+        let max_cells = match self.max_cells {
+            Some(m) if !(m >= 1.0 && m.is_finite() && m.fract() == 0.0) => {
+                return Err(OptionError::MaxCells(m).into())
+            }
+            Some(m) => m as usize,
+            None => d.max_cells,
+        };
+        let options = PlanOptions {
+            limit: self.limit.unwrap_or(d.limit),
+            lambda: self.lambda.unwrap_or(d.lambda),
+            resolution: self.resolution,
+            margin: self.margin,
+            max_cells,
+            ..d
+        };
+        let when = when_of(&self.time, &self.departure, self.speed, "planRoute")?;
+        options.validate()?;
+        super::validate_when(when, self.altitude)?;
+        Ok(PlanRequest {
+            options,
+            when,
+            altitude: self.altitude,
+        })
+    }
+}
+
+/// `time` (one instant), or `departure` and `speed` (a flight), or neither; `call` names the
+/// method in errors.
+fn when_of(
+    time: &Option<Instant>,
+    departure: &Option<Instant>,
+    speed: Option<f64>,
+    call: &'static str,
+) -> Result<When, OptionError> {
+    Ok(match (departure, speed, time) {
+        (Some(_), _, Some(_)) => return Err(OptionError::TimeAndFlight { call }),
+        (Some(d), Some(speed), None) => When::Flown(Timing {
+            departure: d.seconds("departure")?,
+            speed,
+        }),
+        (Some(_), None, None) => return Err(OptionError::DepartureWithoutSpeed { call }),
+        (None, Some(_), _) => return Err(OptionError::SpeedWithoutDeparture { call }),
+        (None, None, t) => When::Fixed(seconds_of(t, "time")?),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn check_input_resolves_with_defaults() {
+        let r = CheckInput::default().resolve().unwrap();
+        assert_eq!(r.options, CheckOptions::default());
+        assert_eq!(
+            (r.when, r.altitude, r.profile),
+            (When::Fixed(None), None, None)
+        );
+        let flown = CheckInput {
+            departure: Some(Instant::Millis(5000.0)),
+            speed: Some(10.0),
+            profile: Some(50.0),
+            ..CheckInput::default()
+        };
+        let r = flown.resolve().unwrap();
+        let timing = Timing {
+            departure: 5.0,
+            speed: 10.0,
+        };
+        assert_eq!((r.when, r.profile), (When::Flown(timing), Some(50)));
+    }
+
+    #[test]
+    fn times_combine_or_are_errors_of_kind_option() {
+        let both = CheckInput {
+            time: Some(Instant::Millis(0.0)),
+            departure: Some(Instant::Millis(0.0)),
+            speed: Some(1.0),
+            ..CheckInput::default()
+        };
+        let e = both.resolve().unwrap_err();
+        assert_eq!(e.kind(), "option");
+        assert_eq!(
+            e.to_string(),
+            "checkRoute: give time (one instant) or departure and speed (a flight), not both"
+        );
+        let alone = PlanInput {
+            departure: Some(Instant::Millis(0.0)),
+            ..PlanInput::default()
+        };
+        let e = alone.resolve().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "planRoute: departure needs speed (metres per second over the ground)"
+        );
+        let slow = PlanInput {
+            departure: Some(Instant::Millis(0.0)),
+            speed: Some(0.0),
+            ..PlanInput::default()
+        };
+        assert_eq!(slow.resolve().unwrap_err().kind(), "option");
+        let limit = CheckInput {
+            limit: Some(2.0),
+            ..CheckInput::default()
+        };
+        assert_eq!(
+            limit.resolve().unwrap_err().to_string(),
+            "invalid route option: limit must be in (0, 1], found 2"
+        );
+    }
+
+    #[test]
+    fn plan_input_checks_max_cells() {
+        let r = PlanInput::default().resolve().unwrap();
+        assert_eq!(r.options.max_cells, PlanOptions::default().max_cells);
+        let half = PlanInput {
+            max_cells: Some(0.5),
+            ..PlanInput::default()
+        };
+        let e = half.resolve().unwrap_err();
+        assert_eq!(e.kind(), "option");
+        assert_eq!(
+            e.to_string(),
+            "invalid planRoute option maxCells: expected a positive integer, found 0.5"
+        );
+    }
+}

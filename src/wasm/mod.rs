@@ -1,0 +1,48 @@
+//! The JavaScript binding (format §6). Translation only: each method converts its arguments,
+//! calls the core and converts the result; the core's typed errors become JS `Error`s with a
+//! `kind` (`error.rs`). Option names, defaults and checks are the core's (`*/options.rs`).
+//!
+//! - `convert.rs`: results to JS data, options against the core's names, JSON text, times
+//! - `load.rs`: `Field.fromRGeoJSON`
+//! - `query.rs`: what a field holds, values and gradients
+//! - `render.rs`: tiles and areas, with the last ramp and scratch kept
+//! - `live.rs`: snapshots (`at`), temporary units, switches between instants
+//! - `route.rs`: `checkRoute` and `planRoute`
+//! - `api.rs`: free functions (touched tiles, option validation, constants, memory)
+
+mod api;
+mod convert;
+mod error;
+mod live;
+mod load;
+mod query;
+mod render;
+mod route;
+
+use crate::raster::{Ramp, RampSpec, Scratch};
+use std::cell::RefCell;
+use wasm_bindgen::prelude::*;
+
+/// The renderer's state kept between calls: the last ramp (its table) and scratch buffers.
+#[derive(Debug, Default)]
+struct RenderCache {
+    ramp: Option<(RampSpec, Ramp)>,
+    scratch: Scratch,
+}
+
+/// A potential field loaded from RGeoJSON.
+#[wasm_bindgen]
+#[derive(Debug)]
+pub struct Field {
+    inner: crate::Field,
+    cache: RefCell<RenderCache>,
+}
+
+impl Field {
+    fn new(inner: crate::Field) -> Field {
+        Field {
+            inner,
+            cache: RefCell::default(),
+        }
+    }
+}

@@ -1,0 +1,77 @@
+//! `renderTile` and `renderArea`: RGBA images, with the last ramp and the scratch buffers kept
+//! between calls.
+
+use super::convert::options_from_js;
+use super::Field;
+use crate::raster::{PixelGrid, RampSpec, RenderError, RenderInput, RENDER_OPTIONS};
+use crate::{Aabb, CoordMode};
+use glam::DVec2;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::Clamped;
+
+/// The render options, read (checked by the call that uses them).
+pub(super) fn render_options(options: JsValue) -> Result<RenderInput, JsValue> {
+    Ok(options_from_js(options, "render", RENDER_OPTIONS)?)
+}
+
+#[wasm_bindgen]
+impl Field {
+    /// Web Mercator tile `z/x/y` as straight RGBA (`size × size × 4` bytes; `size` 256 by
+    /// default, 512 for devicePixelRatio 2).
+    #[wasm_bindgen(js_name = renderTile)]
+    pub fn render_tile(
+        &self,
+        z: u32,
+        x: u32,
+        y: u32,
+        options: JsValue,
+    ) -> Result<Clamped<Vec<u8>>, JsValue> {
+        let o = render_options(options)?;
+        if self.inner.mode() != CoordMode::LonLat {
+            return Err(RenderError::NotLonLat.into());
+        }
+        let grid = PixelGrid::tile(z, x, y, o.tile_size()?)?;
+        self.render(&grid, o.ramp_spec())
+    }
+
+    /// The rectangle `[minX, minY]–[maxX, maxY]` (north up) as a `width × height` RGBA image.
+    #[wasm_bindgen(js_name = renderArea)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn render_area(
+        &self,
+        min_x: f64,
+        min_y: f64,
+        max_x: f64,
+        max_y: f64,
+        width: usize,
+        height: usize,
+        options: JsValue,
+    ) -> Result<Clamped<Vec<u8>>, JsValue> {
+        let o = render_options(options)?;
+        o.check_area()?;
+        let bounds = Aabb {
+            min: DVec2::new(min_x, min_y),
+            max: DVec2::new(max_x, max_y),
+        };
+        let grid = PixelGrid::area(bounds, width, height)?;
+        self.render(&grid, o.ramp_spec())
+    }
+}
+
+impl Field {
+    /// Renders `grid` with the ramp `spec` (built once, kept while the next calls ask for it).
+    fn render(&self, grid: &PixelGrid, spec: RampSpec) -> Result<Clamped<Vec<u8>>, JsValue> {
+        let mut cache = self.cache.borrow_mut();
+        let cache = &mut *cache;
+        if cache.ramp.as_ref().map(|(kept, _)| kept) != Some(&spec) {
+            let ramp = spec.to_ramp()?;
+            cache.ramp = Some((spec, ramp));
+        }
+        let mut out = Vec::new();
+        if let Some((_, ramp)) = &cache.ramp {
+            self.inner
+                .render_grid(grid, ramp, &mut cache.scratch, &mut out);
+        }
+        Ok(Clamped(out))
+    }
+}
