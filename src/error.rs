@@ -11,12 +11,12 @@
 //!
 //! | kind             | meaning                                                                |
 //! |------------------|------------------------------------------------------------------------|
-//! | `json`           | a text given as JSON is not JSON (a document, route, position, feature) |
+//! | `json`           | a text given as JSON is not JSON (a document, a route, a position)     |
 //! | `not-rgeojson`   | JSON, but none of the accepted containers                              |
 //! | `nothing-loaded` | every feature of the document was rejected (the message says why)      |
 //! | `option`         | an option is unknown, of the wrong type, out of range, or combined with one it excludes |
 //! | `limit`          | a resource limit was reached (`maxBytes`, `maxFeatures`, `maxCells`)   |
-//! | `input`          | an argument other than the options is unusable: a route or position, tile coordinates, an area, a time, a temporary feature |
+//! | `input`          | an argument other than the options is unusable: a route or position, tile coordinates, an area, a time, a temporary feature (JSON or not) |
 //! | `no-route`       | the plan found no compliant route (start or goal restricted, goal walled off) |
 //! | `not-compliant`  | the best route found still reaches the limit (union rule only)         |
 //! | `cancelled`      | `onProgress` returned `false` or threw                                 |
@@ -135,4 +135,35 @@ pub(crate) fn quoted(s: &str) -> String {
     }
     out.push('"');
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::options::OptionError;
+
+    #[test]
+    fn every_load_error_has_its_kind() {
+        let option = OptionError::invalid("combine", "\"min\"");
+        let cases = [
+            (LoadError::NotJson("x".into()), "json"),
+            (LoadError::NotRGeoJson("x".into()), "not-rgeojson"),
+            (LoadError::NothingLoaded(Vec::new()), "nothing-loaded"),
+            (LoadError::BadOption("x".into()), "option"),
+            (LoadError::Limit("x".into()), "limit"),
+            (LoadError::from(option.clone()), "option"),
+        ];
+        for (e, kind) in cases {
+            assert_eq!(e.kind(), kind, "{e}");
+        }
+        assert_eq!(
+            LoadError::from(option.clone()).to_string(),
+            option.to_string()
+        );
+        let issue = Issue {
+            path: "upsert[\"a\"]".into(),
+            message: "m".into(),
+        };
+        assert_eq!(issue.kind(), "input");
+    }
 }

@@ -146,3 +146,100 @@ impl fmt::Display for RouteError {
 }
 
 impl std::error::Error for RouteError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_error_has_its_kind() {
+        let no_route = |r| RouteError::NoRoute(r).kind();
+        let cases = [
+            (RouteError::NotARoute("x".into()).kind(), "input"),
+            (RouteError::TooFewPositions(1).kind(), "input"),
+            (RouteError::NotFinite { index: 0 }.kind(), "input"),
+            (
+                RouteError::OutOfRange {
+                    index: 0,
+                    x: 0.0,
+                    y: 91.0,
+                }
+                .kind(),
+                "input",
+            ),
+            (
+                RouteError::TooFar {
+                    index: 0,
+                    x: 1e300,
+                    y: 0.0,
+                }
+                .kind(),
+                "input",
+            ),
+            (RouteError::BadOption("limit".into()).kind(), "option"),
+            (
+                RouteError::Options(OptionError::NotAFunction).kind(),
+                "option",
+            ),
+            (
+                RouteError::TooManyCells {
+                    cells: 1e9,
+                    max: 10,
+                }
+                .kind(),
+                "limit",
+            ),
+            (RouteError::Cancelled.kind(), "cancelled"),
+            (
+                RouteError::NotJson {
+                    what: "a route",
+                    detail: "EOF".into(),
+                }
+                .kind(),
+                "json",
+            ),
+            (
+                no_route(NoRoute::StartRestricted {
+                    value: 1.0,
+                    limit: 1.0,
+                }),
+                "no-route",
+            ),
+            (
+                no_route(NoRoute::GoalRestricted {
+                    value: 1.0,
+                    limit: 1.0,
+                }),
+                "no-route",
+            ),
+            (
+                no_route(NoRoute::Enclosed {
+                    cells: 4,
+                    resolution: 1.0,
+                }),
+                "no-route",
+            ),
+            (
+                no_route(NoRoute::NotCompliant {
+                    max_value: 1.0,
+                    limit: 0.5,
+                }),
+                "not-compliant",
+            ),
+        ];
+        for (got, want) in cases {
+            assert_eq!(got, want);
+        }
+    }
+
+    #[test]
+    fn wrapped_errors_keep_their_messages() {
+        let e = RouteError::from(OptionError::SpeedWithoutDeparture { call: "checkRoute" });
+        assert_eq!(e.to_string(), "checkRoute: speed needs departure");
+        let e = RouteError::NotJson {
+            what: "a route",
+            detail: "EOF while parsing".into(),
+        };
+        assert_eq!(e.to_string(), "a route is not JSON: EOF while parsing");
+    }
+}
