@@ -235,4 +235,24 @@ mod tests {
             "invalid option altitude: expected metres above ground, found inf"
         );
     }
+
+    /// Every name of the list is a member the input reads (a value of no option's type is
+    /// refused), and a name outside it is ignored (the binding refuses it).
+    #[test]
+    fn every_name_is_a_member() {
+        let refused = |name: &str| serde_json::json!({ name: [[[]]] });
+        for name in AT_OPTIONS {
+            assert!(
+                serde_json::from_value::<AtInput>(refused(name)).is_err(),
+                "{name}"
+            );
+        }
+        for name in UPSERT_OPTIONS {
+            assert!(
+                serde_json::from_value::<UpsertInput>(refused(name)).is_err(),
+                "{name}"
+            );
+        }
+        assert!(serde_json::from_value::<AtInput>(refused("when")).is_ok());
+    }
 }

@@ -102,4 +102,18 @@ mod tests {
         );
         assert_eq!(RenderError::Zoom(31).kind(), "input");
     }
+
+    /// Every name of the list is a member the input reads (a value of no option's type is
+    /// refused), and a name outside it is ignored (the binding refuses it).
+    #[test]
+    fn every_name_is_a_member() {
+        let refused = |name: &str| serde_json::json!({ name: [[[]]] });
+        for name in RENDER_OPTIONS {
+            assert!(
+                serde_json::from_value::<RenderInput>(refused(name)).is_err(),
+                "{name}"
+            );
+        }
+        assert!(serde_json::from_value::<RenderInput>(refused("sise")).is_ok());
+    }
 }

@@ -246,4 +246,19 @@ mod tests {
         );
         assert_eq!(bad.resolve().unwrap_err().kind(), "option");
     }
+
+    /// Every name of the list is a member the input reads (a value of no option's type is
+    /// refused), and a name outside it is ignored (the binding refuses it).
+    #[test]
+    fn every_name_is_a_member() {
+        let refused = |name: &str| serde_json::json!({ name: [[[]]] });
+        // collectionRepulsion is read entry by entry by the caller.
+        for name in LOAD_OPTIONS.iter().filter(|&&n| n != "collectionRepulsion") {
+            assert!(
+                serde_json::from_value::<LoadInput>(refused(name)).is_err(),
+                "{name}"
+            );
+        }
+        assert!(serde_json::from_value::<LoadInput>(refused("collectionRepulsion")).is_ok());
+    }
 }

@@ -231,4 +231,26 @@ mod tests {
             "invalid planRoute option maxCells: expected a positive integer, found 0.5"
         );
     }
+
+    /// Every name of the list is a member the input reads (a value of no option's type is
+    /// refused), and a name outside it is ignored (the binding refuses it).
+    #[test]
+    fn every_name_is_a_member() {
+        let refused = |name: &str| serde_json::json!({ name: [[[]]] });
+        for name in CHECK_OPTIONS {
+            assert!(
+                serde_json::from_value::<CheckInput>(refused(name)).is_err(),
+                "{name}"
+            );
+        }
+        // onProgress is a function, taken out before the rest is read.
+        for name in PLAN_OPTIONS.iter().filter(|&&n| n != "onProgress") {
+            assert!(
+                serde_json::from_value::<PlanInput>(refused(name)).is_err(),
+                "{name}"
+            );
+        }
+        assert!(serde_json::from_value::<CheckInput>(refused("other")).is_ok());
+        assert!(serde_json::from_value::<PlanInput>(refused("onProgress")).is_ok());
+    }
 }
