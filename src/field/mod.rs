@@ -12,6 +12,7 @@ mod metric;
 mod part;
 pub mod shape;
 mod snapshot;
+mod touched;
 
 pub(crate) use build::{cutoff_q, Contents};
 pub use combine::Combine;
@@ -20,6 +21,7 @@ pub(crate) use live::{check_expiry, LiveUnits};
 pub use live::{LiveReader, Touched};
 pub use metric::Metric;
 pub use part::Part;
+pub use touched::{touched_tiles, MAX_SWITCHED_BOXES, MAX_TOUCHED_TILES};
 
 use crate::error::Issue;
 use crate::geo::{Aabb, CoordMode};

@@ -5,11 +5,15 @@
 //! which the route planner's grid shares; here are the image requests, the colours and the
 //! union rule's accumulation.
 
+mod error;
 mod grid;
+mod options;
 mod ramp;
 
 pub use crate::scan::PixelGrid;
-pub use grid::{RenderError, MAX_SIZE, MAX_ZOOM};
+pub use error::{RampError, RenderError};
+pub use grid::{MAX_SIZE, MAX_ZOOM};
+pub use options::{RampSpec, RenderInput, RENDER_OPTIONS};
 pub use ramp::{clamp_u8, Ramp};
 
 use crate::field::{Combine, Field};
@@ -42,9 +46,7 @@ impl Field {
         ramp: &Ramp,
     ) -> Result<Vec<u8>, RenderError> {
         if self.mode() != CoordMode::LonLat {
-            return Err(RenderError(
-                "tiles need a lonlat field; render a planar field with render_area".into(),
-            ));
+            return Err(RenderError::NotLonLat);
         }
         let grid = PixelGrid::tile(z, x, y, size)?;
         let mut out = Vec::new();

@@ -265,4 +265,66 @@ mod tests {
         assert!(f.value_at(x) < 1e-12);
         assert_eq!(f.live_ids().collect::<Vec<_>>(), vec!["b"]);
     }
+
+    // Field::switched_between, on units read from a document (the field's own module reads none).
+    mod switched {
+        use crate::field::{Touched, NEAR_Q};
+        use crate::{load_str, LoadOptions};
+        use glam::DVec2;
+        use serde_json::json;
+
+        fn point(x: f64, time: serde_json::Value) -> serde_json::Value {
+            let properties = match time {
+                serde_json::Value::Null => json!({}),
+                time => json!({ "time": time }),
+            };
+            json!({"type": "Feature", "properties": properties,
+                   "geometry": {"type": "Point", "coordinates": [x, 0], "repulsion": [[1, 0], [0, 1]]}})
+        }
+
+        #[test]
+        fn switched_units_are_the_ones_whose_activity_differs() {
+            let doc = json!({"type": "FeatureCollection", "features": [
+                point(0.0, json!({"start": "2026-01-01T00:00:00Z", "end": "2026-01-01T01:00:00Z"})),
+                point(100.0, serde_json::Value::Null),
+            ]});
+            let mut f = load_str(&doc.to_string(), &LoadOptions::planar()).unwrap();
+            let start = crate::time::parse_rfc3339("2026-01-01T00:00:00Z").unwrap();
+            f.upsert(
+                "a",
+                &point(200.0, serde_json::Value::Null),
+                Some(start + 7200.0),
+            )
+            .unwrap();
+            let inside =
+                |t: &Touched, x: f64| t.boxes.iter().any(|b| b.contains(DVec2::new(x, 0.0)));
+            // Before the window to inside it: only the first unit.
+            let t = f.switched_between(start - 1.0, start + 1.0, 256).unwrap();
+            assert_eq!(t.boxes.len(), 1);
+            assert!(inside(&t, 0.0) && !inside(&t, 100.0));
+            assert_eq!(t.boxes[0], f.unit_parts(0)[0].reach(NEAR_Q));
+            // Inside the window to past the expiry: the first unit and the temporary one.
+            let t = f
+                .switched_between(start + 1.0, start + 9000.0, 256)
+                .unwrap();
+            assert!(inside(&t, 0.0) && inside(&t, 200.0) && !inside(&t, 100.0));
+            // Two instants inside the window: nothing switched; either order alike.
+            assert_eq!(
+                f.switched_between(start + 1.0, start + 2.0, 256)
+                    .unwrap()
+                    .boxes
+                    .len(),
+                0
+            );
+            assert_eq!(
+                f.switched_between(start + 9000.0, start + 1.0, 256)
+                    .unwrap()
+                    .boxes
+                    .len(),
+                2
+            );
+            // More boxes than the cap: everything.
+            assert!(f.switched_between(start + 1.0, start + 9000.0, 1).is_none());
+        }
+    }
 }

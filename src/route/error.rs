@@ -1,5 +1,6 @@
 //! Errors of route checks and plans, and the reasons a plan can find no route.
 
+use crate::options::OptionError;
 use std::fmt;
 
 /// Why a plan found no compliant route (a value the caller can act on, not a failure).
@@ -63,6 +64,36 @@ pub enum RouteError {
     Cancelled,
     /// No compliant route exists (within the search area).
     NoRoute(NoRoute),
+    /// An option cannot be read, is invalid or is combined with one it excludes.
+    Options(OptionError),
+    /// The text given as `what` (a route, a start or goal position) is not JSON.
+    NotJson { what: &'static str, detail: String },
+}
+
+impl RouteError {
+    /// The error's kind (see [`crate::error`]): `"option"`, `"limit"` (`maxCells`), `"json"`,
+    /// `"input"` (the route or a position), `"no-route"`, `"not-compliant"` or `"cancelled"`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            RouteError::NotARoute(_)
+            | RouteError::TooFewPositions(_)
+            | RouteError::NotFinite { .. }
+            | RouteError::OutOfRange { .. }
+            | RouteError::TooFar { .. } => "input",
+            RouteError::BadOption(_) | RouteError::Options(_) => "option",
+            RouteError::TooManyCells { .. } => "limit",
+            RouteError::Cancelled => "cancelled",
+            RouteError::NoRoute(NoRoute::NotCompliant { .. }) => "not-compliant",
+            RouteError::NoRoute(_) => "no-route",
+            RouteError::NotJson { .. } => "json",
+        }
+    }
+}
+
+impl From<OptionError> for RouteError {
+    fn from(e: OptionError) -> RouteError {
+        RouteError::Options(e)
+    }
 }
 
 use crate::math::num;
@@ -108,8 +139,107 @@ impl fmt::Display for RouteError {
             ),
             RouteError::Cancelled => write!(f, "route planning was cancelled"),
             RouteError::NoRoute(r) => write!(f, "no route: {r}"),
+            RouteError::Options(e) => e.fmt(f),
+            RouteError::NotJson { what, detail } => write!(f, "{what} is not JSON: {detail}"),
         }
     }
 }
 
 impl std::error::Error for RouteError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_error_has_its_kind() {
+        let no_route = |r| RouteError::NoRoute(r).kind();
+        let cases = [
+            (RouteError::NotARoute("x".into()).kind(), "input"),
+            (RouteError::TooFewPositions(1).kind(), "input"),
+            (RouteError::NotFinite { index: 0 }.kind(), "input"),
+            (
+                RouteError::OutOfRange {
+                    index: 0,
+                    x: 0.0,
+                    y: 91.0,
+                }
+                .kind(),
+                "input",
+            ),
+            (
+                RouteError::TooFar {
+                    index: 0,
+                    x: 1e300,
+                    y: 0.0,
+                }
+                .kind(),
+                "input",
+            ),
+            (RouteError::BadOption("limit".into()).kind(), "option"),
+            (
+                RouteError::Options(OptionError::NotAFunction).kind(),
+                "option",
+            ),
+            (
+                RouteError::TooManyCells {
+                    cells: 1e9,
+                    max: 10,
+                }
+                .kind(),
+                "limit",
+            ),
+            (RouteError::Cancelled.kind(), "cancelled"),
+            (
+                RouteError::NotJson {
+                    what: "a route",
+                    detail: "EOF".into(),
+                }
+                .kind(),
+                "json",
+            ),
+            (
+                no_route(NoRoute::StartRestricted {
+                    value: 1.0,
+                    limit: 1.0,
+                }),
+                "no-route",
+            ),
+            (
+                no_route(NoRoute::GoalRestricted {
+                    value: 1.0,
+                    limit: 1.0,
+                }),
+                "no-route",
+            ),
+            (
+                no_route(NoRoute::Enclosed {
+                    cells: 4,
+                    resolution: 1.0,
+                }),
+                "no-route",
+            ),
+            (
+                no_route(NoRoute::NotCompliant {
+                    max_value: 1.0,
+                    limit: 0.5,
+                }),
+                "not-compliant",
+            ),
+        ];
+        for (got, want) in cases {
+            assert_eq!(got, want);
+        }
+    }
+
+    #[test]
+    fn wrapped_errors_keep_their_messages() {
+        let e = RouteError::from(OptionError::SpeedWithoutDeparture { call: "checkRoute" });
+        assert_eq!(e.to_string(), "checkRoute: speed needs departure");
+        let e = RouteError::NotJson {
+            what: "a route",
+            detail: "EOF while parsing".into(),
+        };
+        assert_eq!(e.to_string(), "a route is not JSON: EOF while parsing");
+    }
+}

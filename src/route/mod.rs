@@ -21,6 +21,7 @@
 //! assert!((r.violations[0].enter - 10f64.hypot(0.15)).abs() < 1e-9); // crossing at x = 0
 //! ```
 
+mod along;
 mod astar;
 mod check;
 mod envelope;
@@ -29,6 +30,7 @@ mod gather;
 mod geojson;
 mod grid;
 mod minimize;
+mod options;
 mod plan;
 mod profile;
 mod quad;
@@ -36,13 +38,15 @@ mod refine;
 mod segment;
 mod timed;
 
+pub use along::{profile_samples, RouteProfile, PROFILE_SAMPLES};
 pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats, Stopped};
 pub use check::{Timing, When};
 pub use error::{NoRoute, RouteError};
 pub use geojson::{
-    plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
+    json_text, plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
 };
 pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
+pub use options::{CheckInput, CheckRequest, PlanInput, PlanRequest, CHECK_OPTIONS, PLAN_OPTIONS};
 pub use plan::search;
 
 use crate::field::Field;
@@ -144,6 +148,13 @@ impl Default for PlanOptions<'_> {
     }
 }
 
+impl PlanOptions<'_> {
+    /// `limit ∈ (0, 1]` and `λ ≥ 0`.
+    pub(crate) fn validate(&self) -> Result<(), RouteError> {
+        check::validate_limit_lambda(self.limit, self.lambda)
+    }
+}
+
 impl std::fmt::Debug for PlanOptions<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("PlanOptions")
@@ -196,7 +207,7 @@ impl Field {
         opts: &PlanOptions,
     ) -> Result<PlanGrid, RouteError> {
         check::validate_positions(self.mode(), &[from, to])?;
-        check::validate_limit_lambda(opts.limit, opts.lambda)?;
+        opts.validate()?;
         let (frame, lo, nx, ny, h) = plan::layout(self, from, to, opts)?;
         let q_lim = segment::Limit::new(opts.limit).q_lim;
         Ok(PlanGrid::build(
@@ -266,7 +277,7 @@ fn flight_ends(t: Timing, length: f64) -> Result<(), RouteError> {
 }
 
 /// A flight's speed is finite and > 0, its departure finite; an altitude finite.
-fn validate_when(when: When, alt: Option<f64>) -> Result<(), RouteError> {
+pub(crate) fn validate_when(when: When, alt: Option<f64>) -> Result<(), RouteError> {
     if let When::Flown(timing) = when {
         if !(timing.speed > 0.0 && timing.speed.is_finite()) {
             return Err(RouteError::BadOption(format!(

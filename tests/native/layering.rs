@@ -1,11 +1,11 @@
 //! Imports go one way: every `crate::…` path in `src/` (in `use` lines and in expressions) names
 //! a module of the same layer or a lower one.
 //!
-//! Layers, lowest first: leaf utilities (numbers, errors, strict JSON, geometry with Web
-//! Mercator, time windows) → `field` → `rgeojson` → `scan` → `raster` | `route` (neither
-//! imports the other) → the binding (`wasm*`, which may import everything). `lib.rs` declares
-//! and re-exports every module; `crate::Name` of a re-exported item counts as an import of the
-//! module it comes from.
+//! Layers, lowest first: leaf utilities (numbers, errors, option values, strict JSON, geometry
+//! with Web Mercator, time windows) → `field` → `rgeojson` → `scan` → `raster` | `route`
+//! (neither imports the other) → the binding (`wasm`, which may import everything). `lib.rs`
+//! declares and re-exports every module; `crate::Name` of a re-exported item counts as an import
+//! of the module it comes from.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -21,7 +21,7 @@ struct Layer {
 const LAYERS: &[Layer] = &[
     Layer {
         rank: 1,
-        modules: &["math", "error", "strict_json", "geo", "time"],
+        modules: &["math", "error", "options", "strict_json", "geo", "time"],
         siblings_may_import: true,
     },
     Layer {
@@ -46,7 +46,7 @@ const LAYERS: &[Layer] = &[
     },
     Layer {
         rank: 6,
-        modules: &["wasm", "wasm_route"],
+        modules: &["wasm"],
         siblings_may_import: true,
     },
 ];

@@ -32,7 +32,7 @@ fn unit(r: &mut Rng, variant: usize) -> (String, String) {
         0 => format!(r#"{{"type": "Point", "coordinates": [{x}, {y}], "repulsion": {rep}}}"#),
         1 => {
             let (a, b) = ([x, y], [x + w, y - h]);
-            let (a, b) = if v % 2 == 0 { (a, b) } else { (b, a) };
+            let (a, b) = if v.is_multiple_of(2) { (a, b) } else { (b, a) };
             format!(
                 r#"{{"type": "LineString", "coordinates": [[{}, {}], [{}, {}]], "repulsion": {rep}}}"#,
                 a[0], a[1], b[0], b[1]
