@@ -16,8 +16,10 @@ export interface LarDocument {
 
 /** LAR-backend collection names by id: 0 AVIATIONFACILITIES … 4 PUBLICSCHOOLS. */
 export const LAR_COLLECTIONS: readonly string[];
-/** The mean Earth radius used for search circles (m). */
+/** The radius (m) of rgeofield's sphere, the core's earthRadius() (6 378 137): search circles are measured on it. */
 export const EARTH_RADIUS_M: number;
+/** The mean Earth radius (m, 6 371 008.8) of the LAR backend's haversine (its radius filter). */
+export const LAR_EARTH_RADIUS_M: number;
 /** The radius (m) of a search given as `lat,lon` only. */
 export const DEFAULT_SEARCH_RADIUS_M: number;
 /** The largest answer a source reads unless told otherwise: 32 MiB. */
@@ -25,9 +27,9 @@ export const DEFAULT_MAX_BYTES: number;
 /** A byte count for people: "32 MiB", "1.5 MiB", "812 KiB", "97 B". */
 export function formatBytes(bytes: number): string;
 
-/** Great-circle distance in metres between two positions in degrees. */
-export function haversine(lat1: number, lon1: number, lat2: number, lon2: number): number;
-/** The circle around a box: its centre and its farthest corner. */
+/** Great-circle distance in metres between two positions in degrees, on a sphere of `radius` m (default LAR_EARTH_RADIUS_M). */
+export function haversine(lat1: number, lon1: number, lat2: number, lon2: number, radius?: number): number;
+/** The circle around a box: its centre and its farthest corner (metres on EARTH_RADIUS_M). */
 export function circleOfBounds(south: number, west: number, north: number, east: number): Circle;
 /**
  * The search box's text: `lat,lon,radius` (or `lat,lon`) is a circle, anything else an address.
@@ -125,6 +127,9 @@ export function rgeojsonSource(url: string | URL, options?: RGeoJSONSourceOption
 
 /** One document of several: collections in order of first appearance, duplicates kept once. */
 export function mergeDocuments(documents: LarDocument[]): LarDocument;
+
+/** Keeps the named collections of a LAR-backend-shaped document (all when null); other documents whole. */
+export function filterCollections<T>(doc: T, names: string[] | null): T | LarDocument;
 
 export interface AreaLoaderOptions {
   /** ms of quiet after the last request() (default 250). */

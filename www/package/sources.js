@@ -4,6 +4,7 @@
 //                           /test/:address; caches the circles it fetched
 //   rgeojsonSource(url)     a plain RGeoJSON file, fetched once; its features form one collection
 //   mergeDocuments(docs)    several sources as one LAR-backend-shaped document (one field)
+//   filterCollections(doc, names)   the named collections of such a document
 //   AreaLoader              fetches what a view needs (debounced), aborts stale requests, keeps the
 //                           last good document, reports loading and errors as events
 //   parseSearch, circleOfBounds, haversine, formatBytes   small helpers for the above
@@ -22,36 +23,52 @@ export const LAR_COLLECTIONS = Object.freeze([
   "PUBLICSCHOOLS",
 ]);
 
-/** The mean Earth radius used for search circles (m). */
-export const EARTH_RADIUS_M = 6371008.8;
+/**
+ * The radius (m) of the sphere rgeofield measures on: the core's `earthRadius()` (WGS 84's
+ * semi-major axis, format §2). Search circles are measured on it. Written out here because this
+ * module does not load the wasm; tests/e2e/package.test.mjs checks it against the core's.
+ */
+export const EARTH_RADIUS_M = 6378137;
+
+/** The mean Earth radius (m) with which the LAR backend's haversine measures its radius filter. */
+export const LAR_EARTH_RADIUS_M = 6371008.8;
 
 const RAD = Math.PI / 180;
 
-/** Great-circle distance in metres between two positions given in degrees. */
-export function haversine(lat1, lon1, lat2, lon2) {
+/**
+ * Great-circle distance in metres between two positions given in degrees, on a sphere of
+ * `radius` m (default LAR_EARTH_RADIUS_M: as the LAR backend measures).
+ */
+export function haversine(lat1, lon1, lat2, lon2, radius = LAR_EARTH_RADIUS_M) {
   const s = Math.sin(((lat2 - lat1) * RAD) / 2);
   const t = Math.sin(((lon2 - lon1) * RAD) / 2);
   const h = s * s + Math.cos(lat1 * RAD) * Math.cos(lat2 * RAD) * t * t;
-  return 2 * EARTH_RADIUS_M * Math.asin(Math.min(1, Math.sqrt(h)));
+  return 2 * radius * Math.asin(Math.min(1, Math.sqrt(h)));
 }
 
-/** The circle `{lat, lon, radius}` (degrees, metres) around a box: its centre and farthest corner. */
+/** Metres between two positions on rgeofield's sphere (EARTH_RADIUS_M). */
+const metres = (a, b) => haversine(a.lat, a.lon, b.lat, b.lon, EARTH_RADIUS_M);
+
+/**
+ * The circle `{lat, lon, radius}` (degrees, metres on rgeofield's sphere) around a box: its
+ * centre and farthest corner. (The LAR backend's sphere is smaller: the circle it filters with is
+ * 0.1 % larger, never smaller, than asked.)
+ */
 export function circleOfBounds(south, west, north, east) {
-  const lat = (south + north) / 2;
-  const lon = (west + east) / 2;
-  const radius = Math.max(haversine(lat, lon, south, west), haversine(lat, lon, north, east),
-    haversine(lat, lon, south, east), haversine(lat, lon, north, west));
-  return { lat, lon, radius };
+  const centre = { lat: (south + north) / 2, lon: (west + east) / 2 };
+  const corners = [[south, west], [north, east], [south, east], [north, west]];
+  const radius = Math.max(...corners.map(([lat, lon]) => metres(centre, { lat, lon })));
+  return { ...centre, radius };
 }
 
 /** True when circle `outer` contains circle `inner` (both `{lat, lon, radius}`). */
 function covers(outer, inner) {
-  return haversine(outer.lat, outer.lon, inner.lat, inner.lon) + inner.radius <= outer.radius;
+  return metres(outer, inner) + inner.radius <= outer.radius;
 }
 
 /** True when two circles overlap. */
 function overlaps(a, b) {
-  return haversine(a.lat, a.lon, b.lat, b.lon) < a.radius + b.radius;
+  return metres(a, b) < a.radius + b.radius;
 }
 
 /** Reads a search circle `{lat, lon, radius}` and throws when it is out of range. */
@@ -373,6 +390,16 @@ export function mergeDocuments(documents) {
     }
   }
   return { dbs };
+}
+
+/**
+ * Keeps the collections of a LAR-backend-shaped document named in `names` (all when null).
+ * Documents without collections (plain RGeoJSON) are kept whole.
+ */
+export function filterCollections(doc, names) {
+  if (!names || !doc || typeof doc !== "object" || Array.isArray(doc) || !doc.dbs || doc.type) return doc;
+  const keep = new Set(names);
+  return { ...doc, dbs: Object.fromEntries(Object.entries(doc.dbs).filter(([name]) => keep.has(name))) };
 }
 
 /** AreaLoader's defaults (see the class). */
