@@ -1,10 +1,11 @@
 // The packed package's two extra entry points, as a consumer resolves them: rgeofield/leaflet
-// and rgeofield/sources (with their types), and sources working in Node.
+// and rgeofield/sources (with their types), and sources working in Node; the modules the layer
+// is split into; one Earth radius; and the demo page importing only what the package exports.
 import assert from "node:assert/strict";
-import { readFile } from "node:fs/promises";
-import { join } from "node:path";
+import { readdir, readFile } from "node:fs/promises";
+import { dirname, join, resolve, sep } from "node:path";
 import { after, before, test } from "node:test";
-import { installPackage, nodeEval } from "../js/helpers.mjs";
+import { installPackage, nodeEval, ROOT } from "../js/helpers.mjs";
 
 let project;
 before(async () => {
@@ -29,11 +30,75 @@ test("rgeofield/sources works in Node without Leaflet", async () => {
   assert.deepEqual(JSON.parse(out), [{ kind: "circle", lat: 40.4, lon: -86.9, radius: 500 }, 5, { dbs: { A: [1] } }]);
 });
 
-test("rgeofield/leaflet imports only leaflet and the package's own modules", async () => {
-  const source = await readFile(join(project.dir, "node_modules/rgeofield/leaflet.js"), "utf8");
-  const imports = [...source.matchAll(/^import .* from "([^"]+)";$/gm)].map((m) => m[1]);
-  assert.deepEqual(imports, ["leaflet", "./rgeofield.js", "./sources.js"]);
-  const types = await readFile(join(project.dir, "node_modules/rgeofield/leaflet.d.ts"), "utf8");
+test("rgeofield/leaflet imports only leaflet and the package's own modules; only the layer knows Leaflet", async () => {
+  const pkg = join(project.dir, "node_modules/rgeofield");
+  const importsOf = async (file) => [...(await readFile(join(pkg, file), "utf8")).matchAll(/^import .* from "([^"]+)";$/gm)].map((m) => m[1]);
+  assert.deepEqual(await importsOf("leaflet.js"), ["leaflet", "./draw-queue.js", "./live-batch.js", "./live-units.js", "./rgeofield.js", "./sources.js"]);
+  // The draw queue, the live batching and the record of temporary units serve any map library.
+  assert.deepEqual(await importsOf("draw-queue.js"), []);
+  assert.deepEqual(await importsOf("live-batch.js"), ["./rgeofield.js"]);
+  assert.deepEqual(await importsOf("live-units.js"), []);
+  for (const file of ["draw-queue.js", "live-batch.js", "live-units.js"]) {
+    assert.doesNotMatch(await readFile(join(pkg, file), "utf8"), /\bL\.|from "leaflet"/, `${file} is free of Leaflet`);
+  }
+  const types = await readFile(join(pkg, "leaflet.d.ts"), "utf8");
   assert.match(types, /export class FieldLayer extends GridLayer/);
   assert.match(types, /export function fieldLayer\(/);
+});
+
+test("one Earth radius: rgeofield/sources measures search circles on the core's sphere", async () => {
+  const out = await nodeEval(
+    project.dir,
+    `import { earthRadius } from "rgeofield";
+     import { EARTH_RADIUS_M, circleOfBounds } from "rgeofield/sources";
+     console.log(JSON.stringify({ core: earthRadius(), sources: EARTH_RADIUS_M, circle: circleOfBounds(0, 0, 1, 0).radius }));`,
+  );
+  const { core, sources, circle } = JSON.parse(out);
+  assert.equal(core, 6378137);
+  assert.equal(sources, core);
+  // Half a degree of latitude on that sphere.
+  assert.ok(Math.abs(circle - (core * Math.PI) / 360) < 1e-6, `${circle}`);
+});
+
+/** The export targets of a package.json's `exports` (every condition), as "./file" paths. */
+function exportTargets(exports) {
+  const targets = (v) => (typeof v === "string" ? [v] : Object.values(v).flatMap(targets));
+  return new Set(targets(exports));
+}
+
+/** The module specifiers a page script imports statically (`import … from "x"`, `import "x"`). */
+function specifiersOf(source) {
+  return [...source.matchAll(/^\s*import\s+(?:[^'"]*?\sfrom\s+)?"([^"]+)";/gms)].map((m) => m[1]);
+}
+
+test("the demo imports only what the package exports (through the page's import map, or /pkg/ by URL)", async () => {
+  const www = join(ROOT, "www");
+  const exports = exportTargets(JSON.parse(await readFile(join(www, "package", "package.json"), "utf8")).exports);
+  const html = await readFile(join(www, "index.html"), "utf8");
+  const map = JSON.parse(/<script type="importmap">([\s\S]*?)<\/script>/.exec(html)[1]).imports;
+  // The dev server serves the built package (pkg/, assembled from www/package/) under /pkg/.
+  const viaPkg = (url) => {
+    assert.match(url, /^\/pkg\//, `${url}: the package is reached under /pkg/`);
+    assert.ok(exports.has(`./${url.slice("/pkg/".length)}`), `${url} is an export of the package`);
+  };
+  for (const [name, url] of Object.entries(map)) {
+    if (name === "leaflet") assert.match(url, /^\/vendor\/leaflet\//, "the peer dependency, Leaflet's own file");
+    else viaPkg(url);
+  }
+  const files = ["main.js", ...(await readdir(join(www, "app"))).filter((f) => f.endsWith(".js")).map((f) => `app/${f}`)];
+  const seen = new Set();
+  for (const file of files) {
+    for (const spec of specifiersOf(await readFile(join(www, file), "utf8"))) {
+      seen.add(spec);
+      if (spec.startsWith(".")) {
+        const target = resolve(dirname(join(www, file)), spec);
+        assert.ok(target.startsWith(join(www, "app")) && !target.includes(`${sep}package${sep}`), `${file}: ${spec} is one of the demo's own modules`);
+      } else if (spec.startsWith("/")) {
+        viaPkg(spec); // a worker: import maps do not reach it
+      } else {
+        assert.ok(spec in map, `${file}: "${spec}" is in the page's import map`);
+      }
+    }
+  }
+  for (const spec of ["rgeofield", "rgeofield/leaflet", "rgeofield/sources", "leaflet", "/pkg/rgeofield.js"]) assert.ok(seen.has(spec), `the demo imports ${spec}`);
 });

@@ -19,8 +19,11 @@ test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet
   const files = project.packed.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
     "README.md",
+    "draw-queue.js",
     "leaflet.d.ts",
     "leaflet.js",
+    "live-batch.js",
+    "live-units.js",
     "node/index.d.ts",
     "node/index.js",
     "node/rgeofield.d.ts",

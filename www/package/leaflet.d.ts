@@ -1,7 +1,8 @@
-// Types of rgeofield/leaflet (leaflet.js). Leaflet's own types come from @types/leaflet.
+// Types of rgeofield/leaflet (leaflet.js). Leaflet's own types come from @types/leaflet. The
+// modules the layer is built on (draw-queue.js, live-batch.js, live-units.js) are internal.
 import type { Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent } from "leaflet";
 import type { Field } from "./rgeofield.js";
-import type { AreaLoader, AreaLoaderOptions, LarDocument, Source } from "./sources.js";
+import type { AreaLoader, AreaLoaderOptions, Source } from "./sources.js";
 
 /** A colour ramp by name, or colour stops [[value, [r, g, b, a]], …]. */
 export type Ramp = "prototype" | "heat" | "viridis" | Array<[number, [number, number, number, number]]>;
@@ -71,7 +72,7 @@ export interface LiveEntry {
 
 /**
  * "redraw": a batch of changes (upsert, remove, expire, redrawBounds, a move of the time drawn
- * that switches temporary units) queued the tiles on screen it touches.
+ * that switches units on or off) queued the tiles on screen it touches.
  */
 export interface RedrawEvent extends LeafletEvent {
   /** Tiles queued (on screen; touched tiles off screen are drawn when they come into view). */
@@ -117,7 +118,11 @@ export class FieldLayer extends GridLayer {
   /** Draws only these collections (null: all). */
   setCollections(names: string[] | null): this;
   setRamp(ramp: Ramp): this;
-  /** Draws Field.at(at) of the data held (null: the whole field), re-drawing in place. */
+  /**
+   * Draws Field.at(at) of the data held (null: the whole field), re-drawing in place; moving only
+   * the time re-draws only the tiles of the units switching on or off (Field.switchedBetween).
+   * Throws what Field.at would, changing nothing.
+   */
   setAt(at: FieldAt | null): this;
   getAt(): FieldAt | null;
   /** The Field drawn: getField().at(getAt()) (rebuilt first when temporary units changed since), or getField() without `at`. */
@@ -157,12 +162,5 @@ export class FieldLayer extends GridLayer {
 /** `new FieldLayer(data, options)`. */
 export function fieldLayer(data?: FieldData | null, options?: FieldLayerOptions): FieldLayer;
 
-/**
- * The instants (ms) at which the units of an RGeoJSON document switch on or off (`properties.time`
- * start and end, sorted); `always` when they may switch at any time (weekly windows, times this
- * cannot read).
- */
-export function timeEdges(doc: unknown): { edges: number[]; always: boolean };
-
-/** Keeps the named collections of a LAR-backend-shaped document (all when null). */
-export function filterCollections<T>(doc: T, names: string[] | null): T | LarDocument;
+/** Keeps the named collections of a LAR-backend-shaped document (all when null); rgeofield/sources' own, exported here too. */
+export { filterCollections } from "./sources.js";

@@ -9,159 +9,39 @@
 //   fieldLayer(null, { sources: [larBackend("/")] }).addTo(map);   // what the view needs
 //
 // A GridLayer: each tile is a canvas of 256·k pixels (k = devicePixelRatio) shown at 256 CSS
-// pixels, filled with Field.renderTile. Tiles are drawn one after another in short tasks, so that
-// panning stays smooth; new data re-draws the tiles on screen in place (no blank flash). A tile
-// Leaflet prunes (tileunload) gives its pixels back at once: its canvas shrinks to 0×0 and the
-// draw queue lets go of it, so a long session keeps only the tiles on screen and Leaflet's
-// keepBuffer around them.
+// pixels, filled with Field.renderTile. Tiles are drawn one after another in short tasks (the
+// DrawQueue of draw-queue.js), so that panning stays smooth; new data re-draws the tiles on
+// screen in place (no blank flash). A tile Leaflet prunes (tileunload) gives its pixels back at
+// once: its canvas shrinks to 0×0 and the draw queue lets go of it, so a long session keeps only
+// the tiles on screen and Leaflet's keepBuffer around them.
 //
 // Temporary units (upsert, remove, expire) re-draw only the tiles they touch: the boxes the field
-// returns are collected, and at most once per `liveInterval` ms (and not before the re-draws of
-// the last batch are done) the snapshot drawn (setAt) is rebuilt once and the tiles on screen
-// meeting any box are queued; touched tiles off screen (Leaflet's keepBuffer) are re-drawn when
-// they come into view. Moving the time of `at` re-draws only where a unit switches on or off
-// (a temporary unit's own windows, or everywhere when the data's windows change in between).
+// returns are gathered (the LiveBatch of live-batch.js), and at most once per `liveInterval` ms
+// (and not before the re-draws of the last batch are done) the snapshot drawn (setAt) is rebuilt
+// once and the tiles on screen meeting any box (the core's touchedTiles) are queued; touched
+// tiles off screen (Leaflet's keepBuffer) are re-drawn when they come into view. Moving the time
+// of `at` re-draws only where a unit switches on or off in between (the field's
+// switchedBetween). The temporary features are kept (LiveUnits of live-units.js) and applied
+// again to the fields of later data. Only this file knows Leaflet: the draw queue, the batching
+// and the record of temporary units serve any map library.
 //
 // Leaflet is a peer dependency, imported as the module "leaflet": bundlers resolve it; a page
 // without a bundler maps it with an import map to Leaflet's dist/leaflet-src.esm.js.
 import { DomUtil, GridLayer, Util } from "leaflet";
-import { Field } from "./rgeofield.js";
-import { AreaLoader, circleOfBounds } from "./sources.js";
+import { DrawQueue } from "./draw-queue.js";
+import { LiveBatch, tileTest } from "./live-batch.js";
+import { LiveUnits } from "./live-units.js";
+import { Field, validateOptions } from "./rgeofield.js";
+import { AreaLoader, circleOfBounds, filterCollections } from "./sources.js";
 
-/** Milliseconds of tile drawing per task before the layer yields to the browser. */
-const DRAW_BUDGET_MS = 12;
-
-/** Batches of temporary changes are re-drawn at most once per this many times their cost. */
-const LIVE_COST_FACTOR = 4;
-
-/** Boxes spanning more tiles than this are tested against each loaded tile instead. */
-const BOX_TILES_MAX = 64;
-
-/** ms since 1970 of an instant (ms or RFC 3339 text), or null when it cannot be read. */
-function instantMs(t) {
-  const ms = typeof t === "number" ? t : typeof t === "string" ? Date.parse(t) : NaN;
-  return Number.isFinite(ms) ? ms : null;
-}
-
-/** The tile column of a longitude at zoom z (not wrapped) and the row of a latitude (clamped). */
-function tileX(lon, n) {
-  return Math.floor(((lon + 180) / 360) * n);
-}
-function tileY(lat, n) {
-  const s = Math.sin((Math.max(-85.0511287798, Math.min(85.0511287798, lat)) * Math.PI) / 180);
-  return Math.min(n - 1, Math.max(0, Math.floor((0.5 - Math.log((1 + s) / (1 - s)) / (4 * Math.PI)) * n)));
-}
-
-/**
- * Which tiles at zoom z meet lon/lat boxes `[west, south, east, north]`: `has(x, y)` for a tile
- * (x wrapped into 0…2^z − 1, so every world copy of a tile answers alike).
- */
-function tileTest(boxes, z) {
-  const n = 2 ** z;
-  const keys = new Set();
-  const big = [];
-  for (const [w, s, e, nth] of boxes) {
-    const [x0, x1, y0, y1] = [tileX(w, n), tileX(e, n), tileY(nth, n), tileY(s, n)];
-    if ((x1 - x0 + 1) * (y1 - y0 + 1) > BOX_TILES_MAX) {
-      big.push([x0, x1, y0, y1]);
-      continue;
-    }
-    for (let y = y0; y <= y1; y++) for (let x = x0; x <= x1; x++) keys.add(`${((x % n) + n) % n}:${y}`);
-  }
-  const wrap = (x) => ((x % n) + n) % n;
-  return (x, y) =>
-    keys.has(`${wrap(x)}:${y}`) ||
-    big.some(([x0, x1, y0, y1]) => y >= y0 && y <= y1 && (x1 - x0 + 1 >= n || ((wrap(x) - wrap(x0) + n) % n) <= x1 - x0));
-}
+/** rgeofield/sources' collection filter, which the layer applies: exported here too, as before. */
+export { filterCollections };
 
 /** Checks `bounds` is a list of [west, south, east, north] boxes of finite numbers. */
 function checkBounds(bounds) {
   if (!Array.isArray(bounds) || !bounds.every((b) => Array.isArray(b) && b.length === 4 && b.every(Number.isFinite))) {
     throw new TypeError("redrawBounds takes a list of [west, south, east, north] boxes in degrees");
   }
-}
-
-/**
- * The instants (ms) at which the units of an RGeoJSON document switch on or off (its features'
- * `properties.time` start and end), and `always` when they may switch at any time (a weekly
- * window, or a time this cannot read).
- */
-export function timeEdges(doc) {
-  const out = { edges: [], always: false };
-  const visit = (v) => {
-    if (Array.isArray(v)) return v.forEach(visit);
-    if (!v || typeof v !== "object") return;
-    if (v.type === "FeatureCollection") return Array.isArray(v.features) && v.features.forEach(visit);
-    if (v.dbs && typeof v.dbs === "object" && !v.type) return Object.values(v.dbs).forEach(visit);
-    windowEdges(v.properties?.time, out);
-  };
-  visit(doc);
-  out.edges.sort((a, b) => a - b);
-  return out;
-}
-
-/** Adds the edges of one `properties.time` to `out` ({ edges, always }). */
-function windowEdges(time, out) {
-  if (time == null) return;
-  if (typeof time !== "object" || time.weekly != null) {
-    out.always = true;
-    return;
-  }
-  for (const key of ["start", "end"]) {
-    if (time[key] == null) continue;
-    const ms = instantMs(time[key]);
-    if (ms === null) out.always = true;
-    else out.edges.push(ms);
-  }
-}
-
-/**
- * What the layer keeps of one temporary id: the feature and options (applied again to a new
- * field), the boxes of its last change, and the instants its units switch on or off.
- */
-function liveEntry(feature, options, bounds, version) {
-  let parsed = feature;
-  if (typeof feature === "string") {
-    try {
-      parsed = JSON.parse(feature);
-    } catch {
-      parsed = null; // the field read it (it is JSON with a repeated key?): treat as always switching
-    }
-  }
-  const out = { edges: [], always: parsed === null };
-  const times = parsed?.properties?.times;
-  if (Array.isArray(times)) {
-    // A predicted track: vertex i is on from half-way to the previous time to half-way to the next.
-    const ms = times.map(instantMs);
-    if (ms.some((t) => t === null)) out.always = true;
-    else {
-      for (let i = 0; i < ms.length; i++) {
-        const before = i > 0 ? ms[i] - ms[i - 1] : ms.length > 1 ? ms[1] - ms[0] : 0;
-        const after = i + 1 < ms.length ? ms[i + 1] - ms[i] : before;
-        out.edges.push(ms[i] - before / 2, ms[i] + after / 2);
-      }
-    }
-  }
-  windowEdges(parsed?.properties?.time, out);
-  if (options?.expires != null) {
-    const ms = instantMs(options.expires);
-    if (ms === null) out.always = true;
-    else out.edges.push(ms);
-  }
-  return { feature, options, bounds, version, edges: out.edges, always: out.always };
-}
-
-/** True when some edge lies in [lo, hi]. */
-const edgeIn = (edges, lo, hi) => edges.some((e) => e >= lo && e <= hi);
-
-/**
- * Keeps the collections of a LAR-backend-shaped document named in `names` (all when null).
- * Documents without collections (plain RGeoJSON) are kept whole.
- */
-export function filterCollections(doc, names) {
-  if (!names || !doc || typeof doc !== "object" || Array.isArray(doc) || !doc.dbs || doc.type) return doc;
-  const keep = new Set(names);
-  return { ...doc, dbs: Object.fromEntries(Object.entries(doc.dbs).filter(([name]) => keep.has(name))) };
 }
 
 export const FieldLayer = GridLayer.extend({
@@ -209,20 +89,14 @@ export const FieldLayer = GridLayer.extend({
     this._field = null;
     this._ownsField = false;
     this._shown = null; // Field.at(options.at) of _field, owned by the layer; null: _field itself
-    this._queue = [];
-    this._drainTimer = null;
-    this._drain = this._drain.bind(this);
-    this._live = new Map(); // id → liveEntry(): the temporary features, applied to every new field
-    this._liveVersion = 0;
-    this._shownStale = false; // temporary units changed since _shown was built
-    this._dirty = []; // boxes changed since the last re-draw of temporary changes
-    this._flushTimer = null;
-    this._lastFlush = -Infinity;
-    this._batchCost = 0; // ms of the last batch: its rebuild and its tiles
-    this._scratch = null; // an empty Field: checks the `at` of a time move before the rebuild
-    this._flush = this._flush.bind(this);
+    this._drawQueue = new DrawQueue((job) => this._draw(job));
+    this._live = new LiveUnits(); // the temporary features, applied to every new field
+    this._shownStale = false; // temporary units changed (or the time moved) since _shown was built
+    this._batch = new LiveBatch((boxes, start) => this._redrawBatch(boxes, start), {
+      interval: () => this.options.liveInterval,
+      drawing: () => this._drawQueue.hasRedraw(),
+    });
     this._stale = new Map(); // canvas → coords: touched while off screen, re-drawn once in view
-    this._staticEdges = null; // timeEdges(_data), computed when the time of `at` first moves
     /** Tiles drawn since the layer was made (created, re-drawn, refreshed: every renderTile). */
     this.drawnTiles = 0;
     /** Tiles queued again by redrawBounds and its callers (upsert, remove, expire, a time move). */
@@ -254,12 +128,8 @@ export const FieldLayer = GridLayer.extend({
       for (const [type, fn] of Object.entries(this._loaderEvents)) this._loader.removeEventListener(type, fn);
       this._loader.abort();
     }
-    clearTimeout(this._drainTimer);
-    this._drainTimer = null;
-    this._queue = [];
-    clearTimeout(this._flushTimer);
-    this._flushTimer = null;
-    this._dirty = [];
+    this._drawQueue.clear();
+    this._batch.cancel();
     this._stale.clear();
     GridLayer.prototype.onRemove.call(this, map);
   },
@@ -269,7 +139,7 @@ export const FieldLayer = GridLayer.extend({
     const size = Math.max(1, Math.round(this.getTileSize().x * (this.options.pixelRatio ?? (window.devicePixelRatio || 1))));
     tile.width = size;
     tile.height = size;
-    this._enqueue({ tile, coords, done }); // done() must come after createTile returns
+    this._drawQueue.push({ tile, coords, done }); // done() must come after createTile returns
     return tile;
   },
 
@@ -294,6 +164,7 @@ export const FieldLayer = GridLayer.extend({
    */
   setAt(at) {
     const next = at && (at.time != null || at.altitude != null) ? { ...at } : null;
+    if (next) validateOptions("at", next); // throws what Field.at would: nothing changed yet
     const only = this._map && this._shown ? this._switchedBetween(this.options.at, next) : null;
     if (only === null) {
       this._updateShown(next);
@@ -301,9 +172,8 @@ export const FieldLayer = GridLayer.extend({
       this.options.at = next;
       return this.rerender();
     }
-    // Only the time moved: checked now, the snapshot rebuilt with the next batch of changes (when
-    // a unit switches in between; nothing switching, the snapshot drawn is the same field).
-    (this._scratch ??= Field.fromRGeoJSON({ type: "FeatureCollection", features: [] })).at(next).free();
+    // Only the time moved: the snapshot is rebuilt with the next batch of changes when a unit
+    // switches (nothing switching, the snapshot drawn is the same field).
     this.options.at = next;
     if (only.length) {
       this._shownStale = true;
@@ -339,7 +209,7 @@ export const FieldLayer = GridLayer.extend({
     const field = this._field;
     if (!field) throw new Error(`FieldLayer.upsert("${id}"): the layer has no field yet; give it data first`);
     const result = field.upsert(id, feature, options ?? undefined);
-    this._live.set(id, liveEntry(feature, options, result.bounds, ++this._liveVersion));
+    this._live.set(id, feature, options, result.bounds);
     this._liveChanged([id], result.bounds);
     return result;
   },
@@ -367,7 +237,7 @@ export const FieldLayer = GridLayer.extend({
 
   /** The temporary features held: id → { feature, options, version } (version grows with each change). */
   getLive() {
-    return this._live;
+    return this._live.entries;
   },
 
   /**
@@ -380,14 +250,13 @@ export const FieldLayer = GridLayer.extend({
   redrawBounds(bounds) {
     checkBounds(bounds);
     if (!this._map) return this; // no tiles: those made on onAdd are drawn from the field as it is then
-    for (const b of bounds) this._dirty.push(b);
-    this._scheduleFlush();
+    this._batch.add(bounds);
     return this;
   },
 
   /** Changes the colour ramp (see options.ramp); throws for a ramp the renderer rejects. */
   setRamp(ramp) {
-    this._field?.renderTile(0, 0, 0, { size: 1, ramp });
+    validateOptions("render", { ramp });
     this.options.ramp = ramp;
     return this.rerender();
   },
@@ -397,9 +266,9 @@ export const FieldLayer = GridLayer.extend({
     this._stale.clear();
     if (!this._map) return this;
     // A tile still queued will be drawn with the new field anyway.
-    const queued = new Set(this._queue.map((job) => job.tile));
+    const queued = this._drawQueue.tiles();
     for (const { el, coords } of Object.values(this._tiles)) {
-      if (!queued.has(el)) this._enqueue({ tile: el, coords: this._wrapCoords(coords), done: null });
+      if (!queued.has(el)) this._drawQueue.push({ tile: el, coords: this._wrapCoords(coords), done: null });
     }
     return this;
   },
@@ -418,7 +287,7 @@ export const FieldLayer = GridLayer.extend({
    * temporary changes wait for their re-draw.
    */
   isDrawing() {
-    return this._queue.length > 0 || this._flushTimer !== null;
+    return this._drawQueue.size > 0 || this._batch.pending;
   },
 
   /** The current Field, or null. */
@@ -475,7 +344,7 @@ export const FieldLayer = GridLayer.extend({
         throw new Error('a map layer needs a lonlat field; remove fieldOptions.coordinates = "planar"');
       }
     }
-    const errors = field === this._field ? [] : this._applyLive(field);
+    const errors = field === this._field ? [] : this._live.applyTo(field);
     if (this.options.at) {
       try {
         this._updateShown(this.options.at, field);
@@ -488,24 +357,9 @@ export const FieldLayer = GridLayer.extend({
     this._field = field;
     this._ownsField = !(data instanceof Field);
     this._data = data instanceof Field ? null : parsed;
-    this._staticEdges = null;
     this._shownStale = false;
     this.fire("fieldchange", { field });
     if (errors.length) this.fire("dataerror", { errors, error: errors[0] });
-  },
-
-  /** Upserts the temporary features held into a new field; those it rejects are dropped (returned). */
-  _applyLive(field) {
-    const errors = [];
-    for (const [id, { feature, options }] of this._live) {
-      try {
-        field.upsert(id, feature, options ?? undefined);
-      } catch (e) {
-        this._live.delete(id);
-        errors.push(new Error(`temporary unit "${id}" dropped: ${e.message}`));
-      }
-    }
-    return errors;
   },
 
   _liveChanged(ids, bounds) {
@@ -519,48 +373,25 @@ export const FieldLayer = GridLayer.extend({
     if (this.options.at && this._field) this._updateShown(this.options.at);
   },
 
-  _scheduleFlush() {
-    if (this._flushTimer !== null || !this._map) return;
-    const wait = Math.max(0, this._lastFlush + this.options.liveInterval - performance.now());
-    this._flushTimer = setTimeout(this._flush, wait);
-  },
-
-  /**
-   * The batch of temporary changes: the snapshot rebuilt once, the union of touched tiles queued.
-   * Not before the last batch is drawn, nor before LIVE_COST_FACTOR times its cost (rebuild and
-   * tiles) has passed since it began: changes gather meanwhile, so a busy layer re-draws less
-   * often rather than falling behind.
-   */
-  _flush() {
-    this._flushTimer = null;
+  /** A batch of changes (LiveBatch): the snapshot rebuilt once, the touched tiles queued. */
+  _redrawBatch(boxes, start) {
     if (!this._map) return;
-    const now = performance.now();
-    const due = this._queue.some((job) => job.redraw) ? now + 8 : this._lastFlush + Math.max(this.options.liveInterval, LIVE_COST_FACTOR * this._batchCost);
-    if (due > now) {
-      this._flushTimer = setTimeout(this._flush, Math.max(4, due - now));
-      return;
-    }
-    this._lastFlush = now;
     if (this._shownStale) this._refreshShown();
-    this._batchCost = performance.now() - now;
-    const boxes = this._dirty;
-    this._dirty = [];
-    this._queueTouched(boxes, now);
+    this._queueTouched(boxes, start);
   },
 
   /** Queues the tiles on screen meeting `boxes`; marks those off screen stale. Fires "redraw". */
   _queueTouched(boxes, start) {
-    const queued = new Set(this._queue.map((job) => job.tile));
+    const queued = this._drawQueue.tiles();
     const view = this._viewTiles();
-    const tests = new Map();
+    const tests = this._tileTests(boxes);
     let tiles = 0;
     for (const { el, coords } of Object.values(this._tiles)) {
-      if (!tests.has(coords.z)) tests.set(coords.z, tileTest(boxes, coords.z));
       if (!tests.get(coords.z)(coords.x, coords.y)) continue;
       if (view && coords.z === view.z && view.range.contains(coords)) {
         this._stale.delete(el);
         if (!queued.has(el)) {
-          this._enqueue({ tile: el, coords: this._wrapCoords(coords), done: null, redraw: true });
+          this._drawQueue.push({ tile: el, coords: this._wrapCoords(coords), done: null, redraw: true });
           tiles++;
         }
       } else {
@@ -569,6 +400,20 @@ export const FieldLayer = GridLayer.extend({
     }
     this.redrawnTiles += tiles;
     this.fire("redraw", { tiles, bounds: boxes, start, duration: performance.now() - start });
+  },
+
+  /**
+   * zoom → has(x, y): which loaded tiles meet `boxes`, for each zoom of the tiles loaded, the
+   * boxes first cut to the area those tiles cover (world copies included).
+   */
+  _tileTests(boxes) {
+    const areas = new Map();
+    for (const { coords } of Object.values(this._tiles)) {
+      const [nw, se] = this._tileCoordsToNwSe(coords);
+      const a = areas.get(coords.z);
+      areas.set(coords.z, a ? [Math.min(a[0], nw.lng), Math.min(a[1], se.lat), Math.max(a[2], se.lng), Math.max(a[3], nw.lat)] : [nw.lng, se.lat, se.lng, nw.lat]);
+    }
+    return new Map([...areas].map(([z, area]) => [z, tileTest(boxes, z, area)]));
   },
 
   /** The tile range on screen at the tile zoom, or null before the first view. */
@@ -583,12 +428,12 @@ export const FieldLayer = GridLayer.extend({
     if (!this._stale.size) return;
     const view = this._viewTiles();
     if (!view) return;
-    const queued = new Set(this._queue.map((job) => job.tile));
+    const queued = this._drawQueue.tiles();
     for (const [el, coords] of this._stale) {
       if (coords.z === view.z && view.range.contains(coords)) {
         this._stale.delete(el);
         if (!queued.has(el)) {
-          this._enqueue({ tile: el, coords: this._wrapCoords(coords), done: null, redraw: true });
+          this._drawQueue.push({ tile: el, coords: this._wrapCoords(coords), done: null, redraw: true });
           this.redrawnTiles++;
         }
       }
@@ -596,26 +441,15 @@ export const FieldLayer = GridLayer.extend({
   },
 
   /**
-   * The boxes where the field drawn can change from `at` to `next`: [] when nothing switches on
-   * or off in between, the boxes of the temporary ids whose windows begin or end in between, or
-   * null (everything) when the altitude changes, either side has no time, or a window of the
-   * data itself begins or ends in between.
+   * The boxes where the field drawn can change from `at` to `next` (the field's switchedBetween:
+   * the units whose activity differs; [] when none), or null (everything) when the altitude
+   * changes, either side has no time, or too many units switch.
    */
   _switchedBetween(at, next) {
     if (!at || !next || (at.altitude ?? null) !== (next.altitude ?? null)) return null;
-    const [t0, t1] = [instantMs(at.time), instantMs(next.time)];
-    if (t0 === null || t1 === null) return null;
-    if (t0 === t1) return [];
-    // 1 ms either side: the field counts in seconds as f64, this in ms.
-    const [lo, hi] = [Math.min(t0, t1) - 1, Math.max(t0, t1) + 1];
-    if (this._data === null) return null; // a Field given: its windows are not known here
-    this._staticEdges ??= timeEdges(this._data);
-    if (this._staticEdges.always || edgeIn(this._staticEdges.edges, lo, hi)) return null;
-    const boxes = [];
-    for (const entry of this._live.values()) {
-      if (entry.always || edgeIn(entry.edges, lo, hi)) boxes.push(...entry.bounds);
-    }
-    return boxes;
+    if (at.time == null || next.time == null) return null;
+    const { all, bounds } = this._field.switchedBetween(at.time, next.time);
+    return all ? null : bounds;
   },
 
   _onLoaderData({ document }) {
@@ -642,19 +476,7 @@ export const FieldLayer = GridLayer.extend({
     tile.width = 0;
     tile.height = 0;
     this._stale.delete(tile);
-    if (this._queue.length) this._queue = this._queue.filter((job) => job.tile !== tile);
-  },
-
-  _enqueue(job) {
-    this._queue.push(job);
-    this._drainTimer ??= setTimeout(this._drain, 0);
-  },
-
-  _drain() {
-    this._drainTimer = null;
-    const start = performance.now();
-    while (this._queue.length && performance.now() - start < DRAW_BUDGET_MS) this._draw(this._queue.shift());
-    if (this._queue.length) this._drainTimer = setTimeout(this._drain, 0);
+    this._drawQueue.drop(tile);
   },
 
   _draw({ tile, coords, done, redraw }) {
@@ -670,7 +492,7 @@ export const FieldLayer = GridLayer.extend({
         const rgba = (this._shown ?? this._field).renderTile(coords.z, coords.x, coords.y, { size, ramp: this.options.ramp });
         tile.getContext("2d").putImageData(new ImageData(rgba, size, size), 0, 0);
         this.drawnTiles++;
-        if (redraw) this._batchCost += performance.now() - start;
+        if (redraw) this._batch.addCost(performance.now() - start);
         this.fire("tiledraw", { tile, coords, start, duration: performance.now() - start });
       } catch (e) {
         error = e;
