@@ -116,6 +116,39 @@ describe("the route panel", () => {
     assert.ok(first.chart, "the Ω chart is shown");
   });
 
+  test("the chart is checkRoute's profile: its distances run to the route's length, on the core's sphere", async () => {
+    const { page } = session;
+    const shown = await page.evaluate(() => {
+      const { route, report } = window.rgeofieldDemo.route.shown;
+      const { distance, value } = report.profile;
+      return {
+        route,
+        length: report.length,
+        maxValue: report.maxValue,
+        distance: [...distance],
+        value: [...value],
+        label: document.getElementById("route-chart").getAttribute("aria-label"),
+      };
+    });
+    assert.equal(shown.distance.length, 200);
+    assert.equal(shown.value.length, 200);
+    assert.equal(shown.distance[0], 0);
+    const step = shown.length / 199;
+    assert.ok(shown.distance.every((d, i) => Math.abs(d - i * step) <= 1e-6 * shown.length), "evenly spaced along the route");
+    assert.ok(Math.abs(shown.distance.at(-1) - shown.length) <= 1e-9 * shown.length, `${shown.distance.at(-1)} m against checkRoute's ${shown.length} m`);
+    assert.ok(shown.value.every((v) => v >= 0 && v <= shown.maxValue + 1e-9), "Ω along the route stays within checkRoute's max Ω");
+    assert.match(shown.label, new RegExp(`^Ω along the route: 200 samples over ${Math.round(shown.length)} m, highest `));
+    // The length measured here, segment by segment in the east–north frame at each middle, on the
+    // WGS 84 sphere (6 378 137 m; a mean radius of 6 371 008.8 m would be 0.1 % short).
+    const k = Math.PI / 180;
+    let length = 0;
+    for (let i = 1; i < shown.route.length; i++) {
+      const [[x0, y0], [x1, y1]] = [shown.route[i - 1], shown.route[i]];
+      length += 6378137 * Math.hypot((x1 - x0) * k * Math.cos(((y0 + y1) / 2) * k), (y1 - y0) * k);
+    }
+    assert.ok(Math.abs(length - shown.length) <= 1e-9 * length, `${length} m here, ${shown.length} m by checkRoute`);
+  });
+
   test("changing the limit and λ re-plans", async () => {
     const { page } = session;
     await page.fill("#route-limit", "0.5");

@@ -55,6 +55,36 @@ const shownAt = (page, a) =>
     }
   }, a);
 
+/** The lon/lat box [west, south, east, north] of the Web Mercator tile x, y at zoom z. */
+function tileBox(x, y, z) {
+  const n = 2 ** z;
+  const latOf = (v) => (Math.atan(Math.sinh(Math.PI * (1 - 2 * v))) * 180) / Math.PI;
+  return [(x / n) * 360 - 180, latOf((y + 1) / n), ((x + 1) / n) * 360 - 180, latOf(y / n)];
+}
+
+const overlaps = (a, b) => a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
+
+/**
+ * Moves the slider to `ms` and waits until drawn: the layer's "redraw" events meanwhile
+ * ({ tiles, bounds }), the tiles drawn ("x:y:z") and the tiles on screen before the move.
+ */
+async function timeMove(page, ms) {
+  const onScreen = await page.evaluate(() => {
+    const { layer } = window.rgeofieldDemo;
+    window.__moved = { redraws: [], drawn: [] };
+    window.__onRedraw ??= (e) => window.__moved.redraws.push({ tiles: e.tiles, bounds: e.bounds });
+    window.__onTile ??= (e) => window.__moved.drawn.push(`${e.coords.x}:${e.coords.y}:${e.coords.z}`);
+    layer.off("redraw", window.__onRedraw).on("redraw", window.__onRedraw);
+    layer.off("tiledraw", window.__onTile).on("tiledraw", window.__onTile);
+    const view = layer._viewTiles();
+    return Object.values(layer._tiles)
+      .filter(({ coords }) => coords.z === view.z && view.range.contains(coords))
+      .map(({ coords }) => ({ x: coords.x, y: coords.y, z: coords.z }));
+  });
+  await slideTo(page, ms);
+  return { ...(await page.evaluate(() => window.__moved)), onScreen };
+}
+
 describe("time and altitude", () => {
   test("demo mode loads the agents, the slider spans their windows and starts at the demo instant", async () => {
     const { page } = session;
@@ -93,6 +123,36 @@ describe("time and altitude", () => {
     assert.ok(s.omega < 0.01, `Ω after: ${s.omega}`);
     await assertGreen(page, [ALPHA.lat, ALPHA.lon], "the track point a minute later");
     assert.match(await page.textContent("#time-label"), /^2026-06-01 14:05:00 UTC/);
+  });
+
+  test("moving the time re-draws only the tiles of the units switching on or off, filed tracks too", async () => {
+    const { page } = session;
+    // Every drone has a track point at 14:04:00 (ALPHA.at), active from 14:03:40 to 14:04:20; the
+    // windows of the points before and after begin or end at 14:03:10, 14:03:20 and 14:03:50.
+    const T = ALPHA.at;
+    const points = AGENTS.features.filter((f) => f.properties.time.start === new Date(T - 20000).toISOString().replace(".000Z", "Z"));
+    assert.equal(points.length, 3, "one point of each drone at 14:04:00");
+    await slideTo(page, T - 30000);
+
+    const still = await timeMove(page, T - 25000);
+    assert.deepEqual(still.redraws, [], "nothing switches from 14:03:30 to 14:03:35: nothing is re-drawn");
+    assert.deepEqual(still.drawn, []);
+
+    const moved = await timeMove(page, T - 15000);
+    assert.equal(moved.redraws.length, 1, JSON.stringify(moved.redraws));
+    const boxes = moved.redraws[0].bounds;
+    assert.equal(boxes.length, 3, "the boxes of the three points switching on at 14:03:40");
+    for (const f of points) {
+      const [lon, lat] = f.geometry.coordinates;
+      assert.ok(boxes.some(([w, s, e, n]) => w < lon && lon < e && s < lat && lat < n), `a box holds ${f.properties.name}: ${JSON.stringify(boxes)}`);
+    }
+    // The tiles drawn are exactly the tiles on screen meeting those boxes, found here.
+    const meets = ({ x, y, z }) => boxes.some((b) => overlaps(b, tileBox(x, y, z)));
+    const expected = moved.onScreen.filter(meets).map(({ x, y, z }) => `${x}:${y}:${z}`).sort();
+    assert.ok(expected.length >= 1 && expected.length < moved.onScreen.length, `${expected.length} of ${moved.onScreen.length} tiles on screen meet the boxes`);
+    assert.deepEqual([...moved.drawn].sort(), expected);
+    assert.equal(moved.redraws[0].tiles, expected.length);
+    await assertRed(page, [ALPHA.lat, ALPHA.lon], "Alpha's point at 14:04:00, switched on");
   });
 
   test("the altitude selector removes the units of bands it is outside of", async () => {
@@ -176,12 +236,26 @@ describe("time and altitude", () => {
     assert.equal(meets.compliant, "no");
     assert.ok(meets.violations.some((v) => v.includes(ALPHA.name)), JSON.stringify(meets.violations));
     assert.match(await page.textContent("#route-when"), /^departing 2026-06-01T14:03:15Z at 10 m\/s, all altitudes$/);
+    // The chart's profile is checkRoute's, in the field of the moment each sample is flown: Ω
+    // peaks where the route meets Alpha, half-way, when Alpha's point is on.
+    const profile = () =>
+      page.evaluate(() => {
+        const { report } = window.rgeofieldDemo.route.shown;
+        const value = [...report.profile.value];
+        const peak = value.indexOf(Math.max(...value));
+        return { max: value[peak], at: report.profile.distance[peak], length: report.length };
+      });
+    const met = await profile();
+    assert.ok(met.max > 0.99, `Ω along the route meeting Alpha: ${met.max}`);
+    assert.ok(Math.abs(met.at - met.length / 2) < 20, `the peak ${met.at} m from the start of ${met.length} m`);
 
     await slideTo(page, ALPHA.at - crossing * 1000 + 120000);
     const later = await check();
     assert.equal(later.state, "ready", later.message);
     assert.equal(later.compliant, "yes", JSON.stringify(later.violations));
     assert.deepEqual(later.violations, []);
+    const missed = await profile();
+    assert.ok(missed.max < 0.5, `Ω along the route departing two minutes later: ${missed.max}`);
 
     // Planned at the instant the drone is there: the plan goes round it.
     await slideTo(page, ALPHA.at);

@@ -6,7 +6,10 @@
 // REPORT_BUDGET_MS at most per task, so a thousand agents do not stall a frame. The clock runs at
 // real speed while started (the time control's Play) and stands still otherwise; a position is a
 // function of the time alone, so the clock may jump (the slider).
-const M = (6378137 * Math.PI) / 180; // metres per degree of latitude (the library's sphere)
+import { earthRadius } from "rgeofield";
+
+/** Metres per degree of latitude on the core's sphere (format §2). */
+const metresPerDegree = () => (earthRadius() * Math.PI) / 180;
 
 /** Seconds between two predicted positions, and how many a track has. */
 export const TRACK_STEP = 10;
@@ -71,7 +74,8 @@ export function positionAt(agent, ms) {
   const angle = agent.phase + (agent.dir * agent.speed * (ms / 1000)) / agent.radius;
   const east = agent.radius * Math.cos(angle);
   const north = agent.radius * Math.sin(angle);
-  return [agent.lon + east / (M * Math.cos((agent.lat * Math.PI) / 180)), agent.lat + north / M];
+  const m = metresPerDegree();
+  return [agent.lon + east / (m * Math.cos((agent.lat * Math.PI) / 180)), agent.lat + north / m];
 }
 
 /** The report of an agent at `ms`: a predicted track from its position then. */

@@ -3,23 +3,27 @@
 // rejected are drawn dashed in red, with the reason; geometries that cannot be drawn at all are
 // skipped (the panel lists them).
 import { circleMarker, layerGroup, polygon, polyline, rectangle } from "leaflet";
+import { earthRadius } from "rgeofield";
 import { labelOf } from "./panel.js";
 
 const PANE = "rgeofield-outlines";
 const STYLE = { pane: PANE, color: "#1d1d1d", weight: 1, opacity: 0.7, fill: false };
 const REJECTED = { ...STYLE, color: "#a4161a", opacity: 1, dashArray: "4 3" };
 const RAD = Math.PI / 180;
-const METRES_PER_DEGREE = 6371008.8 * RAD;
 
 const ll = ([lon, lat]) => [lat, lon];
 
-/** The boundary x̂ + B·u of an RGeoJSON ellipse (B in metres, east–north), as LatLngs. */
+/**
+ * The boundary x̂ + B·u of an RGeoJSON ellipse (B in metres, east–north, converted to degrees on
+ * the core's sphere as the core does: format §2), as LatLngs.
+ */
 function ellipseRing([lon, lat], [[b11, b12], [b21, b22]], n = 48) {
-  const kx = METRES_PER_DEGREE * Math.cos(lat * RAD);
+  const perDegree = earthRadius() * RAD; // metres per degree of latitude
+  const kx = perDegree * Math.cos(lat * RAD);
   const ring = [];
   for (let i = 0; i < n; i++) {
     const [u, v] = [Math.cos((2 * Math.PI * i) / n), Math.sin((2 * Math.PI * i) / n)];
-    ring.push([lat + (b21 * u + b22 * v) / METRES_PER_DEGREE, lon + (b11 * u + b12 * v) / kx]);
+    ring.push([lat + (b21 * u + b22 * v) / perDegree, lon + (b11 * u + b12 * v) / kx]);
   }
   return ring;
 }

@@ -5,17 +5,20 @@
 // The worker holds its own Field: the layer's document, and before each request the layer's
 // temporary units changed since the last one (so a plan is made in the live field).
 import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leaflet";
-import { filterCollections } from "rgeofield/leaflet";
+import { earthRadius, validateOptions } from "rgeofield";
+import { filterCollections } from "rgeofield/sources";
 import { labelOf } from "./panel.js";
 
 const $ = (id) => document.getElementById(id);
 const COLOURS = { plan: "#1f5fa8", own: "#7b2cbf", violation: "#d00000" };
-const EARTH_RADIUS = 6371008.8;
 
-/** Metres between two [lon, lat] positions (east–north frame at their middle, as the library). */
+/**
+ * Metres between two [lon, lat] positions as the core measures a route's segment: in the
+ * east–north frame at their middle, on the core's sphere (earthRadius(); format §2, §5).
+ */
 function distance([x0, y0], [x1, y1]) {
   const k = Math.PI / 180;
-  return EARTH_RADIUS * Math.hypot((x1 - x0) * k * Math.cos(((y0 + y1) / 2) * k), (y1 - y0) * k);
+  return earthRadius() * Math.hypot((x1 - x0) * k * Math.cos(((y0 + y1) / 2) * k), (y1 - y0) * k);
 }
 
 /** "lat,lon" → LatLng; throws with a reason. */
@@ -111,8 +114,11 @@ class RouteWorker {
   }
 }
 
-/** Ω along the route on a canvas: the profile, the limit dashed, stretches at or above it in red. */
-function drawChart(canvas, { d, omega }, limit) {
+/**
+ * Ω along the route on a canvas: checkRoute's profile ({ distance, value }: metres from the
+ * start, Ω there), the limit dashed, stretches at or above it in red.
+ */
+function drawChart(canvas, { distance: d, value: omega }, limit) {
   const ratio = window.devicePixelRatio || 1;
   const { width: w, height: h } = canvas.getBoundingClientRect();
   canvas.width = Math.round(w * ratio);
@@ -154,7 +160,7 @@ export class RoutePanel {
     this.markerGroup = layerGroup().addTo(map);
     this.mode = null; // null | "pick" | "draw"
     this.drawn = []; // LatLngs of the route being drawn
-    this.shown = null; // { kind: "plan" | "own", route, report, profile, ms } on the map now
+    this.shown = null; // { kind: "plan" | "own", route, report, ms } on the map now
     this.generation = 0; // answers of older requests are ignored
     this._wire();
     this._syncData();
@@ -256,21 +262,18 @@ export class RoutePanel {
     this.check(points);
   }
 
-  _options() {
-    const lambda = Number($("route-lambda").value);
-    const limit = Number($("route-limit").value);
-    if (!(lambda >= 0)) throw new Error(`λ must be a number ≥ 0, found "${$("route-lambda").value}"`);
-    if (!(limit > 0 && limit <= 1)) throw new Error(`the limit must be in (0, 1], found "${$("route-limit").value}"`);
-    const options = { lambda, limit };
+  /** The panel's options for `kind` ("plan" | "check"); throws what the core would refuse. */
+  _options(kind) {
+    const number = (id) => Number($(id).value);
+    const options = { lambda: number("route-lambda"), limit: number("route-limit") };
     const { time, altitude } = this.time?.when() ?? {};
     if (altitude != null) options.altitude = altitude;
     if (time != null) {
-      const speed = Number($("route-speed").value);
-      if (!(speed > 0)) throw new Error(`the speed must be a number of m/s > 0, found "${$("route-speed").value}"`);
       // Planned and checked stretch by stretch in the field of the moment the drone flies it.
       options.departure = time;
-      options.speed = speed;
+      options.speed = number("route-speed");
     }
+    validateOptions(kind, options);
     $("route-when").textContent =
       time == null && altitude == null
         ? ""
@@ -288,7 +291,7 @@ export class RoutePanel {
     try {
       from = parseLatLon($("route-start").value, "start");
       to = parseLatLon($("route-goal").value, "goal");
-      options = this._options();
+      options = this._options("plan");
     } catch (e) {
       return this._status("error", e.message);
     }
@@ -301,7 +304,7 @@ export class RoutePanel {
     if (!route) return this._status("error", "Nothing to check: draw a route, load one, or plan one first.");
     let options;
     try {
-      options = this._options();
+      options = this._options("check");
     } catch (e) {
       return this._status("error", e.message);
     }
@@ -372,8 +375,8 @@ export class RoutePanel {
   }
 
   /** Draws the route, its violations in red, the numbers and the chart. */
-  show(kind, { route, report, profile, ms }, limit) {
-    this.shown = { kind, route, report, profile, ms };
+  show(kind, { route, report, ms }, limit) {
+    this.shown = { kind, route, report, ms };
     this.routeGroup.clearLayers();
     const ll = (p) => [p[1], p[0]];
     polyline(route.map(ll), { color: COLOURS[kind], weight: 4, opacity: 0.9, className: `route-line route-${kind}` }).addTo(this.routeGroup);
@@ -416,7 +419,7 @@ export class RoutePanel {
       }),
     );
     $("route-chart").hidden = false;
-    drawChart($("route-chart"), profile, limit);
+    drawChart($("route-chart"), report.profile, limit);
   }
 
   _status(state, message) {
