@@ -61,7 +61,7 @@ const census = (page) =>
       bound: (cols + 2 * k) * (rows + 2 * k),
       unloadedWithPixels: unloaded.filter((c) => c.width !== 0 || c.height !== 0).length,
       liveNotHeld: live.filter((c) => !held.has(c)).length,
-      queuedUnloaded: layer._queue.filter((job) => job.tile.width === 0 || !job.tile.isConnected).length,
+      queuedUnloaded: [...layer._drawQueue.tiles()].filter((tile) => tile.width === 0 || !tile.isConnected).length,
     };
   });
 
