@@ -63,6 +63,8 @@ describe("tileTest", () => {
   });
 
   test("past the core's limit of tiles every tile answers true (the list may be cut short)", () => {
+    // live-batch.js's TOUCHED_TILES_MAX is the core's limit.
+    assert.equal(core.touchedTiles([WORLD], 9).length, 2 * 4096, "the core lists at most 4096 tiles");
     const has = tileTest([WORLD], 9, WORLD); // 512 × 512 tiles
     assert.equal(has(3, 400), true);
     assert.equal(tileTest([WORLD], 9, [0, 0, 1, 1])(3, 400), false, "cut to a small area first: exact again");

@@ -9,7 +9,7 @@ import { touchedTiles } from "./rgeofield.js";
 /** Batches are re-drawn at most once per this many times their cost. */
 export const LIVE_COST_FACTOR = 4;
 
-/** The most tiles the core's touchedTiles lists (more would be cut short). */
+/** The most tiles the core's touchedTiles lists (more are cut short; tests/e2e/layer-modules.test.mjs pins it). */
 const TOUCHED_TILES_MAX = 4096;
 
 export class LiveBatch {
