@@ -12,7 +12,7 @@
 #        pkg/rgeofield_bg.wasm                 one wasm, shared by both builds
 #        pkg/leaflet.js, leaflet.d.ts          the Leaflet layer (exports: ./leaflet), from the template
 #        pkg/sources.js, sources.d.ts          LAR-backend client, area loader (exports: ./sources)
-#   5. prints raw and gzipped sizes.
+#   5. prints raw and gzipped sizes; fails when the wasm and the web glue pass 256 KiB gzipped.
 #
 # Needs what scripts/setup.sh installs. Usage: bash scripts/build.sh
 set -euo pipefail
@@ -124,13 +124,22 @@ size_line() {
   printf '  %-24s %9d B raw %9d B gzip\n' "${f#"$PKG"/}" "$(stat -c %s "$f")" "$(gzip -9c "$f" | wc -c)"
 }
 
+# The budget: the wasm and the web glue, gzipped, at most 256 KiB (docs/decisions.md).
+BUDGET=$((256 * 1024))
+
 print_sizes() {
   echo "build.sh: sizes (wasm before wasm-opt: $(stat -c %s "$STAGE/web/rgeofield_bg.wasm") B)"
+  local f
   size_line "$PKG/rgeofield_bg.wasm"
   size_line "$PKG/rgeofield.js"
   size_line "$PKG/node/rgeofield.js"
-  size_line "$PKG/leaflet.js"
-  size_line "$PKG/sources.js"
+  for f in "$PKG"/*.js; do
+    [[ "$f" == "$PKG/rgeofield.js" ]] || size_line "$f"
+  done
+  local total
+  total=$(($(gzip -9c "$PKG/rgeofield_bg.wasm" | wc -c) + $(gzip -9c "$PKG/rgeofield.js" | wc -c)))
+  echo "build.sh: wasm + web glue ${total} B gzip (budget ${BUDGET} B)"
+  ((total <= BUDGET)) || die "wasm + web glue is ${total} B gzipped, over the ${BUDGET} B budget"
 }
 
 main() {

@@ -8,7 +8,7 @@ use glam::DVec2;
 /// [`Field::switched_between`] answers "everything" past this many boxes.
 pub const MAX_SWITCHED_BOXES: usize = 256;
 
-/// [`touched_tiles`] returns at most this many tiles (the first rows first).
+/// [`touched_tiles`] lists at most this many tiles (more: it answers "every tile").
 pub const MAX_TOUCHED_TILES: usize = 4096;
 
 impl Field {
@@ -35,10 +35,9 @@ impl Field {
 
 /// The Web Mercator tiles at zoom `z` (deeper than 30 reads as 30) that the lon/lat boxes
 /// `[west, south, east, north]` meet, as `[x0, y0, x1, y1, …]`, each once, in row order
-/// ([`Touched::tiles`]: positions beyond the world clamp to its edge tiles). Past
-/// [`MAX_TOUCHED_TILES`] tiles only the first that many are returned, so a result of exactly
-/// that many tiles may be incomplete: re-draw everything then.
-pub fn touched_tiles(bounds: &[[f64; 4]], z: u32) -> Vec<u32> {
+/// ([`Touched::tiles`]: positions beyond the world clamp to its edge tiles). `None` when they
+/// meet more than [`MAX_TOUCHED_TILES`] tiles: treat every tile as touched then.
+pub fn touched_tiles(bounds: &[[f64; 4]], z: u32) -> Option<Vec<u32>> {
     let touched = Touched {
         boxes: bounds
             .iter()
@@ -48,11 +47,29 @@ pub fn touched_tiles(bounds: &[[f64; 4]], z: u32) -> Vec<u32> {
             })
             .collect(),
     };
-    touched
-        .tiles(z, MAX_TOUCHED_TILES)
-        .into_iter()
-        .flat_map(|(x, y)| [x, y])
-        .collect()
+    let tiles = touched.tiles(z, MAX_TOUCHED_TILES + 1);
+    if tiles.len() > MAX_TOUCHED_TILES {
+        return None;
+    }
+    Some(tiles.into_iter().flat_map(|(x, y)| [x, y]).collect())
+}
+
+impl Field {
+    /// The first and the last instant (seconds since the epoch) at which a loaded unit's time
+    /// window begins or ends: the span in which the loaded data changes with time (outside it,
+    /// only weekly schedules still switch units on and off). Temporary units (tracks, expiries)
+    /// come and go with their agents and are left out. `None` when no loaded unit has a bounded
+    /// window.
+    pub fn time_span(&self) -> Option<(f64, f64)> {
+        let mut span: Option<(f64, f64)> = None;
+        let loaded = self.units.get(..self.live.first_unit).unwrap_or(&[]);
+        for w in loaded.iter().filter_map(|u| u.time.as_ref()) {
+            for t in w.start.into_iter().chain(w.end).filter(|t| t.is_finite()) {
+                span = Some(span.map_or((t, t), |(lo, hi)| (lo.min(t), hi.max(t))));
+            }
+        }
+        span
+    }
 }
 
 #[cfg(test)]
@@ -62,11 +79,17 @@ mod tests {
     #[test]
     fn touched_tiles_flattens_the_tiles_of_the_boxes() {
         let boxes = [[-0.11, 0.09, -0.09, 0.11], [0.09, -0.11, 0.11, -0.09]];
-        assert_eq!(touched_tiles(&boxes, 1), vec![0, 0, 1, 1]);
-        assert_eq!(touched_tiles(&boxes, 10), vec![511, 511, 512, 512]);
+        assert_eq!(touched_tiles(&boxes, 1), Some(vec![0, 0, 1, 1]));
+        assert_eq!(touched_tiles(&boxes, 10), Some(vec![511, 511, 512, 512]));
         assert_eq!(touched_tiles(&boxes, 99), touched_tiles(&boxes, 30));
+        // 64 × 64 tiles at z6 is exactly the cap; at z7 the world is past it.
         let world = [[-180.0, -85.0, 180.0, 85.0]];
-        assert_eq!(touched_tiles(&world, 20).len(), 2 * MAX_TOUCHED_TILES);
-        assert!(touched_tiles(&[[f64::NAN, 0.0, f64::INFINITY, 1.0]], 3).len() <= 2 * 64);
+        assert_eq!(
+            touched_tiles(&world, 6).map(|t| t.len()),
+            Some(2 * MAX_TOUCHED_TILES)
+        );
+        assert_eq!(touched_tiles(&world, 7), None);
+        assert!(touched_tiles(&[[f64::NAN, 0.0, f64::INFINITY, 1.0]], 3)
+            .is_some_and(|t| t.len() <= 2 * 64));
     }
 }

@@ -326,5 +326,32 @@ mod tests {
             // More boxes than the cap: everything.
             assert!(f.switched_between(start + 1.0, start + 9000.0, 1).is_none());
         }
+
+        #[test]
+        fn the_time_span_runs_from_the_first_edge_to_the_last() {
+            let t = |s: &str| crate::time::parse_rfc3339(s).unwrap();
+            let doc = json!({"type": "FeatureCollection", "features": [
+                point(0.0, json!({"start": "2026-01-01T00:00:00Z", "end": "2026-01-01T01:00:00Z"})),
+                point(50.0, json!({"end": "2026-01-02T00:00:00Z"})),
+                point(100.0, serde_json::Value::Null),
+            ]});
+            let mut f = load_str(&doc.to_string(), &LoadOptions::planar()).unwrap();
+            let day = (t("2026-01-01T00:00:00Z"), t("2026-01-02T00:00:00Z"));
+            assert_eq!(f.time_span(), Some(day));
+            // Temporary units (a track's vertex windows, an expiry) leave it as it is.
+            let track = json!({"type": "Feature",
+                "properties": {"times": ["2025-12-31T23:00:00Z", "2025-12-31T23:00:10Z"]},
+                "geometry": {"type": "LineString", "coordinates": [[0, 0], [1, 0]]}});
+            f.upsert("track", &track, Some(t("2026-01-03T00:00:00Z")))
+                .unwrap();
+            assert_eq!(f.time_span(), Some(day));
+            // Nothing bounded: no span.
+            let plain = load_str(
+                &point(0.0, serde_json::Value::Null).to_string(),
+                &LoadOptions::planar(),
+            )
+            .unwrap();
+            assert_eq!(plain.time_span(), None);
+        }
     }
 }

@@ -10,11 +10,10 @@ use wasm_bindgen::prelude::*;
 
 /// The Web Mercator tiles at `zoom` (0–30; deeper reads as 30) that lon/lat boxes
 /// `[[west, south, east, north], …]` meet, as a Uint32Array `[x0, y0, x1, y1, …]`, each tile
-/// once, in row order (positions beyond the world clamp to its edge tiles). At most 4096 tiles
-/// are returned, the first rows first: a result of 4096 tiles may be incomplete (re-draw
-/// everything then).
+/// once, in row order (positions beyond the world clamp to its edge tiles); undefined when they
+/// meet more than 4096 tiles (re-draw everything then).
 #[wasm_bindgen(js_name = touchedTiles)]
-pub fn touched_tiles_js(bounds: JsValue, zoom: u32) -> Result<Vec<u32>, JsValue> {
+pub fn touched_tiles_js(bounds: JsValue, zoom: u32) -> Result<Option<Vec<u32>>, JsValue> {
     let boxes: Vec<[f64; 4]> = serde_wasm_bindgen::from_value(bounds).map_err(|_| {
         ArgError::Input(
             "touchedTiles takes a list of [west, south, east, north] boxes in degrees".into(),

@@ -104,4 +104,13 @@ impl Field {
         set(&out, "all", &switched.is_none().into())?;
         Ok(out)
     }
+
+    /// `[first, last]` in ms since 1970: the span in which the loaded units' time windows begin
+    /// and end (weekly schedules repeat outside it; temporary units are left out); undefined
+    /// when no loaded unit has a bounded window.
+    #[wasm_bindgen(getter, js_name = timeSpan)]
+    pub fn time_span(&self) -> Option<Vec<f64>> {
+        let (first, last) = self.inner.time_span()?;
+        Some(vec![first * 1000.0, last * 1000.0])
+    }
 }

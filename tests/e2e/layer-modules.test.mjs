@@ -62,9 +62,9 @@ describe("tileTest", () => {
     assert.equal(tileTest([box], 8, [370, 0, 372, 20])(x + 256, y), true, "in the world copy east of 180°, the area given there");
   });
 
-  test("past the core's limit of tiles every tile answers true (the list may be cut short)", () => {
-    // live-batch.js's TOUCHED_TILES_MAX is the core's limit.
-    assert.equal(core.touchedTiles([WORLD], 9).length, 2 * 4096, "the core lists at most 4096 tiles");
+  test("past the core's limit of tiles every tile answers true", () => {
+    assert.equal(core.touchedTiles([WORLD], 9), undefined, "the core lists at most 4096 tiles");
+    assert.equal(core.touchedTiles([WORLD], 6).length, 2 * 4096, "64 × 64 tiles are listed");
     const has = tileTest([WORLD], 9, WORLD); // 512 × 512 tiles
     assert.equal(has(3, 400), true);
     assert.equal(tileTest([WORLD], 9, [0, 0, 1, 1])(3, 400), false, "cut to a small area first: exact again");

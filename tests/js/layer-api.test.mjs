@@ -54,6 +54,19 @@ describe("switchedBetween", () => {
   });
 });
 
+describe("timeSpan", () => {
+  test("the first and last edge of the loaded units' windows, in ms; temporary units left out", () => {
+    const field = rg.Field.fromRGeoJSON(doc, PLANAR);
+    assert.deepEqual([...field.timeSpan], [Date.parse(OPEN), Date.parse(CLOSE)]);
+    field.upsert("later", { type: "Feature", properties: { time: { end: "2027-01-01T00:00:00Z" } }, geometry: { type: "Point", coordinates: [90, 0] } });
+    assert.deepEqual([...field.timeSpan], [Date.parse(OPEN), Date.parse(CLOSE)]);
+    field.free();
+    const plain = rg.Field.fromRGeoJSON({ type: "Point", coordinates: [0, 0] }, PLANAR);
+    assert.equal(plain.timeSpan, undefined);
+    plain.free();
+  });
+});
+
 describe("touchedTiles", () => {
   test("the tiles boxes meet, flat, each once, in row order", () => {
     const boxes = [[-0.11, 0.09, -0.09, 0.11], [0.09, -0.11, 0.11, -0.09], [0.1, -0.1, 0.1, -0.1]];
@@ -64,9 +77,11 @@ describe("touchedTiles", () => {
     assert.deepEqual([...rg.touchedTiles([], 5)], []);
   });
 
-  test("capped at 4096 tiles; a bad box list throws", () => {
+  test("at most 4096 tiles, else undefined (every tile); a bad box list throws", () => {
     assert.equal(rg.touchedTiles([[-180, -85, 180, 85]], 2).length, 2 * 16);
-    assert.equal(rg.touchedTiles([[-180, -85, 180, 85]], 20).length, 2 * 4096);
+    assert.equal(rg.touchedTiles([[-180, -85, 180, 85]], 6).length, 2 * 4096);
+    assert.equal(rg.touchedTiles([[-180, -85, 180, 85]], 7), undefined);
+    assert.equal(rg.touchedTiles([[-180, -85, 180, 85]], 20), undefined);
     assert.throws(() => rg.touchedTiles([[0, 0, 1]], 3), /touchedTiles takes a list of \[west, south, east, north\] boxes/);
   });
 });

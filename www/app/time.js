@@ -1,7 +1,7 @@
 // The "Time and altitude" section: a slider over a time window, Now, Any time, Play, and an
 // altitude selector. The overlay shows layer.setAt({ time, altitude }) (Field.at: only the units
 // active then and there); "any time" and "all" altitudes show the whole field. The window is the
-// span of the loaded data's absolute time windows (properties.time.start/end), or the next 24 h
+// span of the loaded data's absolute time windows (the core's Field.timeSpan), or the next 24 h
 // when the data has none; the route panel reads when() for its plan and check.
 //
 // With a clock (the demo's AgentSimulation: now, running, start(ms), stop(), onTick(fn)), Play
@@ -16,25 +16,6 @@ const MAX_STEPS = 1500;
 /** ms between two steps of Play. */
 export const PLAY_INTERVAL = 250;
 const DAY = 24 * 3600 * 1000;
-
-/** [earliest, latest] ms of the absolute time windows in an RGeoJSON document (null: none). */
-export function spanOf(doc) {
-  let lo = Infinity;
-  let hi = -Infinity;
-  const features = [...(Array.isArray(doc?.features) ? doc.features : []), ...Object.values(doc?.dbs ?? {}).flat()];
-  for (const f of features) {
-    const time = f?.properties?.time;
-    if (!time || typeof time !== "object") continue;
-    for (const key of ["start", "end"]) {
-      const t = typeof time[key] === "string" ? Date.parse(time[key]) : NaN;
-      if (Number.isFinite(t)) {
-        lo = Math.min(lo, t);
-        hi = Math.max(hi, t);
-      }
-    }
-  }
-  return lo <= hi ? [lo, hi] : null;
-}
 
 /** "2026-06-01 14:03:20 UTC (10:03:20 local)" */
 export function instantText(ms) {
@@ -109,7 +90,7 @@ export class TimeControl {
 
   /** The slider's window from the data (or the next 24 h); keeps the instant chosen. */
   _fitWindow() {
-    const span = spanOf(this.layer.getData());
+    const span = this.layer.getField()?.timeSpan ?? null; // the core's span of the loaded windows
     let start;
     let end;
     if (span) {

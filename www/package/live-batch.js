@@ -9,8 +9,6 @@ import { touchedTiles } from "./rgeofield.js";
 /** Batches are re-drawn at most once per this many times their cost. */
 export const LIVE_COST_FACTOR = 4;
 
-/** The most tiles the core's touchedTiles lists (more are cut short; tests/e2e/layer-modules.test.mjs pins it). */
-const TOUCHED_TILES_MAX = 4096;
 
 export class LiveBatch {
   /**
@@ -97,13 +95,13 @@ function cut(boxes, area) {
  * Which tiles at zoom z meet lon/lat boxes `[west, south, east, north]`: `has(x, y)` for a tile
  * (x wrapped into 0…2^z − 1, so every world copy of a tile answers alike). Only tiles in `area`
  * (`[west, south, east, north]`, longitudes past ±180° for world copies) are asked about: the
- * boxes are cut to it, and the core's touchedTiles lists the tiles the parts meet. When it lists
- * as many as it may (TOUCHED_TILES_MAX: the list may be cut short), every tile answers true.
+ * boxes are cut to it, and the core's touchedTiles lists the tiles the parts meet. When they meet
+ * more tiles than it lists (it answers undefined), every tile answers true.
  */
 export function tileTest(boxes, z, area) {
   const n = 2 ** z;
   const xy = touchedTiles(cut(boxes, area), z);
-  if (xy.length >= 2 * TOUCHED_TILES_MAX) return () => true;
+  if (xy === undefined) return () => true;
   const keys = new Set();
   for (let i = 0; i + 1 < xy.length; i += 2) keys.add(xy[i] * n + xy[i + 1]);
   return (x, y) => keys.has((((x % n) + n) % n) * n + y);
