@@ -143,6 +143,7 @@ impl Field {
             issues,
             counts,
             live: Live::new(first_part, loaded.first_unit, reader),
+            time_zones: Default::default(),
         }
     }
 

@@ -169,6 +169,7 @@ impl Field {
         let mut slots = Vec::with_capacity(read.len());
         for (mut info, parts) in read {
             info.expires = expires;
+            self.time_zones.attach(&mut info);
             slots.push(self.insert_unit(info, parts, &mut touched));
         }
         match held {

@@ -12,6 +12,7 @@ mod metric;
 mod part;
 pub mod shape;
 mod snapshot;
+mod time_zones;
 mod touched;
 
 pub(crate) use build::{cutoff_q, Contents};
@@ -134,6 +135,8 @@ pub struct Field {
     counts: Vec<CollectionCount>,
     /// Temporary units (`upsert`, `remove`, `expire`).
     live: live::Live,
+    /// The offsets of the time zones weekly schedules name (format §7.1).
+    time_zones: time_zones::TimeZones,
 }
 
 impl Field {

@@ -54,10 +54,9 @@ impl Field {
             }
         }
         let loaded = share.then(|| Loaded::of(self));
-        (
-            Field::build(self.contents_with(parts, units), loaded),
-            origin,
-        )
+        let mut field = Field::build(self.contents_with(parts, units), loaded);
+        field.time_zones = self.time_zones.clone();
+        (field, origin)
     }
 
     /// Whether some unit has a time window or an expiry.

@@ -145,7 +145,7 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
     if units.is_empty() && !issues.is_empty() {
         return Err(LoadError::NothingLoaded(issues));
     }
-    Ok(Field::assemble(Contents {
+    let mut field = Field::assemble(Contents {
         mode: options.coordinates,
         combine: options.combine,
         cutoff_q: cutoff_q(options.cutoff),
@@ -159,7 +159,9 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
             max_depth: options.max_depth,
             max_positions: options.max_positions,
         }),
-    }))
+    });
+    field.set_time_zones(options.time_zones.clone());
+    Ok(field)
 }
 
 /// One candidate → its parts (appended) and its description.

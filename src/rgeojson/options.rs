@@ -5,6 +5,7 @@ use crate::error::LoadError;
 use crate::field::{Combine, Metric};
 use crate::geo::CoordMode;
 use crate::options::{OptionError, UnknownName};
+use crate::time::ZoneTable;
 use std::str::FromStr;
 
 /// The default repulsion, and the repulsion of each named collection.
@@ -21,6 +22,7 @@ pub const LOAD_OPTIONS: &[&str] = &[
     "maxBytes",
     "maxFeatures",
     "maxPositions",
+    "timeZones",
 ];
 
 /// Default value cut-off: value queries ignore a unit where its σ is below this.
@@ -60,6 +62,9 @@ pub struct LoadOptions {
     /// Most positions the loaded features may hold together (default
     /// [`DEFAULT_MAX_POSITIONS`]); a feature that would pass it is rejected with an issue.
     pub max_positions: usize,
+    /// The UTC offsets of time zones weekly schedules name (format §7.1), by zone name; more
+    /// can be given later (`Field::set_time_zones`).
+    pub time_zones: Vec<(String, ZoneTable)>,
 }
 
 impl Default for LoadOptions {
@@ -74,6 +79,7 @@ impl Default for LoadOptions {
             max_bytes: DEFAULT_MAX_BYTES,
             max_features: DEFAULT_MAX_FEATURES,
             max_positions: DEFAULT_MAX_POSITIONS,
+            time_zones: Vec::new(),
         }
     }
 }
@@ -153,7 +159,8 @@ impl FromStr for Combine {
 
 /// The options of a load as callers give them (every member optional; names in camelCase).
 /// `collectionRepulsion` is not read by serde (a map type would add a B-tree to the wasm): the
-/// caller fills [`LoadInput::collection_repulsion`] entry by entry.
+/// caller fills [`LoadInput::collection_repulsion`] entry by entry, and
+/// [`LoadInput::time_zones`] likewise.
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct LoadInput {
@@ -167,6 +174,9 @@ pub struct LoadInput {
     pub max_bytes: Option<usize>,
     pub max_features: Option<usize>,
     pub max_positions: Option<usize>,
+    /// `timeZones: { NAME: [[fromMs, toMs, offsetMinutes], …] }`, entry by entry.
+    #[serde(skip)]
+    pub time_zones: Vec<(String, Vec<[f64; 3]>)>,
 }
 
 impl LoadInput {
@@ -185,10 +195,22 @@ impl LoadInput {
             max_bytes: self.max_bytes.unwrap_or(d.max_bytes),
             max_features: self.max_features.unwrap_or(d.max_features),
             max_positions: self.max_positions.unwrap_or(d.max_positions),
+            time_zones: zone_tables(&self.time_zones)?,
         };
         o.validate()?;
         Ok(o)
     }
+}
+
+/// The tables of the load option `timeZones`, checked.
+fn zone_tables(rows: &[(String, Vec<[f64; 3]>)]) -> Result<Vec<(String, ZoneTable)>, OptionError> {
+    rows.iter()
+        .map(|(name, rows)| {
+            ZoneTable::from_millis(rows)
+                .map(|t| (name.clone(), t))
+                .map_err(|m| OptionError::invalid(format!("timeZones.{name}"), m))
+        })
+        .collect()
 }
 
 /// An optional name parsed; `option` names it in errors.
@@ -252,13 +274,16 @@ mod tests {
     #[test]
     fn every_name_is_a_member() {
         let refused = |name: &str| serde_json::json!({ name: [[[]]] });
-        // collectionRepulsion is read entry by entry by the caller.
-        for name in LOAD_OPTIONS.iter().filter(|&&n| n != "collectionRepulsion") {
+        // collectionRepulsion and timeZones are read entry by entry by the caller.
+        let by_entry = ["collectionRepulsion", "timeZones"];
+        for name in LOAD_OPTIONS.iter().filter(|n| !by_entry.contains(n)) {
             assert!(
                 serde_json::from_value::<LoadInput>(refused(name)).is_err(),
                 "{name}"
             );
         }
-        assert!(serde_json::from_value::<LoadInput>(refused("collectionRepulsion")).is_ok());
+        for name in by_entry {
+            assert!(serde_json::from_value::<LoadInput>(refused(name)).is_ok());
+        }
     }
 }

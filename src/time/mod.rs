@@ -17,9 +17,11 @@ mod civil;
 mod rfc3339;
 #[cfg(test)]
 mod tests;
+mod zone;
 
 pub(crate) use rfc3339::{byte_in, digits, RFC3339_EXAMPLE};
 pub use rfc3339::{parse_rfc3339, TimeError};
+pub use zone::{Zone, ZoneTable, ZONE_MARGIN};
 
 use civil::weekday;
 
@@ -48,7 +50,8 @@ pub struct TimeWindow {
 
 /// Weekly schedule: on `days` (bit 0 = Monday … bit 6 = Sunday, of the local week), from `start`
 /// to `end` local time (seconds after local midnight, end may be ≤ start: the span crosses
-/// midnight into the next day), local time = UTC + `offset` seconds.
+/// midnight into the next day), local time = UTC + `offset` seconds — or, with a `zone`, the
+/// zone's local time (its offsets from a [`ZoneTable`]; `offset` is then not used).
 ///
 /// `start` should be below 86 400 and `end` at most 86 400; larger values are clamped. Bit 7 of
 /// `days` is ignored. `start == end` (which the loader rejects) means a 24-hour span from
@@ -64,6 +67,9 @@ pub struct Weekly {
     pub end: u32,
     /// Local time minus UTC, in seconds (e.g. 7200 for `+02:00`).
     pub offset: i32,
+    /// The time zone local time is in, if named (`timeZone`): without its table, or where the
+    /// table does not determine it, the schedule counts as active (format §7.1).
+    pub zone: Option<Zone>,
 }
 
 impl TimeWindow {
@@ -92,6 +98,16 @@ impl TimeWindow {
         }
     }
 
+    /// The time zone of the weekly schedule, if it names one.
+    pub fn zone(&self) -> Option<&Zone> {
+        self.weekly.as_ref()?.zone.as_ref()
+    }
+
+    /// The time zone of the weekly schedule, if it names one, to give it its table.
+    pub fn zone_mut(&mut self) -> Option<&mut Zone> {
+        self.weekly.as_mut()?.zone.as_mut()
+    }
+
     /// The instants in [t0, t1] where `contains` may change value (window ends, schedule
     /// boundaries), sorted; at most `max` of them (for splitting routes by time).
     ///
@@ -110,6 +126,13 @@ impl TimeWindow {
         if ws.is_nan() || we.is_nan() || ws >= we {
             // Never active: nothing ever changes.
             return out;
+        }
+        if let Some((w, zone)) = self
+            .weekly
+            .as_ref()
+            .and_then(|w| Some((w, w.zone.as_ref()?)))
+        {
+            return zone::changes_between(self, w, zone, (t0, t1), max);
         }
         let mut sink = Sink {
             out: &mut out,
@@ -234,6 +257,9 @@ impl Weekly {
     fn contains(&self, t: f64) -> bool {
         if !t.is_finite() {
             return false;
+        }
+        if let Some(zone) = &self.zone {
+            return self.zoned_contains(zone, t);
         }
         // A span starting on local day d lies within [d, d + 2) days; check the candidates (with
         // one extra day each side against rounding in the day computation).

@@ -36,6 +36,7 @@ fn weekly(days: u8, start: u32, end: u32, offset: i32) -> TimeWindow {
             start,
             end,
             offset,
+            zone: None,
         }),
     }
 }

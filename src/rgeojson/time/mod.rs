@@ -6,10 +6,14 @@
 //!           "weekly": { "days": ["Mon", "Tue", "Fri"], "start": "22:00", "end": "02:00",
 //!                       "utcOffset": "+01:00" } }
 //! ```
+//!
+//! `weekly.timeZone` (an IANA name, instead of `utcOffset`) is read in `zone.rs`.
 
 use crate::error::quoted;
 use crate::time::{byte_in, digits, parse_rfc3339, TimeWindow, Weekly, RFC3339_EXAMPLE};
 use serde_json::Value;
+
+mod zone;
 
 /// What a JSON value is, for "found …" in messages.
 fn found(v: &Value) -> String {
@@ -113,14 +117,17 @@ fn parse_weekly(v: &Value) -> Result<Weekly, (String, String)> {
             ),
         ));
     };
-    if let Some(name) = map
-        .keys()
-        .find(|k| !matches!(k.as_str(), "days" | "start" | "end" | "utcOffset"))
-    {
+    if let Some(name) = map.keys().find(|k| {
+        !matches!(
+            k.as_str(),
+            "days" | "start" | "end" | "utcOffset" | "timeZone"
+        )
+    }) {
         return Err((
             format!("time.weekly.{name}"),
             format!(
-                "unknown member {}; expected \"days\", \"start\", \"end\" or \"utcOffset\"",
+                "unknown member {}; expected \"days\", \"start\", \"end\", \"utcOffset\" or \
+                 \"timeZone\"",
                 quoted(name)
             ),
         ));
@@ -166,6 +173,7 @@ fn parse_weekly(v: &Value) -> Result<Weekly, (String, String)> {
         start,
         end,
         offset,
+        zone: zone::parse_zone(map)?,
     })
 }
 

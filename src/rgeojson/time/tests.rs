@@ -28,6 +28,7 @@ fn windows_and_schedules_read_as_their_instants() {
         start: 79_200,
         end: 7200,
         offset: 0,
+        zone: None,
     };
     assert_eq!(
         w,
