@@ -146,7 +146,7 @@ impl ZoneTable {
 
     /// The offset in force at `t`, inside the span.
     pub fn offset_at(&self, t: f64) -> Option<i32> {
-        if !(t < self.end) {
+        if t.is_nan() || t >= self.end {
             return None;
         }
         let i = self.starts.partition_point(|&s| s <= t).checked_sub(1)?;

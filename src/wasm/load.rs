@@ -1,6 +1,7 @@
 //! `Field.fromRGeoJSON`: a document (text or object) and the load options.
 
 use super::convert::{options_from_js, text_of};
+use super::time_zones::{zone_rows, ZoneRows};
 use super::Field;
 use crate::options::OptionError;
 use crate::{LoadInput, LoadOptions, LOAD_OPTIONS};
@@ -10,6 +11,7 @@ use wasm_bindgen::prelude::*;
 pub(super) fn load_options(options: JsValue) -> Result<LoadOptions, JsValue> {
     let mut input: LoadInput = options_from_js(options.clone(), "load", LOAD_OPTIONS)?;
     input.collection_repulsion = collection_repulsion(&options)?;
+    input.time_zones = time_zones(&options)?;
     Ok(input.resolve()?)
 }
 
@@ -41,6 +43,22 @@ fn collection_repulsion(options: &JsValue) -> Result<Vec<(String, Matrix)>, Opti
         out.push((name, m));
     }
     Ok(out)
+}
+
+/// `timeZones: { NAME: [[fromMs, toMs, offsetMinutes], …] }`, entry by entry.
+fn time_zones(options: &JsValue) -> Result<ZoneRows, OptionError> {
+    const NAME: &str = "timeZones";
+    let Some(obj) = options.dyn_ref::<js_sys::Object>() else {
+        return Ok(Vec::new());
+    };
+    let v = js_sys::Reflect::get(obj, &NAME.into()).unwrap_or_default();
+    if v.is_undefined() || v.is_null() {
+        return Ok(Vec::new());
+    }
+    zone_rows(&v, NAME).map_err(|m| OptionError::Unreadable {
+        call: "load",
+        detail: m,
+    })
 }
 
 #[wasm_bindgen]

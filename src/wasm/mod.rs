@@ -8,6 +8,7 @@
 //! - `render.rs`: tiles and areas, with the last ramp and scratch kept
 //! - `live.rs`: snapshots (`at`), temporary units, switches between instants
 //! - `route.rs`: `checkRoute` and `planRoute`
+//! - `time_zones.rs`: the zones of weekly schedules and their tables of offsets
 //! - `api.rs`: free functions (touched tiles, option validation, constants, memory)
 
 mod api;
@@ -18,6 +19,7 @@ mod load;
 mod query;
 mod render;
 mod route;
+mod time_zones;
 
 use crate::raster::{Ramp, RampSpec, Scratch};
 use std::cell::RefCell;

@@ -15,7 +15,7 @@ before(async () => {
 });
 after(() => project?.cleanup());
 
-test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet and sources modules and the README", () => {
+test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet, sources and timezones modules and the README", () => {
   const files = project.packed.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
     "README.md",
@@ -34,6 +34,8 @@ test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet
     "rgeofield_bg.wasm",
     "sources.d.ts",
     "sources.js",
+    "timezones.d.ts",
+    "timezones.js",
   ]);
 });
 

@@ -17,6 +17,7 @@
 // The page's import map does not reach workers: the package's web build ("rgeofield" in the
 // page, the "." export of pkg/package.json) is imported by its URL under the dev server's /pkg/.
 import init, { Field } from "/pkg/rgeofield.js";
+import { resolveAround } from "/pkg/timezones.js";
 
 const PROFILE_POINTS = 200;
 
@@ -72,6 +73,8 @@ async function handle(message) {
     return null;
   }
   if (!field) throw new Error("no restrictions are loaded yet");
+  // Weekly schedules in a named time zone: their offsets from Intl for a month around the time.
+  resolveAround(field, message.options?.departure ?? message.options?.time);
   if (message.type === "plan") {
     const onProgress = (fraction) => { self.postMessage({ id: message.id, progress: fraction }); };
     // A departure and speed: planned in the field of the moment each stretch is flown.

@@ -103,7 +103,9 @@ export interface TileDrawEvent extends LeafletEvent {
  * dropped from the draw queue at once. Events: "fieldchange" { field }, "dataloading" { area },
  * "dataload" { field, document }, "dataerror" { error, errors }, "dataidle" { aborted },
  * "tiledraw" (TileDrawEvent), "shownchange" { field, at }, "livechange" (LiveChangeEvent),
- * "redraw" (RedrawEvent), and GridLayer's own.
+ * "redraw" (RedrawEvent), "timezones" { resolved, unknown, from, to } (the field took the
+ * offsets of its schedules' time zones from Intl for a month around the time shown:
+ * rgeofield/timezones' resolveAround), and GridLayer's own.
  */
 export class FieldLayer extends GridLayer {
   constructor(data?: FieldData | null, options?: FieldLayerOptions);
@@ -120,7 +122,8 @@ export class FieldLayer extends GridLayer {
   setRamp(ramp: Ramp): this;
   /**
    * Draws Field.at(at) of the data held (null: the whole field), re-drawing in place; moving only
-   * the time re-draws only the tiles of the units switching on or off (Field.switchedBetween).
+   * the time re-draws only the tiles of the units switching on or off (Field.switchedBetween),
+   * or everything when the field first takes time-zone offsets for the new time.
    * Throws what Field.at would, changing nothing.
    */
   setAt(at: FieldAt | null): this;

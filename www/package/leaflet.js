@@ -23,7 +23,9 @@
 // of `at` re-draws only where a unit switches on or off in between (the field's
 // switchedBetween). The temporary features are kept (LiveUnits of live-units.js) and applied
 // again to the fields of later data. Only this file knows Leaflet: the draw queue, the batching
-// and the record of temporary units serve any map library.
+// and the record of temporary units serve any map library. Weekly schedules in a named time zone
+// get their offsets from Intl (timezones.js' resolveAround) for a month around the time shown,
+// when data arrives and when setAt leaves what was resolved (a "timezones" event says so).
 //
 // Leaflet is a peer dependency, imported as the module "leaflet": bundlers resolve it; a page
 // without a bundler maps it with an import map to Leaflet's dist/leaflet-src.esm.js.
@@ -33,6 +35,7 @@ import { LiveBatch, tileTest } from "./live-batch.js";
 import { LiveUnits } from "./live-units.js";
 import { Field, validateOptions } from "./rgeofield.js";
 import { AreaLoader, circleOfBounds, filterCollections } from "./sources.js";
+import { resolveAround } from "./timezones.js";
 
 /** rgeofield/sources' collection filter, which the layer applies: exported here too, as before. */
 export { filterCollections };
@@ -165,7 +168,9 @@ export const FieldLayer = GridLayer.extend({
   setAt(at) {
     const next = at && (at.time != null || at.altitude != null) ? { ...at } : null;
     if (next) validateOptions("at", next); // throws what Field.at would: nothing changed yet
-    const only = this._map && this._shown ? this._switchedBetween(this.options.at, next) : null;
+    // New time-zone tables may change the field at any instant: everything is re-drawn then.
+    const zoned = this._resolveTimeZones(this._field, next);
+    const only = this._map && this._shown && !zoned ? this._switchedBetween(this.options.at, next) : null;
     if (only === null) {
       this._updateShown(next);
       this._shownStale = false;
@@ -345,6 +350,7 @@ export const FieldLayer = GridLayer.extend({
       }
     }
     const errors = field === this._field ? [] : this._live.applyTo(field);
+    this._resolveTimeZones(field, this.options.at);
     if (this.options.at) {
       try {
         this._updateShown(this.options.at, field);
@@ -360,6 +366,17 @@ export const FieldLayer = GridLayer.extend({
     this._shownStale = false;
     this.fire("fieldchange", { field });
     if (errors.length) this.fire("dataerror", { errors, error: errors[0] });
+  },
+
+  /**
+   * Gives `field` the offsets of its schedules' time zones around the time of `at` when they are
+   * not resolved there (rgeofield/timezones); fires "timezones" with what was done. True when the
+   * field took new tables.
+   */
+  _resolveTimeZones(field, at) {
+    const done = field && at ? resolveAround(field, at.time) : null;
+    if (done) this.fire("timezones", done);
+    return done !== null && done.resolved.length > 0;
   },
 
   _liveChanged(ids, bounds) {
