@@ -53,6 +53,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_debug_implementations)]
 
+pub mod altitude;
 mod error;
 pub mod field;
 pub mod geo;

@@ -8,6 +8,7 @@
 //! (`route/options.rs`). Each has one list of its option names, which the binding checks keys
 //! against (serde reads only the members it knows, so a misspelt option would pass silently).
 
+use crate::altitude::Height;
 use crate::math::num;
 use std::fmt;
 
@@ -156,28 +157,54 @@ pub(crate) fn seconds_of(t: &Option<Instant>, name: &str) -> Result<Option<f64>,
 }
 
 /// The option names of `Field.at`.
-pub const AT_OPTIONS: &[&str] = &["time", "altitude"];
+pub const AT_OPTIONS: &[&str] = &["time", "altitude", "ground"];
 
-/// The options of `Field.at`: the instant and the operating altitude (metres above ground);
-/// neither given: every time, every altitude.
+/// The options of `Field.at`: the instant, the operating altitude (metres above ground) and the
+/// ground's height there (metres above mean sea level, for AMSL bands, format §7.2); neither
+/// time nor altitude given: every time, every altitude.
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct AtInput {
     pub time: Option<Instant>,
     pub altitude: Option<f64>,
+    pub ground: Option<f64>,
 }
 
 impl AtInput {
-    /// `(time in seconds, altitude)`, checked.
-    pub fn resolve(&self) -> Result<(Option<f64>, Option<f64>), OptionError> {
+    /// `(time in seconds, height)`, checked.
+    pub fn resolve(&self) -> Result<(Option<f64>, Option<Height>), OptionError> {
         let t = seconds_of(&self.time, "time")?;
-        if let Some(a) = self.altitude.filter(|a| !a.is_finite()) {
-            return Err(OptionError::invalid(
-                "altitude",
-                format!("expected metres above ground, found {}", num(a)),
-            ));
-        }
-        Ok((t, self.altitude))
+        Ok((t, height_of(self.altitude, self.ground)?))
+    }
+}
+
+/// `altitude` (metres above ground) and `ground` (metres above mean sea level) as a height,
+/// checked: both finite, and `ground` only with `altitude`.
+pub fn height_of(
+    altitude: Option<f64>,
+    ground: Option<f64>,
+) -> Result<Option<Height>, OptionError> {
+    if let Some(a) = altitude.filter(|a| !a.is_finite()) {
+        return Err(OptionError::invalid(
+            "altitude",
+            format!("expected metres above ground, found {}", num(a)),
+        ));
+    }
+    if let Some(g) = ground.filter(|g| !g.is_finite()) {
+        return Err(OptionError::invalid(
+            "ground",
+            format!("expected metres above mean sea level, found {}", num(g)),
+        ));
+    }
+    match (altitude, ground) {
+        (None, Some(_)) => Err(OptionError::invalid(
+            "ground",
+            "ground (the ground's metres above mean sea level) needs altitude",
+        )),
+        (a, g) => Ok(a.map(|above_ground| Height {
+            above_ground,
+            ground: g,
+        })),
     }
 }
 
@@ -223,8 +250,31 @@ mod tests {
         let o = AtInput {
             time: Some(Instant::Millis(2000.0)),
             altitude: Some(30.0),
+            ground: None,
         };
-        assert_eq!(o.resolve(), Ok((Some(2.0), Some(30.0))));
+        assert_eq!(
+            o.resolve(),
+            Ok((Some(2.0), Some(Height::above_ground(30.0))))
+        );
+        let hill = AtInput {
+            altitude: Some(30.0),
+            ground: Some(420.0),
+            ..AtInput::default()
+        };
+        let h = Height {
+            above_ground: 30.0,
+            ground: Some(420.0),
+        };
+        assert_eq!(hill.resolve(), Ok((None, Some(h))));
+        let alone = AtInput {
+            ground: Some(420.0),
+            ..AtInput::default()
+        };
+        assert!(alone
+            .resolve()
+            .unwrap_err()
+            .to_string()
+            .contains("needs altitude"));
         assert_eq!(AtInput::default().resolve(), Ok((None, None)));
         let high = AtInput {
             altitude: Some(f64::INFINITY),

@@ -23,6 +23,7 @@ pub use metric::Metric;
 pub use part::Part;
 pub use touched::{touched_tiles, MAX_SWITCHED_BOXES, MAX_TOUCHED_TILES};
 
+use crate::altitude::Height;
 use crate::error::Issue;
 use crate::geo::{Aabb, CoordMode};
 use crate::math;
@@ -59,10 +60,11 @@ pub struct UnitInfo {
     /// When the unit is active (`properties.time`); `None`: always.
     #[serde(skip)]
     pub time: Option<crate::time::TimeWindow>,
-    /// The operating-altitude band `[lower, upper]` in metres above ground
-    /// (`properties.altitude`); `None`: every altitude.
+    /// The operating-altitude band, each limit with its reference (`properties.altitude`:
+    /// above ground; zone formats: AGL, AMSL or WGS 84, format §7.2, §9); `None`: every
+    /// altitude.
     #[serde(skip)]
-    pub altitude: Option<(f64, f64)>,
+    pub altitude: Option<crate::altitude::Band>,
     /// A temporary unit's expiry (seconds since the epoch): inactive from then on.
     #[serde(skip)]
     pub expires: Option<f64>,
@@ -87,9 +89,9 @@ impl UnitInfo {
         out
     }
 
-    /// Whether the unit counts at time `t` (seconds since the epoch) and altitude `alt`
-    /// (metres above ground); `None` for either: every time, every altitude.
-    pub fn active(&self, t: Option<f64>, alt: Option<f64>) -> bool {
+    /// Whether the unit counts at time `t` (seconds since the epoch) and height `alt`; `None`
+    /// for either: every time, every altitude.
+    pub fn active(&self, t: Option<f64>, alt: Option<Height>) -> bool {
         if self.removed || t.is_some_and(f64::is_nan) {
             return false;
         }
@@ -98,7 +100,7 @@ impl UnitInfo {
             _ => true,
         } && !matches!((t, self.expires), (Some(t), Some(e)) if t >= e);
         let in_band = match (alt, self.altitude) {
-            (Some(a), Some((lo, hi))) => lo <= a && a <= hi,
+            (Some(h), Some(band)) => band.contains(h),
             _ => true,
         };
         in_time && in_band

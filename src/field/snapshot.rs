@@ -3,19 +3,20 @@
 
 use super::build::{Contents, Loaded};
 use super::{Field, Part, UnitInfo};
+use crate::altitude::Height;
 use crate::math;
 
 impl Field {
-    /// The field at time `t` (seconds since the epoch) and operating altitude `alt` (metres
-    /// above ground): the units active then and there, in their order (`None` for either:
+    /// The field at time `t` (seconds since the epoch) and operating height `alt` (metres
+    /// above ground, and the ground's height when known): the units active then and there, in their order (`None` for either:
     /// every time, every altitude). A unit outside its window or band contributes nothing.
     /// Issues and collection counts are the load's.
-    pub fn at(&self, t: Option<f64>, alt: Option<f64>) -> Field {
+    pub fn at(&self, t: Option<f64>, alt: Option<Height>) -> Field {
         self.at_with_origin(t, alt).0
     }
 
     /// [`Field::at`], and for each of its units the index of the same unit here.
-    pub(crate) fn at_with_origin(&self, t: Option<f64>, alt: Option<f64>) -> (Field, Vec<u32>) {
+    pub(crate) fn at_with_origin(&self, t: Option<f64>, alt: Option<Height>) -> (Field, Vec<u32>) {
         let keep: Vec<bool> = self.units.iter().map(|u| u.active(t, alt)).collect();
         self.filtered(&keep)
     }

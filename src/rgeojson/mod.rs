@@ -259,7 +259,7 @@ fn feature(
             Value::Null
         }),
         time,
-        altitude,
+        altitude: altitude.map(|(lo, hi)| crate::altitude::Band::above_ground(lo, hi)),
         expires: None,
         removed: false,
     };

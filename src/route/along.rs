@@ -42,7 +42,7 @@ impl Field {
         positions: &[DVec2],
         n: usize,
         when: When,
-        alt: Option<f64>,
+        alt: Option<crate::altitude::Height>,
     ) -> Result<RouteProfile, RouteError> {
         if positions.len() < 2 {
             return Err(RouteError::TooFewPositions(positions.len()));

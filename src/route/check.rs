@@ -105,7 +105,7 @@ pub fn check_timed(
     positions: &[DVec2],
     o: &CheckOptions,
     when: When,
-    alt: Option<f64>,
+    alt: Option<crate::altitude::Height>,
 ) -> RouteReport {
     let mut report = match when {
         When::Flown(timing) if field.is_time_dependent() => {
@@ -161,7 +161,7 @@ fn check_at(
     positions: &[DVec2],
     o: &CheckOptions,
     t: Option<f64>,
-    alt: Option<f64>,
+    alt: Option<crate::altitude::Height>,
 ) -> RouteReport {
     let snapshot = (t.is_some() || alt.is_some()).then(|| field.at_with_origin(t, alt));
     let (snap, origin) = match &snapshot {
@@ -204,7 +204,7 @@ fn check_flown(
     positions: &[DVec2],
     o: &CheckOptions,
     timing: Timing,
-    alt: Option<f64>,
+    alt: Option<crate::altitude::Height>,
 ) -> RouteReport {
     let mut report = RouteReport::default();
     let mut scratch = Scratch::default();

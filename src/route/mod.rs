@@ -244,7 +244,7 @@ impl Field {
         positions: &[DVec2],
         opts: &CheckOptions,
         when: When,
-        alt: Option<f64>,
+        alt: Option<crate::altitude::Height>,
     ) -> Result<RouteReport, RouteError> {
         if positions.len() < 2 {
             return Err(RouteError::TooFewPositions(positions.len()));
@@ -277,7 +277,10 @@ fn flight_ends(t: Timing, length: f64) -> Result<(), RouteError> {
 }
 
 /// A flight's speed is finite and > 0, its departure finite; an altitude finite.
-pub(crate) fn validate_when(when: When, alt: Option<f64>) -> Result<(), RouteError> {
+pub(crate) fn validate_when(
+    when: When,
+    alt: Option<crate::altitude::Height>,
+) -> Result<(), RouteError> {
     if let When::Flown(timing) = when {
         if !(timing.speed > 0.0 && timing.speed.is_finite()) {
             return Err(RouteError::BadOption(format!(
@@ -291,10 +294,16 @@ pub(crate) fn validate_when(when: When, alt: Option<f64>) -> Result<(), RouteErr
             ));
         }
     }
-    if let Some(a) = alt.filter(|a| !a.is_finite()) {
+    if let Some(a) = alt.map(|h| h.above_ground).filter(|a| !a.is_finite()) {
         return Err(RouteError::BadOption(format!(
             "altitude must be a finite number of metres, found {}",
             crate::math::num(a)
+        )));
+    }
+    if let Some(g) = alt.and_then(|h| h.ground).filter(|g| !g.is_finite()) {
+        return Err(RouteError::BadOption(format!(
+            "ground must be a finite number of metres above mean sea level, found {}",
+            crate::math::num(g)
         )));
     }
     Ok(())

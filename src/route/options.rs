@@ -3,7 +3,8 @@
 
 use super::along::profile_samples;
 use super::{CheckOptions, PlanOptions, RouteError, Timing, When};
-use crate::options::{seconds_of, Instant, OptionError};
+use crate::altitude::Height;
+use crate::options::{height_of, seconds_of, Instant, OptionError};
 
 /// The option names of `checkRoute`.
 pub const CHECK_OPTIONS: &[&str] = &[
@@ -14,6 +15,7 @@ pub const CHECK_OPTIONS: &[&str] = &[
     "departure",
     "speed",
     "altitude",
+    "ground",
     "profile",
 ];
 
@@ -30,6 +32,7 @@ pub const PLAN_OPTIONS: &[&str] = &[
     "departure",
     "speed",
     "altitude",
+    "ground",
 ];
 
 /// The options of `checkRoute`, as callers give them.
@@ -43,6 +46,8 @@ pub struct CheckInput {
     pub departure: Option<Instant>,
     pub speed: Option<f64>,
     pub altitude: Option<f64>,
+    /// The ground's metres above mean sea level (format §7.2; only with `altitude`).
+    pub ground: Option<f64>,
     /// Samples of the route's profile (none: no profile).
     pub profile: Option<f64>,
 }
@@ -52,7 +57,7 @@ pub struct CheckInput {
 pub struct CheckRequest {
     pub options: CheckOptions,
     pub when: When,
-    pub altitude: Option<f64>,
+    pub altitude: Option<Height>,
     pub profile: Option<usize>,
 }
 
@@ -67,12 +72,13 @@ impl CheckInput {
         };
         let when = when_of(&self.time, &self.departure, self.speed, "checkRoute")?;
         options.validate()?;
-        super::validate_when(when, self.altitude)?;
+        let altitude = height_of(self.altitude, self.ground)?;
+        super::validate_when(when, altitude)?;
         let profile = self.profile.map(profile_samples).transpose()?;
         Ok(CheckRequest {
             options,
             when,
-            altitude: self.altitude,
+            altitude,
             profile,
         })
     }
@@ -91,6 +97,8 @@ pub struct PlanInput {
     pub departure: Option<Instant>,
     pub speed: Option<f64>,
     pub altitude: Option<f64>,
+    /// The ground's metres above mean sea level (format §7.2; only with `altitude`).
+    pub ground: Option<f64>,
 }
 
 /// A plan asked for: its options (no progress callback yet), when and at what altitude.
@@ -98,7 +106,7 @@ pub struct PlanInput {
 pub struct PlanRequest<'a> {
     pub options: PlanOptions<'a>,
     pub when: When,
-    pub altitude: Option<f64>,
+    pub altitude: Option<Height>,
 }
 
 impl PlanInput {
@@ -122,11 +130,12 @@ impl PlanInput {
         };
         let when = when_of(&self.time, &self.departure, self.speed, "planRoute")?;
         options.validate()?;
-        super::validate_when(when, self.altitude)?;
+        let altitude = height_of(self.altitude, self.ground)?;
+        super::validate_when(when, altitude)?;
         Ok(PlanRequest {
             options,
             when,
-            altitude: self.altitude,
+            altitude,
         })
     }
 }

@@ -33,7 +33,7 @@ impl Field {
         to: DVec2,
         opts: &mut PlanOptions,
         when: When,
-        alt: Option<f64>,
+        alt: Option<crate::altitude::Height>,
     ) -> Result<Plan, RouteError> {
         validate_positions(self.mode(), &[from, to])?;
         validate_limit_lambda(opts.limit, opts.lambda)?;
@@ -89,7 +89,7 @@ impl Field {
         to: DVec2,
         timing: Timing,
         budget: f64,
-        alt: Option<f64>,
+        alt: Option<crate::altitude::Height>,
     ) -> Field {
         let (t0, v) = (timing.departure, timing.speed);
         let dist = |p: DVec2, b: &Aabb| seg_length(self, p, p.clamp(b.min, b.max));

@@ -3,13 +3,14 @@
 
 use super::convert::{options_from_js, set, text_of, time_arg, to_js};
 use super::Field;
+use crate::altitude::Height;
 use crate::field::{Touched, MAX_SWITCHED_BOXES};
 use crate::options::{AtInput, UpsertInput, AT_OPTIONS, UPSERT_OPTIONS};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// `Field.at`'s options: the instant (seconds) and the altitude, checked.
-pub(super) fn at_options(options: JsValue) -> Result<(Option<f64>, Option<f64>), JsValue> {
+/// `Field.at`'s options: the instant (seconds) and the height, checked.
+pub(super) fn at_options(options: JsValue) -> Result<(Option<f64>, Option<Height>), JsValue> {
     let o: AtInput = options_from_js(options, "at", AT_OPTIONS)?;
     Ok(o.resolve()?)
 }
@@ -34,9 +35,10 @@ fn touched_js(t: &Touched, ids: Option<Vec<String>>) -> Result<JsValue, JsValue>
 
 #[wasm_bindgen]
 impl Field {
-    /// The field at `{ time, altitude }`: only the units active at that time (`properties.time`)
-    /// and altitude (`properties.altitude`, metres above ground). Either may be left out (every
-    /// time, every altitude). A new Field (free it too).
+    /// The field at `{ time, altitude, ground }`: only the units active at that time
+    /// (`properties.time`, a zone's applicability) and altitude (metres above ground; `ground`,
+    /// the ground's metres above mean sea level, for AMSL bands: format §7.2). Time and altitude
+    /// may be left out (every time, every altitude). A new Field (free it too).
     pub fn at(&self, options: JsValue) -> Result<Field, JsValue> {
         let (t, altitude) = at_options(options)?;
         Ok(Field::new(self.inner.at(t, altitude)))

@@ -21,7 +21,15 @@ struct Layer {
 const LAYERS: &[Layer] = &[
     Layer {
         rank: 1,
-        modules: &["math", "error", "options", "strict_json", "geo", "time"],
+        modules: &[
+            "math",
+            "error",
+            "options",
+            "strict_json",
+            "geo",
+            "time",
+            "altitude",
+        ],
         siblings_may_import: true,
     },
     Layer {

@@ -1,6 +1,7 @@
 //! Time windows, weekly schedules and altitude bands of units, the field at an instant and an
 //! altitude (`Field::at`), and time-aware route checks.
 
+use rgeofield::altitude::Height;
 use rgeofield::route::{CheckOptions, Timing, When};
 use rgeofield::time::parse_rfc3339;
 use rgeofield::{load_str, DVec2, Field, LoadOptions};
@@ -86,14 +87,17 @@ fn altitude_bands_filter_units() {
         r#""name": "every altitude""#,
     ]);
     let v = |alt: f64, k: usize| {
-        f.at(None, Some(alt))
+        f.at(None, Some(Height::above_ground(alt)))
             .value_at(DVec2::new(10.0 * k as f64, 0.0))
     };
     assert_eq!((v(50.0, 0), v(50.0, 1), v(50.0, 2)), (1.0, 0.0, 1.0));
     assert_eq!((v(120.0, 0), v(120.0, 1)), (1.0, 1.0), "bands are closed");
     assert_eq!((v(120.5, 0), v(5000.0, 1)), (0.0, 1.0));
     assert_eq!(f.at(None, None).unit_count(), 3);
-    assert_eq!(f.at(None, Some(500.0)).unit_count(), 2);
+    assert_eq!(
+        f.at(None, Some(Height::above_ground(500.0))).unit_count(),
+        2
+    );
 }
 
 #[test]
