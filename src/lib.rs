@@ -70,11 +70,11 @@ pub mod route;
 mod wasm;
 
 pub use error::{Issue, LoadError};
-pub use field::{CollectionCount, Combine, Field, Metric, UnitInfo};
+pub use field::{CollectionCount, Combine, Excluded, Field, Metric, UnitInfo};
 pub use geo::{Aabb, CoordMode, Frame, EARTH_RADIUS};
 pub use rgeojson::{
-    load_bytes, load_str, load_value, LoadInput, LoadOptions, DEFAULT_CUTOFF, GEOMETRY_TYPES,
-    LOAD_OPTIONS,
+    load_bytes, load_str, load_value, Format, LoadInput, LoadOptions, ZoneOptions, ZoneType,
+    DEFAULT_CUTOFF, GEOMETRY_TYPES, LOAD_OPTIONS, ZONE_TYPES,
 };
 
 /// Re-exported so that callers use the same vector type as the API.

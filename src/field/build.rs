@@ -25,6 +25,8 @@ pub struct Contents {
     /// One issue per rejected feature.
     pub issues: Vec<Issue>,
     pub counts: Vec<CollectionCount>,
+    /// Zones read but not loaded as restricting units (format §9.4).
+    pub excluded: Vec<super::Excluded>,
     /// How temporary features are read, kept for later upserts (`None`: the field takes none).
     pub reader: Option<LiveReader>,
 }
@@ -112,6 +114,7 @@ impl Field {
             units,
             issues,
             counts,
+            excluded,
             reader,
         } = contents;
         let unit_parts = unit_ranges(&parts, units.len());
@@ -142,6 +145,7 @@ impl Field {
             cutoff_q,
             issues,
             counts,
+            excluded,
             live: Live::new(first_part, loaded.first_unit, reader),
         }
     }
@@ -157,6 +161,7 @@ impl Field {
             units,
             issues: self.issues.clone(),
             counts: self.counts.clone(),
+            excluded: self.excluded.clone(),
             reader: self.live.reader,
         }
     }

@@ -57,9 +57,9 @@ pub struct UnitInfo {
     /// The feature's `properties` (`null` when absent); shared by the snapshots of a field and
     /// by the vertex units of a track.
     pub properties: std::sync::Arc<serde_json::Value>,
-    /// When the unit is active (`properties.time`); `None`: always.
+    /// When the unit is active (`properties.time`, or a zone's applicability); `None`: always.
     #[serde(skip)]
-    pub time: Option<crate::time::TimeWindow>,
+    pub time: Option<crate::time::Activity>,
     /// The operating-altitude band, each limit with its reference (`properties.altitude`:
     /// above ground; zone formats: AGL, AMSL or WGS 84, format §7.2, §9); `None`: every
     /// altitude.
@@ -107,12 +107,27 @@ impl UnitInfo {
     }
 }
 
-/// Loaded and rejected counts of one collection (the unnamed collection is `None`).
+/// Loaded, rejected and excluded counts of one collection (the unnamed collection is `None`):
+/// the features (zones) received are `loaded + rejected + excluded`.
 #[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct CollectionCount {
     pub name: Option<String>,
     pub loaded: usize,
     pub rejected: usize,
+    /// Zones read but not loaded as restricting units (format §9.4); 0 outside zone formats.
+    pub excluded: usize,
+}
+
+/// A zone read but not loaded as restricting units: its type is not in `zoneTypes`, or its
+/// identifier is in `authorizations` (format §9.4).
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Excluded {
+    /// JSON path of the zone, e.g. `features[3]` or `UASZoneList[0]`.
+    pub path: String,
+    /// The zone's identifier.
+    pub identifier: String,
+    /// Why it restricts nothing, e.g. `"type NO_RESTRICTION is not in zoneTypes"`.
+    pub reason: String,
 }
 
 /// A potential field over validated units.
@@ -134,6 +149,7 @@ pub struct Field {
     cutoff_q: f64,
     issues: Vec<Issue>,
     counts: Vec<CollectionCount>,
+    excluded: Vec<Excluded>,
     /// Temporary units (`upsert`, `remove`, `expire`).
     live: live::Live,
 }
@@ -210,6 +226,11 @@ impl Field {
     /// One issue per rejected feature.
     pub fn issues(&self) -> &[Issue] {
         &self.issues
+    }
+
+    /// The zones read but not loaded as restricting units, in input order (format §9.4).
+    pub fn excluded(&self) -> &[Excluded] {
+        &self.excluded
     }
 
     /// Loaded and rejected counts per collection, in order of first appearance (LAR-backend

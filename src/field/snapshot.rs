@@ -121,6 +121,7 @@ impl Field {
             units: vec![UnitInfo::default(); origin.len()],
             issues: Vec::new(),
             counts: Vec::new(),
+            excluded: Vec::new(),
             reader: None,
         };
         (Field::assemble(contents), origin)
@@ -156,6 +157,7 @@ mod tests {
             units: vec![UnitInfo::default(); 2],
             issues: Vec::new(),
             counts: Vec::new(),
+            excluded: Vec::new(),
             reader: None,
         });
         for (id, x) in [("a", 20.0), ("b", 30.0)] {

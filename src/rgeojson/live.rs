@@ -131,11 +131,14 @@ fn track(
         // As coords_path.index(i).render(), without walking the path for every vertex.
         vinfo.path = format!("{root}.geometry.coordinates[{i}]");
         vinfo.kind = "Point".into();
-        vinfo.time = Some(TimeWindow {
-            start: Some(start),
-            end: Some(end),
-            weekly: None,
-        });
+        vinfo.time = Some(
+            TimeWindow {
+                start: Some(start),
+                end: Some(end),
+                weekly: None,
+            }
+            .into(),
+        );
         out.push((vinfo, vparts));
     }
     Ok(out)

@@ -11,9 +11,11 @@ mod options;
 mod path;
 mod read;
 mod time;
+mod zones;
 
 pub use geometry::GEOMETRY_TYPES;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
+pub use zones::{Format, ZoneOptions, ZoneType, ZONE_TYPES};
 
 use crate::error::{Issue, LoadError};
 use crate::field::{
@@ -73,6 +75,9 @@ fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
 
 /// Loads an already parsed document.
 pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadError> {
+    if let Some(zones) = zones::load(root, options) {
+        return zones; // ED-318 or ED-269 (format §9)
+    }
     let (default, per_collection) = options.metrics()?;
     let contents = container::contents(root)?;
     let received = contents.candidates.len() + contents.issues.len();
@@ -153,6 +158,7 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
         units,
         issues,
         counts,
+        excluded: Vec::new(),
         reader: Some(LiveReader {
             mode: options.coordinates,
             metric: default,
@@ -258,7 +264,7 @@ fn feature(
         } else {
             Value::Null
         }),
-        time,
+        time: time.map(crate::time::Activity::from),
         altitude: altitude.map(|(lo, hi)| crate::altitude::Band::above_ground(lo, hi)),
         expires: None,
         removed: false,

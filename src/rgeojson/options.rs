@@ -1,6 +1,7 @@
 //! The options of a load (format §1, §2, §6): how positions are read, default repulsions, the
 //! combination rule, the cut-off and the resource limits; their names, defaults and checks.
 
+use super::zones::{Format, ZoneOptions, ZoneType};
 use crate::error::LoadError;
 use crate::field::{Combine, Metric};
 use crate::geo::CoordMode;
@@ -21,6 +22,10 @@ pub const LOAD_OPTIONS: &[&str] = &[
     "maxBytes",
     "maxFeatures",
     "maxPositions",
+    "format",
+    "zoneTypes",
+    "authorizations",
+    "zoneRepulsion",
 ];
 
 /// Default value cut-off: value queries ignore a unit where its σ is below this.
@@ -60,6 +65,10 @@ pub struct LoadOptions {
     /// Most positions the loaded features may hold together (default
     /// [`DEFAULT_MAX_POSITIONS`]); a feature that would pass it is rejected with an issue.
     pub max_positions: usize,
+    /// How the document is read (default: detected, format §9.1).
+    pub format: Format,
+    /// Zone types, authorizations and repulsions of zone formats (format §9.4).
+    pub zones: ZoneOptions,
 }
 
 impl Default for LoadOptions {
@@ -74,6 +83,8 @@ impl Default for LoadOptions {
             max_bytes: DEFAULT_MAX_BYTES,
             max_features: DEFAULT_MAX_FEATURES,
             max_positions: DEFAULT_MAX_POSITIONS,
+            format: Format::Auto,
+            zones: ZoneOptions::default(),
         }
     }
 }
@@ -121,7 +132,10 @@ impl LoadOptions {
 
     /// Every check a load makes of its options before it reads the document.
     pub fn validate(&self) -> Result<(), LoadError> {
-        self.metrics().map(drop)
+        self.metrics()?;
+        self.zones
+            .metrics(self.default_repulsion, self.coordinates)
+            .map(drop)
     }
 }
 
@@ -152,8 +166,9 @@ impl FromStr for Combine {
 }
 
 /// The options of a load as callers give them (every member optional; names in camelCase).
-/// `collectionRepulsion` is not read by serde (a map type would add a B-tree to the wasm): the
-/// caller fills [`LoadInput::collection_repulsion`] entry by entry.
+/// `collectionRepulsion` and `zoneRepulsion` are not read by serde (a map type would add a
+/// B-tree to the wasm): the caller fills [`LoadInput::collection_repulsion`] and
+/// [`LoadInput::zone_repulsion`] entry by entry.
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct LoadInput {
@@ -167,6 +182,11 @@ pub struct LoadInput {
     pub max_bytes: Option<usize>,
     pub max_features: Option<usize>,
     pub max_positions: Option<usize>,
+    pub format: Option<String>,
+    pub zone_types: Option<Vec<String>>,
+    pub authorizations: Option<Vec<String>>,
+    #[serde(skip)]
+    pub zone_repulsion: Vec<(String, [[f64; 2]; 2])>,
 }
 
 impl LoadInput {
@@ -175,6 +195,8 @@ impl LoadInput {
         let d = LoadOptions::default();
         let coordinates: Option<CoordMode> = parse("coordinates", &self.coordinates)?;
         let combine: Option<Combine> = parse("combine", &self.combine)?;
+        let format: Option<Format> = parse("format", &self.format)?;
+        let zones = self.zone_options()?;
         let o = LoadOptions {
             coordinates: coordinates.unwrap_or(d.coordinates),
             default_repulsion: self.default_repulsion,
@@ -185,9 +207,41 @@ impl LoadInput {
             max_bytes: self.max_bytes.unwrap_or(d.max_bytes),
             max_features: self.max_features.unwrap_or(d.max_features),
             max_positions: self.max_positions.unwrap_or(d.max_positions),
+            format: format.unwrap_or(d.format),
+            zones,
         };
         o.validate()?;
         Ok(o)
+    }
+
+    /// `zoneTypes`, `authorizations` and `zoneRepulsion`, names parsed.
+    fn zone_options(&self) -> Result<ZoneOptions, OptionError> {
+        let d = ZoneOptions::default();
+        let zone_types = match &self.zone_types {
+            Some(names) => names
+                .iter()
+                .enumerate()
+                .map(|(i, n)| {
+                    n.parse::<ZoneType>()
+                        .map_err(|e| OptionError::invalid(format!("zoneTypes[{i}]"), e))
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+            None => d.zone_types,
+        };
+        let zone_repulsion = self
+            .zone_repulsion
+            .iter()
+            .map(|(name, a)| {
+                name.parse::<ZoneType>()
+                    .map(|t| (t, *a))
+                    .map_err(|e| OptionError::invalid(format!("zoneRepulsion.{name}"), e))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(ZoneOptions {
+            zone_types,
+            authorizations: self.authorizations.clone().unwrap_or_default(),
+            zone_repulsion,
+        })
     }
 }
 
@@ -252,13 +306,16 @@ mod tests {
     #[test]
     fn every_name_is_a_member() {
         let refused = |name: &str| serde_json::json!({ name: [[[]]] });
-        // collectionRepulsion is read entry by entry by the caller.
-        for name in LOAD_OPTIONS.iter().filter(|&&n| n != "collectionRepulsion") {
+        // collectionRepulsion and zoneRepulsion are read entry by entry by the caller.
+        let by_entry = ["collectionRepulsion", "zoneRepulsion"];
+        for name in LOAD_OPTIONS.iter().filter(|n| !by_entry.contains(n)) {
             assert!(
                 serde_json::from_value::<LoadInput>(refused(name)).is_err(),
                 "{name}"
             );
         }
-        assert!(serde_json::from_value::<LoadInput>(refused("collectionRepulsion")).is_ok());
+        for name in by_entry {
+            assert!(serde_json::from_value::<LoadInput>(refused(name)).is_ok());
+        }
     }
 }

@@ -13,11 +13,14 @@
 //!
 //! Civil dates are converted by hand (Howard Hinnant's `days_from_civil`); no date library.
 
+mod applicability;
 mod civil;
 mod rfc3339;
+pub mod sun;
 #[cfg(test)]
 mod tests;
 
+pub use applicability::{Applicability, Daily, DayTime, Period};
 pub(crate) use rfc3339::{byte_in, digits, RFC3339_EXAMPLE};
 pub use rfc3339::{parse_rfc3339, TimeError};
 
@@ -30,6 +33,38 @@ const DAY: i64 = 86_400;
 /// (about ±317 000 years), which bounds the work of [`TimeWindow::changes_between`] on
 /// unbounded intervals.
 const LIMIT: f64 = 1e13;
+
+/// When a unit is active: an RGeoJSON time window (`properties.time`), or a geozone's
+/// applicability (format §9.5).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Activity {
+    Window(TimeWindow),
+    Zone(Applicability),
+}
+
+impl Activity {
+    /// Whether the unit is active at `t` (seconds since the epoch).
+    pub fn contains(&self, t: f64) -> bool {
+        match self {
+            Activity::Window(w) => w.contains(t),
+            Activity::Zone(z) => z.contains(t),
+        }
+    }
+
+    /// The instants in `[t0, t1]` where [`Activity::contains`] changes, sorted, at most `max`.
+    pub fn changes_between(&self, t0: f64, t1: f64, max: usize) -> Vec<f64> {
+        match self {
+            Activity::Window(w) => w.changes_between(t0, t1, max),
+            Activity::Zone(z) => z.changes_between(t0, t1, max),
+        }
+    }
+}
+
+impl From<TimeWindow> for Activity {
+    fn from(w: TimeWindow) -> Activity {
+        Activity::Window(w)
+    }
+}
 
 /// A unit's active times: an absolute window and/or a weekly schedule (both must hold when both
 /// are given).

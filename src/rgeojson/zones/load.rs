@@ -1,0 +1,262 @@
+//! Zones → a field (format §9.4): each layer of a loaded zone is a unit with its zone type's
+//! repulsion; a zone whose type is not in `zoneTypes`, or whose identifier is in
+//! `authorizations`, is excluded (read, counted, listed, not loaded); a zone with an invalid
+//! member is rejected with an issue naming it. Received = loaded + rejected + excluded.
+
+use super::super::geometry::{count_positions, Reader};
+use super::super::path::Path;
+use super::super::read::position;
+use super::options::metric_of;
+use super::{detect, ed269, ed318, found, Format, Geometry, Members, Zone};
+use crate::error::{Issue, LoadError};
+use crate::field::shape::{Ellipse, Shape};
+use crate::field::{
+    cutoff_q, CollectionCount, Contents, Excluded, Field, LiveReader, Metric, Part, UnitInfo,
+};
+use crate::geo::Frame;
+use crate::time::{parse_rfc3339, Activity};
+use crate::LoadOptions;
+use glam::DVec2;
+use serde_json::Value;
+
+/// The field of a zone document, or `None` when `options.format` (or, for `"auto"`, the
+/// document) says it is RGeoJSON.
+pub fn load(root: &Value, options: &LoadOptions) -> Option<Result<Field, LoadError>> {
+    let format = match options.format {
+        Format::Auto => detect(root),
+        f => f,
+    };
+    match format {
+        Format::RGeoJson | Format::Auto => None,
+        f => Some(load_zones(root, f, options)),
+    }
+}
+
+/// What a load of zones collects.
+#[derive(Default)]
+struct Loaded {
+    parts: Vec<Part>,
+    units: Vec<UnitInfo>,
+    issues: Vec<Issue>,
+    excluded: Vec<Excluded>,
+    count: CollectionCount,
+    positions: usize,
+}
+
+fn load_zones(root: &Value, format: Format, options: &LoadOptions) -> Result<Field, LoadError> {
+    let metrics = options
+        .zones
+        .metrics(options.default_repulsion, options.coordinates)?;
+    let default_metric = metrics[1];
+    let (key, entries) = entries(root, format)?;
+    if entries.len() > options.max_features {
+        return Err(LoadError::Limit(format!(
+            "the document holds {} zones, more than maxFeatures = {}",
+            entries.len(),
+            options.max_features
+        )));
+    }
+    let reader = Reader {
+        mode: options.coordinates,
+        max_depth: options.max_depth,
+    };
+    let mut out = Loaded::default();
+    if format == Format::Ed318 {
+        if let Some(issue) = metadata(root) {
+            out.issues.push(issue);
+            out.count.rejected += 1;
+        }
+    }
+    for (i, v) in entries.iter().enumerate() {
+        let path = format!("{key}[{i}]");
+        let zone = match format {
+            Format::Ed269 => ed269::zone(v, path),
+            _ => ed318::zone(v, path),
+        };
+        match zone {
+            Ok(z) => out.zone(z, &reader, &metrics, options),
+            Err(issue) => {
+                out.issues.push(issue);
+                out.count.rejected += 1;
+            }
+        }
+    }
+    if out.units.is_empty() && out.excluded.is_empty() && !out.issues.is_empty() {
+        return Err(LoadError::NothingLoaded(out.issues));
+    }
+    Ok(Field::assemble(Contents {
+        mode: options.coordinates,
+        combine: options.combine,
+        cutoff_q: cutoff_q(options.cutoff),
+        parts: out.parts,
+        units: out.units,
+        issues: out.issues,
+        counts: vec![out.count],
+        excluded: out.excluded,
+        reader: Some(LiveReader {
+            mode: options.coordinates,
+            metric: default_metric,
+            max_depth: options.max_depth,
+            max_positions: options.max_positions,
+        }),
+    }))
+}
+
+/// The zones of the document: ED-269 `UASZoneList` (or `features`), ED-318 `features`.
+fn entries(root: &Value, format: Format) -> Result<(&'static str, &[Value]), LoadError> {
+    let key = match (format, root.get("UASZoneList")) {
+        (Format::Ed269, Some(_)) => "UASZoneList",
+        _ => "features",
+    };
+    match root.get(key) {
+        Some(Value::Array(list)) => Ok((key, list)),
+        other => Err(LoadError::NotRGeoJson(format!(
+            "{} documents hold their zones in \"{key}\", an array; found {}",
+            if format == Format::Ed269 {
+                "ED-269"
+            } else {
+                "ED-318"
+            },
+            other.map_or("nothing".into(), found)
+        ))),
+    }
+}
+
+/// The first invalid member of ED-318 `metadata` (an object; its `validFrom`, `validTo` and
+/// `issued` RFC 3339 date-times), if any.
+fn metadata(root: &Value) -> Option<Issue> {
+    let m = match Members::object(root.get("metadata")?, "metadata".into()) {
+        Ok(m) => m,
+        Err(issue) => return Some(issue),
+    };
+    ["validFrom", "validTo", "issued"]
+        .iter()
+        .find_map(|&key| match m.get(key)? {
+            Value::String(s) => parse_rfc3339(s).err().map(|e| m.issue(key, e.to_string())),
+            Value::Null => None,
+            other => Some(m.issue(
+                key,
+                format!("expected an RFC 3339 date-time, found {}", found(other)),
+            )),
+        })
+}
+
+impl Loaded {
+    /// One zone read: excluded, loaded (a unit per layer) or rejected.
+    fn zone(&mut self, z: Zone, reader: &Reader, metrics: &[Metric; 4], options: &LoadOptions) {
+        let reason = if !options.zones.zone_types.contains(&z.kind) {
+            Some(format!("type {} is not in zoneTypes", z.kind.name()))
+        } else if options.zones.authorizations.contains(&z.identifier) {
+            Some("its identifier is in authorizations".to_string())
+        } else {
+            None
+        };
+        if let Some(reason) = reason {
+            self.excluded.push(Excluded {
+                path: z.path,
+                identifier: z.identifier,
+                reason,
+            });
+            self.count.excluded += 1;
+            return;
+        }
+        let (first_part, first_unit, positions) =
+            (self.parts.len(), self.units.len(), self.positions);
+        match self.layers(
+            &z,
+            reader,
+            metric_of(metrics, z.kind),
+            options.max_positions,
+        ) {
+            Ok(()) => self.count.loaded += 1,
+            Err(issue) => {
+                self.parts.truncate(first_part);
+                self.units.truncate(first_unit);
+                self.positions = positions;
+                self.issues.push(issue);
+                self.count.rejected += 1;
+            }
+        }
+    }
+
+    fn layers(
+        &mut self,
+        z: &Zone,
+        reader: &Reader,
+        metric: Metric,
+        max_positions: usize,
+    ) -> Result<(), Issue> {
+        for layer in &z.layers {
+            let n = match layer.geometry {
+                Geometry::Standard(g) => count_positions(g),
+                Geometry::Circle { .. } => 1,
+            };
+            if self.positions.saturating_add(n) > max_positions {
+                return Err(Issue {
+                    path: layer.path.clone(),
+                    message: format!(
+                        "the layer's {n} positions would take the document past maxPositions = {max_positions} ({} loaded before it)",
+                        self.positions
+                    ),
+                });
+            }
+            self.positions += n;
+            let first = self.parts.len();
+            let kind = match &layer.geometry {
+                Geometry::Standard(g) => {
+                    reader.geometry(g, &Path::root(&layer.path), metric, 0, &mut self.parts)?;
+                    g.get("type")
+                        .and_then(Value::as_str)
+                        .unwrap_or("")
+                        .to_string()
+                }
+                Geometry::Circle {
+                    centre,
+                    centre_path,
+                    radius,
+                } => {
+                    self.parts
+                        .push(disc(centre, centre_path, *radius, reader, metric)?);
+                    "Circle".to_string()
+                }
+            };
+            let unit = self.units.len() as u32;
+            for p in self.parts.get_mut(first..).unwrap_or(&mut []) {
+                p.unit = unit;
+            }
+            self.units.push(UnitInfo {
+                path: layer.path.clone(),
+                kind,
+                collection: None,
+                id: Some(Value::String(z.identifier.clone())),
+                properties: z.properties.clone(),
+                time: z.time.clone().map(Activity::Zone),
+                altitude: layer.band,
+                expires: None,
+                removed: false,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// A disc of `radius` metres (plane units in `planar` mode) around `centre`: an Ellipse whose
+/// shape is B = radius·I, the boundary `{ x̂ + B·u : |u| = 1 }` (format §3).
+fn disc(
+    centre: &Value,
+    centre_path: &str,
+    radius: f64,
+    reader: &Reader,
+    metric: Metric,
+) -> Result<Part, Issue> {
+    let c: DVec2 = position(centre, &Path::root(centre_path), reader.mode)?;
+    let e = Ellipse::new(DVec2::ZERO, [[radius, 0.0], [0.0, radius]]).map_err(|m| Issue {
+        path: centre_path.to_string(),
+        message: m,
+    })?;
+    Ok(Part::new(
+        Frame::at(reader.mode, c),
+        Shape::Ellipse(e),
+        metric,
+    ))
+}
