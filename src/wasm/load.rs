@@ -9,44 +9,50 @@ use wasm_bindgen::prelude::*;
 /// The load options, read and checked.
 pub(super) fn load_options(options: JsValue) -> Result<LoadOptions, JsValue> {
     let mut input: LoadInput = options_from_js(options.clone(), "load", LOAD_OPTIONS)?;
-    input.collection_repulsion = collection_repulsion(&options)?;
+    input.collection_repulsion = named_matrices(&options, "collectionRepulsion", "collection")?;
+    input.zone_repulsion = named_matrices(&options, "zoneRepulsion", "ZONE_TYPE")?;
     Ok(input.resolve()?)
 }
 
 /// A repulsion matrix `[[a11, a12], [a21, a22]]`.
 type Matrix = [[f64; 2]; 2];
 
-/// `collectionRepulsion: { name: matrix }`, entry by entry.
-fn collection_repulsion(options: &JsValue) -> Result<Vec<(String, Matrix)>, OptionError> {
-    const NAME: &str = "collectionRepulsion";
+/// Option `name: { key: matrix }` (`collectionRepulsion`, `zoneRepulsion`), entry by entry;
+/// the core reads the keys.
+fn named_matrices(
+    options: &JsValue,
+    name: &'static str,
+    key: &str,
+) -> Result<Vec<(String, Matrix)>, OptionError> {
     let Some(obj) = options.dyn_ref::<js_sys::Object>() else {
         return Ok(Vec::new());
     };
-    let v = js_sys::Reflect::get(obj, &NAME.into()).unwrap_or_default();
+    let v = js_sys::Reflect::get(obj, &name.into()).unwrap_or_default();
     if v.is_undefined() || v.is_null() {
         return Ok(Vec::new());
     }
     let Some(map) = v.dyn_ref::<js_sys::Object>() else {
         return Err(OptionError::invalid(
-            NAME,
-            "expected an object { collection: [[a11, a12], [a21, a22]] }",
+            name,
+            format!("expected an object {{ {key}: [[a11, a12], [a21, a22]] }}"),
         ));
     };
     let mut out = Vec::new();
     for entry in js_sys::Object::entries(map).iter() {
         let pair = js_sys::Array::from(&entry);
-        let name = pair.get(0).as_string().unwrap_or_default();
+        let entry = pair.get(0).as_string().unwrap_or_default();
         let m: Matrix = serde_wasm_bindgen::from_value(pair.get(1))
-            .map_err(|e| OptionError::invalid(format!("{NAME}.{name}"), e))?;
-        out.push((name, m));
+            .map_err(|e| OptionError::invalid(format!("{name}.{entry}"), e))?;
+        out.push((entry, m));
     }
     Ok(out)
 }
 
 #[wasm_bindgen]
 impl Field {
-    /// Loads RGeoJSON text or a parsed object. Throws when nothing can be loaded; rejected
-    /// features are listed in `issues`.
+    /// Loads RGeoJSON, ED-318 or ED-269 text or a parsed object (`format`: format §9).
+    /// Throws when nothing can be loaded; rejected features are listed in `issues`, excluded
+    /// zones in `excluded`.
     #[wasm_bindgen(js_name = fromRGeoJSON)]
     pub fn from_rgeojson(input: JsValue, options: JsValue) -> Result<Field, JsValue> {
         let options = load_options(options)?;

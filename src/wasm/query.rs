@@ -35,7 +35,15 @@ impl Field {
         Ok(to_js(&units)?)
     }
 
-    /// `[{ name, loaded, rejected }]` per collection (`name` null outside LAR-backend input).
+    /// `[{ path, identifier, reason }]`, one per zone read but not loaded (`zoneTypes`,
+    /// `authorizations`; format §9.4).
+    #[wasm_bindgen(getter)]
+    pub fn excluded(&self) -> Result<JsValue, JsValue> {
+        Ok(to_js(self.inner.excluded())?)
+    }
+
+    /// `[{ name, loaded, rejected, excluded }]` per collection (`name` null outside LAR-backend
+    /// input; `excluded` counts zones, format §9.4).
     #[wasm_bindgen(getter)]
     pub fn collections(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.collection_counts())?)
