@@ -45,7 +45,9 @@ fn positions(path: Option<&str>) -> Vec<(f64, f64)> {
         // A 64-bit linear congruential generator (Knuth's MMIX constants), seed 318.
         let mut s: u64 = 318;
         let mut next = || {
-            s = s.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            s = s
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
         for _ in 0..ZONES {
@@ -64,24 +66,36 @@ fn positions(path: Option<&str>) -> Vec<(f64, f64)> {
 
 fn square(x: f64, y: f64, half: f64) -> Value {
     let dx = half / y.to_radians().cos();
-    json!([[[x - dx, y - half], [x + dx, y - half], [x + dx, y + half], [x - dx, y + half], [x - dx, y - half]]])
+    json!([[
+        [x - dx, y - half],
+        [x + dx, y - half],
+        [x + dx, y + half],
+        [x - dx, y + half],
+        [x - dx, y - half]
+    ]])
 }
 
 fn agl(lower: f64, upper: f64) -> Value {
     json!({ "lower": lower, "lowerReference": "AGL", "upper": upper, "upperReference": "AGL", "uom": "m" })
 }
 
-/// Zone `i` at `(x, y)` as an ED-318 feature and as the RGeoJSON features of its layers.
-fn zone(i: usize, (x, y): (f64, f64)) -> (Value, Vec<Value>) {
+/// Zone `i`'s ED-318 geometry, and its layers as RGeoJSON geometries with their bands.
+fn shapes(i: usize, (x, y): (f64, f64)) -> (Value, Vec<(Value, Value)>) {
     let radius = 300.0 + (i % 7) as f64 * 200.0;
-    let (geometry, layers): (Value, Vec<(Value, Value)>) = match i % 3 {
+    match i % 3 {
         0 => (
             json!({ "type": "Point", "coordinates": [x, y], "extent": { "subType": "Circle", "radius": radius }, "layer": agl(0.0, 120.0) }),
-            vec![(json!({ "type": "Ellipse", "coordinates": [x, y], "shape": [[radius, 0], [0, radius]] }), json!({ "lower": 0, "upper": 120 }))],
+            vec![(
+                json!({ "type": "Ellipse", "coordinates": [x, y], "shape": [[radius, 0], [0, radius]] }),
+                json!({ "lower": 0, "upper": 120 }),
+            )],
         ),
         1 => (
             json!({ "type": "Polygon", "coordinates": square(x, y, HALF_KM), "layer": agl(0.0, 120.0) }),
-            vec![(json!({ "type": "Polygon", "coordinates": square(x, y, HALF_KM) }), json!({ "lower": 0, "upper": 120 }))],
+            vec![(
+                json!({ "type": "Polygon", "coordinates": square(x, y, HALF_KM) }),
+                json!({ "lower": 0, "upper": 120 }),
+            )],
         ),
         _ => (
             json!({ "type": "GeometryCollection", "geometries": [
@@ -90,16 +104,28 @@ fn zone(i: usize, (x, y): (f64, f64)) -> (Value, Vec<Value>) {
                   "layer": { "lower": 60, "lowerReference": "AGL", "upper": 1500, "upperReference": "AMSL", "uom": "ft" } }
             ] }),
             vec![
-                (json!({ "type": "Polygon", "coordinates": square(x, y, HALF_KM) }), json!({ "lower": 0, "upper": 60 })),
-                (json!({ "type": "Polygon", "coordinates": square(x, y, 2.0 * HALF_KM) }), json!({ "lower": 60 })),
+                (
+                    json!({ "type": "Polygon", "coordinates": square(x, y, HALF_KM) }),
+                    json!({ "lower": 0, "upper": 60 }),
+                ),
+                (
+                    json!({ "type": "Polygon", "coordinates": square(x, y, 2.0 * HALF_KM) }),
+                    json!({ "lower": 60 }),
+                ),
             ],
         ),
-    };
+    }
+}
+
+/// Zone `i` at `(x, y)` as an ED-318 feature and as the RGeoJSON features of its layers.
+fn zone(i: usize, (x, y): (f64, f64)) -> (Value, Vec<Value>) {
+    let (geometry, layers) = shapes(i, (x, y));
     let mut props = json!({ "identifier": format!("BENCH{i:05}"), "country": "USA", "type": TYPES[i % 3],
         "variant": "COMMON", "name": [{ "text": format!("Zone {i}"), "lang": "en-US" }] });
     let mut time = Value::Null;
     if i % 6 == 5 {
-        props["limitedApplicability"] = json!([{ "schedule": [{ "day": ["ANY"], "startEvent": "SR", "endEvent": "SS" }] }]);
+        props["limitedApplicability"] =
+            json!([{ "schedule": [{ "day": ["ANY"], "startEvent": "SR", "endEvent": "SS" }] }]);
     } else if i % 2 == 1 {
         props["limitedApplicability"] = json!([{ "startDateTime": "2026-01-01T00:00:00Z",
             "schedule": [{ "day": ["MON", "TUE", "WED", "THU", "FRI"], "startTime": "08:00:00Z", "endTime": "18:00:00Z" }] }]);
@@ -120,7 +146,10 @@ fn zone(i: usize, (x, y): (f64, f64)) -> (Value, Vec<Value>) {
             json!({ "type": "Feature", "geometry": g, "properties": p })
         })
         .collect();
-    (json!({ "type": "Feature", "geometry": geometry, "properties": props }), plain)
+    (
+        json!({ "type": "Feature", "geometry": geometry, "properties": props }),
+        plain,
+    )
 }
 
 /// Median milliseconds of `runs` calls of `f`.
@@ -153,22 +182,43 @@ fn main() {
     assert_eq!(zones.unit_count(), same.unit_count());
     let t_zones = median_ms(5, || drop(load_str(&ed318, &o)));
     let t_plain = median_ms(5, || drop(load_str(&plain, &o)));
-    let source = path.as_deref().map_or("the seeded generator".to_string(), |p| p.rsplit('/').next().unwrap_or(p).to_string());
-    println!("positions from {source}; {ZONES} zones, {} units; median of 5", zones.unit_count());
+    let source = path
+        .as_deref()
+        .map_or("the seeded generator".to_string(), |p| {
+            p.rsplit('/').next().unwrap_or(p).to_string()
+        });
+    println!(
+        "positions from {source}; {ZONES} zones, {} units; median of 5",
+        zones.unit_count()
+    );
     println!();
     let parse = |text: &str| median_ms(5, || drop(serde_json::from_str::<Value>(text)));
-    println!("| document | MB | load ms | ratio | of which JSON parsing (serde_json, ms) |");
+    println!("| document | MB | load ms | ratio | serde_json parse alone, ms |");
     println!("|---|---|---|---|---|");
-    println!("| ED-318 | {:.1} | {t_zones:.0} | {:.2}× | {:.0} |", ed318.len() as f64 / 1e6, t_zones / t_plain, parse(&ed318));
-    println!("| the same shapes as RGeoJSON | {:.1} | {t_plain:.0} | 1 | {:.0} |", plain.len() as f64 / 1e6, parse(&plain));
+    println!(
+        "| ED-318 | {:.1} | {t_zones:.0} | {:.2}× | {:.0} |",
+        ed318.len() as f64 / 1e6,
+        t_zones / t_plain,
+        parse(&ed318)
+    );
+    println!(
+        "| the same shapes as RGeoJSON | {:.1} | {t_plain:.0} | 1 | {:.0} |",
+        plain.len() as f64 / 1e6,
+        parse(&plain)
+    );
     println!();
     let when = rgeofield::time::parse_rfc3339("2026-07-01T12:00:00Z").unwrap_or(0.0);
-    let h = Some(Height { above_ground: 90.0, ground: Some(200.0) });
+    let h = Some(Height {
+        above_ground: 90.0,
+        ground: Some(200.0),
+    });
     let active = zones.at(Some(when), h).unit_count();
     let t_at = median_ms(5, || drop(zones.at(Some(when), h)));
     println!("| call | ms | units active |");
     println!("|---|---|---|");
-    println!("| `at({{ time: 2026-07-01T12:00Z, altitude: 90, ground: 200 }})` | {t_at:.0} | {active} |");
+    println!(
+        "| `at({{ time: 2026-07-01T12:00Z, altitude: 90, ground: 200 }})` | {t_at:.0} | {active} |"
+    );
     println!();
     let errors = almanac::errors_minutes();
     let worst = errors.iter().fold(0f64, |m, e| m.max(e.abs()));
