@@ -86,8 +86,10 @@ impl Daily {
     }
 
     fn contains(&self, t: f64, lon: f64, lat: f64) -> bool {
+        // A span of local day d lies within local days d − 1 … d + 1 (a solar event east of
+        // the offset's meridian falls on the UTC day before).
         let d0 = self.local_day(t);
-        (d0 - 1..=d0).any(|d| {
+        (d0 - 1..=d0 + 1).any(|d| {
             self.interval(d, lon, lat)
                 .is_some_and(|(a, b)| a <= t && t < b)
         })
@@ -125,9 +127,7 @@ impl Applicability {
             candidates.extend(p.start.into_iter().chain(p.end));
             for d in &p.daily {
                 let first = d.local_day(lo.max(p.start.unwrap_or(lo))) - 1;
-                let last = d
-                    .local_day(hi.min(p.end.unwrap_or(hi)))
-                    .min(first + MAX_DAYS);
+                let last = (d.local_day(hi.min(p.end.unwrap_or(hi))) + 1).min(first + MAX_DAYS);
                 for day in first..=last {
                     if let Some((a, b)) = d.interval(day, self.lon, self.lat) {
                         candidates.extend([a, b]);
@@ -147,4 +147,55 @@ impl Applicability {
 /// The largest instant below `c` that an `f64` holds.
 fn before(c: f64) -> f64 {
     c.next_down()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::civil::days_from_civil;
+    use super::*;
+
+    fn daylight(lon: f64, lat: f64) -> Applicability {
+        let span = Daily {
+            days: 0x7f,
+            start: DayTime::Sun(SunEvent::Sunrise),
+            end: DayTime::Sun(SunEvent::Sunset),
+            offset: 0,
+        };
+        let period = Period {
+            daily: vec![span],
+            ..Period::default()
+        };
+        Applicability {
+            periods: vec![period],
+            lon,
+            lat,
+        }
+    }
+
+    /// East and west of Greenwich the local day's sunrise or sunset falls on another UTC day.
+    #[test]
+    fn solar_spans_far_from_greenwich() {
+        for (lon, lat) in [(151.21, -33.87), (-122.42, 37.77), (6.63, 46.52)] {
+            let a = daylight(lon, lat);
+            let day = days_from_civil(2026, 3, 10);
+            let rise = sun_event(day, lon, lat, SunEvent::Sunrise).unwrap_or(f64::NAN);
+            let set = sun_event(day, lon, lat, SunEvent::Sunset).unwrap_or(f64::NAN);
+            assert!(a.contains(rise + 60.0) && !a.contains(rise - 60.0), "{lon}");
+            assert!(a.contains(set - 60.0) && !a.contains(set + 60.0), "{lon}");
+            let changes = a.changes_between(rise - 3600.0, set + 3600.0, 10);
+            assert_eq!(changes, [rise, set], "{lon}");
+        }
+    }
+
+    #[test]
+    fn periods_bound_their_spans() {
+        let mut a = daylight(6.63, 46.52);
+        let day = days_from_civil(2026, 3, 10);
+        let noon = (day * DAY) as f64 + 43_200.0;
+        a.periods[0].start = Some(noon);
+        assert!(!a.contains(noon - 1.0) && a.contains(noon));
+        assert_eq!(a.changes_between(noon - 10.0, noon + 10.0, 4), [noon]);
+        assert!(!a.contains(f64::NAN));
+        assert!(a.changes_between(noon, noon - 1.0, 4).is_empty());
+    }
 }
