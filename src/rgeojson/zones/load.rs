@@ -47,7 +47,8 @@ fn load_zones(root: &Value, format: Format, options: &LoadOptions) -> Result<Fie
     let metrics = options
         .zones
         .metrics(options.default_repulsion, options.coordinates)?;
-    let default_metric = metrics[1];
+    // Temporary features (upsert) take the load's default repulsion, as in RGeoJSON fields.
+    let default_metric = options.default_metric()?;
     let (key, entries) = entries(root, format)?;
     if entries.len() > options.max_features {
         return Err(LoadError::Limit(format!(
