@@ -13,7 +13,7 @@
 //! as `properties.altitude` (an AMSL ceiling left open) and its weekly schedule as
 //! `properties.time` (a sunrise-to-sunset span left out: RGeoJSON has none).
 
-#[path = "../tests/native/zones/almanac.rs"]
+#[path = "../tests/native/time/almanac.rs"]
 mod almanac;
 
 use rgeofield::altitude::Height;

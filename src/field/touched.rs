@@ -56,15 +56,15 @@ pub fn touched_tiles(bounds: &[[f64; 4]], z: u32) -> Option<Vec<u32>> {
 
 impl Field {
     /// The first and the last instant (seconds since the epoch) at which a loaded unit's time
-    /// window begins or ends: the span in which the loaded data changes with time (outside it,
+    /// window (or zone period) begins or ends: the span in which the loaded data changes with time (outside it,
     /// only weekly schedules still switch units on and off). Temporary units (tracks, expiries)
     /// come and go with their agents and are left out. `None` when no loaded unit has a bounded
     /// window.
     pub fn time_span(&self) -> Option<(f64, f64)> {
         let mut span: Option<(f64, f64)> = None;
         let loaded = self.units.get(..self.live.first_unit).unwrap_or(&[]);
-        for w in loaded.iter().filter_map(|u| u.time.as_ref()) {
-            for t in w.start.into_iter().chain(w.end).filter(|t| t.is_finite()) {
+        for activity in loaded.iter().filter_map(|u| u.time.as_ref()) {
+            for t in activity.bounds().into_iter().filter(|t| t.is_finite()) {
                 span = Some(span.map_or((t, t), |(lo, hi)| (lo.min(t), hi.max(t))));
             }
         }

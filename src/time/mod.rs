@@ -51,6 +51,19 @@ impl Activity {
         }
     }
 
+    /// The bounds of its absolute windows (a window's start and end, each zone period's), in no
+    /// particular order; schedules repeat within them and are not listed.
+    pub fn bounds(&self) -> Vec<f64> {
+        match self {
+            Activity::Window(w) => w.start.into_iter().chain(w.end).collect(),
+            Activity::Zone(z) => z
+                .periods
+                .iter()
+                .flat_map(|p| p.start.into_iter().chain(p.end))
+                .collect(),
+        }
+    }
+
     /// The instants in `[t0, t1]` where [`Activity::contains`] changes, sorted, at most `max`.
     pub fn changes_between(&self, t0: f64, t1: f64, max: usize) -> Vec<f64> {
         match self {

@@ -5,12 +5,12 @@
 //! | `field`          | unit types, gradients, evaluation limits, golden values, properties,   |
 //! |                  | temporary units, the opt-in Larp cross-check (`src/field/`)            |
 //! | `rgeojson`       | the appendix examples, containers and options, the bad-input tables,   |
-//! |                  | load limits (`src/rgeojson/`)                                          |
+//! |                  | load limits, ED-318 and ED-269 zones and the opt-in shared samples     |
+//! |                  | (`src/rgeojson/`)                                                      |
 //! | `raster`         | reference images, tiles and ramps, the f64 reference (`src/raster/`)   |
 //! | `route`          | route checks and planning, the authored room (`src/route/`)            |
-//! | `time`           | time windows, schedules, altitude bands (`src/time/`)                  |
-//! | `zones`          | ED-318 and ED-269 zones, sun events against an almanac, the opt-in     |
-//! |                  | shared samples (`src/rgeojson/zones/`, `src/time/sun.rs`)              |
+//! | `time`           | time windows, schedules, altitude bands, sun events against an almanac |
+//! |                  | (`src/time/`)                                                          |
 //! | `fuzz`           | the whole pipeline on mutated documents (the crate as a whole)         |
 //! | `layering`       | imports in `src/` go one way, leaf utilities up to the binding         |
 //! | `self_contained` | the repository: no machine-specific paths, nothing outside the crate   |
@@ -31,4 +31,3 @@ mod rgeojson;
 mod route;
 mod self_contained;
 mod time;
-mod zones;

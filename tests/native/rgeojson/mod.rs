@@ -5,3 +5,4 @@ mod bad_input;
 mod containers;
 mod limits;
 mod table;
+mod zones;

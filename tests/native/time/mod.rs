@@ -1,6 +1,9 @@
 //! Time windows, weekly schedules and altitude bands of units, the field at an instant and an
 //! altitude (`Field::at`), and time-aware route checks.
 
+pub mod almanac;
+mod sun;
+
 use rgeofield::altitude::Height;
 use rgeofield::route::{CheckOptions, Timing, When};
 use rgeofield::time::parse_rfc3339;

@@ -6,9 +6,9 @@ use rgeofield::time::parse_rfc3339;
 use rgeofield::time::sun::{sun_event, SunEvent};
 use rgeofield::{load_str, DVec2, Field, Format, LoadOptions, ZoneType};
 
-const ED318: &str = include_str!("../../fixtures/geozones/ed318.json");
-const ED269: &str = include_str!("../../fixtures/geozones/ed269.json");
-const INVALID: &str = include_str!("../../fixtures/geozones/ed318_invalid.json");
+const ED318: &str = include_str!("../../../fixtures/geozones/ed318.json");
+const ED269: &str = include_str!("../../../fixtures/geozones/ed269.json");
+const INVALID: &str = include_str!("../../../fixtures/geozones/ed318_invalid.json");
 
 /// Metres per degree of latitude on the sphere of the `lonlat` frames.
 const METRES_PER_DEGREE: f64 = 6_378_137.0 * std::f64::consts::PI / 180.0;
