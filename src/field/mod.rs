@@ -24,6 +24,7 @@ pub use metric::Metric;
 pub use part::Part;
 pub use touched::{touched_tiles, MAX_SWITCHED_BOXES, MAX_TOUCHED_TILES};
 
+use crate::altitude::Height;
 use crate::error::Issue;
 use crate::geo::{Aabb, CoordMode};
 use crate::math;
@@ -57,13 +58,14 @@ pub struct UnitInfo {
     /// The feature's `properties` (`null` when absent); shared by the snapshots of a field and
     /// by the vertex units of a track.
     pub properties: std::sync::Arc<serde_json::Value>,
-    /// When the unit is active (`properties.time`); `None`: always.
+    /// When the unit is active (`properties.time`, or a zone's applicability); `None`: always.
     #[serde(skip)]
-    pub time: Option<crate::time::TimeWindow>,
-    /// The operating-altitude band `[lower, upper]` in metres above ground
-    /// (`properties.altitude`); `None`: every altitude.
+    pub time: Option<crate::time::Activity>,
+    /// The operating-altitude band, each limit with its reference (`properties.altitude`:
+    /// above ground; zone formats: AGL, AMSL or WGS 84, format §7.2, §9); `None`: every
+    /// altitude.
     #[serde(skip)]
-    pub altitude: Option<(f64, f64)>,
+    pub altitude: Option<crate::altitude::Band>,
     /// A temporary unit's expiry (seconds since the epoch): inactive from then on.
     #[serde(skip)]
     pub expires: Option<f64>,
@@ -88,9 +90,9 @@ impl UnitInfo {
         out
     }
 
-    /// Whether the unit counts at time `t` (seconds since the epoch) and altitude `alt`
-    /// (metres above ground); `None` for either: every time, every altitude.
-    pub fn active(&self, t: Option<f64>, alt: Option<f64>) -> bool {
+    /// Whether the unit counts at time `t` (seconds since the epoch) and height `alt`; `None`
+    /// for either: every time, every altitude.
+    pub fn active(&self, t: Option<f64>, alt: Option<Height>) -> bool {
         if self.removed || t.is_some_and(f64::is_nan) {
             return false;
         }
@@ -99,19 +101,34 @@ impl UnitInfo {
             _ => true,
         } && !matches!((t, self.expires), (Some(t), Some(e)) if t >= e);
         let in_band = match (alt, self.altitude) {
-            (Some(a), Some((lo, hi))) => lo <= a && a <= hi,
+            (Some(h), Some(band)) => band.contains(h),
             _ => true,
         };
         in_time && in_band
     }
 }
 
-/// Loaded and rejected counts of one collection (the unnamed collection is `None`).
+/// Loaded, rejected and excluded counts of one collection (the unnamed collection is `None`):
+/// the features (zones) received are `loaded + rejected + excluded`.
 #[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct CollectionCount {
     pub name: Option<String>,
     pub loaded: usize,
     pub rejected: usize,
+    /// Zones read but not loaded as restricting units (format §9.4); 0 outside zone formats.
+    pub excluded: usize,
+}
+
+/// A zone read but not loaded as restricting units: its type is not in `zoneTypes`, or its
+/// identifier is in `authorizations` (format §9.4).
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Excluded {
+    /// JSON path of the zone, e.g. `features[3]` or `UASZoneList[0]`.
+    pub path: String,
+    /// The zone's identifier.
+    pub identifier: String,
+    /// Why it restricts nothing, e.g. `"type NO_RESTRICTION is not in zoneTypes"`.
+    pub reason: String,
 }
 
 /// A potential field over validated units.
@@ -133,6 +150,7 @@ pub struct Field {
     cutoff_q: f64,
     issues: Vec<Issue>,
     counts: Vec<CollectionCount>,
+    excluded: Vec<Excluded>,
     /// Temporary units (`upsert`, `remove`, `expire`).
     live: live::Live,
     /// The offsets of the time zones weekly schedules name (format §7.1).
@@ -211,6 +229,11 @@ impl Field {
     /// One issue per rejected feature.
     pub fn issues(&self) -> &[Issue] {
         &self.issues
+    }
+
+    /// The zones read but not loaded as restricting units, in input order (format §9.4).
+    pub fn excluded(&self) -> &[Excluded] {
+        &self.excluded
     }
 
     /// Loaded and rejected counts per collection, in order of first appearance (LAR-backend

@@ -20,7 +20,7 @@
 //! So every reading of a local time that the clock shows twice or never is inside the span.
 
 use super::civil::weekday;
-use super::{TimeWindow, Weekly, DAY};
+use super::{Activity, TimeWindow, Weekly, DAY};
 use std::ops::Range;
 use std::sync::Arc;
 
@@ -63,6 +63,24 @@ impl Zone {
     /// Whether the schedule's value at `t` comes from the table (otherwise it counts as active).
     pub fn determines(&self, t: f64) -> bool {
         self.table.as_ref().is_some_and(|z| z.determines(t))
+    }
+}
+
+impl Activity {
+    /// The time zone of an RGeoJSON weekly schedule, if it names one (zone formats name none).
+    pub fn zone(&self) -> Option<&Zone> {
+        match self {
+            Activity::Window(w) => w.zone(),
+            Activity::Zone(_) => None,
+        }
+    }
+
+    /// [`Activity::zone`], to give it its table.
+    pub fn zone_mut(&mut self) -> Option<&mut Zone> {
+        match self {
+            Activity::Window(w) => w.zone_mut(),
+            Activity::Zone(_) => None,
+        }
     }
 }
 

@@ -39,7 +39,7 @@ fn zurich() -> ZoneTable {
 
 /// The stadium example of README.md, "Time windows and altitude" (its first JSON block).
 fn readme_stadium() -> String {
-    let readme = include_str!("../../README.md");
+    let readme = include_str!("../../../README.md");
     let section = readme
         .split("### Time windows and altitude")
         .nth(1)
