@@ -7,39 +7,34 @@ use super::{Field, UnitInfo};
 use crate::time::{Zone, ZoneTable};
 use std::sync::Arc;
 
-/// The tables a field holds, by zone name.
+/// The tables a field holds, by zone name (a few: looked up one by one).
 #[derive(Clone, Debug, Default)]
 pub(super) struct TimeZones {
-    /// Sorted by name, each name once.
+    /// Each name once.
     tables: Vec<(Arc<str>, Arc<ZoneTable>)>,
 }
 
 impl TimeZones {
-    fn find(&self, name: &str) -> Result<usize, usize> {
-        self.tables.binary_search_by(|(n, _)| (**n).cmp(name))
+    fn get(&self, name: &str) -> Option<&Arc<ZoneTable>> {
+        self.tables
+            .iter()
+            .find(|(n, _)| **n == *name)
+            .map(|(_, t)| t)
     }
 
     /// Adds or replaces the table of `name`.
     fn insert(&mut self, name: &str, table: ZoneTable) {
-        let entry = (Arc::from(name), Arc::new(table));
-        match self.find(name) {
-            Ok(i) => {
-                if let Some(slot) = self.tables.get_mut(i) {
-                    *slot = entry;
-                }
-            }
-            Err(i) => self.tables.insert(i, entry),
+        let table = Arc::new(table);
+        match self.tables.iter_mut().find(|(n, _)| **n == *name) {
+            Some(slot) => slot.1 = table,
+            None => self.tables.push((Arc::from(name), table)),
         }
     }
 
     /// Gives the unit's zone (if its schedule names one) the table held for it, if any.
     pub(super) fn attach(&self, info: &mut UnitInfo) {
         if let Some(zone) = info.time.as_mut().and_then(|w| w.zone_mut()) {
-            zone.table = self
-                .find(&zone.name)
-                .ok()
-                .and_then(|i| self.tables.get(i))
-                .map(|(_, t)| Arc::clone(t));
+            zone.table = self.get(&zone.name).cloned();
         }
     }
 }
@@ -55,10 +50,7 @@ impl Field {
 
     /// The names of the time zones the units' weekly schedules are in, sorted, each once.
     pub fn time_zones(&self) -> Vec<&str> {
-        let mut names: Vec<&str> = self.unit_zones().map(|z| &*z.name).collect();
-        names.sort_unstable();
-        names.dedup();
-        names
+        sorted_names(self.unit_zones())
     }
 
     /// Adds or replaces the tables of the zones named (seconds; `ZoneTable`), for the units
@@ -75,21 +67,28 @@ impl Field {
 
     /// The table held for zone `name`, if any.
     pub fn time_zone_table(&self, name: &str) -> Option<&ZoneTable> {
-        let i = self.time_zones.find(name).ok()?;
-        self.time_zones.tables.get(i).map(|(_, t)| &**t)
+        self.time_zones.get(name).map(|t| &**t)
     }
 
     /// The zones (of [`Field::time_zones`]) whose table is missing or does not determine their
     /// schedules at every instant of `[t0, t1]` (seconds): there, those schedules count as
     /// active.
     pub fn unresolved_time_zones(&self, t0: f64, t1: f64) -> Vec<&str> {
-        let mut names: Vec<&str> = self
-            .unit_zones()
-            .filter(|z| !(z.determines(t0) && z.determines(t1)))
-            .map(|z| &*z.name)
-            .collect();
-        names.sort_unstable();
-        names.dedup();
-        names
+        sorted_names(
+            self.unit_zones()
+                .filter(|z| !(z.determines(t0) && z.determines(t1))),
+        )
     }
+}
+
+/// The names of `zones`, sorted, each once: inserted one by one (a field names few zones, and a
+/// sort of strings would add a sort routine to the wasm).
+fn sorted_names<'a>(zones: impl Iterator<Item = &'a Zone>) -> Vec<&'a str> {
+    let mut names: Vec<&str> = Vec::new();
+    for z in zones {
+        if let Err(i) = names.binary_search(&&*z.name) {
+            names.insert(i, &z.name);
+        }
+    }
+    names
 }

@@ -24,7 +24,7 @@ mod zone;
 pub use applicability::{Applicability, Daily, DayTime, Period};
 pub(crate) use rfc3339::{byte_in, digits, RFC3339_EXAMPLE};
 pub use rfc3339::{parse_rfc3339, TimeError};
-pub use zone::{Zone, ZoneTable, ZONE_MARGIN};
+pub use zone::{Zone, ZoneRows, ZoneTable, ZONE_MARGIN};
 
 use civil::weekday;
 

@@ -30,6 +30,9 @@ pub const ZONE_MARGIN: f64 = 7.0 * 86_400.0;
 /// Offsets must be below a day in magnitude (seconds).
 const MAX_OFFSET: i32 = 86_400;
 
+/// Rows `[fromMs, toMs, offsetMinutes]` by zone name, as JavaScript gives tables.
+pub type ZoneRows = Vec<(String, Vec<[f64; 3]>)>;
+
 /// The most local days [`changes_between`] looks at (about 55 years).
 const MAX_DAYS: i64 = 20_000;
 
@@ -94,30 +97,17 @@ impl ZoneTable {
         };
         let mut previous_end = None;
         for (i, &(from, to, offset)) in intervals.iter().enumerate() {
-            if !(from.is_finite() && to.is_finite() && from < to) {
-                return Err(format!(
-                    "interval {i}: expected finite times with from before to, found from {} \
-                     and to {} (ms)",
-                    crate::math::num(from * 1000.0),
-                    crate::math::num(to * 1000.0)
-                ));
-            }
-            if previous_end.is_some_and(|e| e != from) {
-                return Err(format!(
-                    "interval {i} starts at {} ms, not where interval {} ends ({} ms): the \
-                     intervals must follow each other",
-                    crate::math::num(from * 1000.0),
-                    i - 1,
-                    crate::math::num(previous_end.unwrap_or(from) * 1000.0)
-                ));
-            }
-            if offset.abs() >= MAX_OFFSET {
-                return Err(format!(
-                    "interval {i}: the offset {} minutes is not below a day in magnitude",
-                    crate::math::num(f64::from(offset) / 60.0)
-                ));
-            }
-            previous_end = Some(to);
+            let wrong = if !(from.is_finite() && to.is_finite() && from < to) {
+                "expected finite times, from before to"
+            } else if previous_end.is_some_and(|e| e != from) {
+                "it does not start where the interval before it ends (they must follow each other)"
+            } else if offset.abs() >= MAX_OFFSET {
+                "the offset is not below a day (1440 minutes) in magnitude"
+            } else {
+                previous_end = Some(to);
+                continue;
+            };
+            return Err(format!("interval {i}: {wrong}"));
         }
         Ok(ZoneTable {
             starts: intervals.iter().map(|i| i.0).collect(),
@@ -129,20 +119,32 @@ impl ZoneTable {
     /// A table as JavaScript gives it: rows `[fromMs, toMs, offsetMinutes]` (ms since the
     /// epoch; local time minus UTC in minutes, rounded to the second).
     pub fn from_millis(rows: &[[f64; 3]]) -> Result<ZoneTable, String> {
-        let mut intervals = Vec::with_capacity(rows.len());
-        for (i, &[from, to, minutes]) in rows.iter().enumerate() {
-            if !(minutes.is_finite() && minutes.abs() < 1440.0) {
-                return Err(format!(
-                    "interval {i}: expected an offset in minutes below a day in magnitude, \
-                     found {}",
-                    crate::math::num(minutes)
-                ));
-            }
-            // |minutes| < 1440: the seconds fit in i32.
-            let offset = (minutes * 60.0).round() as i32;
-            intervals.push((from / 1000.0, to / 1000.0, offset));
-        }
+        let intervals: Vec<(f64, f64, i32)> = rows
+            .iter()
+            .map(|&[from, to, minutes]| {
+                // Saturating: an offset beyond a day (or NaN) is refused by `new`.
+                let offset = if minutes.is_nan() {
+                    i32::MAX
+                } else {
+                    (minutes * 60.0).round() as i32
+                };
+                (from / 1000.0, to / 1000.0, offset)
+            })
+            .collect();
         ZoneTable::new(&intervals)
+    }
+
+    /// The tables of zones given as rows by name (the load option `timeZones`,
+    /// `Field.setTimeZones`); the first table refused, with its zone's name and why.
+    pub fn by_name(rows: &[(String, Vec<[f64; 3]>)]) -> Result<Vec<(String, ZoneTable)>, String> {
+        let mut out = Vec::with_capacity(rows.len());
+        for (name, rows) in rows {
+            match ZoneTable::from_millis(rows) {
+                Ok(table) => out.push((name.clone(), table)),
+                Err(m) => return Err(format!("{name}: {m}")),
+            }
+        }
+        Ok(out)
     }
 
     /// `[from, to)`: the span the table covers, in seconds.
@@ -210,6 +212,7 @@ impl ZoneTable {
 impl Weekly {
     /// `[a, b)` of the span starting on local day `d` in the zone of `table`, if `d` is one of
     /// the schedule's days (an end the table does not reach is open: conservative).
+    #[inline(never)] // one copy, not one in every caller of `contains`
     fn zoned_interval(&self, table: &ZoneTable, d: i64) -> Option<(f64, f64)> {
         if self.days & (1 << weekday(d)) == 0 {
             return None;
@@ -223,6 +226,7 @@ impl Weekly {
 
     /// Whether the schedule in `zone` is active at the finite instant `t`: from the table where
     /// it determines `t`, and active anywhere else.
+    #[inline(never)] // one copy, not one in every caller of `contains`
     pub(super) fn zoned_contains(&self, zone: &Zone, t: f64) -> bool {
         let Some(table) = zone.table.as_deref().filter(|z| z.determines(t)) else {
             return true;
@@ -242,6 +246,7 @@ impl Weekly {
 /// candidates (window ends, the ends of the part of the span the table determines, the ends of
 /// every daily span within it), kept where the value really changes. Daily spans are looked at
 /// over at most [`MAX_DAYS`] local days.
+#[inline(never)] // one copy, not one in every caller of `contains`
 pub(super) fn changes_between(
     window: &TimeWindow,
     w: &Weekly,

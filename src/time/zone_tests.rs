@@ -62,15 +62,25 @@ fn tables_are_checked() {
     assert_eq!(ok.offset_at(-1.0), None);
     let err = |rows: &[[f64; 3]]| ZoneTable::from_millis(rows).unwrap_err();
     assert!(err(&[]).contains("at least one interval"));
-    assert!(err(&[[1.0, 1.0, 0.0]]).contains("from before to"));
+    assert_eq!(
+        err(&[[1.0, 1.0, 0.0]]),
+        "interval 0: expected finite times, from before to"
+    );
     assert!(err(&[[0.0, f64::NAN, 0.0]]).contains("from before to"));
     let gap = err(&[[0.0, 1000.0, 0.0], [2000.0, 3000.0, 0.0]]);
-    assert!(
-        gap.contains("interval 1 starts at 2000 ms, not where interval 0 ends (1000 ms)"),
-        "{gap}"
+    assert_eq!(
+        gap,
+        "interval 1: it does not start where the interval before it ends (they \
+         must follow each other)"
     );
-    assert!(err(&[[0.0, 1000.0, 1440.0]]).contains("below a day"));
-    assert!(err(&[[0.0, 1000.0, f64::INFINITY]]).contains("below a day"));
+    for bad in [1440.0, -1440.0, f64::INFINITY, f64::NAN] {
+        assert!(err(&[[0.0, 1000.0, bad]]).contains("below a day"), "{bad}");
+    }
+    let named = ZoneTable::by_name(&[("A".into(), vec![[0.0, 1.0, 0.0]]), ("B".into(), vec![])]);
+    assert_eq!(
+        named.unwrap_err(),
+        "B: expected at least one interval [fromMs, toMs, offsetMinutes]"
+    );
 }
 
 #[test]

@@ -5,33 +5,50 @@
 use super::convert::time_arg;
 use super::error::ArgError;
 use super::Field;
-use crate::time::ZoneTable;
+use crate::time::{ZoneRows, ZoneTable};
 use wasm_bindgen::prelude::*;
 
-/// Rows `[fromMs, toMs, offsetMinutes]` of each zone, by name.
-pub(super) type ZoneRows = Vec<(String, Vec<[f64; 3]>)>;
-
-/// `{ NAME: [[fromMs, toMs, offsetMinutes], …] }`, entry by entry (no map type in the wasm);
-/// the message names the entry that is not such rows.
+/// `{ NAME: [[fromMs, toMs, offsetMinutes], …] }`, entry by entry and number by number (no map
+/// type and no generic reader in the wasm); the message names the entry that is not such rows.
 pub(super) fn zone_rows(v: &JsValue, what: &str) -> Result<ZoneRows, String> {
-    let expected =
-        || format!("{what}: expected an object {{ NAME: [[fromMs, toMs, offsetMinutes], …] }}");
-    let Some(map) = v.dyn_ref::<js_sys::Object>().filter(|_| !v.is_function()) else {
-        return Err(expected());
+    let Some(map) = v
+        .dyn_ref::<js_sys::Object>()
+        .filter(|_| !v.is_function() && !js_sys::Array::is_array(v))
+    else {
+        return Err(format!(
+            "{what}: expected an object {{ NAME: [[fromMs, toMs, offsetMinutes], …] }}"
+        ));
     };
-    if js_sys::Array::is_array(v) {
-        return Err(expected());
-    }
     let mut out = Vec::new();
     for entry in js_sys::Object::entries(map).iter() {
         let pair = js_sys::Array::from(&entry);
         let name = pair.get(0).as_string().unwrap_or_default();
-        let rows: Vec<[f64; 3]> = serde_wasm_bindgen::from_value(pair.get(1)).map_err(|_| {
-            format!("{what}.{name}: expected rows [fromMs, toMs, offsetMinutes] of numbers")
-        })?;
+        let Some(rows) = rows_of(&pair.get(1)) else {
+            return Err(format!(
+                "{what}.{name}: expected rows [fromMs, toMs, offsetMinutes] of numbers"
+            ));
+        };
         out.push((name, rows));
     }
     Ok(out)
+}
+
+/// An array of arrays of three numbers.
+fn rows_of(v: &JsValue) -> Option<Vec<[f64; 3]>> {
+    let rows = v.dyn_ref::<js_sys::Array>()?;
+    let mut out = Vec::with_capacity(rows.length() as usize);
+    for row in rows.iter() {
+        let row = row
+            .dyn_into::<js_sys::Array>()
+            .ok()
+            .filter(|r| r.length() == 3)?;
+        out.push([
+            row.get(0).as_f64()?,
+            row.get(1).as_f64()?,
+            row.get(2).as_f64()?,
+        ]);
+    }
+    Some(out)
 }
 
 #[wasm_bindgen]
@@ -53,13 +70,9 @@ impl Field {
     /// that is not such rows.
     #[wasm_bindgen(js_name = setTimeZones)]
     pub fn set_time_zones(&mut self, tables: JsValue) -> Result<(), JsValue> {
-        let rows = zone_rows(&tables, "setTimeZones").map_err(ArgError::Input)?;
-        let mut checked = Vec::with_capacity(rows.len());
-        for (name, rows) in rows {
-            let table = ZoneTable::from_millis(&rows)
-                .map_err(|m| ArgError::Input(format!("setTimeZones.{name}: {m}")))?;
-            checked.push((name, table));
-        }
+        let checked = zone_rows(&tables, "setTimeZones")
+            .and_then(|rows| ZoneTable::by_name(&rows).map_err(|m| format!("setTimeZones: {m}")))
+            .map_err(ArgError::Input)?;
         self.inner.set_time_zones(checked);
         Ok(())
     }

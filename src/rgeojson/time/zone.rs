@@ -3,7 +3,6 @@
 //! come later, from the JavaScript side (`crate::time::ZoneTable`).
 
 use super::found;
-use crate::error::quoted;
 use crate::time::Zone;
 use serde_json::{Map, Value};
 
@@ -27,18 +26,11 @@ pub(super) fn parse_zone(map: &Map<String, Value>) -> Result<Option<Zone>, (Stri
     }
     match v {
         Value::String(name) if is_zone_name(name) => Ok(Some(Zone::named(name))),
-        Value::String(name) => Err((
-            path.to_owned(),
-            format!(
-                "{} is not an IANA time-zone name; expected a name such as \"Europe/Zurich\" or \
-                 \"America/Indiana/Indianapolis\"",
-                quoted(name)
-            ),
-        )),
         other => Err((
             path.to_owned(),
             format!(
-                "expected an IANA time-zone name such as \"Europe/Zurich\", found {}",
+                "expected an IANA time-zone name such as \"Europe/Zurich\" or \
+                 \"America/Indiana/Indianapolis\", found {}",
                 found(other)
             ),
         )),
@@ -96,7 +88,7 @@ mod tests {
                 issue(json!({"days": "Mon", "start": "10:00", "end": "12:00", "timeZone": bad}));
             assert_eq!(path, "time.weekly.timeZone");
             assert!(
-                message.contains("is not an IANA time-zone name"),
+                message.contains("expected an IANA time-zone name"),
                 "{message}"
             );
         }

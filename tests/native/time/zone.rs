@@ -229,8 +229,8 @@ fn tables_of_the_load_option_are_checked() {
     assert_eq!(e.kind(), "option");
     assert_eq!(
         e.to_string(),
-        "invalid option timeZones.Europe/Zurich: interval 1 starts at 2000 ms, not where interval \
-         0 ends (1000 ms): the intervals must follow each other"
+        "invalid option timeZones: Europe/Zurich: interval 1: it does not start where \
+         the interval before it ends (they must follow each other)"
     );
     let input = LoadInput {
         time_zones: vec![(ZURICH.to_string(), vec![[0.0, 3.6e6, 60.0]])],
