@@ -6,7 +6,7 @@ use crate::error::LoadError;
 use crate::field::{Combine, Metric};
 use crate::geo::CoordMode;
 use crate::options::{OptionError, UnknownName};
-use crate::time::ZoneTable;
+use crate::time::{ZoneRows, ZoneTable};
 use std::str::FromStr;
 
 /// The default repulsion, and the repulsion of each named collection.
@@ -195,7 +195,7 @@ pub struct LoadInput {
     pub zone_repulsion: Vec<(String, [[f64; 2]; 2])>,
     /// `timeZones: { NAME: [[fromMs, toMs, offsetMinutes], …] }`, entry by entry.
     #[serde(skip)]
-    pub time_zones: Vec<(String, Vec<[f64; 3]>)>,
+    pub time_zones: ZoneRows,
 }
 
 impl LoadInput {
@@ -218,7 +218,8 @@ impl LoadInput {
             max_positions: self.max_positions.unwrap_or(d.max_positions),
             format: format.unwrap_or(d.format),
             zones,
-            time_zones: zone_tables(&self.time_zones)?,
+            time_zones: ZoneTable::by_name(&self.time_zones)
+                .map_err(|m| OptionError::invalid("timeZones", m))?,
         };
         o.validate()?;
         Ok(o)
@@ -253,17 +254,6 @@ impl LoadInput {
             zone_repulsion,
         })
     }
-}
-
-/// The tables of the load option `timeZones`, checked.
-fn zone_tables(rows: &[(String, Vec<[f64; 3]>)]) -> Result<Vec<(String, ZoneTable)>, OptionError> {
-    rows.iter()
-        .map(|(name, rows)| {
-            ZoneTable::from_millis(rows)
-                .map(|t| (name.clone(), t))
-                .map_err(|m| OptionError::invalid(format!("timeZones.{name}"), m))
-        })
-        .collect()
 }
 
 /// An optional name parsed; `option` names it in errors.

@@ -1,9 +1,10 @@
 //! `Field.fromRGeoJSON`: a document (text or object) and the load options.
 
 use super::convert::{options_from_js, text_of};
-use super::time_zones::{zone_rows, ZoneRows};
+use super::time_zones::zone_rows;
 use super::Field;
 use crate::options::OptionError;
+use crate::time::ZoneRows;
 use crate::{LoadInput, LoadOptions, LOAD_OPTIONS};
 use wasm_bindgen::prelude::*;
 
@@ -52,18 +53,14 @@ fn named_matrices(
 
 /// `timeZones: { NAME: [[fromMs, toMs, offsetMinutes], …] }`, entry by entry.
 fn time_zones(options: &JsValue) -> Result<ZoneRows, OptionError> {
-    const NAME: &str = "timeZones";
     let Some(obj) = options.dyn_ref::<js_sys::Object>() else {
         return Ok(Vec::new());
     };
-    let v = js_sys::Reflect::get(obj, &NAME.into()).unwrap_or_default();
+    let v = js_sys::Reflect::get(obj, &"timeZones".into()).unwrap_or_default();
     if v.is_undefined() || v.is_null() {
         return Ok(Vec::new());
     }
-    zone_rows(&v, NAME).map_err(|m| OptionError::Unreadable {
-        call: "load",
-        detail: m,
-    })
+    zone_rows(&v, "timeZones").map_err(|m| OptionError::invalid("timeZones", m))
 }
 
 #[wasm_bindgen]
