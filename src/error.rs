@@ -1,7 +1,9 @@
 //! Errors and per-feature issues.
 //!
 //! Two concerns, two types: [`LoadError`] is fatal for a whole document (not JSON, nothing
-//! usable in it, bad options); [`Issue`] records one rejected feature while the others load.
+//! usable in it, bad options); [`Issue`] records one feature's problem while the others load:
+//! with [`Severity::Error`] the feature was rejected, with [`Severity::Warning`] it loaded and
+//! the issue says what was repaired or ignored (format §1.8).
 //!
 //! ## Kinds
 //!
@@ -24,19 +26,66 @@
 
 use std::fmt;
 
-/// One rejected feature: where it is in the input and why it was rejected.
+/// Whether an [`Issue`] rejected its feature (format §1.8).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Severity {
+    /// The feature was rejected: it is not in the field.
+    Error,
+    /// The feature loaded; the issue says what was repaired or ignored.
+    Warning,
+}
+
+impl Severity {
+    /// `"error"` or `"warning"`, as in JavaScript's `field.issues[i].severity`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        }
+    }
+}
+
+/// One feature's problem: where it is in the input, what is wrong, and whether the feature was
+/// rejected for it.
 ///
 /// `path` is a JSON path from the document root, e.g. `features[3].geometry.coordinates[1]`
-/// or `dbs.HOSPITALS[0]`; `message` says what was expected and what was found.
+/// or `dbs.HOSPITALS[0]`; `message` says what was expected and what was found. A document's
+/// rejected features are its issues of severity [`Severity::Error`], one each.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Issue {
     /// JSON path of the offending value (the most specific one known).
     pub path: String,
     /// A sentence a person can act on.
     pub message: String,
+    /// `error`: the feature was rejected; `warning`: it loaded.
+    pub severity: Severity,
 }
 
 impl Issue {
+    /// An issue that rejects its feature.
+    pub fn error(path: impl Into<String>, message: impl Into<String>) -> Issue {
+        Issue {
+            path: path.into(),
+            message: message.into(),
+            severity: Severity::Error,
+        }
+    }
+
+    /// An issue of a feature that loaded anyway (something was repaired or ignored).
+    pub fn warning(path: impl Into<String>, message: impl Into<String>) -> Issue {
+        Issue {
+            path: path.into(),
+            message: message.into(),
+            severity: Severity::Warning,
+        }
+    }
+
+    /// Whether the feature was rejected for this issue.
+    pub fn is_error(&self) -> bool {
+        self.severity == Severity::Error
+    }
+
     /// `"input"`, as the error of a temporary feature that cannot be loaded (see the
     /// [module notes](self)).
     pub fn kind(&self) -> &'static str {
@@ -62,7 +111,8 @@ pub enum LoadError {
     /// The document is JSON but not any accepted container (FeatureCollection, Feature,
     /// geometry, array, LAR-backend response).
     NotRGeoJson(String),
-    /// Every feature was rejected; the issues say why.
+    /// Every feature was rejected; the issues say why (the warnings of none, since nothing
+    /// loaded, are only its errors).
     NothingLoaded(Vec<Issue>),
     /// A load option is invalid.
     BadOption(String),
@@ -97,7 +147,8 @@ impl fmt::Display for LoadError {
             LoadError::NotJson(m) => write!(f, "input is not valid JSON: {m}"),
             LoadError::NotRGeoJson(m) => write!(f, "input is not RGeoJSON: {m}"),
             LoadError::NothingLoaded(issues) => {
-                write!(f, "no feature could be loaded ({} rejected)", issues.len())?;
+                let rejected = issues.iter().filter(|i| i.is_error()).count();
+                write!(f, "no feature could be loaded ({rejected} rejected)")?;
                 for (k, issue) in issues.iter().take(3).enumerate() {
                     let sep = if k == 0 { ": " } else { "; " };
                     write!(f, "{sep}{issue}")?;
@@ -160,10 +211,20 @@ mod tests {
             LoadError::from(option.clone()).to_string(),
             option.to_string()
         );
-        let issue = Issue {
-            path: "upsert[\"a\"]".into(),
-            message: "m".into(),
-        };
+        let issue = Issue::error("upsert[\"a\"]", "m");
         assert_eq!(issue.kind(), "input");
+    }
+
+    #[test]
+    fn severities_serialize_by_name() {
+        for (issue, name) in [
+            (Issue::error("p", "m"), "error"),
+            (Issue::warning("p", "m"), "warning"),
+        ] {
+            let json = serde_json::to_value(&issue).unwrap();
+            assert_eq!(json["severity"], name);
+            assert_eq!(issue.severity.name(), name);
+            assert_eq!(issue.is_error(), name == "error");
+        }
     }
 }

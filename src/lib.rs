@@ -68,7 +68,7 @@ pub mod route;
 #[cfg(target_arch = "wasm32")]
 mod wasm;
 
-pub use error::{Issue, LoadError};
+pub use error::{Issue, LoadError, Severity};
 pub use field::{CollectionCount, Combine, Field, Metric, UnitInfo};
 pub use geo::{Aabb, CoordMode, Frame, EARTH_RADIUS};
 pub use rgeojson::{

@@ -128,10 +128,10 @@ impl Touched {
 /// Refuses an expiry that is not a time (an upsert checks it before reading the feature).
 pub(crate) fn check_expiry(expires: Option<f64>) -> Result<(), Issue> {
     match expires.filter(|e| !e.is_finite()) {
-        Some(e) => Err(Issue {
-            path: String::new(),
-            message: format!("expires must be a time, found {}", crate::math::num(e)),
-        }),
+        Some(e) => Err(Issue::error(
+            String::new(),
+            format!("expires must be a time, found {}", crate::math::num(e)),
+        )),
         None => Ok(()),
     }
 }

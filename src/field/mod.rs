@@ -205,7 +205,8 @@ impl Field {
         &self.parts
     }
 
-    /// One issue per rejected feature.
+    /// One issue of severity `error` per rejected feature, and the `warning`s of features that
+    /// loaded (what was repaired or ignored), in document order per kind (format §1.8).
     pub fn issues(&self) -> &[Issue] {
         &self.issues
     }

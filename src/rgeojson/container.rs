@@ -102,10 +102,7 @@ impl<'v> Contents<'v> {
             if obj.get("type").and_then(Value::as_str) == Some("FeatureCollection") {
                 return self
                     .collection(obj, &format!("{path}."))
-                    .map_err(|e| Issue {
-                        path: path.clone(),
-                        message: e.to_string(),
-                    });
+                    .map_err(|e| Issue::error(path.clone(), e.to_string()));
             }
         }
         self.push(path, item, None);
@@ -126,13 +123,13 @@ impl<'v> Contents<'v> {
                     }
                 }
                 other => self.issues.push((
-                    Issue {
-                        path: format!("dbs.{name}"),
-                        message: format!(
+                    Issue::error(
+                        format!("dbs.{name}"),
+                        format!(
                             "a collection must be an array of features, found {}",
                             describe(other)
                         ),
-                    },
+                    ),
                     Some(name.clone()),
                 )),
             }

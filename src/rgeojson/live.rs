@@ -26,10 +26,10 @@ impl Field {
         expires: Option<f64>,
     ) -> Result<Touched, Issue> {
         let Some(&reader) = self.live_reader() else {
-            return Err(Issue {
-                path: String::new(),
-                message: "this field takes no temporary units".into(),
-            });
+            return Err(Issue::error(
+                String::new(),
+                "this field takes no temporary units",
+            ));
         };
         check_expiry(expires)?;
         let read = read_live(feature, &format!("upsert[{}]", quoted(id)), &reader)?;
@@ -44,9 +44,11 @@ impl Field {
         text: &str,
         expires: Option<f64>,
     ) -> Result<Touched, Issue> {
-        let value = crate::strict_json::from_str(text).map_err(|e| Issue {
-            path: format!("upsert[{}]", quoted(id)),
-            message: format!("the feature is not JSON: {e}"),
+        let value = crate::strict_json::from_str(text).map_err(|e| {
+            Issue::error(
+                format!("upsert[{}]", quoted(id)),
+                format!("the feature is not JSON: {e}"),
+            )
         })?;
         self.upsert(id, &value, expires)
     }
@@ -66,7 +68,11 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
     };
     let times = v.get("properties").and_then(|p| p.get("times"));
     let mut parts = Vec::new();
-    let (info, _) = feature(&reader, &cand, r.metric, (0, r.max_positions), &mut parts)?;
+    // A temporary feature's warnings (format §1.8) have no list to go to: an upsert reports
+    // only what rejects it, and what loads is the repaired feature.
+    let mut warnings = Vec::new();
+    let budget = (0, r.max_positions);
+    let (info, _) = feature(&reader, &cand, r.metric, budget, &mut parts, &mut warnings)?;
     match times.filter(|t| !t.is_null()) {
         None => Ok(vec![(info, parts)]),
         // Every segment part carries the line's repulsion.

@@ -10,15 +10,14 @@ mod live;
 mod options;
 mod path;
 mod read;
+mod tally;
 mod time;
 
 pub use geometry::GEOMETRY_TYPES;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
 
 use crate::error::{Issue, LoadError};
-use crate::field::{
-    cutoff_q, CollectionCount, Contents, Field, LiveReader, Metric, Part, UnitInfo,
-};
+use crate::field::{cutoff_q, Contents, Field, LiveReader, Metric, Part, UnitInfo};
 use path::Path;
 pub(crate) use read::describe;
 use serde_json::Value;
@@ -89,30 +88,9 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
     };
     let mut parts: Vec<Part> = Vec::new();
     let mut units = Vec::new();
-    let mut issues = Vec::new();
-    let mut counts: Vec<CollectionCount> = Vec::new();
-    let mut count = |name: &Option<String>, loaded: bool| {
-        let i = match counts.iter().position(|c| &c.name == name) {
-            Some(i) => i,
-            None => {
-                counts.push(CollectionCount {
-                    name: name.clone(),
-                    ..CollectionCount::default()
-                });
-                counts.len() - 1
-            }
-        };
-        if let Some(c) = counts.get_mut(i) {
-            if loaded {
-                c.loaded += 1;
-            } else {
-                c.rejected += 1;
-            }
-        }
-    };
+    let mut tally = tally::Tally::default();
     for (issue, collection) in contents.issues {
-        count(&collection, false);
-        issues.push(issue);
+        tally.rejected(&collection, issue);
     }
     for cand in &contents.candidates {
         let inherited = cand
@@ -122,28 +100,25 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
             .map_or(default, |(_, m)| *m);
         let first = parts.len();
         let budget = (positions, options.max_positions);
-        let loaded = feature(&reader, cand, inherited, budget, &mut parts).map(|(info, n)| {
-            positions += n;
-            info
-        });
-        match loaded {
-            Ok(info) => {
+        let mut warnings = Vec::new();
+        match feature(&reader, cand, inherited, budget, &mut parts, &mut warnings) {
+            Ok((info, n)) => {
+                positions += n;
                 let unit = units.len() as u32;
                 for p in &mut parts[first..] {
                     p.unit = unit;
                 }
                 units.push(info);
-                count(&cand.collection, true);
+                tally.loaded(&cand.collection, warnings);
             }
             Err(issue) => {
                 parts.truncate(first);
-                issues.push(issue);
-                count(&cand.collection, false);
+                tally.rejected(&cand.collection, issue);
             }
         }
     }
-    if units.is_empty() && !issues.is_empty() {
-        return Err(LoadError::NothingLoaded(issues));
+    if units.is_empty() && tally.rejected_count() > 0 {
+        return Err(LoadError::NothingLoaded(tally.issues));
     }
     Ok(Field::assemble(Contents {
         mode: options.coordinates,
@@ -151,8 +126,8 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
         cutoff_q: cutoff_q(options.cutoff),
         parts,
         units,
-        issues,
-        counts,
+        issues: tally.issues,
+        counts: tally.counts,
         reader: Some(LiveReader {
             mode: options.coordinates,
             metric: default,
@@ -162,13 +137,14 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
     }))
 }
 
-/// One candidate → its parts (appended) and its description.
+/// One candidate → its parts (appended), its warnings (appended) and its description.
 fn feature(
     reader: &geometry::Reader,
     cand: &container::Candidate,
     inherited: Metric,
     (loaded, max_positions): (usize, usize),
     parts: &mut Vec<Part>,
+    _warnings: &mut Vec<Issue>,
 ) -> Result<(UnitInfo, usize), Issue> {
     let root = Path::root(&cand.path);
     let Value::Object(obj) = cand.value else {
@@ -229,9 +205,8 @@ fn feature(
     let props_path = root.key("properties");
     let time = match props.and_then(|p| p.get("time")) {
         None | Some(Value::Null) => None,
-        Some(v) => Some(time::parse_time(v).map_err(|(rel, message)| Issue {
-            path: format!("{}.{rel}", props_path.render()),
-            message,
+        Some(v) => Some(time::parse_time(v).map_err(|(rel, message)| {
+            Issue::error(format!("{}.{rel}", props_path.render()), message)
         })?),
     };
     let altitude = match props.and_then(|p| p.get("altitude")) {

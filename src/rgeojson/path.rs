@@ -67,12 +67,9 @@ impl<'a> Path<'a> {
         out
     }
 
-    /// An issue at this path.
+    /// An issue at this path that rejects its feature.
     pub fn issue(&self, message: impl Into<String>) -> Issue {
-        Issue {
-            path: self.render(),
-            message: message.into(),
-        }
+        Issue::error(self.render(), message)
     }
 }
 

@@ -46,7 +46,7 @@ fn collection_repulsion(options: &JsValue) -> Result<Vec<(String, Matrix)>, Opti
 #[wasm_bindgen]
 impl Field {
     /// Loads RGeoJSON text or a parsed object. Throws when nothing can be loaded; rejected
-    /// features are listed in `issues`.
+    /// features (and warnings of loaded ones) are listed in `issues`.
     #[wasm_bindgen(js_name = fromRGeoJSON)]
     pub fn from_rgeojson(input: JsValue, options: JsValue) -> Result<Field, JsValue> {
         let options = load_options(options)?;

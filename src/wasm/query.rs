@@ -16,7 +16,8 @@ impl Field {
         self.inner.unit_count() as u32
     }
 
-    /// `[{ path, message }]`, one per rejected feature.
+    /// `[{ path, message, severity }]`: one `"error"` per rejected feature, and the
+    /// `"warning"`s of features that loaded (format §1.8).
     #[wasm_bindgen(getter)]
     pub fn issues(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.issues())?)

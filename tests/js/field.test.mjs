@@ -55,7 +55,8 @@ describe("Field.fromRGeoJSON", () => {
     assert.equal(field.unitCount + issues.length, doc.features.length);
     assert.equal(issues.length, 2);
     for (const issue of issues) {
-      assert.deepEqual(Object.keys(issue).sort(), ["message", "path"]);
+      assert.deepEqual(Object.keys(issue).sort(), ["message", "path", "severity"]);
+      assert.equal(issue.severity, "error");
       assert.equal(typeof issue.message, "string");
       assert.ok(issue.message.length > 0);
     }

@@ -3,7 +3,7 @@
 
 use super::table;
 use crate::common::rng::Rng;
-use rgeofield::{load_bytes, load_str, CoordMode, Issue, LoadError, LoadOptions};
+use rgeofield::{load_bytes, load_str, CoordMode, Issue, LoadError, LoadOptions, Severity};
 
 /// The issues of a load, whether some features loaded or none did.
 pub(super) fn issues_of(text: &str, opts: &LoadOptions) -> Vec<Issue> {
@@ -71,6 +71,7 @@ fn each_bad_feature_is_reported_at_its_path() {
         let issues = issues_of(&one(&geometry), &opts);
         assert_eq!(issues.len(), 1, "{what}: {issues:?}");
         assert_eq!(issues[0].path, path, "{what}: path of {:?}", issues[0]);
+        assert_eq!(issues[0].severity, Severity::Error, "{what}: rejects");
         for needle in &says {
             assert!(
                 issues[0].message.contains(needle.as_str()),
