@@ -2,8 +2,9 @@
 
 use super::path::Path;
 use super::read::{array, describe, is_matrix, matrix, position, positions};
+use super::ring::polygon;
 use crate::error::Issue;
-use crate::field::shape::{Ellipse, Point, Polygon, Rect, Segment, Shape};
+use crate::field::shape::{Ellipse, Point, Rect, Segment, Shape};
 use crate::field::{Metric, Part};
 use crate::geo::{Aabb, CoordMode, Frame};
 use glam::DVec2;
@@ -33,7 +34,8 @@ pub struct Reader {
 
 impl Reader {
     /// Reads geometry `v` at `path` into parts (appended to `out`, unit index 0; the caller
-    /// sets it). `inherited` is the repulsion used when the geometry has none of its own.
+    /// sets it) and warnings for what it repaired (appended to `warnings`; format §1.8).
+    /// `inherited` is the repulsion used when the geometry has none of its own.
     pub fn geometry(
         &self,
         v: &Value,
@@ -41,6 +43,7 @@ impl Reader {
         inherited: Metric,
         depth: usize,
         out: &mut Vec<Part>,
+        warnings: &mut Vec<Issue>,
     ) -> Result<(), Issue> {
         let Value::Object(obj) = v else {
             return Err(path.issue(format!("expected a geometry object, found {}", describe(v))));
@@ -64,7 +67,8 @@ impl Reader {
             None => inherited,
         };
         if kind == "GeometryCollection" {
-            return self.collection(obj.get("geometries"), path, metric, depth, out);
+            let geometries = obj.get("geometries");
+            return self.collection(geometries, path, metric, depth, out, warnings);
         }
         let cp = path.key("coordinates");
         let Some(coords) = obj.get("coordinates") else {
@@ -151,14 +155,10 @@ impl Reader {
                     }
                 }
             }
-            "Polygon" => {
-                let (f, s) = polygon(coords, &cp, mode)?;
-                push(f, s);
-            }
+            "Polygon" => polygon(coords, &cp, mode, &mut push, warnings)?,
             "MultiPolygon" => {
                 for (i, p) in non_empty(coords, &cp, "MultiPolygon")?.iter().enumerate() {
-                    let (f, s) = polygon(p, &cp.index(i), mode)?;
-                    push(f, s);
+                    polygon(p, &cp.index(i), mode, &mut push, warnings)?;
                 }
             }
             other => return Err(unknown_type(path, other)),
@@ -173,6 +173,7 @@ impl Reader {
         metric: Metric,
         depth: usize,
         out: &mut Vec<Part>,
+        warnings: &mut Vec<Issue>,
     ) -> Result<(), Issue> {
         if depth >= self.max_depth {
             return Err(path.issue(format!(
@@ -185,7 +186,7 @@ impl Reader {
             return Err(path.issue("GeometryCollection has no \"geometries\" member"));
         };
         for (i, child) in non_empty(g, &gp, "GeometryCollection")?.iter().enumerate() {
-            self.geometry(child, &gp.index(i), metric, depth + 1, out)?;
+            self.geometry(child, &gp.index(i), metric, depth + 1, out, warnings)?;
         }
         Ok(())
     }
@@ -216,7 +217,7 @@ fn unknown_type(path: &Path, kind: &str) -> Issue {
     ))
 }
 
-fn non_empty<'v>(v: &'v Value, path: &Path, what: &str) -> Result<&'v [Value], Issue> {
+pub(super) fn non_empty<'v>(v: &'v Value, path: &Path, what: &str) -> Result<&'v [Value], Issue> {
     let a = array(v, path, &format!("{what} coordinates"))?;
     if a.is_empty() {
         return Err(path.issue(format!("{what} is empty: it restricts nothing")));
@@ -224,7 +225,7 @@ fn non_empty<'v>(v: &'v Value, path: &Path, what: &str) -> Result<&'v [Value], I
     Ok(a)
 }
 
-fn frame_of(mode: CoordMode, points: impl IntoIterator<Item = DVec2>) -> Frame {
+pub(super) fn frame_of(mode: CoordMode, points: impl IntoIterator<Item = DVec2>) -> Frame {
     let centre = Aabb::of_points(points).map_or(DVec2::ZERO, Aabb::centre);
     Frame::at(mode, centre)
 }
@@ -235,12 +236,12 @@ pub fn point_part(c: DVec2, mode: CoordMode, metric: Metric) -> Part {
     Part::new(f, s, metric)
 }
 
-fn point(c: DVec2, mode: CoordMode) -> (Frame, Shape) {
+pub(super) fn point(c: DVec2, mode: CoordMode) -> (Frame, Shape) {
     (Frame::at(mode, c), Shape::Point(Point { c: DVec2::ZERO }))
 }
 
 /// Each segment of a line is its own part, in the frame of its own bounding box.
-fn line(pts: &[DVec2], mode: CoordMode, push: &mut impl FnMut(Frame, Shape)) {
+pub(super) fn line(pts: &[DVec2], mode: CoordMode, push: &mut impl FnMut(Frame, Shape)) {
     for w in pts.windows(2) {
         let f = frame_of(mode, [w[0], w[1]]);
         push(
@@ -268,52 +269,4 @@ fn rect(v: &Value, path: &Path, mode: CoordMode) -> Result<(Frame, Shape), Issue
 fn ellipse(c: DVec2, b: &Value, path: &Path, mode: CoordMode) -> Result<(Frame, Shape), Issue> {
     let e = Ellipse::new(DVec2::ZERO, matrix(b, path, "shape")?).map_err(|m| path.issue(m))?;
     Ok((Frame::at(mode, c), Shape::Ellipse(e)))
-}
-
-/// A polygon as rings `[[[x, y], …], …]`, or as one flat ring `[[x, y], …]` (Larp's files).
-fn polygon(v: &Value, path: &Path, mode: CoordMode) -> Result<(Frame, Shape), Issue> {
-    let a = non_empty(v, path, "Polygon")?;
-    let flat = matches!(a.first().and_then(|p| p.get(0)), Some(Value::Number(_)));
-    let mut rings = Vec::new();
-    if flat {
-        rings.push(ring(v, path, mode)?);
-    } else {
-        for (i, r) in a.iter().enumerate() {
-            rings.push(ring(r, &path.index(i), mode)?);
-        }
-    }
-    let f = frame_of(mode, rings.iter().flatten().copied());
-    let local: Vec<Vec<DVec2>> = rings
-        .iter()
-        .map(|r| r.iter().map(|&p| f.to_local(p)).collect())
-        .collect();
-    match Polygon::new(&local) {
-        Some(p) => Ok((f, Shape::Polygon(p))),
-        None => Err(path.issue("Polygon has no positions")),
-    }
-}
-
-/// A linear ring: at least 3 distinct positions; the closing position is optional.
-fn ring(v: &Value, path: &Path, mode: CoordMode) -> Result<Vec<DVec2>, Issue> {
-    let mut r = positions(v, path, mode, 3, "a polygon ring")?;
-    if r.len() > 3 && r.first() == r.last() {
-        r.pop();
-    }
-    // Up to three distinct positions are enough to know (one pass, no copy).
-    let mut seen: Vec<DVec2> = Vec::with_capacity(3);
-    for &p in &r {
-        if seen.len() == 3 {
-            break;
-        }
-        if !seen.contains(&p) {
-            seen.push(p);
-        }
-    }
-    let distinct = seen.len();
-    if distinct < 3 {
-        return Err(path.issue(format!(
-            "a polygon ring needs at least 3 distinct positions, found {distinct}"
-        )));
-    }
-    Ok(r)
 }

@@ -10,6 +10,7 @@ mod live;
 mod options;
 mod path;
 mod read;
+mod ring;
 mod tally;
 mod time;
 
@@ -144,7 +145,7 @@ fn feature(
     inherited: Metric,
     (loaded, max_positions): (usize, usize),
     parts: &mut Vec<Part>,
-    _warnings: &mut Vec<Issue>,
+    warnings: &mut Vec<Issue>,
 ) -> Result<(UnitInfo, usize), Issue> {
     let root = Path::root(&cand.path);
     let Value::Object(obj) = cand.value else {
@@ -213,7 +214,7 @@ fn feature(
         None | Some(Value::Null) => None,
         Some(v) => Some(altitude_band(v, &props_path.key("altitude"))?),
     };
-    reader.geometry(geometry, &geometry_path, inherited, 0, parts)?;
+    reader.geometry(geometry, &geometry_path, inherited, 0, parts, warnings)?;
     let kind = geometry
         .get("type")
         .and_then(Value::as_str)

@@ -172,7 +172,14 @@ fn reader_gives_every_part_of_a_unit() {
     let mut parts = Vec::new();
     let inherited = Metric::isotropic(1.0).unwrap();
     reader
-        .geometry(&v, &Path::root(""), inherited, 0, &mut parts)
+        .geometry(
+            &v,
+            &Path::root(""),
+            inherited,
+            0,
+            &mut parts,
+            &mut Vec::new(),
+        )
         .unwrap();
     assert_eq!(
         parts.len(),

@@ -4,4 +4,5 @@ mod appendix;
 mod bad_input;
 mod containers;
 mod limits;
+mod rings;
 mod table;
