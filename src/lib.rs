@@ -73,7 +73,7 @@ pub use field::{CollectionCount, Combine, Field, Metric, UnitInfo};
 pub use geo::{Aabb, CoordMode, Frame, EARTH_RADIUS};
 pub use rgeojson::{
     load_bytes, load_str, load_value, LoadInput, LoadOptions, DEFAULT_CUTOFF, GEOMETRY_TYPES,
-    LOAD_OPTIONS,
+    LOAD_OPTIONS, RESTRICTION_MEMBERS,
 };
 
 /// Re-exported so that callers use the same vector type as the API.

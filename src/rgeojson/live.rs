@@ -3,7 +3,7 @@
 //! the field (format §8).
 
 use super::path::Path;
-use super::{container, describe, feature, geometry, read};
+use super::{container, describe, feature, geometry, read, repeats};
 use crate::error::{quoted, Issue};
 use crate::field::{check_expiry, Field, LiveReader, LiveUnits, Metric, Touched, UnitInfo};
 use crate::time::{parse_rfc3339, TimeWindow};
@@ -36,21 +36,23 @@ impl Field {
         Ok(self.upsert_units(id, read, expires))
     }
 
-    /// [`Field::upsert`] of a feature given as JSON text (an object with a key twice is an
-    /// error, as in a load).
+    /// [`Field::upsert`] of a feature given as JSON text. A key twice in one object is judged
+    /// as in a load (format §1.8): in a member that defines the restriction it rejects the
+    /// feature; elsewhere the last value is kept.
     pub fn upsert_text(
         &mut self,
         id: &str,
         text: &str,
         expires: Option<f64>,
     ) -> Result<Touched, Issue> {
-        let value = crate::strict_json::from_str(text).map_err(|e| {
-            Issue::error(
-                format!("upsert[{}]", quoted(id)),
-                format!("the feature is not JSON: {e}"),
-            )
-        })?;
-        self.upsert(id, &value, expires)
+        let root = format!("upsert[{}]", quoted(id));
+        let parsed = crate::strict_json::parse(text)
+            .map_err(|e| Issue::error(root.clone(), format!("the feature is not JSON: {e}")))?;
+        let rejecting = parsed.repeats.iter().map(|r| repeats::issue(r, &r.path));
+        if let Some(e) = rejecting.into_iter().find(Issue::is_error) {
+            return Err(Issue::error(format!("{root}.{}", e.path), e.message));
+        }
+        self.upsert(id, &parsed.value, expires)
     }
 }
 

@@ -10,26 +10,31 @@ mod live;
 mod options;
 mod path;
 mod read;
+mod repeats;
 mod ring;
+mod standard;
 mod tally;
 mod time;
 
 pub use geometry::GEOMETRY_TYPES;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
+pub use repeats::RESTRICTION_MEMBERS;
 
 use crate::error::{Issue, LoadError};
 use crate::field::{cutoff_q, Contents, Field, LiveReader, Metric, Part, UnitInfo};
+use crate::strict_json::Repeat;
 use path::Path;
 pub(crate) use read::describe;
 use serde_json::Value;
 
-/// Parses JSON text (a leading byte-order mark is ignored; an object with a key twice is an
-/// error, not "the last one wins") and loads it.
+/// Parses JSON text (a leading byte-order mark is ignored) and loads it. A key that appears
+/// twice in one object keeps its last value; the feature it is in loads with a warning, or is
+/// rejected when the key is in a member that defines the restriction (format §1.8).
 pub fn load_str(text: &str, options: &LoadOptions) -> Result<Field, LoadError> {
     check_size(text.len(), options)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let value = crate::strict_json::from_str(text).map_err(|e| json_error(text, &e))?;
-    load_value(&value, options)
+    let parsed = crate::strict_json::parse(text).map_err(|e| json_error(text, &e))?;
+    load_parsed(&parsed.value, &parsed.repeats, options)
 }
 
 /// Refuses documents longer than `max_bytes`.
@@ -73,6 +78,15 @@ fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
 
 /// Loads an already parsed document.
 pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadError> {
+    load_parsed(root, &[], options)
+}
+
+/// Loads a document whose repeated keys are `repeats`.
+fn load_parsed(
+    root: &Value,
+    repeats: &[Repeat],
+    options: &LoadOptions,
+) -> Result<Field, LoadError> {
     let (default, per_collection) = options.metrics()?;
     let contents = container::contents(root)?;
     let received = contents.candidates.len() + contents.issues.len();
@@ -93,7 +107,10 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
     for (issue, collection) in contents.issues {
         tally.rejected(&collection, issue);
     }
-    for cand in &contents.candidates {
+    let paths = contents.candidates.iter().map(|c| c.path.as_str());
+    let mut repeats = repeats::Judged::new(repeats, paths);
+    tally.issues.append(&mut repeats.outside);
+    for (i, cand) in contents.candidates.iter().enumerate() {
         let inherited = cand
             .collection
             .as_deref()
@@ -101,7 +118,13 @@ pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadErro
             .map_or(default, |(_, m)| *m);
         let first = parts.len();
         let budget = (positions, options.max_positions);
-        let mut warnings = Vec::new();
+        let mut warnings = match repeats.take(i) {
+            Ok(w) => w,
+            Err(e) => {
+                tally.rejected(&cand.collection, e);
+                continue;
+            }
+        };
         match feature(&reader, cand, inherited, budget, &mut parts, &mut warnings) {
             Ok((info, n)) => {
                 positions += n;

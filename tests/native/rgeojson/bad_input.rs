@@ -405,19 +405,3 @@ fn mangled_documents_never_panic() {
         }
     }
 }
-
-#[test]
-fn a_repeated_key_is_an_error_not_the_last_one_wins() {
-    let text = r#"{"type": "FeatureCollection", "features": [
-        {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [0, 0]},
-         "geometry": {"type": "Point", "coordinates": [5, 5]}}]}"#;
-    match load_str(text, &LoadOptions::planar()) {
-        Err(LoadError::NotJson(m)) => {
-            assert!(
-                m.contains("\"geometry\" appears twice") && m.contains("line 3"),
-                "{m}"
-            )
-        }
-        other => panic!("expected a JSON error, got {other:?}"),
-    }
-}

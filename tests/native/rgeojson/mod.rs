@@ -4,5 +4,6 @@ mod appendix;
 mod bad_input;
 mod containers;
 mod limits;
+mod repeats;
 mod rings;
 mod table;
