@@ -105,12 +105,16 @@ impl UnitInfo {
     }
 }
 
-/// Loaded and rejected counts of one collection (the unnamed collection is `None`).
+/// Loaded, rejected and excluded counts of one collection (the unnamed collection is `None`):
+/// its features received are `loaded + rejected + excluded`.
 #[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct CollectionCount {
     pub name: Option<String>,
     pub loaded: usize,
+    /// Features rejected: one issue of severity `error` each.
     pub rejected: usize,
+    /// Features not read because the load option `collections` leaves their collection out.
+    pub excluded: usize,
 }
 
 /// A potential field over validated units.

@@ -105,12 +105,20 @@ fn load_parsed(
     let mut units = Vec::new();
     let mut tally = tally::Tally::default();
     for (issue, collection) in contents.issues {
-        tally.rejected(&collection, issue);
+        if options.reads(&collection) {
+            tally.rejected(&collection, issue);
+        } else {
+            tally.excluded(&collection);
+        }
     }
     let paths = contents.candidates.iter().map(|c| c.path.as_str());
     let mut repeats = repeats::Judged::new(repeats, paths);
     tally.issues.append(&mut repeats.outside);
     for (i, cand) in contents.candidates.iter().enumerate() {
+        if !options.reads(&cand.collection) {
+            tally.excluded(&cand.collection);
+            continue;
+        }
         let inherited = cand
             .collection
             .as_deref()

@@ -21,6 +21,7 @@ pub const LOAD_OPTIONS: &[&str] = &[
     "maxBytes",
     "maxFeatures",
     "maxPositions",
+    "collections",
 ];
 
 /// Default value cut-off: value queries ignore a unit where its σ is below this.
@@ -60,6 +61,10 @@ pub struct LoadOptions {
     /// Most positions the loaded features may hold together (default
     /// [`DEFAULT_MAX_POSITIONS`]); a feature that would pass it is rejected with an issue.
     pub max_positions: usize,
+    /// The LAR-backend collections to load (`None`: all). The features of the others are
+    /// counted as excluded — neither loaded nor rejected — and not read (format §6.3);
+    /// features outside any collection (plain RGeoJSON) always load.
+    pub collections: Option<Vec<String>>,
 }
 
 impl Default for LoadOptions {
@@ -74,6 +79,7 @@ impl Default for LoadOptions {
             max_bytes: DEFAULT_MAX_BYTES,
             max_features: DEFAULT_MAX_FEATURES,
             max_positions: DEFAULT_MAX_POSITIONS,
+            collections: None,
         }
     }
 }
@@ -117,6 +123,14 @@ impl LoadOptions {
             per_collection.push((name.as_str(), m));
         }
         Ok((default, per_collection))
+    }
+
+    /// Whether the features of `collection` are read (see [`LoadOptions::collections`]).
+    pub(super) fn reads(&self, collection: &Option<String>) -> bool {
+        match (&self.collections, collection) {
+            (Some(names), Some(c)) => names.iter().any(|n| n == c),
+            _ => true,
+        }
     }
 
     /// Every check a load makes of its options before it reads the document.
@@ -167,6 +181,7 @@ pub struct LoadInput {
     pub max_bytes: Option<usize>,
     pub max_features: Option<usize>,
     pub max_positions: Option<usize>,
+    pub collections: Option<Vec<String>>,
 }
 
 impl LoadInput {
@@ -185,6 +200,7 @@ impl LoadInput {
             max_bytes: self.max_bytes.unwrap_or(d.max_bytes),
             max_features: self.max_features.unwrap_or(d.max_features),
             max_positions: self.max_positions.unwrap_or(d.max_positions),
+            collections: self.collections,
         };
         o.validate()?;
         Ok(o)

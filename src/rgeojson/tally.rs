@@ -42,6 +42,11 @@ impl Tally {
         self.issues.push(error);
     }
 
+    /// A feature of `collection` was not read (the load option `collections` leaves it out).
+    pub fn excluded(&mut self, collection: &Option<String>) {
+        self.slot(collection).excluded += 1;
+    }
+
     /// How many features were rejected.
     pub fn rejected_count(&self) -> usize {
         self.counts.iter().map(|c| c.rejected).sum()

@@ -36,7 +36,8 @@ impl Field {
         Ok(to_js(&units)?)
     }
 
-    /// `[{ name, loaded, rejected }]` per collection (`name` null outside LAR-backend input).
+    /// `[{ name, loaded, rejected, excluded }]` per collection (`name` null outside LAR-backend
+    /// input; `excluded`: left out by the load option `collections`).
     #[wasm_bindgen(getter)]
     pub fn collections(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.collection_counts())?)

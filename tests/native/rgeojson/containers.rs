@@ -317,6 +317,63 @@ fn collection_counts_add_up_to_what_was_received() {
 }
 
 #[test]
+fn the_collections_option_loads_only_those_the_others_counted_as_excluded() {
+    let doc = r#"{"dbs": {
+        "A": [{"geometry": {"type": "Point", "coordinates": [1, 1]}},
+              {"geometry": {"type": "Point", "coordinates": [1]}}],
+        "B": [{"geometry": {"type": "Point", "coordinates": [2, 2]}},
+              {"geometry": null, "geometry": null}],
+        "C": "not a list",
+        "D": [{"geometry": {"type": "Point", "coordinates": [3, 3]}}]}}"#;
+    let only = |names: &[&str]| LoadOptions {
+        collections: Some(names.iter().map(|n| n.to_string()).collect()),
+        ..LoadOptions::default()
+    };
+    let f = load_str(doc, &only(&["A", "D", "NOT-IN-IT"])).unwrap();
+    let counts: Vec<(&str, usize, usize, usize)> = f
+        .collection_counts()
+        .iter()
+        .map(|c| {
+            (
+                c.name.as_deref().unwrap_or(""),
+                c.loaded,
+                c.rejected,
+                c.excluded,
+            )
+        })
+        .collect();
+    assert_eq!(
+        counts,
+        [
+            ("C", 0, 0, 1),
+            ("A", 1, 1, 0),
+            ("B", 0, 0, 2),
+            ("D", 1, 0, 0)
+        ]
+    );
+    // The excluded are not read: no issue of B or C.
+    assert_eq!(f.issues().len(), 1, "{:?}", f.issues());
+    assert!(f.issues()[0].path.starts_with("dbs.A[1]"));
+    assert_eq!(
+        f.units()
+            .iter()
+            .filter_map(|u| u.collection.as_deref())
+            .collect::<Vec<_>>(),
+        ["A", "D"]
+    );
+    // The same as the document without B and C.
+    let without = r#"{"dbs": {
+        "A": [{"geometry": {"type": "Point", "coordinates": [1, 1]}},
+              {"geometry": {"type": "Point", "coordinates": [1]}}],
+        "D": [{"geometry": {"type": "Point", "coordinates": [3, 3]}}]}}"#;
+    let g = lonlat(without);
+    assert_same_field(&f, &g, &grid(0.9, 3.1, 0.9, 3.1, 20), "collections");
+    // Plain RGeoJSON has no collections: it loads whole.
+    let plain = r#"{"type": "Point", "coordinates": [1, 1]}"#;
+    assert_eq!(load_str(plain, &only(&[])).unwrap().unit_count(), 1);
+}
+
+#[test]
 fn collection_counts_of_a_feature_collection() {
     let f = planar(
         r#"{"type": "FeatureCollection", "features": [
