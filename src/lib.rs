@@ -72,8 +72,8 @@ pub use error::{Issue, LoadError, Severity};
 pub use field::{CollectionCount, Combine, Field, Metric, UnitInfo};
 pub use geo::{Aabb, CoordMode, Frame, EARTH_RADIUS};
 pub use rgeojson::{
-    load_bytes, load_str, load_value, LoadInput, LoadOptions, DEFAULT_CUTOFF, GEOMETRY_TYPES,
-    LOAD_OPTIONS, RESTRICTION_MEMBERS,
+    load_bytes, load_str, load_value, Encoding, ExportInput, LoadInput, LoadOptions,
+    DEFAULT_CUTOFF, EXPORT_OPTIONS, GEOMETRY_TYPES, LOAD_OPTIONS, MARKER, RESTRICTION_MEMBERS,
 };
 
 /// Re-exported so that callers use the same vector type as the API.

@@ -56,6 +56,11 @@ pub struct UnitInfo {
     /// The feature's `properties` (`null` when absent); shared by the snapshots of a field and
     /// by the vertex units of a track.
     pub properties: std::sync::Arc<serde_json::Value>,
+    /// The geometry in RGeoJSON form as read (a standard-encoded one read back through its
+    /// marker), with the repulsion a load option gave it written out; what `to_geojson`
+    /// writes. `None` for temporary units.
+    #[serde(skip)]
+    pub geometry: Option<std::sync::Arc<serde_json::Value>>,
     /// When the unit is active (`properties.time`); `None`: always.
     #[serde(skip)]
     pub time: Option<crate::time::TimeWindow>,

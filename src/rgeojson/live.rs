@@ -2,6 +2,7 @@
 //! point unit per vertex) with the reader the load left in the field, and hands the units to
 //! the field (format §8).
 
+use super::feature::Inherited;
 use super::path::Path;
 use super::{container, describe, feature, geometry, read, repeats};
 use crate::error::{quoted, Issue};
@@ -74,7 +75,13 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
     // only what rejects it, and what loads is the repaired feature.
     let mut warnings = Vec::new();
     let budget = (0, r.max_positions);
-    let (info, _) = feature(&reader, &cand, r.metric, budget, &mut parts, &mut warnings)?;
+    let inherited = Inherited {
+        metric: r.metric,
+        matrix: None,
+    };
+    let (mut info, _) = feature(&reader, &cand, inherited, budget, &mut parts, &mut warnings)?;
+    // A temporary unit is not part of the document: an export leaves it out.
+    info.geometry = None;
     match times.filter(|t| !t.is_null()) {
         None => Ok(vec![(info, parts)]),
         // Every segment part carries the line's repulsion.

@@ -5,6 +5,8 @@
 //! loaded whole or rejected whole with an [`Issue`] naming its path and the reason.
 
 mod container;
+mod export;
+mod feature;
 mod geometry;
 mod live;
 mod options;
@@ -16,14 +18,16 @@ mod standard;
 mod tally;
 mod time;
 
+pub use export::{Encoding, ExportInput, EXPORT_OPTIONS};
 pub use geometry::GEOMETRY_TYPES;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
 pub use repeats::RESTRICTION_MEMBERS;
+pub use standard::MARKER;
 
-use crate::error::{Issue, LoadError};
-use crate::field::{cutoff_q, Contents, Field, LiveReader, Metric, Part, UnitInfo};
+use crate::error::LoadError;
+use crate::field::{cutoff_q, Contents, Field, LiveReader, Part};
 use crate::strict_json::Repeat;
-use path::Path;
+use feature::feature;
 pub(crate) use read::describe;
 use serde_json::Value;
 
@@ -119,11 +123,7 @@ fn load_parsed(
             tally.excluded(&cand.collection);
             continue;
         }
-        let inherited = cand
-            .collection
-            .as_deref()
-            .and_then(|c| per_collection.iter().find(|(n, _)| *n == c))
-            .map_or(default, |(_, m)| *m);
+        let inherited = options.inherited(&cand.collection, default, &per_collection);
         let first = parts.len();
         let budget = (positions, options.max_positions);
         let mut warnings = match repeats.take(i) {
@@ -167,153 +167,6 @@ fn load_parsed(
             max_positions: options.max_positions,
         }),
     }))
-}
-
-/// One candidate → its parts (appended), its warnings (appended) and its description.
-fn feature(
-    reader: &geometry::Reader,
-    cand: &container::Candidate,
-    inherited: Metric,
-    (loaded, max_positions): (usize, usize),
-    parts: &mut Vec<Part>,
-    warnings: &mut Vec<Issue>,
-) -> Result<(UnitInfo, usize), Issue> {
-    let root = Path::root(&cand.path);
-    let Value::Object(obj) = cand.value else {
-        return Err(root.issue(format!(
-            "expected a Feature, found {}",
-            describe(cand.value)
-        )));
-    };
-    let is_feature = match obj.get("type") {
-        Some(Value::String(t)) if t == "Feature" => true,
-        Some(Value::String(t)) if GEOMETRY_TYPES.contains(&t.as_str()) => false,
-        Some(Value::String(t)) => {
-            return Err(root.key("type").issue(format!(
-                "unknown type \"{t}\"; expected Feature or one of {}",
-                GEOMETRY_TYPES.join(", ")
-            )))
-        }
-        Some(other) => {
-            return Err(root.key("type").issue(format!(
-                "\"type\" must be a string, found {}",
-                describe(other)
-            )))
-        }
-        // LAR-backend entries are features without "type".
-        None if obj.contains_key("geometry") => true,
-        None => {
-            return Err(
-                root.issue("expected a Feature: the object has neither \"type\" nor \"geometry\"")
-            )
-        }
-    };
-    let (geometry, geometry_path) = if is_feature {
-        match obj.get("geometry") {
-            Some(Value::Null) => {
-                return Err(root
-                    .key("geometry")
-                    .issue("geometry is null: a feature without a location restricts nothing"))
-            }
-            Some(g) => (g, root.key("geometry")),
-            None => return Err(root.issue("feature has no \"geometry\" member")),
-        }
-    } else {
-        (cand.value, root)
-    };
-    // Positions are counted before any part is built: nothing is allocated past the limit.
-    let n = geometry::count_positions(geometry);
-    if loaded.saturating_add(n) > max_positions {
-        return Err(geometry_path.issue(format!(
-            "the geometry's {n} positions would take the document past maxPositions = {max_positions} ({loaded} loaded before it)"
-        )));
-    }
-    // Time window and altitude band, read before the geometry (nothing to undo on an error).
-    let props = if is_feature {
-        obj.get("properties")
-    } else {
-        None
-    };
-    let props_path = root.key("properties");
-    let time = match props.and_then(|p| p.get("time")) {
-        None | Some(Value::Null) => None,
-        Some(v) => Some(time::parse_time(v).map_err(|(rel, message)| {
-            Issue::error(format!("{}.{rel}", props_path.render()), message)
-        })?),
-    };
-    let altitude = match props.and_then(|p| p.get("altitude")) {
-        None | Some(Value::Null) => None,
-        Some(v) => Some(altitude_band(v, &props_path.key("altitude"))?),
-    };
-    reader.geometry(geometry, &geometry_path, inherited, 0, parts, warnings)?;
-    let kind = geometry
-        .get("type")
-        .and_then(Value::as_str)
-        .unwrap_or("")
-        .to_string();
-    let info = UnitInfo {
-        path: cand.path.clone(),
-        kind,
-        collection: cand.collection.clone(),
-        id: if is_feature {
-            obj.get("id").cloned()
-        } else {
-            None
-        },
-        properties: std::sync::Arc::new(if is_feature {
-            obj.get("properties").cloned().unwrap_or(Value::Null)
-        } else {
-            Value::Null
-        }),
-        time,
-        altitude,
-        expires: None,
-        removed: false,
-    };
-    Ok((info, n))
-}
-
-/// `properties.altitude = { "lower": m, "upper": m }` (metres above ground; a missing bound is
-/// open) → `(lower, upper)`.
-fn altitude_band(v: &Value, path: &Path) -> Result<(f64, f64), Issue> {
-    let Value::Object(obj) = v else {
-        return Err(path.issue(format!(
-            "expected {{\"lower\": metres, \"upper\": metres}}, found {}",
-            describe(v)
-        )));
-    };
-    if let Some(k) = obj.keys().find(|k| *k != "lower" && *k != "upper") {
-        return Err(path.key(k).issue(format!(
-            "unknown member \"{k}\"; an altitude band has \"lower\" and \"upper\""
-        )));
-    }
-    let bound = |key: &str, open: f64| -> Result<f64, Issue> {
-        match obj.get(key) {
-            None | Some(Value::Null) => Ok(open),
-            Some(Value::Number(n)) if n.as_f64().is_some_and(f64::is_finite) => {
-                Ok(n.as_f64().unwrap_or(open))
-            }
-            Some(other) => Err(path.key(key).issue(format!(
-                "expected a number of metres above ground, found {}",
-                describe(other)
-            ))),
-        }
-    };
-    let (lo, hi) = (
-        bound("lower", f64::NEG_INFINITY)?,
-        bound("upper", f64::INFINITY)?,
-    );
-    if obj.is_empty() {
-        return Err(path.issue("an altitude band needs \"lower\", \"upper\" or both"));
-    }
-    if lo > hi {
-        return Err(path.issue(format!(
-            "lower ({} m) is above upper ({} m)",
-            crate::math::num(lo),
-            crate::math::num(hi)
-        )));
-    }
-    Ok((lo, hi))
 }
 
 #[cfg(test)]

@@ -125,6 +125,31 @@ impl LoadOptions {
         Ok((default, per_collection))
     }
 
+    /// The repulsion of a geometry of `collection` without its own: the collection's, or the
+    /// default (`metrics` are [`LoadOptions::metrics`]).
+    pub(super) fn inherited(
+        &self,
+        collection: &Option<String>,
+        default: Metric,
+        per_collection: &[(&str, Metric)],
+    ) -> super::feature::Inherited {
+        let named = collection.as_deref().and_then(|c| {
+            let metric = per_collection.iter().find(|(n, _)| *n == c)?.1;
+            let matrix = self.collection_repulsion.iter().find(|(n, _)| n == c)?.1;
+            Some((metric, matrix))
+        });
+        match named {
+            Some((metric, matrix)) => super::feature::Inherited {
+                metric,
+                matrix: Some(matrix),
+            },
+            None => super::feature::Inherited {
+                metric: default,
+                matrix: self.default_repulsion,
+            },
+        }
+    }
+
     /// Whether the features of `collection` are read (see [`LoadOptions::collections`]).
     pub(super) fn reads(&self, collection: &Option<String>) -> bool {
         match (&self.collections, collection) {

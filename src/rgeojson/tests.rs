@@ -1,7 +1,9 @@
 //! Unit tests of the reading stages: value readers, containers, the JSON error hint, defaults.
 
 use super::*;
+use crate::field::Metric;
 use crate::geo::CoordMode;
+use path::Path;
 use serde_json::json;
 
 fn root() -> Path<'static> {

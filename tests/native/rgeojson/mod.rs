@@ -3,6 +3,7 @@
 mod appendix;
 mod bad_input;
 mod containers;
+mod export;
 mod limits;
 mod repeats;
 mod rings;
