@@ -1,9 +1,10 @@
-//! `Field.fromRGeoJSON`: a document (text or object) and the load options.
+//! `Field.fromRGeoJSON`: a document (text or object) and the load options; `field.toGeoJSON`,
+//! its way back (format §1.10).
 
 use super::convert::{options_from_js, text_of};
 use super::Field;
 use crate::options::OptionError;
-use crate::{LoadInput, LoadOptions, LOAD_OPTIONS};
+use crate::{ExportInput, LoadInput, LoadOptions, EXPORT_OPTIONS, LOAD_OPTIONS};
 use wasm_bindgen::prelude::*;
 
 /// The load options, read and checked.
@@ -52,5 +53,13 @@ impl Field {
         let options = load_options(options)?;
         let text = text_of(&input, "RGeoJSON text or an object", "the input object")?;
         Ok(Field::new(crate::load_str(&text, &options)?))
+    }
+
+    /// The loaded units as the JSON text of a FeatureCollection; `{ encoding: "rgeojson" }`
+    /// (default) or `"standard"` (RFC 7946 geometries, format §1.10).
+    #[wasm_bindgen(js_name = toGeoJSON)]
+    pub fn to_geojson(&self, options: JsValue) -> Result<String, JsValue> {
+        let input: ExportInput = options_from_js(options, "toGeoJSON", EXPORT_OPTIONS)?;
+        Ok(self.inner.to_geojson(input.resolve()?))
     }
 }

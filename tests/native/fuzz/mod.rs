@@ -81,11 +81,12 @@ fn exercise(bytes: &[u8], opts: &LoadOptions, r: &mut Rng, t: &mut Tally) -> Res
     let counts = field.collection_counts();
     let loaded: usize = counts.iter().map(|c| c.loaded).sum();
     let rejected: usize = counts.iter().map(|c| c.rejected).sum();
-    if loaded != field.unit_count() || rejected != issues.len() {
+    // Rejected features are the issues of severity error; warnings are of loaded ones.
+    let errors = issues.iter().filter(|i| i.is_error()).count();
+    if loaded != field.unit_count() || rejected != errors {
         return Err(format!(
-            "counts do not add up: loaded {loaded} vs {} units, rejected {rejected} vs {} issues",
+            "counts do not add up: loaded {loaded} vs {} units, rejected {rejected} vs {errors} error issues",
             field.unit_count(),
-            issues.len()
         ));
     }
     let Some(b) = extent(&field) else {

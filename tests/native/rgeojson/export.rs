@@ -278,3 +278,29 @@ fn a_marker_that_does_not_fit_its_geometry_is_an_issue_at_its_path() {
         );
     }
 }
+
+/// The bundled demo dataset in the standard encoding (what the pygeoapi set-up serves) is the
+/// same field, every geometry RFC 7946.
+#[test]
+fn the_bundled_dataset_converts_to_the_standard_encoding() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/www/data/lafayette.rgeojson");
+    let text = std::fs::read_to_string(path).unwrap();
+    let opts = LoadOptions::default();
+    let f = load_str(&text, &opts).unwrap();
+    assert!(f.issues().is_empty(), "{:?}", f.issues());
+    let standard = f.to_geojson(Encoding::Standard);
+    let doc: Value = serde_json::from_str(&standard).unwrap();
+    for feature in doc["features"].as_array().unwrap() {
+        standard_only(&feature["geometry"]);
+    }
+    let g = load_str(&standard, &opts).unwrap();
+    let grid: Vec<DVec2> = (0..2500)
+        .map(|k| {
+            DVec2::new(
+                -86.97 + 0.0016 * (k % 50) as f64,
+                40.38 + 0.0014 * (k / 50) as f64,
+            )
+        })
+        .collect();
+    assert_same(&f, &g, &grid, "lafayette");
+}
