@@ -3,7 +3,7 @@
 //! Two concerns, two types: [`LoadError`] is fatal for a whole document (not JSON, nothing
 //! usable in it, bad options); [`Issue`] records one feature's problem while the others load:
 //! with [`Severity::Error`] the feature was rejected, with [`Severity::Warning`] it loaded and
-//! the issue says what was repaired or ignored (format §1.8).
+//! the issue says what was repaired or ignored (format §1.7).
 //!
 //! ## Kinds
 //!
@@ -26,7 +26,7 @@
 
 use std::fmt;
 
-/// Whether an [`Issue`] rejected its feature (format §1.8).
+/// Whether an [`Issue`] rejected its feature (format §1.7).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Severity {

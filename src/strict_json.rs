@@ -1,4 +1,4 @@
-//! JSON text → [`Value`], knowing where an object holds a key twice (format §1.8).
+//! JSON text → [`Value`], knowing where an object holds a key twice (format §1.7).
 //!
 //! `serde_json` (like `JSON.parse`) keeps the last value of a repeated key and says nothing. Here
 //! the last value is kept too — so a document reads the same as text or as a parsed object —

@@ -22,7 +22,7 @@ pub struct Contents {
     pub cutoff_q: f64,
     pub parts: Vec<Part>,
     pub units: Vec<UnitInfo>,
-    /// One error per rejected feature, and the warnings of loaded ones (format §1.8).
+    /// One error per rejected feature, and the warnings of loaded ones (format §1.7).
     pub issues: Vec<Issue>,
     pub counts: Vec<CollectionCount>,
     /// How temporary features are read, kept for later upserts (`None`: the field takes none).

@@ -215,7 +215,7 @@ impl Field {
     }
 
     /// One issue of severity `error` per rejected feature, and the `warning`s of features that
-    /// loaded (what was repaired or ignored), in document order per kind (format §1.8).
+    /// loaded (what was repaired or ignored), in document order per kind (format §1.7).
     pub fn issues(&self) -> &[Issue] {
         &self.issues
     }

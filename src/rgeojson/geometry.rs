@@ -34,7 +34,7 @@ pub struct Reader {
 
 impl Reader {
     /// Reads geometry `v` at `path` into parts (appended to `out`, unit index 0; the caller
-    /// sets it) and warnings for what it repaired (appended to `warnings`; format §1.8).
+    /// sets it) and warnings for what it repaired (appended to `warnings`; format §1.7).
     /// `inherited` is the repulsion used when the geometry has none of its own.
     pub fn geometry(
         &self,

@@ -38,7 +38,7 @@ impl Field {
     }
 
     /// [`Field::upsert`] of a feature given as JSON text. A key twice in one object is judged
-    /// as in a load (format §1.8): in a member that defines the restriction it rejects the
+    /// as in a load (format §1.7): in a member that defines the restriction it rejects the
     /// feature; elsewhere the last value is kept.
     pub fn upsert_text(
         &mut self,
@@ -71,7 +71,7 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
     };
     let times = v.get("properties").and_then(|p| p.get("times"));
     let mut parts = Vec::new();
-    // A temporary feature's warnings (format §1.8) have no list to go to: an upsert reports
+    // A temporary feature's warnings (format §1.7) have no list to go to: an upsert reports
     // only what rejects it, and what loads is the repaired feature.
     let mut warnings = Vec::new();
     let budget = (0, r.max_positions);

@@ -2,7 +2,9 @@
 //!
 //! Parsing is loose (a first pass over `serde_json::Value`, since RGeoJSON adds geometry types
 //! that strict GeoJSON readers reject); validation is strict and per feature: a feature is
-//! loaded whole or rejected whole with an [`Issue`] naming its path and the reason.
+//! loaded whole or rejected whole with an [`Issue`] naming its path and the reason; one that
+//! loads may have warnings (format §1.7). Features in the standard-GeoJSON encoding are read
+//! back through their marker, and `Field::to_geojson` writes either form (format §1.10).
 
 mod container;
 mod export;
@@ -33,7 +35,7 @@ use serde_json::Value;
 
 /// Parses JSON text (a leading byte-order mark is ignored) and loads it. A key that appears
 /// twice in one object keeps its last value; the feature it is in loads with a warning, or is
-/// rejected when the key is in a member that defines the restriction (format §1.8).
+/// rejected when the key is in a member that defines the restriction (format §1.7).
 pub fn load_str(text: &str, options: &LoadOptions) -> Result<Field, LoadError> {
     check_size(text.len(), options)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);

@@ -1,4 +1,4 @@
-//! Repeated keys, decided per feature (format §1.8). The parser keeps the last value of a key
+//! Repeated keys, decided per feature (format §1.7). The parser keeps the last value of a key
 //! that appears twice in one object and records where ([`crate::strict_json::parse`]); here each
 //! repeat is given to the feature it is in. A repeat in a member that defines the restriction
 //! rejects that feature (which value did the author mean?); anywhere else — a property, a foreign

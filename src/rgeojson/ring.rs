@@ -1,4 +1,4 @@
-//! Polygons and their rings (format §1.7). A ring of at least 3 distinct positions bounds an
+//! Polygons and their rings (format §1.5). A ring of at least 3 distinct positions bounds an
 //! area; a ring that collapsed to fewer (as simplified boundary files have) covers none, so it is
 //! read as what it still is — the segment between its 2 distinct positions, or the point of its
 //! one — with a warning: the feature loads, and that ring restricts exactly as a LineString or a

@@ -1,5 +1,5 @@
 //! What a load did with each feature it received: loaded (with its warnings) or rejected (with
-//! its error), counted per collection (format §1.8). received = loaded + rejected, where the
+//! its error), counted per collection (format §1.7). received = loaded + rejected, where the
 //! rejected are the issues of severity `error`, one per feature.
 
 use crate::error::Issue;

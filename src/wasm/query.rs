@@ -17,7 +17,7 @@ impl Field {
     }
 
     /// `[{ path, message, severity }]`: one `"error"` per rejected feature, and the
-    /// `"warning"`s of features that loaded (format §1.8).
+    /// `"warning"`s of features that loaded (format §1.7).
     #[wasm_bindgen(getter)]
     pub fn issues(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.issues())?)
