@@ -2,7 +2,8 @@
 //!
 //! `serde_json` (like `JSON.parse`) keeps the last value of a repeated key and says nothing. Here
 //! the last value is kept too — so a document reads the same as text or as a parsed object —
-//! but every repeat is recorded with its path, for the reader to decide per feature ([`parse`]);
+//! but every repeat is recorded with its path and the line and column of each occurrence, for
+//! the reader to decide per feature ([`parse`]);
 //! or a repeat is an error at the key's line and column ([`from_str`], for inputs that are one
 //! object, such as a route). Everything else is `serde_json`'s own parsing, including its
 //! nesting limit of 128.
@@ -19,11 +20,25 @@ pub enum Step {
 }
 
 /// A key that appears more than once in one object: the path of the key (from the document
-/// root) and how many times it appears. The value kept is the last.
+/// root), how many times it appears, and where (1-based line and byte column of each
+/// occurrence's opening quote). The value kept is the last.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Repeat {
     pub path: Vec<Step>,
     pub times: usize,
+    pub at: Vec<(usize, usize)>,
+}
+
+impl Repeat {
+    /// `line 3:5, line 4:7`: where the key is written.
+    pub fn positions(&self) -> String {
+        let at: Vec<String> = self
+            .at
+            .iter()
+            .map(|(l, c)| format!("line {l}:{c}"))
+            .collect();
+        at.join(", ")
+    }
 }
 
 /// `features[3].properties.name`, as the reader writes paths.
@@ -61,6 +76,9 @@ pub fn parse(text: &str) -> Result<Parsed, serde_json::Error> {
     de.end()?;
     for r in &mut repeats {
         r.path.reverse();
+    }
+    if !repeats.is_empty() {
+        locate(text, &mut repeats);
     }
     Ok(Parsed { value, repeats })
 }
@@ -152,6 +170,7 @@ impl<'de> Visitor<'de> for Seed {
                     None => repeats.push(Repeat {
                         path: here.to_vec(),
                         times: 2,
+                        at: Vec::new(),
                     }),
                 }
             }
@@ -164,6 +183,94 @@ impl<'de> Visitor<'de> for Seed {
         }
         Ok((Value::Object(m), repeats))
     }
+}
+
+/// An open container while `locate` scans: an object and its current key, or an array and the
+/// index of its current element.
+enum Open {
+    Object {
+        key: Option<String>,
+        expect_key: bool,
+    },
+    Array(usize),
+}
+
+/// Fills in where each repeated key is written, scanning `text` (valid JSON: `parse` read it)
+/// once with the path of every key; only called when there are repeats. When a repeated
+/// object's parent was itself repeated, the last `times` occurrences (those of the value kept)
+/// are kept.
+fn locate(text: &str, repeats: &mut [Repeat]) {
+    let b = text.as_bytes();
+    let (mut line, mut line_start) = (1usize, 0usize);
+    let mut stack: Vec<Open> = Vec::new();
+    let mut i = 0;
+    while let Some(&c) = b.get(i) {
+        match c {
+            b'\n' => {
+                line += 1;
+                line_start = i + 1;
+            }
+            b'{' => stack.push(Open::Object {
+                key: None,
+                expect_key: true,
+            }),
+            b'[' => stack.push(Open::Array(0)),
+            b'}' | b']' => {
+                stack.pop();
+            }
+            b',' => match stack.last_mut() {
+                Some(Open::Object { expect_key, .. }) => *expect_key = true,
+                Some(Open::Array(n)) => *n += 1,
+                None => {}
+            },
+            b'"' => {
+                let end = string_end(b, i);
+                if let Some(Open::Object { key, expect_key }) = stack.last_mut() {
+                    if *expect_key {
+                        *expect_key = false;
+                        let decoded = text.get(i..end).and_then(|s| serde_json::from_str(s).ok());
+                        *key = decoded;
+                        let path = path_of(&stack);
+                        for r in repeats.iter_mut().filter(|r| r.path == path) {
+                            r.at.push((line, i - line_start + 1));
+                        }
+                    }
+                }
+                i = end;
+                continue;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    for r in repeats {
+        let extra = r.at.len().saturating_sub(r.times);
+        r.at.drain(..extra);
+    }
+}
+
+/// The index just past the string starting at `b[start] == '"'`.
+fn string_end(b: &[u8], start: usize) -> usize {
+    let mut i = start + 1;
+    while let Some(&c) = b.get(i) {
+        match c {
+            b'\\' => i += 2,
+            b'"' => return i + 1,
+            _ => i += 1,
+        }
+    }
+    b.len()
+}
+
+/// The path of the innermost open container's current key or element.
+fn path_of(stack: &[Open]) -> Vec<Step> {
+    stack
+        .iter()
+        .map(|o| match o {
+            Open::Object { key, .. } => Step::Key(key.clone().unwrap_or_default()),
+            Open::Array(n) => Step::Index(*n),
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -206,6 +313,27 @@ mod tests {
         assert_eq!(
             found,
             [("f[0].p.n".to_string(), 3), ("f[1].a".to_string(), 2)]
+        );
+        assert_eq!(parsed.repeats[0].at, [(1, 15), (1, 23), (1, 31)]);
+        assert_eq!(parsed.repeats[1].positions(), "line 1:42, line 1:65");
+    }
+
+    #[test]
+    fn positions_are_found_past_escapes_and_across_lines() {
+        // A key inside a string is no key; "k\u0031" is "k1".
+        let text = "[\"{\\\"k\\\": 1}\", {\"k\\u0031\": 1,\n  \"k1\": [2, {\"x\": 0, \"x\": 1}]}]";
+        let parsed = parse(text).unwrap();
+        let found: Vec<(String, Vec<(usize, usize)>)> = parsed
+            .repeats
+            .iter()
+            .map(|r| (render(&r.path), r.at.clone()))
+            .collect();
+        assert_eq!(
+            found,
+            [
+                ("[1].k1".to_string(), vec![(1, 17), (2, 3)]),
+                ("[1].k1[1].x".to_string(), vec![(2, 14), (2, 22)]),
+            ]
         );
     }
 }

@@ -27,7 +27,7 @@ pub use repeats::RESTRICTION_MEMBERS;
 pub use standard::MARKER;
 
 use crate::error::LoadError;
-use crate::field::{cutoff_q, Contents, Field, LiveReader, Part};
+use crate::field::{cutoff_q, Contents, Field, LiveReader, Metric, Part, UnitInfo};
 use crate::strict_json::Repeat;
 use feature::feature;
 pub(crate) use read::describe;
@@ -102,13 +102,6 @@ fn load_parsed(
             options.max_features
         )));
     }
-    let mut positions = 0usize;
-    let reader = geometry::Reader {
-        mode: options.coordinates,
-        max_depth: options.max_depth,
-    };
-    let mut parts: Vec<Part> = Vec::new();
-    let mut units = Vec::new();
     let mut tally = tally::Tally::default();
     for (issue, collection) in contents.issues {
         if options.reads(&collection) {
@@ -120,12 +113,50 @@ fn load_parsed(
     let paths = contents.candidates.iter().map(|c| c.path.as_str());
     let mut repeats = repeats::Judged::new(repeats, paths);
     tally.issues.append(&mut repeats.outside);
-    for (i, cand) in contents.candidates.iter().enumerate() {
+    let metrics = (default, per_collection.as_slice());
+    let (parts, units) =
+        read_candidates(&contents.candidates, repeats, metrics, options, &mut tally);
+    if units.is_empty() && tally.rejected_count() > 0 {
+        return Err(LoadError::NothingLoaded(tally.issues));
+    }
+    Ok(Field::assemble(Contents {
+        mode: options.coordinates,
+        combine: options.combine,
+        cutoff_q: cutoff_q(options.cutoff),
+        parts,
+        units,
+        issues: tally.issues,
+        counts: tally.counts,
+        reader: Some(LiveReader {
+            mode: options.coordinates,
+            metric: default,
+            max_depth: options.max_depth,
+            max_positions: options.max_positions,
+        }),
+    }))
+}
+
+/// Reads each candidate of the collections read into parts and units, counting it in `tally`.
+fn read_candidates(
+    candidates: &[container::Candidate],
+    mut repeats: repeats::Judged,
+    (default, per_collection): (Metric, &[(&str, Metric)]),
+    options: &LoadOptions,
+    tally: &mut tally::Tally,
+) -> (Vec<Part>, Vec<UnitInfo>) {
+    let reader = geometry::Reader {
+        mode: options.coordinates,
+        max_depth: options.max_depth,
+    };
+    let mut positions = 0usize;
+    let mut parts: Vec<Part> = Vec::new();
+    let mut units = Vec::new();
+    for (i, cand) in candidates.iter().enumerate() {
         if !options.reads(&cand.collection) {
             tally.excluded(&cand.collection);
             continue;
         }
-        let inherited = options.inherited(&cand.collection, default, &per_collection);
+        let inherited = options.inherited(&cand.collection, default, per_collection);
         let first = parts.len();
         let budget = (positions, options.max_positions);
         let mut warnings = match repeats.take(i) {
@@ -151,24 +182,7 @@ fn load_parsed(
             }
         }
     }
-    if units.is_empty() && tally.rejected_count() > 0 {
-        return Err(LoadError::NothingLoaded(tally.issues));
-    }
-    Ok(Field::assemble(Contents {
-        mode: options.coordinates,
-        combine: options.combine,
-        cutoff_q: cutoff_q(options.cutoff),
-        parts,
-        units,
-        issues: tally.issues,
-        counts: tally.counts,
-        reader: Some(LiveReader {
-            mode: options.coordinates,
-            metric: default,
-            max_depth: options.max_depth,
-            max_positions: options.max_positions,
-        }),
-    }))
+    (parts, units)
 }
 
 #[cfg(test)]

@@ -47,15 +47,19 @@ fn key_of(r: &Repeat) -> &str {
 /// The issue of one repeat at `rel` below its feature.
 pub fn issue(r: &Repeat, rel: &[Step]) -> Issue {
     let (key, times, path) = (key_of(r), r.times, render(&r.path));
+    let at = match r.positions() {
+        p if p.is_empty() => String::new(),
+        p => format!(" ({p})"),
+    };
     if defines_restriction(rel) {
         Issue::error(
             path,
-            format!("the key \"{key}\" appears {times} times in one object of a member that defines the restriction; which value was meant is unknown, so the feature is rejected"),
+            format!("the key \"{key}\" appears {times} times{at} in one object of a member that defines the restriction; which value was meant is unknown, so the feature is rejected"),
         )
     } else {
         Issue::warning(
             path,
-            format!("the key \"{key}\" appears {times} times in one object; the last value is kept (as JSON.parse does)"),
+            format!("the key \"{key}\" appears {times} times{at} in one object; the last value is kept (as JSON.parse does)"),
         )
     }
 }

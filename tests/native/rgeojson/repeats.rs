@@ -34,6 +34,11 @@ fn a_repeated_property_keeps_the_feature_with_a_warning_and_the_last_value() {
         w.message.contains("3 times") && w.message.contains("last value"),
         "{w}"
     );
+    // Where: the three keys are on the third line of the document.
+    assert!(
+        w.message.contains("(line 3:44, line 3:57, line 3:70)"),
+        "{w}"
+    );
     assert_eq!(f.units()[1].properties["name"], "c");
     assert_eq!(f.collection_counts()[0].rejected, 0);
 }
