@@ -63,29 +63,7 @@ pub fn from_standard(g: &Value, gp: &Path, marker: &Value, mp: &Path) -> Result<
     }
     let mut out = gobj.clone();
     out.insert("type".into(), Value::String(kind.into()));
-    let coords = gobj.get("coordinates").unwrap_or(&Value::Null);
-    let cp = gp.key("coordinates");
-    match kind {
-        "Ellipse" | "MultiEllipse" => {
-            let shape = m
-                .get("shape")
-                .ok_or_else(|| mp.issue(format!("an {kind} marker needs its \"shape\"")))?;
-            out.insert("shape".into(), shape.clone());
-        }
-        "Rectangle" => {
-            out.insert("coordinates".into(), corners(coords, &cp)?);
-        }
-        "MultiRectangle" => {
-            let polygons = array(coords, &cp, "MultiPolygon coordinates")?;
-            let mut rects = Vec::with_capacity(polygons.len());
-            for (i, p) in polygons.iter().enumerate() {
-                rects.push(corners(p, &cp.index(i))?);
-            }
-            out.insert("coordinates".into(), Value::Array(rects));
-        }
-        "GeometryCollection" => collection(&mut out, gp, m, mp)?,
-        _ => {}
-    }
+    members_of(kind, &mut out, gp, m, mp)?;
     if let Some(r) = m.get("repulsion") {
         if gobj.get("repulsion").is_some_and(|own| own != r) {
             return Err(mp.key("repulsion").issue(
@@ -95,6 +73,42 @@ pub fn from_standard(g: &Value, gp: &Path, marker: &Value, mp: &Path) -> Result<
         out.insert("repulsion".into(), r.clone());
     }
     Ok(Value::Object(out))
+}
+
+/// The members that make standard geometry `out` (its type already set to `kind`) the
+/// RGeoJSON one: an Ellipse's shape, a Rectangle's corners, a collection's members.
+fn members_of(
+    kind: &str,
+    out: &mut Map<String, Value>,
+    gp: &Path,
+    m: &Map<String, Value>,
+    mp: &Path,
+) -> Result<(), Issue> {
+    let cp = gp.key("coordinates");
+    let coords = || out.get("coordinates").unwrap_or(&Value::Null);
+    match kind {
+        "Ellipse" | "MultiEllipse" => {
+            let shape = m
+                .get("shape")
+                .ok_or_else(|| mp.issue(format!("an {kind} marker needs its \"shape\"")))?;
+            out.insert("shape".into(), shape.clone());
+        }
+        "Rectangle" => {
+            let rect = corners(coords(), &cp)?;
+            out.insert("coordinates".into(), rect);
+        }
+        "MultiRectangle" => {
+            let polygons = array(coords(), &cp, "MultiPolygon coordinates")?;
+            let mut rects = Vec::with_capacity(polygons.len());
+            for (i, p) in polygons.iter().enumerate() {
+                rects.push(corners(p, &cp.index(i))?);
+            }
+            out.insert("coordinates".into(), Value::Array(rects));
+        }
+        "GeometryCollection" => collection(out, gp, m, mp)?,
+        _ => {}
+    }
+    Ok(())
 }
 
 /// The standard GeoJSON type of an RGeoJSON type.
