@@ -57,6 +57,11 @@ pub struct UnitInfo {
     /// The feature's `properties` (`null` when absent); shared by the snapshots of a field and
     /// by the vertex units of a track.
     pub properties: std::sync::Arc<serde_json::Value>,
+    /// The geometry in RGeoJSON form as read (a standard-encoded one read back through its
+    /// marker), with the repulsion a load option gave it written out; what `to_geojson`
+    /// writes. `None` for temporary units.
+    #[serde(skip)]
+    pub geometry: Option<std::sync::Arc<serde_json::Value>>,
     /// When the unit is active (`properties.time`, or a zone's applicability); `None`: always.
     #[serde(skip)]
     pub time: Option<crate::time::Activity>,
@@ -108,13 +113,16 @@ impl UnitInfo {
 }
 
 /// Loaded, rejected and excluded counts of one collection (the unnamed collection is `None`):
-/// the features (zones) received are `loaded + rejected + excluded`.
+/// its features (zones) received are `loaded + rejected + excluded`.
 #[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct CollectionCount {
     pub name: Option<String>,
     pub loaded: usize,
+    /// Features rejected: one issue of severity `error` each.
     pub rejected: usize,
-    /// Zones read but not loaded as restricting units (format §9.4); 0 outside zone formats.
+    /// Features read but not loaded as restricting units: zones left out by `zoneTypes` or
+    /// `authorizations` (format §9.4), and features of collections the load option
+    /// `collections` leaves out (those are not read).
     pub excluded: usize,
 }
 
@@ -218,12 +226,19 @@ impl Field {
         &self.units
     }
 
+    /// The loaded units (read with the field, never removed), in input order: the first ones of
+    /// [`Field::units`].
+    pub fn loaded_units(&self) -> &[UnitInfo] {
+        self.units.get(..self.live.first_unit).unwrap_or(&[])
+    }
+
     /// Evaluable parts of all units.
     pub fn parts(&self) -> &[Part] {
         &self.parts
     }
 
-    /// One issue per rejected feature.
+    /// One issue of severity `error` per rejected feature, and the `warning`s of features that
+    /// loaded (what was repaired or ignored), in document order per kind (format §1.7).
     pub fn issues(&self) -> &[Issue] {
         &self.issues
     }

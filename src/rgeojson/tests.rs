@@ -1,7 +1,9 @@
 //! Unit tests of the reading stages: value readers, containers, the JSON error hint, defaults.
 
 use super::*;
+use crate::field::Metric;
 use crate::geo::CoordMode;
+use path::Path;
 use serde_json::json;
 
 fn root() -> Path<'static> {
@@ -172,7 +174,14 @@ fn reader_gives_every_part_of_a_unit() {
     let mut parts = Vec::new();
     let inherited = Metric::isotropic(1.0).unwrap();
     reader
-        .geometry(&v, &Path::root(""), inherited, 0, &mut parts)
+        .geometry(
+            &v,
+            &Path::root(""),
+            inherited,
+            0,
+            &mut parts,
+            &mut Vec::new(),
+        )
         .unwrap();
     assert_eq!(
         parts.len(),

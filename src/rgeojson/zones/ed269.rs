@@ -40,6 +40,7 @@ pub fn zone(v: &Value, path: String) -> Result<Zone<'_>, Issue> {
         layers,
         time,
         properties: Arc::new(Value::Object(properties)),
+        warnings: Vec::new(),
     })
 }
 

@@ -6,6 +6,7 @@
 use super::super::geometry::{count_positions, Reader};
 use super::super::path::Path;
 use super::super::read::position;
+use super::super::repeats;
 use super::options::metric_of;
 use super::{detect, ed269, ed318, found, Format, Geometry, Members, Zone};
 use crate::error::{Issue, LoadError};
@@ -14,6 +15,7 @@ use crate::field::{
     cutoff_q, CollectionCount, Contents, Excluded, Field, LiveReader, Metric, Part, UnitInfo,
 };
 use crate::geo::Frame;
+use crate::strict_json::Repeat;
 use crate::time::{parse_rfc3339, Activity};
 use crate::LoadOptions;
 use glam::DVec2;
@@ -21,14 +23,18 @@ use serde_json::Value;
 
 /// The field of a zone document, or `None` when `options.format` (or, for `"auto"`, the
 /// document) says it is RGeoJSON.
-pub fn load(root: &Value, options: &LoadOptions) -> Option<Result<Field, LoadError>> {
+pub fn load(
+    root: &Value,
+    repeats: &[Repeat],
+    options: &LoadOptions,
+) -> Option<Result<Field, LoadError>> {
     let format = match options.format {
         Format::Auto => detect(root),
         f => f,
     };
     match format {
         Format::RGeoJson | Format::Auto => None,
-        f => Some(load_zones(root, f, options)),
+        f => Some(load_zones(root, f, repeats, options)),
     }
 }
 
@@ -43,7 +49,12 @@ struct Loaded {
     positions: usize,
 }
 
-fn load_zones(root: &Value, format: Format, options: &LoadOptions) -> Result<Field, LoadError> {
+fn load_zones(
+    root: &Value,
+    format: Format,
+    repeats: &[Repeat],
+    options: &LoadOptions,
+) -> Result<Field, LoadError> {
     let metrics = options
         .zones
         .metrics(options.default_repulsion, options.coordinates)?;
@@ -62,18 +73,27 @@ fn load_zones(root: &Value, format: Format, options: &LoadOptions) -> Result<Fie
         max_depth: options.max_depth,
     };
     let mut out = Loaded::default();
+    // The document's own members describe it, not a zone: what is wrong there is a warning.
     if format == Format::Ed318 {
         if let Some(issue) = metadata(root) {
-            out.issues.push(issue);
-            out.count.rejected += 1;
+            out.issues.push(Issue::warning(
+                issue.path,
+                format!("{}; the document's metadata is ignored", issue.message),
+            ));
         }
     }
-    for (i, v) in entries.iter().enumerate() {
-        let path = format!("{key}[{i}]");
-        let zone = match format {
-            Format::Ed269 => ed269::zone(v, path),
-            _ => ed318::zone(v, path),
-        };
+    let paths: Vec<String> = (0..entries.len()).map(|i| format!("{key}[{i}]")).collect();
+    let mut judged = repeats::Judged::new(repeats, paths.iter().map(String::as_str));
+    out.issues.append(&mut judged.outside);
+    for ((i, v), path) in entries.iter().enumerate().zip(paths) {
+        let zone = judged.take(i).and_then(|warnings| {
+            let mut z = match format {
+                Format::Ed269 => ed269::zone(v, path),
+                _ => ed318::zone(v, path),
+            }?;
+            z.warnings.extend(warnings);
+            Ok(z)
+        });
         match zone {
             Ok(z) => out.zone(z, &reader, &metrics, options),
             Err(issue) => {
@@ -82,7 +102,7 @@ fn load_zones(root: &Value, format: Format, options: &LoadOptions) -> Result<Fie
             }
         }
     }
-    if out.units.is_empty() && out.excluded.is_empty() && !out.issues.is_empty() {
+    if out.units.is_empty() && out.excluded.is_empty() && out.issues.iter().any(Issue::is_error) {
         return Err(LoadError::NothingLoaded(out.issues));
     }
     Ok(Field::assemble(Contents {
@@ -163,13 +183,19 @@ impl Loaded {
         }
         let (first_part, first_unit, positions) =
             (self.parts.len(), self.units.len(), self.positions);
+        let mut warnings = Vec::new();
         match self.layers(
             &z,
             reader,
             metric_of(metrics, z.kind),
             options.max_positions,
+            &mut warnings,
         ) {
-            Ok(()) => self.count.loaded += 1,
+            Ok(()) => {
+                self.count.loaded += 1;
+                self.issues.append(&mut warnings);
+                self.issues.extend(z.warnings);
+            }
             Err(issue) => {
                 self.parts.truncate(first_part);
                 self.units.truncate(first_unit);
@@ -186,6 +212,7 @@ impl Loaded {
         reader: &Reader,
         metric: Metric,
         max_positions: usize,
+        warnings: &mut Vec<Issue>,
     ) -> Result<(), Issue> {
         for layer in &z.layers {
             let n = match layer.geometry {
@@ -194,6 +221,7 @@ impl Loaded {
             };
             if self.positions.saturating_add(n) > max_positions {
                 return Err(Issue {
+                severity: crate::error::Severity::Error,
                     path: layer.path.clone(),
                     message: format!(
                         "the layer's {n} positions would take the document past maxPositions = {max_positions} ({} loaded before it)",
@@ -205,7 +233,14 @@ impl Loaded {
             let first = self.parts.len();
             let kind = match &layer.geometry {
                 Geometry::Standard(g) => {
-                    reader.geometry(g, &Path::root(&layer.path), metric, 0, &mut self.parts)?;
+                    reader.geometry(
+                        g,
+                        &Path::root(&layer.path),
+                        metric,
+                        0,
+                        &mut self.parts,
+                        warnings,
+                    )?;
                     g.get("type")
                         .and_then(Value::as_str)
                         .unwrap_or("")
@@ -231,6 +266,9 @@ impl Loaded {
                 collection: None,
                 id: Some(Value::String(z.identifier.clone())),
                 properties: z.properties.clone(),
+                // No RGeoJSON form holds a zone's applicability and vertical references:
+                // `to_geojson` refuses a field of zones (format §1.10).
+                geometry: None,
                 time: z.time.clone().map(Activity::Zone),
                 altitude: layer.band,
                 expires: None,
@@ -252,6 +290,7 @@ fn disc(
 ) -> Result<Part, Issue> {
     let c: DVec2 = position(centre, &Path::root(centre_path), reader.mode)?;
     let e = Ellipse::new(DVec2::ZERO, [[radius, 0.0], [0.0, radius]]).map_err(|m| Issue {
+        severity: crate::error::Severity::Error,
         path: centre_path.to_string(),
         message: m,
     })?;

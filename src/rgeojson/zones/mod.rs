@@ -40,6 +40,7 @@ impl<'v> Members<'v> {
         match v {
             Value::Object(map) => Ok(Members { map, path }),
             other => Err(Issue {
+                severity: crate::error::Severity::Error,
                 message: format!("expected an object, found {}", found(other)),
                 path,
             }),
@@ -62,6 +63,7 @@ impl<'v> Members<'v> {
     /// An issue at member `key`.
     pub fn issue(&self, key: &str, message: impl Into<String>) -> Issue {
         Issue {
+            severity: crate::error::Severity::Error,
             path: self.at(key),
             message: message.into(),
         }
@@ -70,6 +72,7 @@ impl<'v> Members<'v> {
     /// An issue at the object itself.
     pub fn whole(&self, message: impl Into<String>) -> Issue {
         Issue {
+            severity: crate::error::Severity::Error,
             path: self.path.clone(),
             message: message.into(),
         }
@@ -135,6 +138,8 @@ pub struct Zone<'v> {
     pub time: Option<Applicability>,
     /// The zone's own members, kept for the page (the properties of each of its units).
     pub properties: Arc<Value>,
+    /// What was repaired or ignored in it (issues of severity `warning`).
+    pub warnings: Vec<Issue>,
 }
 
 /// A zone's position for solar events: the first position of its first layer (`(0, 0)` when

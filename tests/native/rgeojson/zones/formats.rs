@@ -263,13 +263,58 @@ fn every_invalid_member_is_an_issue_with_its_path() {
         "{:#?}",
         f.issues()
     );
+    // Six zones rejected; the metadata describes the document, not a zone: a warning.
     let c = &f.collection_counts()[0];
-    assert_eq!(
-        (c.loaded, c.rejected, c.excluded),
-        (1, 7, 0),
-        "the metadata counts as one"
-    );
+    assert_eq!((c.loaded, c.rejected, c.excluded), (1, 6, 0));
+    let warnings: Vec<&str> = f
+        .issues()
+        .iter()
+        .filter(|i| !i.is_error())
+        .map(|i| i.path.as_str())
+        .collect();
+    assert_eq!(warnings, ["metadata.validFrom"]);
     assert_eq!(f.units()[0].id, Some(serde_json::json!("GOOD")));
+}
+
+#[test]
+fn repeated_keys_reject_a_zone_only_where_they_define_it() {
+    let zone = |id: &str, extra: &str| {
+        format!(
+            r#"{{"type": "Feature", "geometry": {{"type": "Polygon", "coordinates": [[[6.60, 46.50], [6.62, 46.50], [6.62, 46.52], [6.60, 46.50]]]}},
+               "properties": {{"identifier": "{id}", "type": "PROHIBITED", "country": "CHE"{extra}}}}}"#
+        )
+    };
+    let doc = format!(
+        r#"{{"type": "FeatureCollection", "features": [{}, {}, {}]}}"#,
+        zone("TWO-TYPES", r#", "type": "CONDITIONAL""#),
+        zone("TWO-NOTES", r#", "note": "a", "note": "b""#),
+        zone("PLAIN", ""),
+    );
+    let f = load(&doc, &LoadOptions::default());
+    let issues: Vec<(&str, bool)> = f
+        .issues()
+        .iter()
+        .map(|i| (i.path.as_str(), i.is_error()))
+        .collect();
+    assert_eq!(
+        issues,
+        [
+            ("features[0].properties.type", true),
+            ("features[1].properties.note", false)
+        ],
+        "{:#?}",
+        f.issues()
+    );
+    let c = &f.collection_counts()[0];
+    assert_eq!((c.loaded, c.rejected), (2, 1));
+}
+
+#[test]
+fn a_field_of_zones_is_not_written_as_rgeojson() {
+    let f = load(ED318, &LoadOptions::default());
+    let e = f.to_geojson(rgeofield::Encoding::RGeoJson).unwrap_err();
+    assert_eq!(e.kind(), "input");
+    assert!(e.to_string().contains("ED-318 or ED-269"), "{e}");
 }
 
 #[test]
