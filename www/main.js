@@ -65,9 +65,10 @@ function sourcesOf(settings) {
  * features (data/demo.rgeojson has two on purpose) are listed in the Data section only.
  */
 function backendIssues(backend, field, doc) {
-  if (!backend || field.issues.length === 0) return [];
+  const rejected = field.issues.filter((i) => i.severity === "error");
+  if (!backend || rejected.length === 0) return [];
   const received = new Set(backend.documents().flatMap((d) => Object.values(d.dbs ?? {}).flat()));
-  return field.issues.filter(({ path }) => received.has(featureAt(doc, path)));
+  return rejected.filter(({ path }) => received.has(featureAt(doc, path)));
 }
 
 function addBaseMap(map, tiles) {

@@ -115,7 +115,8 @@ export const accounting = (page) =>
     const { layer } = window.rgeofieldDemo;
     const doc = layer.getData();
     const field = layer.getField();
-    const [issues, units] = [field.issues, field.units]; // each call converts them all: once
+    const units = field.units; // each call converts them all: once
+    const issues = field.issues.filter((i) => i.severity === "error"); // warnings reject nothing
     const cell = (tr, key) => tr.querySelector(`td[data-key="${key}"]`).textContent;
     const rows = [...document.querySelectorAll("#collection-counts tbody tr")].map((tr) => {
       const name = tr.dataset.collection;
@@ -136,7 +137,7 @@ export const accounting = (page) =>
     return {
       counts: document.getElementById("counts").textContent,
       rows,
-      issues: [...document.querySelectorAll("#issues li")].map((li) => li.textContent),
+      issues: [...document.querySelectorAll("#issues li.error")].map((li) => li.textContent),
       unitCount: field.unitCount,
       issueCount: issues.length,
     };
@@ -164,7 +165,7 @@ export function assertNothingLost(acc) {
     assert.equal(row.state, row.rejected ? "rejected" : "ok", row.name);
   }
   const offText = off ? ` \\(${off} in collections switched off\\)` : "";
-  assert.match(acc.counts, new RegExp(`^${acc.unitCount} units loaded, ${acc.issueCount} rejected, of ${received} features received${offText}$`));
+  assert.match(acc.counts, new RegExp(`^${acc.unitCount} units loaded, ${acc.issueCount} rejected, of ${received} features received${offText}(; \\d+ warnings? \\(loaded, repaired\\))?$`));
   assert.equal(acc.unitCount + acc.issueCount + off, received);
   if (acc.issueCount <= 200) assert.equal(acc.issues.length, acc.issueCount, "each rejected feature is listed");
   for (const text of acc.issues) assert.match(text, /^dbs\.[^[]+\[\d+\][^:]*: \S/, "path: reason");

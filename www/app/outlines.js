@@ -57,10 +57,11 @@ function tooltip(feature, collection, reason) {
   return el;
 }
 
-/** "COLLECTION[index]" → reason, from the field's issues ({path: "dbs.NAME[i]…", message}). */
+/** "COLLECTION[index]" → reason, from the field's errors ({path: "dbs.NAME[i]…", message}). */
 function rejectedOf(issues) {
   const out = new Map();
-  for (const { path, message } of issues) {
+  for (const { path, message, severity } of issues) {
+    if (severity !== "error") continue; // a warning's feature loaded
     const m = /^dbs\.([^[]+\[\d+\])/.exec(path);
     if (m) out.set(m[1], message);
   }

@@ -187,12 +187,17 @@ export function showCounts(field, doc, shown = null) {
   $("collection-counts").tBodies[0].replaceChildren(...rows);
   const off = totals.off ? ` (${totals.off} in collections switched off)` : "";
   const lost = totals.unaccounted ? `; ${totals.unaccounted} unaccounted for` : "";
-  $("counts").textContent = `${field.unitCount} units loaded, ${field.issues.length} rejected, of ${totals.received} features received${off}${lost}`;
-  const issues = field.issues;
-  const items = issues.slice(0, ISSUES_LISTED).map((issue) => element("li", issueText(issue, doc)));
-  if (issues.length > ISSUES_LISTED) items.push(element("li", `… and ${issues.length - ISSUES_LISTED} more rejected features`, { class: "more" }));
+  // Errors reject their feature; warnings say what was repaired in a feature that loaded.
+  const all = field.issues;
+  const issues = all.filter((i) => i.severity === "error");
+  const warnings = all.length - issues.length;
+  const warned = warnings ? `; ${warnings} ${warnings === 1 ? "warning" : "warnings"} (loaded, repaired)` : "";
+  $("counts").textContent = `${field.unitCount} units loaded, ${issues.length} rejected, of ${totals.received} features received${off}${lost}${warned}`;
+  const listed = [...issues, ...all.filter((i) => i.severity !== "error")];
+  const items = listed.slice(0, ISSUES_LISTED).map((issue) => element("li", issueText(issue, doc), { class: issue.severity }));
+  if (listed.length > ISSUES_LISTED) items.push(element("li", `… and ${listed.length - ISSUES_LISTED} more`, { class: "more" }));
   $("issues").replaceChildren(...items);
-  $("issues-title").hidden = issues.length === 0;
+  $("issues-title").hidden = listed.length === 0;
   return totals;
 }
 
