@@ -69,12 +69,13 @@ pub mod route;
 #[cfg(target_arch = "wasm32")]
 mod wasm;
 
-pub use error::{Issue, LoadError};
+pub use error::{Issue, LoadError, Severity};
 pub use field::{CollectionCount, Combine, Excluded, Field, Metric, UnitInfo};
 pub use geo::{Aabb, CoordMode, Frame, EARTH_RADIUS};
 pub use rgeojson::{
-    load_bytes, load_str, load_value, Format, LoadInput, LoadOptions, ZoneOptions, ZoneType,
-    DEFAULT_CUTOFF, GEOMETRY_TYPES, LOAD_OPTIONS, ZONE_TYPES,
+    load_bytes, load_str, load_value, Encoding, ExportError, ExportInput, Format, LoadInput,
+    LoadOptions, ZoneOptions, ZoneType, DEFAULT_CUTOFF, EXPORT_OPTIONS, GEOMETRY_TYPES,
+    LOAD_OPTIONS, MARKER, RESTRICTION_MEMBERS, ZONE_TYPES,
 };
 
 /// Re-exported so that callers use the same vector type as the API.

@@ -62,8 +62,7 @@ impl Field {
     /// window.
     pub fn time_span(&self) -> Option<(f64, f64)> {
         let mut span: Option<(f64, f64)> = None;
-        let loaded = self.units.get(..self.live.first_unit).unwrap_or(&[]);
-        for activity in loaded.iter().filter_map(|u| u.time.as_ref()) {
+        for activity in self.loaded_units().iter().filter_map(|u| u.time.as_ref()) {
             for t in activity.bounds().into_iter().filter(|t| t.is_finite()) {
                 span = Some(span.map_or((t, t), |(lo, hi)| (lo.min(t), hi.max(t))));
             }

@@ -27,6 +27,7 @@ pub const LOAD_OPTIONS: &[&str] = &[
     "zoneTypes",
     "authorizations",
     "zoneRepulsion",
+    "collections",
     "timeZones",
 ];
 
@@ -71,6 +72,10 @@ pub struct LoadOptions {
     pub format: Format,
     /// Zone types, authorizations and repulsions of zone formats (format §9.4).
     pub zones: ZoneOptions,
+    /// The LAR-backend collections to load (`None`: all). The features of the others are
+    /// counted as excluded — neither loaded nor rejected — and not read (format §6.3);
+    /// features outside any collection (plain RGeoJSON) always load.
+    pub collections: Option<Vec<String>>,
     /// The UTC offsets of time zones weekly schedules name (format §7.1), by zone name; more
     /// can be given later (`Field::set_time_zones`).
     pub time_zones: Vec<(String, ZoneTable)>,
@@ -90,6 +95,7 @@ impl Default for LoadOptions {
             max_positions: DEFAULT_MAX_POSITIONS,
             format: Format::Auto,
             zones: ZoneOptions::default(),
+            collections: None,
             time_zones: Vec::new(),
         }
     }
@@ -134,6 +140,39 @@ impl LoadOptions {
             per_collection.push((name.as_str(), m));
         }
         Ok((default, per_collection))
+    }
+
+    /// The repulsion of a geometry of `collection` without its own: the collection's, or the
+    /// default (`metrics` are [`LoadOptions::metrics`]).
+    pub(super) fn inherited(
+        &self,
+        collection: &Option<String>,
+        default: Metric,
+        per_collection: &[(&str, Metric)],
+    ) -> super::feature::Inherited {
+        let named = collection.as_deref().and_then(|c| {
+            let metric = per_collection.iter().find(|(n, _)| *n == c)?.1;
+            let matrix = self.collection_repulsion.iter().find(|(n, _)| n == c)?.1;
+            Some((metric, matrix))
+        });
+        match named {
+            Some((metric, matrix)) => super::feature::Inherited {
+                metric,
+                matrix: Some(matrix),
+            },
+            None => super::feature::Inherited {
+                metric: default,
+                matrix: self.default_repulsion,
+            },
+        }
+    }
+
+    /// Whether the features of `collection` are read (see [`LoadOptions::collections`]).
+    pub(super) fn reads(&self, collection: &Option<String>) -> bool {
+        match (&self.collections, collection) {
+            (Some(names), Some(c)) => names.iter().any(|n| n == c),
+            _ => true,
+        }
     }
 
     /// Every check a load makes of its options before it reads the document.
@@ -193,6 +232,7 @@ pub struct LoadInput {
     pub authorizations: Option<Vec<String>>,
     #[serde(skip)]
     pub zone_repulsion: Vec<(String, [[f64; 2]; 2])>,
+    pub collections: Option<Vec<String>>,
     /// `timeZones: { NAME: [[fromMs, toMs, offsetMinutes], …] }`, entry by entry.
     #[serde(skip)]
     pub time_zones: ZoneRows,
@@ -218,6 +258,7 @@ impl LoadInput {
             max_positions: self.max_positions.unwrap_or(d.max_positions),
             format: format.unwrap_or(d.format),
             zones,
+            collections: self.collections,
             time_zones: ZoneTable::by_name(&self.time_zones)
                 .map_err(|m| OptionError::invalid("timeZones", m))?,
         };

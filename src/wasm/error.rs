@@ -6,6 +6,7 @@ use crate::error::{Issue, LoadError};
 use crate::options::OptionError;
 use crate::raster::{RampError, RenderError};
 use crate::route::RouteError;
+use crate::ExportError;
 use std::fmt;
 use wasm_bindgen::JsValue;
 
@@ -30,6 +31,7 @@ macro_rules! to_js_error {
 
 to_js_error!(
     LoadError,
+    ExportError,
     RouteError,
     RenderError,
     RampError,

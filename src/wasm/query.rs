@@ -16,7 +16,8 @@ impl Field {
         self.inner.unit_count() as u32
     }
 
-    /// `[{ path, message }]`, one per rejected feature.
+    /// `[{ path, message, severity }]`: one `"error"` per rejected feature, and the
+    /// `"warning"`s of features that loaded (format §1.7).
     #[wasm_bindgen(getter)]
     pub fn issues(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.issues())?)
@@ -43,7 +44,8 @@ impl Field {
     }
 
     /// `[{ name, loaded, rejected, excluded }]` per collection (`name` null outside LAR-backend
-    /// input; `excluded` counts zones, format §9.4).
+    /// input; `excluded`: zones left out, format §9.4, and features of collections the load
+    /// option `collections` leaves out).
     #[wasm_bindgen(getter)]
     pub fn collections(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.collection_counts())?)

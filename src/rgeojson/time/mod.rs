@@ -15,6 +15,8 @@ use serde_json::Value;
 
 mod zone;
 
+pub(crate) use zone::missing_tables;
+
 /// What a JSON value is, for "found …" in messages.
 fn found(v: &Value) -> String {
     match v {

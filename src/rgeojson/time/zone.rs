@@ -3,7 +3,9 @@
 //! come later, from the JavaScript side (`crate::time::ZoneTable`).
 
 use super::found;
-use crate::time::Zone;
+use crate::error::Issue;
+use crate::field::UnitInfo;
+use crate::time::{Zone, ZoneTable};
 use serde_json::{Map, Value};
 
 /// The longest name accepted (IANA names are at most about 30 characters).
@@ -35,6 +37,39 @@ pub(super) fn parse_zone(map: &Map<String, Value>) -> Result<Option<Zone>, (Stri
             ),
         )),
     }
+}
+
+/// One warning per zone the loaded `units` name and `tables` (the load's) leave without a table,
+/// at the first feature naming it: its schedules count as active until the field gets one.
+pub(crate) fn missing_tables(units: &[UnitInfo], tables: &[(String, ZoneTable)]) -> Vec<Issue> {
+    let mut missing: Vec<(&str, &str, usize)> = Vec::new(); // zone, first path, features
+    for u in units {
+        let Some(zone) = u.time.as_ref().and_then(|t| t.zone()) else {
+            continue;
+        };
+        if tables.iter().any(|(n, _)| **n == *zone.name) {
+            continue;
+        }
+        match missing.iter_mut().find(|m| m.0 == &*zone.name) {
+            Some(m) => m.2 += 1,
+            None => missing.push((&zone.name, &u.path, 1)),
+        }
+    }
+    missing
+        .into_iter()
+        .map(|(zone, path, n)| {
+            let dot = if path.is_empty() { "" } else { "." };
+            Issue::warning(
+                format!("{path}{dot}properties.time.weekly.timeZone"),
+                format!(
+                    "no UTC offsets were given for the time zone \"{zone}\" ({n} feature(s) \
+                     name it): their weekly schedules count as active at every instant until \
+                     the field gets its table (field.setTimeZones, or resolveTimeZones of \
+                     rgeofield/timezones, which reads it from Intl)"
+                ),
+            )
+        })
+        .collect()
 }
 
 /// Whether `name` is written as an IANA zone name: parts of ASCII letters, digits, `_`, `-`, `+`

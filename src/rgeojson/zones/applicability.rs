@@ -120,6 +120,7 @@ fn days(s: &Members) -> Result<u8, Issue> {
         };
         if bit == 0 {
             return Err(Issue {
+                severity: crate::error::Severity::Error,
                 path: format!("{}.day[{i}]", s.path),
                 message: format!(
                     "expected one of {} or \"ANY\", found {}",

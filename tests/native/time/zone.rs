@@ -81,6 +81,7 @@ fn the_readme_stadium_is_right_on_both_sides_of_the_fall_back() {
     let doc = readme_stadium();
     let f = load_str(&doc, &with_zones(vec![(INDIANAPOLIS, indianapolis())])).unwrap();
     assert_eq!(f.time_zones(), [INDIANAPOLIS]);
+    assert!(f.issues().is_empty(), "a table was given: no warning");
     assert!(f
         .unresolved_time_zones(t("2026-10-01T00:00:00Z"), t("2026-12-31T00:00:00Z"))
         .is_empty());
@@ -123,6 +124,40 @@ fn without_a_table_the_schedule_counts_as_active_and_the_field_says_so() {
     assert_eq!(f.time_zones(), [INDIANAPOLIS]);
     assert_eq!(f.unresolved_time_zones(tuesday, tuesday), [INDIANAPOLIS]);
     assert!(active(&f, "2026-11-03T17:00:00Z"), "unknown is never free");
+    // The load says so: one warning for the zone, the feature loaded.
+    let warnings: Vec<_> = f.issues().iter().filter(|i| !i.is_error()).collect();
+    assert_eq!(warnings.len(), 1, "{:?}", f.issues());
+    assert_eq!(warnings[0].path, "properties.time.weekly.timeZone");
+    assert!(warnings[0]
+        .message
+        .contains("\"America/Indiana/Indianapolis\" (1 feature(s)"));
+    assert!(warnings[0].message.contains("count as active"));
+    let feature = |zone: &str| {
+        format!(
+            r#"{{"type": "Feature", "properties": {{"time": {{"weekly": {{"days": "Sat",
+                "start": "10:00", "end": "02:00", "timeZone": "{zone}"}}}}}},
+                "geometry": {{"type": "Point", "coordinates": [0, 0]}}}}"#
+        )
+    };
+    let doc = format!(
+        r#"{{"type": "FeatureCollection", "features": [{}, {}, {}]}}"#,
+        feature(ZURICH),
+        feature(INDIANAPOLIS),
+        feature(ZURICH)
+    );
+    let two = load_str(&doc, &with_zones(vec![(INDIANAPOLIS, indianapolis())])).unwrap();
+    let issues: Vec<(&str, bool)> = two
+        .issues()
+        .iter()
+        .map(|i| (&*i.path, i.is_error()))
+        .collect();
+    assert_eq!(
+        issues,
+        [("features[0].properties.time.weekly.timeZone", false)]
+    );
+    assert!(two.issues()[0]
+        .message
+        .contains("\"Europe/Zurich\" (2 feature(s)"));
     assert!(!active(&f, "2027-01-02T17:00:00Z"), "time.end still holds");
     // A table given later resolves it, and leaves the instants a week from its ends unknown.
     let mut f = f;
