@@ -97,6 +97,11 @@ describe("resolveTimeZones", () => {
     assert.deepEqual(field.timeZones, [INDY]);
     assert.deepEqual(field.unresolvedTimeZones(ms("2026-11-03T17:00:00Z")), [INDY]);
     assert.equal(active(field, "2026-11-03T17:00:00Z"), true, "a Tuesday, but unknown is never free");
+    assert.deepEqual(
+      field.issues.map((i) => [i.path, i.severity]),
+      [["properties.time.weekly.timeZone", "warning"]],
+      "the load warns that the zone has no table",
+    );
     const done = tz.resolveTimeZones(field, ms("2026-10-01T00:00:00Z"), ms("2026-12-31T00:00:00Z"));
     assert.deepEqual(done.resolved, [INDY]);
     assert.deepEqual(done.unknown, []);
@@ -171,7 +176,7 @@ describe("resolveTimeZones", () => {
     assert.equal(active(field, "2026-11-07T15:00:00Z"), true);
     assert.throws(() => field.setTimeZones({ [INDY]: [[0, 1, 0], [2, 3, 0]] }), { kind: "input", message: /must follow each other/ });
     assert.throws(() => field.setTimeZones(5), { kind: "input" });
-    assert.throws(() => rg.Field.fromRGeoJSON(doc, { timeZones: { [INDY]: [[1, 0, 0]] } }), { kind: "option", message: /timeZones\.America/ });
+    assert.throws(() => rg.Field.fromRGeoJSON(doc, { timeZones: { [INDY]: [[1, 0, 0]] } }), { kind: "option", message: /^invalid option timeZones: America\/Indiana\/Indianapolis: interval 0: expected finite times/ });
     assert.throws(() => field.unresolvedTimeZones("noon"), { kind: "input" });
     assert.equal(active(field, "2026-11-07T15:00:00Z"), true, "a refused table changed nothing");
     field.free();
