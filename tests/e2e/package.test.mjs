@@ -33,12 +33,14 @@ test("rgeofield/sources works in Node without Leaflet", async () => {
 test("rgeofield/leaflet imports only leaflet and the package's own modules; only the layer knows Leaflet", async () => {
   const pkg = join(project.dir, "node_modules/rgeofield");
   const importsOf = async (file) => [...(await readFile(join(pkg, file), "utf8")).matchAll(/^import .* from "([^"]+)";$/gm)].map((m) => m[1]);
-  assert.deepEqual(await importsOf("leaflet.js"), ["leaflet", "./draw-queue.js", "./live-batch.js", "./live-units.js", "./rgeofield.js", "./sources.js"]);
-  // The draw queue, the live batching and the record of temporary units serve any map library.
+  assert.deepEqual(await importsOf("leaflet.js"), ["leaflet", "./draw-queue.js", "./live-batch.js", "./live-units.js", "./rgeofield.js", "./sources.js", "./timezones.js"]);
+  // The draw queue, the live batching, the record of temporary units and the time zones serve
+  // any map library.
   assert.deepEqual(await importsOf("draw-queue.js"), []);
   assert.deepEqual(await importsOf("live-batch.js"), ["./rgeofield.js"]);
   assert.deepEqual(await importsOf("live-units.js"), []);
-  for (const file of ["draw-queue.js", "live-batch.js", "live-units.js"]) {
+  assert.deepEqual(await importsOf("timezones.js"), []);
+  for (const file of ["draw-queue.js", "live-batch.js", "live-units.js", "timezones.js"]) {
     assert.doesNotMatch(await readFile(join(pkg, file), "utf8"), /\bL\.|from "leaflet"/, `${file} is free of Leaflet`);
   }
   const types = await readFile(join(pkg, "leaflet.d.ts"), "utf8");
