@@ -33,6 +33,21 @@ pub fn sin(x: f64) -> f64 {
 }
 
 #[inline]
+pub fn tan(x: f64) -> f64 {
+    libm::tan(x)
+}
+
+#[inline]
+pub fn asin(x: f64) -> f64 {
+    libm::asin(x)
+}
+
+#[inline]
+pub fn acos(x: f64) -> f64 {
+    libm::acos(x)
+}
+
+#[inline]
 pub fn sinh(x: f64) -> f64 {
     libm::sinh(x)
 }

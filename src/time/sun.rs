@@ -6,6 +6,7 @@
 //! standard atmospheric refraction (zenith 90.833°); civil twilight begins in the morning and
 //! ends in the evening when the Sun's centre is 6° below the horizon (zenith 96°).
 
+use crate::math::{acos, asin, cos, sin, tan};
 use std::f64::consts::PI;
 
 /// A solar event of a day (ED-318's `startEvent` / `endEvent` names in brackets).
@@ -63,20 +64,20 @@ fn declination_and_equation_of_time(t: f64) -> (f64, f64) {
     let l0 = (280.466_46 + c * (36_000.769_83 + c * 0.000_303_2)).rem_euclid(360.0);
     let m = 357.529_11 + c * (35_999.050_29 - 0.000_153_7 * c);
     let e = 0.016_708_634 - c * (0.000_042_037 + 0.000_000_126_7 * c);
-    let centre = rad(m).sin() * (1.914_602 - c * (0.004_817 + 0.000_014 * c))
-        + rad(2.0 * m).sin() * (0.019_993 - 0.000_101 * c)
-        + rad(3.0 * m).sin() * 0.000_289;
+    let centre = sin(rad(m)) * (1.914_602 - c * (0.004_817 + 0.000_014 * c))
+        + sin(rad(2.0 * m)) * (0.019_993 - 0.000_101 * c)
+        + sin(rad(3.0 * m)) * 0.000_289;
     let omega = 125.04 - 1_934.136 * c;
-    let lambda = l0 + centre - 0.005_69 - 0.004_78 * rad(omega).sin();
+    let lambda = l0 + centre - 0.005_69 - 0.004_78 * sin(rad(omega));
     let eps0 =
         23.0 + (26.0 + (21.448 - c * (46.815 + c * (0.000_59 - c * 0.001_813))) / 60.0) / 60.0;
-    let eps = rad(eps0 + 0.002_56 * rad(omega).cos());
-    let decl = (eps.sin() * rad(lambda).sin()).asin();
-    let y = (eps / 2.0).tan().powi(2);
+    let eps = rad(eps0 + 0.002_56 * cos(rad(omega)));
+    let decl = asin(sin(eps) * sin(rad(lambda)));
+    let y = tan(eps / 2.0).powi(2);
     let (l0, m) = (rad(l0), rad(m));
-    let eot = y * (2.0 * l0).sin() - 2.0 * e * m.sin() + 4.0 * e * y * m.sin() * (2.0 * l0).cos()
-        - 0.5 * y * y * (4.0 * l0).sin()
-        - 1.25 * e * e * (2.0 * m).sin();
+    let eot = y * sin(2.0 * l0) - 2.0 * e * sin(m) + 4.0 * e * y * sin(m) * cos(2.0 * l0)
+        - 0.5 * y * y * sin(4.0 * l0)
+        - 1.25 * e * e * sin(2.0 * m);
     (decl, 4.0 * deg(eot))
 }
 
@@ -91,11 +92,11 @@ pub fn sun_event(day: i64, lon: f64, lat: f64, event: SunEvent) -> Option<f64> {
     for _ in 0..3 {
         let (decl, eot) = declination_and_equation_of_time(t);
         let phi = rad(lat);
-        let cos_ha = rad(event.zenith()).cos() / (phi.cos() * decl.cos()) - phi.tan() * decl.tan();
+        let cos_ha = cos(rad(event.zenith())) / (cos(phi) * cos(decl)) - tan(phi) * tan(decl);
         if !(-1.0..=1.0).contains(&cos_ha) {
             return None;
         }
-        let ha = deg(cos_ha.acos());
+        let ha = deg(acos(cos_ha));
         let noon = 720.0 - 4.0 * lon - eot; // minutes after UTC midnight
         let minutes = if event.morning() {
             noon - 4.0 * ha
