@@ -212,7 +212,6 @@ impl ZoneTable {
 impl Weekly {
     /// `[a, b)` of the span starting on local day `d` in the zone of `table`, if `d` is one of
     /// the schedule's days (an end the table does not reach is open: conservative).
-    #[inline(never)] // one copy, not one in every caller of `contains`
     fn zoned_interval(&self, table: &ZoneTable, d: i64) -> Option<(f64, f64)> {
         if self.days & (1 << weekday(d)) == 0 {
             return None;
@@ -226,7 +225,6 @@ impl Weekly {
 
     /// Whether the schedule in `zone` is active at the finite instant `t`: from the table where
     /// it determines `t`, and active anywhere else.
-    #[inline(never)] // one copy, not one in every caller of `contains`
     pub(super) fn zoned_contains(&self, zone: &Zone, t: f64) -> bool {
         let Some(table) = zone.table.as_deref().filter(|z| z.determines(t)) else {
             return true;
@@ -246,7 +244,6 @@ impl Weekly {
 /// candidates (window ends, the ends of the part of the span the table determines, the ends of
 /// every daily span within it), kept where the value really changes. Daily spans are looked at
 /// over at most [`MAX_DAYS`] local days.
-#[inline(never)] // one copy, not one in every caller of `contains`
 pub(super) fn changes_between(
     window: &TimeWindow,
     w: &Weekly,
