@@ -5,7 +5,9 @@
 #   - the wasm32-unknown-unknown Rust target;
 #   - wasm-bindgen-cli at exactly the version of `wasm-bindgen` in Cargo.lock;
 #   - Chromium and chromedriver from Debian (for the browser tests), when missing;
-#   - www/node_modules from www/package-lock.json (binaryen's wasm-opt, playwright-core, leaflet).
+#   - www/node_modules from www/package-lock.json (binaryen's wasm-opt, playwright-core, leaflet);
+#   - pygeoapi (PYGEOAPI_VERSION) in a Python virtual environment, target/pygeoapi-venv: the OGC
+#     API – Features server that tests/e2e/ogc.test.mjs starts on loopback (Python >= 3.10).
 #
 # Quiet when nothing is missing (one line per install otherwise); on failure it says which step
 # failed and why. Usage: bash scripts/setup.sh
@@ -97,11 +99,33 @@ setup_node_modules() {
   (cd "$www" && run_logged npm-ci npm ci --no-audit --no-fund) || die "npm ci in www/ failed"
 }
 
+# The pygeoapi the OGC e2e test serves with; its dependencies are resolved by pip.
+PYGEOAPI_VERSION=0.21.0
+
+setup_pygeoapi() {
+  local venv="$ROOT/target/pygeoapi-venv"
+  if [[ -x "$venv/bin/pygeoapi" ]] &&
+    [[ "$("$venv/bin/python" -c 'import importlib.metadata as m; print(m.version("pygeoapi"))' 2>/dev/null)" == "$PYGEOAPI_VERSION" ]]; then
+    return
+  fi
+  command -v python3 >/dev/null || die "python3 is not installed (pygeoapi needs Python >= 3.10)"
+  python3 -c 'import sys; sys.exit(sys.version_info < (3, 10))' || die "pygeoapi needs Python >= 3.10, found $(python3 --version)"
+  echo "setup.sh: installing pygeoapi $PYGEOAPI_VERSION into target/pygeoapi-venv (a few minutes)" >&2
+  run_logged pygeoapi-venv python3 -m venv "$venv" || die "cannot make the virtual environment $venv (python3-venv missing?)"
+  run_logged pygeoapi-pip "$venv/bin/python" -m pip install --disable-pip-version-check "pygeoapi==$PYGEOAPI_VERSION" ||
+    die "cannot install pygeoapi $PYGEOAPI_VERSION into $venv"
+}
+
+STEPS=(wasm-target wasm-bindgen chromium node-modules pygeoapi)
+
 main() {
-  setup_wasm_target
-  setup_wasm_bindgen
-  setup_chromium
-  setup_node_modules
+  local steps=("$@")
+  [[ ${#steps[@]} -gt 0 ]] || steps=("${STEPS[@]}")
+  local step
+  for step in "${steps[@]}"; do
+    [[ " ${STEPS[*]} " == *" $step "* ]] || die "unknown step '$step'; expected one of ${STEPS[*]}"
+    "setup_${step//-/_}"
+  done
 }
 
 main "$@"

@@ -42,7 +42,11 @@ export function parseSearch(text: string): ({ kind: "circle" } & Circle) | { kin
  * `maxBytes` and was not read past it), `status` holds the HTTP status of "http".
  */
 export class SourceError extends Error {
-  readonly kind: "http" | "json" | "timeout" | "network" | "size";
+  /**
+   * "limit": an OGC API – Features area holds more items than the source's maxPages/maxFeatures;
+   * nothing of it was kept (a part would look like the whole).
+   */
+  readonly kind: "http" | "json" | "timeout" | "network" | "size" | "limit";
   readonly url: string | undefined;
   readonly status: number | null;
 }
@@ -124,6 +128,69 @@ export class RGeoJSONSource implements Source {
   clear(): void;
 }
 export function rgeojsonSource(url: string | URL, options?: RGeoJSONSourceOptions): RGeoJSONSource;
+
+export interface OgcFeaturesOptions {
+  /** The id of the collection (`/collections/{collection}/items`); required. */
+  collection: string;
+  /** The collection name its features get in the field (default: `collection`). */
+  name?: string;
+  /** Items asked for per page (the `limit` parameter; default 500; the server may send fewer). */
+  limit?: number;
+  /**
+   * Pages followed (`next` links) for one area (default 20) and items read for one area (default
+   * 10000): an area holding more is refused whole, a SourceError of kind "limit" (a "dataerror"
+   * on a layer), nothing of it kept.
+   */
+  maxPages?: number;
+  maxFeatures?: number;
+  /** Milliseconds per page before it counts as timed out (default 10000). */
+  timeout?: number;
+  /** The largest page read, in bytes (default DEFAULT_MAX_BYTES), refused while it streams in. */
+  maxBytes?: number;
+  /** Areas kept (default 16). */
+  cacheSize?: number;
+  fetch?: typeof fetch;
+}
+
+/** ogcFeatures' defaults. */
+export const OGC_DEFAULTS: Readonly<Required<Omit<OgcFeaturesOptions, "collection" | "name" | "fetch">>>;
+
+/** One page of items: its text as it arrived and its features. */
+export interface OgcPage {
+  text: string;
+  features: unknown[];
+}
+
+/**
+ * The items of one OGC API – Features (Part 1) collection in the visible area: `GET
+ * {url}/collections/{collection}/items?bbox=W,S,E,N&limit=N&f=json` (Accept:
+ * application/geo+json), `next` links followed up to maxPages/maxFeatures.
+ */
+export class OgcFeatures implements Source {
+  constructor(url: string | URL, options: OgcFeaturesOptions);
+  /** The API's landing page (ending with "/"). */
+  readonly url: URL;
+  readonly collection: string;
+  readonly name: string;
+  readonly limit: number;
+  readonly maxPages: number;
+  readonly maxFeatures: number;
+  readonly maxBytes: number;
+  /** The first page's URL for a box [west, south, east, north]. */
+  itemsUrl(box: [number, number, number, number]): URL;
+  /**
+   * Every page of the items in the box around `circle` (every longitude when it reaches a pole or
+   * crosses the antimeridian); `matched` is the server's numberMatched, or null.
+   */
+  items(circle: Circle, options?: RequestOptions): Promise<{ box: [number, number, number, number]; pages: OgcPage[]; matched: number | null }>;
+  has(need: Circle): boolean;
+  load(need: Circle, options?: { signal?: AbortSignal; fetch?: Circle }): Promise<boolean>;
+  documents(): LarDocument[];
+  /** Drops the cached areas overlapping `circle`. */
+  forget(circle: Circle): void;
+  clear(): void;
+}
+export function ogcFeatures(url: string | URL, options: OgcFeaturesOptions): OgcFeatures;
 
 /** One document of several: collections in order of first appearance, duplicates kept once. */
 export function mergeDocuments(documents: LarDocument[]): LarDocument;

@@ -3,6 +3,8 @@
 //   larBackend(base)        the LAR-backend REST API: /locs/:lat,:lon,:radius/:dbs, /adds/:address/:dbs,
 //                           /test/:address; caches the circles it fetched
 //   rgeojsonSource(url)     a plain RGeoJSON file, fetched once; its features form one collection
+//   ogcFeatures(url, { collection })   an OGC API – Features collection, bbox queries of the
+//                           visible area, paged through `next` links (ogc-features.js)
 //   mergeDocuments(docs)    several sources as one LAR-backend-shaped document (one field)
 //   filterCollections(doc, names)   the named collections of such a document
 //   AreaLoader              fetches what a view needs (debounced), aborts stale requests, keeps the
@@ -13,6 +15,13 @@
 // a larger one is cancelled there and refused (SourceError kind "size"), never buffered whole.
 //
 // No dependencies: `fetch`, `AbortController` and `EventTarget` (browsers, Node >= 20).
+import { checkMaxBytes, DEFAULT_MAX_BYTES, formatBytes, getDocument, SourceError } from "./http.js";
+
+export { DEFAULT_MAX_BYTES, formatBytes, SourceError };
+import { checkCircle, covers, overlaps } from "./circles.js";
+
+export { OgcFeatures, ogcFeatures, OGC_DEFAULTS } from "./ogc-features.js";
+export { circleOfBounds, EARTH_RADIUS_M, haversine, LAR_EARTH_RADIUS_M } from "./circles.js";
 
 /** LAR-backend collection names by id (format §1): `LAR_COLLECTIONS[id]`. */
 export const LAR_COLLECTIONS = Object.freeze([
@@ -22,62 +31,6 @@ export const LAR_COLLECTIONS = Object.freeze([
   "LOCALLAWENFORCEMENT",
   "PUBLICSCHOOLS",
 ]);
-
-/**
- * The radius (m) of the sphere rgeofield measures on: the core's `earthRadius()` (WGS 84's
- * semi-major axis, format §2). Search circles are measured on it. Written out here because this
- * module does not load the wasm; tests/e2e/package.test.mjs checks it against the core's.
- */
-export const EARTH_RADIUS_M = 6378137;
-
-/** The mean Earth radius (m) with which the LAR backend's haversine measures its radius filter. */
-export const LAR_EARTH_RADIUS_M = 6371008.8;
-
-const RAD = Math.PI / 180;
-
-/**
- * Great-circle distance in metres between two positions given in degrees, on a sphere of
- * `radius` m (default LAR_EARTH_RADIUS_M: as the LAR backend measures).
- */
-export function haversine(lat1, lon1, lat2, lon2, radius = LAR_EARTH_RADIUS_M) {
-  const s = Math.sin(((lat2 - lat1) * RAD) / 2);
-  const t = Math.sin(((lon2 - lon1) * RAD) / 2);
-  const h = s * s + Math.cos(lat1 * RAD) * Math.cos(lat2 * RAD) * t * t;
-  return 2 * radius * Math.asin(Math.min(1, Math.sqrt(h)));
-}
-
-/** Metres between two positions on rgeofield's sphere (EARTH_RADIUS_M). */
-const metres = (a, b) => haversine(a.lat, a.lon, b.lat, b.lon, EARTH_RADIUS_M);
-
-/**
- * The circle `{lat, lon, radius}` (degrees, metres on rgeofield's sphere) around a box: its
- * centre and farthest corner. (The LAR backend's sphere is smaller: the circle it filters with is
- * 0.1 % larger, never smaller, than asked.)
- */
-export function circleOfBounds(south, west, north, east) {
-  const centre = { lat: (south + north) / 2, lon: (west + east) / 2 };
-  const corners = [[south, west], [north, east], [south, east], [north, west]];
-  const radius = Math.max(...corners.map(([lat, lon]) => metres(centre, { lat, lon })));
-  return { ...centre, radius };
-}
-
-/** True when circle `outer` contains circle `inner` (both `{lat, lon, radius}`). */
-function covers(outer, inner) {
-  return metres(outer, inner) + inner.radius <= outer.radius;
-}
-
-/** True when two circles overlap. */
-function overlaps(a, b) {
-  return metres(a, b) < a.radius + b.radius;
-}
-
-/** Reads a search circle `{lat, lon, radius}` and throws when it is out of range. */
-function checkCircle({ lat, lon, radius }) {
-  if (!Number.isFinite(lat) || Math.abs(lat) > 90) throw new RangeError(`latitude ${lat} is outside -90…90`);
-  if (!Number.isFinite(lon) || Math.abs(lon) > 180) throw new RangeError(`longitude ${lon} is outside -180…180`);
-  if (!Number.isFinite(radius) || radius <= 0) throw new RangeError(`radius ${radius} must be a positive number of metres`);
-  return { lat, lon, radius };
-}
 
 /** The radius (m) of a search given as `lat,lon` only. */
 export const DEFAULT_SEARCH_RADIUS_M = 3000;
@@ -97,115 +50,6 @@ export function parseSearch(text) {
     return { kind: "circle", ...checkCircle({ lat, lon, radius }) };
   }
   return { kind: "address", address: trimmed };
-}
-
-/**
- * A failed request of a source. `kind`: "http" (the server answered with an error status;
- * `status` holds it), "json" (the answer is not JSON or not the expected shape), "timeout",
- * "network" (no answer at all), "size" (the answer is larger than the source's `maxBytes`; it was
- * not read past the limit). The message says which URL failed and why.
- */
-export class SourceError extends Error {
-  constructor(message, { kind, url, status = null, cause } = {}) {
-    super(message, cause ? { cause } : undefined);
-    this.name = "SourceError";
-    this.kind = kind;
-    this.url = url;
-    this.status = status;
-  }
-}
-
-/** The largest answer a source reads by default: 32 MiB (some 250 000 small point features). */
-export const DEFAULT_MAX_BYTES = 32 * 1024 * 1024;
-
-/** "32 MiB", "1.5 MiB", "812 KiB", "97 B". */
-export function formatBytes(n) {
-  const units = [["GiB", 2 ** 30], ["MiB", 2 ** 20], ["KiB", 2 ** 10]];
-  for (const [unit, size] of units) {
-    if (n >= size) return `${Number((n / size).toFixed(1))} ${unit}`;
-  }
-  return `${n} B`;
-}
-
-/** Checks a `maxBytes` option: a positive number of bytes (Infinity: no limit). */
-function checkMaxBytes(maxBytes) {
-  if (!(typeof maxBytes === "number" && maxBytes > 0)) {
-    throw new TypeError(`maxBytes must be a positive number of bytes (Infinity: no limit), found ${JSON.stringify(maxBytes)}`);
-  }
-  return maxBytes;
-}
-
-/**
- * The body of `response` as text, read chunk by chunk: once more than `maxBytes` arrived (or the
- * Content-Length says there will be), reading stops, the rest of the body is cancelled (never
- * buffered) and a SourceError of kind "size" names the size and the limit.
- */
-async function readBody(response, url, maxBytes) {
-  const limit = `the limit of ${formatBytes(maxBytes)} (maxBytes)`;
-  const tooLarge = (what) => new SourceError(`${url}: ${what}; nothing of it was loaded`, { kind: "size", url, status: response.status });
-  const declared = Number(response.headers.get("content-length") ?? NaN);
-  if (declared > maxBytes) {
-    await response.body?.cancel().catch(() => {});
-    throw tooLarge(`the answer is ${formatBytes(declared)} (Content-Length), over ${limit}`);
-  }
-  if (!response.body) return "";
-  const reader = response.body.getReader();
-  const decoder = new TextDecoder();
-  const parts = [];
-  let size = 0;
-  for (;;) {
-    const { done, value } = await reader.read();
-    if (done) break;
-    size += value.byteLength;
-    if (size > maxBytes) {
-      await reader.cancel().catch(() => {});
-      throw tooLarge(`the answer is over ${limit}: ${formatBytes(size)} had arrived when reading stopped`);
-    }
-    parts.push(decoder.decode(value, { stream: true }));
-  }
-  parts.push(decoder.decode());
-  return parts.join("");
-}
-
-/**
- * GETs JSON. Rejects with a SourceError, or with the caller's AbortError when `signal` aborted.
- * The server's `{"error": "…"}` body, when there is one, is part of an HTTP error's message.
- * Bodies larger than `maxBytes` are refused while they stream in.
- */
-async function getJSON(url, { signal, timeout, fetch, maxBytes = DEFAULT_MAX_BYTES }) {
-  const timer = AbortSignal.timeout(timeout);
-  const both = signal ? AbortSignal.any([signal, timer]) : timer;
-  const failed = (e) => {
-    if (signal?.aborted) return signal.reason ?? e;
-    if (e instanceof SourceError) return e;
-    if (timer.aborted) return new SourceError(`${url}: no answer within ${timeout / 1000} s`, { kind: "timeout", url });
-    return new SourceError(`${url}: cannot reach the server (${e.message ?? e})`, { kind: "network", url, cause: e });
-  };
-  let text;
-  let response;
-  try {
-    response = await fetch(url, { signal: both, headers: { accept: "application/json" } });
-    text = await readBody(response, url, maxBytes);
-  } catch (e) {
-    throw failed(e);
-  }
-  let body;
-  try {
-    body = JSON.parse(text);
-  } catch (e) {
-    if (response.ok) {
-      throw new SourceError(`${url}: the answer is cut off or not valid JSON (${e.message})`, { kind: "json", url, status: response.status });
-    }
-  }
-  if (!response.ok) {
-    const detail = typeof body?.error === "string" ? `: ${body.error}` : "";
-    throw new SourceError(`${url}: HTTP ${response.status} ${response.statusText}${detail}`.trimEnd(), {
-      kind: "http",
-      url,
-      status: response.status,
-    });
-  }
-  return body;
 }
 
 /** Checks the shape of a LAR-backend answer: an object with a `dbs` object of arrays. */
@@ -309,7 +153,7 @@ export class LarBackend {
   }
 
   _get(url, signal) {
-    return getJSON(url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes });
+    return getDocument(url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes }).then((d) => d.body);
   }
 }
 
@@ -337,7 +181,7 @@ export class RGeoJSONSource {
   /** Fetches the file unless it is cached; resolves to true when it fetched. */
   async load(_need, { signal } = {}) {
     if (this.has()) return false;
-    this._body = await getJSON(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes });
+    this._body = (await getDocument(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes })).body;
     return true;
   }
 
