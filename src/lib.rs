@@ -72,8 +72,8 @@ pub use error::{Issue, LoadError};
 pub use field::{CollectionCount, Combine, Field, Metric, UnitInfo};
 pub use geo::{Aabb, CoordMode, Frame, EARTH_RADIUS};
 pub use rgeojson::{
-    load_bytes, load_str, load_value, LoadInput, LoadOptions, DEFAULT_CUTOFF, GEOMETRY_TYPES,
-    LOAD_OPTIONS,
+    load_bytes, load_documents, load_str, load_value, Document, LoadInput, LoadOptions,
+    DEFAULT_CUTOFF, GEOMETRY_TYPES, LOAD_OPTIONS,
 };
 
 /// Re-exported so that callers use the same vector type as the API.

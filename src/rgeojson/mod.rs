@@ -5,6 +5,7 @@
 //! loaded whole or rejected whole with an [`Issue`] naming its path and the reason.
 
 mod container;
+mod documents;
 mod geometry;
 mod live;
 mod options;
@@ -12,6 +13,7 @@ mod path;
 mod read;
 mod time;
 
+pub use documents::{load_documents, Document};
 pub use geometry::GEOMETRY_TYPES;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
 
@@ -33,7 +35,7 @@ pub fn load_str(text: &str, options: &LoadOptions) -> Result<Field, LoadError> {
 }
 
 /// Refuses documents longer than `max_bytes`.
-fn check_size(len: usize, options: &LoadOptions) -> Result<(), LoadError> {
+pub(super) fn check_size(len: usize, options: &LoadOptions) -> Result<(), LoadError> {
     if len > options.max_bytes {
         return Err(LoadError::Limit(format!(
             "the document is {len} bytes long, more than maxBytes = {}",
@@ -55,7 +57,7 @@ pub fn load_bytes(bytes: &[u8], options: &LoadOptions) -> Result<Field, LoadErro
     }
 }
 
-fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
+pub(super) fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
     let mut msg = e.to_string();
     if msg.starts_with("recursion limit exceeded") {
         msg = format!(
@@ -73,8 +75,15 @@ fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
 
 /// Loads an already parsed document.
 pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadError> {
+    load_contents(container::contents(root)?, options)
+}
+
+/// Loads the features found in one or more documents.
+fn load_contents(
+    contents: container::Contents<'_>,
+    options: &LoadOptions,
+) -> Result<Field, LoadError> {
     let (default, per_collection) = options.metrics()?;
-    let contents = container::contents(root)?;
     let received = contents.candidates.len() + contents.issues.len();
     if received > options.max_features {
         return Err(LoadError::Limit(format!(

@@ -1,6 +1,8 @@
-//! `Field.fromRGeoJSON`: a document (text or object) and the load options.
+//! `Field.fromRGeoJSON`: a document (text or object) and the load options; `Field.fromDocuments`:
+//! several documents as texts.
 
 use super::convert::{options_from_js, text_of};
+use super::error::ArgError;
 use super::Field;
 use crate::options::OptionError;
 use crate::{LoadInput, LoadOptions, LOAD_OPTIONS};
@@ -52,5 +54,58 @@ impl Field {
         let options = load_options(options)?;
         let text = text_of(&input, "RGeoJSON text or an object", "the input object")?;
         Ok(Field::new(crate::load_str(&text, &options)?))
+    }
+}
+
+/// `documents` as the core takes them: texts, or `{ text, collection }`.
+fn documents_of(documents: &JsValue) -> Result<Vec<(String, Option<String>)>, ArgError> {
+    const EXPECTED: &str =
+        "Field.fromDocuments takes an array of JSON texts or { text, collection } objects";
+    let Some(list) = documents.dyn_ref::<js_sys::Array>() else {
+        return Err(ArgError::Input(EXPECTED.into()));
+    };
+    let get = |v: &JsValue, key: &str| js_sys::Reflect::get(v, &key.into()).unwrap_or_default();
+    let mut out = Vec::new();
+    for (i, item) in list.iter().enumerate() {
+        if let Some(text) = item.as_string() {
+            out.push((text, None));
+            continue;
+        }
+        let (text, collection) = (get(&item, "text"), get(&item, "collection"));
+        let Some(text) = text.as_string().filter(|_| item.is_object()) else {
+            return Err(ArgError::Input(format!(
+                "{EXPECTED}; documents[{i}] is neither (its text must be a string: parse nothing in JavaScript)"
+            )));
+        };
+        let collection = match collection.as_string() {
+            Some(name) => Some(name),
+            None if collection.is_undefined() || collection.is_null() => None,
+            None => {
+                return Err(ArgError::Input(format!(
+                    "documents[{i}].collection must be a string (the collection its features form)"
+                )))
+            }
+        };
+        out.push((text, collection));
+    }
+    Ok(out)
+}
+
+#[wasm_bindgen]
+impl Field {
+    /// Loads several documents (texts, or `{ text, collection }`) as one field: paths are
+    /// `documents[i].…`, a feature that an earlier document holds too is loaded once (format §1.9).
+    #[wasm_bindgen(js_name = fromDocuments)]
+    pub fn from_documents(documents: JsValue, options: JsValue) -> Result<Field, JsValue> {
+        let options = load_options(options)?;
+        let owned = documents_of(&documents)?;
+        let docs: Vec<crate::Document> = owned
+            .iter()
+            .map(|(text, collection)| crate::Document {
+                text,
+                collection: collection.as_deref(),
+            })
+            .collect();
+        Ok(Field::new(crate::load_documents(&docs, &options)?))
     }
 }

@@ -1,0 +1,192 @@
+//! Several documents loaded as one field (format §1.9): the answers of overlapping area
+//! requests (LAR-backend circles, OGC API – Features pages) or files, each parsed strictly from
+//! its text, their features together.
+//!
+//! Paths are prefixed `documents[i]` (`documents[2].features[5].geometry`). A feature of a
+//! document that is the same as one of an earlier document is loaded once (the first); features
+//! are the same when they are in the same collection and
+//! - both have a non-null `id`: the ids are equal (`1` and `"1"` differ), whatever else they hold;
+//! - otherwise: they are equal JSON values (the same members with equal values; the order of
+//!   members and the spacing aside).
+//!
+//! Features repeated inside one document all load, as with [`super::load_str`]. A skipped copy
+//! counts neither as loaded nor as rejected (it was received once).
+
+use super::container::{self, Candidate, Contents};
+use super::{check_size, json_error, load_contents, LoadOptions};
+use crate::error::LoadError;
+use crate::field::Field;
+use serde_json::Value;
+use std::collections::HashSet;
+
+/// One document's text, and the collection its features form when it names none itself (a plain
+/// GeoJSON file or page; a LAR-backend answer keeps its own `dbs` names).
+#[derive(Clone, Copy, Debug)]
+pub struct Document<'a> {
+    pub text: &'a str,
+    pub collection: Option<&'a str>,
+}
+
+/// Loads `documents` as one field. Fails as [`super::load_str`] does, the message of a document
+/// that is not JSON or no accepted container naming it (`documents[i]: …`); `maxBytes` bounds
+/// the texts together.
+pub fn load_documents(
+    documents: &[Document<'_>],
+    options: &LoadOptions,
+) -> Result<Field, LoadError> {
+    check_size(documents.iter().map(|d| d.text.len()).sum(), options)?;
+    let mut values = Vec::with_capacity(documents.len());
+    for (i, doc) in documents.iter().enumerate() {
+        let text = doc.text.strip_prefix('\u{feff}').unwrap_or(doc.text);
+        let value =
+            crate::strict_json::from_str(text).map_err(|e| in_document(i, json_error(text, &e)))?;
+        values.push(value);
+    }
+    let mut all = Contents::default();
+    let mut seen = HashSet::new();
+    for (i, (doc, value)) in documents.iter().zip(&values).enumerate() {
+        let contents = container::contents(value).map_err(|e| in_document(i, e))?;
+        let prefix = format!("documents[{i}]");
+        let named = |c: Option<String>| c.or_else(|| doc.collection.map(str::to_string));
+        for (mut issue, collection) in contents.issues {
+            issue.path = prefixed(&prefix, &issue.path);
+            all.issues.push((issue, named(collection)));
+        }
+        let mut mine = Vec::new();
+        for cand in contents.candidates {
+            let collection = named(cand.collection);
+            let key = (collection.clone(), identity(cand.value));
+            if seen.contains(&key) {
+                continue;
+            }
+            mine.push(key);
+            all.candidates.push(Candidate {
+                path: prefixed(&prefix, &cand.path),
+                value: cand.value,
+                collection,
+            });
+        }
+        // Only later documents' copies are skipped: repeats inside this one all load.
+        seen.extend(mine);
+    }
+    load_contents(all, options)
+}
+
+/// What makes two features the same (see the module notes): `id:` and the id's JSON, or `value:`
+/// and the whole value's JSON (serde_json writes the members of an object in key order).
+fn identity(value: &Value) -> String {
+    match value.get("id") {
+        Some(id) if !id.is_null() => format!("id:{id}"),
+        _ => format!("value:{value}"),
+    }
+}
+
+/// `documents[i]` joined with a path inside the document (`""`, `[3]`, `features[2]`).
+fn prefixed(prefix: &str, path: &str) -> String {
+    if path.is_empty() || path.starts_with('[') {
+        format!("{prefix}{path}")
+    } else {
+        format!("{prefix}.{path}")
+    }
+}
+
+/// The error of one document, saying which.
+fn in_document(i: usize, e: LoadError) -> LoadError {
+    match e {
+        LoadError::NotJson(m) => LoadError::NotJson(format!("documents[{i}]: {m}")),
+        LoadError::NotRGeoJson(m) => LoadError::NotRGeoJson(format!("documents[{i}]: {m}")),
+        LoadError::Limit(m) => LoadError::Limit(format!("documents[{i}]: {m}")),
+        other => other,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(texts: &[(&str, Option<&str>)]) -> Result<Field, LoadError> {
+        let docs: Vec<Document> = texts
+            .iter()
+            .map(|&(text, collection)| Document { text, collection })
+            .collect();
+        load_documents(&docs, &LoadOptions::default())
+    }
+
+    const A: &str = r#"{"type":"Feature","properties":{"name":"a"},"geometry":{"type":"Point","coordinates":[0,0]}}"#;
+    const A_SPACED: &str = r#"{ "geometry": {"coordinates": [0, 0], "type": "Point"}, "properties": {"name": "a"}, "type": "Feature" }"#;
+    const B: &str = r#"{"type":"Feature","properties":{"name":"b"},"geometry":{"type":"Point","coordinates":[0.01,0]}}"#;
+
+    #[test]
+    fn identical_features_of_later_documents_load_once() -> Result<(), LoadError> {
+        let fc = format!(r#"{{"type":"FeatureCollection","features":[{A},{B}]}}"#);
+        let field = load(&[(&fc, Some("X")), (A_SPACED, Some("X"))])?;
+        assert_eq!(field.units().len(), 2);
+        assert_eq!(field.units()[0].path, "documents[0].features[0]");
+        assert_eq!(field.units()[1].path, "documents[0].features[1]");
+        assert_eq!(field.units()[0].collection.as_deref(), Some("X"));
+        // In another collection it is another feature.
+        assert_eq!(load(&[(A, Some("X")), (A, Some("Y"))])?.units().len(), 2);
+        // Repeated inside one document: both load.
+        assert_eq!(load(&[(&format!("[{A},{A}]"), None)])?.units().len(), 2);
+        Ok(())
+    }
+
+    #[test]
+    fn features_with_an_id_are_the_same_by_id() -> Result<(), LoadError> {
+        let one = r#"{"type":"Feature","id":7,"properties":{},"geometry":{"type":"Point","coordinates":[0,0]}}"#;
+        let moved = r#"{"type":"Feature","id":7,"properties":{},"geometry":{"type":"Point","coordinates":[1,0]}}"#;
+        let text_id = r#"{"type":"Feature","id":"7","properties":{},"geometry":{"type":"Point","coordinates":[1,0]}}"#;
+        let field = load(&[(one, None), (moved, None), (text_id, None)])?;
+        let paths: Vec<_> = field.units().iter().map(|u| u.path.as_str()).collect();
+        assert_eq!(paths, ["documents[0]", "documents[2]"]);
+        Ok(())
+    }
+
+    #[test]
+    fn lar_answers_keep_their_collections_and_issues_name_the_document() -> Result<(), LoadError> {
+        let lar = format!(r#"{{"dbs":{{"HOSPITALS":[{A}],"SCHOOLS":[{B},{{"geometry":null}}]}}}}"#);
+        let field = load(&[(B, Some("FILE")), (&lar, Some("IGNORED"))])?;
+        let names: Vec<_> = field
+            .units()
+            .iter()
+            .map(|u| u.collection.as_deref().unwrap_or(""))
+            .collect();
+        assert_eq!(names, ["FILE", "HOSPITALS", "SCHOOLS"]);
+        assert_eq!(field.issues().len(), 1);
+        assert_eq!(
+            field.issues()[0].path,
+            "documents[1].dbs.SCHOOLS[1].geometry"
+        );
+        Ok(())
+    }
+
+    #[test]
+    fn a_document_that_is_not_json_is_named() {
+        let Err(e) = load(&[(A, None), (r#"{"type": "Feature", "#, None)]) else {
+            panic!("a cut-off document must fail the load");
+        };
+        assert_eq!(e.kind(), "json");
+        assert!(e.to_string().contains("documents[1]: "), "{e}");
+        let Err(e) = load(&[(A, None), ("42", None)]) else {
+            panic!("a number is no document");
+        };
+        assert_eq!(e.kind(), "not-rgeojson");
+        assert!(e.to_string().contains("documents[1]: "), "{e}");
+    }
+
+    #[test]
+    fn max_bytes_bounds_the_texts_together() {
+        let options = LoadOptions {
+            max_bytes: A.len() + B.len() - 1,
+            ..LoadOptions::default()
+        };
+        let docs = [A, B].map(|text| Document {
+            text,
+            collection: None,
+        });
+        assert!(matches!(
+            load_documents(&docs, &options),
+            Err(LoadError::Limit(_))
+        ));
+    }
+}
