@@ -99,21 +99,24 @@ setup_node_modules() {
   (cd "$www" && run_logged npm-ci npm ci --no-audit --no-fund) || die "npm ci in www/ failed"
 }
 
-# The pygeoapi the OGC e2e test serves with; its dependencies are resolved by pip.
+# The pygeoapi the OGC e2e test serves with, and flask-cors (its optional CORS support: the page
+# fetches from another loopback port); their other dependencies are resolved by pip.
 PYGEOAPI_VERSION=0.21.0
+FLASK_CORS_VERSION=6.0.5
 
 setup_pygeoapi() {
   local venv="$ROOT/target/pygeoapi-venv"
   if [[ -x "$venv/bin/pygeoapi" ]] &&
-    [[ "$("$venv/bin/python" -c 'import importlib.metadata as m; print(m.version("pygeoapi"))' 2>/dev/null)" == "$PYGEOAPI_VERSION" ]]; then
+    [[ "$("$venv/bin/python" -c 'import importlib.metadata as m; print(m.version("pygeoapi"), m.version("flask-cors"))' 2>/dev/null)" == "$PYGEOAPI_VERSION $FLASK_CORS_VERSION" ]]; then
     return
   fi
   command -v python3 >/dev/null || die "python3 is not installed (pygeoapi needs Python >= 3.10)"
   python3 -c 'import sys; sys.exit(sys.version_info < (3, 10))' || die "pygeoapi needs Python >= 3.10, found $(python3 --version)"
   echo "setup.sh: installing pygeoapi $PYGEOAPI_VERSION into target/pygeoapi-venv (a few minutes)" >&2
   run_logged pygeoapi-venv python3 -m venv "$venv" || die "cannot make the virtual environment $venv (python3-venv missing?)"
-  run_logged pygeoapi-pip "$venv/bin/python" -m pip install --disable-pip-version-check "pygeoapi==$PYGEOAPI_VERSION" ||
-    die "cannot install pygeoapi $PYGEOAPI_VERSION into $venv"
+  run_logged pygeoapi-pip "$venv/bin/python" -m pip install --disable-pip-version-check \
+    "pygeoapi==$PYGEOAPI_VERSION" "flask-cors==$FLASK_CORS_VERSION" ||
+    die "cannot install pygeoapi $PYGEOAPI_VERSION and flask-cors $FLASK_CORS_VERSION into $venv"
 }
 
 STEPS=(wasm-target wasm-bindgen chromium node-modules pygeoapi)

@@ -4,12 +4,11 @@
 import { latLng, map as leafletMap, tileLayer } from "leaflet";
 import init from "rgeofield";
 import { fieldLayer } from "rgeofield/leaflet";
-import { LarBackend, larBackend, rgeojsonSource } from "rgeofield/sources";
+import { LarBackend, larBackend, ogcFeatures, rgeojsonSource } from "rgeofield/sources";
 import { drawLegend } from "./app/legend.js";
 import { addOutlinePane, outlinesOf } from "./app/outlines.js";
 import {
   CollectionToggles,
-  featureAt,
   hideBanner,
   loadFailureText,
   rejectedText,
@@ -21,6 +20,8 @@ import {
   wireBanner,
 } from "./app/panel.js";
 import { AgentSimulation } from "./app/agents.js";
+import { receivedOf } from "./app/received.js";
+import { ZoneDetails } from "./app/zones.js";
 import { RoutePanel } from "./app/route.js";
 import { syntheticSource } from "./app/scene.js";
 import { DEMO, OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
@@ -54,20 +55,23 @@ function sourcesOf(settings) {
   for (const url of settings.data) {
     sources.push(rgeojsonSource(url, { collection: "TEMPORARY", timeout, maxBytes }));
   }
+  for (const collection of settings.ogc?.collections ?? []) {
+    sources.push(ogcFeatures(settings.ogc.url, { collection, limit: settings.ogc.limit, timeout, maxBytes }));
+  }
   if (settings.demo) sources.push(rgeojsonSource(DEMO.data, { collection: DEMO.collection, timeout, maxBytes }));
   if (settings.static) sources.push(syntheticSource(settings.static, settings.view));
   return sources;
 }
 
 /**
- * The issues of `field` whose features came from the LAR backend's answers (mergeDocuments keeps
- * the feature objects, so identity says where each came from). The plain files' rejected
- * features (data/demo.rgeojson has two on purpose) are listed in the Data section only.
+ * The issues of `field` whose features came from the LAR backend's answers (the documents the
+ * layer got are the sources' own texts, so identity says where each came from). The plain files'
+ * rejected features (data/demo.rgeojson has two on purpose) are listed in the Data section only.
  */
-function backendIssues(backend, field, doc) {
+function backendIssues(backend, field, received) {
   if (!backend || field.issues.length === 0) return [];
-  const received = new Set(backend.documents().flatMap((d) => Object.values(d.dbs ?? {}).flat()));
-  return field.issues.filter(({ path }) => received.has(featureAt(doc, path)));
+  const texts = new Set(backend.documents().map((d) => d.text));
+  return field.issues.filter(({ path }) => texts.has(received.documentAt(path)?.text));
 }
 
 function addBaseMap(map, tiles) {
@@ -102,24 +106,24 @@ function wireOutlines(map, layer, toggles) {
     $("outlines-note").textContent = "";
     if ($("outlines").checked && map.hasLayer(layer)) {
       const shown = toggles.hidden.size ? toggles.shown() : null;
-      const doc = layer.getData();
-      const n = Object.entries(doc?.dbs ?? {}).reduce((sum, [name, list]) => sum + (!shown || shown.includes(name) ? list.length : 0), 0);
+      const received = receivedOf(layer.getData(), layer.getField());
+      const n = [...received.collections].reduce((sum, [name, c]) => sum + (!shown || shown.includes(name) ? c.entries.length - c.copies : 0), 0);
       if (n > OUTLINE_LIMIT) {
         $("outlines-note").textContent = `(not drawn: ${n} features, more than ${OUTLINE_LIMIT})`;
         return;
       }
-      group = outlinesOf(doc, shown, layer.getField()?.issues ?? []).addTo(map);
+      group = outlinesOf(received, shown).addTo(map);
     }
   };
   layer.on("fieldchange add remove", redraw);
   $("outlines").addEventListener("change", redraw);
 }
 
-function wireLayer(map, layer, toggles) {
+function wireLayer(map, layer, toggles, zones) {
   let units = null;
   const refresh = () => {
     const field = layer.getField();
-    if (field) showCounts(field, layer.getData(), layer.options.collections);
+    if (field) showCounts(field, receivedOf(layer.getData(), field), layer.options.collections);
   };
   // The probe's units are those of the field drawn (the snapshot at the time and altitude chosen),
   // read when the probe needs them (converting every unit at each change of the temporary ones
@@ -132,17 +136,18 @@ function wireLayer(map, layer, toggles) {
   layer.on("fieldchange shownchange livechange", shown);
   layer.on("tiledraw", (e) => perf.tile(e));
   layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
-  layer.on("dataload", ({ document }) => {
+  layer.on("dataload", ({ documents }) => {
     if (!perf.firstData) {
       perf.firstData = true;
       performance.mark("rgeofield:first-data");
     }
-    const counts = Object.fromEntries(Object.entries(document.dbs).map(([name, list]) => [name, list.length]));
+    const received = receivedOf(documents, layer.getField());
+    const counts = Object.fromEntries([...received.collections].map(([name, c]) => [name, c.entries.length - c.copies]));
     const before = toggles.boxes.size;
     toggles.update(counts);
     if (toggles.hidden.size && toggles.boxes.size !== before) layer.setCollections(toggles.shown());
-    const rejected = backendIssues(layer.getLoader().sources.find((s) => s instanceof LarBackend), layer.getField(), layer.getData());
-    if (rejected.length) showBanner(rejectedText(rejected, layer.getData()), { kind: "warning", retry });
+    const rejected = backendIssues(layer.getLoader().sources.find((s) => s instanceof LarBackend), layer.getField(), received);
+    if (rejected.length) showBanner(rejectedText(rejected, received), { kind: "warning", retry });
     else hideBanner();
   });
   layer.on("dataerror", ({ errors }) => {
@@ -161,6 +166,7 @@ function wireLayer(map, layer, toggles) {
       const [value, at] = [layer.valueAt(latest), layer.unitsAt(latest)];
       units ??= layer.getShownField()?.units ?? [];
       showProbe(latest, value, at, units);
+      zones.hover(latest);
     });
   });
 }
@@ -209,16 +215,18 @@ async function main() {
   const toggles = new CollectionToggles($("collection-list"), (hidden) =>
     layer.setCollections(hidden.size ? toggles.shown() : null),
   );
-  wireLayer(map, layer, toggles);
+  let route = null; // the RoutePanel, made below: map clicks pick its points while it asks
+  const zones = new ZoneDetails(map, layer, { busy: () => route?.mode != null });
+  wireLayer(map, layer, toggles, zones);
   wireOutlines(map, layer, toggles);
   wireControls(map, layer, settings);
   layer.addTo(map);
   const sim = settings.demo ? new AgentSimulation(layer, { count: settings.agents, start: settings.start }) : null;
   const time = new TimeControl(layer, { start: settings.demo ? settings.start : null, clock: sim });
-  const route = new RoutePanel(map, layer, time);
+  route = new RoutePanel(map, layer, time);
   if (sim) startAgents(layer, sim, time, settings);
   // For the browser tests (and the console): the live objects.
-  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time, sim };
+  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time, sim, zones };
 }
 
 /** The simulated agents report once the first field is there; `?play=1` runs their clock. */

@@ -15,7 +15,7 @@ import {
   haversine,
   larBackend,
   LAR_COLLECTIONS,
-  mergeDocuments,
+  filterDocuments,
   parseSearch,
   rgeojsonSource,
   SourceError,
@@ -46,6 +46,28 @@ function countingFetch() {
     return fetch(url, init);
   };
   return Object.assign(f, { urls });
+}
+
+/**
+ * The features of a loader's documents by collection (the texts parsed here, for the test's
+ * eyes; the core merges them), each feature once per collection as the core counts them.
+ */
+function collectionsOf(loader) {
+  const dbs = {};
+  const seen = new Set();
+  for (const { text, collection } of loader.documents) {
+    const value = JSON.parse(text);
+    const entries = value.dbs && !value.type ? Object.entries(value.dbs) : [[collection, value.features ?? [value]]];
+    for (const [name, features] of entries) {
+      dbs[name] ??= [];
+      for (const f of features) {
+        const key = `${name} ${JSON.stringify(f)}`;
+        if (!seen.has(key)) dbs[name].push(f);
+        seen.add(key);
+      }
+    }
+  }
+  return dbs;
 }
 
 /** Rejects with the error a promise rejects with (assert.rejects cannot return it). */
@@ -309,16 +331,16 @@ describe("AreaLoader", () => {
     assert.deepEqual(events.map(([t]) => t), ["loading", "data", "idle"]);
     assert.equal(f.urls.length, 1);
     assert.match(f.urls[0], /\/locs\/40\.423700,-86\.921200,4500\/0,1,2,3,4,5,6,7,8$/, "(2000 + 1000) · 1.5 m");
-    assert.ok(loader.document.dbs.HOSPITALS.length > 0);
+    assert.ok(collectionsOf(loader).HOSPITALS.length > 0);
     // 1 km away and smaller: inside the 4.5 km circle.
     await loader.load({ lat: PURDUE.lat + 0.009, lon: PURDUE.lon, radius: 1000 });
     assert.equal(f.urls.length, 1, "no request for a cached area");
     assert.equal(events.length, 3, "and no event");
     // 20 km away: a new request; the merged document keeps both areas.
-    const before = Object.values(loader.document.dbs).flat().length;
+    const before = Object.values(collectionsOf(loader)).flat().length;
     await loader.load({ lat: PURDUE.lat + 0.18, lon: PURDUE.lon, radius: 2000 });
     assert.equal(f.urls.length, 2);
-    assert.ok(Object.values(loader.document.dbs).flat().length >= before);
+    assert.ok(Object.values(collectionsOf(loader)).flat().length >= before);
   });
 
   test("request() is debounced: a burst of view changes makes one request", async () => {
@@ -342,19 +364,19 @@ describe("AreaLoader", () => {
     const idles = events.filter(([t]) => t === "idle").map(([, d]) => d.aborted);
     assert.deepEqual(idles.sort(), [false, true]);
     assert.equal(events.filter(([t]) => t === "data").length, 1);
-    assert.equal(loader.document.dbs.HOSPITALS.length > 0, true);
+    assert.equal(collectionsOf(loader).HOSPITALS.length > 0, true);
   });
 
   test("a failed load reports the error and keeps the last good document", async () => {
     const loader = new AreaLoader([larBackend(dev.url)]);
     const events = record(loader);
     await loader.load({ ...PURDUE, radius: 1000 });
-    const good = loader.document;
+    const good = loader.documents;
     await fault("500");
     await loader.load({ lat: 41.0, lon: -87.0, radius: 1000 });
     const [, detail] = events.find(([t]) => t === "error");
     assert.equal(detail.errors[0].status, 500);
-    assert.equal(loader.document, good);
+    assert.equal(loader.documents, good);
     assert.equal(loader.loading, false);
   });
 
@@ -365,8 +387,8 @@ describe("AreaLoader", () => {
     await loader.load({ ...PURDUE, radius: 1000 });
     await loader.load({ lat: 41.0, lon: -87.0, radius: 1000 });
     assert.equal(f.urls.filter((u) => u.endsWith("demo.rgeojson")).length, 1);
-    assert.equal(loader.document.dbs.TEMPORARY.length, 6);
-    assert.ok(loader.document.dbs.HOSPITALS);
+    assert.equal(collectionsOf(loader).TEMPORARY.length, 6);
+    assert.ok(collectionsOf(loader).HOSPITALS);
   });
 
   test("search(): coordinates are a circle; an address asks the backend and caches its answer", async () => {
@@ -376,8 +398,8 @@ describe("AreaLoader", () => {
     assert.equal(f.urls.length, 0);
     const circle = await loader.search("Ross-Ade Stadium");
     assert.deepEqual(circle, { lat: 40.4353, lon: -86.9177, radius: 1000 });
-    assert.ok(loader.document.dbs.EVENTVENUES === undefined, "the default dbs are 0–4");
-    assert.ok(loader.document.dbs.HOSPITALS);
+    assert.ok(collectionsOf(loader).EVENTVENUES === undefined, "the default dbs are 0–4");
+    assert.ok(collectionsOf(loader).HOSPITALS);
     await loader.load({ ...circle, radius: 100 });
     assert.equal(f.urls.length, 1, "the /adds answer covers the area");
     await assert.rejects(loader.search("Atlantis"), /cannot geocode/);
@@ -391,20 +413,20 @@ describe("AreaLoader", () => {
     await loader.load({ ...PURDUE, radius: 1000 });
     await loader.load({ ...PURDUE, radius: 1000 });
     assert.equal(locs(), 1, "the second load is answered from the cache");
-    const good = loader.document;
+    const good = loader.documents;
 
     await fault("500");
     const events = record(loader);
     await loader.reload();
     assert.equal(locs(), 2, "reload asked again");
     assert.equal(events.find(([t]) => t === "error")[1].errors[0].status, 500);
-    assert.equal(loader.document, good, "the failed reload kept the document");
+    assert.equal(loader.documents, good, "the failed reload kept the document");
 
     await fault("none");
     await loader.reload();
     assert.equal(locs(), 3);
-    assert.notEqual(loader.document, good);
-    assert.deepEqual(loader.document, good, "the same data, fetched again");
+    assert.notEqual(loader.documents, good);
+    assert.deepEqual(loader.documents, good, "the same texts, fetched again");
     assert.equal(f.urls.filter((u) => u.endsWith("demo.rgeojson")).length, 1, "the plain file, cached, is not fetched again");
   });
 
@@ -424,11 +446,13 @@ describe("helpers", () => {
     assert.throws(() => parseSearch("  "), /lat,lon,radius or an address/);
   });
 
-  test("mergeDocuments keeps collections in order and each feature once", () => {
-    const a = { geometry: { type: "Point", coordinates: [0, 0] } };
-    const b = { geometry: { type: "Point", coordinates: [1, 0] } };
-    const merged = mergeDocuments([{ dbs: { H: [a], F: [b] } }, { dbs: { H: [a, b] } }, { dbs: {} }]);
-    assert.deepEqual(merged, { dbs: { H: [a, b], F: [b] } });
+  test("filterDocuments keeps the named collections: a collection's document whole, a LAR answer filtered", () => {
+    const lar = { text: JSON.stringify({ dbs: { H: [{ geometry: { type: "Point", coordinates: [0, 0] } }], F: [] } }) };
+    const plain = { text: '{"type": "Point", "coordinates": [1, 0]}', collection: "P" };
+    assert.equal(filterDocuments([lar, plain], null).length, 2, "null keeps everything");
+    const kept = filterDocuments([lar, plain], ["H"]);
+    assert.deepEqual(kept.map((d) => JSON.parse(d.text)), [{ dbs: { H: [{ geometry: { type: "Point", coordinates: [0, 0] } }] } }]);
+    assert.deepEqual(filterDocuments([lar, plain], ["P"]).map((d) => d.text), ['{"dbs":{}}', plain.text], "the plain text is passed as it is");
   });
 
   test("haversine: one degree of latitude is about 111.2 km", () => {

@@ -24,10 +24,10 @@ test("exports ./leaflet and ./sources, types first", async () => {
 test("rgeofield/sources works in Node without Leaflet", async () => {
   const out = await nodeEval(
     project.dir,
-    `import { parseSearch, mergeDocuments, LAR_COLLECTIONS } from "rgeofield/sources";
-     console.log(JSON.stringify([parseSearch("40.4,-86.9,500"), LAR_COLLECTIONS.length, mergeDocuments([{ dbs: { A: [1] } }, { dbs: { A: [1] } }])]));`,
+    `import { parseSearch, filterDocuments, LAR_COLLECTIONS, OGC_DEFAULTS } from "rgeofield/sources";
+     console.log(JSON.stringify([parseSearch("40.4,-86.9,500"), LAR_COLLECTIONS.length, filterDocuments([{ text: "{}", collection: "A" }], ["B"]), OGC_DEFAULTS.maxPages]));`,
   );
-  assert.deepEqual(JSON.parse(out), [{ kind: "circle", lat: 40.4, lon: -86.9, radius: 500 }, 5, { dbs: { A: [1] } }]);
+  assert.deepEqual(JSON.parse(out), [{ kind: "circle", lat: 40.4, lon: -86.9, radius: 500 }, 5, [], 20]);
 });
 
 test("rgeofield/leaflet imports only leaflet and the package's own modules; only the layer knows Leaflet", async () => {

@@ -57,40 +57,31 @@ function tooltip(feature, collection, reason) {
   return el;
 }
 
-/** "COLLECTION[index]" → reason, from the field's issues ({path: "dbs.NAME[i]…", message}). */
-function rejectedOf(issues) {
-  const out = new Map();
-  for (const { path, message } of issues) {
-    const m = /^dbs\.([^[]+\[\d+\])/.exec(path);
-    if (m) out.set(m[1], message);
-  }
-  return out;
-}
-
 /** Creates the outlines' pane (above the overlay pane, below markers). */
 export function addOutlinePane(map) {
   map.createPane(PANE).style.zIndex = 450;
 }
 
 /**
- * A LayerGroup of the outlines of a LAR-backend-shaped document's collections `shown` (null:
- * all); `issues` (the field's) mark the rejected features.
+ * A LayerGroup of the outlines of the features received (`received`, receivedOf of the data:
+ * app/received.js) in the collections `shown` (null: all), copies of a feature already outlined
+ * left out; the rejected ones are marked with their reason.
  */
-export function outlinesOf(doc, shown, issues = []) {
+export function outlinesOf(received, shown) {
   const group = layerGroup();
-  const rejected = rejectedOf(issues);
-  for (const [collection, features] of Object.entries(doc?.dbs ?? {})) {
+  for (const [collection, { entries }] of received.collections) {
     if (shown && !shown.includes(collection)) continue;
-    features.forEach((feature, i) => {
-      const reason = rejected.get(`${collection}[${i}]`);
+    for (const { path, feature, copy } of entries) {
+      if (copy) continue;
+      const reason = received.issueOf(path);
       let shapes;
       try {
         shapes = shapesOf(feature.geometry ?? feature, reason ? REJECTED : STYLE);
       } catch {
-        return; // not drawable; the panel lists it
+        continue; // not drawable; the panel lists it
       }
       for (const shape of shapes) group.addLayer(shape.bindTooltip(tooltip(feature, collection, reason), { sticky: true }));
-    });
+    }
   }
   return group;
 }

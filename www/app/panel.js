@@ -70,6 +70,7 @@ function failureInWords(error) {
     case "http": return `the server answered with an error (HTTP ${error.status})`;
     case "json": return "the answer was cut off or is not valid JSON";
     case "size": return "the answer is too large to load";
+    case "limit": return "the area holds more restrictions than the source reads at once (zoom in): it is not drawn, as a part of it would look like all of it";
     default: return "the data cannot be used";
   }
 }
@@ -81,9 +82,12 @@ export function loadFailureText(errors) {
   return `Loading restrictions failed: ${words}. The map keeps the last field.\n${details}`;
 }
 
-/** The banner's text when an answer held features that cannot be used (`issues` of those). */
-export function rejectedText(issues, doc) {
-  const shown = issues.slice(0, 5).map((issue) => issueText(issue, doc));
+/**
+ * The banner's text when an answer held features that cannot be used (`issues` of those;
+ * `received`: receivedOf of the data, app/received.js).
+ */
+export function rejectedText(issues, received) {
+  const shown = issues.slice(0, 5).map((issue) => issueText(issue, received));
   const more = issues.length > shown.length ? `\n… and ${issues.length - shown.length} more (see Data)` : "";
   const n = issues.length === 1 ? "1 feature" : `${issues.length} features`;
   return `The server's answer holds ${n} that cannot be used; ${issues.length === 1 ? "it is" : "they are"} not drawn, the rest loaded.\n${shown.join("\n")}${more}`;
@@ -140,15 +144,9 @@ export class CollectionToggles {
   }
 }
 
-/** The feature a field path such as "dbs.HOSPITALS[3].geometry" points at, if any. */
-export function featureAt(doc, path) {
-  const m = /^dbs\.([^[]+)\[(\d+)\]/.exec(path);
-  return m ? doc?.dbs?.[m[1]]?.[Number(m[2])] : undefined;
-}
-
 /** "path (name): reason" of a rejected feature. */
-function issueText({ path, message }, doc) {
-  const name = featureAt(doc, path)?.properties?.name;
+function issueText({ path, message }, received) {
+  const name = received.featureAt(path)?.properties?.name;
   return `${path}${typeof name === "string" ? ` (${name})` : ""}: ${message}`;
 }
 
@@ -156,40 +154,44 @@ function issueText({ path, message }, doc) {
 const ISSUES_LISTED = 200;
 
 /**
- * The accounting of the data: per collection of `doc` (what was received, LAR-shaped), the
- * features received, the units loaded and the features rejected (field.collections), which add
- * up; collections switched off (not in `shown`, an array, or null for all) are not in the field.
- * Then the rejected features with their reasons. Returns the totals.
+ * The accounting of the data: per collection of what was received (`received`, receivedOf of the
+ * data: app/received.js), the features received (copies of one an earlier answer held count
+ * once, as the field loads them), the units loaded and the features rejected (field.collections),
+ * which add up; collections switched off (not in `shown`, an array, or null for all) are not in
+ * the field. Then the rejected features with their reasons. Returns the totals.
  */
-export function showCounts(field, doc, shown = null) {
+export function showCounts(field, received, shown = null) {
   const byName = new Map((field.collections ?? []).map((c) => [c.name, c]));
-  const totals = { received: 0, loaded: 0, rejected: 0, off: 0, unaccounted: 0 };
-  const rows = Object.entries(doc?.dbs ?? {}).map(([name, list]) => {
-    const received = Array.isArray(list) ? list.length : 0;
+  const totals = { received: 0, loaded: 0, rejected: 0, off: 0, unaccounted: 0, copies: 0 };
+  const rows = [...received.collections].map(([name, { entries, copies }]) => {
+    const isOff = shown && !shown.includes(name);
+    const n = entries.length - copies;
+    totals.copies += copies;
     const row = element("tr", undefined, { "data-collection": name });
     const cell = (key, text) => element("td", String(text), { "data-key": key });
-    totals.received += received;
-    if (shown && !shown.includes(name)) {
-      totals.off += received;
+    totals.received += n;
+    if (isOff) {
+      totals.off += n;
       row.dataset.state = "off";
-      row.append(element("th", labelOf(name), { scope: "row" }), cell("received", received), cell("loaded", "off"), cell("rejected", "off"));
+      row.append(element("th", labelOf(name), { scope: "row" }), cell("received", n), cell("loaded", "off"), cell("rejected", "off"));
       return row;
     }
     const { loaded = 0, rejected = 0 } = byName.get(name) ?? {};
     totals.loaded += loaded;
     totals.rejected += rejected;
-    totals.unaccounted += received - loaded - rejected;
-    row.dataset.state = loaded + rejected === received ? (rejected ? "rejected" : "ok") : "mismatch";
-    row.append(element("th", labelOf(name), { scope: "row" }), cell("received", received), cell("loaded", loaded), cell("rejected", rejected));
-    if (row.dataset.state === "mismatch") row.title = `${received - loaded - rejected} features neither loaded nor rejected`;
+    totals.unaccounted += n - loaded - rejected;
+    row.dataset.state = loaded + rejected === n ? (rejected ? "rejected" : "ok") : "mismatch";
+    row.append(element("th", labelOf(name), { scope: "row" }), cell("received", n), cell("loaded", loaded), cell("rejected", rejected));
+    if (row.dataset.state === "mismatch") row.title = `${n - loaded - rejected} features neither loaded nor rejected`;
     return row;
   });
   $("collection-counts").tBodies[0].replaceChildren(...rows);
   const off = totals.off ? ` (${totals.off} in collections switched off)` : "";
   const lost = totals.unaccounted ? `; ${totals.unaccounted} unaccounted for` : "";
-  $("counts").textContent = `${field.unitCount} units loaded, ${field.issues.length} rejected, of ${totals.received} features received${off}${lost}`;
+  const copies = totals.copies ? `; ${totals.copies} more were copies of features already received (overlapping answers), loaded once` : "";
+  $("counts").textContent = `${field.unitCount} units loaded, ${field.issues.length} rejected, of ${totals.received} features received${off}${lost}${copies}`;
   const issues = field.issues;
-  const items = issues.slice(0, ISSUES_LISTED).map((issue) => element("li", issueText(issue, doc)));
+  const items = issues.slice(0, ISSUES_LISTED).map((issue) => element("li", issueText(issue, received)));
   if (issues.length > ISSUES_LISTED) items.push(element("li", `… and ${issues.length - ISSUES_LISTED} more rejected features`, { class: "more" }));
   $("issues").replaceChildren(...items);
   $("issues-title").hidden = issues.length === 0;

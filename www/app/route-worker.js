@@ -54,7 +54,8 @@ async function handle(message) {
   await init();
   const start = performance.now();
   if (message.type === "data") {
-    const next = Field.fromRGeoJSON(message.doc); // a document that fails keeps the last field
+    // Documents (texts, as the sources received them) or one document; one that fails keeps the last field.
+    const next = Array.isArray(message.doc) ? Field.fromDocuments(message.doc) : Field.fromRGeoJSON(message.doc);
     for (const [id, [feature, options]] of live) upsert(next, id, feature, options);
     field?.free();
     field = next;

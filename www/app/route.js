@@ -6,7 +6,7 @@
 // temporary units changed since the last one (so a plan is made in the live field).
 import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leaflet";
 import { earthRadius, validateOptions } from "rgeofield";
-import { filterCollections } from "rgeofield/sources";
+import { filterCollections, filterDocuments } from "rgeofield/sources";
 import { labelOf } from "./panel.js";
 
 const $ = (id) => document.getElementById(id);
@@ -167,10 +167,15 @@ export class RoutePanel {
     layer.on("fieldchange", () => this._syncData());
   }
 
-  /** The worker gets the document the map's field is built from (the collections shown). */
+  /**
+   * The worker gets what the map's field is built from, the collections shown: the sources'
+   * documents as texts (or the layer's own data).
+   */
   _syncData() {
-    const doc = this.layer.getData();
-    if (doc) this.worker.setData(filterCollections(doc, this.layer.options.collections));
+    const data = this.layer.getData();
+    const names = this.layer.options.collections;
+    if (Array.isArray(data)) this.worker.setData(filterDocuments(data, names));
+    else if (data) this.worker.setData(filterCollections(data, names));
   }
 
   _wire() {

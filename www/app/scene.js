@@ -28,19 +28,19 @@ export function syntheticFeatures(n, view, { dLon = 0.08, dLat = 0.05, seed = 7 
   return features;
 }
 
-/** The Source of ?static=N. */
+/** The Source of ?static=N: one document, written once. */
 export function syntheticSource(n, view) {
-  let features = null;
+  let text = null;
   return {
-    has: () => features !== null,
+    has: () => text !== null,
     load: async () => {
-      if (features) return false;
-      features = syntheticFeatures(n, view);
+      if (text) return false;
+      text = JSON.stringify({ type: "FeatureCollection", features: syntheticFeatures(n, view) });
       return true;
     },
-    documents: () => (features ? [{ dbs: { [SYNTHETIC]: features } }] : []),
+    documents: () => (text ? [{ text, collection: SYNTHETIC }] : []),
     clear: () => {
-      features = null;
+      text = null;
     },
   };
 }

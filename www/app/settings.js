@@ -5,6 +5,10 @@
 //   ?dbs=0,1,2                          collection ids to ask the backend for (default 0–8: the five
 //                                       LAR collections and the dev server's four extra ones)
 //   ?data=URL (repeatable) | none       plain RGeoJSON files merged in (default data/demo.rgeojson)
+//   ?ogc=URL&collection=ID (repeatable) an OGC API – Features server and the collections of it
+//                                       merged in (each an ogcFeatures source of
+//                                       rgeofield/sources: bbox queries of the view, next links)
+//   &ogclimit=N                         items asked for per page (default OGC_DEFAULTS.limit)
 //   ?view=lat,lon,zoom                  the first view (default Lafayette, IN)
 //   ?timeout=MS                         per backend request (default 10000)
 //   ?maxbytes=N                         the largest answer read, bytes (default DEFAULT_MAX_BYTES of
@@ -40,6 +44,7 @@ const DEFAULTS = {
   backend: "/",
   dbs: [0, 1, 2, 3, 4, 5, 6, 7, 8],
   data: ["data/demo.rgeojson"],
+  ogc: null, // { url, collections: [id, …] }
   view: { lat: 40.43, lon: -86.9, zoom: 13 },
   timeout: 10000,
   maxBytes: undefined, // the sources' own default, DEFAULT_MAX_BYTES
@@ -79,6 +84,22 @@ function parseDbs(text) {
   return ids;
 }
 
+/** ?ogc=URL&collection=ID…: the server and the collections of it (at least one). */
+function parseOgc(q) {
+  const url = q.get("ogc");
+  const collections = q.getAll("collection").filter(Boolean);
+  if (!url) throw new Error("?collection needs ?ogc=URL (the OGC API – Features server)");
+  if (!collections.length) throw new Error(`?ogc=${url} needs &collection=ID (the collection of the server to draw)`);
+  try {
+    new URL(url, location.href);
+  } catch {
+    throw new Error(`?ogc must be a URL, found "${url}"`);
+  }
+  const limit = q.has("ogclimit") ? Number(q.get("ogclimit")) : undefined;
+  if (limit !== undefined && !(Number.isInteger(limit) && limit > 0)) throw new Error(`?ogclimit must be a positive whole number, found "${q.get("ogclimit")}"`);
+  return { url, collections, limit };
+}
+
 /** Reads the settings; throws an Error naming the bad parameter. */
 export async function readSettings(search = location.search) {
   const q = new URLSearchParams(search);
@@ -88,6 +109,7 @@ export async function readSettings(search = location.search) {
   if (q.has("backend")) s.backend = q.get("backend");
   if (q.has("dbs")) s.dbs = parseDbs(q.get("dbs"));
   if (q.has("data")) s.data = q.getAll("data").filter((d) => d !== "none");
+  if (q.has("ogc") || q.has("collection")) s.ogc = parseOgc(q);
   if (q.has("demo")) {
     if (q.get("demo") !== "agents") throw new Error(`?demo must be "agents", found "${q.get("demo")}"`);
     s.demo = true;

@@ -2,13 +2,16 @@
 // modules the layer is built on (draw-queue.js, live-batch.js, live-units.js) are internal.
 import type { Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent } from "leaflet";
 import type { Field } from "./rgeofield.js";
-import type { AreaLoader, AreaLoaderOptions, Source } from "./sources.js";
+import type { AreaLoader, AreaLoaderOptions, Source, SourceDocument } from "./sources.js";
 
 /** A colour ramp by name, or colour stops [[value, [r, g, b, a]], …]. */
 export type Ramp = "prototype" | "heat" | "viridis" | Array<[number, [number, number, number, number]]>;
 
-/** RGeoJSON text or object (any container Field.fromRGeoJSON accepts), or a Field. */
-export type FieldData = string | object | Field;
+/**
+ * RGeoJSON text or object (Field.fromRGeoJSON), documents (texts or `{ text, collection }`,
+ * loaded together by Field.fromDocuments: what `sources` give), or a Field drawn as it is.
+ */
+export type FieldData = string | object | Array<string | SourceDocument> | Field;
 
 /** An instant (RFC 3339 text or ms since 1970) and an operating altitude in metres. */
 export interface FieldAt {
@@ -101,7 +104,7 @@ export interface TileDrawEvent extends LeafletEvent {
 /**
  * The potential field as a GridLayer. The canvas of a tile Leaflet unloads is shrunk to 0×0 and
  * dropped from the draw queue at once. Events: "fieldchange" { field }, "dataloading" { area },
- * "dataload" { field, document }, "dataerror" { error, errors }, "dataidle" { aborted },
+ * "dataload" { field, documents }, "dataerror" { error, errors }, "dataidle" { aborted },
  * "tiledraw" (TileDrawEvent), "shownchange" { field, at }, "livechange" (LiveChangeEvent),
  * "redraw" (RedrawEvent), and GridLayer's own.
  */
@@ -151,7 +154,8 @@ export class FieldLayer extends GridLayer {
   /** True while tiles wait to be drawn, or temporary changes wait for their re-draw. */
   isDrawing(): boolean;
   getField(): Field | null;
-  getData(): object | null;
+  /** The data the field was built from, as given (with `sources`: their documents). */
+  getData(): string | object | SourceDocument[] | null;
   getLoader(): AreaLoader | null;
   /** Ω at a position (0 without a field). */
   valueAt(latlng: LatLng): number;

@@ -32,7 +32,7 @@ import { DrawQueue } from "./draw-queue.js";
 import { LiveBatch, tileTest } from "./live-batch.js";
 import { LiveUnits } from "./live-units.js";
 import { Field, validateOptions } from "./rgeofield.js";
-import { AreaLoader, circleOfBounds, filterCollections } from "./sources.js";
+import { AreaLoader, circleOfBounds, filterCollections, filterDocuments } from "./sources.js";
 
 /** rgeofield/sources' collection filter, which the layer applies: exported here too, as before. */
 export { filterCollections };
@@ -79,8 +79,10 @@ export const FieldLayer = GridLayer.extend({
   },
 
   /**
-   * `data`: RGeoJSON text or object (any container Field.fromRGeoJSON accepts), a Field (drawn as
-   * it is; not freed by the layer), or null (nothing yet; e.g. with `sources`).
+   * `data`: RGeoJSON text or object (any container Field.fromRGeoJSON accepts), documents (an
+   * array of texts or `{ text, collection }`, loaded together by Field.fromDocuments: what
+   * `sources` give), a Field (drawn as it is; not freed by the layer), or null (nothing yet; e.g.
+   * with `sources`). Texts go to the core as they are.
    */
   initialize(data, options) {
     Util.setOptions(this, options);
@@ -295,7 +297,7 @@ export const FieldLayer = GridLayer.extend({
     return this._field;
   },
 
-  /** The data the field was built from (parsed), or null. */
+  /** The data the field was built from, as given (text, object or documents), or null. */
   getData() {
     return this._data;
   },
@@ -332,13 +334,11 @@ export const FieldLayer = GridLayer.extend({
 
   _setField(data) {
     let field;
-    let parsed = data;
     if (data instanceof Field) {
       if (this.options.collections) throw new Error("options.collections needs RGeoJSON data, not a Field");
       field = data;
     } else {
-      parsed = typeof data === "string" ? JSON.parse(data) : data;
-      field = Field.fromRGeoJSON(filterCollections(parsed, this.options.collections), this.options.fieldOptions ?? undefined);
+      field = this._load(data);
       if (field.coordinates !== "lonlat") {
         field.free();
         throw new Error('a map layer needs a lonlat field; remove fieldOptions.coordinates = "planar"');
@@ -356,10 +356,26 @@ export const FieldLayer = GridLayer.extend({
     if (this._ownsField && this._field !== field) this._field.free();
     this._field = field;
     this._ownsField = !(data instanceof Field);
-    this._data = data instanceof Field ? null : parsed;
+    this._data = data instanceof Field ? null : data;
     this._shownStale = false;
     this.fire("fieldchange", { field });
     if (errors.length) this.fire("dataerror", { errors, error: errors[0] });
+  },
+
+  /**
+   * A new Field of `data` (not a Field), the collections of options.collections only. Texts are
+   * not parsed here, except to filter collections: until the core filters them itself (a load
+   * option), a text whose collections are filtered is parsed, filtered and written again.
+   */
+  _load(data) {
+    const names = this.options.collections;
+    const options = this.options.fieldOptions ?? undefined;
+    if (Array.isArray(data) && data.every((d) => typeof d === "string" || typeof d?.text === "string")) {
+      const documents = data.map((d) => (typeof d === "string" ? { text: d } : d));
+      return Field.fromDocuments(filterDocuments(documents, names), options);
+    }
+    if (typeof data === "string") return Field.fromRGeoJSON(names ? filterCollections(JSON.parse(data), names) : data, options);
+    return Field.fromRGeoJSON(filterCollections(data, names), options);
   },
 
   _liveChanged(ids, bounds) {
@@ -452,10 +468,10 @@ export const FieldLayer = GridLayer.extend({
     return all ? null : bounds;
   },
 
-  _onLoaderData({ document }) {
+  _onLoaderData({ documents }) {
     try {
-      this.setData(document);
-      this.fire("dataload", { field: this._field, document });
+      this.setData(documents);
+      this.fire("dataload", { field: this._field, documents });
     } catch (e) {
       this.fire("dataerror", { errors: [e], error: e });
     }

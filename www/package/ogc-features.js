@@ -44,7 +44,8 @@ export class OgcFeatures {
       if (!(key in OGC_DEFAULTS)) throw new TypeError(`unknown ogcFeatures option "${key}"; expected collection, name, fetch or one of ${Object.keys(OGC_DEFAULTS).join(", ")}`);
     }
     if (typeof collection !== "string" || !collection) throw new TypeError("ogcFeatures needs { collection }: the id of a collection of the API");
-    const o = { ...OGC_DEFAULTS, ...rest };
+    const given = Object.fromEntries(Object.entries(rest).filter(([, v]) => v !== undefined)); // undefined: the default
+    const o = { ...OGC_DEFAULTS, ...given };
     this.url = new URL(url, globalThis.location?.href);
     if (!this.url.pathname.endsWith("/")) this.url.pathname += "/";
     this.collection = collection;
@@ -109,7 +110,7 @@ export class OgcFeatures {
   async load(need, { signal, fetch = need } = {}) {
     if (this.has(need)) return false;
     const { pages } = await this.items(fetch, { signal });
-    this._cache.push({ circle: fetch, pages });
+    this._cache.push({ circle: fetch, pages: pages.map(({ text }) => ({ text })) });
     if (this._cache.length > this.cacheSize) this._cache.shift();
     return true;
   }
@@ -119,9 +120,9 @@ export class OgcFeatures {
     return this._cache.some((entry) => covers(entry.circle, need));
   }
 
-  /** The cached pages, oldest first, each as a LAR-shaped document of the collection `name`. */
+  /** The cached pages as the core takes them, `{ text, collection: name }`, oldest first. */
   documents() {
-    return this._cache.flatMap((entry) => entry.pages.map((page) => ({ dbs: { [this.name]: page.features } })));
+    return this._cache.flatMap((entry) => entry.pages.map((page) => ({ text: page.text, collection: this.name })));
   }
 
   /** Drops the cached areas overlapping `circle` (the next load asks again). */

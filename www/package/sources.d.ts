@@ -7,7 +7,16 @@ export interface Circle {
   radius: number;
 }
 
-/** A LAR-backend answer (`search` is called `location` in its docs) or a merged document. */
+/**
+ * A document as sources hand it to the core (Field.fromDocuments): its text as it arrived, and
+ * the collection its features form when it names none itself (a LAR-backend answer keeps its own).
+ */
+export interface SourceDocument {
+  text: string;
+  collection?: string;
+}
+
+/** A LAR-backend answer, parsed (`search` is called `location` in its docs). */
 export interface LarDocument {
   search?: { longitude: number; latitude: number; radius: number };
   location?: { longitude: number; latitude: number; radius: number };
@@ -57,8 +66,8 @@ export interface Source {
   has(need: Circle): boolean;
   /** Fetches (`fetch`, a circle containing `need`) unless cached; resolves to true when it fetched. */
   load(need: Circle, options?: { signal?: AbortSignal; fetch?: Circle }): Promise<boolean>;
-  /** The cached data as LAR-backend-shaped documents. */
-  documents(): LarDocument[];
+  /** The cached data as the core takes it: texts as they arrived. */
+  documents(): SourceDocument[];
   clear(): void;
   /** Optional: drops what is cached around `circle`, so that AreaLoader.reload asks again. */
   forget?(circle: Circle): void;
@@ -90,17 +99,22 @@ export class LarBackend implements Source {
   readonly base: URL;
   readonly dbs: number[];
   readonly maxBytes: number;
-  /** GET /locs/:lat,:lon,:radius/:dbs */
+  /** GET /locs/:lat,:lon,:radius/:dbs: the answer's text (what the core loads) and its parse. */
+  fetchLocations(circle: Circle, options?: RequestOptions & { dbs?: number[] }): Promise<{ text: string; body: LarDocument }>;
+  /** GET /adds/:address/:dbs: the answer's text and its parse. */
+  fetchAddress(address: string, options?: RequestOptions & { dbs?: number[] }): Promise<{ text: string; body: LarDocument }>;
+  /** fetchLocations' parse alone. */
   locations(circle: Circle, options?: RequestOptions & { dbs?: number[] }): Promise<LarDocument>;
-  /** GET /adds/:address/:dbs */
+  /** fetchAddress' parse alone. */
   address(address: string, options?: RequestOptions & { dbs?: number[] }): Promise<LarDocument>;
   /** GET /test/:address */
   test(address: string, options?: RequestOptions): Promise<unknown>;
   has(need: Circle): boolean;
   load(need: Circle, options?: { signal?: AbortSignal; fetch?: Circle }): Promise<boolean>;
   /** Adds an answer to the cache; its circle is the smaller of `asked` and the one it echoes. */
-  remember(answer: LarDocument, asked?: Circle | null): void;
-  documents(): LarDocument[];
+  remember(answer: { text: string; body: LarDocument }, asked?: Circle | null): void;
+  /** The cached answers' texts, oldest first. */
+  documents(): SourceDocument[];
   /** Drops the cached answers whose circle overlaps `circle`. */
   forget(circle: Circle): void;
   clear(): void;
@@ -124,7 +138,8 @@ export class RGeoJSONSource implements Source {
   readonly maxBytes: number;
   has(need?: Circle): boolean;
   load(need?: Circle, options?: { signal?: AbortSignal }): Promise<boolean>;
-  documents(): LarDocument[];
+  /** The file's text, its features forming `collection` (a LAR-backend answer keeps its own). */
+  documents(): SourceDocument[];
   clear(): void;
 }
 export function rgeojsonSource(url: string | URL, options?: RGeoJSONSourceOptions): RGeoJSONSource;
@@ -185,18 +200,22 @@ export class OgcFeatures implements Source {
   items(circle: Circle, options?: RequestOptions): Promise<{ box: [number, number, number, number]; pages: OgcPage[]; matched: number | null }>;
   has(need: Circle): boolean;
   load(need: Circle, options?: { signal?: AbortSignal; fetch?: Circle }): Promise<boolean>;
-  documents(): LarDocument[];
+  /** The cached pages' texts, each forming the collection `name`, oldest first. */
+  documents(): SourceDocument[];
   /** Drops the cached areas overlapping `circle`. */
   forget(circle: Circle): void;
   clear(): void;
 }
 export function ogcFeatures(url: string | URL, options: OgcFeaturesOptions): OgcFeatures;
 
-/** One document of several: collections in order of first appearance, duplicates kept once. */
-export function mergeDocuments(documents: LarDocument[]): LarDocument;
-
 /** Keeps the named collections of a LAR-backend-shaped document (all when null); other documents whole. */
 export function filterCollections<T>(doc: T, names: string[] | null): T | LarDocument;
+/**
+ * Keeps the named collections (all when null) of documents: one forming a collection is kept or
+ * dropped whole, a LAR-backend answer is parsed, filtered and written again (until the core
+ * filters collections itself).
+ */
+export function filterDocuments(documents: SourceDocument[], names: string[] | null): SourceDocument[];
 
 export interface AreaLoaderOptions {
   /** ms of quiet after the last request() (default 250). */
@@ -212,14 +231,14 @@ export const AREA_LOADER_DEFAULTS: Readonly<Required<AreaLoaderOptions>>;
 
 /**
  * Keeps a view's restrictions loaded from several sources. Events (CustomEvent `detail`):
- * "loading" { area }, "data" { document }, "error" { errors, area }, "idle" { area, aborted }.
+ * "loading" { area }, "data" { documents }, "error" { errors, area }, "idle" { area, aborted }.
  */
 export class AreaLoader extends EventTarget {
   constructor(sources: Source[], options?: AreaLoaderOptions);
   readonly sources: Source[];
   readonly options: Required<AreaLoaderOptions>;
-  /** The merged document of everything cached. */
-  readonly document: LarDocument;
+  /** The documents of everything cached, texts as they arrived (Field.fromDocuments merges them). */
+  readonly documents: SourceDocument[];
   /** True while a load is in flight. */
   readonly loading: boolean;
   /** True while a request() waits out its debounce or a load is in flight. */

@@ -5,10 +5,10 @@
 //   rgeojsonSource(url)     a plain RGeoJSON file, fetched once; its features form one collection
 //   ogcFeatures(url, { collection })   an OGC API – Features collection, bbox queries of the
 //                           visible area, paged through `next` links (ogc-features.js)
-//   mergeDocuments(docs)    several sources as one LAR-backend-shaped document (one field)
-//   filterCollections(doc, names)   the named collections of such a document
+//   filterCollections(doc, names), filterDocuments(documents, names)   the named collections
 //   AreaLoader              fetches what a view needs (debounced), aborts stale requests, keeps the
-//                           last good document, reports loading and errors as events
+//                           documents of everything cached (texts: the core merges them,
+//                           Field.fromDocuments), reports loading and errors as events
 //   parseSearch, circleOfBounds, haversine, formatBytes   small helpers for the above
 //
 // Every answer is read as it streams in, up to the source's `maxBytes` (DEFAULT_MAX_BYTES, 32 MiB):
@@ -52,14 +52,15 @@ export function parseSearch(text) {
   return { kind: "address", address: trimmed };
 }
 
-/** Checks the shape of a LAR-backend answer: an object with a `dbs` object of arrays. */
-function checkBackendAnswer(body, url) {
+/** Checks the shape of a LAR-backend answer `{ text, body }`: an object with a `dbs` object of arrays. */
+function checkBackendAnswer(answer, url) {
+  const { body } = answer;
   const dbs = body?.dbs;
   const ok = dbs && typeof dbs === "object" && !Array.isArray(dbs) && Object.values(dbs).every(Array.isArray);
   if (!ok) {
     throw new SourceError(`${url}: expected {"search": …, "dbs": {NAME: [features]}}`, { kind: "json", url });
   }
-  return body;
+  return answer;
 }
 
 /** The search circle a LAR-backend answer echoes (`search`, or `location` as its docs call it). */
@@ -92,25 +93,38 @@ export class LarBackend {
     this.maxBytes = checkMaxBytes(maxBytes);
     this.cacheSize = cacheSize;
     this._fetch = fetch;
-    this._cache = []; // [{ circle, body }], most recent last
+    this._cache = []; // [{ circle, text }], most recent last
   }
 
-  /** `GET /locs/:lat,:lon,:radius/:dbs`: the collections' features within `radius` m. */
-  locations({ lat, lon, radius }, { signal, dbs = this.dbs } = {}) {
+  /**
+   * `GET /locs/:lat,:lon,:radius/:dbs`, the collections' features within `radius` m: `{ text,
+   * body }`, the answer as it arrived (what the core loads) and its parse (to look at).
+   */
+  fetchLocations({ lat, lon, radius }, { signal, dbs = this.dbs } = {}) {
     checkCircle({ lat, lon, radius });
     const url = new URL(`locs/${lat.toFixed(6)},${lon.toFixed(6)},${Math.ceil(radius)}/${dbs.join(",")}`, this.base);
-    return this._get(url, signal).then((body) => checkBackendAnswer(body, url.href));
+    return this._get(url, signal).then((answer) => checkBackendAnswer(answer, url.href));
   }
 
-  /** `GET /adds/:address/:dbs`: the backend geocodes the address and searches around it. */
-  address(address, { signal, dbs = this.dbs } = {}) {
+  /** `GET /adds/:address/:dbs` (the backend geocodes the address and searches around it): `{ text, body }`. */
+  fetchAddress(address, { signal, dbs = this.dbs } = {}) {
     const url = new URL(`adds/${encodeURIComponent(address)}/${dbs.join(",")}`, this.base);
-    return this._get(url, signal).then((body) => checkBackendAnswer(body, url.href));
+    return this._get(url, signal).then((answer) => checkBackendAnswer(answer, url.href));
+  }
+
+  /** fetchLocations' parse alone. */
+  locations(circle, options) {
+    return this.fetchLocations(circle, options).then((answer) => answer.body);
+  }
+
+  /** fetchAddress' parse alone. */
+  address(address, options) {
+    return this.fetchAddress(address, options).then((answer) => answer.body);
   }
 
   /** `GET /test/:address`: checks that the backend answers (and, here, geocodes the address). */
   test(address, { signal } = {}) {
-    return this._get(new URL(`test/${encodeURIComponent(address)}`, this.base), signal);
+    return this._get(new URL(`test/${encodeURIComponent(address)}`, this.base), signal).then((answer) => answer.body);
   }
 
   /**
@@ -120,7 +134,7 @@ export class LarBackend {
    */
   async load(need, { signal, fetch = need } = {}) {
     if (this.has(need)) return false;
-    this.remember(await this.locations(fetch, { signal }), fetch);
+    this.remember(await this.fetchLocations(fetch, { signal }), fetch);
     return true;
   }
 
@@ -129,18 +143,21 @@ export class LarBackend {
     return this._cache.some((entry) => covers(entry.circle, need));
   }
 
-  /** Adds an answer to the cache (e.g. one of `address()`); its circle is the one it echoes. */
-  remember(body, asked = null) {
+  /**
+   * Adds an answer `{ text, body }` to the cache (e.g. one of `fetchAddress()`); its circle is the
+   * smaller of `asked` and the one it echoes.
+   */
+  remember({ text, body }, asked = null) {
     const echoed = echoedCircle(body);
     // A server may clip the radius: trust the smaller of the asked and the echoed circle.
     const circle = echoed && (!asked || echoed.radius < asked.radius) ? echoed : asked;
-    this._cache.push({ circle: circle ?? { lat: 0, lon: 0, radius: 0 }, body });
+    this._cache.push({ circle: circle ?? { lat: 0, lon: 0, radius: 0 }, text });
     if (this._cache.length > this.cacheSize) this._cache.shift();
   }
 
-  /** The cached answers, oldest first. */
+  /** The cached answers as the core takes them, `{ text }` (each keeps its collections), oldest first. */
   documents() {
-    return this._cache.map((entry) => entry.body);
+    return this._cache.map((entry) => ({ text: entry.text }));
   }
 
   /** Drops the cached answers whose circle overlaps `circle` (the next load asks again). */
@@ -153,7 +170,7 @@ export class LarBackend {
   }
 
   _get(url, signal) {
-    return getDocument(url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes }).then((d) => d.body);
+    return getDocument(url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes });
   }
 }
 
@@ -175,65 +192,33 @@ export class RGeoJSONSource {
     this.timeout = timeout;
     this.maxBytes = checkMaxBytes(maxBytes);
     this._fetch = fetch;
-    this._body = null;
+    this._text = null;
   }
 
   /** Fetches the file unless it is cached; resolves to true when it fetched. */
   async load(_need, { signal } = {}) {
     if (this.has()) return false;
-    this._body = (await getDocument(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes })).body;
+    this._text = (await getDocument(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes })).text;
     return true;
   }
 
   /** True once the file is cached (it holds every area). */
   has() {
-    return this._body !== null;
+    return this._text !== null;
   }
 
   documents() {
-    if (!this._body) return [];
-    if (this._body.dbs && !this._body.type) return [this._body];
-    return [{ dbs: { [this.collection]: featuresOf(this._body) } }];
+    return this._text === null ? [] : [{ text: this._text, collection: this.collection }];
   }
 
   clear() {
-    this._body = null;
+    this._text = null;
   }
 }
 
 /** `new RGeoJSONSource(url, options)`. */
 export function rgeojsonSource(url, options) {
   return new RGeoJSONSource(url, options);
-}
-
-/** The features of a plain RGeoJSON value, as one list (arrays and FeatureCollections flattened). */
-function featuresOf(value) {
-  if (Array.isArray(value)) return value.flatMap(featuresOf);
-  if (value?.type === "FeatureCollection") return Array.isArray(value.features) ? value.features : [value];
-  return [value];
-}
-
-/**
- * Merges LAR-backend-shaped documents into one `{ dbs: { NAME: [features] } }`, collections in
- * order of first appearance; a feature present in several documents (overlapping searches) is
- * kept once per collection.
- */
-export function mergeDocuments(documents) {
-  const dbs = {};
-  const seen = {};
-  for (const doc of documents) {
-    for (const [name, features] of Object.entries(doc?.dbs ?? {})) {
-      dbs[name] ??= [];
-      seen[name] ??= new Set();
-      for (const feature of features) {
-        const key = JSON.stringify(feature);
-        if (seen[name].has(key)) continue;
-        seen[name].add(key);
-        dbs[name].push(feature);
-      }
-    }
-  }
-  return { dbs };
 }
 
 /**
@@ -244,6 +229,28 @@ export function filterCollections(doc, names) {
   if (!names || !doc || typeof doc !== "object" || Array.isArray(doc) || !doc.dbs || doc.type) return doc;
   const keep = new Set(names);
   return { ...doc, dbs: Object.fromEntries(Object.entries(doc.dbs).filter(([name]) => keep.has(name))) };
+}
+
+/**
+ * Keeps the collections named in `names` (all when null) of documents as the core takes them
+ * (`{ text, collection }`): a document forming one collection is kept or dropped whole; a
+ * LAR-backend answer is parsed, filtered and written again. (Parsing in JavaScript keeps the last
+ * of a repeated key: this stays only until the core filters collections itself, as a load option.)
+ */
+export function filterDocuments(documents, names) {
+  if (!names) return documents;
+  const keep = new Set(names);
+  return documents.flatMap((doc) => {
+    if (doc.collection != null && !keep.has(doc.collection)) return [];
+    let value;
+    try {
+      value = JSON.parse(doc.text);
+    } catch {
+      return [doc]; // not JSON: the core says so
+    }
+    const filtered = filterCollections(value, names);
+    return filtered === value ? [doc] : [{ ...doc, text: JSON.stringify(filtered) }];
+  });
 }
 
 /** AreaLoader's defaults (see the class). */
@@ -257,19 +264,20 @@ export const AREA_LOADER_DEFAULTS = Object.freeze({
 /**
  * Keeps the restrictions of a view loaded from several sources (one field: the paper's regional
  * databases). `request(view)` is debounced; a new load aborts the one in flight; what was fetched
- * is cached by the sources, and the merged document of everything cached stays until new data
- * replaces it (a failed load keeps it). Events (`addEventListener`), each a CustomEvent whose
- * `detail` says more:
+ * is cached by the sources, and the documents of everything cached (texts, as they arrived: the
+ * core loads them together, Field.fromDocuments) stay until new data replaces them (a failed load
+ * keeps them). Events (`addEventListener`), each a CustomEvent whose `detail` says more:
  *
  *   "loading"  a request went out           { area }
- *   "data"     the merged document changed  { document }
+ *   "data"     the documents changed        { documents: [{ text, collection? }] }
  *   "error"    some source failed           { errors: [SourceError], area }
  *   "idle"     the load finished (any way)  { area, aborted }
  *
  * A source is any object with `has(need)` (is the circle cached?), `load(need, { signal, fetch })`
- * (fetch the circle `fetch` ⊇ `need` unless cached), `documents()` (the cached data as LAR-shaped
- * documents), `clear()` and optionally `forget(circle)` (drop what it cached there, for
- * reload()); LarBackend and RGeoJSONSource are two. Each load asks for the view's
+ * (fetch the circle `fetch` ⊇ `need` unless cached), `documents()` (the cached data as the core
+ * takes it: `{ text, collection }`, `collection` naming the collection of a document that names
+ * none itself), `clear()` and optionally `forget(circle)` (drop what it cached there, for
+ * reload()); LarBackend, RGeoJSONSource and OgcFeatures are three. Each load asks for the view's
  * circle plus `margin` (restrictions just outside still colour the view), fetches `padding` more,
  * and skips sources whose cache already holds it.
  */
@@ -283,7 +291,7 @@ export class AreaLoader extends EventTarget {
     }
     this.sources = sources;
     this.options = { ...AREA_LOADER_DEFAULTS, ...options };
-    this.document = { dbs: {} };
+    this.documents = [];
     this.loading = false;
     this._timer = null;
     this._controller = null;
@@ -348,18 +356,18 @@ export class AreaLoader extends EventTarget {
 
   /**
    * Runs the search box's text: `lat,lon,radius` resolves to that circle; an address is sent to
-   * the first source with an `address()` method (the LAR backend), whose answer is cached, and
+   * the first source with a `fetchAddress()` method (the LAR backend), whose answer is cached, and
    * resolves to the circle the backend echoes. Rejects with a RangeError or a SourceError.
    */
   async search(text, { signal } = {}) {
     const parsed = parseSearch(text);
     if (parsed.kind === "circle") return { lat: parsed.lat, lon: parsed.lon, radius: parsed.radius };
-    const source = this.sources.find((s) => typeof s.address === "function");
+    const source = this.sources.find((s) => typeof s.fetchAddress === "function");
     if (!source) throw new RangeError(`no source can look up an address ("${parsed.address}"); type lat,lon,radius`);
-    const body = await source.address(parsed.address, { signal });
-    source.remember(body);
+    const answer = await source.fetchAddress(parsed.address, { signal });
+    source.remember(answer);
     this._update();
-    const circle = echoedCircle(body);
+    const circle = echoedCircle(answer.body);
     if (!circle) throw new SourceError(`the answer for "${parsed.address}" has no search circle`, { kind: "json" });
     return circle;
   }
@@ -379,8 +387,8 @@ export class AreaLoader extends EventTarget {
   }
 
   _update() {
-    this.document = mergeDocuments(this.sources.flatMap((s) => s.documents()));
-    this._emit("data", { document: this.document });
+    this.documents = this.sources.flatMap((s) => s.documents());
+    this._emit("data", { documents: this.documents });
   }
 
   _emit(type, detail) {

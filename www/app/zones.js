@@ -1,0 +1,136 @@
+// A zone's kept properties where it is hovered (a tooltip) or clicked (the Zone details panel):
+// identifier, names with their language, type, reasons, message, authority (the ED-318 names of
+// a geozone's properties), and for RGeoJSON the name and collection. The units come from the
+// field drawn (`unitsAt`, `units[i].properties`). Every text is set with textContent.
+//
+// Keyboard: with the map focused, Enter shows the details at the map's centre; the panel gets the
+// focus, and Escape (or its Close button) gives it back to the map.
+import { tooltip } from "leaflet";
+import { labelOf } from "./panel.js";
+
+const $ = (id) => document.getElementById(id);
+
+/** A unit counts as the zone under the pointer where its σ reaches this (inside a polygon: 1). */
+const ZONE_MIN = 0.5;
+
+/** "text (lang)" of ED-318 texts `[{ text, lang }]`, or a plain string. */
+function texts(value) {
+  if (typeof value === "string") return [value];
+  if (!Array.isArray(value)) return [];
+  return value.flatMap((t) => (typeof t === "string" ? [t] : typeof t?.text === "string" ? [t.lang ? `${t.text} (${t.lang})` : t.text] : []));
+}
+
+/** One authority of `zoneAuthority`: its name(s), service, then how to reach it. */
+function authorityText(a) {
+  const parts = [...texts(a?.name), ...texts(a?.service)];
+  for (const key of ["contactName", "email", "phone", "siteURL", "purpose"]) {
+    if (typeof a?.[key] === "string") parts.push(a[key]);
+  }
+  return parts.join(" · ");
+}
+
+/** `[[label, text], …]`: what is shown of a unit (`field.units[i]`). */
+export function zoneRows(unit) {
+  const p = unit?.properties && typeof unit.properties === "object" ? unit.properties : {};
+  const rows = [];
+  const add = (label, list) => list.length && rows.push([label, list.join("; ")]);
+  add("Name", texts(p.name));
+  const id = typeof p.identifier === "string" ? p.identifier : unit?.id != null ? String(unit.id) : null;
+  if (id) rows.push(["Identifier", id]);
+  add("Type", typeof p.type === "string" ? [p.type] : []);
+  add("Reason", texts(p.reason));
+  add("Message", texts(p.message));
+  add("Authority", (Array.isArray(p.zoneAuthority) ? p.zoneAuthority : []).map(authorityText).filter(Boolean));
+  rows.push(["Collection", labelOf(unit?.collection)]);
+  return rows;
+}
+
+/** A short title: the first name, else the identifier, else the path. */
+function titleOf(unit) {
+  const p = unit?.properties ?? {};
+  return texts(p.name)[0] ?? (typeof p.identifier === "string" ? p.identifier : unit?.id != null ? String(unit.id) : unit?.path ?? "(unnamed)");
+}
+
+/** The zones at `latlng` of the field drawn, strongest first: `[{ unit, value }]`. */
+function zonesAt(layer, latlng) {
+  return layer.unitsAt(latlng).filter((u) => u.value >= ZONE_MIN).sort((a, b) => b.value - a.value);
+}
+
+function definitionList(unit) {
+  const dl = document.createElement("dl");
+  for (const [label, text] of zoneRows(unit)) {
+    const dt = document.createElement("dt");
+    dt.textContent = label;
+    const dd = document.createElement("dd");
+    dd.textContent = text;
+    dl.append(dt, dd);
+  }
+  return dl;
+}
+
+/** The tooltip where a zone is hovered and the details panel where one is clicked. */
+export class ZoneDetails {
+  /** `busy()`: true while map clicks mean something else (picking a route's points). */
+  constructor(map, layer, { busy = () => false } = {}) {
+    this.map = map;
+    this.layer = layer;
+    this.busy = busy;
+    this.tip = tooltip({ direction: "top", offset: [0, -8], className: "zone-tip" });
+    this.units = null; // the field drawn's units, read when needed
+    layer.on("fieldchange shownchange livechange", () => (this.units = null));
+    map.on("click", (e) => !this.busy() && this.show(e.latlng));
+    map.on("mouseout", () => this.tip.remove());
+    map.getContainer().addEventListener("keydown", (e) => {
+      if (e.key === "Enter" && e.target === map.getContainer()) this.show(map.getCenter());
+    });
+    $("zone-close").addEventListener("click", () => this.close());
+    $("zone-details").addEventListener("keydown", (e) => e.key === "Escape" && this.close());
+  }
+
+  _units() {
+    this.units ??= this.layer.getShownField()?.units ?? [];
+    return this.units;
+  }
+
+  /** The tooltip at `latlng`: the strongest zone's title and kind, or none. */
+  hover(latlng) {
+    const [top] = zonesAt(this.layer, latlng);
+    if (!top) return this.tip.remove();
+    const unit = this._units()[top.unit];
+    const el = document.createElement("span");
+    const type = typeof unit?.properties?.type === "string" ? ` · ${unit.properties.type}` : "";
+    el.textContent = `${titleOf(unit)}${type} · ${labelOf(unit?.collection)}`;
+    this.tip.setLatLng(latlng).setContent(el);
+    if (!this.map.hasLayer(this.tip)) this.tip.addTo(this.map);
+  }
+
+  /** The details panel of every zone at `latlng`, focused. */
+  show(latlng) {
+    const zones = zonesAt(this.layer, latlng);
+    const units = this._units();
+    const list = $("zone-list");
+    if (!zones.length) {
+      const p = document.createElement("p");
+      p.textContent = "No restriction zone here.";
+      list.replaceChildren(p);
+    } else {
+      list.replaceChildren(
+        ...zones.map(({ unit, value }) => {
+          const article = document.createElement("article");
+          article.dataset.unit = String(unit);
+          const h = document.createElement("h3");
+          h.textContent = `${titleOf(units[unit])} (σ = ${value.toFixed(3)})`;
+          article.append(h, definitionList(units[unit]));
+          return article;
+        }),
+      );
+    }
+    $("zone-details").hidden = false;
+    $("zone-title").focus();
+  }
+
+  close() {
+    $("zone-details").hidden = true;
+    this.map.getContainer().focus();
+  }
+}
