@@ -217,7 +217,7 @@ describe("answers that load, with problems", () => {
       assert.equal(row.rejected, 1, `${row.name} has one rejected feature`);
       assert.equal(row.received, before.received + 1);
       assert.equal(row.loaded, before.loaded);
-      assert.ok(acc.issues.some((text) => text.startsWith(`dbs.${row.name}[`) && /injected fault/.test(text) && reason.test(text)), `the reason is listed: ${reason}`);
+      assert.ok(acc.issues.some((text) => new RegExp(`^documents\\[\\d+\\]\\.dbs\\.${row.name}\\[`).test(text) && /injected fault/.test(text) && reason.test(text)), `the reason is listed: ${reason}`);
     });
     assert.equal(await page.locator('#collection-counts tr[data-state="rejected"]').count(), PARTIAL_FAULTS.length + 1, "and TEMPORARY's two");
 

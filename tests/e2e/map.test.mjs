@@ -86,7 +86,8 @@ describe("a normal session", () => {
     assert.deepEqual(acc.rows.map((r) => r.name), ["AVIATIONFACILITIES", "FIRESTATIONS", "HOSPITALS", "LOCALLAWENFORCEMENT", "PUBLICSCHOOLS", "MAJORROADS", "WATERWAYS", "EVENTVENUES", "CAMPUSBUILDINGS", "TEMPORARY"]);
     const temporary = acc.rows.find((r) => r.name === "TEMPORARY");
     assert.deepEqual([temporary.label, temporary.received, temporary.loaded, temporary.rejected], ["Temporary restrictions", 6, 4, 2]);
-    assert.ok(acc.issues.every((text) => text.startsWith("dbs.TEMPORARY[")), "the two rejected are the demo file's");
+    const demoFile = await page.evaluate(() => window.rgeofieldDemo.layer.getData().findIndex((d) => d.collection === "TEMPORARY"));
+    assert.ok(acc.issues.every((text) => text.startsWith(`documents[${demoFile}].features[`)), "the two rejected are the demo file's");
     assert.deepEqual(await page.locator("#legend-ticks span").allTextContents(), ["0", "0.25", "0.5", "0.75", "1"]);
 
     // The screenshot with the pointer on a hospital: its tooltip and the probe show.
@@ -265,7 +266,7 @@ describe("the rest of the page", () => {
     try {
       const visible = (selector, text) => page.locator(selector, { hasText: text }).first().isVisible();
       // The reasons: names and reasons quoting markup, as text.
-      const issues = await page.locator("#issues li").allTextContents();
+      const issues = (await page.locator("#issues li").allTextContents()).map((t) => t.replace(/^documents\[\d+\]\./, ""));
       assert.ok(issues.includes(`dbs.${SCRIPT}[1].geometry.coordinates (${SCRIPT}): a Rectangle needs at least 2 positions, found 1`), issues.join("\n"));
       assert.ok(issues.some((t) => t.startsWith(`dbs.${SCRIPT}[2].geometry.type (a geometry type that is markup): unknown geometry type "${IMG}"`)), issues.join("\n"));
       assert.ok(issues.some((t) => /^dbs\.HOSPITALS\[\d+\]\.geometry\.type \(/.test(t) && t.includes(`(${SCRIPT}): unknown geometry type "${SCRIPT}"`)), issues.join("\n"));

@@ -107,14 +107,38 @@ export const unitSummary = (page) =>
 
 /**
  * The Data section as the page shows it (#counts, the per-collection table, the reasons listed),
- * next to what the page really received (the layer's document) and what the field says, per
- * collection.
+ * next to what the page really received (the layer's documents, parsed here: each feature once
+ * per collection by the identity of format §1.10) and what the field says, per collection.
  */
 export const accounting = (page) =>
   page.evaluate(() => {
     const { layer } = window.rgeofieldDemo;
-    const doc = layer.getData();
+    const documents = layer.getData();
     const field = layer.getField();
+    // collection → { count, seen }: features received, those of a later document that an earlier
+    // one holds counted once (the feature's id, else its JSON), repeats inside one document all.
+    const received = new Map();
+    for (const { text, collection } of documents) {
+      const value = JSON.parse(text);
+      const lists = value.dbs && !value.type ? Object.entries(value.dbs) : [[collection, value.features ?? [value]]];
+      const mine = [];
+      for (const [name, list] of lists) {
+        if (!received.has(name)) received.set(name, { count: 0, seen: new Set() });
+        const r = received.get(name);
+        for (const f of list) {
+          const key = f?.id != null ? `id:${JSON.stringify(f.id)}` : `value:${JSON.stringify(f)}`;
+          if (r.seen.has(key)) continue;
+          r.count++;
+          mine.push([r, key]);
+        }
+      }
+      for (const [r, key] of mine) r.seen.add(key);
+    }
+    /** The collection of the feature an issue's path points into. */
+    const collectionOf = (path) => {
+      const m = /^documents\[(\d+)\](?:\.dbs\.([^[]+)\[)?/.exec(path);
+      return m ? (m[2] ?? documents[Number(m[1])]?.collection) : undefined;
+    };
     const [issues, units] = [field.issues, field.units]; // each call converts them all: once
     const cell = (tr, key) => tr.querySelector(`td[data-key="${key}"]`).textContent;
     const rows = [...document.querySelectorAll("#collection-counts tbody tr")].map((tr) => {
@@ -128,8 +152,8 @@ export const accounting = (page) =>
         loaded: off ? cell(tr, "loaded") : Number(cell(tr, "loaded")),
         rejected: off ? cell(tr, "rejected") : Number(cell(tr, "rejected")),
         // What the page got, and what the field reports, independently of the table.
-        documentFeatures: doc.dbs[name].length,
-        fieldIssues: issues.filter((i) => i.path.startsWith(`dbs.${name}[`)).length,
+        documentFeatures: received.get(name)?.count ?? 0,
+        fieldIssues: issues.filter((i) => collectionOf(i.path) === name).length,
         fieldUnits: units.filter((u) => u.collection === name).length,
       };
     });
@@ -164,10 +188,11 @@ export function assertNothingLost(acc) {
     assert.equal(row.state, row.rejected ? "rejected" : "ok", row.name);
   }
   const offText = off ? ` \\(${off} in collections switched off\\)` : "";
-  assert.match(acc.counts, new RegExp(`^${acc.unitCount} units loaded, ${acc.issueCount} rejected, of ${received} features received${offText}$`));
+  const copies = "(; \\d+ more were copies of features already received \\(overlapping answers\\), loaded once)?";
+  assert.match(acc.counts, new RegExp(`^${acc.unitCount} units loaded, ${acc.issueCount} rejected, of ${received} features received${offText}${copies}$`));
   assert.equal(acc.unitCount + acc.issueCount + off, received);
   if (acc.issueCount <= 200) assert.equal(acc.issues.length, acc.issueCount, "each rejected feature is listed");
-  for (const text of acc.issues) assert.match(text, /^dbs\.[^[]+\[\d+\][^:]*: \S/, "path: reason");
+  for (const text of acc.issues) assert.match(text, /^documents\[\d+\]\.(dbs\.[^[]+\[\d+\]|features\[\d+\])[^:]*: \S/, "path: reason");
 }
 
 /** Waits for the route panel to finish (ready, error or cancelled) and returns what it shows. */
