@@ -320,3 +320,36 @@ describe("temporary units", () => {
     field.free();
   });
 });
+
+describe("Field.fromDocuments", () => {
+  const point = (x, extra = {}) => ({ type: "Feature", ...extra, properties: {}, geometry: { type: "Point", coordinates: [x, 0], repulsion: [[25, 0], [0, 25]] } });
+  const fc = (...features) => JSON.stringify({ type: "FeatureCollection", features });
+
+  test("several texts as one field; a feature an earlier document holds loads once; paths name the document", () => {
+    const field = rg.Field.fromDocuments([fc(point(0), point(10)), { text: fc(point(10), point(20)), collection: "B" }], PLANAR);
+    // point(10) of the second document is in collection B, not in the first's (none): both load.
+    assert.deepEqual(field.units.map((u) => [u.path, u.collection]), [
+      ["documents[0].features[0]", null],
+      ["documents[0].features[1]", null],
+      ["documents[1].features[0]", "B"],
+      ["documents[1].features[1]", "B"],
+    ]);
+    const same = rg.Field.fromDocuments([{ text: fc(point(0, { id: 1 })), collection: "A" }, { text: fc(point(5, { id: 1 })), collection: "A" }], PLANAR);
+    assert.equal(same.unitCount, 1, "the same id: the first copy");
+    assert.equal(same.valueAt(0, 0), 1);
+    field.free();
+    same.free();
+  });
+
+  test("a repeated key is read by the core's JSON reader, not JavaScript's", () => {
+    const repeated = '{"type": "Point", "coordinates": [0, 0], "coordinates": [1, 0], "repulsion": [[25, 0], [0, 25]]}';
+    assert.throws(() => rg.Field.fromDocuments([repeated], PLANAR), (e) => e.kind === "json" && /documents\[0\]: /.test(e.message));
+  });
+
+  test("takes texts only: an object, or a document whose text is not a string, is refused", () => {
+    assert.throws(() => rg.Field.fromDocuments("[]"), (e) => e.kind === "input" && /array of JSON texts/.test(e.message));
+    assert.throws(() => rg.Field.fromDocuments([{ text: { type: "Point" } }]), (e) => e.kind === "input" && /documents\[0\] is neither/.test(e.message));
+    assert.throws(() => rg.Field.fromDocuments([{ text: "{}", collection: 3 }]), (e) => e.kind === "input" && /documents\[0\]\.collection must be a string/.test(e.message));
+    assert.throws(() => rg.Field.fromDocuments(["{}"], { maxByte: 1 }), (e) => e.kind === "option");
+  });
+});

@@ -19,7 +19,9 @@ test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet
   const files = project.packed.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
     "README.md",
+    "circles.js",
     "draw-queue.js",
+    "http.js",
     "leaflet.d.ts",
     "leaflet.js",
     "live-batch.js",
@@ -28,6 +30,7 @@ test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet
     "node/index.js",
     "node/rgeofield.d.ts",
     "node/rgeofield.js",
+    "ogc-features.js",
     "package.json",
     "rgeofield.d.ts",
     "rgeofield.js",
