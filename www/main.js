@@ -166,7 +166,7 @@ function wireLayer(map, layer, toggles, zones) {
       const [value, at] = [layer.valueAt(latest), layer.unitsAt(latest)];
       units ??= layer.getShownField()?.units ?? [];
       showProbe(latest, value, at, units);
-      zones.hover(latest);
+      zones.hover(latest, at);
     });
   });
 }

@@ -51,9 +51,9 @@ function titleOf(unit) {
   return texts(p.name)[0] ?? (typeof p.identifier === "string" ? p.identifier : unit?.id != null ? String(unit.id) : unit?.path ?? "(unnamed)");
 }
 
-/** The zones at `latlng` of the field drawn, strongest first: `[{ unit, value }]`. */
-function zonesAt(layer, latlng) {
-  return layer.unitsAt(latlng).filter((u) => u.value >= ZONE_MIN).sort((a, b) => b.value - a.value);
+/** The zones among `unitsAt` (the layer's, at a position), strongest first: `[{ unit, value }]`. */
+function zonesOf(unitsAt) {
+  return unitsAt.filter((u) => u.value >= ZONE_MIN).sort((a, b) => b.value - a.value);
 }
 
 function definitionList(unit) {
@@ -92,9 +92,9 @@ export class ZoneDetails {
     return this.units;
   }
 
-  /** The tooltip at `latlng`: the strongest zone's title and kind, or none. */
-  hover(latlng) {
-    const [top] = zonesAt(this.layer, latlng);
+  /** The tooltip at `latlng` (`unitsAt`: the layer's there): the strongest zone's title and kind, or none. */
+  hover(latlng, unitsAt = this.layer.unitsAt(latlng)) {
+    const [top] = zonesOf(unitsAt);
     if (!top) return this.tip.remove();
     const unit = this._units()[top.unit];
     const el = document.createElement("span");
@@ -106,7 +106,7 @@ export class ZoneDetails {
 
   /** The details panel of every zone at `latlng`, focused. */
   show(latlng) {
-    const zones = zonesAt(this.layer, latlng);
+    const zones = zonesOf(this.layer.unitsAt(latlng));
     const units = this._units();
     const list = $("zone-list");
     if (!zones.length) {

@@ -62,11 +62,8 @@ export class OgcFeatures {
 
   /** The first page's URL for the box `[west, south, east, north]`. */
   itemsUrl(box) {
-    const url = new URL(`collections/${encodeURIComponent(this.collection)}/items`, this.url);
-    url.searchParams.set("bbox", box.join(","));
-    url.searchParams.set("limit", String(this.limit));
-    url.searchParams.set("f", "json");
-    return url;
+    // Written out rather than through searchParams, which would escape the bbox's commas.
+    return new URL(`collections/${encodeURIComponent(this.collection)}/items?bbox=${box.join(",")}&limit=${this.limit}&f=json`, this.url);
   }
 
   /**
