@@ -21,6 +21,7 @@ import {
 } from "./app/panel.js";
 import { AgentSimulation } from "./app/agents.js";
 import { receivedOf } from "./app/received.js";
+import { UnknownAreas } from "./app/unknown.js";
 import { ZoneDetails } from "./app/zones.js";
 import { RoutePanel } from "./app/route.js";
 import { syntheticSource } from "./app/scene.js";
@@ -132,11 +133,13 @@ function wireLayer(map, layer, toggles, zones) {
     units = null;
   };
   const retry = () => layer.reload();
+  const unknown = new UnknownAreas(map);
   layer.on("fieldchange", refresh);
   layer.on("fieldchange shownchange livechange", shown);
   layer.on("tiledraw", (e) => perf.tile(e));
   layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
   layer.on("dataload", ({ documents }) => {
+    unknown.clear();
     if (!perf.firstData) {
       perf.firstData = true;
       performance.mark("rgeofield:first-data");
@@ -150,7 +153,8 @@ function wireLayer(map, layer, toggles, zones) {
     if (rejected.length) showBanner(rejectedText(rejected, received), { kind: "warning", retry });
     else hideBanner();
   });
-  layer.on("dataerror", ({ errors }) => {
+  layer.on("dataerror", ({ errors, area }) => {
+    unknown.add(area, errors);
     showBanner(loadFailureText(errors), { retry });
     setStatus("error", "The last load failed (see the banner).");
   });

@@ -197,6 +197,11 @@ describe("the page pointed at pygeoapi", () => {
       assert.match(banner, /more restrictions than the source reads at once/);
       assert.match(banner, /maxPages = 20/);
       assert.equal(await s.page.evaluate(() => window.rgeofieldDemo.layer.getField()), null, "nothing drawn");
+      // The area is shown as unknown (it must not look free), the reason as its tooltip.
+      const unknown = s.page.locator("path.rgeofield-unknown");
+      assert.equal(await unknown.count(), 1);
+      await unknown.hover({ force: true });
+      assert.match(await s.page.locator(".leaflet-tooltip").last().textContent(), /^Restrictions unknown here: .*maxPages = 20/);
     } finally {
       await s.close();
     }
