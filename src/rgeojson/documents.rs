@@ -11,8 +11,13 @@
 //!
 //! Features repeated inside one document all load, as with [`super::load_str`]. A skipped copy
 //! counts neither as loaded nor as rejected (it was received once).
+//!
+//! Zone documents (ED-318, ED-269: named by the `format` option or each detected, format §9) are
+//! loaded by the zone reader, the same identity telling their repeated zones; zone documents
+//! and RGeoJSON ones are not mixed in one load.
 
 use super::container::{self, Candidate, Contents};
+use super::zones::{self, Format, ZoneDocument};
 use super::{check_size, json_error, load_contents, LoadOptions};
 use crate::error::LoadError;
 use crate::field::Field;
@@ -42,6 +47,9 @@ pub fn load_documents(
             crate::strict_json::from_str(text).map_err(|e| in_document(i, json_error(text, &e)))?;
         values.push(value);
     }
+    if let Some(zone_docs) = zone_documents(documents, &values, options)? {
+        return load_zone_documents(&zone_docs, options);
+    }
     let mut all = Contents::default();
     let mut seen = HashSet::new();
     for (i, (doc, value)) in documents.iter().zip(&values).enumerate() {
@@ -70,6 +78,65 @@ pub fn load_documents(
         seen.extend(mine);
     }
     load_contents(all, options)
+}
+
+/// The documents as zone documents (ED-318, ED-269: format §9), when they are (named by the
+/// `format` option, or each detected); `None` when they are RGeoJSON. A mix is refused.
+fn zone_documents<'v>(
+    documents: &[Document<'_>],
+    values: &'v [Value],
+    options: &LoadOptions,
+) -> Result<Option<Vec<ZoneDocument<'v>>>, LoadError> {
+    let formats: Vec<Format> = values
+        .iter()
+        .map(|v| match options.format {
+            Format::Auto => zones::detect(v),
+            f => f,
+        })
+        .collect();
+    let is_zone = |f: &Format| !matches!(f, Format::RGeoJson | Format::Auto);
+    let Some(first) = formats.iter().position(is_zone) else {
+        return Ok(None);
+    };
+    if let Some(other) = formats.iter().position(|f| !is_zone(f)) {
+        return Err(LoadError::NotRGeoJson(format!(
+            "documents[{first}] is a zone document and documents[{other}] is not: load zone documents and RGeoJSON separately"
+        )));
+    }
+    let docs = values
+        .iter()
+        .zip(formats)
+        .enumerate()
+        .map(|(i, (v, f))| ZoneDocument {
+            collection: documents
+                .get(i)
+                .and_then(|d| d.collection)
+                .map(str::to_string),
+            ..ZoneDocument::new(v, f, &format!("documents[{i}]"))
+        })
+        .collect();
+    Ok(Some(docs))
+}
+
+/// Zone documents as one field, a zone an earlier document held loaded once.
+fn load_zone_documents(
+    docs: &[ZoneDocument<'_>],
+    options: &LoadOptions,
+) -> Result<Field, LoadError> {
+    let mut seen = HashSet::new();
+    let mut mine = Vec::new();
+    let mut current = 0;
+    zones::load_zones(docs, options, &mut |d, zone| {
+        if d != current {
+            // Only later documents' copies are skipped: repeats inside one all load.
+            seen.extend(mine.drain(..));
+            current = d;
+        }
+        let key = identity(zone);
+        let copy = seen.contains(&key);
+        mine.push(key);
+        copy
+    })
 }
 
 /// What makes two features the same (see the module notes): `id:` and the id's JSON, or `value:`
@@ -172,6 +239,44 @@ mod tests {
         };
         assert_eq!(e.kind(), "not-rgeojson");
         assert!(e.to_string().contains("documents[1]: "), "{e}");
+    }
+
+    #[test]
+    fn zone_documents_load_as_zones_a_repeated_zone_once() -> Result<(), LoadError> {
+        const ED318: &str = include_str!("../../tests/fixtures/geozones/ed318.json");
+        let one = load(&[(ED318, None)])?;
+        let root: Value =
+            serde_json::from_str(ED318).map_err(|e| LoadError::NotJson(e.to_string()))?;
+        let again =
+            serde_json::json!({ "type": "FeatureCollection", "features": [root["features"][0]] });
+        let page = again.to_string();
+        let both = load(&[(ED318, Some("Z")), (&page, Some("Z"))])?;
+        assert!(both
+            .units()
+            .iter()
+            .all(|u| u.collection.as_deref() == Some("Z")));
+        assert_eq!(
+            one.units()[0].collection,
+            None,
+            "a document without one: unnamed"
+        );
+        assert!(!one.units().is_empty());
+        assert_eq!(
+            both.units().len(),
+            one.units().len(),
+            "the repeated zone loads once"
+        );
+        assert!(both.units()[0].path.starts_with("documents[0].features[0]"));
+        // A zone document beside an RGeoJSON one is refused, naming both.
+        let Err(e) = load(&[(ED318, None), (A, None)]) else {
+            panic!("a mix must fail");
+        };
+        assert!(
+            e.to_string()
+                .contains("documents[0] is a zone document and documents[1] is not"),
+            "{e}"
+        );
+        Ok(())
     }
 
     #[test]

@@ -12,10 +12,12 @@ mod options;
 mod path;
 mod read;
 mod time;
+mod zones;
 
 pub use documents::{load_documents, Document};
 pub use geometry::GEOMETRY_TYPES;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
+pub use zones::{Format, ZoneOptions, ZoneType, ZONE_TYPES};
 
 use crate::error::{Issue, LoadError};
 use crate::field::{
@@ -75,10 +77,13 @@ pub(super) fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
 
 /// Loads an already parsed document.
 pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadError> {
+    if let Some(zones) = zones::load(root, options) {
+        return zones; // ED-318 or ED-269 (format §9)
+    }
     load_contents(container::contents(root)?, options)
 }
 
-/// Loads the features found in one or more documents.
+/// Loads the features found in one or more RGeoJSON documents.
 fn load_contents(
     contents: container::Contents<'_>,
     options: &LoadOptions,
@@ -162,6 +167,7 @@ fn load_contents(
         units,
         issues,
         counts,
+        excluded: Vec::new(),
         reader: Some(LiveReader {
             mode: options.coordinates,
             metric: default,
@@ -267,8 +273,8 @@ fn feature(
         } else {
             Value::Null
         }),
-        time,
-        altitude,
+        time: time.map(crate::time::Activity::from),
+        altitude: altitude.map(|(lo, hi)| crate::altitude::Band::above_ground(lo, hi)),
         expires: None,
         removed: false,
     };
