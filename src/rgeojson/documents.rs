@@ -17,12 +17,12 @@
 //! and RGeoJSON ones are not mixed in one load.
 
 use super::container::{self, Candidate, Contents};
+use super::identity::Seen;
 use super::zones::{self, Format, ZoneDocument};
 use super::{check_size, json_error, load_contents, LoadOptions};
 use crate::error::LoadError;
 use crate::field::Field;
 use serde_json::Value;
-use std::collections::HashSet;
 
 /// One document's text, and the collection its features form when it names none itself (a plain
 /// GeoJSON file or page; a LAR-backend answer keeps its own `dbs` names).
@@ -51,7 +51,7 @@ pub fn load_documents(
         return load_zone_documents(&zone_docs, options);
     }
     let mut all = Contents::default();
-    let mut seen = HashSet::new();
+    let mut seen = Seen::default();
     for (i, (doc, value)) in documents.iter().zip(&values).enumerate() {
         let contents = container::contents(value).map_err(|e| in_document(i, e))?;
         let prefix = format!("documents[{i}]");
@@ -60,14 +60,11 @@ pub fn load_documents(
             issue.path = prefixed(&prefix, &issue.path);
             all.issues.push((issue, named(collection)));
         }
-        let mut mine = Vec::new();
         for cand in contents.candidates {
             let collection = named(cand.collection);
-            let key = (collection.clone(), identity(cand.value));
-            if seen.contains(&key) {
+            if seen.is_copy(collection.as_deref(), cand.value) {
                 continue;
             }
-            mine.push(key);
             all.candidates.push(Candidate {
                 path: prefixed(&prefix, &cand.path),
                 value: cand.value,
@@ -75,7 +72,7 @@ pub fn load_documents(
             });
         }
         // Only later documents' copies are skipped: repeats inside this one all load.
-        seen.extend(mine);
+        seen.next_document();
     }
     load_contents(all, options)
 }
@@ -119,33 +116,20 @@ fn zone_documents<'v>(
 }
 
 /// Zone documents as one field, a zone an earlier document held loaded once.
-fn load_zone_documents(
-    docs: &[ZoneDocument<'_>],
+fn load_zone_documents<'v>(
+    docs: &[ZoneDocument<'v>],
     options: &LoadOptions,
 ) -> Result<Field, LoadError> {
-    let mut seen = HashSet::new();
-    let mut mine = Vec::new();
+    let mut seen = Seen::default();
     let mut current = 0;
     zones::load_zones(docs, options, &mut |d, zone| {
         if d != current {
             // Only later documents' copies are skipped: repeats inside one all load.
-            seen.extend(mine.drain(..));
+            seen.next_document();
             current = d;
         }
-        let key = identity(zone);
-        let copy = seen.contains(&key);
-        mine.push(key);
-        copy
+        seen.is_copy(docs.get(d).and_then(|doc| doc.collection.as_deref()), zone)
     })
-}
-
-/// What makes two features the same (see the module notes): `id:` and the id's JSON, or `value:`
-/// and the whole value's JSON (serde_json writes the members of an object in key order).
-fn identity(value: &Value) -> String {
-    match value.get("id") {
-        Some(id) if !id.is_null() => format!("id:{id}"),
-        _ => format!("value:{value}"),
-    }
 }
 
 /// `documents[i]` joined with a path inside the document (`""`, `[3]`, `features[2]`).

@@ -7,6 +7,7 @@
 mod container;
 mod documents;
 mod geometry;
+mod identity;
 mod live;
 mod options;
 mod path;

@@ -81,10 +81,10 @@ struct Loaded {
 
 /// The field of the zones of `docs`; `is_copy(d, zone)` skips a zone of `docs[d]` that an
 /// earlier document held.
-pub fn load_zones(
-    docs: &[ZoneDocument<'_>],
+pub fn load_zones<'v>(
+    docs: &[ZoneDocument<'v>],
     options: &LoadOptions,
-    is_copy: &mut dyn FnMut(usize, &Value) -> bool,
+    is_copy: &mut dyn FnMut(usize, &'v Value) -> bool,
 ) -> Result<Field, LoadError> {
     let metrics = options
         .zones
