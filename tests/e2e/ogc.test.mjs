@@ -17,7 +17,7 @@ import { startPygeoapi, VENV } from "./pygeoapi.mjs";
 const FIXTURES = join(ROOT, "tests/fixtures/ogc");
 // TODO(ogc): serve www/data/lafayette.rgeojson in the standard-GeoJSON encoding once it exists.
 const PLAIN = join(FIXTURES, "plain.geojson"); // plain GeoJSON: 30 points, 4 squares, 1 far away
-const ZONES = join(FIXTURES, "zones.geojson"); // two zones with ED-318 property names
+const ZONES = join(FIXTURES, "zones.geojson"); // two ED-318 GeoZones, 0–120 m AGL
 const VIEW = { lat: 40.425, lon: -86.92, radius: 6000 }; // holds every fixture feature but the far one
 
 let ogc;
@@ -215,6 +215,15 @@ describe("the page pointed at pygeoapi", () => {
       const at = await screenPoint(page, zoneA);
       await page.mouse.move(at.x, at.y);
       await page.mouse.move(at.x + 2, at.y + 1);
+      // Read as ED-318 (format §9): the zones' layer, 0–120 m above ground, is their altitude band.
+      const bands = await page.evaluate(() => {
+        const field = window.rgeofieldDemo.layer.getField();
+        const above = field.at({ altitude: 200 });
+        const out = { units: field.unitCount, above: above.unitCount, ids: field.units.map((u) => u.id) };
+        above.free();
+        return out;
+      });
+      assert.deepEqual(bands, { units: 2, above: 0, ids: ["ZONE-A", "ZONE-B"] });
       const tip = page.locator(".zone-tip");
       await tip.waitFor({ timeout: 5000 });
       assert.equal(await tip.textContent(), "Stade de test (fr-FR) · PROHIBITED · zones");
