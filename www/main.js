@@ -70,9 +70,10 @@ function sourcesOf(settings) {
  * rejected features (data/demo.rgeojson has two on purpose) are listed in the Data section only.
  */
 function backendIssues(backend, field, received) {
-  if (!backend || field.issues.length === 0) return [];
+  const rejected = field.issues.filter((i) => i.severity === "error");
+  if (!backend || rejected.length === 0) return [];
   const texts = new Set(backend.documents().map((d) => d.text));
-  return field.issues.filter(({ path }) => texts.has(received.documentAt(path)?.text));
+  return rejected.filter(({ path }) => texts.has(received.documentAt(path)?.text));
 }
 
 function addBaseMap(map, tiles) {

@@ -22,7 +22,7 @@ pub struct Contents {
     pub cutoff_q: f64,
     pub parts: Vec<Part>,
     pub units: Vec<UnitInfo>,
-    /// One issue per rejected feature.
+    /// One error per rejected feature, and the warnings of loaded ones (format §1.7).
     pub issues: Vec<Issue>,
     pub counts: Vec<CollectionCount>,
     /// Zones read but not loaded as restricting units (format §9.4).

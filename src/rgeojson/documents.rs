@@ -22,6 +22,7 @@ use super::zones::{self, Format, ZoneDocument};
 use super::{check_size, json_error, load_contents, LoadOptions};
 use crate::error::LoadError;
 use crate::field::Field;
+use crate::strict_json::{Repeat, Step};
 use serde_json::Value;
 
 /// One document's text, and the collection its features form when it names none itself (a plain
@@ -41,14 +42,21 @@ pub fn load_documents(
 ) -> Result<Field, LoadError> {
     check_size(documents.iter().map(|d| d.text.len()).sum(), options)?;
     let mut values = Vec::with_capacity(documents.len());
+    let mut repeats = Vec::new();
     for (i, doc) in documents.iter().enumerate() {
         let text = doc.text.strip_prefix('\u{feff}').unwrap_or(doc.text);
-        let value =
-            crate::strict_json::from_str(text).map_err(|e| in_document(i, json_error(text, &e)))?;
-        values.push(value);
+        let parsed =
+            crate::strict_json::parse(text).map_err(|e| in_document(i, json_error(text, &e)))?;
+        // Repeated keys are judged by path (format §1.7): the paths of this document's.
+        let prefix = [Step::Key("documents".into()), Step::Index(i)];
+        repeats.extend(parsed.repeats.into_iter().map(|mut r| {
+            r.path.splice(0..0, prefix.iter().cloned());
+            r
+        }));
+        values.push(parsed.value);
     }
     if let Some(zone_docs) = zone_documents(documents, &values, options)? {
-        return load_zone_documents(&zone_docs, options);
+        return load_zone_documents(&zone_docs, &repeats, options);
     }
     let mut all = Contents::default();
     let mut seen = Seen::default();
@@ -74,7 +82,7 @@ pub fn load_documents(
         // Only later documents' copies are skipped: repeats inside this one all load.
         seen.next_document();
     }
-    load_contents(all, options)
+    load_contents(all, &repeats, options)
 }
 
 /// The documents as zone documents (ED-318, ED-269: format §9), when they are (named by the
@@ -111,6 +119,8 @@ fn zone_documents<'v>(
                 .map(str::to_string),
             ..ZoneDocument::new(v, f, &format!("documents[{i}]"))
         })
+        // The `collections` option: a zone document forms one collection, read or not.
+        .filter(|doc| options.reads(&doc.collection))
         .collect();
     Ok(Some(docs))
 }
@@ -118,11 +128,12 @@ fn zone_documents<'v>(
 /// Zone documents as one field, a zone an earlier document held loaded once.
 fn load_zone_documents<'v>(
     docs: &[ZoneDocument<'v>],
+    repeats: &[Repeat],
     options: &LoadOptions,
 ) -> Result<Field, LoadError> {
     let mut seen = Seen::default();
     let mut current = 0;
-    zones::load_zones(docs, options, &mut |d, zone| {
+    zones::load_zones(docs, repeats, options, &mut |d, zone| {
         if d != current {
             // Only later documents' copies are skipped: repeats inside one all load.
             seen.next_document();
@@ -260,6 +271,20 @@ mod tests {
                 .contains("documents[0] is a zone document and documents[1] is not"),
             "{e}"
         );
+        Ok(())
+    }
+
+    #[test]
+    fn repeated_keys_are_judged_in_their_document() -> Result<(), LoadError> {
+        let repeated = r#"{"type":"Feature","properties":{"name":"a","name":"b"},"geometry":{"type":"Point","coordinates":[1,0]}}"#;
+        let field = load(&[(A, None), (repeated, None)])?;
+        assert_eq!(
+            field.units().len(),
+            2,
+            "a repeat in properties: the feature loads"
+        );
+        let paths: Vec<_> = field.issues().iter().map(|i| i.path.as_str()).collect();
+        assert_eq!(paths, ["documents[1].properties.name"]);
         Ok(())
     }
 

@@ -1,4 +1,4 @@
-//! The identity of features across documents (format §1.10): two features are the same when
+//! The identity of features across documents (format §1.11): two features are the same when
 //! they are in the same collection and both have a non-null `id` and the ids are equal JSON
 //! values, or, without an `id`, when they are equal JSON values (member order and spacing
 //! aside: objects are compared member by member).

@@ -2,8 +2,9 @@
 //! point unit per vertex) with the reader the load left in the field, and hands the units to
 //! the field (format §8).
 
+use super::feature::Inherited;
 use super::path::Path;
-use super::{container, describe, feature, geometry, read};
+use super::{container, describe, feature, geometry, read, repeats};
 use crate::error::{quoted, Issue};
 use crate::field::{check_expiry, Field, LiveReader, LiveUnits, Metric, Touched, UnitInfo};
 use crate::time::{parse_rfc3339, TimeWindow};
@@ -26,29 +27,33 @@ impl Field {
         expires: Option<f64>,
     ) -> Result<Touched, Issue> {
         let Some(&reader) = self.live_reader() else {
-            return Err(Issue {
-                path: String::new(),
-                message: "this field takes no temporary units".into(),
-            });
+            return Err(Issue::error(
+                String::new(),
+                "this field takes no temporary units",
+            ));
         };
         check_expiry(expires)?;
         let read = read_live(feature, &format!("upsert[{}]", quoted(id)), &reader)?;
         Ok(self.upsert_units(id, read, expires))
     }
 
-    /// [`Field::upsert`] of a feature given as JSON text (an object with a key twice is an
-    /// error, as in a load).
+    /// [`Field::upsert`] of a feature given as JSON text. A key twice in one object is judged
+    /// as in a load (format §1.7): in a member that defines the restriction it rejects the
+    /// feature; elsewhere the last value is kept.
     pub fn upsert_text(
         &mut self,
         id: &str,
         text: &str,
         expires: Option<f64>,
     ) -> Result<Touched, Issue> {
-        let value = crate::strict_json::from_str(text).map_err(|e| Issue {
-            path: format!("upsert[{}]", quoted(id)),
-            message: format!("the feature is not JSON: {e}"),
-        })?;
-        self.upsert(id, &value, expires)
+        let root = format!("upsert[{}]", quoted(id));
+        let parsed = crate::strict_json::parse(text)
+            .map_err(|e| Issue::error(root.clone(), format!("the feature is not JSON: {e}")))?;
+        let rejecting = parsed.repeats.iter().map(|r| repeats::issue(r, &r.path));
+        if let Some(e) = rejecting.into_iter().find(Issue::is_error) {
+            return Err(Issue::error(format!("{root}.{}", e.path), e.message));
+        }
+        self.upsert(id, &parsed.value, expires)
     }
 }
 
@@ -66,7 +71,17 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
     };
     let times = v.get("properties").and_then(|p| p.get("times"));
     let mut parts = Vec::new();
-    let (info, _) = feature(&reader, &cand, r.metric, (0, r.max_positions), &mut parts)?;
+    // A temporary feature's warnings (format §1.7) have no list to go to: an upsert reports
+    // only what rejects it, and what loads is the repaired feature.
+    let mut warnings = Vec::new();
+    let budget = (0, r.max_positions);
+    let inherited = Inherited {
+        metric: r.metric,
+        matrix: None,
+    };
+    let (mut info, _) = feature(&reader, &cand, inherited, budget, &mut parts, &mut warnings)?;
+    // A temporary unit is not part of the document: an export leaves it out.
+    info.geometry = None;
     match times.filter(|t| !t.is_null()) {
         None => Ok(vec![(info, parts)]),
         // Every segment part carries the line's repulsion.

@@ -26,6 +26,7 @@ pub const LOAD_OPTIONS: &[&str] = &[
     "zoneTypes",
     "authorizations",
     "zoneRepulsion",
+    "collections",
 ];
 
 /// Default value cut-off: value queries ignore a unit where its σ is below this.
@@ -69,6 +70,10 @@ pub struct LoadOptions {
     pub format: Format,
     /// Zone types, authorizations and repulsions of zone formats (format §9.4).
     pub zones: ZoneOptions,
+    /// The LAR-backend collections to load (`None`: all). The features of the others are
+    /// counted as excluded — neither loaded nor rejected — and not read (format §6.3);
+    /// features outside any collection (plain RGeoJSON) always load.
+    pub collections: Option<Vec<String>>,
 }
 
 impl Default for LoadOptions {
@@ -85,6 +90,7 @@ impl Default for LoadOptions {
             max_positions: DEFAULT_MAX_POSITIONS,
             format: Format::Auto,
             zones: ZoneOptions::default(),
+            collections: None,
         }
     }
 }
@@ -128,6 +134,39 @@ impl LoadOptions {
             per_collection.push((name.as_str(), m));
         }
         Ok((default, per_collection))
+    }
+
+    /// The repulsion of a geometry of `collection` without its own: the collection's, or the
+    /// default (`metrics` are [`LoadOptions::metrics`]).
+    pub(super) fn inherited(
+        &self,
+        collection: &Option<String>,
+        default: Metric,
+        per_collection: &[(&str, Metric)],
+    ) -> super::feature::Inherited {
+        let named = collection.as_deref().and_then(|c| {
+            let metric = per_collection.iter().find(|(n, _)| *n == c)?.1;
+            let matrix = self.collection_repulsion.iter().find(|(n, _)| n == c)?.1;
+            Some((metric, matrix))
+        });
+        match named {
+            Some((metric, matrix)) => super::feature::Inherited {
+                metric,
+                matrix: Some(matrix),
+            },
+            None => super::feature::Inherited {
+                metric: default,
+                matrix: self.default_repulsion,
+            },
+        }
+    }
+
+    /// Whether the features of `collection` are read (see [`LoadOptions::collections`]).
+    pub(super) fn reads(&self, collection: &Option<String>) -> bool {
+        match (&self.collections, collection) {
+            (Some(names), Some(c)) => names.iter().any(|n| n == c),
+            _ => true,
+        }
     }
 
     /// Every check a load makes of its options before it reads the document.
@@ -187,6 +226,7 @@ pub struct LoadInput {
     pub authorizations: Option<Vec<String>>,
     #[serde(skip)]
     pub zone_repulsion: Vec<(String, [[f64; 2]; 2])>,
+    pub collections: Option<Vec<String>>,
 }
 
 impl LoadInput {
@@ -209,6 +249,7 @@ impl LoadInput {
             max_positions: self.max_positions.unwrap_or(d.max_positions),
             format: format.unwrap_or(d.format),
             zones,
+            collections: self.collections,
         };
         o.validate()?;
         Ok(o)

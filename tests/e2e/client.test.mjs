@@ -15,7 +15,6 @@ import {
   haversine,
   larBackend,
   LAR_COLLECTIONS,
-  filterDocuments,
   parseSearch,
   rgeojsonSource,
   SourceError,
@@ -444,15 +443,6 @@ describe("helpers", () => {
     assert.throws(() => parseSearch("95,0,10"), /latitude 95/);
     assert.throws(() => parseSearch("40,-86,-5"), /radius -5/);
     assert.throws(() => parseSearch("  "), /lat,lon,radius or an address/);
-  });
-
-  test("filterDocuments keeps the named collections: a collection's document whole, a LAR answer filtered", () => {
-    const lar = { text: JSON.stringify({ dbs: { H: [{ geometry: { type: "Point", coordinates: [0, 0] } }], F: [] } }) };
-    const plain = { text: '{"type": "Point", "coordinates": [1, 0]}', collection: "P" };
-    assert.equal(filterDocuments([lar, plain], null).length, 2, "null keeps everything");
-    const kept = filterDocuments([lar, plain], ["H"]);
-    assert.deepEqual(kept.map((d) => JSON.parse(d.text)), [{ dbs: { H: [{ geometry: { type: "Point", coordinates: [0, 0] } }] } }]);
-    assert.deepEqual(filterDocuments([lar, plain], ["P"]).map((d) => d.text), ['{"dbs":{}}', plain.text], "the plain text is passed as it is");
   });
 
   test("haversine: one degree of latitude is about 111.2 km", () => {

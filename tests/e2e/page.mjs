@@ -108,7 +108,7 @@ export const unitSummary = (page) =>
 /**
  * The Data section as the page shows it (#counts, the per-collection table, the reasons listed),
  * next to what the page really received (the layer's documents, parsed here: each feature once
- * per collection by the identity of format §1.10) and what the field says, per collection.
+ * per collection by the identity of format §1.11) and what the field says, per collection.
  */
 export const accounting = (page) =>
   page.evaluate(() => {
@@ -139,7 +139,8 @@ export const accounting = (page) =>
       const m = /^documents\[(\d+)\](?:\.dbs\.([^[]+)\[)?/.exec(path);
       return m ? (m[2] ?? documents[Number(m[1])]?.collection) : undefined;
     };
-    const [issues, units] = [field.issues, field.units]; // each call converts them all: once
+    const units = field.units; // each call converts them all: once
+    const issues = field.issues.filter((i) => i.severity === "error"); // warnings reject nothing
     const cell = (tr, key) => tr.querySelector(`td[data-key="${key}"]`).textContent;
     const rows = [...document.querySelectorAll("#collection-counts tbody tr")].map((tr) => {
       const name = tr.dataset.collection;
@@ -160,7 +161,7 @@ export const accounting = (page) =>
     return {
       counts: document.getElementById("counts").textContent,
       rows,
-      issues: [...document.querySelectorAll("#issues li")].map((li) => li.textContent),
+      issues: [...document.querySelectorAll("#issues li.error")].map((li) => li.textContent),
       unitCount: field.unitCount,
       issueCount: issues.length,
     };
@@ -189,7 +190,7 @@ export function assertNothingLost(acc) {
   }
   const offText = off ? ` \\(${off} in collections switched off\\)` : "";
   const copies = "(; \\d+ more were copies of features already received \\(overlapping answers\\), loaded once)?";
-  assert.match(acc.counts, new RegExp(`^${acc.unitCount} units loaded, ${acc.issueCount} rejected, of ${received} features received${offText}${copies}$`));
+  assert.match(acc.counts, new RegExp(`^${acc.unitCount} units loaded, ${acc.issueCount} rejected, of ${received} features received${offText}(; \\d+ warnings? \\(loaded, repaired\\))?${copies}$`));
   assert.equal(acc.unitCount + acc.issueCount + off, received);
   if (acc.issueCount <= 200) assert.equal(acc.issues.length, acc.issueCount, "each rejected feature is listed");
   for (const text of acc.issues) assert.match(text, /^documents\[\d+\]\.(dbs\.[^[]+\[\d+\]|features\[\d+\])[^:]*: \S/, "path: reason");

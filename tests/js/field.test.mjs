@@ -55,7 +55,8 @@ describe("Field.fromRGeoJSON", () => {
     assert.equal(field.unitCount + issues.length, doc.features.length);
     assert.equal(issues.length, 2);
     for (const issue of issues) {
-      assert.deepEqual(Object.keys(issue).sort(), ["message", "path"]);
+      assert.deepEqual(Object.keys(issue).sort(), ["message", "path", "severity"]);
+      assert.equal(issue.severity, "error");
       assert.equal(typeof issue.message, "string");
       assert.ok(issue.message.length > 0);
     }
@@ -343,7 +344,12 @@ describe("Field.fromDocuments", () => {
 
   test("a repeated key is read by the core's JSON reader, not JavaScript's", () => {
     const repeated = '{"type": "Point", "coordinates": [0, 0], "coordinates": [1, 0], "repulsion": [[25, 0], [0, 25]]}';
-    assert.throws(() => rg.Field.fromDocuments([repeated], PLANAR), (e) => e.kind === "json" && /documents\[0\]: /.test(e.message));
+    // A repeated member that defines the restriction rejects the feature (format §1.7), where JSON.parse would keep the last.
+    assert.throws(() => rg.Field.fromDocuments([repeated], PLANAR), (e) => e.kind === "nothing-loaded" && /documents\[0\]\.coordinates/.test(e.message));
+    const named = '{"type": "Feature", "properties": {"name": "a", "name": "b"}, "geometry": {"type": "Point", "coordinates": [0, 0], "repulsion": [[25, 0], [0, 25]]}}';
+    const field = rg.Field.fromDocuments([named], PLANAR);
+    assert.deepEqual(field.issues.map((i) => [i.path, i.severity]), [["documents[0].properties.name", "warning"]]);
+    field.free();
   });
 
   test("takes texts only: an object, or a document whose text is not a string, is refused", () => {

@@ -189,12 +189,17 @@ export function showCounts(field, received, shown = null) {
   const off = totals.off ? ` (${totals.off} in collections switched off)` : "";
   const lost = totals.unaccounted ? `; ${totals.unaccounted} unaccounted for` : "";
   const copies = totals.copies ? `; ${totals.copies} more were copies of features already received (overlapping answers), loaded once` : "";
-  $("counts").textContent = `${field.unitCount} units loaded, ${field.issues.length} rejected, of ${totals.received} features received${off}${lost}${copies}`;
-  const issues = field.issues;
-  const items = issues.slice(0, ISSUES_LISTED).map((issue) => element("li", issueText(issue, received)));
-  if (issues.length > ISSUES_LISTED) items.push(element("li", `… and ${issues.length - ISSUES_LISTED} more rejected features`, { class: "more" }));
+  // Errors reject their feature; warnings say what was repaired in a feature that loaded.
+  const all = field.issues;
+  const issues = all.filter((i) => i.severity === "error");
+  const warnings = all.length - issues.length;
+  const warned = warnings ? `; ${warnings} ${warnings === 1 ? "warning" : "warnings"} (loaded, repaired)` : "";
+  $("counts").textContent = `${field.unitCount} units loaded, ${issues.length} rejected, of ${totals.received} features received${off}${lost}${warned}${copies}`;
+  const listed = [...issues, ...all.filter((i) => i.severity !== "error")];
+  const items = listed.slice(0, ISSUES_LISTED).map((issue) => element("li", issueText(issue, received), { class: issue.severity }));
+  if (listed.length > ISSUES_LISTED) items.push(element("li", `… and ${listed.length - ISSUES_LISTED} more`, { class: "more" }));
   $("issues").replaceChildren(...items);
-  $("issues-title").hidden = issues.length === 0;
+  $("issues-title").hidden = listed.length === 0;
   return totals;
 }
 

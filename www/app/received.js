@@ -1,6 +1,6 @@
 // What the page shows of the documents it received: the Data section's counts, the outlines, the
 // names of rejected features. A parse of the texts for display only: the field is built by the
-// core from the texts themselves (Field.fromDocuments, format §1.10), and paths are the field's.
+// core from the texts themselves (Field.fromDocuments, format §1.11), and paths are the field's.
 
 /** The layer's data as a list of `{ value, prefix, collection, text }` (value: the parse). */
 function documentsOf(data) {
@@ -55,7 +55,7 @@ function featurePrefixes(path) {
  * What was received, next to the field built from it: `collections` (name → { entries, copies }:
  * the features received in that collection, `{ path, feature, copy }`, and how many the field
  * names nowhere — copies of a feature an earlier answer held, loaded once), `featureAt(path)` (the feature a path of the
- * field points into), `issueOf(path)` (the reason a feature was rejected), `documents` (with
+ * field points into), `issueOf(path)` (the reason a feature was rejected: errors only), `documents` (with
  * their texts, to tell the sources apart).
  */
 export function receivedOf(data, field) {
@@ -71,10 +71,11 @@ export function receivedOf(data, field) {
   }
   const named = new Set((field?.units ?? []).map((u) => u?.path));
   const reasons = new Map();
-  for (const { path, message } of field?.issues ?? []) {
+  for (const { path, message, severity } of field?.issues ?? []) {
     const at = featurePrefixes(path).find((p) => byPath.has(p)) ?? path;
     named.add(at);
-    if (!reasons.has(at)) reasons.set(at, message);
+    // A warning's feature loaded (format §1.7): only errors are reasons of a rejection.
+    if (severity === "error" && !reasons.has(at)) reasons.set(at, message);
   }
   const inField = new Set((field?.collections ?? []).map((c) => c.name));
   for (const [name, c] of collections) {
@@ -82,7 +83,7 @@ export function receivedOf(data, field) {
       for (const e of c.entries) e.copy = !named.has(e.path);
     } else {
       // A collection the field does not hold (switched off): copies told apart as the core would
-      // (format §1.10), for the count only.
+      // (format §1.11), for the count only.
       const seen = new Set();
       for (const e of c.entries) {
         const key = e.feature?.id != null ? `id:${JSON.stringify(e.feature.id)}` : `value:${JSON.stringify(e.feature)}`;

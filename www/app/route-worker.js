@@ -55,7 +55,8 @@ async function handle(message) {
   const start = performance.now();
   if (message.type === "data") {
     // Documents (texts, as the sources received them) or one document; one that fails keeps the last field.
-    const next = Array.isArray(message.doc) ? Field.fromDocuments(message.doc) : Field.fromRGeoJSON(message.doc);
+    const options = message.collections ? { collections: message.collections } : undefined;
+    const next = Array.isArray(message.doc) ? Field.fromDocuments(message.doc, options) : Field.fromRGeoJSON(message.doc, options);
     for (const [id, [feature, options]] of live) upsert(next, id, feature, options);
     field?.free();
     field = next;

@@ -6,7 +6,7 @@
 // temporary units changed since the last one (so a plan is made in the live field).
 import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leaflet";
 import { earthRadius, validateOptions } from "rgeofield";
-import { filterCollections, filterDocuments } from "rgeofield/sources";
+
 import { labelOf } from "./panel.js";
 
 const $ = (id) => document.getElementById(id);
@@ -48,6 +48,7 @@ const fmt = (x, digits = 3) => (Number.isFinite(x) ? x.toFixed(digits) : String(
 class RouteWorker {
   constructor() {
     this.doc = null;
+    this.collections = null;
     this.sent = new Map(); // temporary id → the layer's version of it the worker holds
     this.pending = new Map();
     this.nextId = 1;
@@ -68,7 +69,7 @@ class RouteWorker {
       this._rejectAll(new Error(`the route worker failed: ${e.message ?? "could not start"}`));
     };
     this.sent.clear();
-    if (this.doc) this.worker.postMessage({ type: "data", doc: this.doc });
+    if (this.doc) this.worker.postMessage({ type: "data", doc: this.doc, collections: this.collections });
   }
 
   /** Sends the temporary features of `live` (FieldLayer.getLive()) changed since the last call. */
@@ -90,9 +91,11 @@ class RouteWorker {
     this.pending.clear();
   }
 
-  setData(doc) {
+  /** The data and the collections drawn (null: all), which the worker's core filters. */
+  setData(doc, collections = null) {
     this.doc = doc;
-    this.worker.postMessage({ type: "data", doc });
+    this.collections = collections;
+    this.worker.postMessage({ type: "data", doc, collections });
   }
 
   request(message) {
@@ -173,9 +176,7 @@ export class RoutePanel {
    */
   _syncData() {
     const data = this.layer.getData();
-    const names = this.layer.options.collections;
-    if (Array.isArray(data)) this.worker.setData(filterDocuments(data, names));
-    else if (data) this.worker.setData(filterCollections(data, names));
+    if (data) this.worker.setData(data, this.layer.options.collections);
   }
 
   _wire() {

@@ -32,7 +32,7 @@ import { DrawQueue } from "./draw-queue.js";
 import { LiveBatch, tileTest } from "./live-batch.js";
 import { LiveUnits } from "./live-units.js";
 import { Field, validateOptions } from "./rgeofield.js";
-import { AreaLoader, circleOfBounds, filterCollections, filterDocuments } from "./sources.js";
+import { AreaLoader, circleOfBounds, filterCollections } from "./sources.js";
 
 /** rgeofield/sources' collection filter, which the layer applies: exported here too, as before. */
 export { filterCollections };
@@ -363,19 +363,16 @@ export const FieldLayer = GridLayer.extend({
   },
 
   /**
-   * A new Field of `data` (not a Field), the collections of options.collections only. Texts are
-   * not parsed here, except to filter collections: until the core filters them itself (a load
-   * option), a text whose collections are filtered is parsed, filtered and written again.
+   * A new Field of `data` (not a Field), the collections of options.collections only: the core
+   * filters them (its `collections` load option), texts go to it as they are.
    */
   _load(data) {
     const names = this.options.collections;
-    const options = this.options.fieldOptions ?? undefined;
+    const options = { ...(this.options.fieldOptions ?? {}), ...(names ? { collections: names } : {}) };
     if (Array.isArray(data) && data.every((d) => typeof d === "string" || typeof d?.text === "string")) {
-      const documents = data.map((d) => (typeof d === "string" ? { text: d } : d));
-      return Field.fromDocuments(filterDocuments(documents, names), options);
+      return Field.fromDocuments(data, options);
     }
-    if (typeof data === "string") return Field.fromRGeoJSON(names ? filterCollections(JSON.parse(data), names) : data, options);
-    return Field.fromRGeoJSON(filterCollections(data, names), options);
+    return Field.fromRGeoJSON(data, options);
   },
 
   _liveChanged(ids, bounds) {

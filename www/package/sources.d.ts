@@ -210,12 +210,7 @@ export function ogcFeatures(url: string | URL, options: OgcFeaturesOptions): Ogc
 
 /** Keeps the named collections of a LAR-backend-shaped document (all when null); other documents whole. */
 export function filterCollections<T>(doc: T, names: string[] | null): T | LarDocument;
-/**
- * Keeps the named collections (all when null) of documents: one forming a collection is kept or
- * dropped whole, a LAR-backend answer is parsed, filtered and written again (until the core
- * filters collections itself).
- */
-export function filterDocuments(documents: SourceDocument[], names: string[] | null): SourceDocument[];
+
 
 export interface AreaLoaderOptions {
   /** ms of quiet after the last request() (default 250). */

@@ -5,7 +5,8 @@
 //   rgeojsonSource(url)     a plain RGeoJSON file, fetched once; its features form one collection
 //   ogcFeatures(url, { collection })   an OGC API – Features collection, bbox queries of the
 //                           visible area, paged through `next` links (ogc-features.js)
-//   filterCollections(doc, names), filterDocuments(documents, names)   the named collections
+//   filterCollections(doc, names)   the named collections of a parsed LAR-shaped document (the
+//                           layer asks the core instead: its `collections` load option)
 //   AreaLoader              fetches what a view needs (debounced), aborts stale requests, keeps the
 //                           documents of everything cached (texts: the core merges them,
 //                           Field.fromDocuments), reports loading and errors as events
@@ -229,28 +230,6 @@ export function filterCollections(doc, names) {
   if (!names || !doc || typeof doc !== "object" || Array.isArray(doc) || !doc.dbs || doc.type) return doc;
   const keep = new Set(names);
   return { ...doc, dbs: Object.fromEntries(Object.entries(doc.dbs).filter(([name]) => keep.has(name))) };
-}
-
-/**
- * Keeps the collections named in `names` (all when null) of documents as the core takes them
- * (`{ text, collection }`): a document forming one collection is kept or dropped whole; a
- * LAR-backend answer is parsed, filtered and written again. (Parsing in JavaScript keeps the last
- * of a repeated key: this stays only until the core filters collections itself, as a load option.)
- */
-export function filterDocuments(documents, names) {
-  if (!names) return documents;
-  const keep = new Set(names);
-  return documents.flatMap((doc) => {
-    if (doc.collection != null && !keep.has(doc.collection)) return [];
-    let value;
-    try {
-      value = JSON.parse(doc.text);
-    } catch {
-      return [doc]; // not JSON: the core says so
-    }
-    const filtered = filterCollections(value, names);
-    return filtered === value ? [doc] : [{ ...doc, text: JSON.stringify(filtered) }];
-  });
 }
 
 /** AreaLoader's defaults (see the class). */

@@ -29,11 +29,20 @@ pub fn zone(v: &Value, path: String) -> Result<Zone<'_>, Issue> {
     let props_value = f.get("properties").unwrap_or(&Value::Null);
     let p = Members::object(props_value, f.at("properties"))?;
     let identifier = p.string("identifier")?.to_string();
-    let kind = if p.get("type").is_none() && p.get("restriction").is_some() {
-        p.zone_type("restriction")?
+    let kind_key = if p.get("type").is_none() && p.get("restriction").is_some() {
+        "restriction"
     } else {
-        p.zone_type("type")?
+        "type"
     };
+    let kind = p.zone_type(kind_key)?;
+    let mut warnings = Vec::new();
+    if p.get(kind_key).and_then(Value::as_str) == Some("REQ_AUTHORISATION") {
+        warnings.push(Issue::warning(
+            p.at(kind_key),
+            "\"REQ_AUTHORISATION\" is ED-269's spelling; ED-318 writes \"REQ_AUTHORIZATION\" (read as that)",
+        ));
+    }
+    untagged_texts(&p, &mut warnings);
     let geometry = f
         .get("geometry")
         .filter(|g| !g.is_null())
@@ -48,7 +57,28 @@ pub fn zone(v: &Value, path: String) -> Result<Zone<'_>, Issue> {
         layers,
         time,
         properties: Arc::new(props_value.clone()),
+        warnings,
     })
+}
+
+/// Warnings for localized texts (`name`, `message`, `reason`… as `[{ text, lang }]`) without
+/// their `lang`: kept, in no stated language.
+fn untagged_texts(p: &Members, warnings: &mut Vec<Issue>) {
+    for key in ["name", "message", "otherReasonInfo"] {
+        let Some(Value::Array(items)) = p.get(key) else {
+            continue;
+        };
+        for (i, item) in items.iter().enumerate() {
+            if let Value::Object(text) = item {
+                if text.contains_key("text") && !text.contains_key("lang") {
+                    warnings.push(Issue::warning(
+                        format!("{}[{i}]", p.at(key)),
+                        "a localized text without \"lang\"; kept, in no stated language",
+                    ));
+                }
+            }
+        }
+    }
 }
 
 /// Geometry `v` at `path` → its layers; `inherited`: the band of the enclosing collection.

@@ -6,6 +6,7 @@
 use super::super::geometry::{count_positions, Reader};
 use super::super::path::Path;
 use super::super::read::position;
+use super::super::repeats;
 use super::options::metric_of;
 use super::{detect, ed269, ed318, found, Format, Geometry, Members, Zone};
 use crate::error::{Issue, LoadError};
@@ -14,6 +15,7 @@ use crate::field::{
     cutoff_q, CollectionCount, Contents, Excluded, Field, LiveReader, Metric, Part, UnitInfo,
 };
 use crate::geo::Frame;
+use crate::strict_json::Repeat;
 use crate::time::{parse_rfc3339, Activity};
 use crate::LoadOptions;
 use glam::DVec2;
@@ -21,7 +23,11 @@ use serde_json::Value;
 
 /// The field of a zone document, or `None` when `options.format` (or, for `"auto"`, the
 /// document) says it is RGeoJSON.
-pub fn load(root: &Value, options: &LoadOptions) -> Option<Result<Field, LoadError>> {
+pub fn load(
+    root: &Value,
+    repeats: &[Repeat],
+    options: &LoadOptions,
+) -> Option<Result<Field, LoadError>> {
     let format = match options.format {
         Format::Auto => detect(root),
         f => f,
@@ -30,13 +36,15 @@ pub fn load(root: &Value, options: &LoadOptions) -> Option<Result<Field, LoadErr
         Format::RGeoJson | Format::Auto => None,
         f => Some(load_zones(
             &[ZoneDocument::new(root, f, "")],
+            repeats,
             options,
             &mut |_, _| false,
         )),
     }
 }
 
-/// One zone document of several (format §1.10): its root, its format, the prefix of its paths.
+/// One zone document of several (format §1.11): its root, its format, the prefix of its paths
+/// and the collection its zones form.
 pub struct ZoneDocument<'v> {
     pub root: &'v Value,
     pub format: Format,
@@ -72,17 +80,18 @@ struct Loaded {
     units: Vec<UnitInfo>,
     issues: Vec<Issue>,
     excluded: Vec<Excluded>,
-    /// Per collection (one, unnamed, for a single document; format §1.10 names others).
+    /// Per collection (one, unnamed, for a single document; format §1.11 names others).
     counts: Vec<CollectionCount>,
     /// The collection of the zones being read.
     collection: Option<String>,
     positions: usize,
 }
 
-/// The field of the zones of `docs`; `is_copy(d, zone)` skips a zone of `docs[d]` that an
-/// earlier document held.
+/// The field of the zones of `docs` (`repeats`: their repeated keys, paths prefixed as the
+/// documents'); `is_copy(d, zone)` skips a zone of `docs[d]` that an earlier document held.
 pub fn load_zones<'v>(
     docs: &[ZoneDocument<'v>],
+    repeats: &[Repeat],
     options: &LoadOptions,
     is_copy: &mut dyn FnMut(usize, &'v Value) -> bool,
 ) -> Result<Field, LoadError> {
@@ -91,14 +100,17 @@ pub fn load_zones<'v>(
         .metrics(options.default_repulsion, options.coordinates)?;
     // Temporary features (upsert) take the load's default repulsion, as in RGeoJSON fields.
     let default_metric = options.default_metric()?;
-    let mut lists = Vec::with_capacity(docs.len());
-    for doc in docs {
-        lists.push(entries(doc.root, doc.format)?);
+    let mut all = Vec::new(); // (document, format, zone, path) of every zone
+    for (d, doc) in docs.iter().enumerate() {
+        let (key, entries) = entries(doc.root, doc.format)?;
+        for (i, v) in entries.iter().enumerate() {
+            all.push((d, doc.format, v, doc.path(&format!("{key}[{i}]"))));
+        }
     }
-    let total: usize = lists.iter().map(|(_, list)| list.len()).sum();
-    if total > options.max_features {
+    if all.len() > options.max_features {
         return Err(LoadError::Limit(format!(
-            "the document holds {total} zones, more than maxFeatures = {}",
+            "the document holds {} zones, more than maxFeatures = {}",
+            all.len(),
             options.max_features
         )));
     }
@@ -107,34 +119,39 @@ pub fn load_zones<'v>(
         max_depth: options.max_depth,
     };
     let mut out = Loaded::default();
-    for (d, (doc, (key, entries))) in docs.iter().zip(lists).enumerate() {
-        out.collection.clone_from(&doc.collection);
-        if doc.format == Format::Ed318 {
-            if let Some(mut issue) = metadata(doc.root) {
-                issue.path = doc.path(&issue.path);
+    // The document's own members describe it, not a zone: what is wrong there is a warning.
+    for doc in docs.iter().filter(|doc| doc.format == Format::Ed318) {
+        if let Some(issue) = metadata(doc.root) {
+            out.issues.push(Issue::warning(
+                doc.path(&issue.path),
+                format!("{}; the document's metadata is ignored", issue.message),
+            ));
+        }
+    }
+    let mut judged = repeats::Judged::new(repeats, all.iter().map(|z| z.3.as_str()));
+    out.issues.append(&mut judged.outside);
+    for (i, (d, format, v, path)) in all.into_iter().enumerate() {
+        if is_copy(d, v) {
+            continue;
+        }
+        out.collection = docs.get(d).and_then(|doc| doc.collection.clone());
+        let zone = judged.take(i).and_then(|warnings| {
+            let mut z = match format {
+                Format::Ed269 => ed269::zone(v, path),
+                _ => ed318::zone(v, path),
+            }?;
+            z.warnings.extend(warnings);
+            Ok(z)
+        });
+        match zone {
+            Ok(z) => out.zone(z, &reader, &metrics, options),
+            Err(issue) => {
                 out.issues.push(issue);
                 out.count().rejected += 1;
             }
         }
-        for (i, v) in entries.iter().enumerate() {
-            if is_copy(d, v) {
-                continue;
-            }
-            let path = doc.path(&format!("{key}[{i}]"));
-            let zone = match doc.format {
-                Format::Ed269 => ed269::zone(v, path),
-                _ => ed318::zone(v, path),
-            };
-            match zone {
-                Ok(z) => out.zone(z, &reader, &metrics, options),
-                Err(issue) => {
-                    out.issues.push(issue);
-                    out.count().rejected += 1;
-                }
-            }
-        }
     }
-    if out.units.is_empty() && out.excluded.is_empty() && !out.issues.is_empty() {
+    if out.units.is_empty() && out.excluded.is_empty() && out.issues.iter().any(Issue::is_error) {
         return Err(LoadError::NothingLoaded(out.issues));
     }
     Ok(Field::assemble(Contents {
@@ -234,13 +251,19 @@ impl Loaded {
         }
         let (first_part, first_unit, positions) =
             (self.parts.len(), self.units.len(), self.positions);
+        let mut warnings = Vec::new();
         match self.layers(
             &z,
             reader,
             metric_of(metrics, z.kind),
             options.max_positions,
+            &mut warnings,
         ) {
-            Ok(()) => self.count().loaded += 1,
+            Ok(()) => {
+                self.count().loaded += 1;
+                self.issues.append(&mut warnings);
+                self.issues.extend(z.warnings);
+            }
             Err(issue) => {
                 self.parts.truncate(first_part);
                 self.units.truncate(first_unit);
@@ -257,6 +280,7 @@ impl Loaded {
         reader: &Reader,
         metric: Metric,
         max_positions: usize,
+        warnings: &mut Vec<Issue>,
     ) -> Result<(), Issue> {
         for layer in &z.layers {
             let n = match layer.geometry {
@@ -265,6 +289,7 @@ impl Loaded {
             };
             if self.positions.saturating_add(n) > max_positions {
                 return Err(Issue {
+                severity: crate::error::Severity::Error,
                     path: layer.path.clone(),
                     message: format!(
                         "the layer's {n} positions would take the document past maxPositions = {max_positions} ({} loaded before it)",
@@ -276,7 +301,14 @@ impl Loaded {
             let first = self.parts.len();
             let kind = match &layer.geometry {
                 Geometry::Standard(g) => {
-                    reader.geometry(g, &Path::root(&layer.path), metric, 0, &mut self.parts)?;
+                    reader.geometry(
+                        g,
+                        &Path::root(&layer.path),
+                        metric,
+                        0,
+                        &mut self.parts,
+                        warnings,
+                    )?;
                     g.get("type")
                         .and_then(Value::as_str)
                         .unwrap_or("")
@@ -302,6 +334,9 @@ impl Loaded {
                 collection: self.collection.clone(),
                 id: Some(Value::String(z.identifier.clone())),
                 properties: z.properties.clone(),
+                // No RGeoJSON form holds a zone's applicability and vertical references:
+                // `to_geojson` refuses a field of zones (format §1.10).
+                geometry: None,
                 time: z.time.clone().map(Activity::Zone),
                 altitude: layer.band,
                 expires: None,
@@ -323,6 +358,7 @@ fn disc(
 ) -> Result<Part, Issue> {
     let c: DVec2 = position(centre, &Path::root(centre_path), reader.mode)?;
     let e = Ellipse::new(DVec2::ZERO, [[radius, 0.0], [0.0, radius]]).map_err(|m| Issue {
+        severity: crate::error::Severity::Error,
         path: centre_path.to_string(),
         message: m,
     })?;

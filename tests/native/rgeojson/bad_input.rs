@@ -3,7 +3,7 @@
 
 use super::table;
 use crate::common::rng::Rng;
-use rgeofield::{load_bytes, load_str, CoordMode, Issue, LoadError, LoadOptions};
+use rgeofield::{load_bytes, load_str, CoordMode, Issue, LoadError, LoadOptions, Severity};
 
 /// The issues of a load, whether some features loaded or none did.
 pub(super) fn issues_of(text: &str, opts: &LoadOptions) -> Vec<Issue> {
@@ -71,6 +71,7 @@ fn each_bad_feature_is_reported_at_its_path() {
         let issues = issues_of(&one(&geometry), &opts);
         assert_eq!(issues.len(), 1, "{what}: {issues:?}");
         assert_eq!(issues[0].path, path, "{what}: path of {:?}", issues[0]);
+        assert_eq!(issues[0].severity, Severity::Error, "{what}: rejects");
         for needle in &says {
             assert!(
                 issues[0].message.contains(needle.as_str()),
@@ -402,21 +403,5 @@ fn mangled_documents_never_panic() {
                 assert!(f.gradient_at(rgeofield::DVec2::new(2.0, 0.5)).is_finite());
             }
         }
-    }
-}
-
-#[test]
-fn a_repeated_key_is_an_error_not_the_last_one_wins() {
-    let text = r#"{"type": "FeatureCollection", "features": [
-        {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [0, 0]},
-         "geometry": {"type": "Point", "coordinates": [5, 5]}}]}"#;
-    match load_str(text, &LoadOptions::planar()) {
-        Err(LoadError::NotJson(m)) => {
-            assert!(
-                m.contains("\"geometry\" appears twice") && m.contains("line 3"),
-                "{m}"
-            )
-        }
-        other => panic!("expected a JSON error, got {other:?}"),
     }
 }

@@ -78,14 +78,30 @@ fn valid_samples_load_with_nothing_rejected() {
     }
 }
 
-/// The invalid example loads, with an issue naming its bad member.
+/// The invalid example loads, with an issue naming each of its bad members: its metadata's
+/// `validFrom` is no date-time, a name has no `lang`, and the zone type is spelt as ED-269
+/// spells it. None of them makes the zone's restriction unknown, so each is a warning and the
+/// zone loads with both layers.
 #[test]
 fn the_invalid_sample_names_its_bad_members() {
     let Some(text) = sample("ed318_examples/InvalidExample_GeoZone_2_Layers.json") else {
         return;
     };
     let f = load_str(&text, &LoadOptions::default()).unwrap();
-    let paths: Vec<&str> = f.issues().iter().map(|i| i.path.as_str()).collect();
-    assert_eq!(paths, ["metadata.validFrom"], "{:?}", f.issues());
+    let mut paths: Vec<&str> = f.issues().iter().map(|i| i.path.as_str()).collect();
+    paths.sort_unstable();
+    assert_eq!(
+        paths,
+        [
+            "features[0].properties.name[0]",
+            "features[0].properties.type",
+            "metadata.validFrom"
+        ],
+        "{:?}",
+        f.issues()
+    );
+    assert!(f.issues().iter().all(|i| !i.is_error()), "{:?}", f.issues());
     assert_eq!(f.unit_count(), 2, "both layers of the zone load");
+    let c = &f.collection_counts()[0];
+    assert_eq!((c.loaded, c.rejected), (1, 0));
 }
