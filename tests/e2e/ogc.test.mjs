@@ -6,7 +6,8 @@
 // zone's properties show where it is hovered, clicked, or asked for with the keyboard.
 import assert from "node:assert/strict";
 import { existsSync } from "node:fs";
-import { readFile } from "node:fs/promises";
+import { mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
+import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { after, before, describe, test } from "node:test";
 import { ogcFeatures, SourceError } from "../../www/package/sources.js";
@@ -15,20 +16,41 @@ import { openPage, screenPoint, settled } from "./page.mjs";
 import { startPygeoapi, VENV } from "./pygeoapi.mjs";
 
 const FIXTURES = join(ROOT, "tests/fixtures/ogc");
-// TODO(ogc): serve www/data/lafayette.rgeojson in the standard-GeoJSON encoding once it exists.
+const LAFAYETTE = join(ROOT, "www/data/lafayette.rgeojson"); // the bundled dataset, served in the standard encoding
 const PLAIN = join(FIXTURES, "plain.geojson"); // plain GeoJSON: 30 points, 4 squares, 1 far away
 const ZONES = join(FIXTURES, "zones.geojson"); // two ED-318 GeoZones, 0–120 m AGL
 const VIEW = { lat: 40.425, lon: -86.92, radius: 6000 }; // holds every fixture feature but the far one
 
 let ogc;
 let plain;
+let work;
+
+/**
+ * The bundled dataset in the standard-GeoJSON encoding (format §1.10: RFC 7946 geometries, which
+ * pygeoapi's GeoJSON provider can index), written by the core's toGeoJSON; each feature gets its
+ * index as `id` (as the converter's --ids does), for the server's paging.
+ */
+async function standardLafayette(dir) {
+  const { Field } = await import(join(ROOT, "pkg/node/index.js"));
+  const field = Field.fromRGeoJSON(await readFile(LAFAYETTE, "utf8"));
+  const doc = JSON.parse(field.toGeoJSON({ encoding: "standard" }));
+  field.free();
+  doc.features.forEach((f, i) => (f.id ??= i + 1));
+  const file = join(dir, "lafayette.geojson");
+  await writeFile(file, JSON.stringify(doc));
+  return file;
+}
 
 before(async () => {
   assert.ok(existsSync(join(VENV, "bin/pygeoapi")), "pygeoapi is not installed: run scripts/setup.sh (step pygeoapi)");
-  ogc = await startPygeoapi({ plain: PLAIN, zones: ZONES });
+  work = await mkdtemp(join(tmpdir(), "rgeofield-ogc-"));
+  ogc = await startPygeoapi({ plain: PLAIN, zones: ZONES, lafayette: await standardLafayette(work) });
   plain = JSON.parse(await readFile(PLAIN, "utf8"));
 });
-after(() => ogc?.close());
+after(async () => {
+  await ogc?.close();
+  if (work) await rm(work, { recursive: true, force: true });
+});
 
 /** A fetch that records each request's URL and Accept header. */
 function recordingFetch() {
@@ -183,6 +205,37 @@ describe("the page pointed at pygeoapi", () => {
       assert.ok(result.documents >= 6, `paged: ${result.documents} pages of at most 6 items`);
       const counts = await s.page.locator("#counts").textContent();
       assert.match(counts, /^34 units loaded, 0 rejected, of 34 features received/);
+      assert.deepEqual(s.problems, []);
+    } finally {
+      await s.close();
+    }
+  });
+
+  test("the bundled dataset served in the standard encoding draws the field of the file itself", async () => {
+    const s = await openPage(chrome, dev, query("lafayette", "40.43,-86.9,13", "&ogclimit=10"));
+    try {
+      const text = await readFile(LAFAYETTE, "utf8");
+      const result = await s.page.evaluate(async (file) => {
+        const { Field } = await import("rgeofield");
+        const { layer } = window.rgeofieldDemo;
+        const field = layer.getField();
+        const direct = Field.fromRGeoJSON(file);
+        const tiles = Object.values(layer._tiles).map((t) => t.coords);
+        let differing = 0;
+        for (const { z, x, y } of tiles) {
+          const a = field.renderTile(z, x, y, { size: 256 });
+          const b = direct.renderTile(z, x, y, { size: 256 });
+          if (a.some((v, i) => v !== b[i])) differing++;
+        }
+        const kinds = [...new Set(field.units.map((u) => u.kind))].sort();
+        const out = { tiles: tiles.length, differing, units: field.unitCount, pages: layer.getData().length, kinds };
+        direct.free();
+        return out;
+      }, text);
+      assert.ok(result.tiles >= 4, `tiles compared: ${result.tiles}`);
+      assert.equal(result.differing, 0, "every tile on screen is the file's own field");
+      assert.ok(result.units >= 30 && result.pages >= 3, JSON.stringify(result));
+      assert.ok(result.kinds.includes("Rectangle") && result.kinds.includes("Ellipse"), `read back as RGeoJSON kinds: ${result.kinds}`);
       assert.deepEqual(s.problems, []);
     } finally {
       await s.close();
