@@ -77,7 +77,9 @@ export function receivedOf(data, field) {
     // A warning's feature loaded (format §1.7): only errors are reasons of a rejection.
     if (severity === "error" && !reasons.has(at)) reasons.set(at, message);
   }
-  const inField = new Set((field?.collections ?? []).map((c) => c.name));
+  // The collections the field read: one the `collections` load option left out is only counted
+  // there, as excluded (format §6.3), its features named nowhere.
+  const inField = new Set((field?.collections ?? []).filter((c) => c.loaded + c.rejected > 0 || !c.excluded).map((c) => c.name));
   for (const [name, c] of collections) {
     if (inField.has(name)) {
       for (const e of c.entries) e.copy = !named.has(e.path);
