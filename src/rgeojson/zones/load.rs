@@ -100,13 +100,7 @@ pub fn load_zones<'v>(
         .metrics(options.default_repulsion, options.coordinates)?;
     // Temporary features (upsert) take the load's default repulsion, as in RGeoJSON fields.
     let default_metric = options.default_metric()?;
-    let mut all = Vec::new(); // (document, format, zone, path) of every zone
-    for (d, doc) in docs.iter().enumerate() {
-        let (key, entries) = entries(doc.root, doc.format)?;
-        for (i, v) in entries.iter().enumerate() {
-            all.push((d, doc.format, v, doc.path(&format!("{key}[{i}]"))));
-        }
-    }
+    let all = zones_of(docs)?;
     if all.len() > options.max_features {
         return Err(LoadError::Limit(format!(
             "the document holds {} zones, more than maxFeatures = {}",
@@ -174,6 +168,20 @@ pub fn load_zones<'v>(
             max_positions: options.max_positions,
         }),
     }))
+}
+
+/// Every zone of `docs`: (its document, format, value, path).
+fn zones_of<'v>(
+    docs: &[ZoneDocument<'v>],
+) -> Result<Vec<(usize, Format, &'v Value, String)>, LoadError> {
+    let mut all = Vec::new();
+    for (d, doc) in docs.iter().enumerate() {
+        let (key, entries) = entries(doc.root, doc.format)?;
+        for (i, v) in entries.iter().enumerate() {
+            all.push((d, doc.format, v, doc.path(&format!("{key}[{i}]"))));
+        }
+    }
+    Ok(all)
 }
 
 /// The zones of the document: ED-269 `UASZoneList` (or `features`), ED-318 `features`.
