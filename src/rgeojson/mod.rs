@@ -7,9 +7,11 @@
 //! back through their marker, and `Field::to_geojson` writes either form (format §1.10).
 
 mod container;
+mod documents;
 mod export;
 mod feature;
 mod geometry;
+mod identity;
 mod live;
 mod options;
 mod path;
@@ -21,6 +23,7 @@ mod tally;
 mod time;
 mod zones;
 
+pub use documents::{load_documents, Document};
 pub use export::{Encoding, ExportError, ExportInput, EXPORT_OPTIONS};
 pub use geometry::GEOMETRY_TYPES;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
@@ -46,7 +49,7 @@ pub fn load_str(text: &str, options: &LoadOptions) -> Result<Field, LoadError> {
 }
 
 /// Refuses documents longer than `max_bytes`.
-fn check_size(len: usize, options: &LoadOptions) -> Result<(), LoadError> {
+pub(super) fn check_size(len: usize, options: &LoadOptions) -> Result<(), LoadError> {
     if len > options.max_bytes {
         return Err(LoadError::Limit(format!(
             "the document is {len} bytes long, more than maxBytes = {}",
@@ -68,7 +71,7 @@ pub fn load_bytes(bytes: &[u8], options: &LoadOptions) -> Result<Field, LoadErro
     }
 }
 
-fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
+pub(super) fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
     let mut msg = e.to_string();
     if msg.starts_with("recursion limit exceeded") {
         msg = format!(
@@ -98,8 +101,16 @@ fn load_parsed(
     if let Some(zones) = zones::load(root, repeats, options) {
         return zones; // ED-318 or ED-269 (format §9)
     }
+    load_contents(container::contents(root)?, repeats, options)
+}
+
+/// Loads the features found in one or more RGeoJSON documents (`repeats`: their repeated keys).
+fn load_contents(
+    contents: container::Contents<'_>,
+    repeats: &[Repeat],
+    options: &LoadOptions,
+) -> Result<Field, LoadError> {
     let (default, per_collection) = options.metrics()?;
-    let contents = container::contents(root)?;
     let received = contents.candidates.len() + contents.issues.len();
     if received > options.max_features {
         return Err(LoadError::Limit(format!(

@@ -55,7 +55,9 @@ async function handle(message) {
   await init();
   const start = performance.now();
   if (message.type === "data") {
-    const next = Field.fromRGeoJSON(message.doc); // a document that fails keeps the last field
+    // Documents (texts, as the sources received them) or one document; one that fails keeps the last field.
+    const options = message.collections ? { collections: message.collections } : undefined;
+    const next = Array.isArray(message.doc) ? Field.fromDocuments(message.doc, options) : Field.fromRGeoJSON(message.doc, options);
     for (const [id, [feature, options]] of live) upsert(next, id, feature, options);
     field?.free();
     field = next;

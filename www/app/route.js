@@ -6,7 +6,7 @@
 // temporary units changed since the last one (so a plan is made in the live field).
 import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leaflet";
 import { earthRadius, validateOptions } from "rgeofield";
-import { filterCollections } from "rgeofield/sources";
+
 import { labelOf } from "./panel.js";
 
 const $ = (id) => document.getElementById(id);
@@ -48,6 +48,7 @@ const fmt = (x, digits = 3) => (Number.isFinite(x) ? x.toFixed(digits) : String(
 class RouteWorker {
   constructor() {
     this.doc = null;
+    this.collections = null;
     this.sent = new Map(); // temporary id → the layer's version of it the worker holds
     this.pending = new Map();
     this.nextId = 1;
@@ -68,7 +69,7 @@ class RouteWorker {
       this._rejectAll(new Error(`the route worker failed: ${e.message ?? "could not start"}`));
     };
     this.sent.clear();
-    if (this.doc) this.worker.postMessage({ type: "data", doc: this.doc });
+    if (this.doc) this.worker.postMessage({ type: "data", doc: this.doc, collections: this.collections });
   }
 
   /** Sends the temporary features of `live` (FieldLayer.getLive()) changed since the last call. */
@@ -90,9 +91,11 @@ class RouteWorker {
     this.pending.clear();
   }
 
-  setData(doc) {
+  /** The data and the collections drawn (null: all), which the worker's core filters. */
+  setData(doc, collections = null) {
     this.doc = doc;
-    this.worker.postMessage({ type: "data", doc });
+    this.collections = collections;
+    this.worker.postMessage({ type: "data", doc, collections });
   }
 
   request(message) {
@@ -167,10 +170,13 @@ export class RoutePanel {
     layer.on("fieldchange", () => this._syncData());
   }
 
-  /** The worker gets the document the map's field is built from (the collections shown). */
+  /**
+   * The worker gets what the map's field is built from, the collections shown: the sources'
+   * documents as texts (or the layer's own data).
+   */
   _syncData() {
-    const doc = this.layer.getData();
-    if (doc) this.worker.setData(filterCollections(doc, this.layer.options.collections));
+    const data = this.layer.getData();
+    if (data) this.worker.setData(data, this.layer.options.collections);
   }
 
   _wire() {

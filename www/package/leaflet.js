@@ -82,8 +82,10 @@ export const FieldLayer = GridLayer.extend({
   },
 
   /**
-   * `data`: RGeoJSON text or object (any container Field.fromRGeoJSON accepts), a Field (drawn as
-   * it is; not freed by the layer), or null (nothing yet; e.g. with `sources`).
+   * `data`: RGeoJSON text or object (any container Field.fromRGeoJSON accepts), documents (an
+   * array of texts or `{ text, collection }`, loaded together by Field.fromDocuments: what
+   * `sources` give), a Field (drawn as it is; not freed by the layer), or null (nothing yet; e.g.
+   * with `sources`). Texts go to the core as they are.
    */
   initialize(data, options) {
     Util.setOptions(this, options);
@@ -300,7 +302,7 @@ export const FieldLayer = GridLayer.extend({
     return this._field;
   },
 
-  /** The data the field was built from (parsed), or null. */
+  /** The data the field was built from, as given (text, object or documents), or null. */
   getData() {
     return this._data;
   },
@@ -337,13 +339,11 @@ export const FieldLayer = GridLayer.extend({
 
   _setField(data) {
     let field;
-    let parsed = data;
     if (data instanceof Field) {
       if (this.options.collections) throw new Error("options.collections needs RGeoJSON data, not a Field");
       field = data;
     } else {
-      parsed = typeof data === "string" ? JSON.parse(data) : data;
-      field = Field.fromRGeoJSON(filterCollections(parsed, this.options.collections), this.options.fieldOptions ?? undefined);
+      field = this._load(data);
       if (field.coordinates !== "lonlat") {
         field.free();
         throw new Error('a map layer needs a lonlat field; remove fieldOptions.coordinates = "planar"');
@@ -362,7 +362,7 @@ export const FieldLayer = GridLayer.extend({
     if (this._ownsField && this._field !== field) this._field.free();
     this._field = field;
     this._ownsField = !(data instanceof Field);
-    this._data = data instanceof Field ? null : parsed;
+    this._data = data instanceof Field ? null : data;
     this._shownStale = false;
     this.fire("fieldchange", { field });
     if (errors.length) this.fire("dataerror", { errors, error: errors[0] });
@@ -377,6 +377,19 @@ export const FieldLayer = GridLayer.extend({
     const done = field && at ? resolveAround(field, at.time) : null;
     if (done) this.fire("timezones", done);
     return done !== null && done.resolved.length > 0;
+  },
+
+  /**
+   * A new Field of `data` (not a Field), the collections of options.collections only: the core
+   * filters them (its `collections` load option), texts go to it as they are.
+   */
+  _load(data) {
+    const names = this.options.collections;
+    const options = { ...(this.options.fieldOptions ?? {}), ...(names ? { collections: names } : {}) };
+    if (Array.isArray(data) && data.every((d) => typeof d === "string" || typeof d?.text === "string")) {
+      return Field.fromDocuments(data, options);
+    }
+    return Field.fromRGeoJSON(data, options);
   },
 
   _liveChanged(ids, bounds) {
@@ -469,10 +482,10 @@ export const FieldLayer = GridLayer.extend({
     return all ? null : bounds;
   },
 
-  _onLoaderData({ document }) {
+  _onLoaderData({ documents }) {
     try {
-      this.setData(document);
-      this.fire("dataload", { field: this._field, document });
+      this.setData(documents);
+      this.fire("dataload", { field: this._field, documents });
     } catch (e) {
       this.fire("dataerror", { errors: [e], error: e });
     }

@@ -3,16 +3,26 @@
 //   larBackend(base)        the LAR-backend REST API: /locs/:lat,:lon,:radius/:dbs, /adds/:address/:dbs,
 //                           /test/:address; caches the circles it fetched
 //   rgeojsonSource(url)     a plain RGeoJSON file, fetched once; its features form one collection
-//   mergeDocuments(docs)    several sources as one LAR-backend-shaped document (one field)
-//   filterCollections(doc, names)   the named collections of such a document
+//   ogcFeatures(url, { collection })   an OGC API – Features collection, bbox queries of the
+//                           visible area, paged through `next` links (ogc-features.js)
+//   filterCollections(doc, names)   the named collections of a parsed LAR-shaped document (the
+//                           layer asks the core instead: its `collections` load option)
 //   AreaLoader              fetches what a view needs (debounced), aborts stale requests, keeps the
-//                           last good document, reports loading and errors as events
+//                           documents of everything cached (texts: the core merges them,
+//                           Field.fromDocuments), reports loading and errors as events
 //   parseSearch, circleOfBounds, haversine, formatBytes   small helpers for the above
 //
 // Every answer is read as it streams in, up to the source's `maxBytes` (DEFAULT_MAX_BYTES, 32 MiB):
 // a larger one is cancelled there and refused (SourceError kind "size"), never buffered whole.
 //
 // No dependencies: `fetch`, `AbortController` and `EventTarget` (browsers, Node >= 20).
+import { checkMaxBytes, DEFAULT_MAX_BYTES, formatBytes, getDocument, SourceError } from "./http.js";
+
+export { DEFAULT_MAX_BYTES, formatBytes, SourceError };
+import { checkCircle, covers, overlaps } from "./circles.js";
+
+export { OgcFeatures, ogcFeatures, OGC_DEFAULTS } from "./ogc-features.js";
+export { circleOfBounds, EARTH_RADIUS_M, haversine, LAR_EARTH_RADIUS_M } from "./circles.js";
 
 /** LAR-backend collection names by id (format §1): `LAR_COLLECTIONS[id]`. */
 export const LAR_COLLECTIONS = Object.freeze([
@@ -22,62 +32,6 @@ export const LAR_COLLECTIONS = Object.freeze([
   "LOCALLAWENFORCEMENT",
   "PUBLICSCHOOLS",
 ]);
-
-/**
- * The radius (m) of the sphere rgeofield measures on: the core's `earthRadius()` (WGS 84's
- * semi-major axis, format §2). Search circles are measured on it. Written out here because this
- * module does not load the wasm; tests/e2e/package.test.mjs checks it against the core's.
- */
-export const EARTH_RADIUS_M = 6378137;
-
-/** The mean Earth radius (m) with which the LAR backend's haversine measures its radius filter. */
-export const LAR_EARTH_RADIUS_M = 6371008.8;
-
-const RAD = Math.PI / 180;
-
-/**
- * Great-circle distance in metres between two positions given in degrees, on a sphere of
- * `radius` m (default LAR_EARTH_RADIUS_M: as the LAR backend measures).
- */
-export function haversine(lat1, lon1, lat2, lon2, radius = LAR_EARTH_RADIUS_M) {
-  const s = Math.sin(((lat2 - lat1) * RAD) / 2);
-  const t = Math.sin(((lon2 - lon1) * RAD) / 2);
-  const h = s * s + Math.cos(lat1 * RAD) * Math.cos(lat2 * RAD) * t * t;
-  return 2 * radius * Math.asin(Math.min(1, Math.sqrt(h)));
-}
-
-/** Metres between two positions on rgeofield's sphere (EARTH_RADIUS_M). */
-const metres = (a, b) => haversine(a.lat, a.lon, b.lat, b.lon, EARTH_RADIUS_M);
-
-/**
- * The circle `{lat, lon, radius}` (degrees, metres on rgeofield's sphere) around a box: its
- * centre and farthest corner. (The LAR backend's sphere is smaller: the circle it filters with is
- * 0.1 % larger, never smaller, than asked.)
- */
-export function circleOfBounds(south, west, north, east) {
-  const centre = { lat: (south + north) / 2, lon: (west + east) / 2 };
-  const corners = [[south, west], [north, east], [south, east], [north, west]];
-  const radius = Math.max(...corners.map(([lat, lon]) => metres(centre, { lat, lon })));
-  return { ...centre, radius };
-}
-
-/** True when circle `outer` contains circle `inner` (both `{lat, lon, radius}`). */
-function covers(outer, inner) {
-  return metres(outer, inner) + inner.radius <= outer.radius;
-}
-
-/** True when two circles overlap. */
-function overlaps(a, b) {
-  return metres(a, b) < a.radius + b.radius;
-}
-
-/** Reads a search circle `{lat, lon, radius}` and throws when it is out of range. */
-function checkCircle({ lat, lon, radius }) {
-  if (!Number.isFinite(lat) || Math.abs(lat) > 90) throw new RangeError(`latitude ${lat} is outside -90…90`);
-  if (!Number.isFinite(lon) || Math.abs(lon) > 180) throw new RangeError(`longitude ${lon} is outside -180…180`);
-  if (!Number.isFinite(radius) || radius <= 0) throw new RangeError(`radius ${radius} must be a positive number of metres`);
-  return { lat, lon, radius };
-}
 
 /** The radius (m) of a search given as `lat,lon` only. */
 export const DEFAULT_SEARCH_RADIUS_M = 3000;
@@ -99,123 +53,15 @@ export function parseSearch(text) {
   return { kind: "address", address: trimmed };
 }
 
-/**
- * A failed request of a source. `kind`: "http" (the server answered with an error status;
- * `status` holds it), "json" (the answer is not JSON or not the expected shape), "timeout",
- * "network" (no answer at all), "size" (the answer is larger than the source's `maxBytes`; it was
- * not read past the limit). The message says which URL failed and why.
- */
-export class SourceError extends Error {
-  constructor(message, { kind, url, status = null, cause } = {}) {
-    super(message, cause ? { cause } : undefined);
-    this.name = "SourceError";
-    this.kind = kind;
-    this.url = url;
-    this.status = status;
-  }
-}
-
-/** The largest answer a source reads by default: 32 MiB (some 250 000 small point features). */
-export const DEFAULT_MAX_BYTES = 32 * 1024 * 1024;
-
-/** "32 MiB", "1.5 MiB", "812 KiB", "97 B". */
-export function formatBytes(n) {
-  const units = [["GiB", 2 ** 30], ["MiB", 2 ** 20], ["KiB", 2 ** 10]];
-  for (const [unit, size] of units) {
-    if (n >= size) return `${Number((n / size).toFixed(1))} ${unit}`;
-  }
-  return `${n} B`;
-}
-
-/** Checks a `maxBytes` option: a positive number of bytes (Infinity: no limit). */
-function checkMaxBytes(maxBytes) {
-  if (!(typeof maxBytes === "number" && maxBytes > 0)) {
-    throw new TypeError(`maxBytes must be a positive number of bytes (Infinity: no limit), found ${JSON.stringify(maxBytes)}`);
-  }
-  return maxBytes;
-}
-
-/**
- * The body of `response` as text, read chunk by chunk: once more than `maxBytes` arrived (or the
- * Content-Length says there will be), reading stops, the rest of the body is cancelled (never
- * buffered) and a SourceError of kind "size" names the size and the limit.
- */
-async function readBody(response, url, maxBytes) {
-  const limit = `the limit of ${formatBytes(maxBytes)} (maxBytes)`;
-  const tooLarge = (what) => new SourceError(`${url}: ${what}; nothing of it was loaded`, { kind: "size", url, status: response.status });
-  const declared = Number(response.headers.get("content-length") ?? NaN);
-  if (declared > maxBytes) {
-    await response.body?.cancel().catch(() => {});
-    throw tooLarge(`the answer is ${formatBytes(declared)} (Content-Length), over ${limit}`);
-  }
-  if (!response.body) return "";
-  const reader = response.body.getReader();
-  const decoder = new TextDecoder();
-  const parts = [];
-  let size = 0;
-  for (;;) {
-    const { done, value } = await reader.read();
-    if (done) break;
-    size += value.byteLength;
-    if (size > maxBytes) {
-      await reader.cancel().catch(() => {});
-      throw tooLarge(`the answer is over ${limit}: ${formatBytes(size)} had arrived when reading stopped`);
-    }
-    parts.push(decoder.decode(value, { stream: true }));
-  }
-  parts.push(decoder.decode());
-  return parts.join("");
-}
-
-/**
- * GETs JSON. Rejects with a SourceError, or with the caller's AbortError when `signal` aborted.
- * The server's `{"error": "…"}` body, when there is one, is part of an HTTP error's message.
- * Bodies larger than `maxBytes` are refused while they stream in.
- */
-async function getJSON(url, { signal, timeout, fetch, maxBytes = DEFAULT_MAX_BYTES }) {
-  const timer = AbortSignal.timeout(timeout);
-  const both = signal ? AbortSignal.any([signal, timer]) : timer;
-  const failed = (e) => {
-    if (signal?.aborted) return signal.reason ?? e;
-    if (e instanceof SourceError) return e;
-    if (timer.aborted) return new SourceError(`${url}: no answer within ${timeout / 1000} s`, { kind: "timeout", url });
-    return new SourceError(`${url}: cannot reach the server (${e.message ?? e})`, { kind: "network", url, cause: e });
-  };
-  let text;
-  let response;
-  try {
-    response = await fetch(url, { signal: both, headers: { accept: "application/json" } });
-    text = await readBody(response, url, maxBytes);
-  } catch (e) {
-    throw failed(e);
-  }
-  let body;
-  try {
-    body = JSON.parse(text);
-  } catch (e) {
-    if (response.ok) {
-      throw new SourceError(`${url}: the answer is cut off or not valid JSON (${e.message})`, { kind: "json", url, status: response.status });
-    }
-  }
-  if (!response.ok) {
-    const detail = typeof body?.error === "string" ? `: ${body.error}` : "";
-    throw new SourceError(`${url}: HTTP ${response.status} ${response.statusText}${detail}`.trimEnd(), {
-      kind: "http",
-      url,
-      status: response.status,
-    });
-  }
-  return body;
-}
-
-/** Checks the shape of a LAR-backend answer: an object with a `dbs` object of arrays. */
-function checkBackendAnswer(body, url) {
+/** Checks the shape of a LAR-backend answer `{ text, body }`: an object with a `dbs` object of arrays. */
+function checkBackendAnswer(answer, url) {
+  const { body } = answer;
   const dbs = body?.dbs;
   const ok = dbs && typeof dbs === "object" && !Array.isArray(dbs) && Object.values(dbs).every(Array.isArray);
   if (!ok) {
     throw new SourceError(`${url}: expected {"search": …, "dbs": {NAME: [features]}}`, { kind: "json", url });
   }
-  return body;
+  return answer;
 }
 
 /** The search circle a LAR-backend answer echoes (`search`, or `location` as its docs call it). */
@@ -248,25 +94,38 @@ export class LarBackend {
     this.maxBytes = checkMaxBytes(maxBytes);
     this.cacheSize = cacheSize;
     this._fetch = fetch;
-    this._cache = []; // [{ circle, body }], most recent last
+    this._cache = []; // [{ circle, text }], most recent last
   }
 
-  /** `GET /locs/:lat,:lon,:radius/:dbs`: the collections' features within `radius` m. */
-  locations({ lat, lon, radius }, { signal, dbs = this.dbs } = {}) {
+  /**
+   * `GET /locs/:lat,:lon,:radius/:dbs`, the collections' features within `radius` m: `{ text,
+   * body }`, the answer as it arrived (what the core loads) and its parse (to look at).
+   */
+  fetchLocations({ lat, lon, radius }, { signal, dbs = this.dbs } = {}) {
     checkCircle({ lat, lon, radius });
     const url = new URL(`locs/${lat.toFixed(6)},${lon.toFixed(6)},${Math.ceil(radius)}/${dbs.join(",")}`, this.base);
-    return this._get(url, signal).then((body) => checkBackendAnswer(body, url.href));
+    return this._get(url, signal).then((answer) => checkBackendAnswer(answer, url.href));
   }
 
-  /** `GET /adds/:address/:dbs`: the backend geocodes the address and searches around it. */
-  address(address, { signal, dbs = this.dbs } = {}) {
+  /** `GET /adds/:address/:dbs` (the backend geocodes the address and searches around it): `{ text, body }`. */
+  fetchAddress(address, { signal, dbs = this.dbs } = {}) {
     const url = new URL(`adds/${encodeURIComponent(address)}/${dbs.join(",")}`, this.base);
-    return this._get(url, signal).then((body) => checkBackendAnswer(body, url.href));
+    return this._get(url, signal).then((answer) => checkBackendAnswer(answer, url.href));
+  }
+
+  /** fetchLocations' parse alone. */
+  locations(circle, options) {
+    return this.fetchLocations(circle, options).then((answer) => answer.body);
+  }
+
+  /** fetchAddress' parse alone. */
+  address(address, options) {
+    return this.fetchAddress(address, options).then((answer) => answer.body);
   }
 
   /** `GET /test/:address`: checks that the backend answers (and, here, geocodes the address). */
   test(address, { signal } = {}) {
-    return this._get(new URL(`test/${encodeURIComponent(address)}`, this.base), signal);
+    return this._get(new URL(`test/${encodeURIComponent(address)}`, this.base), signal).then((answer) => answer.body);
   }
 
   /**
@@ -276,7 +135,7 @@ export class LarBackend {
    */
   async load(need, { signal, fetch = need } = {}) {
     if (this.has(need)) return false;
-    this.remember(await this.locations(fetch, { signal }), fetch);
+    this.remember(await this.fetchLocations(fetch, { signal }), fetch);
     return true;
   }
 
@@ -285,18 +144,21 @@ export class LarBackend {
     return this._cache.some((entry) => covers(entry.circle, need));
   }
 
-  /** Adds an answer to the cache (e.g. one of `address()`); its circle is the one it echoes. */
-  remember(body, asked = null) {
+  /**
+   * Adds an answer `{ text, body }` to the cache (e.g. one of `fetchAddress()`); its circle is the
+   * smaller of `asked` and the one it echoes.
+   */
+  remember({ text, body }, asked = null) {
     const echoed = echoedCircle(body);
     // A server may clip the radius: trust the smaller of the asked and the echoed circle.
     const circle = echoed && (!asked || echoed.radius < asked.radius) ? echoed : asked;
-    this._cache.push({ circle: circle ?? { lat: 0, lon: 0, radius: 0 }, body });
+    this._cache.push({ circle: circle ?? { lat: 0, lon: 0, radius: 0 }, text });
     if (this._cache.length > this.cacheSize) this._cache.shift();
   }
 
-  /** The cached answers, oldest first. */
+  /** The cached answers as the core takes them, `{ text }` (each keeps its collections), oldest first. */
   documents() {
-    return this._cache.map((entry) => entry.body);
+    return this._cache.map((entry) => ({ text: entry.text }));
   }
 
   /** Drops the cached answers whose circle overlaps `circle` (the next load asks again). */
@@ -309,7 +171,7 @@ export class LarBackend {
   }
 
   _get(url, signal) {
-    return getJSON(url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes });
+    return getDocument(url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes });
   }
 }
 
@@ -331,65 +193,33 @@ export class RGeoJSONSource {
     this.timeout = timeout;
     this.maxBytes = checkMaxBytes(maxBytes);
     this._fetch = fetch;
-    this._body = null;
+    this._text = null;
   }
 
   /** Fetches the file unless it is cached; resolves to true when it fetched. */
   async load(_need, { signal } = {}) {
     if (this.has()) return false;
-    this._body = await getJSON(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes });
+    this._text = (await getDocument(this.url.href, { signal, timeout: this.timeout, fetch: this._fetch, maxBytes: this.maxBytes })).text;
     return true;
   }
 
   /** True once the file is cached (it holds every area). */
   has() {
-    return this._body !== null;
+    return this._text !== null;
   }
 
   documents() {
-    if (!this._body) return [];
-    if (this._body.dbs && !this._body.type) return [this._body];
-    return [{ dbs: { [this.collection]: featuresOf(this._body) } }];
+    return this._text === null ? [] : [{ text: this._text, collection: this.collection }];
   }
 
   clear() {
-    this._body = null;
+    this._text = null;
   }
 }
 
 /** `new RGeoJSONSource(url, options)`. */
 export function rgeojsonSource(url, options) {
   return new RGeoJSONSource(url, options);
-}
-
-/** The features of a plain RGeoJSON value, as one list (arrays and FeatureCollections flattened). */
-function featuresOf(value) {
-  if (Array.isArray(value)) return value.flatMap(featuresOf);
-  if (value?.type === "FeatureCollection") return Array.isArray(value.features) ? value.features : [value];
-  return [value];
-}
-
-/**
- * Merges LAR-backend-shaped documents into one `{ dbs: { NAME: [features] } }`, collections in
- * order of first appearance; a feature present in several documents (overlapping searches) is
- * kept once per collection.
- */
-export function mergeDocuments(documents) {
-  const dbs = {};
-  const seen = {};
-  for (const doc of documents) {
-    for (const [name, features] of Object.entries(doc?.dbs ?? {})) {
-      dbs[name] ??= [];
-      seen[name] ??= new Set();
-      for (const feature of features) {
-        const key = JSON.stringify(feature);
-        if (seen[name].has(key)) continue;
-        seen[name].add(key);
-        dbs[name].push(feature);
-      }
-    }
-  }
-  return { dbs };
 }
 
 /**
@@ -413,19 +243,20 @@ export const AREA_LOADER_DEFAULTS = Object.freeze({
 /**
  * Keeps the restrictions of a view loaded from several sources (one field: the paper's regional
  * databases). `request(view)` is debounced; a new load aborts the one in flight; what was fetched
- * is cached by the sources, and the merged document of everything cached stays until new data
- * replaces it (a failed load keeps it). Events (`addEventListener`), each a CustomEvent whose
- * `detail` says more:
+ * is cached by the sources, and the documents of everything cached (texts, as they arrived: the
+ * core loads them together, Field.fromDocuments) stay until new data replaces them (a failed load
+ * keeps them). Events (`addEventListener`), each a CustomEvent whose `detail` says more:
  *
  *   "loading"  a request went out           { area }
- *   "data"     the merged document changed  { document }
+ *   "data"     the documents changed        { documents: [{ text, collection? }] }
  *   "error"    some source failed           { errors: [SourceError], area }
  *   "idle"     the load finished (any way)  { area, aborted }
  *
  * A source is any object with `has(need)` (is the circle cached?), `load(need, { signal, fetch })`
- * (fetch the circle `fetch` ⊇ `need` unless cached), `documents()` (the cached data as LAR-shaped
- * documents), `clear()` and optionally `forget(circle)` (drop what it cached there, for
- * reload()); LarBackend and RGeoJSONSource are two. Each load asks for the view's
+ * (fetch the circle `fetch` ⊇ `need` unless cached), `documents()` (the cached data as the core
+ * takes it: `{ text, collection }`, `collection` naming the collection of a document that names
+ * none itself), `clear()` and optionally `forget(circle)` (drop what it cached there, for
+ * reload()); LarBackend, RGeoJSONSource and OgcFeatures are three. Each load asks for the view's
  * circle plus `margin` (restrictions just outside still colour the view), fetches `padding` more,
  * and skips sources whose cache already holds it.
  */
@@ -439,7 +270,7 @@ export class AreaLoader extends EventTarget {
     }
     this.sources = sources;
     this.options = { ...AREA_LOADER_DEFAULTS, ...options };
-    this.document = { dbs: {} };
+    this.documents = [];
     this.loading = false;
     this._timer = null;
     this._controller = null;
@@ -504,18 +335,18 @@ export class AreaLoader extends EventTarget {
 
   /**
    * Runs the search box's text: `lat,lon,radius` resolves to that circle; an address is sent to
-   * the first source with an `address()` method (the LAR backend), whose answer is cached, and
+   * the first source with a `fetchAddress()` method (the LAR backend), whose answer is cached, and
    * resolves to the circle the backend echoes. Rejects with a RangeError or a SourceError.
    */
   async search(text, { signal } = {}) {
     const parsed = parseSearch(text);
     if (parsed.kind === "circle") return { lat: parsed.lat, lon: parsed.lon, radius: parsed.radius };
-    const source = this.sources.find((s) => typeof s.address === "function");
+    const source = this.sources.find((s) => typeof s.fetchAddress === "function");
     if (!source) throw new RangeError(`no source can look up an address ("${parsed.address}"); type lat,lon,radius`);
-    const body = await source.address(parsed.address, { signal });
-    source.remember(body);
+    const answer = await source.fetchAddress(parsed.address, { signal });
+    source.remember(answer);
     this._update();
-    const circle = echoedCircle(body);
+    const circle = echoedCircle(answer.body);
     if (!circle) throw new SourceError(`the answer for "${parsed.address}" has no search circle`, { kind: "json" });
     return circle;
   }
@@ -535,8 +366,8 @@ export class AreaLoader extends EventTarget {
   }
 
   _update() {
-    this.document = mergeDocuments(this.sources.flatMap((s) => s.documents()));
-    this._emit("data", { document: this.document });
+    this.documents = this.sources.flatMap((s) => s.documents());
+    this._emit("data", { documents: this.documents });
   }
 
   _emit(type, detail) {

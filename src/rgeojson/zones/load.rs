@@ -34,7 +34,42 @@ pub fn load(
     };
     match format {
         Format::RGeoJson | Format::Auto => None,
-        f => Some(load_zones(root, f, repeats, options)),
+        f => Some(load_zones(
+            &[ZoneDocument::new(root, f, "")],
+            repeats,
+            options,
+            &mut |_, _| false,
+        )),
+    }
+}
+
+/// One zone document of several (format §1.11): its root, its format, the prefix of its paths
+/// and the collection its zones form.
+pub struct ZoneDocument<'v> {
+    pub root: &'v Value,
+    pub format: Format,
+    pub prefix: String,
+    /// The collection its zones form (`None`: unnamed).
+    pub collection: Option<String>,
+}
+
+impl<'v> ZoneDocument<'v> {
+    pub fn new(root: &'v Value, format: Format, prefix: &str) -> ZoneDocument<'v> {
+        ZoneDocument {
+            root,
+            format,
+            prefix: prefix.to_string(),
+            collection: None,
+        }
+    }
+
+    /// `path` inside this document, prefixed.
+    fn path(&self, path: &str) -> String {
+        if self.prefix.is_empty() {
+            path.to_string()
+        } else {
+            format!("{}.{path}", self.prefix)
+        }
     }
 }
 
@@ -45,26 +80,31 @@ struct Loaded {
     units: Vec<UnitInfo>,
     issues: Vec<Issue>,
     excluded: Vec<Excluded>,
-    count: CollectionCount,
+    /// Per collection (one, unnamed, for a single document; format §1.11 names others).
+    counts: Vec<CollectionCount>,
+    /// The collection of the zones being read.
+    collection: Option<String>,
     positions: usize,
 }
 
-fn load_zones(
-    root: &Value,
-    format: Format,
+/// The field of the zones of `docs` (`repeats`: their repeated keys, paths prefixed as the
+/// documents'); `is_copy(d, zone)` skips a zone of `docs[d]` that an earlier document held.
+pub fn load_zones<'v>(
+    docs: &[ZoneDocument<'v>],
     repeats: &[Repeat],
     options: &LoadOptions,
+    is_copy: &mut dyn FnMut(usize, &'v Value) -> bool,
 ) -> Result<Field, LoadError> {
     let metrics = options
         .zones
         .metrics(options.default_repulsion, options.coordinates)?;
     // Temporary features (upsert) take the load's default repulsion, as in RGeoJSON fields.
     let default_metric = options.default_metric()?;
-    let (key, entries) = entries(root, format)?;
-    if entries.len() > options.max_features {
+    let all = zones_of(docs)?;
+    if all.len() > options.max_features {
         return Err(LoadError::Limit(format!(
             "the document holds {} zones, more than maxFeatures = {}",
-            entries.len(),
+            all.len(),
             options.max_features
         )));
     }
@@ -74,18 +114,21 @@ fn load_zones(
     };
     let mut out = Loaded::default();
     // The document's own members describe it, not a zone: what is wrong there is a warning.
-    if format == Format::Ed318 {
-        if let Some(issue) = metadata(root) {
+    for doc in docs.iter().filter(|doc| doc.format == Format::Ed318) {
+        if let Some(issue) = metadata(doc.root) {
             out.issues.push(Issue::warning(
-                issue.path,
+                doc.path(&issue.path),
                 format!("{}; the document's metadata is ignored", issue.message),
             ));
         }
     }
-    let paths: Vec<String> = (0..entries.len()).map(|i| format!("{key}[{i}]")).collect();
-    let mut judged = repeats::Judged::new(repeats, paths.iter().map(String::as_str));
+    let mut judged = repeats::Judged::new(repeats, all.iter().map(|z| z.3.as_str()));
     out.issues.append(&mut judged.outside);
-    for ((i, v), path) in entries.iter().enumerate().zip(paths) {
+    for (i, (d, format, v, path)) in all.into_iter().enumerate() {
+        if is_copy(d, v) {
+            continue;
+        }
+        out.collection = docs.get(d).and_then(|doc| doc.collection.clone());
         let zone = judged.take(i).and_then(|warnings| {
             let mut z = match format {
                 Format::Ed269 => ed269::zone(v, path),
@@ -98,7 +141,7 @@ fn load_zones(
             Ok(z) => out.zone(z, &reader, &metrics, options),
             Err(issue) => {
                 out.issues.push(issue);
-                out.count.rejected += 1;
+                out.count().rejected += 1;
             }
         }
     }
@@ -112,7 +155,11 @@ fn load_zones(
         parts: out.parts,
         units: out.units,
         issues: out.issues,
-        counts: vec![out.count],
+        counts: if out.counts.is_empty() {
+            vec![CollectionCount::default()]
+        } else {
+            out.counts
+        },
         excluded: out.excluded,
         reader: Some(LiveReader {
             mode: options.coordinates,
@@ -121,6 +168,20 @@ fn load_zones(
             max_positions: options.max_positions,
         }),
     }))
+}
+
+/// Every zone of `docs`: (its document, format, value, path).
+fn zones_of<'v>(
+    docs: &[ZoneDocument<'v>],
+) -> Result<Vec<(usize, Format, &'v Value, String)>, LoadError> {
+    let mut all = Vec::new();
+    for (d, doc) in docs.iter().enumerate() {
+        let (key, entries) = entries(doc.root, doc.format)?;
+        for (i, v) in entries.iter().enumerate() {
+            all.push((d, doc.format, v, doc.path(&format!("{key}[{i}]"))));
+        }
+    }
+    Ok(all)
 }
 
 /// The zones of the document: ED-269 `UASZoneList` (or `features`), ED-318 `features`.
@@ -163,6 +224,21 @@ fn metadata(root: &Value) -> Option<Issue> {
 }
 
 impl Loaded {
+    /// The count of the current collection.
+    fn count(&mut self) -> &mut CollectionCount {
+        let i = match self.counts.iter().position(|c| c.name == self.collection) {
+            Some(i) => i,
+            None => {
+                self.counts.push(CollectionCount {
+                    name: self.collection.clone(),
+                    ..CollectionCount::default()
+                });
+                self.counts.len() - 1
+            }
+        };
+        &mut self.counts[i]
+    }
+
     /// One zone read: excluded, loaded (a unit per layer) or rejected.
     fn zone(&mut self, z: Zone, reader: &Reader, metrics: &[Metric; 4], options: &LoadOptions) {
         let reason = if !options.zones.zone_types.contains(&z.kind) {
@@ -178,7 +254,7 @@ impl Loaded {
                 identifier: z.identifier,
                 reason,
             });
-            self.count.excluded += 1;
+            self.count().excluded += 1;
             return;
         }
         let (first_part, first_unit, positions) =
@@ -192,7 +268,7 @@ impl Loaded {
             &mut warnings,
         ) {
             Ok(()) => {
-                self.count.loaded += 1;
+                self.count().loaded += 1;
                 self.issues.append(&mut warnings);
                 self.issues.extend(z.warnings);
             }
@@ -201,7 +277,7 @@ impl Loaded {
                 self.units.truncate(first_unit);
                 self.positions = positions;
                 self.issues.push(issue);
-                self.count.rejected += 1;
+                self.count().rejected += 1;
             }
         }
     }
@@ -263,7 +339,7 @@ impl Loaded {
             self.units.push(UnitInfo {
                 path: layer.path.clone(),
                 kind,
-                collection: None,
+                collection: self.collection.clone(),
                 id: Some(Value::String(z.identifier.clone())),
                 properties: z.properties.clone(),
                 // No RGeoJSON form holds a zone's applicability and vertical references:

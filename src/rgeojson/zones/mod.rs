@@ -13,7 +13,7 @@ mod load;
 mod options;
 mod vertical;
 
-pub use load::load;
+pub use load::{load, load_zones, ZoneDocument};
 pub use options::{Format, ZoneOptions, ZoneType, ZONE_TYPES};
 
 use super::read::describe;
