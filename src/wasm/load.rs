@@ -2,8 +2,8 @@
 //! several documents as texts (format §1.11); `field.toGeoJSON`, its way back (format §1.10).
 
 use super::convert::{options_from_js, text_of};
-use super::time_zones::zone_rows;
 use super::error::ArgError;
+use super::time_zones::zone_rows;
 use super::Field;
 use crate::options::OptionError;
 use crate::time::ZoneRows;
