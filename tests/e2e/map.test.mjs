@@ -94,6 +94,9 @@ describe("a normal session", () => {
     const hover = await screenPoint(page, HOSPITAL);
     await page.mouse.move(hover.x, hover.y);
     await page.waitForFunction(() => document.getElementById("probe-units").childElementCount > 0 && document.querySelector(".leaflet-tooltip"));
+    await page.mouse.move(hover.x + 1, hover.y + 1); // a second move: the zone tooltip's turn
+    await page.waitForTimeout(200);
+    assert.equal(await page.locator(".leaflet-tooltip").count(), 1, "one tooltip names the hospital, not the outline's and the zone's");
     await mkdir(ARTIFACTS, { recursive: true });
     const shot = join(ARTIFACTS, "map.png");
     await page.screenshot({ path: shot });

@@ -5,7 +5,7 @@
 //
 // Keyboard: with the map focused, Enter shows the details at the map's centre; the panel gets the
 // focus, and Escape (or its Close button) gives it back to the map.
-import { tooltip } from "leaflet";
+import { Tooltip, tooltip } from "leaflet";
 import { labelOf } from "./panel.js";
 
 const $ = (id) => document.getElementById(id);
@@ -95,13 +95,22 @@ export class ZoneDetails {
   /** The tooltip at `latlng` (`unitsAt`: the layer's there): the strongest zone's title and kind, or none. */
   hover(latlng, unitsAt = this.layer.unitsAt(latlng)) {
     const [top] = zonesOf(unitsAt);
-    if (!top) return this.tip.remove();
+    if (!top || this._outlineTip()) return this.tip.remove();
     const unit = this._units()[top.unit];
     const el = document.createElement("span");
     const type = typeof unit?.properties?.type === "string" ? ` · ${unit.properties.type}` : "";
     el.textContent = `${titleOf(unit)}${type} · ${labelOf(unit?.collection)}`;
     this.tip.setLatLng(latlng).setContent(el);
     if (!this.map.hasLayer(this.tip)) this.tip.addTo(this.map);
+  }
+
+  /** Whether an outline's own tooltip is open (it names the same restriction: one is enough). */
+  _outlineTip() {
+    let open = false;
+    this.map.eachLayer((l) => {
+      if (l instanceof Tooltip && l !== this.tip) open = true;
+    });
+    return open;
   }
 
   /** The details panel of every zone at `latlng`, focused. */
