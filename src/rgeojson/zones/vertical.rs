@@ -118,7 +118,10 @@ fn limit(m: &Members, key: &str, ref_key: &str, uom: f64, open: f64) -> Result<L
     let value = match m.get(key) {
         None | Some(Value::Null) => None,
         Some(Value::Number(n)) => n.as_f64(),
-        Some(Value::String(s)) => s.trim().parse::<f64>().ok(),
+        // Read as the JSON number it spells, by the parser that read every other number of
+        // the document: `str::parse::<f64>` would link core's second float parser and its
+        // 10 KB table of powers of five into the wasm.
+        Some(Value::String(s)) => serde_json::from_str::<f64>(s.trim()).ok(),
         Some(_) => None,
     };
     let metres = match (m.get(key), value) {
