@@ -78,7 +78,10 @@ impl Field {
         let mut fc = Map::new();
         fc.insert("type".into(), "FeatureCollection".into());
         fc.insert("features".into(), Value::Array(features));
-        Ok(Value::Object(fc).to_string())
+        // `to_string`, not `Value`'s `Display`: that one also links the pretty printer (for
+        // `{:#}`) into the wasm. A `Value` always serializes (its keys are strings), so the
+        // empty default is never taken.
+        Ok(serde_json::to_string(&Value::Object(fc)).unwrap_or_default())
     }
 }
 
