@@ -64,6 +64,7 @@ pub struct Issue {
 
 impl Issue {
     /// An issue that rejects its feature.
+    #[cold]
     pub fn error(path: impl Into<String>, message: impl Into<String>) -> Issue {
         Issue {
             path: path.into(),
@@ -73,6 +74,7 @@ impl Issue {
     }
 
     /// An issue of a feature that loaded anyway (something was repaired or ignored).
+    #[cold]
     pub fn warning(path: impl Into<String>, message: impl Into<String>) -> Issue {
         Issue {
             path: path.into(),

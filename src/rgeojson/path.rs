@@ -68,6 +68,7 @@ impl<'a> Path<'a> {
     }
 
     /// An issue at this path that rejects its feature.
+    #[cold]
     pub fn issue(&self, message: impl Into<String>) -> Issue {
         Issue::error(self.render(), message)
     }

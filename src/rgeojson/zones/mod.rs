@@ -61,6 +61,7 @@ impl<'v> Members<'v> {
     }
 
     /// An issue at member `key`.
+    #[cold]
     pub fn issue(&self, key: &str, message: impl Into<String>) -> Issue {
         Issue {
             severity: crate::error::Severity::Error,
@@ -70,6 +71,7 @@ impl<'v> Members<'v> {
     }
 
     /// An issue at the object itself.
+    #[cold]
     pub fn whole(&self, message: impl Into<String>) -> Issue {
         Issue {
             severity: crate::error::Severity::Error,
