@@ -31,24 +31,43 @@ pub(crate) fn options_from_js<T: DeserializeOwned + Default>(
     if v.is_undefined() || v.is_null() {
         return Ok(T::default());
     }
-    if let Some(obj) = v.dyn_ref::<js_sys::Object>() {
-        let keys = js_sys::Object::keys(obj);
-        if let Some(key) = keys
-            .iter()
-            .filter_map(|k| k.as_string())
-            .find(|k| !names.contains(&k.as_str()))
-        {
-            return Err(OptionError::Unknown {
-                call,
-                key,
-                expected: names,
-            });
-        }
+    known_keys(&v, call, names)?;
+    serde_wasm_bindgen::from_value(v).map_err(|e| unreadable(call, e))
+}
+
+/// An unknown key of the options object `v` of `call`, as an error. Not generic, and kept out
+/// of line: one copy serves every option type [`options_from_js`] is instantiated for.
+#[inline(never)]
+fn known_keys(
+    v: &JsValue,
+    call: &'static str,
+    names: &'static [&'static str],
+) -> Result<(), OptionError> {
+    let Some(obj) = v.dyn_ref::<js_sys::Object>() else {
+        return Ok(());
+    };
+    let keys = js_sys::Object::keys(obj);
+    match keys
+        .iter()
+        .filter_map(|k| k.as_string())
+        .find(|k| !names.contains(&k.as_str()))
+    {
+        Some(key) => Err(OptionError::Unknown {
+            call,
+            key,
+            expected: names,
+        }),
+        None => Ok(()),
     }
-    serde_wasm_bindgen::from_value(v).map_err(|e| OptionError::Unreadable {
+}
+
+/// The options of `call` could not be read: the reader's message.
+#[cold]
+fn unreadable(call: &'static str, e: serde_wasm_bindgen::Error) -> OptionError {
+    OptionError::Unreadable {
         call,
         detail: e.to_string(),
-    })
+    }
 }
 
 /// A JS string as it is, an object as `JSON.stringify` writes it; `expected` and `what` name
