@@ -129,12 +129,14 @@ fn feature_of(u: &UnitInfo, geometry: &Value, encoding: Encoding) -> Value {
     };
     let properties = match (marker, properties) {
         (None, p) => p.clone(),
-        (Some(m), Value::Object(obj)) => {
-            let mut obj = obj.clone();
+        (Some(m), p) => {
+            let mut obj = match p {
+                Value::Object(obj) => obj.clone(),
+                _ => Map::new(),
+            };
             obj.insert(MARKER.into(), m);
             Value::Object(obj)
         }
-        (Some(m), _) => Value::Object(Map::from_iter([(MARKER.to_string(), m)])),
     };
     f.insert("geometry".into(), geometry);
     f.insert("properties".into(), properties);

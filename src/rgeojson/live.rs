@@ -128,11 +128,10 @@ fn track(
     // ten times would be most of an agent's update).
     let mut info = info;
     if let Value::Object(m) = &*info.properties {
-        let kept: serde_json::Map<String, Value> = m
-            .iter()
-            .filter(|(k, _)| k.as_str() != "times")
-            .map(|(k, v)| (k.clone(), v.clone()))
-            .collect();
+        // A copy without `times` (a map collected from an iterator would link a sort routine
+        // into the wasm to order keys the map already holds in order).
+        let mut kept = m.clone();
+        kept.remove("times");
         info.properties = std::sync::Arc::new(Value::Object(kept));
     }
     let geometry_path = path.key("geometry");
