@@ -78,7 +78,10 @@ impl Field {
         let mut fc = Map::new();
         fc.insert("type".into(), "FeatureCollection".into());
         fc.insert("features".into(), Value::Array(features));
-        Ok(Value::Object(fc).to_string())
+        // `to_string`, not `Value`'s `Display`: that one also links the pretty printer (for
+        // `{:#}`) into the wasm. A `Value` always serializes (its keys are strings), so the
+        // empty default is never taken.
+        Ok(serde_json::to_string(&Value::Object(fc)).unwrap_or_default())
     }
 }
 
@@ -126,12 +129,14 @@ fn feature_of(u: &UnitInfo, geometry: &Value, encoding: Encoding) -> Value {
     };
     let properties = match (marker, properties) {
         (None, p) => p.clone(),
-        (Some(m), Value::Object(obj)) => {
-            let mut obj = obj.clone();
+        (Some(m), p) => {
+            let mut obj = match p {
+                Value::Object(obj) => obj.clone(),
+                _ => Map::new(),
+            };
             obj.insert(MARKER.into(), m);
             Value::Object(obj)
         }
-        (Some(m), _) => Value::Object(Map::from_iter([(MARKER.to_string(), m)])),
     };
     f.insert("geometry".into(), geometry);
     f.insert("properties".into(), properties);
