@@ -46,20 +46,26 @@ pub fn render(steps: &[Step]) -> String {
     let mut out = String::new();
     for step in steps {
         match step {
-            Step::Key(k) => {
-                if !out.is_empty() {
-                    out.push('.');
-                }
-                out.push_str(k);
-            }
-            Step::Index(i) => {
-                out.push('[');
-                out.push_str(&i.to_string());
-                out.push(']');
-            }
+            Step::Key(k) => push_key(&mut out, k),
+            Step::Index(i) => push_index(&mut out, *i),
         }
     }
     out
+}
+
+/// Appends member `k` to a path being written (`a` → `a.k`; the first step has no dot).
+pub fn push_key(out: &mut String, k: &str) {
+    if !out.is_empty() {
+        out.push('.');
+    }
+    out.push_str(k);
+}
+
+/// Appends index `i` to a path being written (`a` → `a[i]`).
+pub fn push_index(out: &mut String, i: usize) {
+    out.push('[');
+    out.push_str(&i.to_string());
+    out.push(']');
 }
 
 /// A parsed document and its repeated keys, in document order.

@@ -2,6 +2,7 @@
 //! when an issue is reported (so 10⁶-element arrays cost nothing extra).
 
 use crate::error::Issue;
+use crate::strict_json::{push_index, push_key};
 
 #[derive(Clone, Copy, Debug)]
 enum Step<'a> {
@@ -51,17 +52,8 @@ impl<'a> Path<'a> {
         for step in steps.iter().rev() {
             match step {
                 Step::Root(s) => out.push_str(s),
-                Step::Key(k) => {
-                    if !out.is_empty() {
-                        out.push('.');
-                    }
-                    out.push_str(k);
-                }
-                Step::Index(i) => {
-                    out.push('[');
-                    out.push_str(&i.to_string());
-                    out.push(']');
-                }
+                Step::Key(k) => push_key(&mut out, k),
+                Step::Index(i) => push_index(&mut out, *i),
             }
         }
         out
