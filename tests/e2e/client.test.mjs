@@ -20,6 +20,7 @@ import {
   SourceError,
 } from "../../www/package/sources.js";
 import { startDevServer } from "./browser.mjs";
+import { failure } from "./failure.mjs";
 
 let dev;
 const HOSPITALS = 2;
@@ -67,16 +68,6 @@ function collectionsOf(loader) {
     }
   }
   return dbs;
-}
-
-/** Rejects with the error a promise rejects with (assert.rejects cannot return it). */
-async function failure(promise) {
-  try {
-    await promise;
-  } catch (e) {
-    return e;
-  }
-  assert.fail("expected a rejection");
 }
 
 describe("LarBackend against the dev server", () => {

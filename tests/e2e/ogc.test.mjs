@@ -14,6 +14,7 @@ import { ogcFeatures, SourceError } from "../../www/package/sources.js";
 import { launchBrowser, ROOT, startDevServer } from "./browser.mjs";
 import { openPage, screenPoint, settled } from "./page.mjs";
 import { startPygeoapi, VENV } from "./pygeoapi.mjs";
+import { failure } from "./failure.mjs";
 
 const FIXTURES = join(ROOT, "tests/fixtures/ogc");
 const LAFAYETTE = join(ROOT, "www/data/lafayette.rgeojson"); // the bundled dataset, served in the standard encoding
@@ -60,15 +61,6 @@ function recordingFetch() {
     return fetch(url, init);
   };
   return Object.assign(f, { calls });
-}
-
-async function failure(promise) {
-  try {
-    await promise;
-  } catch (e) {
-    return e;
-  }
-  assert.fail("expected a rejection");
 }
 
 describe("ogcFeatures against pygeoapi", () => {
