@@ -13,6 +13,7 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-bash "$ROOT/scripts/setup.sh"
+# Only what the demo needs: the test tools (Chromium, the OGC server for the e2e) are the tests'.
+bash "$ROOT/scripts/setup.sh" wasm-target wasm-bindgen node-modules
 bash "$ROOT/scripts/build.sh"
 exec node "$ROOT/www/dev-server.mjs" --port "${PORT:-8080}"
