@@ -62,6 +62,19 @@ pub fn hypot(x: f64, y: f64) -> f64 {
     libm::hypot(x, y)
 }
 
+/// `x` limited to `[lo, hi]`, as `f64::clamp` computes it (NaN stays NaN), but without its
+/// panic when `lo > hi`: that panic formats both bounds, and a formatter of `f64` is some 20 KB
+/// of wasm (see [`num`]). The crate clamps floats only through this (clippy.toml).
+#[inline]
+pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    let x = if x < lo { lo } else { x };
+    if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
 /// A number for messages: the shortest digits that read back as `x` (`1e-7`, `250`, `0.1`),
 /// `NaN`, `inf` or `-inf`. Written by serde_json's number writer, already in the wasm: core's
 /// float formatting would add some 20 KB to it, so the crate formats no `f64` otherwise.

@@ -8,6 +8,7 @@
 //! [`MAX_CELLS`] cells (or an unbounded box) is kept in a short `wide` list checked everywhere.
 
 use crate::geo::Aabb;
+use crate::math;
 use glam::DVec2;
 
 /// Parts spanning more cells than this go to the `wide` list.
@@ -114,7 +115,10 @@ impl LiveGrid {
         let c = (p / self.cell).floor();
         // Saturating casts; the ±2⁵⁰ clamp keeps spans' areas from overflowing.
         let lim = (1i64 << 50) as f64;
-        (c.x.clamp(-lim, lim) as i64, c.y.clamp(-lim, lim) as i64)
+        (
+            math::clamp(c.x, -lim, lim) as i64,
+            math::clamp(c.y, -lim, lim) as i64,
+        )
     }
 
     fn span_of(&mut self, b: Aabb) -> Span {

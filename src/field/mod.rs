@@ -44,6 +44,33 @@ fn dsigma(q: f64, grad_q: DVec2) -> DVec2 {
     }
 }
 
+/// Each unit's part of smallest q among `found` (`(unit, q, ∇q)`, none NaN), in unit order; at
+/// equal q the part found first. Ordered through [`math::sort_u64`], the crate's one sort of
+/// integers, by unit and then position in `found`.
+fn nearest_per_unit(found: &[(u32, f64, DVec2)]) -> Vec<(u32, f64, DVec2)> {
+    let mut keys: Vec<u64> = found
+        .iter()
+        .enumerate()
+        .map(|(k, e)| (u64::from(e.0) << 32) | k as u64)
+        .collect();
+    math::sort_u64(&mut keys);
+    let mut nearest: Vec<(u32, f64, DVec2)> = Vec::with_capacity(keys.len());
+    for &e in keys
+        .iter()
+        .filter_map(|&k| found.get((k & 0xffff_ffff) as usize))
+    {
+        match nearest.last_mut() {
+            Some(last) if last.0 == e.0 => {
+                if e.1 < last.1 {
+                    *last = e;
+                }
+            }
+            _ => nearest.push(e),
+        }
+    }
+    nearest
+}
+
 /// What is known of one loaded unit (one feature, or one bare geometry).
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct UnitInfo {
@@ -395,14 +422,7 @@ impl Field {
             }
         });
         best.retain(|e| e.1 <= self.cutoff_q);
-        // By unit, then q (no NaN is left: the cut-off test drops it); stable, so that at equal
-        // q the first part found stays, and dedup keeps each unit's smallest q.
-        best.sort_by(|a, b| {
-            (a.0, a.1)
-                .partial_cmp(&(b.0, b.1))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
-        best.dedup_by_key(|e| e.0);
+        let best = nearest_per_unit(&best);
         match self.combine {
             Combine::Max => DVec2::ZERO,
             Combine::Union => {

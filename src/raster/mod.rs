@@ -138,7 +138,8 @@ impl Field {
             }
             let Some(r) = reach else { continue };
             let c0 = ((r.min.x - grid.x0) / grid.dx).ceil().max(0.0) as usize;
-            let c1 = (((r.max.x - grid.x0) / grid.dx).floor() + 1.0).clamp(0.0, w as f64) as usize;
+            let c1 =
+                math::clamp(((r.max.x - grid.x0) / grid.dx).floor() + 1.0, 0.0, w as f64) as usize;
             for j in grid.rows_between(r.min.y, r.max.y) {
                 let (Some(acc), Some(q)) = (
                     scratch.acc.get_mut(j * w + c0..j * w + c1.max(c0)),

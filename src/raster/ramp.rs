@@ -2,6 +2,7 @@
 //! `q = −ln Ω` that the renderer applies once per pixel.
 
 use super::error::RampError;
+use crate::math;
 
 /// Fewest entries of the lookup table over `q ∈ [0, q_cut]`.
 const LUT_MIN: usize = 4096;
@@ -35,7 +36,7 @@ pub fn clamp_u8(v: f64) -> u8 {
     if v.is_nan() {
         return 0;
     }
-    v.clamp(0.0, 255.0).round_ties_even() as u8
+    math::clamp(v, 0.0, 255.0).round_ties_even() as u8
 }
 
 impl std::str::FromStr for Ramp {
@@ -182,7 +183,7 @@ impl Ramp {
         let w = if omega.is_nan() {
             0.0
         } else {
-            omega.clamp(0.0, 1.0)
+            math::clamp(omega, 0.0, 1.0)
         };
         match &self.kind {
             Kind::Prototype => [

@@ -5,6 +5,7 @@ use super::check::{validate_positions, When};
 use super::error::RouteError;
 use super::segment::seg_length;
 use crate::field::Field;
+use crate::math;
 use glam::DVec2;
 
 /// Fewest and most samples of a profile.
@@ -104,7 +105,7 @@ fn point_at(positions: &[DVec2], lengths: &[f64], segment: usize, d: f64) -> DVe
         lengths.get(segment + 1).copied().unwrap_or(0.0),
     );
     let f = if s1 > s0 {
-        ((d - s0) / (s1 - s0)).clamp(0.0, 1.0)
+        math::clamp((d - s0) / (s1 - s0), 0.0, 1.0)
     } else {
         0.0
     };

@@ -46,7 +46,11 @@ fn lower_on(l: &Live, min: f64, u: f64, v: f64) -> f64 {
     match l.piece.kind {
         Kind::Linear { g0, gd } => {
             let (a, b, _) = coefficients(g0, gd, &l.part.metric);
-            let t = if a > 0.0 { (-b / a).clamp(lo, hi) } else { lo };
+            let t = if a > 0.0 {
+                math::clamp(-b / a, lo, hi)
+            } else {
+                lo
+            };
             l.q(t).min(l.q(lo)).min(l.q(hi))
         }
         Kind::Ellipse { .. } => min,

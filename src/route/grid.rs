@@ -471,7 +471,7 @@ fn box_meets_shape(b: Aabb, shape: &Shape) -> bool {
                     let (p, q) = (c[k], c[(k + 1) % 4]);
                     let d = q - p;
                     let t = if d.length_squared() > 0.0 {
-                        (-p.dot(d) / d.length_squared()).clamp(0.0, 1.0)
+                        math::clamp(-p.dot(d) / d.length_squared(), 0.0, 1.0)
                     } else {
                         0.0
                     };

@@ -9,6 +9,7 @@
 use super::segment::{analyse_segment, Limit, Scratch};
 use crate::field::Field;
 use crate::geo::Frame;
+use crate::math;
 use glam::DVec2;
 
 /// Gauss–Legendre nodes and weights on [0, 1] (8 points).
@@ -136,7 +137,7 @@ pub fn shorten(c: &mut Coster, pts: &[DVec2], max_len: f64) -> Vec<DVec2> {
 pub fn subdivide(pts: &[DVec2], max_len: f64) -> Vec<DVec2> {
     let mut out = Vec::with_capacity(pts.len() * 2);
     for w in pts.windows(2) {
-        let k = ((w[1] - w[0]).length() / max_len).ceil().clamp(1.0, 1e4) as usize;
+        let k = math::clamp(((w[1] - w[0]).length() / max_len).ceil(), 1.0, 1e4) as usize;
         for s in 0..k {
             out.push(w[0] + (w[1] - w[0]) * (s as f64 / k as f64));
         }

@@ -121,7 +121,7 @@ pub(super) fn piece_min(field: &Field, p: &Piece) -> (f64, f64) {
         Kind::Linear { g0, gd } => {
             let (a, b, _) = coefficients(g0, gd, &part.metric);
             let t = if a > 0.0 {
-                (-b / a).clamp(p.t0, p.t1)
+                math::clamp(-b / a, p.t0, p.t1)
             } else {
                 p.t0
             };

@@ -14,6 +14,7 @@ use super::pixels::PixelGrid;
 use crate::field::shape::Shape;
 use crate::field::{Field, Part};
 use crate::geo::Aabb;
+use crate::math;
 use glam::DVec2;
 
 /// Block side in pixels.
@@ -89,9 +90,11 @@ fn home_blocks(p: &Part, grid: &PixelGrid) -> Option<(usize, usize, usize, usize
     // A large shape: its centre's block only (scanning all of it unpruned would cost more
     // than the tighter bounds save).
     let c = p.bounds.centre();
-    let col = ((c.x - grid.x0) / grid.dx)
-        .round()
-        .clamp(0.0, grid.width as f64 - 1.0) as usize;
+    let col = math::clamp(
+        ((c.x - grid.x0) / grid.dx).round(),
+        0.0,
+        grid.width as f64 - 1.0,
+    ) as usize;
     let (bx, by) = (col / BLOCK, nearest_row(grid, c.y) / BLOCK);
     Some((bx, by, bx, by))
 }
@@ -112,9 +115,11 @@ fn bounds_blocks(p: &Part, grid: &PixelGrid) -> Option<(usize, usize, usize, usi
         return None;
     }
     let col = |x: f64| {
-        ((x - grid.x0) / grid.dx)
-            .round()
-            .clamp(0.0, grid.width as f64 - 1.0) as usize
+        math::clamp(
+            ((x - grid.x0) / grid.dx).round(),
+            0.0,
+            grid.width as f64 - 1.0,
+        ) as usize
     };
     let (c0, c1) = (col(p.bounds.min.x), col(p.bounds.max.x));
     let (r0, r1) = (
@@ -301,7 +306,7 @@ impl BlockScratch {
         xs: &mut Vec<f64>,
     ) {
         let (w, h) = (blocks.w, blocks.h);
-        let col = |x: f64| ((x - grid.x0) / grid.dx).clamp(0.0, w as f64 - 1.0);
+        let col = |x: f64| math::clamp((x - grid.x0) / grid.dx, 0.0, w as f64 - 1.0);
         let reach = p.reach(q_cut);
         // Block rows run north to south; their boxes give the range without a row search.
         let row_top = |by: usize| self.boxes[by * blocks.nx].max.y;

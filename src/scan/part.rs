@@ -14,6 +14,7 @@
 use super::pixels::PixelGrid;
 use crate::field::shape::{Ellipse, Segment, Shape};
 use crate::field::{Metric, Part};
+use crate::math;
 use glam::DVec2;
 
 /// Rows at most this many columns wide are evaluated whole instead of solving their span:
@@ -203,7 +204,7 @@ impl Scan<'_> {
 
     /// An axis-aligned rectangle `[min, max]`: left face, inside, right face.
     fn rect(&self, row: &mut [f32], min: DVec2, max: DVec2, n: f64) {
-        let gy = n - n.clamp(min.y, max.y);
+        let gy = n - math::clamp(n, min.y, max.y);
         let (il, ir) = (
             (min.x - self.e0) * self.inv_de,
             (max.x - self.e0) * self.inv_de,
@@ -379,7 +380,7 @@ pub fn scan_part_rows(
                 for e in &p.edges {
                     // Edges whose reach misses this row's columns are skipped.
                     let (a, b) = (e.a, e.a + e.d);
-                    let gy = n - n.clamp(a.y.min(b.y), a.y.max(b.y));
+                    let gy = n - math::clamp(n, a.y.min(b.y), a.y.max(b.y));
                     let gx = (a.x.min(b.x) - e_hi).max(e_lo - a.x.max(b.x)).max(0.0);
                     if gy.abs() <= reach_local.y && gx <= reach_local.x {
                         scan.segment(row, e, n);

@@ -11,6 +11,7 @@
 use super::civil::weekday;
 use super::sun::{sun_event, SunEvent};
 use super::{DAY, LIMIT};
+use crate::math;
 
 /// The most local days [`Applicability::changes_between`] looks at (about 55 years).
 const MAX_DAYS: i64 = 20_000;
@@ -122,7 +123,10 @@ impl Applicability {
             return Vec::new();
         }
         let mut candidates: Vec<f64> = Vec::new();
-        let (lo, hi) = (t0.clamp(-LIMIT, LIMIT), t1.clamp(-LIMIT, LIMIT));
+        let (lo, hi) = (
+            math::clamp(t0, -LIMIT, LIMIT),
+            math::clamp(t1, -LIMIT, LIMIT),
+        );
         for p in &self.periods {
             candidates.extend(p.start.into_iter().chain(p.end));
             for d in &p.daily {

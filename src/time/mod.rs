@@ -26,6 +26,7 @@ pub(crate) use rfc3339::{byte_in, digits, RFC3339_EXAMPLE};
 pub use rfc3339::{parse_rfc3339, TimeError};
 pub use zone::{Zone, ZoneRows, ZoneTable, ZONE_MARGIN};
 
+use crate::math;
 use civil::weekday;
 
 /// Seconds in a civil day.
@@ -203,8 +204,8 @@ impl TimeWindow {
         // they touch, then clipped to the window. Two days of margin on each side keep the
         // first and last generated intervals' artificial ends (where an interval not generated
         // would have touched them) outside the range.
-        let lo = t0.max(ws).clamp(-LIMIT, LIMIT);
-        let hi = t1.min(we).clamp(-LIMIT, LIMIT);
+        let lo = math::clamp(t0.max(ws), -LIMIT, LIMIT);
+        let hi = math::clamp(t1.min(we), -LIMIT, LIMIT);
         if lo > hi {
             return out;
         }

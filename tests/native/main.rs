@@ -19,6 +19,9 @@
 //! planning room) are in `tests/common/`. Run one part with a filter:
 //! `cargo test --test native route::`.
 #![cfg(not(target_arch = "wasm32"))]
+// clippy.toml keeps f64::clamp out of the crate (its panic path links float formatting into
+// the wasm); a native test may use it.
+#![allow(clippy::disallowed_methods)]
 
 #[path = "../common/mod.rs"]
 mod common;
