@@ -5,11 +5,12 @@ import { latLng, map as leafletMap, tileLayer } from "leaflet";
 import init from "rgeofield";
 import { fieldLayer } from "rgeofield/leaflet";
 import { LarBackend, larBackend, ogcFeatures, rgeojsonSource } from "rgeofield/sources";
-import { drawLegend } from "./app/legend.js";
+import { drawLegend, drawUnknownKey } from "./app/legend.js";
 import { addOutlinePane, outlinesOf } from "./app/outlines.js";
 import {
   CollectionToggles,
   hideBanner,
+  loadFailureStatus,
   loadFailureText,
   rejectedText,
   setStatus,
@@ -21,7 +22,7 @@ import {
 } from "./app/panel.js";
 import { AgentSimulation } from "./app/agents.js";
 import { receivedOf } from "./app/received.js";
-import { UnknownAreas } from "./app/unknown.js";
+import { sourceName, UnknownAreas } from "./app/unknown.js";
 import { ZoneDetails } from "./app/zones.js";
 import { RoutePanel } from "./app/route.js";
 import { syntheticSource } from "./app/scene.js";
@@ -121,8 +122,9 @@ function wireOutlines(map, layer, toggles) {
   $("outlines").addEventListener("change", redraw);
 }
 
-function wireLayer(map, layer, toggles, zones) {
+function wireLayer(map, layer, toggles, zones, unknown) {
   let units = null;
+  let drawnFrom = new Set(); // the sources whose data the field drawn holds
   const refresh = () => {
     const field = layer.getField();
     if (field) showCounts(field, receivedOf(layer.getData(), field), layer.options.collections);
@@ -134,13 +136,18 @@ function wireLayer(map, layer, toggles, zones) {
     units = null;
   };
   const retry = () => layer.reload();
-  const unknown = new UnknownAreas(map);
+  const loader = layer.getLoader();
   layer.on("fieldchange", refresh);
   layer.on("fieldchange shownchange livechange", shown);
   layer.on("tiledraw", (e) => perf.tile(e));
-  layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
+  layer.on("dataloading", () => {
+    setStatus("loading", "Loading restrictions for this area…");
+    unknown.redraw(); // a Retry forgets what it asks again: unknown until it arrives
+  });
+  layer.on("dataidle", () => unknown.redraw());
   layer.on("dataload", ({ documents }) => {
-    unknown.clear();
+    unknown.loaded(loader.lastView);
+    drawnFrom = new Set(loader.sources.filter((s) => s.documents().length > 0));
     if (!perf.firstData) {
       perf.firstData = true;
       performance.mark("rgeofield:first-data");
@@ -150,14 +157,16 @@ function wireLayer(map, layer, toggles, zones) {
     const before = toggles.boxes.size;
     toggles.update(counts);
     if (toggles.hidden.size && toggles.boxes.size !== before) layer.setCollections(toggles.shown());
-    const rejected = backendIssues(layer.getLoader().sources.find((s) => s instanceof LarBackend), layer.getField(), received);
+    const rejected = backendIssues(loader.sources.find((s) => s instanceof LarBackend), layer.getField(), received);
     if (rejected.length) showBanner(rejectedText(rejected, received), { kind: "warning", retry });
     else hideBanner();
   });
   layer.on("dataerror", ({ errors, area }) => {
-    unknown.add(area, errors);
-    showBanner(loadFailureText(errors), { retry });
-    setStatus("error", "The last load failed (see the banner).");
+    const missing = area ? unknown.failed(errors, area) : [];
+    const kept = missing.length > 0 && missing.every((s) => drawnFrom.has(s));
+    const names = missing.map(sourceName);
+    showBanner(loadFailureText(errors, { missing: names, kept }), { retry });
+    setStatus("error", loadFailureStatus(names));
   });
   layer.on("dataidle", ({ aborted }) => {
     if (!aborted && $("status").dataset.state === "loading") setStatus("ready", "Up to date.");
@@ -170,7 +179,7 @@ function wireLayer(map, layer, toggles, zones) {
       pending = null;
       const [value, at] = [layer.valueAt(latest), layer.unitsAt(latest)];
       units ??= layer.getShownField()?.units ?? [];
-      showProbe(latest, value, at, units);
+      showProbe(latest, value, at, units, unknown.at(latest));
       zones.hover(latest, at);
     });
   });
@@ -192,6 +201,7 @@ function wireControls(map, layer, settings) {
     layer.setRamp(ramp.value);
     drawLegend($("legend-bar"), $("legend-ticks"), ramp.value);
   };
+  drawUnknownKey($("legend"));
   ramp.addEventListener("change", setRamp);
   setRamp();
   wireBanner();
@@ -222,16 +232,17 @@ async function main() {
   );
   let route = null; // the RoutePanel, made below: map clicks pick its points while it asks
   const zones = new ZoneDetails(map, layer, { busy: () => route?.mode != null });
-  wireLayer(map, layer, toggles, zones);
+  const unknown = new UnknownAreas(map, layer.getLoader()?.sources ?? []);
+  wireLayer(map, layer, toggles, zones, unknown);
   wireOutlines(map, layer, toggles);
   wireControls(map, layer, settings);
   layer.addTo(map);
   const sim = settings.demo ? new AgentSimulation(layer, { count: settings.agents, start: settings.start }) : null;
   const time = new TimeControl(layer, { start: settings.demo ? settings.start : null, clock: sim });
-  route = new RoutePanel(map, layer, time);
+  route = new RoutePanel(map, layer, time, unknown);
   if (sim) startAgents(layer, sim, time, settings);
   // For the browser tests (and the console): the live objects.
-  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time, sim, zones };
+  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time, sim, zones, unknown };
 }
 
 /** The simulated agents report once the first field is there; `?play=1` runs their clock. */

@@ -144,10 +144,10 @@ describe("a failing backend: the banner says what happened, the last field stays
       await refetch(page);
       const shown = await bannerShown(page);
       assert.equal(shown.kind, "error");
-      assert.match(shown.text, /^Loading restrictions failed: /);
+      assert.match(shown.text, /^Loading restrictions from the restrictions server \(127\.0\.0\.1:\d+\) failed: /);
       assert.match(shown.text, words);
       assert.match(shown.text, detail);
-      assert.match(shown.text, /The map keeps the last field\./);
+      assert.match(shown.text, /The map keeps the last field; where it has no data the map is hatched grey: restrictions unknown\./);
       assert.ok(shown.retry, "the banner has a Retry button");
       assert.equal(await page.getAttribute("#status", "data-state"), "error");
       assert.deepEqual(await unitSummary(page), normal.units, "the last good field stays");

@@ -242,11 +242,14 @@ describe("the page pointed at pygeoapi", () => {
       assert.match(banner, /more restrictions than the source reads at once/);
       assert.match(banner, /maxPages = 20/);
       assert.equal(await s.page.evaluate(() => window.rgeofieldDemo.layer.getField()), null, "nothing drawn");
-      // The area is shown as unknown (it must not look free), the reason as its tooltip.
-      const unknown = s.page.locator("path.rgeofield-unknown");
-      assert.equal(await unknown.count(), 1);
-      await unknown.hover({ force: true });
-      assert.match(await s.page.locator(".leaflet-tooltip").last().textContent(), /^Restrictions unknown here: .*maxPages = 20/);
+      // The area is shown as unknown (it must not look free), the source and the reason said there.
+      assert.ok((await s.page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells)) > 0, "hatched as unknown");
+      const missing = await s.page.evaluate(() => {
+        const { unknown, map } = window.rgeofieldDemo;
+        return unknown.at(map.getCenter()).map(({ name, reason }) => `${name}: ${reason}`);
+      });
+      assert.equal(missing.length, 1);
+      assert.match(missing[0], /^the OGC API server 127\.0\.0\.1:\d+ \(collection plain\): .*maxPages = 20/);
     } finally {
       await s.close();
     }

@@ -85,6 +85,28 @@ export function screenPoint(page, latlon) {
   }, latlon);
 }
 
+/**
+ * What the user sees at viewport points [{ x, y }]: [r, g, b, a] of a screenshot of the page (every
+ * layer composited: the overlay, the unknown areas' hatch, the outlines), read back on a canvas in
+ * the page itself.
+ */
+export async function shownPixels(page, points) {
+  const png = (await page.screenshot()).toString("base64");
+  return page.evaluate(async ([data, points]) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${data}`;
+    await image.decode();
+    const canvas = document.createElement("canvas");
+    Object.assign(canvas, { width: image.width, height: image.height });
+    const ctx = canvas.getContext("2d");
+    ctx.drawImage(image, 0, 0);
+    return points.map(({ x, y }) => [...ctx.getImageData(Math.round(x), Math.round(y), 1, 1).data]);
+  }, [png, points]);
+}
+
+/** A colour the eye calls green: green well above red and blue (the prototype ramp's Ω = 0). */
+export const looksGreen = ([r, g, b]) => g >= r + 40 && g >= b + 40;
+
 const reddish = ([r, g, , a]) => r >= 200 && g <= 60 && a >= 200;
 const greenish = ([r, g, , a]) => g >= 200 && r <= 40 && a >= 140 && a <= 160;
 

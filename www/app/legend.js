@@ -1,7 +1,9 @@
 // The colour legend, drawn by the library itself so that it matches the tiles for any ramp: a
 // planar field with one point and A = I has Ω(x, 0) = exp(-x²); one row rendered over x in
-// [0, SPAN] holds every value, and each legend pixel takes the pixel whose Ω is its value.
+// [0, SPAN] holds every value, and each legend pixel takes the pixel whose Ω is its value. Below
+// it, the key of what is not Ω at all: the hatch of the areas whose restrictions are unknown.
 import { Field } from "rgeofield";
+import { paintHatch } from "./unknown.js";
 
 const SPAN = 4; // exp(-16) ≈ 1e-7: the far end is Ω = 0 for every 8-bit ramp
 const SAMPLES = 2048; // steps of at most ~0.002 in Ω, finer than one 8-bit level
@@ -40,4 +42,33 @@ export function drawLegend(canvas, ticks, ramp) {
       return span;
     }),
   );
+}
+
+/** What the bar means, in words: Ω 0 is "no restriction loaded here", not "free". */
+export const LEGEND_CAPTION = "Ω, the potential field of the restrictions loaded: 0 none of them near, 1 restricted";
+export const UNKNOWN_KEY = "Hatched grey: restrictions unknown (their data failed to load or has not arrived yet), never free";
+
+/**
+ * Writes the caption of `figure` (the legend) and adds, once, the key of the unknown areas: a
+ * swatch of their hatch and its meaning.
+ */
+export function drawUnknownKey(figure) {
+  const caption = figure.querySelector("figcaption");
+  if (caption) caption.textContent = LEGEND_CAPTION;
+  if (figure.querySelector(".legend-unknown")) return;
+  const row = document.createElement("p");
+  row.className = "legend-unknown";
+  Object.assign(row.style, { margin: "0.3rem 0 0", fontSize: "0.8rem" }); // (the CSSOM: allowed by the page's policy)
+  const swatch = document.createElement("canvas");
+  Object.assign(swatch, { width: 28, height: 14 });
+  swatch.setAttribute("aria-hidden", "true");
+  swatch.style.verticalAlign = "middle";
+  const ctx = swatch.getContext("2d");
+  const all = new Path2D();
+  all.rect(0, 0, swatch.width, swatch.height);
+  paintHatch(ctx, all, swatch.width, swatch.height);
+  const text = document.createElement("span");
+  text.textContent = UNKNOWN_KEY;
+  row.append(swatch, " ", text);
+  figure.append(row);
 }

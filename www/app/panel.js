@@ -75,11 +75,25 @@ function failureInWords(error) {
   }
 }
 
-/** The banner's text for a failed load: what happened in words, then each error's message. */
-export function loadFailureText(errors) {
+/**
+ * The banner's text for a failed load: from which sources (`missing`: their names, app/unknown.js),
+ * what happened in words, what the map shows now (`kept`: what those sources held before is still
+ * drawn; else nothing of theirs ever arrived), then each error's message.
+ */
+export function loadFailureText(errors, { missing = [], kept = false } = {}) {
   const words = [...new Set(errors.map(failureInWords))].join("; ");
   const details = errors.map((e) => e?.message ?? String(e)).join("\n");
-  return `Loading restrictions failed: ${words}. The map keeps the last field.\n${details}`;
+  const from = missing.length ? ` from ${missing.join(" and ")}` : "";
+  const shows = kept
+    ? "The map keeps the last field; where it has no data the map is hatched grey: restrictions unknown."
+    : `Nothing has arrived${from}: where its restrictions are missing the map is hatched grey (unknown), not free.`;
+  return `Loading restrictions${from} failed: ${words}. ${shows}\n${details}`;
+}
+
+/** The status line after a failed load (`missing`: the names of the sources without their data). */
+export function loadFailureStatus(missing) {
+  const who = missing.length ? missing.join(" and ") : "a source";
+  return `Restrictions from ${who} could not be loaded: the hatched grey areas are unknown, not free (see the banner).`;
 }
 
 /**
@@ -206,15 +220,26 @@ export function showCounts(field, received, shown = null) {
 /** Units with σ below this are not listed under the cursor (they show as 0.000). */
 const PROBE_MIN = 0.0005;
 
-/** Ω at the cursor and the units that make it, strongest first. */
-export function showProbe(latlng, value, unitsAt, units) {
+/**
+ * Ω at the cursor and the units that make it, strongest first; `unknown` (UnknownAreas.at: the
+ * sources that hold no data there) first, as Ω there is only that of the data loaded.
+ */
+export function showProbe(latlng, value, unitsAt, units, unknown = []) {
   const ns = latlng.lat >= 0 ? "N" : "S";
   const ew = latlng.lng >= 0 ? "E" : "W";
+  const partial = unknown.length ? " from the restrictions loaded; the others are unknown here" : "";
   $("probe-value").textContent =
-    `Ω = ${value.toFixed(4)} at ${Math.abs(latlng.lat).toFixed(5)}° ${ns}, ${Math.abs(latlng.lng).toFixed(5)}° ${ew}`;
+    `Ω = ${value.toFixed(4)}${partial} at ${Math.abs(latlng.lat).toFixed(5)}° ${ns}, ${Math.abs(latlng.lng).toFixed(5)}° ${ew}`;
+  const missing = unknown.map(({ name, reason }) =>
+    element("li", `Restrictions unknown here: nothing from ${name} ${reason ? `(${reason})` : "has arrived yet"}`, { class: "unknown" }),
+  );
   const top = unitsAt.filter((u) => u.value >= PROBE_MIN).sort((a, b) => b.value - a.value).slice(0, 4);
-  if (top.length === 0) return $("probe-units").replaceChildren(element("li", "no restriction reaches here"));
+  if (top.length === 0) {
+    const none = unknown.length ? "no restriction loaded reaches here" : "no restriction reaches here";
+    return $("probe-units").replaceChildren(...missing, element("li", none));
+  }
   $("probe-units").replaceChildren(
+    ...missing,
     ...top.map(({ unit, value: v }) => {
       const u = units[unit];
       const name = typeof u?.properties?.name === "string" ? u.properties.name : u?.path;

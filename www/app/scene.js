@@ -32,6 +32,7 @@ export function syntheticFeatures(n, view, { dLon = 0.08, dLat = 0.05, seed = 7 
 export function syntheticSource(n, view) {
   let text = null;
   return {
+    label: `the ${n} synthetic units (?static=${n})`,
     has: () => text !== null,
     load: async () => {
       if (text) return false;

@@ -1,26 +1,157 @@
-// Areas whose restrictions are unknown: where the last load failed (a source down, an answer
-// too large, an OGC area past the source's cap), the map must not look free. The area asked for
-// is drawn hatched grey, with the reason as its tooltip, until a load succeeds again.
-import { circle } from "leaflet";
+// Areas whose restrictions are unknown: wherever a source does not hold its data — its load failed
+// (down, too large, an OGC area past the source's cap) or has not arrived yet (the first load, a
+// pan to a new area, a Retry under way) — the map must not look free. Each source says what it
+// holds (`has(circle)`, rgeofield/sources' Source); the view is cut into cells and every cell that
+// some source does not hold is drawn hatched grey, a pattern no colour ramp uses, on a canvas
+// above the field (most of the ramp's colour under it is covered). `at(latlng)` says which sources
+// are missing there and why.
+import { DomUtil, point } from "leaflet";
+import { LarBackend, OgcFeatures, RGeoJSONSource } from "rgeofield/sources";
 
-const STYLE = { className: "rgeofield-unknown", color: "#555", weight: 1, dashArray: "6 4", fillColor: "#777", fillOpacity: 0.3, interactive: true };
+/** The hatch: a neutral grey (no ramp has it), almost opaque, with light stripes. */
+export const HATCH = { fill: "rgba(110, 110, 110, 0.8)", stripe: "rgba(225, 225, 225, 0.85)", spacing: 10, width: 2 };
+const CELL = 10; // px: the grid the view is tested on (a cell partly held counts as unknown)
+const PADDING = 0.25; // of the view on each side, drawn ahead of a pan
+const PANE = "rgeofield-unknown";
 
-/** Draws `area` ({ lat, lon, radius }) as unknown on `map` after a failed load; `clear()` after a good one. */
+/** Fills `path` (a Path2D) with the hatch on `ctx`. */
+export function paintHatch(ctx, path, width, height) {
+  ctx.save();
+  ctx.fillStyle = HATCH.fill;
+  ctx.fill(path);
+  ctx.clip(path);
+  ctx.strokeStyle = HATCH.stripe;
+  ctx.lineWidth = HATCH.width;
+  ctx.beginPath();
+  for (let x = -height; x < width; x += HATCH.spacing) {
+    ctx.moveTo(x, height);
+    ctx.lineTo(x + height, 0);
+  }
+  ctx.stroke();
+  ctx.restore();
+}
+
+const hostOf = (url) => {
+  try {
+    return new URL(url).host;
+  } catch {
+    return String(url);
+  }
+};
+
+/** A source in words: "the restrictions server 127.0.0.1:8080", "the file data/demo.rgeojson", … */
+export function sourceName(source) {
+  if (source.label) return source.label;
+  if (source instanceof LarBackend) return `the restrictions server (${hostOf(source.base)})`;
+  if (source instanceof RGeoJSONSource) {
+    const { pathname, host } = source.url;
+    return `the file ${host === location.host ? pathname.replace(/^\//, "") : source.url.href}`;
+  }
+  if (source instanceof OgcFeatures) return `the OGC API server ${hostOf(source.url)} (collection ${source.collection})`;
+  return "a data source";
+}
+
+/** The base URL a source's requests start with (to tell whose error an error is), or null. */
+function baseOf(source) {
+  const url = source.base ?? source.url;
+  return url ? String(url) : null;
+}
+
 export class UnknownAreas {
-  constructor(map) {
+  /** `sources`: the loader's sources (rgeofield/sources), asked what they hold. */
+  constructor(map, sources) {
     this.map = map;
-    this.shapes = [];
+    this.sources = sources;
+    this.reasons = new Map(); // source → the message of its last failure
+    this.unknownCells = 0; // cells drawn hatched at the last redraw (read by the tests)
+    map.createPane(PANE).style.zIndex = 420; // above the field (overlayPane, 400), below the outlines
+    map.getPane(PANE).style.pointerEvents = "none";
+    this.canvas = DomUtil.create("canvas", "rgeofield-unknown leaflet-zoom-animated", map.getPane(PANE));
+    this.canvas.setAttribute("aria-hidden", "true");
+    map.on("moveend resize", () => this.redraw());
+    map.on("zoomanim", (e) => this._animate(e));
+    this.redraw();
   }
 
-  add(area, errors) {
-    if (!area) return;
-    const el = document.createElement("span");
-    el.textContent = `Restrictions unknown here: ${errors.map((e) => e?.message ?? String(e)).join("; ")}`;
-    this.shapes.push(circle([area.lat, area.lon], { ...STYLE, radius: area.radius }).bindTooltip(el, { sticky: true }).addTo(this.map));
+  /** A load failed: its errors become the reasons of the sources they came from. */
+  failed(errors, area) {
+    const missing = this.sources.filter((s) => area && !s.has(area));
+    for (const error of errors) {
+      const message = error?.message ?? String(error);
+      const source = this.sources.find((s) => baseOf(s) && error?.url?.startsWith(baseOf(s))) ?? missing.find((s) => !this.reasons.has(s)) ?? missing[0];
+      if (source) this.reasons.set(source, message);
+    }
+    this.redraw();
+    return missing;
   }
 
-  clear() {
-    for (const shape of this.shapes) shape.remove();
-    this.shapes = [];
+  /** A source that now holds data loses its reason once it holds the view. */
+  loaded(area) {
+    for (const s of this.sources) if (area && s.has(area)) this.reasons.delete(s);
+    this.redraw();
+  }
+
+  /** The sources missing at `latlng`: [{ source, name, reason }] (reason null: not arrived yet). */
+  at(latlng) {
+    const circle = { lat: latlng.lat, lon: latlng.lng, radius: 1 };
+    return this.sources
+      .filter((s) => !s.has(circle))
+      .map((source) => ({ source, name: sourceName(source), reason: this.reasons.get(source) ?? null }));
+  }
+
+  /** Re-draws the hatch over the view (and a margin around it). */
+  redraw() {
+    const map = this.map;
+    const size = map.getSize();
+    const pad = size.multiplyBy(PADDING).round();
+    const [w, h] = [size.x + 2 * pad.x, size.y + 2 * pad.y];
+    const topLeft = map.containerPointToLayerPoint(pad.multiplyBy(-1));
+    this.origin = map.layerPointToLatLng(topLeft);
+    this.zoom = map.getZoom();
+    DomUtil.setPosition(this.canvas, topLeft);
+    if (this.canvas.width !== w || this.canvas.height !== h) Object.assign(this.canvas, { width: w, height: h });
+    const ctx = this.canvas.getContext("2d");
+    ctx.clearRect(0, 0, w, h);
+    const path = this._unknownPath(pad, w, h);
+    if (path) paintHatch(ctx, path, w, h);
+  }
+
+  /** The cells some source does not hold, as a Path2D (runs of cells per row), or null. */
+  _unknownPath(pad, w, h) {
+    const map = this.map;
+    const latLngOf = (x, y) => map.containerPointToLatLng(point(x - pad.x, y - pad.y));
+    const circleOf = (x0, y0, x1, y1) => {
+      const c = latLngOf((x0 + x1) / 2, (y0 + y1) / 2);
+      return { lat: c.lat, lon: c.lng, radius: map.distance(c, latLngOf(x0, y0)) + 1 };
+    };
+    if (this.sources.every((s) => s.has(circleOf(0, 0, w, h)))) {
+      this.unknownCells = 0;
+      return null;
+    }
+    const path = new Path2D();
+    let cells = 0;
+    const columns = Math.ceil(w / CELL);
+    for (let y = 0; y < h; y += CELL) {
+      let run = null;
+      for (let i = 0, x = 0; i <= columns; i++, x += CELL) {
+        const unknown = i < columns && !this.sources.every((s) => s.has(circleOf(x, y, x + CELL, y + CELL)));
+        if (unknown) {
+          cells++;
+          run ??= x;
+        } else if (run !== null) {
+          path.rect(run, y, x - run, CELL);
+          run = null;
+        }
+      }
+    }
+    this.unknownCells = cells;
+    return cells ? path : null;
+  }
+
+  /** Follows a zoom animation as Leaflet's own renderers do (scaled about the new centre). */
+  _animate({ zoom, center }) {
+    if (!this.origin) return;
+    const scale = this.map.getZoomScale(zoom, this.zoom);
+    DomUtil.setTransform(this.canvas, this.map._latLngToNewLayerPoint(this.origin, zoom, center), scale);
   }
 }

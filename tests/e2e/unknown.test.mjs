@@ -1,0 +1,147 @@
+// Unknown is never free, end to end in headless Chromium: with the LAR backend down at start-up
+// only the plain file loads, and every area whose restrictions did not arrive is drawn hatched
+// grey — no restricted area of the bundled data (nor anything else there) looks green on screen;
+// the legend says what the hatch means, the status and the banner name the source that failed,
+// and the banner does not claim a last field that never was. Data not arrived yet (a pan to a new
+// area while the backend is slow) is hatched too, until it arrives.
+import assert from "node:assert/strict";
+import { after, before, describe, test } from "node:test";
+import { launchBrowser, startDevServer } from "./browser.mjs";
+import { HOSPITAL, looksGreen, openPage, screenPoint, setFault, settled, shownPixels } from "./page.mjs";
+
+let dev;
+let chrome;
+
+before(async () => {
+  dev = await startDevServer({ faults: true });
+  chrome = await launchBrowser();
+});
+after(async () => {
+  if (dev) await setFault(dev, "none");
+  await chrome?.close();
+  await dev?.close();
+});
+
+/**
+ * Points every 16 px over the visible map (not under the banner, the panel or a control), each
+ * with its viewport position and Ω there in the field the page holds.
+ */
+const mapPoints = (page) =>
+  page.evaluate(() => {
+    const { map, layer } = window.rgeofieldDemo;
+    const box = map.getContainer().getBoundingClientRect();
+    const out = [];
+    for (let y = box.top + 8; y < box.bottom; y += 16) {
+      for (let x = box.left + 8; x < box.right; x += 16) {
+        const el = document.elementFromPoint(x, y);
+        if (!el?.closest("#map") || el.closest(".leaflet-control-container")) continue;
+        const at = map.containerPointToLatLng([x - box.left, y - box.top]);
+        out.push({ x, y, lat: at.lat, lon: at.lng, value: layer.valueAt(at) });
+      }
+    }
+    return out;
+  });
+
+const texts = (page) =>
+  page.evaluate(() => ({
+    banner: document.getElementById("banner").hidden ? null : document.getElementById("banner-text").textContent,
+    status: document.getElementById("status").textContent,
+    state: document.getElementById("status").dataset.state,
+    legend: document.getElementById("legend").textContent.replace(/\s+/g, " "),
+  }));
+
+const SERVER = /the restrictions server \(127\.0\.0\.1:\d+\)/;
+
+describe("the backend down at start-up", () => {
+  let restricted; // the points where the bundled data restricts (Ω ≥ 0.5 with the backend up)
+  let free;
+
+  test("with the backend up, the same view has restricted (not green) and free (green) points", async () => {
+    const s = await openPage(chrome, dev, "?tiles=none");
+    try {
+      const points = await mapPoints(s.page);
+      restricted = points.filter((p) => p.value >= 0.5);
+      free = points.filter((p) => p.value < 0.01);
+      assert.ok(restricted.length >= 20 && free.length >= 100, `${restricted.length} restricted, ${free.length} free points`);
+      // The check below can tell: free airspace is green on screen, restricted is not.
+      const shownFree = await shownPixels(s.page, free);
+      assert.ok(shownFree.every(looksGreen), "free points are green with the backend up");
+      const shownRestricted = await shownPixels(s.page, restricted);
+      assert.ok(shownRestricted.filter(looksGreen).length === 0, "restricted points are not green");
+      assert.equal(await s.page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells), 0, "nothing unknown");
+    } finally {
+      await s.close();
+    }
+  });
+
+  test("no restricted area is drawn green; the whole view is hatched unknown; the page says so", async () => {
+    await setFault(dev, "drop");
+    const s = await openPage(chrome, dev, "?tiles=none");
+    try {
+      const { page } = s;
+      const said = await texts(page);
+      // Only the plain file loaded: the hospitals are not in the field …
+      assert.ok(await page.evaluate(() => window.rgeofieldDemo.layer.getField().units.every((u) => u.collection === "TEMPORARY")));
+      // … and not one of their pixels (nor of anything else on the map) looks green.
+      const shown = await shownPixels(page, restricted);
+      const green = restricted.filter((_, i) => looksGreen(shown[i]));
+      assert.deepEqual(green.slice(0, 5), [], `${green.length} of ${restricted.length} restricted points drawn green`);
+      const shownFree = await shownPixels(page, free);
+      assert.equal(shownFree.filter(looksGreen).length, 0, "nothing where the data is missing looks free");
+      // The hatch: neutral grey (no ramp's colour).
+      const grey = shownFree.filter(([r, g, b]) => Math.max(r, g, b) - Math.min(r, g, b) <= 40);
+      assert.ok(grey.length >= 0.9 * shownFree.length, `${grey.length} of ${shownFree.length} grey`);
+      assert.ok((await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells)) > 0);
+
+      assert.match(said.legend, /Hatched grey: restrictions unknown \(their data failed to load or has not arrived yet\), never free/);
+      assert.doesNotMatch(said.legend, /0 free/);
+      assert.equal(said.state, "error");
+      assert.match(said.status, new RegExp(`^Restrictions from ${SERVER.source} could not be loaded: the hatched grey areas are unknown, not free`));
+      assert.match(said.banner, new RegExp(`^Loading restrictions from ${SERVER.source} failed: the server cannot be reached`));
+      assert.match(said.banner, new RegExp(`Nothing has arrived from ${SERVER.source}: where its restrictions are missing the map is hatched grey \\(unknown\\), not free\\.`));
+      assert.doesNotMatch(said.banner, /keeps the last field/, "there never was one");
+
+      // Under the cursor: what is unknown there, and why.
+      const at = await screenPoint(page, HOSPITAL);
+      await page.mouse.move(at.x, at.y);
+      await page.waitForFunction(() => document.querySelector("#probe-units li.unknown"));
+      assert.match(await page.textContent("#probe-value"), /^Ω = [\d.]+ from the restrictions loaded; the others are unknown here at /);
+      assert.match(await page.textContent("#probe-units li.unknown"), new RegExp(`^Restrictions unknown here: nothing from ${SERVER.source} \\(.*cannot reach the server`));
+
+      // The backend comes back: Retry loads it, the hatch goes, the hospital is drawn.
+      await setFault(dev, "none");
+      await page.click("#banner-retry");
+      await page.waitForFunction(() => window.rgeofieldDemo.layer.getField().units.some((u) => u.collection === "HOSPITALS"), null, { timeout: 15000 });
+      await settled(page);
+      assert.equal(await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells), 0);
+      assert.ok((await shownPixels(page, free)).every(looksGreen), "free again once known");
+      assert.equal((await texts(page)).banner, null);
+    } finally {
+      await s.close();
+    }
+  });
+});
+
+describe("data not arrived yet", () => {
+  test("a pan to a new area while the backend is slow: hatched until its answer arrives", async () => {
+    const s = await openPage(chrome, dev, "?tiles=none");
+    try {
+      const { page } = s;
+      await setFault(dev, "slow", "&delay=2500&count=1");
+      // Far north of everything cached: the old field (nothing there) would draw it all green.
+      await page.evaluate(() => window.rgeofieldDemo.map.setView([41.2, -86.9], 13, { animate: false }));
+      await page.waitForFunction(() => document.getElementById("status").dataset.state === "loading", null, { timeout: 5000, polling: 20 });
+      const points = await mapPoints(page);
+      const waiting = await shownPixels(page, points);
+      assert.equal(waiting.filter(looksGreen).length, 0, "nothing looks free while its data is on the way");
+      assert.ok((await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells)) > 0);
+      await settled(page);
+      assert.equal(await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells), 0, "known once it arrived");
+      const arrived = await shownPixels(page, points.filter((p) => p.value < 0.01));
+      assert.ok(arrived.length > 100 && arrived.every(looksGreen), "the free farmland is green once known");
+      assert.deepEqual(s.problems, []);
+    } finally {
+      await s.close();
+    }
+  });
+});
