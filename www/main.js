@@ -24,6 +24,7 @@ import { AgentSimulation } from "./app/agents.js";
 import { receivedOf } from "./app/received.js";
 import { sourceName, UnknownAreas } from "./app/unknown.js";
 import { ZoneDetails } from "./app/zones.js";
+import { searchFailure } from "./app/readable.js";
 import { RoutePanel } from "./app/route.js";
 import { syntheticSource } from "./app/scene.js";
 import { DEMO, OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
@@ -214,8 +215,11 @@ function wireControls(map, layer, settings) {
       map.fitBounds(latLng(lat, lon).toBounds(2 * radius));
       setStatus("ready", `Showing ${lat.toFixed(5)}, ${lon.toFixed(5)} within ${Math.round(radius)} m.`);
     } catch (error) {
-      showBanner(`Search failed: ${error.message}`, { retry: () => $("search").requestSubmit() });
-      setStatus("error", "The search failed (see the banner).");
+      // In words; Retry only where asking again can succeed (not for a place the server does not know).
+      const { message, retry } = searchFailure(text, error);
+      showBanner(message, { retry: retry ? () => $("search").requestSubmit() : null });
+      setStatus("error", retry ? "The search failed (see the banner)." : "Nothing found (see the banner).");
+      console.info(`rgeofield: search "${text}": ${error.message}`); // the exact error, for developers
     }
   });
 }

@@ -276,16 +276,14 @@ describe("answers that load, with problems", () => {
     assert.deepEqual(big.problems, []);
   });
 
-  test("an address the backend cannot geocode: the banner says so, Retry searches again", async () => {
+  test("an address the backend cannot geocode: the banner says so in words, with no Retry (asking again cannot find it)", async () => {
     const { page } = s;
     await page.fill("#search-text", "Atlantis");
     await page.press("#search-text", "Enter");
     await page.waitForFunction(() => !document.getElementById("banner").hidden);
-    assert.match(await page.textContent("#banner-text"), /Search failed: .*HTTP 404.*cannot geocode "Atlantis"/);
-    const sent = s.requests.filter((u) => u.includes("/adds/Atlantis/")).length;
-    await page.click("#banner-retry");
-    await page.waitForFunction(() => !document.getElementById("banner").hidden);
-    assert.equal(s.requests.filter((u) => u.includes("/adds/Atlantis/")).length, sent + 1);
+    const text = await page.textContent("#banner-text");
+    assert.equal(text, 'No place called "Atlantis" was found. Try another address, or type lat,lon,radius (degrees, metres).');
+    assert.equal(await page.isVisible("#banner-retry"), false);
     await page.click("#banner-close");
   });
 

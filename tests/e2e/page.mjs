@@ -218,6 +218,12 @@ export function assertNothingLost(acc) {
   for (const text of acc.issues) assert.match(text, /^documents\[\d+\]\.(dbs\.[^[]+\[\d+\]|features\[\d+\])[^:]*: \S/, "path: reason");
 }
 
+/** A number the page shows for reading ("640 m", "6.2 km", "1,234 km", "0.999") as a number (metres for distances). */
+export function readNumber(text) {
+  const m = /^(-?[\d,]*\.?\d+)(?: (m|km))?\b/.exec(text);
+  return m ? Number(m[1].replace(/,/g, "")) * (m[2] === "km" ? 1000 : 1) : NaN;
+}
+
 /** Waits for the route panel to finish (ready, error or cancelled) and returns what it shows. */
 export async function routeDone(page, timeout = 30000) {
   await page.waitForFunction(() => ["ready", "error", "cancelled"].includes(document.getElementById("route-status").dataset.state), null, {
@@ -229,6 +235,10 @@ export async function routeDone(page, timeout = 30000) {
     message: document.getElementById("route-status").textContent,
     planned: document.querySelectorAll("path.route-plan").length,
     violations: [...document.querySelectorAll("#route-violations li")].map((li) => li.textContent),
+    results: Object.fromEntries([...document.querySelectorAll("#route-results b")].map((b) => [b.dataset.key, b.textContent])),
+    stale: document.querySelector("#route-results li.route-stale")?.textContent ?? null,
+    chart: !document.getElementById("route-chart").hidden,
+    section: document.getElementById("route").textContent,
   }));
 }
 

@@ -4,7 +4,7 @@
 import assert from "node:assert/strict";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
-import { screenPoint } from "./page.mjs";
+import { readNumber, screenPoint } from "./page.mjs";
 
 /** Both north of the Wabash (a restricted line: a wall at any limit), either side of the runway. */
 const START = "40.4118,-86.965";
@@ -72,7 +72,7 @@ async function routeDone(page) {
   });
 }
 
-const number = (text) => Number.parseFloat(text);
+const number = readNumber;
 
 describe("the route panel", () => {
   let first;

@@ -8,6 +8,7 @@ import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leafle
 import { earthRadius, validateOptions } from "rgeofield";
 
 import { labelOf } from "./panel.js";
+import { metresText, omegaText, planFailureWords } from "./readable.js";
 
 const $ = (id) => document.getElementById(id);
 const COLOURS = { plan: "#1f5fa8", own: "#7b2cbf", violation: "#d00000" };
@@ -152,12 +153,37 @@ function drawChart(canvas, { distance: d, value: omega }, limit) {
   canvas.setAttribute("aria-label", `Ω along the route: ${d.length} samples over ${Math.round(total)} m, highest ${fmt(Math.max(...omega))}`);
 }
 
+/**
+ * The result rows [key, label, value] of a check or plan: distances in m or km, Ω cut so as never
+ * to contradict the verdict (app/readable.js), an infinite risk in words; `unknown`: the sources
+ * whose restrictions are unknown along the route (the verdict then covers the others only).
+ */
+function resultRows(kind, report, limit, unknown) {
+  const infinite = "unbounded (the route reaches Ω = 1, the centre of a restriction)";
+  let verdict = report.compliant ? "yes" : "no";
+  if (report.compliant && unknown.length) verdict = `yes for the restrictions loaded, but unknown where the route crosses hatched areas (nothing from ${unknown.join(", ")})`;
+  return [
+    ["kind", "route", kind === "plan" ? "planned" : "your route"],
+    ["length", "length", metresText(report.length)],
+    ["energy", "energy ∫Ω ds", metresText(report.energy, infinite)],
+    ["risk", "risk ∫T(Ω) ds", metresText(report.risk, infinite)],
+    ["cost", "cost ∫(1+λT) ds", metresText(report.cost, infinite)],
+    ["maxValue", "max Ω", omegaText(report.maxValue, limit, report.compliant)],
+    ["compliant", `compliant (Ω < ${limit})`, verdict],
+    ["violations", "violations", String(report.violations.length)],
+  ];
+}
+
 export class RoutePanel {
-  /** `time`: the TimeControl (when() → { time, altitude }), or null. */
-  constructor(map, layer, time = null) {
+  /**
+   * `time`: the TimeControl (when() → { time, altitude }), or null; `unknown`: the UnknownAreas
+   * (app/unknown.js: where restrictions are unknown), or null.
+   */
+  constructor(map, layer, time = null, unknown = null) {
     this.map = map;
     this.layer = layer;
     this.time = time;
+    this.unknown = unknown;
     this.worker = new RouteWorker();
     this.routeGroup = layerGroup().addTo(map);
     this.markerGroup = layerGroup().addTo(map);
@@ -187,6 +213,7 @@ export class RoutePanel {
     $("route-check").addEventListener("click", () => (this.mode === "draw" ? this.finishDrawing() : this.check()));
     $("route-cancel").addEventListener("click", () => this.cancel());
     $("route-clear").addEventListener("click", () => this.clear());
+    this._addDownload();
     $("route-file").addEventListener("change", (e) => this.load(e.target.files[0]));
     for (const id of ["route-start", "route-goal"]) {
       $(id).addEventListener("keydown", (e) => e.key === "Enter" && this.plan());
@@ -325,6 +352,7 @@ export class RoutePanel {
     const began = performance.now();
     const verb = kind === "plan" && message.type === "plan" ? "Planning" : "Checking";
     this._status("busy", `${verb}…`);
+    this._markStale(`Out of date: ${verb.toLowerCase()} again with the settings now in the panel.`);
     $("route-cancel").hidden = false;
     let searched = "";
     this.worker.onProgress = (f) => { searched = f < 1 ? ` · ${Math.round(100 * f)} % of the grid searched` : ""; };
@@ -336,7 +364,14 @@ export class RoutePanel {
       this._status("ready", `${verb === "Planning" ? "Planned" : "Checked"} in ${Math.round(reply.ms)} ms (worker), ${Math.round(performance.now() - began)} ms in all.`);
     } catch (e) {
       if (generation !== this.generation) return;
-      this._status(e.name === "AbortError" ? "cancelled" : "error", e.name === "AbortError" ? "Cancelled." : `${verb} failed: ${e.message}`);
+      if (e.name === "AbortError") {
+        this._status("cancelled", "Cancelled.");
+        this._markStale("Out of date: the new request was cancelled; these results are for the settings before it.");
+      } else {
+        const was = this.shown ? " The previous results were removed: they do not answer the settings now in the panel." : "";
+        this._clearResults();
+        this._status("error", `${verb} failed: ${planFailureWords(e.message)}${was}`);
+      }
     } finally {
       clearInterval(ticker);
       if (generation === this.generation) {
@@ -352,19 +387,47 @@ export class RoutePanel {
     this.pendingKind = null;
     $("route-cancel").hidden = true;
     this._status("cancelled", "Cancelled.");
+    this._markStale("Out of date: the new request was cancelled; these results are for the settings before it.");
   }
 
   clear() {
     this.generation++;
     if (this.worker.busy) this.worker.cancel();
     this.setMode(null);
+    this._clearResults();
+    this.markerGroup.clearLayers(); // the start and goal go with the route
+    this.picked = false;
+    $("route-start").value = "";
+    $("route-goal").value = "";
+    $("route-cancel").hidden = true;
+    this._status("idle", "");
+  }
+
+  /** Removes the route shown, its results, violations and chart. */
+  _clearResults() {
     this.shown = null;
     this.routeGroup.clearLayers();
     $("route-results").replaceChildren();
     $("route-violations").replaceChildren();
     $("route-chart").hidden = true;
-    $("route-cancel").hidden = true;
-    this._status("idle", "");
+    $("route-download").hidden = true;
+  }
+
+  /** Marks the results shown (if any) as out of date, in words, and dims their route and chart. */
+  _markStale(words) {
+    if (!this.shown) return;
+    const results = $("route-results");
+    results.dataset.stale = "true";
+    let note = results.querySelector("li.route-stale");
+    if (!note) {
+      note = document.createElement("li");
+      note.className = "route-stale";
+      note.dataset.key = "stale";
+      results.prepend(note);
+    }
+    note.textContent = words;
+    this.routeGroup.eachLayer((l) => l.setStyle?.({ opacity: 0.35, dashArray: "4 6" }));
+    $("route-chart").style.opacity = "0.35";
   }
 
   async load(file) {
@@ -382,7 +445,7 @@ export class RoutePanel {
 
   /** Draws the route, its violations in red, the numbers and the chart. */
   show(kind, { route, report, ms }, limit) {
-    this.shown = { kind, route, report, ms };
+    this.shown = { kind, route, report, ms, limit };
     this.routeGroup.clearLayers();
     const ll = (p) => [p[1], p[0]];
     polyline(route.map(ll), { color: COLOURS[kind], weight: 4, opacity: 0.9, className: `route-line route-${kind}` }).addTo(this.routeGroup);
@@ -395,17 +458,11 @@ export class RoutePanel {
       };
       polyline([at(v.enter), at(v.exit)], { color: COLOURS.violation, weight: 7, className: "route-violation" }).addTo(this.routeGroup);
     }
-    const rows = [
-      ["kind", "route", kind === "plan" ? "planned" : "your route"],
-      ["length", "length", `${Math.round(report.length)} m`],
-      ["energy", "energy ∫Ω ds", `${fmt(report.energy, 1)} m`],
-      ["risk", "risk ∫T(Ω) ds", `${fmt(report.risk, 1)} m`],
-      ["cost", "cost ∫(1+λT) ds", `${fmt(report.cost, 1)} m`],
-      ["maxValue", "max Ω", fmt(report.maxValue)],
-      ["compliant", `compliant (Ω < ${limit})`, report.compliant ? "yes" : "no"],
-      ["violations", "violations", String(report.violations.length)],
-    ];
-    $("route-results").replaceChildren(
+    const unknown = this._unknownAlong(route);
+    const rows = resultRows(kind, report, limit, unknown);
+    const results = $("route-results");
+    delete results.dataset.stale;
+    results.replaceChildren(
       ...rows.map(([key, label, value]) => {
         const li = document.createElement("li");
         const b = document.createElement("b");
@@ -413,19 +470,78 @@ export class RoutePanel {
         b.dataset.key = key;
         li.append(`${label}: `, b);
         li.dataset.key = key;
-        if (key === "compliant") li.dataset.state = report.compliant ? "yes" : "no";
+        if (key === "compliant") li.dataset.state = report.compliant ? (unknown.length ? "partial" : "yes") : "no";
         return li;
       }),
     );
     $("route-violations").replaceChildren(
       ...report.violations.map((v) => {
         const li = document.createElement("li");
-        li.textContent = `segment ${v.segment + 1}, ${Math.round(v.enter)}–${Math.round(v.exit)} m: ${v.name} (${labelOf(v.collection)}), peak Ω ${fmt(v.peak)}`;
+        const where = `${metresText(v.enter)} to ${metresText(v.exit)} along it`;
+        li.textContent = `segment ${v.segment + 1}, ${where}: ${v.name} (${labelOf(v.collection)}), peak Ω ${omegaText(v.peak, limit, false)}`;
         return li;
       }),
     );
+    $("route-download").hidden = false;
+    $("route-chart").style.opacity = "";
+    if (kind === "plan") this._fit(route);
     $("route-chart").hidden = false;
     drawChart($("route-chart"), report.profile, limit);
+  }
+
+  /** The names of the sources whose restrictions are unknown somewhere along `route` (sampled every ~50 m). */
+  _unknownAlong(route) {
+    if (!this.unknown) return [];
+    const names = new Set();
+    for (let i = 1; i < route.length; i++) {
+      const [a, b] = [route[i - 1], route[i]];
+      const n = Math.min(200, Math.max(1, Math.ceil(distance(a, b) / 50)));
+      for (let j = 0; j <= n; j++) {
+        const t = j / n;
+        for (const { name } of this.unknown.at(latLng(a[1] + t * (b[1] - a[1]), a[0] + t * (b[0] - a[0])))) names.add(name);
+      }
+    }
+    return [...names];
+  }
+
+  /** Pans and zooms the map to `route` unless it is in view already. */
+  _fit(route) {
+    const bounds = latLngBounds(route.map(([lon, lat]) => [lat, lon]));
+    if (!this.map.getBounds().contains(bounds)) this.map.fitBounds(bounds, { padding: [30, 30] });
+  }
+
+  /** The Download button (after Clear): the route shown as a GeoJSON file. */
+  _addDownload() {
+    const button = document.createElement("button");
+    Object.assign(button, { type: "button", id: "route-download", hidden: true, textContent: "Download GeoJSON" });
+    $("route-clear").after(" ", button);
+    button.addEventListener("click", () => this.download());
+  }
+
+  /** Saves the route shown as route.geojson: a Feature (LineString) with its verdict in words and numbers. */
+  download() {
+    if (!this.shown) return;
+    const { kind, route, report, limit } = this.shown;
+    const feature = {
+      type: "Feature",
+      properties: {
+        kind: kind === "plan" ? "planned" : "checked",
+        limit,
+        length: report.length,
+        maxValue: report.maxValue,
+        compliant: report.compliant,
+        violations: report.violations.length,
+        ...this.time?.when(),
+      },
+      geometry: { type: "LineString", coordinates: route.map(([lon, lat]) => [lon, lat]) },
+    };
+    const url = URL.createObjectURL(new Blob([JSON.stringify({ type: "FeatureCollection", features: [feature] }, null, 1)], { type: "application/geo+json" }));
+    const a = document.createElement("a");
+    Object.assign(a, { href: url, download: kind === "plan" ? "planned-route.geojson" : "route.geojson" });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
   }
 
   _status(state, message) {

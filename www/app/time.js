@@ -109,7 +109,10 @@ export class TimeControl {
     if (w && w.start === start && w.step === step && w.steps === steps) return;
     this.window = { start, end: start + steps * step, step, steps, fromData: !!span };
     $("time-slider").max = String(steps);
-    $("time-window").textContent = `${span ? "the data's time windows" : "the next 24 h"}: ${instantText(this.window.start)} – ${instantText(this.window.end)}, steps of ${step / 1000} s`;
+    // Without time windows the slider has nothing to show: say so (this note is its accessible description).
+    $("time-window").textContent = span
+      ? `the data's time windows: ${instantText(this.window.start)} – ${instantText(this.window.end)}, steps of ${step / 1000} s`
+      : `The data loaded has no time windows: every restriction applies at all times, so moving the slider changes nothing on the map (it still sets the departure of a route: the next 24 h, ${instantText(this.window.start)} – ${instantText(this.window.end)}).`;
     this._showInstant();
   }
 
