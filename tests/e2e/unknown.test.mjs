@@ -7,7 +7,7 @@
 import assert from "node:assert/strict";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
-import { HOSPITAL, looksGreen, openPage, screenPoint, setFault, settled, shownPixels } from "./page.mjs";
+import { HOSPITAL, looksGreen, openPage, planFreeRoute, screenPoint, setFault, settled, shownPixels } from "./page.mjs";
 
 let dev;
 let chrome;
@@ -108,14 +108,26 @@ describe("the backend down at start-up", () => {
       assert.match(await page.textContent("#probe-value"), /^Ω = [\d.]+ from the restrictions loaded; the others are unknown here at /);
       assert.match(await page.textContent("#probe-units li.unknown"), new RegExp(`^Restrictions unknown here: nothing from ${SERVER.source} \\(.*cannot reach the server`));
 
-      // The backend comes back: Retry loads it, the hatch goes, the hospital is drawn.
+      // A plan there is compliant only for what is known: the verdict says so.
+      const planned = await planFreeRoute(page);
+      assert.equal(planned.state, "ready", planned.message);
+      assert.match(planned.results.compliant, new RegExp(`^yes for the restrictions loaded, but unknown where the route crosses hatched areas \\(nothing from ${SERVER.source}\\)$`));
+      await page.click("#route-clear"); // (its line would cover points below)
+
+      // The backend comes back: Retry loads it, the hatch goes, the hospital is drawn (in the
+      // first view: the plan may have brought the map to the route).
+      await page.evaluate(() => window.rgeofieldDemo.map.setView([40.43, -86.9], 13, { animate: false }));
+      await settled(page);
       await setFault(dev, "none");
-      await page.click("#banner-retry");
+      // (Retry, unless a load of the map's own got there first.)
+      await page.evaluate(() => document.getElementById("banner").hidden || document.getElementById("banner-retry").click());
       await page.waitForFunction(() => window.rgeofieldDemo.layer.getField().units.some((u) => u.collection === "HOSPITALS"), null, { timeout: 15000 });
       await settled(page);
       assert.equal(await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells), 0);
       assert.ok((await shownPixels(page, free)).every(looksGreen), "free again once known");
       assert.equal((await texts(page)).banner, null);
+      assert.equal((await planFreeRoute(page)).results.compliant, "yes", "known: a plain yes");
+      assert.deepEqual(s.problems.filter((p) => !/^console: Failed to load resource: net::ERR_EMPTY_RESPONSE/.test(p)), []);
     } finally {
       await s.close();
     }

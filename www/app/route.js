@@ -7,8 +7,8 @@
 import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leaflet";
 import { earthRadius, validateOptions } from "rgeofield";
 
-import { labelOf } from "./panel.js";
-import { metresText, omegaText, planFailureWords } from "./readable.js";
+import { planFailureWords } from "./readable.js";
+import { addDownloadButton, resultRows, saveRoute, unknownAlong, violationText } from "./route-result.js";
 
 const $ = (id) => document.getElementById(id);
 const COLOURS = { plan: "#1f5fa8", own: "#7b2cbf", violation: "#d00000" };
@@ -153,27 +153,6 @@ function drawChart(canvas, { distance: d, value: omega }, limit) {
   canvas.setAttribute("aria-label", `Ω along the route: ${d.length} samples over ${Math.round(total)} m, highest ${fmt(Math.max(...omega))}`);
 }
 
-/**
- * The result rows [key, label, value] of a check or plan: distances in m or km, Ω cut so as never
- * to contradict the verdict (app/readable.js), an infinite risk in words; `unknown`: the sources
- * whose restrictions are unknown along the route (the verdict then covers the others only).
- */
-function resultRows(kind, report, limit, unknown) {
-  const infinite = "unbounded (the route reaches Ω = 1, the centre of a restriction)";
-  let verdict = report.compliant ? "yes" : "no";
-  if (report.compliant && unknown.length) verdict = `yes for the restrictions loaded, but unknown where the route crosses hatched areas (nothing from ${unknown.join(", ")})`;
-  return [
-    ["kind", "route", kind === "plan" ? "planned" : "your route"],
-    ["length", "length", metresText(report.length)],
-    ["energy", "energy ∫Ω ds", metresText(report.energy, infinite)],
-    ["risk", "risk ∫T(Ω) ds", metresText(report.risk, infinite)],
-    ["cost", "cost ∫(1+λT) ds", metresText(report.cost, infinite)],
-    ["maxValue", "max Ω", omegaText(report.maxValue, limit, report.compliant)],
-    ["compliant", `compliant (Ω < ${limit})`, verdict],
-    ["violations", "violations", String(report.violations.length)],
-  ];
-}
-
 export class RoutePanel {
   /**
    * `time`: the TimeControl (when() → { time, altitude }), or null; `unknown`: the UnknownAreas
@@ -213,7 +192,7 @@ export class RoutePanel {
     $("route-check").addEventListener("click", () => (this.mode === "draw" ? this.finishDrawing() : this.check()));
     $("route-cancel").addEventListener("click", () => this.cancel());
     $("route-clear").addEventListener("click", () => this.clear());
-    this._addDownload();
+    addDownloadButton($("route-clear"), () => this.download());
     $("route-file").addEventListener("change", (e) => this.load(e.target.files[0]));
     for (const id of ["route-start", "route-goal"]) {
       $(id).addEventListener("keydown", (e) => e.key === "Enter" && this.plan());
@@ -458,7 +437,7 @@ export class RoutePanel {
       };
       polyline([at(v.enter), at(v.exit)], { color: COLOURS.violation, weight: 7, className: "route-violation" }).addTo(this.routeGroup);
     }
-    const unknown = this._unknownAlong(route);
+    const unknown = this.unknown ? unknownAlong(this.unknown, route, distance) : [];
     const rows = resultRows(kind, report, limit, unknown);
     const results = $("route-results");
     delete results.dataset.stale;
@@ -477,8 +456,7 @@ export class RoutePanel {
     $("route-violations").replaceChildren(
       ...report.violations.map((v) => {
         const li = document.createElement("li");
-        const where = `${metresText(v.enter)} to ${metresText(v.exit)} along it`;
-        li.textContent = `segment ${v.segment + 1}, ${where}: ${v.name} (${labelOf(v.collection)}), peak Ω ${omegaText(v.peak, limit, false)}`;
+        li.textContent = violationText(v, limit);
         return li;
       }),
     );
@@ -489,59 +467,15 @@ export class RoutePanel {
     drawChart($("route-chart"), report.profile, limit);
   }
 
-  /** The names of the sources whose restrictions are unknown somewhere along `route` (sampled every ~50 m). */
-  _unknownAlong(route) {
-    if (!this.unknown) return [];
-    const names = new Set();
-    for (let i = 1; i < route.length; i++) {
-      const [a, b] = [route[i - 1], route[i]];
-      const n = Math.min(200, Math.max(1, Math.ceil(distance(a, b) / 50)));
-      for (let j = 0; j <= n; j++) {
-        const t = j / n;
-        for (const { name } of this.unknown.at(latLng(a[1] + t * (b[1] - a[1]), a[0] + t * (b[0] - a[0])))) names.add(name);
-      }
-    }
-    return [...names];
-  }
-
   /** Pans and zooms the map to `route` unless it is in view already. */
   _fit(route) {
     const bounds = latLngBounds(route.map(([lon, lat]) => [lat, lon]));
-    if (!this.map.getBounds().contains(bounds)) this.map.fitBounds(bounds, { padding: [30, 30] });
+    if (!this.map.getBounds().contains(bounds)) this.map.fitBounds(bounds, { padding: [30, 30], maxZoom: this.map.getZoom() });
   }
 
-  /** The Download button (after Clear): the route shown as a GeoJSON file. */
-  _addDownload() {
-    const button = document.createElement("button");
-    Object.assign(button, { type: "button", id: "route-download", hidden: true, textContent: "Download GeoJSON" });
-    $("route-clear").after(" ", button);
-    button.addEventListener("click", () => this.download());
-  }
-
-  /** Saves the route shown as route.geojson: a Feature (LineString) with its verdict in words and numbers. */
+  /** Saves the route shown as a GeoJSON file (app/route-result.js). */
   download() {
-    if (!this.shown) return;
-    const { kind, route, report, limit } = this.shown;
-    const feature = {
-      type: "Feature",
-      properties: {
-        kind: kind === "plan" ? "planned" : "checked",
-        limit,
-        length: report.length,
-        maxValue: report.maxValue,
-        compliant: report.compliant,
-        violations: report.violations.length,
-        ...this.time?.when(),
-      },
-      geometry: { type: "LineString", coordinates: route.map(([lon, lat]) => [lon, lat]) },
-    };
-    const url = URL.createObjectURL(new Blob([JSON.stringify({ type: "FeatureCollection", features: [feature] }, null, 1)], { type: "application/geo+json" }));
-    const a = document.createElement("a");
-    Object.assign(a, { href: url, download: kind === "plan" ? "planned-route.geojson" : "route.geojson" });
-    document.body.append(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    if (this.shown) saveRoute(this.shown, this.time?.when());
   }
 
   _status(state, message) {
