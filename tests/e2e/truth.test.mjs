@@ -172,11 +172,12 @@ describe("the small things", () => {
     await page.evaluate(() => window.rgeofieldDemo.map.setView([40.3, -86.7], 15, { animate: false }));
     const done = await plan(page, FREE_START, FREE_GOAL);
     assert.equal(done.state, "ready", done.message);
-    const inView = await page.evaluate(() => {
+    // (The map flies there: wait for the animation to end.)
+    await page.waitForFunction(() => {
       const { map, route } = window.rgeofieldDemo;
       return route.shown.route.every(([lon, lat]) => map.getBounds().contains([lat, lon]));
-    });
-    assert.ok(inView, "every point of the route is in view");
+    }, null, { timeout: 5000 });
+    assert.ok((await page.evaluate(() => window.rgeofieldDemo.map.getZoom())) <= 15, "not zoomed in");
   });
 
   test("a planned route downloads as GeoJSON holding its coordinates", async () => {
