@@ -15,6 +15,7 @@ import {
   rejectedText,
   setStatus,
   showBanner,
+  showMissing,
   showBaseMap,
   showCounts,
   showProbe,
@@ -148,6 +149,7 @@ function wireLayer(map, layer, toggles, zones, unknown) {
   layer.on("dataidle", () => unknown.redraw());
   layer.on("dataload", ({ documents }) => {
     unknown.loaded(loader.lastView);
+    showMissing(unknown.at(map.getCenter()).filter((u) => u.reason).map((u) => u.name));
     drawnFrom = new Set(loader.sources.filter((s) => s.documents().length > 0));
     if (!perf.firstData) {
       perf.firstData = true;
@@ -168,6 +170,7 @@ function wireLayer(map, layer, toggles, zones, unknown) {
     const names = missing.map(sourceName);
     showBanner(loadFailureText(errors, { missing: names, kept }), { retry });
     setStatus("error", loadFailureStatus(names));
+    showMissing(names);
   });
   layer.on("dataidle", ({ aborted }) => {
     if (!aborted && $("status").dataset.state === "loading") setStatus("ready", "Up to date.");

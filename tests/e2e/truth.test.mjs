@@ -92,6 +92,20 @@ describe("a failed re-plan leaves nothing stale", () => {
     assert.equal(plannedAgain.stale, null, "a new result is current");
     assert.equal(await page.getAttribute("#route-results", "data-stale"), null);
   });
+
+  test("results made for another time or altitude are marked out of date", async () => {
+    const { page } = s;
+    assert.equal((await planFreeRoute(page)).stale, null);
+    await page.click("#time-now");
+    assert.equal((await routeDone(page)).stale, "Out of date: the time or the altitude changed since; Plan or Check again.");
+    const again = await planFreeRoute(page);
+    assert.equal(again.stale, null, "planned for the time now chosen");
+    await page.selectOption("#altitude", "120");
+    assert.match((await routeDone(page)).stale ?? "", /^Out of date: the time or the altitude changed since/);
+    await page.click("#time-any");
+    await page.selectOption("#altitude", "");
+    assert.equal((await planFreeRoute(page)).stale, null);
+  });
 });
 
 describe("numbers for reading never contradict the verdict", () => {
@@ -194,6 +208,7 @@ describe("the small things", () => {
     assert.deepEqual(feature.geometry.coordinates, route);
     assert.ok(feature.geometry.coordinates.every((p) => p.length === 2 && p.every(Number.isFinite)));
     assert.equal(feature.properties.compliant, true);
+    assert.equal(feature.properties.departure, null, "planned for any time");
   });
 
   test("Clear removes the route, its results and the start and goal markers", async () => {

@@ -100,6 +100,7 @@ describe("the backend down at start-up", () => {
       assert.match(said.banner, new RegExp(`^Loading restrictions from ${SERVER.source} failed: the server cannot be reached`));
       assert.match(said.banner, new RegExp(`Nothing has arrived from ${SERVER.source}: where its restrictions are missing the map is hatched grey \\(unknown\\), not free\\.`));
       assert.doesNotMatch(said.banner, /keeps the last field/, "there never was one");
+      assert.match(await page.textContent("#data-missing"), new RegExp(`^Not loaded here: ${SERVER.source}\\. Its restrictions are unknown \\(hatched on the map\\), not absent\\.$`));
 
       // Under the cursor: what is unknown there, and why.
       const at = await screenPoint(page, HOSPITAL);
@@ -126,6 +127,7 @@ describe("the backend down at start-up", () => {
       assert.equal(await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells), 0);
       assert.ok((await shownPixels(page, free)).every(looksGreen), "free again once known");
       assert.equal((await texts(page)).banner, null);
+      assert.equal(await page.isVisible("#data-missing"), false);
       assert.equal((await planFreeRoute(page)).results.compliant, "yes", "known: a plain yes");
       assert.deepEqual(s.problems.filter((p) => !/^console: Failed to load resource: net::ERR_EMPTY_RESPONSE/.test(p)), []);
     } finally {

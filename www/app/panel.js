@@ -97,6 +97,20 @@ export function loadFailureStatus(missing) {
 }
 
 /**
+ * The Data section's line on the sources whose data is missing (`names`; none: no line): their
+ * collections are not counted above because nothing of them arrived, not because they are empty.
+ */
+export function showMissing(names) {
+  let line = $("data-missing");
+  if (!line) {
+    line = element("p", "", { id: "data-missing", class: "unknown" });
+    $("counts").after(line);
+  }
+  line.hidden = names.length === 0;
+  line.textContent = names.length ? `Not loaded here: ${names.join(" and ")}. Its restrictions are unknown (hatched on the map), not absent.` : "";
+}
+
+/**
  * The banner's text when an answer held features that cannot be used (`issues` of those;
  * `received`: receivedOf of the data, app/received.js).
  */

@@ -33,10 +33,10 @@ export function violationText(v, limit) {
 
 /**
  * The route shown (RoutePanel.shown: { kind, route, report, limit }) as GeoJSON text: a
- * FeatureCollection of one LineString Feature, its verdict and `when` (the time and altitude
- * chosen) in its properties, the exact numbers.
+ * FeatureCollection of one LineString Feature, its verdict and `when` (the departure and the
+ * altitude it was planned or checked for) in its properties, the exact numbers.
  */
-export function routeGeoJSON({ kind, route, report, limit }, when = {}) {
+export function routeGeoJSON({ kind, route, report, limit }, when = { time: null, altitude: null }) {
   const feature = {
     type: "Feature",
     properties: {
@@ -46,7 +46,8 @@ export function routeGeoJSON({ kind, route, report, limit }, when = {}) {
       maxValue: report.maxValue,
       compliant: report.compliant,
       violations: report.violations.length,
-      ...when,
+      departure: when.time == null ? null : new Date(when.time).toISOString(),
+      altitude: when.altitude ?? null,
     },
     geometry: { type: "LineString", coordinates: route.map(([lon, lat]) => [lon, lat]) },
   };

@@ -171,6 +171,11 @@ export class RoutePanel {
     this.shown = null; // { kind: "plan" | "own", route, report, ms } on the map now
     this.generation = 0; // answers of older requests are ignored
     this._wire();
+    // Results are for the time and altitude they were made at: a move of either makes them stale.
+    time?.onChange((when) => {
+      const was = this.shown?.when;
+      if (was && (was.time !== when.time || was.altitude !== when.altitude)) this._markStale("Out of date: the time or the altitude changed since; Plan or Check again.");
+    });
     this._syncData();
     layer.on("fieldchange", () => this._syncData());
   }
@@ -339,7 +344,8 @@ export class RoutePanel {
     try {
       const reply = await this.worker.request(message);
       if (generation !== this.generation) return;
-      this.show(kind, reply, message.options.limit);
+      const { departure = null, altitude = null } = message.options;
+      this.show(kind, reply, message.options.limit, { time: departure, altitude });
       this._status("ready", `${verb === "Planning" ? "Planned" : "Checked"} in ${Math.round(reply.ms)} ms (worker), ${Math.round(performance.now() - began)} ms in all.`);
     } catch (e) {
       if (generation !== this.generation) return;
@@ -423,8 +429,8 @@ export class RoutePanel {
   }
 
   /** Draws the route, its violations in red, the numbers and the chart. */
-  show(kind, { route, report, ms }, limit) {
-    this.shown = { kind, route, report, ms, limit };
+  show(kind, { route, report, ms }, limit, when = { time: null, altitude: null }) {
+    this.shown = { kind, route, report, ms, limit, when };
     this.routeGroup.clearLayers();
     const ll = (p) => [p[1], p[0]];
     polyline(route.map(ll), { color: COLOURS[kind], weight: 4, opacity: 0.9, className: `route-line route-${kind}` }).addTo(this.routeGroup);
@@ -475,7 +481,7 @@ export class RoutePanel {
 
   /** Saves the route shown as a GeoJSON file (app/route-result.js). */
   download() {
-    if (this.shown) saveRoute(this.shown, this.time?.when());
+    if (this.shown) saveRoute(this.shown, this.shown.when);
   }
 
   _status(state, message) {
