@@ -8,7 +8,7 @@ import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
-import { FREE_GOAL, FREE_START, openPage, planFreeRoute, readNumber, routeDone, setFault } from "./page.mjs";
+import { FREE_GOAL, FREE_START, openPage, planFreeRoute, readNumber, recordViolations, routeDone, setFault } from "./page.mjs";
 
 /** 240 m north of a hospital (400 m kernel): Ω ≈ 0.7 there, so a plan works at limit 1, not at 0.5. */
 const NEAR_HOSPITAL = "40.42935,-86.8807";
@@ -28,7 +28,7 @@ let s;
 before(async () => {
   dev = await startDevServer({ faults: true });
   chrome = await launchBrowser();
-  s = await openPage(chrome, dev, "?tiles=none");
+  s = await openPage(chrome, dev, "?tiles=none", { init: recordViolations });
 });
 after(async () => {
   if (dev) await setFault(dev, "none");
@@ -236,7 +236,8 @@ describe("the small things", () => {
     assert.ok(nodes[0].description?.value.startsWith(note), `the slider's description: ${JSON.stringify(nodes[0].description)}`);
   });
 
-  test("no console errors but the failed requests themselves", () => {
+  test("no console errors but the failed requests themselves, no policy violation (the download included)", async () => {
+    assert.deepEqual(await s.page.evaluate(() => window.__violations), []);
     const other = s.problems.filter((p) => !/^console: Failed to load resource: the server responded with a status of (500|404)/.test(p));
     assert.deepEqual(other, []);
   });
