@@ -23,7 +23,7 @@ import {
 } from "./app/panel.js";
 import { AgentSimulation } from "./app/agents.js";
 import { receivedOf } from "./app/received.js";
-import { sourceName, UnknownAreas } from "./app/unknown.js";
+import { FIELD_PANE, sourceName, UnknownAreas } from "./app/unknown.js";
 import { ZoneDetails } from "./app/zones.js";
 import { searchFailure } from "./app/readable.js";
 import { RoutePanel } from "./app/route.js";
@@ -233,7 +233,10 @@ async function main() {
   setStatus("loading", "Loading restrictions…");
   const map = leafletMap("map", { zoomControl: true }).setView([settings.view.lat, settings.view.lon], settings.view.zoom);
   addBaseMap(map, settings.tiles);
-  const layer = fieldLayer(null, { sources: sourcesOf(settings), ramp: settings.ramp });
+  // The field in a pane of its own below the overlay pane, so that the hatch of the unknown areas
+  // (app/unknown.js) lies over the field but under the routes and their markers.
+  map.createPane(FIELD_PANE).style.zIndex = 380;
+  const layer = fieldLayer(null, { sources: sourcesOf(settings), ramp: settings.ramp, pane: FIELD_PANE });
   const toggles = new CollectionToggles($("collection-list"), (hidden) =>
     layer.setCollections(hidden.size ? toggles.shown() : null),
   );

@@ -113,6 +113,11 @@ describe("the backend down at start-up", () => {
       const planned = await planFreeRoute(page);
       assert.equal(planned.state, "ready", planned.message);
       assert.match(planned.results.compliant, new RegExp(`^yes for the restrictions loaded, but unknown where the route crosses hatched areas \\(nothing from ${SERVER.source}\\)$`));
+      const panes = await page.evaluate(() => {
+        const z = (el) => Number(getComputedStyle(el.closest(".leaflet-pane")).zIndex);
+        return { route: z(document.querySelector("path.route-plan")), hatch: z(document.querySelector("canvas.rgeofield-unknown")), field: z(document.querySelector(".rgeofield-layer")) };
+      });
+      assert.ok(panes.field < panes.hatch && panes.hatch < panes.route, `the hatch over the field, the route over the hatch: ${JSON.stringify(panes)}`);
       await page.click("#route-clear"); // (its line would cover points below)
 
       // The backend comes back: Retry loads it, the hatch goes, the hospital is drawn (in the

@@ -3,8 +3,8 @@
 // pan to a new area, a Retry under way) — the map must not look free. Each source says what it
 // holds (`has(circle)`, rgeofield/sources' Source); the view is cut into cells and every cell that
 // some source does not hold is drawn hatched grey, a pattern no colour ramp uses, on a canvas
-// above the field (most of the ramp's colour under it is covered). `at(latlng)` says which sources
-// are missing there and why.
+// above the field (most of the ramp's colour under it is covered), below the routes. `at(latlng)`
+// says which sources are missing there and why.
 import { DomUtil, point } from "leaflet";
 import { LarBackend, OgcFeatures, RGeoJSONSource } from "rgeofield/sources";
 
@@ -13,6 +13,8 @@ export const HATCH = { fill: "rgba(110, 110, 110, 0.8)", stripe: "rgba(225, 225,
 const CELL = 10; // px: the grid the view is tested on (a cell partly held counts as unknown)
 const PADDING = 0.25; // of the view on each side, drawn ahead of a pan
 const PANE = "rgeofield-unknown";
+/** The pane the page puts the field layer in (z-index 380): the hatch's pane (390) lies over it, the overlay pane (400: routes, markers) and the outlines (450) over both. */
+export const FIELD_PANE = "rgeofield-field";
 
 /** Fills `path` (a Path2D) with the hatch on `ctx`. */
 export function paintHatch(ctx, path, width, height) {
@@ -64,7 +66,7 @@ export class UnknownAreas {
     this.sources = sources;
     this.reasons = new Map(); // source → the message of its last failure
     this.unknownCells = 0; // cells drawn hatched at the last redraw (read by the tests)
-    map.createPane(PANE).style.zIndex = 420; // above the field (overlayPane, 400), below the outlines
+    map.createPane(PANE).style.zIndex = 390; // above the field (FIELD_PANE, 380), below the routes and the outlines
     map.getPane(PANE).style.pointerEvents = "none";
     this.canvas = DomUtil.create("canvas", "rgeofield-unknown leaflet-zoom-animated", map.getPane(PANE));
     this.canvas.setAttribute("aria-hidden", "true");
