@@ -124,9 +124,32 @@ function wireOutlines(map, layer, toggles) {
   $("outlines").addEventListener("change", redraw);
 }
 
+/**
+ * The unknown areas follow the loads (app/unknown.js): re-drawn when one starts (a Retry forgets
+ * what it asks again: unknown until it arrives), ends or fails; a failure's banner and status name
+ * the sources missing, and say the last field stays only when theirs was drawn.
+ */
+function wireUnknown(map, layer, unknown, retry) {
+  const loader = layer.getLoader();
+  let drawnFrom = new Set(); // the sources whose data the field drawn holds
+  layer.on("dataloading dataidle", () => unknown.redraw());
+  layer.on("dataload", () => {
+    unknown.loaded(loader.lastView);
+    showMissing(unknown.at(map.getCenter()).filter((u) => u.reason).map((u) => u.name));
+    drawnFrom = new Set(loader.sources.filter((s) => s.documents().length > 0));
+  });
+  layer.on("dataerror", ({ errors, area }) => {
+    const missing = area ? unknown.failed(errors, area) : [];
+    const kept = missing.length > 0 && missing.every((s) => drawnFrom.has(s));
+    const names = missing.map(sourceName);
+    showBanner(loadFailureText(errors, { missing: names, kept }), { retry });
+    setStatus("error", loadFailureStatus(names));
+    if (area) showMissing(names);
+  });
+}
+
 function wireLayer(map, layer, toggles, zones, unknown) {
   let units = null;
-  let drawnFrom = new Set(); // the sources whose data the field drawn holds
   const refresh = () => {
     const field = layer.getField();
     if (field) showCounts(field, receivedOf(layer.getData(), field), layer.options.collections);
@@ -142,15 +165,9 @@ function wireLayer(map, layer, toggles, zones, unknown) {
   layer.on("fieldchange", refresh);
   layer.on("fieldchange shownchange livechange", shown);
   layer.on("tiledraw", (e) => perf.tile(e));
-  layer.on("dataloading", () => {
-    setStatus("loading", "Loading restrictions for this area…");
-    unknown.redraw(); // a Retry forgets what it asks again: unknown until it arrives
-  });
-  layer.on("dataidle", () => unknown.redraw());
+  layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
+  wireUnknown(map, layer, unknown, retry);
   layer.on("dataload", ({ documents }) => {
-    unknown.loaded(loader.lastView);
-    showMissing(unknown.at(map.getCenter()).filter((u) => u.reason).map((u) => u.name));
-    drawnFrom = new Set(loader.sources.filter((s) => s.documents().length > 0));
     if (!perf.firstData) {
       perf.firstData = true;
       performance.mark("rgeofield:first-data");
@@ -163,14 +180,6 @@ function wireLayer(map, layer, toggles, zones, unknown) {
     const rejected = backendIssues(loader.sources.find((s) => s instanceof LarBackend), layer.getField(), received);
     if (rejected.length) showBanner(rejectedText(rejected, received), { kind: "warning", retry });
     else hideBanner();
-  });
-  layer.on("dataerror", ({ errors, area }) => {
-    const missing = area ? unknown.failed(errors, area) : [];
-    const kept = missing.length > 0 && missing.every((s) => drawnFrom.has(s));
-    const names = missing.map(sourceName);
-    showBanner(loadFailureText(errors, { missing: names, kept }), { retry });
-    setStatus("error", loadFailureStatus(names));
-    showMissing(names);
   });
   layer.on("dataidle", ({ aborted }) => {
     if (!aborted && $("status").dataset.state === "loading") setStatus("ready", "Up to date.");

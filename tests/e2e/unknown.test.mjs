@@ -146,14 +146,15 @@ describe("data not arrived yet", () => {
     const s = await openPage(chrome, dev, "?tiles=none");
     try {
       const { page } = s;
-      await setFault(dev, "slow", "&delay=2500&count=1");
+      await setFault(dev, "slow", "&delay=6000&count=1"); // (within the page's 10 s timeout)
       // Far north of everything cached: the old field (nothing there) would draw it all green.
       await page.evaluate(() => window.rgeofieldDemo.map.setView([41.2, -86.9], 13, { animate: false }));
       await page.waitForFunction(() => document.getElementById("status").dataset.state === "loading", null, { timeout: 5000, polling: 20 });
+      assert.ok((await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells)) > 0);
       const points = await mapPoints(page);
       const waiting = await shownPixels(page, points);
+      assert.equal(await page.getAttribute("#status", "data-state"), "loading", "(the screen was read while loading)");
       assert.equal(waiting.filter(looksGreen).length, 0, "nothing looks free while its data is on the way");
-      assert.ok((await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells)) > 0);
       await settled(page);
       assert.equal(await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells), 0, "known once it arrived");
       const arrived = await shownPixels(page, points.filter((p) => p.value < 0.01));

@@ -83,7 +83,8 @@ function failureInWords(error) {
 export function loadFailureText(errors, { missing = [], kept = false } = {}) {
   const words = [...new Set(errors.map(failureInWords))].join("; ");
   const details = errors.map((e) => e?.message ?? String(e)).join("\n");
-  const from = missing.length ? ` from ${missing.join(" and ")}` : "";
+  if (missing.length === 0) return `Loading restrictions failed: ${words}.\n${details}`; // (not a source's: e.g. the field could not be built)
+  const from = ` from ${missing.join(" and ")}`;
   const shows = kept
     ? "The map keeps the last field; where it has no data the map is hatched grey: restrictions unknown."
     : `Nothing has arrived${from}: where its restrictions are missing the map is hatched grey (unknown), not free.`;
@@ -92,8 +93,8 @@ export function loadFailureText(errors, { missing = [], kept = false } = {}) {
 
 /** The status line after a failed load (`missing`: the names of the sources without their data). */
 export function loadFailureStatus(missing) {
-  const who = missing.length ? missing.join(" and ") : "a source";
-  return `Restrictions from ${who} could not be loaded: the hatched grey areas are unknown, not free (see the banner).`;
+  if (missing.length === 0) return "The last load failed (see the banner).";
+  return `Restrictions from ${missing.join(" and ")} could not be loaded: the hatched grey areas are unknown, not free (see the banner).`;
 }
 
 /**
