@@ -73,6 +73,12 @@ describe("a failed re-plan leaves nothing stale", () => {
     assert.equal(failed.chart, false, "no chart left");
     assert.equal(await page.isVisible("#route-download"), false);
     assert.equal(await shown(page), null);
+    // The limit back at 1: planned again, a current result.
+    await page.fill("#route-limit", "1");
+    await page.waitForFunction(() => document.getElementById("route-status").dataset.state === "ready", null, { timeout: 10000, polling: 10 });
+    const again = await routeDone(page);
+    assert.equal(again.results.compliant, "yes");
+    assert.equal(again.stale, null);
   });
 
   test("a cancelled re-plan leaves the old results marked out of date, in words", async () => {

@@ -299,8 +299,9 @@ export class RoutePanel {
   }
 
   _optionsChanged() {
-    if (this.shown?.kind === "plan" || this.pendingKind === "plan") this.plan();
+    if (this.shown?.kind === "plan" || this.pendingKind === "plan" || this.failed?.plan) this.plan();
     else if (this.shown?.kind === "own") this.check();
+    else if (this.failed?.route) this.check(this.failed.route); // a check that failed: tried again with the new options
   }
 
   plan() {
@@ -355,6 +356,7 @@ export class RoutePanel {
       } else {
         const was = this.shown ? " The previous results were removed: they do not answer the settings now in the panel." : "";
         this._clearResults();
+        this.failed = message.type === "plan" ? { plan: true } : { route: message.route }; // what new options re-run
         this._status("error", `${verb} failed: ${planFailureWords(e.message)}${was}`);
       }
     } finally {
@@ -380,6 +382,7 @@ export class RoutePanel {
     if (this.worker.busy) this.worker.cancel();
     this.setMode(null);
     this._clearResults();
+    this.failed = null;
     this.markerGroup.clearLayers(); // the start and goal go with the route
     this.picked = false;
     $("route-start").value = "";
@@ -431,6 +434,7 @@ export class RoutePanel {
   /** Draws the route, its violations in red, the numbers and the chart. */
   show(kind, { route, report, ms }, limit, when = { time: null, altitude: null }) {
     this.shown = { kind, route, report, ms, limit, when };
+    this.failed = null;
     this.routeGroup.clearLayers();
     const ll = (p) => [p[1], p[0]];
     polyline(route.map(ll), { color: COLOURS[kind], weight: 4, opacity: 0.9, className: `route-line route-${kind}` }).addTo(this.routeGroup);
