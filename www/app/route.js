@@ -168,7 +168,8 @@ export class RoutePanel {
     this.markerGroup = layerGroup().addTo(map);
     this.mode = null; // null | "pick" | "draw"
     this.drawn = []; // LatLngs of the route being drawn
-    this.shown = null; // { kind: "plan" | "own", route, report, ms } on the map now
+    this.shown = null; // { kind: "plan" | "own", route, report, ms, limit, when } on the map now
+    this.failed = null; // the request that failed last ({ plan: true } | { route }), re-run by new options
     this.generation = 0; // answers of older requests are ignored
     this._wire();
     // Results are for the time and altitude they were made at: a move of either makes them stale.
