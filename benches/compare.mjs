@@ -1,7 +1,8 @@
 // Two builds of the npm package side by side, in one process, on the same inputs: the 1920×1080
 // viewport render (45 tiles at z14; points clustered, mixed units, points spread over the
-// viewport), planRoute at 10⁶ cells over 2 000 units, and checkRoute of 1 000 vertices against
-// 10 000 units (the scenes of benches/render.mjs and benches/route.mjs). Runs alternate between
+// viewport), field.sample of 100 000 values over 10 000 units of each kind (the scenes of
+// benches/eval.mjs), planRoute at 10⁶ cells over 2 000 units, and checkRoute of 1 000 vertices
+// against 10 000 units (the scenes of benches/render.mjs and benches/route.mjs). Runs alternate between
 // the builds, so a slower machine moment falls on both; each row gives both medians, the ratio
 // new / base, and whether the two builds' outputs are identical (tile bytes, plan and check).
 //
@@ -11,7 +12,7 @@
 
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import { lonlatField, routeAcross, scene, viewportScene, viewportTiles } from "./scenes.mjs";
+import { lonlatField, routeAcross, scene, spreadQueries, spreadScene, viewportScene, viewportTiles } from "./scenes.mjs";
 import { median } from "./timing.mjs";
 
 const args = process.argv.slice(2);
@@ -53,10 +54,20 @@ const viewport = (doc) => [
 ];
 const same = (keys) => (x, y) => keys.every((k) => Object.is(k(x), k(y)));
 
+const queries = spreadQueries(10000, 100000);
+const sample = (kind) => [
+  (Field) => ({ field: Field.fromRGeoJSON(spreadScene(kind, 10000)) }),
+  ({ field }) => field.sample(queries),
+  (x, y) => x.length === y.length && x.every((v, i) => Object.is(v, y[i])),
+];
+
 const rows = [
   compare("viewport, 10 000 points", ...viewport(scene("Points", 10000))),
   compare("viewport, 10 000 mixed units", ...viewport(scene("Mixed", 10000))),
   compare("viewport, 10 000 points spread", ...viewport(viewportScene(10000))),
+  ...["Points", "Lines", "Polygons", "Ellipses", "Mixed"].map((kind) =>
+    compare(`sample, 100 000 values, 10 000 ${kind.toLowerCase()}`, ...sample(kind)),
+  ),
   compare(
     "planRoute, 2 000 units, 10⁶ cells",
     (Field) => lonlatField(Field, 2000, 10, 7),

@@ -112,6 +112,7 @@ impl Aabb {
         }
     }
 
+    #[inline]
     pub fn contains(self, p: DVec2) -> bool {
         p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y
     }

@@ -113,6 +113,7 @@ impl GridIndex {
     }
 
     /// The (clamped) cell of a position.
+    #[inline]
     fn cell_of(&self, p: DVec2) -> (usize, usize) {
         let c = ((p - self.origin) * self.inv_cell).floor();
         let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n.saturating_sub(1));
@@ -127,18 +128,24 @@ impl GridIndex {
         c.x >= 0.0 && c.y >= 0.0 && c.x < self.nx as f64 && c.y < self.ny as f64
     }
 
-    /// Calls `f` once for every item whose box may contain `p`.
+    /// Every item whose box may contain `p`: those of its cell, then those everywhere.
     #[inline]
-    pub fn for_each_at(&self, p: DVec2, mut f: impl FnMut(u32)) {
-        if self.inside(p) {
+    pub fn candidates(&self, p: DVec2) -> impl Iterator<Item = u32> + '_ {
+        let cell = if self.inside(p) {
             let (x, y) = self.cell_of(p);
             let c = y * self.nx + x;
             let (s, e) = (self.starts[c] as usize, self.starts[c + 1] as usize);
-            for &i in &self.items[s..e] {
-                f(i);
-            }
-        }
-        for &i in &self.everywhere {
+            &self.items[s..e]
+        } else {
+            &[]
+        };
+        cell.iter().chain(&self.everywhere).copied()
+    }
+
+    /// Calls `f` once for every item whose box may contain `p`.
+    #[inline]
+    pub fn for_each_at(&self, p: DVec2, mut f: impl FnMut(u32)) {
+        for i in self.candidates(p) {
             f(i);
         }
     }
@@ -181,11 +188,14 @@ pub struct Index {
 }
 
 impl Index {
-    /// Calls `f` once for every part whose box may contain `p`.
+    /// Calls `f` once for every part whose box may contain `p`: the static grid's, then the
+    /// live grid's. `f` is called from one place, in one loop, so the compiler inlines it
+    /// there (a closure called from several loops is a call per part otherwise).
     #[inline]
     pub fn for_each_at(&self, p: DVec2, mut f: impl FnMut(u32)) {
-        self.base.for_each_at(p, &mut f);
-        self.live.for_each_at(p, f);
+        for i in self.base.candidates(p).chain(self.live.candidates(p)) {
+            f(i);
+        }
     }
 
     /// Every part whose cells meet box `b`, each once (in no particular order), into `out`.

@@ -111,6 +111,7 @@ impl LiveGrid {
         self.items
     }
 
+    #[inline]
     fn cell_of(&self, p: DVec2) -> (i64, i64) {
         let c = (p / self.cell).floor();
         // Saturating casts; the ±2⁵⁰ clamp keeps spans' areas from overflowing.
@@ -287,25 +288,28 @@ impl LiveGrid {
         }
     }
 
-    /// Calls `f` once for every item whose box may contain `p`.
+    /// Every item whose box may contain `p`: those of its bucket whose span holds its cell,
+    /// then the wide ones.
     #[inline]
-    pub fn for_each_at(&self, p: DVec2, mut f: impl FnMut(u32)) {
-        if self.items == 0 {
-            return;
-        }
-        if !self.buckets.is_empty() && p.is_finite() {
-            let (x, y) = self.cell_of(p);
-            if let Some(bucket) = self.buckets.get(bucket_of(x, y, self.buckets.len() - 1)) {
-                for &i in bucket {
-                    if self.span(i).is_some_and(|s| s.contains(x, y)) {
-                        f(i);
-                    }
-                }
-            }
-        }
-        for &i in &self.wide {
-            f(i);
-        }
+    pub fn candidates(&self, p: DVec2) -> impl Iterator<Item = u32> + '_ {
+        let (x, y) = if p.is_finite() {
+            self.cell_of(p)
+        } else {
+            (0, 0)
+        };
+        let bucket = if self.items > 0 && !self.buckets.is_empty() && p.is_finite() {
+            self.buckets
+                .get(bucket_of(x, y, self.buckets.len() - 1))
+                .map_or(&[][..], Vec::as_slice)
+        } else {
+            &[]
+        };
+        let wide = if self.items > 0 { &self.wide[..] } else { &[] };
+        bucket
+            .iter()
+            .copied()
+            .filter(move |&i| self.span(i).is_some_and(|s| s.contains(x, y)))
+            .chain(wide.iter().copied())
     }
 
     fn span(&self, i: u32) -> Option<Span> {
@@ -383,7 +387,7 @@ mod tests {
 
     fn found_at(g: &LiveGrid, p: DVec2) -> Vec<u32> {
         let mut v = Vec::new();
-        g.for_each_at(p, |i| v.push(i));
+        v.extend(g.candidates(p));
         v
     }
 

@@ -124,6 +124,7 @@ impl UnitInfo {
 
     /// Whether the unit counts at time `t` (seconds since the epoch) and height `alt`; `None`
     /// for either: every time, every altitude.
+    #[inline]
     pub fn active(&self, t: Option<f64>, alt: Option<Height>) -> bool {
         if self.removed || t.is_some_and(f64::is_nan) {
             return false;
@@ -318,6 +319,7 @@ impl Field {
         }
     }
 
+    #[inline]
     pub(crate) fn nearest(&self, x: DVec2) -> Option<(usize, f64)> {
         if let Some(near) = &self.near {
             if let Some(hit) = self.nearest_in(near, x) {
@@ -332,6 +334,7 @@ impl Field {
 
     /// [`Field::nearest`] within one index, in two cheap passes: the part with the smallest
     /// box lower bound is evaluated first, then only parts whose bound is below the best `q`.
+    #[inline]
     fn nearest_in(&self, index: &Index, x: DVec2) -> Option<(usize, f64)> {
         let (mut first, mut first_lb) = (None, f64::INFINITY);
         index.for_each_at(x, |i| {

@@ -49,6 +49,7 @@ impl Part {
     }
 
     /// `q` and `∂q/∂x` with respect to input coordinates (degrees or plane units).
+    #[inline]
     pub fn q_grad_at(&self, x: DVec2) -> (f64, DVec2) {
         let (q, g) = self.shape.q_grad(self.frame.to_local(x), &self.metric);
         (q, g * self.frame.scale)

@@ -67,6 +67,7 @@ impl Blocks {
 }
 
 /// The row whose centre is nearest to `y` (rows run north to south), clamped to the image.
+#[inline]
 fn nearest_row(grid: &PixelGrid, y: f64) -> usize {
     let j = grid.rows.partition_point(|&r| r > y);
     match (
@@ -205,6 +206,7 @@ pub fn scan_max(
 type BlockRange = (usize, usize, usize, usize);
 
 impl BlockScratch {
+    #[inline]
     fn touch(&mut self, blocks: &Blocks, (bx0, by0, bx1, by1): BlockRange) {
         for by in by0..=by1 {
             for t in self

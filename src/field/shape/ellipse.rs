@@ -61,6 +61,7 @@ impl Ellipse {
 
     /// `q` and `∇q = 2 Jᵀ A⁻¹ g` with `g = s·v`, `s = 1 − 1/r`, `r = ‖B⁻¹v‖`:
     /// `J = s I + v ∇sᵀ`, `∇s = B⁻ᵀB⁻¹v / r³`.
+    #[inline]
     pub fn q_grad(&self, l: DVec2, m: &Metric) -> (f64, DVec2) {
         let v = l - self.c;
         let w = self.b_inv * v;
@@ -75,6 +76,7 @@ impl Ellipse {
         (m.q(g), 2.0 * (s * mg + grad_s * v.dot(mg)))
     }
 
+    #[inline]
     pub fn bounds(&self) -> Aabb {
         Aabb {
             min: self.c - self.half,

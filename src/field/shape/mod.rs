@@ -43,6 +43,7 @@ impl Shape {
     }
 
     /// `q` and its gradient with respect to the local position.
+    #[inline]
     pub fn q_grad(&self, l: DVec2, m: &Metric) -> (f64, DVec2) {
         match self {
             Shape::Point(s) => s.q_grad(l, m),
@@ -54,6 +55,7 @@ impl Shape {
     }
 
     /// Bounding box of the restricted set itself (where `g = 0`), local coordinates.
+    #[inline]
     pub fn bounds(&self) -> Aabb {
         match self {
             Shape::Point(s) => s.bounds(),

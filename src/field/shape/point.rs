@@ -16,11 +16,13 @@ impl Point {
     }
 
     /// `q` and `∇q = 2 A⁻¹ g`.
+    #[inline]
     pub fn q_grad(&self, l: DVec2, m: &Metric) -> (f64, DVec2) {
         let g = l - self.c;
         (m.q(g), 2.0 * m.apply(g))
     }
 
+    #[inline]
     pub fn bounds(&self) -> Aabb {
         Aabb::point(self.c)
     }

@@ -32,6 +32,7 @@ impl Polygon {
     }
 
     /// Even–odd point-in-polygon test over all edges (crossings of a ray towards +x).
+    #[inline]
     pub fn contains(&self, l: DVec2) -> bool {
         if !self.bounds.contains(l) {
             return false;
@@ -58,6 +59,7 @@ impl Polygon {
             .min_by(|x, y| x.1.total_cmp(&y.1))
     }
 
+    #[inline]
     pub fn q(&self, l: DVec2, m: &Metric) -> f64 {
         if self.contains(l) {
             return 0.0;
@@ -65,6 +67,7 @@ impl Polygon {
         self.nearest_edge(l, m).map_or(f64::INFINITY, |(_, q)| q)
     }
 
+    #[inline]
     pub fn q_grad(&self, l: DVec2, m: &Metric) -> (f64, DVec2) {
         if self.contains(l) {
             return (0.0, DVec2::ZERO);

@@ -32,6 +32,7 @@ impl Rect {
     }
 
     /// `q` and `∇q = 2 J A⁻¹ g`, `J = diag(outside along x, outside along y)`.
+    #[inline]
     pub fn q_grad(&self, l: DVec2, m: &Metric) -> (f64, DVec2) {
         let g = self.displacement(l);
         let mg = m.apply(g);
@@ -40,6 +41,7 @@ impl Rect {
         (m.q(g), 2.0 * DVec2::new(jx * mg.x, jy * mg.y))
     }
 
+    #[inline]
     pub fn bounds(&self) -> Aabb {
         Aabb {
             min: self.min,

@@ -51,6 +51,7 @@ impl Segment {
 
     /// `q` and `∇q = 2 Jᵀ A⁻¹ g` with `J = I − d dᵀ/‖d‖²` in the interior and `J = I` past the
     /// ends (the projection moves with x inside the segment, which matters for anisotropic A).
+    #[inline]
     pub fn q_grad(&self, l: DVec2, m: &Metric) -> (f64, DVec2) {
         let (t, clamped) = self.t(l);
         let g = l - (self.a + t * self.d);
@@ -63,6 +64,7 @@ impl Segment {
         (m.q(g), grad)
     }
 
+    #[inline]
     pub fn bounds(&self) -> Aabb {
         Aabb::point(self.a).union(Aabb::point(self.a + self.d))
     }
