@@ -12,6 +12,7 @@
 #        pkg/rgeofield_bg.wasm                 one wasm, shared by both builds
 #        pkg/leaflet.js, leaflet.d.ts          the Leaflet layer (exports: ./leaflet), from the template
 #        pkg/sources.js, sources.d.ts          LAR-backend client, area loader (exports: ./sources)
+#      the glue's JSDoc type tags dropped (the .d.ts files hold the types: glue_types)
 #   5. prints raw and gzipped sizes, and OVER BUDGET when the wasm and the web glue pass 256 KiB
 #      gzipped.
 #
@@ -90,6 +91,19 @@ node_glue() {
   cp "$STAGE/node/rgeofield.d.ts" "$PKG/node/rgeofield.d.ts"
 }
 
+# The types are the .d.ts files' (src/wasm/types.rs): the glue's JSDoc type tags repeat them
+# (weight in every browser), so they go; its prose stays. The raw wasm exports of InitOutput take
+# `unknown`, not `any` (the public .d.ts has no `any`: tests/types/no-any.test.mjs).
+glue_types() {
+  local f
+  for f in "$PKG/rgeofield.js" "$PKG/node/rgeofield.js"; do
+    sed -i -E '/^[[:space:]]*\* @(param|returns) \{/d' "$f"
+  done
+  grep -q '^export interface InitOutput {' "$PKG/rgeofield.d.ts" ||
+    die "the web .d.ts of this wasm-bindgen has no InitOutput; update glue_types in build.sh"
+  sed -i -E '/^export interface InitOutput \{/,/^\}/ s/: any\b/: unknown/g' "$PKG/rgeofield.d.ts"
+}
+
 assemble_pkg() {
   local version
   version="$(crate_version)"
@@ -105,6 +119,7 @@ assemble_pkg() {
   cp "$STAGE/web/rgeofield.js" "$STAGE/web/rgeofield.d.ts" "$PKG/"
   cp "$STAGE/rgeofield_bg.opt.wasm" "$PKG/rgeofield_bg.wasm"
   node_glue
+  glue_types
   check_files
   echo "build.sh: assembled pkg/ (rgeofield $version)"
 }

@@ -13,7 +13,10 @@ use wasm_bindgen::prelude::*;
 /// once, in row order (positions beyond the world clamp to its edge tiles); undefined when they
 /// meet more than 4096 tiles (re-draw everything then).
 #[wasm_bindgen(js_name = touchedTiles)]
-pub fn touched_tiles_js(bounds: JsValue, zoom: u32) -> Result<Option<Vec<u32>>, JsValue> {
+pub fn touched_tiles_js(
+    #[wasm_bindgen(unchecked_param_type = "LonLatBox[]")] bounds: JsValue,
+    zoom: u32,
+) -> Result<Option<Vec<u32>>, JsValue> {
     let boxes: Vec<[f64; 4]> = serde_wasm_bindgen::from_value(bounds).map_err(|_| {
         ArgError::Input(
             "touchedTiles takes a list of [west, south, east, north] boxes in degrees".into(),
@@ -25,7 +28,10 @@ pub fn touched_tiles_js(bounds: JsValue, zoom: u32) -> Result<Option<Vec<u32>>, 
 /// Throws the Error that the call `kind` ("load", "render", "check", "plan" or "at") would
 /// throw for `options`, and returns undefined when it would throw none for them.
 #[wasm_bindgen(js_name = validateOptions)]
-pub fn validate_options(kind: &str, options: JsValue) -> Result<(), JsValue> {
+pub fn validate_options(
+    #[wasm_bindgen(unchecked_param_type = "OptionsKind")] kind: &str,
+    #[wasm_bindgen(unchecked_param_type = "unknown")] options: JsValue,
+) -> Result<(), JsValue> {
     match kind {
         "load" => load_options(options).map(drop),
         "render" => Ok(render_options(options)?.validate()?),

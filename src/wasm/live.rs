@@ -39,7 +39,10 @@ impl Field {
     /// (`properties.time`, a zone's applicability) and altitude (metres above ground; `ground`,
     /// the ground's metres above mean sea level, for AMSL bands: format §7.2). Time and altitude
     /// may be left out (every time, every altitude). A new Field (free it too).
-    pub fn at(&self, options: JsValue) -> Result<Field, JsValue> {
+    pub fn at(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "AtOptions | null")] options: JsValue,
+    ) -> Result<Field, JsValue> {
         let (t, altitude) = at_options(options)?;
         Ok(Field::new(self.inner.at(t, altitude)))
     }
@@ -47,11 +50,12 @@ impl Field {
     /// Adds or replaces temporary unit(s) `id` from one RGeoJSON feature (text or object);
     /// `{ expires }` (RFC 3339 or ms) ends them. Returns `{ bounds }`: where the field changed.
     /// Throws, changing nothing, for a feature that cannot be loaded.
+    #[wasm_bindgen(unchecked_return_type = "Touched")]
     pub fn upsert(
         &mut self,
         id: &str,
-        feature: JsValue,
-        options: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string | object")] feature: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "UpsertOptions | null")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
         let o: UpsertInput = options_from_js(options, "upsert", UPSERT_OPTIONS)?;
         let expires = o.resolve()?;
@@ -66,6 +70,7 @@ impl Field {
 
     /// Removes temporary unit(s) `id`: `{ bounds }` where the field changed, or null when `id`
     /// is not held.
+    #[wasm_bindgen(unchecked_return_type = "Touched | null")]
     pub fn remove(&mut self, id: &str) -> Result<JsValue, JsValue> {
         match self.inner.remove(id) {
             Some(t) => touched_js(&t, None),
@@ -74,7 +79,11 @@ impl Field {
     }
 
     /// Drops the temporary units expired at `time` (RFC 3339 or ms): `{ ids, bounds }`.
-    pub fn expire(&mut self, time: JsValue) -> Result<JsValue, JsValue> {
+    #[wasm_bindgen(unchecked_return_type = "Expired")]
+    pub fn expire(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Time")] time: JsValue,
+    ) -> Result<JsValue, JsValue> {
         let t = time_arg(
             time,
             "time",
@@ -95,8 +104,12 @@ impl Field {
     /// (RFC 3339 text or ms) and not at the other (time window, track window, expiry).
     /// `all: true`, with no bounds, when there would be more than 256 boxes: everything may
     /// have changed.
-    #[wasm_bindgen(js_name = switchedBetween)]
-    pub fn switched_between(&self, t0: JsValue, t1: JsValue) -> Result<JsValue, JsValue> {
+    #[wasm_bindgen(js_name = switchedBetween, unchecked_return_type = "Switched")]
+    pub fn switched_between(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Time")] t0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Time")] t1: JsValue,
+    ) -> Result<JsValue, JsValue> {
         let taken =
             |what| format!("{what} must be a time: milliseconds since 1970 or an RFC 3339 string");
         let t0 = time_arg(t0, "t0", &taken("t0"))?;

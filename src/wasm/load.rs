@@ -71,7 +71,10 @@ impl Field {
     /// Throws when nothing can be loaded; rejected features (and warnings of loaded ones) are
     /// listed in `issues`, excluded zones in `excluded`.
     #[wasm_bindgen(js_name = fromRGeoJSON)]
-    pub fn from_rgeojson(input: JsValue, options: JsValue) -> Result<Field, JsValue> {
+    pub fn from_rgeojson(
+        #[wasm_bindgen(unchecked_param_type = "DocumentInput")] input: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "LoadOptions | null")] options: JsValue,
+    ) -> Result<Field, JsValue> {
         let options = load_options(options)?;
         let text = text_of(&input, "RGeoJSON text or an object", "the input object")?;
         Ok(Field::new(crate::load_str(&text, &options)?))
@@ -80,7 +83,10 @@ impl Field {
     /// The loaded units as the JSON text of a FeatureCollection; `{ encoding: "rgeojson" }`
     /// (default) or `"standard"` (RFC 7946 geometries, format §1.10).
     #[wasm_bindgen(js_name = toGeoJSON)]
-    pub fn to_geojson(&self, options: JsValue) -> Result<String, JsValue> {
+    pub fn to_geojson(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "ExportOptions | null")] options: JsValue,
+    ) -> Result<String, JsValue> {
         let input: ExportInput = options_from_js(options, "toGeoJSON", EXPORT_OPTIONS)?;
         Ok(self.inner.to_geojson(input.resolve()?)?)
     }
@@ -125,7 +131,10 @@ impl Field {
     /// Loads several documents (texts, or `{ text, collection }`) as one field: paths are
     /// `documents[i].…`, a feature that an earlier document holds too is loaded once (format §1.9).
     #[wasm_bindgen(js_name = fromDocuments)]
-    pub fn from_documents(documents: JsValue, options: JsValue) -> Result<Field, JsValue> {
+    pub fn from_documents(
+        #[wasm_bindgen(unchecked_param_type = "DocumentText[]")] documents: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "LoadOptions | null")] options: JsValue,
+    ) -> Result<Field, JsValue> {
         let options = load_options(options)?;
         let owned = documents_of(&documents)?;
         let docs: Vec<crate::Document> = owned

@@ -10,6 +10,7 @@
 //! - `route.rs`: `checkRoute` and `planRoute`
 //! - `time_zones.rs`: the zones of weekly schedules and their tables of offsets
 //! - `api.rs`: free functions (touched tiles, option validation, constants, memory)
+//! - `types.rs`: the TypeScript types of options, results and errors (the `.d.ts` only)
 
 mod api;
 mod convert;
@@ -20,6 +21,7 @@ mod query;
 mod render;
 mod route;
 mod time_zones;
+mod types;
 
 use crate::raster::{Ramp, RampSpec, Scratch};
 use std::cell::RefCell;

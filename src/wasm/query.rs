@@ -18,14 +18,14 @@ impl Field {
 
     /// `[{ path, message, severity }]`: one `"error"` per rejected feature, and the
     /// `"warning"`s of features that loaded (format §1.7).
-    #[wasm_bindgen(getter)]
+    #[wasm_bindgen(getter, unchecked_return_type = "Issue[]")]
     pub fn issues(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.issues())?)
     }
 
     /// `[{ path, kind, collection, id, properties }]`, one per unit (loaded, then temporary;
     /// `null` in the slot of a temporary unit removed since).
-    #[wasm_bindgen(getter)]
+    #[wasm_bindgen(getter, unchecked_return_type = "Array<UnitInfo | null>")]
     pub fn units(&self) -> Result<JsValue, JsValue> {
         let units: Vec<Option<&crate::UnitInfo>> = self
             .inner
@@ -38,7 +38,7 @@ impl Field {
 
     /// `[{ path, identifier, reason }]`, one per zone read but not loaded (`zoneTypes`,
     /// `authorizations`; format §9.4).
-    #[wasm_bindgen(getter)]
+    #[wasm_bindgen(getter, unchecked_return_type = "ExcludedZone[]")]
     pub fn excluded(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.excluded())?)
     }
@@ -46,13 +46,13 @@ impl Field {
     /// `[{ name, loaded, rejected, excluded }]` per collection (`name` null outside LAR-backend
     /// input; `excluded`: zones left out, format §9.4, and features of collections the load
     /// option `collections` leaves out).
-    #[wasm_bindgen(getter)]
+    #[wasm_bindgen(getter, unchecked_return_type = "CollectionCount[]")]
     pub fn collections(&self) -> Result<JsValue, JsValue> {
         Ok(to_js(self.inner.collection_counts())?)
     }
 
     /// `"lonlat"` or `"planar"`.
-    #[wasm_bindgen(getter)]
+    #[wasm_bindgen(getter, unchecked_return_type = "\"lonlat\" | \"planar\"")]
     pub fn coordinates(&self) -> String {
         match self.inner.mode() {
             CoordMode::LonLat => "lonlat".into(),
@@ -79,14 +79,14 @@ impl Field {
     }
 
     /// `[dΩ/dx, dΩ/dy]` per metre (per plane unit).
-    #[wasm_bindgen(js_name = gradientAt)]
+    #[wasm_bindgen(js_name = gradientAt, unchecked_return_type = "[number, number]")]
     pub fn gradient_at(&self, x: f64, y: f64) -> Result<JsValue, JsValue> {
         let g = self.inner.gradient_at(DVec2::new(x, y));
         Ok(to_js(&[g.x, g.y])?)
     }
 
     /// `[{ unit, value }]`: σ of each unit reaching this position.
-    #[wasm_bindgen(js_name = unitsAt)]
+    #[wasm_bindgen(js_name = unitsAt, unchecked_return_type = "UnitValue[]")]
     pub fn units_at(&self, x: f64, y: f64) -> Result<JsValue, JsValue> {
         #[derive(Serialize)]
         struct UnitValue {

@@ -24,7 +24,7 @@ impl Field {
         z: u32,
         x: u32,
         y: u32,
-        options: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "TileOptions | null")] options: JsValue,
     ) -> Result<Clamped<Vec<u8>>, JsValue> {
         let o = render_options(options)?;
         if self.inner.mode() != CoordMode::LonLat {
@@ -45,7 +45,7 @@ impl Field {
         max_y: f64,
         width: usize,
         height: usize,
-        options: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "AreaOptions | null")] options: JsValue,
     ) -> Result<Clamped<Vec<u8>>, JsValue> {
         let o = render_options(options)?;
         o.check_area()?;

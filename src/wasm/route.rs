@@ -93,8 +93,12 @@ impl Field {
     /// `profile: { distance, value }` (Float64Arrays): Ω at n points evenly spaced along the
     /// route, distances from the start as `length` measures them, in the field the check
     /// uses (flown: the units active when the drone is there).
-    #[wasm_bindgen(js_name = checkRoute)]
-    pub fn check_route(&self, route: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
+    #[wasm_bindgen(js_name = checkRoute, unchecked_return_type = "CheckReport")]
+    pub fn check_route(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "RouteInput")] route: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "CheckOptions | null")] options: JsValue,
+    ) -> Result<JsValue, JsValue> {
         let c = check_options(options)?;
         let positions = route_of(&route)?;
         let report = match (c.when, c.altitude) {
@@ -115,12 +119,12 @@ impl Field {
 
     /// A GeoJSON `Feature<LineString>` from `from` to `to` (positions `[x, y]`) with the
     /// check's numbers in `properties`; throws with the reason when there is no route.
-    #[wasm_bindgen(js_name = planRoute)]
+    #[wasm_bindgen(js_name = planRoute, unchecked_return_type = "Plan")]
     pub fn plan_route(
         &self,
-        from: JsValue,
-        to: JsValue,
-        options: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PositionInput")] from: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PositionInput")] to: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "PlanOptions | null")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
         let (mut plan, on_progress) = plan_options(options)?;
         let from = position_of(&from, "start")?;

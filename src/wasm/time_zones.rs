@@ -69,7 +69,10 @@ impl Field {
     /// it, and count as active elsewhere. Throws (kind "input"), changing nothing, for a table
     /// that is not such rows.
     #[wasm_bindgen(js_name = setTimeZones)]
-    pub fn set_time_zones(&mut self, tables: JsValue) -> Result<(), JsValue> {
+    pub fn set_time_zones(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "ZoneTables")] tables: JsValue,
+    ) -> Result<(), JsValue> {
         let checked = zone_rows(&tables, "setTimeZones")
             .and_then(|rows| ZoneTable::by_name(&rows).map_err(|m| format!("setTimeZones: {m}")))
             .map_err(ArgError::Input)?;
@@ -83,8 +86,8 @@ impl Field {
     #[wasm_bindgen(js_name = unresolvedTimeZones)]
     pub fn unresolved_time_zones(
         &self,
-        from: JsValue,
-        to: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Time")] from: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Time")] to: JsValue,
     ) -> Result<Vec<String>, JsValue> {
         let taken = "unresolvedTimeZones takes times: milliseconds since 1970 or RFC 3339 strings";
         let t0 = time_arg(from, "from", taken)?;
