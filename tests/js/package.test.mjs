@@ -4,7 +4,7 @@ import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { installPackage, nodeEval, ROOT } from "./helpers.mjs";
+import { installPackage, nodeEval, ROOT, sh } from "./helpers.mjs";
 
 let project;
 let installed; // the installed package.json
@@ -15,11 +15,26 @@ before(async () => {
 });
 after(() => project?.cleanup());
 
-test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet, sources and timezones modules and the README", () => {
+test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet, sources and timezones modules, the CLI and the README", () => {
   const files = project.packed.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
     "README.md",
     "circles.js",
+    "cli/args.js",
+    "cli/check.js",
+    "cli/load.js",
+    "cli/main.js",
+    "cli/plan.js",
+    "cli/pmtiles.js",
+    "cli/png.js",
+    "cli/progress.js",
+    "cli/render.js",
+    "cli/tile-grid.js",
+    "cli/tile-pool.js",
+    "cli/tile-render.js",
+    "cli/tile-worker.js",
+    "cli/tiles.js",
+    "cli/validate.js",
     "draw-queue.js",
     "http.js",
     "leaflet.d.ts",
@@ -59,6 +74,14 @@ test("exports: browser comes before node, so --conditions=browser wins in Node t
   for (const condition of Object.values(dot)) {
     assert.equal(Object.keys(condition)[0], "types", "types must come first in each condition");
   }
+});
+
+test("the bin: `npx rgeofield` in the installed project runs the CLI", async () => {
+  assert.deepEqual(installed.bin, { rgeofield: "./cli/main.js" });
+  const { stdout } = await sh("npx", ["--offline", "--no-install", "rgeofield", "--help"], { cwd: project.dir });
+  assert.match(stdout, /^Usage: rgeofield COMMAND/);
+  const { stdout: validated } = await sh("npx", ["--offline", "--no-install", "rgeofield", "validate", join(ROOT, "www/data/lafayette.rgeojson")], { cwd: project.dir });
+  assert.match(validated, /lafayette\.rgeojson: \d+ units loaded, 0 errors, 0 warnings/);
 });
 
 test("Node resolves the Node build", async () => {
