@@ -9,7 +9,9 @@
 #   wasm-node     the wasm tests in Node.js (wasm-bindgen-test-runner; tests/wasm_node.rs …)
 #   wasm-browser  the wasm tests configured run_in_browser, in headless Chromium (tests/wasm_browser.rs)
 #   build         scripts/build.sh: the npm package in pkg/
-#   package       node --test tests/js/: the packed package installed into a fresh project
+#   package       node --test tests/js/ tests/types/: the packed package installed into a fresh
+#                 project; the CLI; tsc --strict on a consumer of each entry point, no `any` in
+#                 the .d.ts, publint and attw; a Vite build of a page loading the wasm in Chromium
 #   e2e           node --test tests/e2e/: the LAR-backend client against the dev server, and the
 #                 demo page in headless Chromium (playwright-core) against the dev server on a free
 #                 loopback port, base map off; screenshot and timings in tests/artifacts/
@@ -82,7 +84,7 @@ stage_build() {
 }
 
 stage_package() {
-  node --test --test-reporter=spec "$ROOT/tests/js/"
+  node --test --test-reporter=spec "$ROOT/tests/js/" "$ROOT/tests/types/"
 }
 
 # One test file at a time: the browser tests and the client tests share two cores.

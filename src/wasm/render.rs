@@ -18,7 +18,7 @@ pub(super) fn render_options(options: JsValue) -> Result<RenderInput, JsValue> {
 impl Field {
     /// Web Mercator tile `z/x/y` as straight RGBA (`size × size × 4` bytes; `size` 256 by
     /// default, 512 for devicePixelRatio 2).
-    #[wasm_bindgen(js_name = renderTile)]
+    #[wasm_bindgen(js_name = renderTile, unchecked_return_type = "Uint8ClampedArray<ArrayBuffer>")]
     pub fn render_tile(
         &self,
         z: u32,
@@ -35,7 +35,7 @@ impl Field {
     }
 
     /// The rectangle `[minX, minY]–[maxX, maxY]` (north up) as a `width × height` RGBA image.
-    #[wasm_bindgen(js_name = renderArea)]
+    #[wasm_bindgen(js_name = renderArea, unchecked_return_type = "Uint8ClampedArray<ArrayBuffer>")]
     #[allow(clippy::too_many_arguments)]
     pub fn render_area(
         &self,

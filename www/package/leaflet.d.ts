@@ -1,11 +1,10 @@
 // Types of rgeofield/leaflet (leaflet.js). Leaflet's own types come from @types/leaflet. The
 // modules the layer is built on (draw-queue.js, live-batch.js, live-units.js) are internal.
-import type { Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent } from "leaflet";
-import type { Field } from "./rgeofield.js";
-import type { AreaLoader, AreaLoaderOptions, Source, SourceDocument } from "./sources.js";
+import type { Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent, LeafletEventHandlerFn, LeafletEventHandlerFnMap } from "leaflet";
+import type { Field, LoadOptions, LonLatBox, Ramp, UnitValue, UpsertOptions } from "./rgeofield.js";
+import type { AreaLoader, AreaLoaderOptions, Circle, Source, SourceDocument } from "./sources.js";
 
-/** A colour ramp by name, or colour stops [[value, [r, g, b, a]], …]. */
-export type Ramp = "prototype" | "heat" | "viridis" | Array<[number, [number, number, number, number]]>;
+export type { LonLatBox, Ramp, UpsertOptions } from "./rgeofield.js";
 
 /**
  * RGeoJSON text or object (Field.fromRGeoJSON), documents (texts or `{ text, collection }`,
@@ -27,7 +26,7 @@ export interface FieldLayerOptions extends GridLayerOptions {
   /** Collections drawn (LAR-backend `dbs` keys); null (default) draws all. */
   collections?: string[] | null;
   /** Options of Field.fromRGeoJSON: defaultRepulsion, collectionRepulsion, combine, cutoff. */
-  fieldOptions?: object | null;
+  fieldOptions?: LoadOptions | null;
   /** Sources to fetch the visible area from when the map stops moving. */
   sources?: Source[] | null;
   /** Options of the AreaLoader made for `sources`. */
@@ -41,15 +40,6 @@ export interface FieldLayerOptions extends GridLayerOptions {
    * longer (4 times the cost of the last batch), gathering the changes meanwhile.
    */
   liveInterval?: number;
-}
-
-/** A lon/lat box `[west, south, east, north]` in degrees. */
-export type LonLatBox = [number, number, number, number];
-
-/** Options of FieldLayer.upsert (Field.upsert's). */
-export interface UpsertOptions {
-  /** From this instant on (ms since 1970 or RFC 3339) the units are inactive; expire() drops them. */
-  expires?: string | number;
 }
 
 /** What a temporary change touched: outside these boxes the drawn field cannot change (σ < e⁻⁸). */
@@ -101,6 +91,63 @@ export interface TileDrawEvent extends LeafletEvent {
   duration: number;
 }
 
+/** "fieldchange" and "shownchange" ({ at }: what setAt was given): the field held or drawn changed. */
+export interface FieldChangeEvent extends LeafletEvent {
+  field: Field;
+}
+export interface ShownChangeEvent extends FieldChangeEvent {
+  at: FieldAt | null;
+}
+
+/** "dataloading": the sources were asked for `area`. */
+export interface DataLoadingEvent extends LeafletEvent {
+  area: Circle;
+}
+
+/** "dataload": the sources' documents became the field. */
+export interface DataLoadEvent extends LeafletEvent {
+  field: Field;
+  documents: SourceDocument[];
+}
+
+/**
+ * "dataerror": some data failed — SourceErrors of the sources (then `area`), the Error
+ * (FieldError) of a load, or the issues of features rejected; `error` is the first.
+ */
+export interface DataErrorEvent extends LeafletEvent {
+  errors: unknown[];
+  error: unknown;
+  area?: Circle;
+}
+
+/** "dataidle": a load of the sources ended (`aborted` by a newer one, or done). */
+export interface DataIdleEvent extends LeafletEvent {
+  area: Circle;
+  aborted: boolean;
+}
+
+/** "timezones": the field took time-zone offsets from Intl for `from`–`to` (ms). */
+export interface TimeZonesEvent extends LeafletEvent {
+  resolved: string[];
+  unknown: string[];
+  from: number;
+  to: number;
+}
+
+/** The layer's own events by type. */
+export interface FieldLayerEventMap {
+  fieldchange: FieldChangeEvent;
+  shownchange: ShownChangeEvent;
+  dataloading: DataLoadingEvent;
+  dataload: DataLoadEvent;
+  dataerror: DataErrorEvent;
+  dataidle: DataIdleEvent;
+  tiledraw: TileDrawEvent;
+  livechange: LiveChangeEvent;
+  redraw: RedrawEvent;
+  timezones: TimeZonesEvent;
+}
+
 /**
  * The potential field as a GridLayer. The canvas of a tile Leaflet unloads is shrunk to 0×0 and
  * dropped from the draw queue at once. Events: "fieldchange" { field }, "dataloading" { area },
@@ -113,6 +160,15 @@ export interface TileDrawEvent extends LeafletEvent {
 export class FieldLayer extends GridLayer {
   constructor(data?: FieldData | null, options?: FieldLayerOptions);
   options: FieldLayerOptions;
+  on<K extends keyof FieldLayerEventMap>(type: K, fn: (event: FieldLayerEventMap[K]) => void, context?: unknown): this;
+  on(type: string, fn: LeafletEventHandlerFn, context?: unknown): this;
+  on(eventMap: LeafletEventHandlerFnMap): this;
+  once<K extends keyof FieldLayerEventMap>(type: K, fn: (event: FieldLayerEventMap[K]) => void, context?: unknown): this;
+  once(type: string, fn: LeafletEventHandlerFn, context?: unknown): this;
+  once(eventMap: LeafletEventHandlerFnMap): this;
+  off<K extends keyof FieldLayerEventMap>(type: K, fn?: (event: FieldLayerEventMap[K]) => void, context?: unknown): this;
+  off(type?: string, fn?: LeafletEventHandlerFn, context?: unknown): this;
+  off(eventMap: LeafletEventHandlerFnMap): this;
   /** Tiles drawn since the layer was made (every renderTile: new tiles, re-draws, refreshes). */
   readonly drawnTiles: number;
   /** Tiles queued again by redrawBounds and its callers (upsert, remove, expire, a time move). */
@@ -163,7 +219,7 @@ export class FieldLayer extends GridLayer {
   /** Ω at a position (0 without a field). */
   valueAt(latlng: LatLng): number;
   /** The units reaching a position: `unit` indexes getField().units. */
-  unitsAt(latlng: LatLng): Array<{ unit: number; value: number }>;
+  unitsAt(latlng: LatLng): UnitValue[];
 }
 
 /** `new FieldLayer(data, options)`. */

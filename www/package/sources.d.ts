@@ -211,6 +211,14 @@ export function ogcFeatures(url: string | URL, options: OgcFeaturesOptions): Ogc
 /** Keeps the named collections of a LAR-backend-shaped document (all when null); other documents whole. */
 export function filterCollections<T>(doc: T, names: string[] | null): T | LarDocument;
 
+/** AreaLoader's events by type, each a CustomEvent with this `detail`. */
+export interface AreaLoaderEventMap {
+  loading: CustomEvent<{ area: Circle }>;
+  data: CustomEvent<{ documents: SourceDocument[] }>;
+  /** `errors`: what the failed sources rejected with (SourceErrors for the sources of this module). */
+  error: CustomEvent<{ errors: unknown[]; area: Circle }>;
+  idle: CustomEvent<{ area: Circle; aborted: boolean }>;
+}
 
 export interface AreaLoaderOptions {
   /** ms of quiet after the last request() (default 250). */
@@ -230,6 +238,10 @@ export const AREA_LOADER_DEFAULTS: Readonly<Required<AreaLoaderOptions>>;
  */
 export class AreaLoader extends EventTarget {
   constructor(sources: Source[], options?: AreaLoaderOptions);
+  addEventListener<K extends keyof AreaLoaderEventMap>(type: K, listener: (event: AreaLoaderEventMap[K]) => void, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
+  removeEventListener<K extends keyof AreaLoaderEventMap>(type: K, listener: (event: AreaLoaderEventMap[K]) => void, options?: boolean | EventListenerOptions): void;
+  removeEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions): void;
   readonly sources: Source[];
   readonly options: Required<AreaLoaderOptions>;
   /** The documents of everything cached, texts as they arrived (Field.fromDocuments merges them). */

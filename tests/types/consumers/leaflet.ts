@@ -1,0 +1,31 @@
+// A consumer of "rgeofield/leaflet": options, methods and the layer's events are typed.
+import * as L from "leaflet";
+import { fieldLayer, type FieldLayerOptions, type LiveChange } from "rgeofield/leaflet";
+import { larBackend, SourceError } from "rgeofield/sources";
+
+const options: FieldLayerOptions = {
+  opacity: 0.6,
+  ramp: "heat",
+  sources: [larBackend("https://lar.example/api")],
+  fieldOptions: { combine: "max", defaultRepulsion: [[250 ** 2, 0], [0, 250 ** 2]] },
+  at: { time: Date.now(), altitude: 100 },
+};
+// @ts-expect-error: fieldOptions are the load options
+const wrong: FieldLayerOptions = { fieldOptions: { combine: 3 } };
+void wrong;
+
+const map = L.map("map").setView([40.42, -86.9], 12);
+const layer = fieldLayer(null, options).addTo(map);
+layer.on("dataerror", (e) => {
+  for (const error of e.errors) {
+    if (error instanceof SourceError && error.kind === "timeout") console.warn("slow source", error.url);
+  }
+});
+layer.on("tiledraw", (e) => console.log(e.coords.z, e.duration.toFixed(1)));
+layer.on("redraw", (e) => console.log(e.tiles, e.bounds.length));
+layer.on("timezones", (e) => console.log(e.resolved, e.unknown));
+// @ts-expect-error: a tiledraw event has no "errors"
+layer.on("tiledraw", (e) => e.errors);
+const change: LiveChange = layer.upsert("drone", { type: "Feature", geometry: { type: "Point", coordinates: [-86.9, 40.4] } });
+const value: number = layer.valueAt(L.latLng(40.42, -86.9));
+console.log(change.bounds, value, layer.unitsAt(L.latLng(40.42, -86.9)).map((u) => u.unit));
