@@ -1,0 +1,118 @@
+// A bundler consumer: a page importing rgeofield (the packed package installed from its tarball)
+// built by Vite, served by `vite preview` (and by `vite dev`) on a loopback port, loaded in
+// headless Chromium: the wasm must arrive and compute what the Node build computes.
+import assert from "node:assert/strict";
+import { spawn } from "node:child_process";
+import { cp, readdir } from "node:fs/promises";
+import { createServer } from "node:net";
+import { join } from "node:path";
+import { after, before, test } from "node:test";
+import { pathToFileURL } from "node:url";
+import { launchBrowser } from "../e2e/browser.mjs";
+import { installPackage, PKG, ROOT, sh } from "../js/helpers.mjs";
+
+const VITE = join(ROOT, "www", "node_modules", "vite", "bin", "vite.js");
+let project;
+let chrome;
+let expected;
+
+before(async () => {
+  project = await installPackage();
+  for (const file of ["index.html", "main.js", "vite.config.js"]) {
+    await cp(join(ROOT, "tests", "types", "vite-page", file), join(project.dir, file));
+  }
+  await sh(process.execPath, [VITE, "build", "--logLevel", "warn"], { cwd: project.dir });
+  chrome = await launchBrowser();
+  const { Field } = await import(pathToFileURL(join(PKG, "node", "index.js")).href);
+  const field = Field.fromRGeoJSON({ type: "Feature", geometry: { type: "Point", coordinates: [-86.9, 40.4] } });
+  const tile = field.renderTile(12, 1058, 1539, { size: 256 });
+  expected = { value: field.valueAt(-86.9, 40.401), length: tile.length, sum: tile.reduce((s, b) => s + b, 0) };
+  field.free();
+});
+after(async () => {
+  await chrome?.close();
+  await project?.cleanup();
+});
+
+/** A free loopback port. */
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const server = createServer().listen(0, "127.0.0.1", () => {
+      const { port } = server.address();
+      server.close(() => resolve(port));
+    });
+    server.on("error", reject);
+  });
+}
+
+/** Runs `vite MODE` on a free port until stopped: { url, stop() }. */
+async function serve(mode) {
+  const port = await freePort();
+  const child = spawn(process.execPath, [VITE, mode, "--host", "127.0.0.1", "--port", String(port), "--strictPort"], {
+    cwd: project.dir,
+    stdio: ["ignore", "pipe", "pipe"],
+  });
+  let output = "";
+  await new Promise((resolve, reject) => {
+    const listen = (chunk) => {
+      output += chunk;
+      if (output.includes(`127.0.0.1:${port}`)) resolve();
+    };
+    child.stdout.on("data", listen);
+    child.stderr.on("data", listen);
+    child.on("exit", (code) => reject(new Error(`vite ${mode} exited (${code}):\n${output}`)));
+  });
+  const stop = () =>
+    new Promise((resolve) => {
+      child.removeAllListeners("exit");
+      child.on("exit", resolve);
+      child.kill();
+    });
+  return { url: `http://127.0.0.1:${port}/`, stop };
+}
+
+/** The page's result in Chromium, and the wasm responses it received. */
+async function loadPage(url) {
+  const page = await chrome.browser.newPage();
+  const wasm = [];
+  page.on("response", (r) => {
+    if (r.url().endsWith(".wasm")) wasm.push({ url: r.url(), status: r.status(), type: r.headers()["content-type"] });
+  });
+  try {
+    await page.goto(url);
+    await page.waitForFunction(() => window.rgeofieldResult !== undefined, null, { timeout: 30000 });
+    return { result: await page.evaluate(() => window.rgeofieldResult), status: await page.textContent("#status"), wasm };
+  } finally {
+    await page.close();
+  }
+}
+
+test("vite build emits the wasm among the assets", async () => {
+  const assets = await readdir(join(project.dir, "dist", "assets"));
+  assert.ok(assets.some((f) => /^rgeofield_bg-.+\.wasm$/.test(f)), assets.join(", "));
+});
+
+test("the built page (vite preview) loads the wasm and computes what the Node build does", async () => {
+  const server = await serve("preview");
+  try {
+    const { result, status, wasm } = await loadPage(server.url);
+    assert.deepEqual(result, expected);
+    assert.match(status, /^Loaded: Ω = /);
+    assert.equal(wasm.length, 1);
+    assert.match(wasm[0].url, /\/assets\/rgeofield_bg-.+\.wasm$/);
+    assert.equal(wasm[0].status, 200);
+    assert.equal(wasm[0].type, "application/wasm");
+  } finally {
+    await server.stop();
+  }
+});
+
+test("vite dev with the documented configuration serves the same page", async () => {
+  const server = await serve("dev");
+  try {
+    const { result } = await loadPage(server.url);
+    assert.deepEqual(result, expected);
+  } finally {
+    await server.stop();
+  }
+});
