@@ -18,12 +18,16 @@ export const { PNG } = require("pngjs");
 /** The Node build of pkg/ (what the CLI uses). */
 export const rgeofield = () => import(pathToFileURL(join(PKG, "node", "index.js")).href);
 
-/** Runs `rgeofield ...args`: { code, stdout, stderr } (never rejects for a non-zero exit). */
-export function cli(args, options = {}) {
+/**
+ * Runs `rgeofield ...args` (`input`: its standard input): { code, stdout, stderr }, never
+ * rejecting for a non-zero exit.
+ */
+export function cli(args, { input, ...options } = {}) {
   return new Promise((resolve) => {
-    execFile(process.execPath, [CLI, ...args], { maxBuffer: 64 << 20, ...options }, (error, stdout, stderr) => {
+    const child = execFile(process.execPath, [CLI, ...args], { maxBuffer: 64 << 20, ...options }, (error, stdout, stderr) => {
       resolve({ code: error ? (error.code ?? 1) : 0, stdout, stderr });
     });
+    child.stdin.end(input ?? "");
   });
 }
 

@@ -6,7 +6,7 @@ import { createRequire } from "node:module";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
 import { pathToFileURL } from "node:url";
-import { cli, decodePng, LAFAYETTE, rgeofield, tempDir } from "./cli-helpers.mjs";
+import { CLI, cli, decodePng, LAFAYETTE, rgeofield, tempDir } from "./cli-helpers.mjs";
 import { ROOT } from "./helpers.mjs";
 
 const require = createRequire(join(ROOT, "www", "package.json"));
@@ -97,4 +97,20 @@ test("one worker and two write the same archive, byte for byte", async () => {
   assert.equal((await cli(tilesArgs(one, 1))).code, 0);
   assert.equal((await cli(tilesArgs(two, 2))).code, 0);
   assert.deepEqual(await readFile(one), await readFile(two));
+});
+
+test("on a terminal (script(1) gives the CLI one) the progress bar counts up to every tile", async (t) => {
+  const { execFile } = await import("node:child_process");
+  const hasScript = await new Promise((resolve) => execFile("script", ["--version"], (e) => resolve(!e)));
+  if (!hasScript) return t.skip("script(1) from util-linux is not installed");
+  const out = join(tmp.dir, "tty.pmtiles");
+  const command = [process.execPath, CLI, ...tilesArgs(out, 1)].map((a) => `'${a}'`).join(" ");
+  const stdout = await new Promise((resolve, reject) =>
+    execFile("script", ["-qec", command, "/dev/null"], (e, so) => (e ? reject(e) : resolve(so))),
+  );
+  const total = expectedTiles().length;
+  const counts = [...stdout.matchAll(/\r\[[#-]+\] (\d+)\/(\d+) tiles (\d+)%/g)].map((m) => [Number(m[1]), Number(m[2])]);
+  assert.ok(counts.length >= 2, stdout);
+  assert.deepEqual(counts[0], [0, total]);
+  assert.deepEqual(counts.at(-1), [total, total]);
 });

@@ -62,6 +62,12 @@ test("validate: warnings alone pass (exit 0); several files, --json one object e
   field.free();
 });
 
+test("validate -: the document on standard input", async () => {
+  const { code, stdout } = await cli(["validate", "-"], { input: '{"type": "Point", "coordinates": [-86.9, 40.4]}' });
+  assert.equal(code, 0);
+  assert.equal(stdout.trim(), "-: 1 unit loaded, 0 errors, 0 warnings");
+});
+
 test("validate: a file that is missing or not JSON is an error naming it (exit 1)", async () => {
   const missing = await cli(["validate", join(tmp.dir, "nope.rgeojson")]);
   assert.equal(missing.code, 1);
