@@ -133,13 +133,13 @@ test("render writes renderTile's pixels as PNG, at --size and with --ramp", asyn
   const field = Field.fromRGeoJSON(lafayette);
   for (const [size, ramp] of [[256, "prototype"], [512, "heat"]]) {
     const out = join(tmp.dir, `tile-${size}.png`);
-    const args = ["render", LAFAYETTE, "12/1058/1539", out, "--ramp", ramp];
+    const args = ["render", LAFAYETTE, "14/4236/6177", out, "--ramp", ramp];
     if (size !== 256) args.push("--size", String(size));
     assert.equal((await cli(args)).code, 0);
     const png = decodePng(await readFile(out));
     assert.equal(png.width, size);
     assert.equal(png.height, size);
-    assert.deepEqual(png.rgba, new Uint8Array(field.renderTile(12, 1058, 1539, { size, ramp }).buffer));
+    assert.deepEqual(png.rgba, new Uint8Array(field.renderTile(14, 4236, 6177, { size, ramp }).buffer));
   }
   field.free();
 });
