@@ -5,6 +5,7 @@
 #   2. wasm-bindgen twice: --target web (browsers, bundlers) and
 #      --target experimental-nodejs-module (Node ESM, instantiated on import)
 #   3. wasm-opt -O3 --low-memory-unused (npm binaryen in www/node_modules; Debian's is too old for this wasm)
+#      and the glue's JSDoc type tags dropped (the .d.ts files hold the types: glue_types)
 #   4. pkg/ assembled from the template in www/package/, version from Cargo.toml:
 #        pkg/package.json, README.md
 #        pkg/rgeofield.js, rgeofield.d.ts      web build   (exports: browser, default)
@@ -12,7 +13,6 @@
 #        pkg/rgeofield_bg.wasm                 one wasm, shared by both builds
 #        pkg/leaflet.js, leaflet.d.ts          the Leaflet layer (exports: ./leaflet), from the template
 #        pkg/sources.js, sources.d.ts          LAR-backend client, area loader (exports: ./sources)
-#      the glue's JSDoc type tags dropped (the .d.ts files hold the types: glue_types)
 #   5. prints raw and gzipped sizes, and OVER BUDGET when the wasm and the web glue pass 256 KiB
 #      gzipped.
 #

@@ -1,5 +1,6 @@
 // `rgeofield tiles FILE --bbox W,S,E,N --zooms Z0-Z1 --out DIR | OUT.pmtiles`: a pyramid of PNG
 // tiles of the field, as DIR/z/x/y.png files or as one PMTiles v3 archive.
+import { createHash } from "node:crypto";
 import { mkdir, writeFile } from "node:fs/promises";
 import { availableParallelism } from "node:os";
 import { basename, dirname, join } from "node:path";
@@ -33,7 +34,7 @@ Options:
 
 Exit status: 0 written, 1 a file that could not be loaded or written, 2 bad arguments.`;
 
-/** The most tiles one run writes (a PMTiles archive is assembled in memory). */
+/** The most tiles one run writes (a PMTiles archive is assembled in memory, each distinct tile once). */
 const MAX_TILES = 1_000_000;
 
 export async function run(argv, io) {
@@ -58,13 +59,14 @@ export async function run(argv, io) {
   const archive = values.out.endsWith(".pmtiles");
   const bar = progressBar(tiles.length, { stream: io.stderr });
   const written = archive ? [] : null;
+  const contents = new Map(); // SHA-256 of the PNG → the one Buffer kept for it (uniform tiles repeat)
   const writes = [];
   await renderTiles(text, tiles, {
     workers,
     options,
     onTile: ([z, x, y], png) => {
       bar.tick();
-      if (archive) written.push({ z, x, y, data: png });
+      if (archive) written.push({ z, x, y, data: shared(contents, png) });
       else writes.push(writeTile(join(values.out, `${z}`, `${x}`, `${y}.png`), png));
     },
   });
@@ -77,6 +79,15 @@ export async function run(argv, io) {
   }
   io.err(`${tiles.length} tiles written to ${values.out}`);
   return 0;
+}
+
+/** One Buffer per distinct content, so that an archive of repeated tiles holds each once in memory. */
+function shared(contents, png) {
+  const key = createHash("sha256").update(png).digest("base64");
+  const kept = contents.get(key);
+  if (kept) return kept;
+  contents.set(key, png);
+  return png;
 }
 
 async function writeTile(path, png) {
