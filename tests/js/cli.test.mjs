@@ -180,8 +180,11 @@ test("bad arguments: a message saying what was expected and the usage line, exit
   }
 });
 
-test("a document that cannot be loaded is exit 1 naming the file and the reason", async () => {
+test("a document that cannot be loaded, or an output that cannot be written, is exit 1 with the reason", async () => {
   const { code, stderr } = await cli(["render", join(tmp.dir, "broken.rgeojson"), "1/0/0", join(tmp.dir, "x.png")]);
   assert.equal(code, 1);
   assert.match(stderr, /^rgeofield render: .*broken\.rgeojson: .*JSON/);
+  const unwritable = await cli(["render", LAFAYETTE, "1/0/0", join(tmp.dir, "no-such-folder", "x.png")]);
+  assert.equal(unwritable.code, 1);
+  assert.match(unwritable.stderr, /^rgeofield render: ENOENT: no such file or directory, open '.*no-such-folder\/x\.png'\n$/);
 });

@@ -1,8 +1,8 @@
 #!/usr/bin/env node
 // The rgeofield command: `rgeofield COMMAND [arguments]`. Each command is a module with
 // `summary`, `help` and `run(argv, io)` → exit status. Bad arguments: the message and the
-// command's usage line on standard error, exit status 2; a file that cannot be read or loaded:
-// "rgeofield: FILE: message", exit status 1.
+// command's usage line on standard error, exit status 2; a file that cannot be read, loaded or
+// written: "rgeofield COMMAND: FILE: message", exit status 1.
 import { UsageError } from "./args.js";
 import * as check from "./check.js";
 import { InputError } from "./load.js";
@@ -46,7 +46,8 @@ async function main(argv) {
       io.err(`rgeofield ${name}: ${e.message}\n${command.help.split("\n")[0]}\n(rgeofield ${name} --help for more)`);
       return 2;
     }
-    if (e instanceof InputError || typeof e?.kind === "string") {
+    // A file not read or loaded, an error of the core (its kind), a file not written (its code).
+    if (e instanceof InputError || typeof e?.kind === "string" || typeof e?.code === "string") {
       io.err(`rgeofield ${name}: ${e.message}`);
       return 1;
     }
