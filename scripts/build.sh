@@ -5,6 +5,7 @@
 #   2. wasm-bindgen twice: --target web (browsers, bundlers) and
 #      --target experimental-nodejs-module (Node ESM, instantiated on import)
 #   3. wasm-opt -O3 --low-memory-unused (npm binaryen in www/node_modules; Debian's is too old for this wasm)
+#      and the glue's JSDoc type tags dropped (the .d.ts files hold the types: glue_types)
 #   4. pkg/ assembled from the template in www/package/, version from Cargo.toml:
 #        pkg/package.json, README.md
 #        pkg/rgeofield.js, rgeofield.d.ts      web build   (exports: browser, default)
@@ -90,6 +91,19 @@ node_glue() {
   cp "$STAGE/node/rgeofield.d.ts" "$PKG/node/rgeofield.d.ts"
 }
 
+# The types are the .d.ts files' (src/wasm/types.rs): the glue's JSDoc type tags repeat them
+# (weight in every browser), so they go; its prose stays. The raw wasm exports of InitOutput take
+# `unknown`, not `any` (the public .d.ts has no `any`: tests/types/no-any.test.mjs).
+glue_types() {
+  local f
+  for f in "$PKG/rgeofield.js" "$PKG/node/rgeofield.js"; do
+    sed -i -E '/^[[:space:]]*\* @(param|returns) \{/d' "$f"
+  done
+  grep -q '^export interface InitOutput {' "$PKG/rgeofield.d.ts" ||
+    die "the web .d.ts of this wasm-bindgen has no InitOutput; update glue_types in build.sh"
+  sed -i -E '/^export interface InitOutput \{/,/^\}/ s/: any\b/: unknown/g' "$PKG/rgeofield.d.ts"
+}
+
 assemble_pkg() {
   local version
   version="$(crate_version)"
@@ -105,6 +119,7 @@ assemble_pkg() {
   cp "$STAGE/web/rgeofield.js" "$STAGE/web/rgeofield.d.ts" "$PKG/"
   cp "$STAGE/rgeofield_bg.opt.wasm" "$PKG/rgeofield_bg.wasm"
   node_glue
+  glue_types
   check_files
   echo "build.sh: assembled pkg/ (rgeofield $version)"
 }
