@@ -5,10 +5,10 @@
 #   2. wasm-bindgen twice: --target web (browsers, bundlers) and
 #      --target experimental-nodejs-module (Node ESM, instantiated on import)
 #   3. wasm-opt -O3 --low-memory-unused (npm binaryen in www/node_modules; Debian's is too old for this wasm)
-#      and the glue's JSDoc type tags dropped (the .d.ts files hold the types: glue_types)
 #   4. pkg/ assembled from the template in www/package/, version from Cargo.toml:
 #        pkg/package.json, README.md
-#        pkg/rgeofield.js, rgeofield.d.ts      web build   (exports: browser, default)
+#        pkg/rgeofield.js, rgeofield.d.ts      web build   (exports: browser, default); the
+#                                              glue without its doc comments (in the .d.ts)
 #        pkg/node/index.js, index.d.ts         Node build  (exports: node), wraps node/rgeofield.js
 #        pkg/rgeofield_bg.wasm                 one wasm, shared by both builds
 #        pkg/leaflet.js, leaflet.d.ts          the Leaflet layer (exports: ./leaflet), from the template
@@ -81,6 +81,32 @@ optimise_wasm() {
     die "wasm-opt failed (a new wasm feature? compare with 'wasm-opt --print-features')"
 }
 
+# wasm-bindgen copies each export's doc comment, with its JSDoc type tags, into the JS glue as
+# well as into the .d.ts. Editors read docs and types from the .d.ts; in the glue they are some
+# 2.8 KB gzipped of the budget that no program reads. strip_docs FILE removes the /** … */
+# blocks (each on lines of their own, every inner line starting with " *", as wasm-bindgen
+# writes them) and fails on anything else that looks like one, so that a new glue layout cannot
+# be mangled silently.
+strip_docs() {
+  node -e '
+    const fs = require("fs"), file = process.argv[1];
+    const lines = fs.readFileSync(file, "utf8").split("\n"), out = [];
+    for (let i = 0; i < lines.length; i++) {
+      if (!/^\s*\/\*\*$/.test(lines[i])) { out.push(lines[i]); continue; }
+      let j = i + 1;
+      while (j < lines.length && /^\s*\*( |$)/.test(lines[j]) && !/^\s*\*\/$/.test(lines[j])) j++;
+      if (j === lines.length || !/^\s*\*\/$/.test(lines[j])) {
+        console.error(`${file}:${i + 1}: a doc comment not in the form wasm-bindgen writes`);
+        process.exit(1);
+      }
+      i = j;
+    }
+    const text = out.join("\n");
+    if (text.includes("/**")) { console.error(`${file}: a doc comment is left`); process.exit(1); }
+    fs.writeFileSync(file, text);' "$1" || die "cannot strip the doc comments of $1 (see above)"
+  node --check "$1" || die "$1 is no longer valid JavaScript after strip_docs"
+}
+
 # The Node glue loads 'rgeofield_bg.wasm' next to itself; in pkg/ the wasm is one folder up.
 node_glue() {
   local from="new URL('rgeofield_bg.wasm', import.meta.url)"
@@ -88,17 +114,13 @@ node_glue() {
   grep -qF "$from" "$STAGE/node/rgeofield.js" ||
     die "the Node glue of this wasm-bindgen no longer loads the wasm with \"$from\"; update node_glue in build.sh"
   sed "s|$from|$to|" "$STAGE/node/rgeofield.js" >"$PKG/node/rgeofield.js"
+  strip_docs "$PKG/node/rgeofield.js"
   cp "$STAGE/node/rgeofield.d.ts" "$PKG/node/rgeofield.d.ts"
 }
 
-# The types are the .d.ts files' (src/wasm/types.rs): the glue's JSDoc type tags repeat them
-# (weight in every browser), so they go; its prose stays. The raw wasm exports of InitOutput take
+# The types are the .d.ts files' (src/wasm/types.rs). The raw wasm exports of InitOutput take
 # `unknown`, not `any` (the public .d.ts has no `any`: tests/types/no-any.test.mjs).
 glue_types() {
-  local f
-  for f in "$PKG/rgeofield.js" "$PKG/node/rgeofield.js"; do
-    sed -i -E '/^[[:space:]]*\* @(param|returns) \{/d' "$f"
-  done
   grep -q '^export interface InitOutput {' "$PKG/rgeofield.d.ts" ||
     die "the web .d.ts of this wasm-bindgen has no InitOutput; update glue_types in build.sh"
   sed -i -E '/^export interface InitOutput \{/,/^\}/ s/: any\b/: unknown/g' "$PKG/rgeofield.d.ts"
@@ -117,6 +139,7 @@ assemble_pkg() {
     pkg.version = process.env.VERSION;
     fs.writeFileSync(file, JSON.stringify(pkg, null, 2) + "\n");' "$PKG/package.json"
   cp "$STAGE/web/rgeofield.js" "$STAGE/web/rgeofield.d.ts" "$PKG/"
+  strip_docs "$PKG/rgeofield.js"
   cp "$STAGE/rgeofield_bg.opt.wasm" "$PKG/rgeofield_bg.wasm"
   node_glue
   glue_types
