@@ -1,5 +1,7 @@
 // Thin outlines of the restrictions the field is made of, above the overlay, each with its name
-// as a tooltip (a DOM node with textContent: names are never parsed as HTML). Features the field
+// as a tooltip (a DOM node with textContent: names are never parsed as HTML) and as its accessible
+// name. They are no tab stops (the map is one; the panel lists the zones: app/zones.js), and clicks
+// on them reach the map at the pointer's position (app/pick.js). Features the field
 // rejected are drawn dashed in red, with the reason; geometries that cannot be drawn at all are
 // skipped (the panel lists them).
 import { circleMarker, layerGroup, polygon, polyline, rectangle } from "leaflet";
@@ -57,6 +59,18 @@ function tooltip(feature, collection, reason) {
   return el;
 }
 
+/**
+ * An outline's SVG element: named, and out of the tab order (Chromium puts an SVG element with
+ * focus listeners, which a Leaflet tooltip adds, in the tab order).
+ */
+function nameShape(shape, name) {
+  const el = shape.getElement?.();
+  if (!el) return;
+  el.setAttribute("tabindex", "-1");
+  el.setAttribute("role", "img");
+  el.setAttribute("aria-label", name);
+}
+
 /** Creates the outlines' pane (above the overlay pane, below markers). */
 export function addOutlinePane(map) {
   map.createPane(PANE).style.zIndex = 450;
@@ -80,7 +94,11 @@ export function outlinesOf(received, shown) {
       } catch {
         continue; // not drawable; the panel lists it
       }
-      for (const shape of shapes) group.addLayer(shape.bindTooltip(tooltip(feature, collection, reason), { sticky: true }));
+      for (const shape of shapes) {
+        const tip = tooltip(feature, collection, reason);
+        shape.bindTooltip(tip, { sticky: true }).on("add", () => nameShape(shape, tip.textContent));
+        group.addLayer(shape);
+      }
     }
   }
   return group;

@@ -3,8 +3,10 @@
 // a geozone's properties), and for RGeoJSON the name and collection. The units come from the
 // field drawn (`unitsAt`, `units[i].properties`). Every text is set with textContent.
 //
-// Keyboard: with the map focused, Enter shows the details at the map's centre; the panel gets the
-// focus, and Escape (or its Close button) gives it back to the map.
+// Keyboard: with the map focused, Enter shows the details at the map's centre (unless a route's
+// points are being picked: app/pick.js); the panel gets the focus, and Escape (or its Close
+// button) gives it back. The Overlay section lists the zones of the field drawn, a button each
+// (in a closed <details> while not needed: one tab stop), for their details without the map.
 import { Tooltip, tooltip } from "leaflet";
 import { labelOf } from "./panel.js";
 
@@ -12,6 +14,8 @@ const $ = (id) => document.getElementById(id);
 
 /** A unit counts as the zone under the pointer where its σ reaches this (inside a polygon: 1). */
 const ZONE_MIN = 0.5;
+/** Zones listed in the panel at most (the rest are counted). */
+const LISTED = 500;
 
 /** "text (lang)" of ED-318 texts `[{ text, lang }]`, or a plain string. */
 function texts(value) {
@@ -81,10 +85,49 @@ export class ZoneDetails {
     map.on("click", (e) => !this.busy() && this.show(e.latlng));
     map.on("mouseout", () => this.tip.remove());
     map.getContainer().addEventListener("keydown", (e) => {
-      if (e.key === "Enter" && e.target === map.getContainer()) this.show(map.getCenter());
+      if (e.key === "Enter" && e.target === map.getContainer() && !this.busy()) this.show(map.getCenter());
     });
     $("zone-close").addEventListener("click", () => this.close());
     $("zone-details").addEventListener("keydown", (e) => e.key === "Escape" && this.close());
+    this.returnTo = null; // where the focus goes back on close (null: the map)
+    this._wireList();
+  }
+
+  /** The list of the zones drawn: its count kept up, its buttons made while it is open. */
+  _wireList() {
+    const details = $("restrictions");
+    const count = () => ($("restrictions-count").textContent = `(${this._units().length})`);
+    details.addEventListener("toggle", () => details.open && this._fillList());
+    this.layer.on("livechange", count);
+    this.layer.on("fieldchange shownchange", () => {
+      count();
+      if (details.open) this._fillList();
+    });
+  }
+
+  _fillList() {
+    const units = this._units();
+    const focused = document.activeElement?.closest?.("#restriction-list button")?.dataset.unit;
+    const items = units.slice(0, LISTED).map((unit, i) => {
+      const button = document.createElement("button");
+      button.type = "button";
+      button.dataset.unit = String(i);
+      button.textContent = `${titleOf(unit)} · ${labelOf(unit?.collection)}`;
+      button.addEventListener("click", () => {
+        this.returnTo = button;
+        this._showZones([{ unit: i, value: null }]);
+      });
+      const li = document.createElement("li");
+      li.append(button);
+      return li;
+    });
+    if (units.length > LISTED) {
+      const li = document.createElement("li");
+      li.textContent = `… and ${units.length - LISTED} more (zoom in, or switch collections off)`;
+      items.push(li);
+    }
+    $("restriction-list").replaceChildren(...items);
+    if (focused != null) $("restriction-list").querySelector(`button[data-unit="${focused}"]`)?.focus();
   }
 
   _units() {
@@ -115,7 +158,12 @@ export class ZoneDetails {
 
   /** The details panel of every zone at `latlng`, focused. */
   show(latlng) {
-    const zones = zonesOf(this.layer.unitsAt(latlng));
+    this.returnTo = null;
+    this._showZones(zonesOf(this.layer.unitsAt(latlng)));
+  }
+
+  /** The details panel of `zones` ([{ unit, value }], value null when not at a place), focused. */
+  _showZones(zones) {
     const units = this._units();
     const list = $("zone-list");
     if (!zones.length) {
@@ -128,7 +176,7 @@ export class ZoneDetails {
           const article = document.createElement("article");
           article.dataset.unit = String(unit);
           const h = document.createElement("h3");
-          h.textContent = `${titleOf(units[unit])} (σ = ${value.toFixed(3)})`;
+          h.textContent = value == null ? titleOf(units[unit]) : `${titleOf(units[unit])} (σ = ${value.toFixed(3)})`;
           article.append(h, definitionList(units[unit]));
           return article;
         }),
@@ -140,6 +188,6 @@ export class ZoneDetails {
 
   close() {
     $("zone-details").hidden = true;
-    this.map.getContainer().focus();
+    (this.returnTo?.isConnected ? this.returnTo : this.map.getContainer()).focus();
   }
 }
