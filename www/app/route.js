@@ -7,7 +7,9 @@
 import { circleMarker, latLng, latLngBounds, layerGroup, polyline } from "leaflet";
 import { earthRadius, validateOptions } from "rgeofield";
 
+import { RouteChart } from "./chart.js";
 import { labelOf } from "./panel.js";
+import { PointPicker } from "./pick.js";
 
 const $ = (id) => document.getElementById(id);
 const COLOURS = { plan: "#1f5fa8", own: "#7b2cbf", violation: "#d00000" };
@@ -19,6 +21,20 @@ const COLOURS = { plan: "#1f5fa8", own: "#7b2cbf", violation: "#d00000" };
 function distance([x0, y0], [x1, y1]) {
   const k = Math.PI / 180;
   return earthRadius() * Math.hypot((x1 - x0) * k * Math.cos(((y0 + y1) / 2) * k), (y1 - y0) * k);
+}
+
+/** The [lon, lat] position `s` metres along `route` (distance's metres; the end past its length). */
+function pointAlong(route, s) {
+  let left = s;
+  for (let i = 1; i < route.length; i++) {
+    const length = distance(route[i - 1], route[i]);
+    if (left <= length && length > 0) {
+      const t = left / length;
+      return [0, 1].map((k) => route[i - 1][k] + t * (route[i][k] - route[i - 1][k]));
+    }
+    left -= length;
+  }
+  return route.at(-1);
 }
 
 /** "lat,lon" → LatLng; throws with a reason. */
@@ -117,41 +133,6 @@ class RouteWorker {
   }
 }
 
-/**
- * Ω along the route on a canvas: checkRoute's profile ({ distance, value }: metres from the
- * start, Ω there), the limit dashed, stretches at or above it in red.
- */
-function drawChart(canvas, { distance: d, value: omega }, limit) {
-  const ratio = window.devicePixelRatio || 1;
-  const { width: w, height: h } = canvas.getBoundingClientRect();
-  canvas.width = Math.round(w * ratio);
-  canvas.height = Math.round(h * ratio);
-  const ctx = canvas.getContext("2d");
-  ctx.scale(ratio, ratio);
-  ctx.clearRect(0, 0, w, h);
-  const total = d.at(-1) || 1;
-  const x = (s) => 2 + ((w - 4) * s) / total;
-  const y = (v) => h - 2 - (h - 4) * Math.min(1, Math.max(0, v));
-  ctx.strokeStyle = "#bbb";
-  ctx.strokeRect(0.5, 0.5, w - 1, h - 1);
-  ctx.setLineDash([4, 3]);
-  ctx.strokeStyle = COLOURS.violation;
-  ctx.beginPath();
-  ctx.moveTo(0, y(limit));
-  ctx.lineTo(w, y(limit));
-  ctx.stroke();
-  ctx.setLineDash([]);
-  ctx.lineWidth = 1.5;
-  for (let i = 1; i < d.length; i++) {
-    ctx.strokeStyle = Math.max(omega[i - 1], omega[i]) >= limit ? COLOURS.violation : COLOURS.plan;
-    ctx.beginPath();
-    ctx.moveTo(x(d[i - 1]), y(omega[i - 1]));
-    ctx.lineTo(x(d[i]), y(omega[i]));
-    ctx.stroke();
-  }
-  canvas.setAttribute("aria-label", `Ω along the route: ${d.length} samples over ${Math.round(total)} m, highest ${fmt(Math.max(...omega))}`);
-}
-
 export class RoutePanel {
   /** `time`: the TimeControl (when() → { time, altitude }), or null. */
   constructor(map, layer, time = null) {
@@ -165,6 +146,8 @@ export class RoutePanel {
     this.drawn = []; // LatLngs of the route being drawn
     this.shown = null; // { kind: "plan" | "own", route, report, ms } on the map now
     this.generation = 0; // answers of older requests are ignored
+    this.picker = new PointPicker(map, layer, this);
+    this.chart = new RouteChart($("route-chart"), $("route-readout"), (i) => this._markSample(i));
     this._wire();
     this._syncData();
     layer.on("fieldchange", () => this._syncData());
@@ -180,8 +163,10 @@ export class RoutePanel {
   }
 
   _wire() {
-    $("route-pick").addEventListener("click", () => this.setMode(this.mode === "pick" ? null : "pick"));
-    $("route-draw").addEventListener("click", () => this.setMode(this.mode === "draw" ? null : "draw"));
+    // A button pressed with the keyboard (a click of detail 0) gives the map the focus: its arrow keys
+    // move it under the crosshair, Enter sets the point (app/pick.js).
+    $("route-pick").addEventListener("click", (e) => this.setMode(this.mode === "pick" ? null : "pick", e.detail === 0));
+    $("route-draw").addEventListener("click", (e) => this.setMode(this.mode === "draw" ? null : "draw", e.detail === 0));
     $("route-finish").addEventListener("click", () => this.finishDrawing());
     $("route-plan").addEventListener("click", () => this.plan());
     $("route-check").addEventListener("click", () => (this.mode === "draw" ? this.finishDrawing() : this.check()));
@@ -199,12 +184,13 @@ export class RoutePanel {
         timer = setTimeout(() => this._optionsChanged(), 300);
       });
     }
-    this.map.on("click", (e) => this._onMapClick(e));
     this.map.on("dblclick", () => this.mode === "draw" && this.finishDrawing());
   }
 
-  setMode(mode) {
+  /** Pick, draw or neither (null); `focusMap`: give the map the focus (the mode was asked for by keyboard). */
+  setMode(mode, focusMap = false) {
     this.mode = mode;
+    this.picked = false;
     this.map.getContainer().classList.toggle("route-picking", mode !== null);
     $("route-pick").setAttribute("aria-pressed", String(mode === "pick"));
     $("route-draw").setAttribute("aria-pressed", String(mode === "draw"));
@@ -217,25 +203,29 @@ export class RoutePanel {
     } else {
       this.map.doubleClickZoom.enable();
     }
+    const keys = "Keyboard: on the map, the arrow keys move it under the crosshair; Enter sets the point there; Escape leaves.";
     const hints = {
-      pick: "Click the start, then the goal.",
-      draw: "Click to add points; double-click or Finish to check the route.",
+      pick: `Click the start, then the goal. ${keys}`,
+      draw: `Click to add points; double-click or Finish to check the route. ${keys}`,
     };
     $("route-hint").textContent = hints[mode] ?? "";
+    if (mode && focusMap) this.map.getContainer().focus();
   }
 
-  _onMapClick({ latlng }) {
+  /** A point of the mode under way (app/pick.js calls this: a click, or Enter at the crosshair). */
+  pointAt(latlng) {
     if (this.mode === "pick") {
       const text = `${latlng.lat.toFixed(5)},${latlng.lng.toFixed(5)}`;
       if (!this.picked) {
-        this.picked = true;
         $("route-start").value = text;
         $("route-goal").value = "";
-        $("route-hint").textContent = "Now click the goal.";
+        this.picked = true;
+        $("route-hint").textContent = `${this.picker.insideText(latlng, "start")}Start set; now the goal (click it, or Enter at the crosshair).`;
       } else {
-        this.picked = false;
         $("route-goal").value = text;
+        const inside = this.picker.insideText(latlng, "goal");
         this.setMode(null);
+        $("route-hint").textContent = inside;
         this.plan();
       }
       this._markEnds();
@@ -254,7 +244,8 @@ export class RoutePanel {
     for (const [id, colour] of [["route-start", "#2b9348"], ["route-goal", "#222"]]) {
       try {
         const at = parseLatLon($(id).value, id);
-        circleMarker(at, { radius: 6, color: "#fff", weight: 2, fillColor: colour, fillOpacity: 1, className: id }).addTo(this.markerGroup);
+        // 24 px across (WCAG 2.2 target size); not a target of their own: clicks go to the map.
+        circleMarker(at, { radius: 12, color: "#fff", weight: 3, fillColor: colour, fillOpacity: 0.9, interactive: false, className: id }).addTo(this.markerGroup);
       } catch {
         // not (yet) a position
       }
@@ -425,7 +416,18 @@ export class RoutePanel {
       }),
     );
     $("route-chart").hidden = false;
-    drawChart($("route-chart"), report.profile, limit);
+    this.chart.show(report.profile, limit);
+  }
+
+  /** Marks the place of the chart's sample `i` on the route shown (null: no mark). */
+  _markSample(i) {
+    this.sampleMarker?.remove();
+    this.sampleMarker = null;
+    const { route, report } = this.shown ?? {};
+    if (i == null || !route) return;
+    const [lon, lat] = pointAlong(route, report.profile.distance[i]);
+    const style = { radius: 9, color: "#111", weight: 3, fillColor: "#fff", fillOpacity: 1, interactive: false, className: "route-sample" };
+    this.sampleMarker = circleMarker([lat, lon], style).addTo(this.routeGroup);
   }
 
   _status(state, message) {
