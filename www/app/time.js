@@ -162,11 +162,13 @@ export class TimeControl {
       label.dataset.state = "any";
       label.textContent = "any time";
       $("time-slider").value = "0";
+      $("time-slider").setAttribute("aria-valuetext", "any time"); // said for the slider, not its step
       return;
     }
     const outside = this.instant < w.start || this.instant > w.end;
     label.dataset.state = outside ? "outside" : "at";
     label.textContent = instantText(this.instant) + (outside ? " (outside the window)" : "");
+    $("time-slider").setAttribute("aria-valuetext", label.textContent);
     $("time-slider").value = String(Math.min(w.steps, Math.max(0, Math.round((this.instant - w.start) / w.step))));
   }
 
