@@ -2,8 +2,9 @@
 // wait until it is settled, read the overlay's pixels, the field's units, the Data section's
 // accounting and the Route panel's state, and set the dev server's fault switch.
 import assert from "node:assert/strict";
+import { join } from "node:path";
 import { after, before } from "node:test";
-import { launchBrowser, startDevServer } from "./browser.mjs";
+import { launchBrowser, ROOT, startDevServer } from "./browser.mjs";
 
 /** Points of the bundled dataset (www/data/lafayette.rgeojson) and one far from everything. */
 export const HOSPITAL = [40.4272, -86.8807]; // Franciscan Health Lafayette Central, HOSPITALS, 400 m kernel
@@ -246,4 +247,37 @@ export function sharedPage(query, options) {
     await dev?.close();
   });
   return shared;
+}
+
+/** axe-core's browser build (www/node_modules): an inline script, so its pages open with `bypassCSP`. */
+const AXE = join(ROOT, "www", "node_modules", "axe-core", "axe.min.js");
+/** The rules run: WCAG 2.0, 2.1 and 2.2 at levels A and AA (target size is 2.2 AA). */
+const AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
+
+/**
+ * Runs axe-core in the page as it is now (injected once per document); returns its violations of
+ * serious or critical impact, each as "rule (impact): help — targets".
+ */
+export async function axeViolations(page) {
+  if (!(await page.evaluate(() => "axe" in window))) await page.addScriptTag({ path: AXE });
+  return page.evaluate(async (tags) => {
+    const { violations } = await window.axe.run(document, { runOnly: { type: "tag", values: tags }, resultTypes: ["violations"] });
+    return violations
+      .filter((v) => v.impact === "serious" || v.impact === "critical")
+      .map((v) => `${v.id} (${v.impact}): ${v.help} — ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`);
+  }, AXE_TAGS);
+}
+
+/** Presses Tab until the focused element matches `selector` (at most `max` times); returns the presses. */
+export async function tabTo(page, selector, { max = 80, back = false } = {}) {
+  for (let i = 1; i <= max; i++) {
+    await page.keyboard.press(back ? "Shift+Tab" : "Tab");
+    if (await page.evaluate((sel) => document.activeElement?.matches(sel), selector)) return i;
+  }
+  throw new Error(`${selector} not reached in ${max} presses of ${back ? "Shift+Tab" : "Tab"}`);
+}
+
+/** Types `text` one key press a character (keyboard.press only, as a keyboard user would). */
+export async function pressKeys(page, text) {
+  for (const key of text) await page.keyboard.press(key);
 }
