@@ -1,7 +1,7 @@
 // The demo page end to end in headless Chromium, against the dev server on a free loopback port,
 // base map off (`?tiles=none`) unless a test says otherwise. Pixels are read back from the
-// overlay's tile canvases. Saves a screenshot to tests/artifacts/map.png (and to docs/screenshot.png
-// with RGEOFIELD_SCREENSHOT=1),
+// overlay's tile canvases. Saves a screenshot at 1366 × 768 to tests/artifacts/map.png (and to
+// docs/screenshot.png with RGEOFIELD_SCREENSHOT=1),
 // and prints the page's own timings (Performance API marks and measures). Backend failures are
 // in faults.test.mjs, the Content-Security-Policy in csp.test.mjs, long sessions in
 // session.test.mjs, the Route panel in route.test.mjs.
@@ -61,7 +61,7 @@ function locsCentre(url) {
 describe("a normal session", () => {
   let s;
   before(async () => {
-    s = await openPage("?tiles=none");
+    s = await openPage("?tiles=none", { context: { viewport: { width: 1366, height: 768 } } });
   });
   after(() => s?.close());
 
