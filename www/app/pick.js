@@ -62,7 +62,7 @@ export class PointPicker {
     const at = this.map.getCenter();
     const v = this.omegaAt(at);
     const omega = v == null ? "Ω unknown" : `Ω ${(Math.floor(v * 1000) / 1000).toFixed(3)}${v >= this._limit() ? ", inside a restriction" : ""}`;
-    const action = this.panel.mode === "draw" ? "Enter adds a point" : `Enter sets the ${this.panel.picked ? "goal" : "start"}`;
+    const action = this.panel.mode === "draw" ? "Enter adds a point, Finish (in the panel) checks the route" : `Enter sets the ${this.panel.picked ? "goal" : "start"}`;
     $("route-hint").textContent = `Crosshair at ${placeText(at)}: ${omega}. ${action}; Escape leaves.`;
   }
 }

@@ -93,12 +93,20 @@ export class ZoneDetails {
     this._wireList();
   }
 
-  /** The list of the zones drawn: its count kept up, its buttons made while it is open. */
+  /**
+   * The list of the zones drawn: its count kept up (live units change it often: at most once a
+   * second then, read from unitCount, no unit converted), its buttons made while it is open.
+   */
   _wireList() {
     const details = $("restrictions");
-    const count = () => ($("restrictions-count").textContent = `(${this._units().length})`);
+    let later = null;
+    const count = () => {
+      clearTimeout(later);
+      later = null;
+      $("restrictions-count").textContent = `(${this.layer.getShownField()?.unitCount ?? 0})`;
+    };
     details.addEventListener("toggle", () => details.open && this._fillList());
-    this.layer.on("livechange", count);
+    this.layer.on("livechange", () => (later ??= setTimeout(count, 1000)));
     this.layer.on("fieldchange shownchange", () => {
       count();
       if (details.open) this._fillList();
