@@ -133,6 +133,8 @@ describe("keyboard only", () => {
     const chooser = page.waitForEvent("filechooser");
     await page.keyboard.press("Space");
     await (await chooser).setFiles({ name: "free.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(line)) });
+    // The file is read before its check starts: until then the panel still shows the last plan.
+    await page.waitForFunction(() => window.rgeofieldDemo.route.shown?.kind === "own", null, { timeout: 30000 });
     const done = await routeDone(page);
     assert.equal(done.state, "ready", done.message);
     assert.equal(await page.locator("path.route-own").count(), 1, "the route loaded is on the map");
