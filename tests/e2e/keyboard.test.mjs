@@ -1,9 +1,9 @@
-// The page with the keyboard only (keyboard.press, nothing else touches the page; the file
-// chooser's answer stands for the system's dialog), at 1366 × 768: the tab order (skip link, the
-// map one stop, the search box early), a search, a collection switched off and on, a route planned
-// from typed positions and one from points picked at the map's crosshair, the result read on the
-// Ω chart, Escape leaving pick mode, and a route file loaded. Screenshots in
-// tests/artifacts/keyboard-*.png.
+// The page with the keyboard only (keyboard.press is its only input; the file chooser's answer
+// stands for the system's dialog), at 1366 × 768: the tab order (skip link, the map one stop, the
+// search box early), a search, a collection switched off and on, a route planned from typed
+// positions and one from points picked at the map's crosshair, the result read on the Ω chart,
+// Escape leaving pick mode, a route file loaded, and a route drawn at the crosshair. Screenshots
+// in tests/artifacts/keyboard-*.png.
 import assert from "node:assert/strict";
 import { mkdir } from "node:fs/promises";
 import { join } from "node:path";
@@ -140,6 +140,26 @@ describe("keyboard only", () => {
     assert.equal(await page.locator("path.route-own").count(), 1, "the route loaded is on the map");
     assert.equal((await results(page)).kind, "your route");
     await shoot(page, "file");
+  });
+
+  test("a route drawn at the crosshair, finished from the panel", async () => {
+    const { page } = s;
+    await page.evaluate(() => (window.__shownBefore = window.rgeofieldDemo.route.shown));
+    await tabTo(page, "#route-draw", { back: true });
+    await page.keyboard.press("Enter");
+    assert.equal(await focused(page), "map");
+    await page.keyboard.press("Enter");
+    const moved = page.evaluate(() => new Promise((done) => window.rgeofieldDemo.map.once("moveend", done)));
+    await page.keyboard.press("ArrowDown");
+    await moved;
+    await page.keyboard.press("Enter");
+    assert.equal(await page.evaluate(() => window.rgeofieldDemo.route.drawn.length), 2);
+    await tabTo(page, "#route-finish");
+    await page.keyboard.press("Enter");
+    await page.waitForFunction(() => window.rgeofieldDemo.route.shown !== window.__shownBefore, null, { timeout: 30000 });
+    const done = await routeDone(page);
+    assert.equal(done.state, "ready", done.message);
+    assert.equal(await page.evaluate(() => window.rgeofieldDemo.route.shown.route.length), 2);
   });
 
   test("no console errors", () => {
