@@ -92,7 +92,7 @@ describe("the page at 1366 × 768", () => {
     assert.match(await page.textContent("#probe-units"), /Franciscan Health Lafayette Central \(Hospitals\)/);
   });
 
-  test("the outlines are named and no tab stops; the zones are listed in the panel for their details", async () => {
+  test("the outlines are named and no tab stops; the zones are listed in the panel, each for its details and its place", async () => {
     const { page } = s;
     const outlines = await page.evaluate(() =>
       [...document.querySelectorAll(".leaflet-rgeofield-outlines-pane path")].map((p) => [p.getAttribute("tabindex"), p.getAttribute("aria-label")]),
@@ -100,15 +100,20 @@ describe("the page at 1366 × 768", () => {
     assert.ok(outlines.length > 20, `${outlines.length} outlines`);
     assert.ok(outlines.every(([tab, name]) => tab === "-1" && name?.length > 0), JSON.stringify(outlines.slice(0, 5)));
     assert.ok(outlines.some(([, name]) => name === "Franciscan Health Lafayette Central · Hospitals"));
+    const home = await page.evaluate(() => [window.rgeofieldDemo.map.getCenter(), window.rgeofieldDemo.map.getZoom()]);
     await page.click("#restrictions summary");
     const button = page.locator("#restriction-list button", { hasText: "Franciscan Health Lafayette Central · Hospitals" });
     await button.click();
     await page.waitForFunction(() => !document.getElementById("zone-details").hidden);
     assert.equal(await page.evaluate(() => document.activeElement.id), "zone-title");
     assert.match(await page.textContent("#zone-list"), /Franciscan Health Lafayette Central/);
+    await page.waitForFunction((at) => window.rgeofieldDemo.map.getCenter().distanceTo(at) < 50, HOSPITAL, { timeout: 5000 });
+    await settled(page);
     await page.keyboard.press("Escape");
     assert.equal(await page.evaluate(() => document.activeElement.textContent), "Franciscan Health Lafayette Central · Hospitals", "the focus is back on the list");
     await page.click("#restrictions summary");
+    await page.evaluate(([centre, zoom]) => window.rgeofieldDemo.map.setView(centre, zoom, { animate: false }), home);
+    await settled(page);
   });
 
   test("a click 2 px from a hospital's dot sets the start where it was, and says it is inside a restriction", async () => {

@@ -4,7 +4,7 @@
 // on them reach the map at the pointer's position (app/pick.js). Features the field
 // rejected are drawn dashed in red, with the reason; geometries that cannot be drawn at all are
 // skipped (the panel lists them).
-import { circleMarker, layerGroup, polygon, polyline, rectangle } from "leaflet";
+import { circleMarker, latLngBounds, layerGroup, polygon, polyline, rectangle } from "leaflet";
 import { earthRadius } from "rgeofield";
 import { labelOf } from "./panel.js";
 
@@ -69,6 +69,20 @@ function nameShape(shape, name) {
   el.setAttribute("tabindex", "-1");
   el.setAttribute("role", "img");
   el.setAttribute("aria-label", name);
+}
+
+/** The LatLngBounds of an RGeoJSON feature's outline, or null when it cannot be drawn. */
+export function boundsOf(feature) {
+  let bounds = null;
+  try {
+    for (const shape of shapesOf(feature?.geometry ?? feature, STYLE)) {
+      const b = shape.getBounds ? shape.getBounds() : latLngBounds([shape.getLatLng()]);
+      bounds = bounds ? bounds.extend(b) : b;
+    }
+  } catch {
+    return null;
+  }
+  return bounds?.isValid() ? bounds : null;
 }
 
 /** Creates the outlines' pane (above the overlay pane, below markers). */

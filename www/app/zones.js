@@ -8,7 +8,9 @@
 // button) gives it back. The Overlay section lists the zones of the field drawn, a button each
 // (in a closed <details> while not needed: one tab stop), for their details without the map.
 import { Tooltip, tooltip } from "leaflet";
+import { boundsOf } from "./outlines.js";
 import { labelOf } from "./panel.js";
+import { receivedOf } from "./received.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -89,7 +91,7 @@ export class ZoneDetails {
     });
     $("zone-close").addEventListener("click", () => this.close());
     $("zone-details").addEventListener("keydown", (e) => e.key === "Escape" && this.close());
-    this.returnTo = null; // where the focus goes back on close (null: the map)
+    this.returnTo = null; // the path of the list's button the focus goes back to on close (null: the map)
     this._wireList();
   }
 
@@ -115,15 +117,16 @@ export class ZoneDetails {
 
   _fillList() {
     const units = this._units();
-    const focused = document.activeElement?.closest?.("#restriction-list button")?.dataset.unit;
+    const focused = document.activeElement?.closest?.("#restriction-list button")?.dataset.path;
     const items = units.slice(0, LISTED).map((unit, i) => {
       const button = document.createElement("button");
       button.type = "button";
-      button.dataset.unit = String(i);
+      button.dataset.path = String(unit?.path);
       button.textContent = `${titleOf(unit)} · ${labelOf(unit?.collection)}`;
       button.addEventListener("click", () => {
-        this.returnTo = button;
+        this.returnTo = button.dataset.path;
         this._showZones([{ unit: i, value: null }]);
+        this._fitTo(unit);
       });
       const li = document.createElement("li");
       li.append(button);
@@ -135,7 +138,19 @@ export class ZoneDetails {
       items.push(li);
     }
     $("restriction-list").replaceChildren(...items);
-    if (focused != null) $("restriction-list").querySelector(`button[data-unit="${focused}"]`)?.focus();
+    if (focused != null) this._listButton(focused)?.focus();
+  }
+
+  /** The list's button of the unit at `path`, if listed. */
+  _listButton(path) {
+    return [...$("restriction-list").querySelectorAll("button")].find((b) => b.dataset.path === path) ?? null;
+  }
+
+  /** Moves the map onto a unit's outline (the feature received at its path), when it has one. */
+  _fitTo(unit) {
+    const feature = receivedOf(this.layer.getData(), this.layer.getField()).featureAt(unit?.path ?? "");
+    const bounds = feature && boundsOf(feature);
+    if (bounds) this.map.fitBounds(bounds, { maxZoom: 16, padding: [40, 40] });
   }
 
   _units() {
@@ -196,6 +211,7 @@ export class ZoneDetails {
 
   close() {
     $("zone-details").hidden = true;
-    (this.returnTo?.isConnected ? this.returnTo : this.map.getContainer()).focus();
+    const button = this.returnTo == null ? null : this._listButton(this.returnTo);
+    (button ?? this.map.getContainer()).focus();
   }
 }
