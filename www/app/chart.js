@@ -155,11 +155,15 @@ export class RouteChart {
     }
     ctx.fillText("Ω", PAD.left - 16, y(0.75));
     ctx.textBaseline = "top";
-    const step = tickStep(total, 4);
+    const step = tickStep(Math.max(1, total), 4);
+    let last = null;
     for (let s = 0; s <= total + 1e-9; s += step) {
+      const label = metresText(s);
+      if (label === last) continue; // a route of a metre or two
+      last = label;
       ctx.textAlign = s === 0 ? "left" : x(s) > x(total) - 20 ? "right" : "center";
       ctx.fillRect(Math.round(x(s)), y(0), 1, 3);
-      ctx.fillText(metresText(s), x(s), y(0) + 4);
+      ctx.fillText(label, x(s), y(0) + 4);
     }
   }
 }
