@@ -106,3 +106,13 @@ export function tileTest(boxes, z, area) {
   for (let i = 0; i + 1 < xy.length; i += 2) keys.add(xy[i] * n + xy[i + 1]);
   return (x, y) => keys.has((((x % n) + n) % n) * n + y);
 }
+
+/**
+ * The lon/lat box `[west, south, east, north]` of Web Mercator tile z/x/y; x may count world
+ * copies (past 0…2^z − 1), its longitudes then past ±180°.
+ */
+export function tileBox(z, x, y) {
+  const n = 2 ** z;
+  const lat = (row) => (Math.atan(Math.sinh(Math.PI * (1 - (2 * row) / n))) * 180) / Math.PI;
+  return [(x / n) * 360 - 180, lat(y + 1), ((x + 1) / n) * 360 - 180, lat(y)];
+}
