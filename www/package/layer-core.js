@@ -332,19 +332,20 @@ const ANSWERING = ["getShownField", "upsert", "removeUnit", "expire", "getLive",
  * Gives the prototype of an adapter's layer class (its core in `this._core`) the core's methods it does not define itself:
  * setData, setCollections, setAt, redrawBounds, setRamp and reload return the layer; getAt,
  * getShownField, upsert, removeUnit, expire, getLive, isDrawing, getField, getData and getLoader
- * return what the core answers. (leaflet.js spells them out for Leaflet's class system.)
+ * return what the core answers. `rename`: core name → the adapter's, where its library has a
+ * method of that name already (OpenLayers' getData). (leaflet.js spells them out for Leaflet.)
  */
-export function addCoreMethods(prototype) {
+export function addCoreMethods(prototype, { rename = {} } = {}) {
   for (const name of CHAINED) {
     if (Object.hasOwn(prototype, name)) continue; // the adapter's own
-    prototype[name] = function (...args) {
+    prototype[rename[name] ?? name] = function (...args) {
       this._core[name](...args);
       return this;
     };
   }
   for (const name of ANSWERING) {
     if (Object.hasOwn(prototype, name)) continue;
-    prototype[name] = function (...args) {
+    prototype[rename[name] ?? name] = function (...args) {
       return this._core[name](...args);
     };
   }

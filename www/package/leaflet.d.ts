@@ -1,77 +1,17 @@
 // Types of rgeofield/leaflet (leaflet.js). Leaflet's own types come from @types/leaflet. The
-// modules the layer is built on (draw-queue.js, live-batch.js, live-units.js) are internal.
-import type { Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent } from "leaflet";
+// modules the layer is built on (layer-core.js, tile-scheduler.js, renderer.js, draw-queue.js,
+// live-batch.js, live-units.js) are internal; the types it shares with rgeofield/maplibre and
+// rgeofield/openlayers are in layer-core.d.ts.
+import type { Control, ControlOptions, Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent } from "leaflet";
+import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
 import type { Field } from "./rgeofield.js";
-import type { AreaLoader, AreaLoaderOptions, Source, SourceDocument } from "./sources.js";
+import type { AreaLoader, SourceDocument } from "./sources.js";
+import type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventMap, LiveChange, LiveEntry, LonLatBox, Ramp, UpsertOptions } from "./layer-core.js";
 
-/** A colour ramp by name, or colour stops [[value, [r, g, b, a]], …]. */
-export type Ramp = "prototype" | "heat" | "viridis" | Array<[number, [number, number, number, number]]>;
+export type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventMap, LiveChange, LiveEntry, LonLatBox, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
-/**
- * RGeoJSON text or object (Field.fromRGeoJSON), documents (texts or `{ text, collection }`,
- * loaded together by Field.fromDocuments: what `sources` give), or a Field drawn as it is.
- */
-export type FieldData = string | object | Array<string | SourceDocument> | Field;
-
-/** An instant (RFC 3339 text or ms since 1970) and an operating altitude in metres. */
-export interface FieldAt {
-  time?: string | number | null;
-  altitude?: number | null;
-}
-
-export interface FieldLayerOptions extends GridLayerOptions {
-  /** Layer opacity, 0–1 (default 0.5). */
-  opacity?: number;
-  /** Colour ramp (default "prototype": red where restricted, green where free). */
-  ramp?: Ramp;
-  /** Collections drawn (LAR-backend `dbs` keys); null (default) draws all. */
-  collections?: string[] | null;
-  /** Options of Field.fromRGeoJSON: defaultRepulsion, collectionRepulsion, combine, cutoff. */
-  fieldOptions?: object | null;
-  /** Sources to fetch the visible area from when the map stops moving. */
-  sources?: Source[] | null;
-  /** Options of the AreaLoader made for `sources`. */
-  loaderOptions?: AreaLoaderOptions | null;
-  /** Canvas pixels per CSS pixel; null (default) follows window.devicePixelRatio. */
-  pixelRatio?: number | null;
-  /** Draw the field at this time and altitude (Field.at); null (default) draws every unit. */
-  at?: FieldAt | null;
-  /**
-   * ms at least between two re-draws of temporary changes (default 100); a busy layer waits
-   * longer (4 times the cost of the last batch), gathering the changes meanwhile.
-   */
-  liveInterval?: number;
-}
-
-/** A lon/lat box `[west, south, east, north]` in degrees. */
-export type LonLatBox = [number, number, number, number];
-
-/** Options of FieldLayer.upsert (Field.upsert's). */
-export interface UpsertOptions {
-  /** From this instant on (ms since 1970 or RFC 3339) the units are inactive; expire() drops them. */
-  expires?: string | number;
-}
-
-/** What a temporary change touched: outside these boxes the drawn field cannot change (σ < e⁻⁸). */
-export interface LiveChange {
-  bounds: LonLatBox[];
-}
-
-/** What expire dropped: the ids and where. */
-export interface ExpireResult extends LiveChange {
-  ids: string[];
-}
-
-/** A temporary feature the layer holds (and applies again to the fields of later data). */
-export interface LiveEntry {
-  /** As given to upsert: an RGeoJSON Feature, as an object or as JSON text. */
-  readonly feature: string | object;
-  readonly options: UpsertOptions | null | undefined;
-  /** The boxes its last upsert returned. */
-  readonly bounds: LonLatBox[];
-  /** Grows with every upsert of any id: tells a copy (a worker's field) what changed. */
-  readonly version: number;
-}
+/** The options of every rgeofield layer (layer-core.d.ts), and GridLayer's. */
+export interface FieldLayerOptions extends GridLayerOptions, FieldLayerCoreOptions {}
 
 /**
  * "redraw": a batch of changes (upsert, remove, expire, redrawBounds, a move of the time drawn
@@ -168,6 +108,23 @@ export class FieldLayer extends GridLayer {
 
 /** `new FieldLayer(data, options)`. */
 export function fieldLayer(data?: FieldData | null, options?: FieldLayerOptions): FieldLayer;
+
+/** The legend of `layer`'s ramp (following setRamp) as a Leaflet control. */
+export class LegendControl extends Control {
+  constructor(layer: FieldLayer, options?: ControlOptions & { caption?: string });
+  /** The legend (rgeofield/controls), made when the control is added to a map. */
+  legend: Legend;
+}
+
+/** Ω under the pointer (at the map's centre after a move, read aloud then) and the units making it. */
+export class ValueControl extends Control {
+  constructor(layer: FieldLayer, options?: ControlOptions & { label?: (unit: FieldUnit) => string });
+  /** The readout (rgeofield/controls), made when the control is added to a map. */
+  readout: ValueReadout;
+}
+
+export function legendControl(layer: FieldLayer, options?: ControlOptions & { caption?: string }): LegendControl;
+export function valueControl(layer: FieldLayer, options?: ControlOptions & { label?: (unit: FieldUnit) => string }): ValueControl;
 
 /** Keeps the named collections of a LAR-backend-shaped document (all when null); rgeofield/sources' own, exported here too. */
 export { filterCollections } from "./sources.js";

@@ -1,0 +1,217 @@
+// rgeofield/controls: the colour legend and the value under the cursor, free of any map library.
+// rgeofield/leaflet, rgeofield/maplibre and rgeofield/openlayers put them on their maps
+// (legendControl, valueControl: controls-leaflet.js, controls-maplibre.js,
+// controls-openlayers.js); a page can also place them anywhere itself.
+//
+//   const legend = new Legend({ ramp: "viridis" });     panel.append(legend.element);
+//   const readout = new ValueReadout(layer);            readout.show(lon, lat);
+//
+// The legend is drawn by the library itself, so it matches the tiles for any ramp: a planar field
+// with one point and A = I has Ω(x, 0) = exp(−x²); one row rendered over x in [0, SPAN] holds
+// every value, and each legend pixel takes the pixel whose Ω is its value.
+import { Field } from "./rgeofield.js";
+
+const SPAN = 4; // exp(−16) ≈ 1e−7: the far end is Ω = 0 for every 8-bit ramp
+const SAMPLES = 2048; // steps of at most ~0.002 in Ω, finer than one 8-bit level
+export const LEGEND_TICKS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
+
+/** RGBA colours of `width` evenly spaced values 0…1 under `ramp` (as the tiles draw them). */
+export function rampColours(ramp, width) {
+  const probe = Field.fromRGeoJSON({ type: "Point", coordinates: [0, 0], repulsion: [[1, 0], [0, 1]] }, { coordinates: "planar" });
+  try {
+    const row = probe.renderArea(0, -1e-3, SPAN, 1e-3, SAMPLES, 1, { ramp });
+    const out = new Uint8ClampedArray(width * 4);
+    for (let j = 0; j < width; j++) {
+      const value = width > 1 ? j / (width - 1) : 0;
+      const x = value > 0 ? Math.sqrt(-Math.log(value)) : SPAN;
+      const i = Math.min(SAMPLES - 1, Math.max(0, Math.round((x * SAMPLES) / SPAN - 0.5)));
+      out.set(row.subarray(4 * i, 4 * i + 4), 4 * j);
+    }
+    return out;
+  } finally {
+    probe.free();
+  }
+}
+
+/**
+ * Styles of the parts a control makes (set through the CSSOM, which a strict
+ * Content-Security-Policy allows): dark text on white (WCAG AA), the labels under the bar.
+ */
+const PANEL_STYLE = { background: "#ffffff", color: "#1a1a1a", padding: "4px 8px", font: "12px/1.4 system-ui, sans-serif", borderRadius: "4px", margin: "0" };
+const TICKS_STYLE = { position: "relative", height: "1.4em", width: "256px" };
+const TICK_STYLE = { position: "absolute", transform: "translateX(-50%)" };
+
+/** An element `tag` with a class, made in the page's document. */
+function make(tag, className) {
+  const el = document.createElement(tag);
+  if (className) el.className = className;
+  return el;
+}
+
+/**
+ * The legend: a bar of the ramp's colours from Ω = 0 to 1, value labels under it, a caption.
+ * Options: `ramp`, `opacity` (of the bar, as the layer's), `caption`, and `bar` (a canvas),
+ * `ticks` (an element) to draw into instead of making them.
+ */
+export class Legend {
+  constructor({ ramp = "prototype", opacity = 1, caption = "Ω, the potential field: 0 free, 1 restricted", bar, ticks } = {}) {
+    this.element = make("figure", "rgeofield-legend");
+    this.bar = bar ?? make("canvas", "rgeofield-legend-bar");
+    if (!bar) {
+      this.bar.width = 256;
+      this.bar.height = 12;
+      this.bar.setAttribute("aria-hidden", "true");
+    }
+    this.ticks = ticks ?? make("div", "rgeofield-legend-ticks");
+    this._styleTicks = !ticks;
+    if (!ticks) Object.assign(this.ticks.style, TICKS_STYLE);
+    Object.assign(this.element.style, PANEL_STYLE);
+    const figcaption = make("figcaption");
+    figcaption.textContent = caption;
+    if (!bar) this.element.append(this.bar);
+    if (!ticks) this.element.append(this.ticks);
+    this.element.append(figcaption);
+    this.setRamp(ramp);
+    this.setOpacity(opacity);
+  }
+
+  /** Draws the bar and its labels for `ramp`. */
+  setRamp(ramp) {
+    this.ramp = ramp;
+    const { width, height } = this.bar;
+    const colours = rampColours(ramp, width);
+    const image = new ImageData(width, height);
+    for (let y = 0; y < height; y++) image.data.set(colours, y * width * 4);
+    this.bar.getContext("2d").putImageData(image, 0, 0);
+    this.ticks.replaceChildren(
+      ...LEGEND_TICKS.map((t) => {
+        const span = make("span");
+        if (this._styleTicks) Object.assign(span.style, TICK_STYLE);
+        span.style.left = `${t * 100}%`;
+        span.textContent = String(t);
+        return span;
+      }),
+    );
+  }
+
+  setOpacity(opacity) {
+    this.bar.style.opacity = String(opacity);
+  }
+}
+
+/** Units with σ below this are not listed (they would show as 0.000). */
+export const READOUT_MIN = 0.0005;
+/** Units listed at most, strongest first. */
+export const READOUT_UNITS = 4;
+
+/** "40.42700° N, 86.88000° W". */
+export function formatLonLat(lon, lat) {
+  return `${Math.abs(lat).toFixed(5)}° ${lat >= 0 ? "N" : "S"}, ${Math.abs(lon).toFixed(5)}° ${lon >= 0 ? "E" : "W"}`;
+}
+
+/** A unit's name (its `name` property, else its path) and collection: "Name (COLLECTION)". */
+export function unitLabel(unit) {
+  const name = typeof unit?.properties?.name === "string" ? unit.properties.name : unit?.path;
+  return unit?.collection ? `${name} (${unit.collection})` : String(name);
+}
+
+/**
+ * The value under the cursor: Ω of the field a layer draws (its getShownField()) at a position,
+ * and the units that make it, strongest first. `layer`: any of the package's layers (its
+ * fieldchange, shownchange and livechange events keep the unit list fresh); options: `label(unit)`
+ * (how a unit is named; default unitLabel), `value` and `units` (elements to write into instead of
+ * making them), `hint` (the text before the first position).
+ */
+export class ValueReadout {
+  constructor(layer, { label = unitLabel, value, units, hint = "Move the pointer over the map." } = {}) {
+    this.layer = layer;
+    this._label = label;
+    this._units = null; // the field's units, read when first needed after a change
+    this.element = make("section", "rgeofield-readout");
+    this.value = value ?? make("p", "rgeofield-readout-value");
+    this.units = units ?? make("ul", "rgeofield-readout-units");
+    Object.assign(this.element.style, PANEL_STYLE, { maxWidth: "22em" });
+    if (!units) Object.assign(this.units.style, { margin: "0", paddingLeft: "1.2em" });
+    if (!value) {
+      this.value.textContent = hint;
+      this.element.append(this.value);
+    }
+    if (!units) this.element.append(this.units);
+    this._forget = () => (this._units = null);
+    for (const type of ["fieldchange", "shownchange", "livechange"]) layer.on(type, this._forget);
+  }
+
+  /** Shows Ω at lon/lat and the units reaching it; returns `{ value, units }`. */
+  show(lon, lat) {
+    const field = this.layer.getShownField();
+    const value = field ? field.valueAt(lon, lat) : 0;
+    const at = field ? field.unitsAt(lon, lat) : [];
+    this.value.textContent = `Ω = ${value.toFixed(4)} at ${formatLonLat(lon, lat)}`;
+    const top = at.filter((u) => u.value >= READOUT_MIN).sort((a, b) => b.value - a.value).slice(0, READOUT_UNITS);
+    if (top.length) this._units ??= field.units;
+    const items = top.map(({ unit, value: v }) => {
+      const li = make("li");
+      li.textContent = `${v.toFixed(3)}  ${this._label(this._units[unit])}`;
+      return li;
+    });
+    if (!items.length) {
+      const li = make("li");
+      li.textContent = "no restriction reaches here";
+      items.push(li);
+    }
+    this.units.replaceChildren(...items);
+    return { value, units: at };
+  }
+
+  /**
+   * Whether a screen reader hears each new value: on for positions chosen by keyboard (the map's
+   * centre after a move), off while a pointer sweeps over the map (a value per pixel).
+   */
+  setLive(live) {
+    this.value.setAttribute("aria-live", live ? "polite" : "off");
+  }
+
+  /** Stops following the layer's events. */
+  dispose() {
+    const off = this.layer.un ? "un" : "off"; // OpenLayers' name, or Leaflet's and MapLibre's
+    for (const type of ["fieldchange", "shownchange", "livechange"]) this.layer[off](type, this._forget);
+  }
+}
+
+/**
+ * What a map's pointer and moves do to a readout, for the adapters' valueControl: `move(lon,
+ * lat)` (the pointer, at most once a frame, not read aloud), `leave()` and `settled()` (the
+ * pointer is off the map, or the map stopped moving with no pointer on it: the value at
+ * `centre()` → [lon, lat], read aloud), `cancel()`.
+ */
+export function readoutFollower(readout, centre) {
+  let latest = null;
+  let frame = null;
+  let pointer = false;
+  const atCentre = () => {
+    readout.setLive(true);
+    readout.show(...centre());
+  };
+  return {
+    move(lon, lat) {
+      pointer = true;
+      latest = [lon, lat];
+      readout.setLive(false);
+      frame ??= requestAnimationFrame(() => {
+        frame = null;
+        if (pointer) readout.show(...latest);
+      });
+    },
+    leave() {
+      pointer = false;
+      atCentre();
+    },
+    settled() {
+      if (!pointer) atCentre();
+    },
+    cancel() {
+      if (frame !== null) cancelAnimationFrame(frame);
+      frame = null;
+    },
+  };
+}

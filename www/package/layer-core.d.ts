@@ -1,0 +1,153 @@
+// Types shared by rgeofield's map layers (rgeofield/leaflet, rgeofield/maplibre,
+// rgeofield/openlayers): their data, options, results, events, and the tile renderer a layer
+// draws with (renderer.js; a worker pool may take its place through the `renderer` option).
+import type { Field } from "./rgeofield.js";
+import type { AreaLoader, AreaLoaderOptions, Circle, Source, SourceDocument } from "./sources.js";
+
+/** A colour ramp by name, or colour stops [[value, [r, g, b, a]], …]. */
+export type Ramp = "prototype" | "heat" | "viridis" | Array<[number, [number, number, number, number]]>;
+
+/**
+ * RGeoJSON text or object (Field.fromRGeoJSON), documents (texts or `{ text, collection }`,
+ * loaded together by Field.fromDocuments: what `sources` give), or a Field drawn as it is.
+ */
+export type FieldData = string | object | Array<string | SourceDocument> | Field;
+
+/** An instant (RFC 3339 text or ms since 1970) and an operating altitude in metres. */
+export interface FieldAt {
+  time?: string | number | null;
+  altitude?: number | null;
+}
+
+/** A lon/lat box `[west, south, east, north]` in degrees. */
+export type LonLatBox = [number, number, number, number];
+
+/** Options of FieldLayer.upsert (Field.upsert's). */
+export interface UpsertOptions {
+  /** From this instant on (ms since 1970 or RFC 3339) the units are inactive; expire() drops them. */
+  expires?: string | number;
+}
+
+/** What a temporary change touched: outside these boxes the drawn field cannot change (σ < e⁻⁸). */
+export interface LiveChange {
+  bounds: LonLatBox[];
+}
+
+/** What expire dropped: the ids and where. */
+export interface ExpireResult extends LiveChange {
+  ids: string[];
+}
+
+/** A temporary feature the layer holds (and applies again to the fields of later data). */
+export interface LiveEntry {
+  /** As given to upsert: an RGeoJSON Feature, as an object or as JSON text. */
+  readonly feature: string | object;
+  readonly options: UpsertOptions | null | undefined;
+  /** The boxes its last upsert returned. */
+  readonly bounds: LonLatBox[];
+  /** Grows with every upsert of any id: tells a copy (a worker's field) what changed. */
+  readonly version: number;
+}
+
+/** What a renderer is asked to draw a tile with. */
+export interface RenderOptions {
+  /** The Field drawn (Field.at of the layer's field when it draws a time and altitude). */
+  field: Field;
+  /** Grows whenever what is drawn changes (data, collections, snapshot, temporary units, ramp). */
+  version: number;
+  ramp: Ramp;
+  /** Aborted when the map no longer needs the tile: the promise then rejects with its reason. */
+  signal: AbortSignal;
+}
+
+/** Turns a Web Mercator tile of the field into size × size RGBA pixels, row by row from the north-west. */
+export interface TileRenderer {
+  render(z: number, x: number, y: number, size: number, options: RenderOptions): Promise<Uint8ClampedArray>;
+  /** Lets go of what the renderer holds (workers, copies of the field). */
+  dispose?(): void;
+}
+
+/** The options every layer takes. */
+export interface FieldLayerCoreOptions {
+  /** Layer opacity, 0–1 (default 0.5). */
+  opacity?: number;
+  /** Colour ramp (default "prototype": red where restricted, green where free). */
+  ramp?: Ramp;
+  /** Collections drawn (LAR-backend `dbs` keys); null (default) draws all. */
+  collections?: string[] | null;
+  /** Options of Field.fromRGeoJSON: defaultRepulsion, collectionRepulsion, combine, cutoff. */
+  fieldOptions?: object | null;
+  /** Draw the field at this time and altitude (Field.at); null (default) draws every unit. */
+  at?: FieldAt | null;
+  /** Sources to fetch the visible area from when the map stops moving. */
+  sources?: Source[] | null;
+  /** Options of the AreaLoader made for `sources`. */
+  loaderOptions?: AreaLoaderOptions | null;
+  /** Canvas pixels per CSS pixel; null (default) follows the map's (devicePixelRatio). */
+  pixelRatio?: number | null;
+  /**
+   * ms at least between two re-draws of temporary changes (default 100); a busy layer waits
+   * longer (4 times the cost of the last batch), gathering the changes meanwhile.
+   */
+  liveInterval?: number;
+  /** Draws the tiles (default: Field.renderTile on the main thread, renderer.js). */
+  renderer?: TileRenderer | null;
+}
+
+/** The detail of each event of a layer, by type (every adapter fires them with these properties). */
+export interface FieldLayerEventMap {
+  fieldchange: { field: Field };
+  shownchange: { field: Field | null; at: FieldAt | null };
+  livechange: { ids: string[]; bounds: LonLatBox[] };
+  /** A batch of changes queued the tiles on screen it touches (`tiles`: how many). */
+  redraw: { tiles: number; bounds: LonLatBox[]; start: number; duration: number };
+  rampchange: { ramp: Ramp };
+  dataloading: { area: Circle };
+  dataload: { field: Field; documents: SourceDocument[] };
+  /** Data that failed to arrive or load; `area`: where, when a source failed. */
+  dataerror: { errors: Error[]; error: Error; area?: Circle };
+  dataidle: { aborted: boolean };
+  timezones: { resolved: string[]; unknown: string[]; from: number; to: number };
+}
+
+/** A position: [lon, lat], or an object with `lng` (or `lon`) and `lat`, in degrees. */
+export type LonLatLike = [number, number] | { lng: number; lat: number } | { lon: number; lat: number };
+
+/** The methods the three layers share. */
+export interface FieldLayerMethods {
+  /** Replaces the data and re-draws; throws (keeping the old field) when it cannot be loaded. */
+  setData(data: FieldData): this;
+  /** Draws only these collections (null: all). */
+  setCollections(names: string[] | null): this;
+  setRamp(ramp: Ramp): this;
+  /**
+   * Draws Field.at(at) of the data held (null: the whole field), re-drawing in place; moving only
+   * the time re-draws only the tiles of the units switching on or off. Throws what Field.at would.
+   */
+  setAt(at: FieldAt | null): this;
+  getAt(): FieldAt | null;
+  /** The Field drawn: getField().at(getAt()), or getField() without `at`. */
+  getShownField(): Field | null;
+  /** Re-draws every tile held. */
+  rerender(): this;
+  /** Adds or replaces the temporary unit(s) `id` (Field.upsert); re-draws only the tiles it touches. */
+  upsert(id: string, feature: string | object, options?: UpsertOptions | null): LiveChange;
+  /** Removes the temporary unit(s) `id`: where the field changed, or null when not held. */
+  removeUnit(id: string): LiveChange | null;
+  /** Drops the temporary units expired at `time` (ms since 1970 or RFC 3339). */
+  expire(time: string | number): ExpireResult;
+  getLive(): ReadonlyMap<string, LiveEntry>;
+  /** Re-draws the tiles meeting these boxes, batched with the other changes of the next liveInterval ms. */
+  redrawBounds(bounds: LonLatBox[]): this;
+  /** With `sources`: asks them again for the view. */
+  reload(): this;
+  /** True while tiles wait to be drawn, or temporary changes wait for their re-draw. */
+  isDrawing(): boolean;
+  getField(): Field | null;
+  getData(): string | object | SourceDocument[] | null;
+  getLoader(): AreaLoader | null;
+  /** Tiles drawn since the layer was made. */
+  readonly drawnTiles: number;
+  /** Tiles queued again by batches of changes. */
+  readonly redrawnTiles: number;
+}
