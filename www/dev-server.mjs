@@ -2,6 +2,8 @@
 //
 //   /pkg/...            the npm package built by scripts/build.sh (../pkg)
 //   /vendor/leaflet/... Leaflet's dist/ folder from www/node_modules (for the map page)
+//   /vendor/maplibre-gl/..., /vendor/ol/... MapLibre GL JS's dist/ and OpenLayers' modules (with
+//                       rbush and quickselect, which it imports), for ?map=maplibre|openlayers
 //   /locs/..., /adds/..., /test/...   the LAR-backend REST API over data/lafayette.rgeojson
 //                       (server/lar-backend.mjs; offline geocoder: data/places.json)
 //   /config.json        the page's server-side settings: {"tiles": URL template | "none" | null}
@@ -142,6 +144,9 @@ export async function routes({ faults = false, tiles = null, dataset = DATASET, 
   return [
     ["/pkg/", staticFiles(join(ROOT, "pkg"))],
     ["/vendor/leaflet/", staticFiles(join(WWW, "node_modules", "leaflet", "dist"))],
+    // The other map libraries (?map=maplibre|openlayers), and OpenLayers' one dependency (rbush, quickselect).
+    ["/vendor/maplibre-gl/", staticFiles(join(WWW, "node_modules", "maplibre-gl", "dist"))],
+    ...["ol", "rbush", "quickselect"].map((name) => [`/vendor/${name}/`, staticFiles(join(WWW, "node_modules", name))]),
     ["/locs/", guard(backend.locs)],
     ["/adds/", guard(backend.adds)],
     ["/test/", guard(backend.test)],

@@ -36,11 +36,15 @@ export async function startDevServer(options = {}) {
   return { server, url, policy, close };
 }
 
+/** WebGL on the CPU (SwiftShader) instead of --disable-gpu: for MapLibre GL JS. */
+const WEBGL_FLAGS = [...FLAGS.filter((f) => f !== "--disable-gpu"), "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
+
 /**
- * Launches Chromium: { browser, close() }. Playwright gives every launch a fresh temporary
- * profile (its own --user-data-dir, removed on close), so no state leaks between runs.
+ * Launches Chromium: { browser, close() }; `webgl: true` gives it software WebGL. Playwright
+ * gives every launch a fresh temporary profile (its own --user-data-dir, removed on close), so
+ * no state leaks between runs.
  */
-export async function launchBrowser() {
-  const browser = await chromium.launch({ executablePath: CHROMIUM, args: FLAGS });
+export async function launchBrowser({ webgl = false } = {}) {
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: webgl ? WEBGL_FLAGS : FLAGS });
   return { browser, close: () => browser.close() };
 }

@@ -1,0 +1,136 @@
+// The page of adapters.test.mjs (served by the test at the dev server's origin): one map of the
+// library asked for, its rgeofield layer, and what the test reads back — the pixels of a tile as
+// the map shows it, and the same tile from Field.renderTile.
+import init, * as rgeofield from "rgeofield";
+
+await init();
+window.rgeofield = rgeofield;
+
+const el = document.getElementById("map");
+const state = { lib: null, map: null, layer: null, drawn: [], redraws: [], errors: [] };
+window.harness = state;
+
+/** The lon/lat of the north-west corner of tile z/x/y. */
+function corner(z, x, y) {
+  const n = 2 ** z;
+  return [(x / n) * 360 - 180, (Math.atan(Math.sinh(Math.PI * (1 - (2 * y) / n))) * 180) / Math.PI];
+}
+
+const MAKERS = {
+  async leaflet([lon, lat], z, data, options) {
+    const L = await import("leaflet");
+    const { fieldLayer } = await import("rgeofield/leaflet");
+    const map = L.map(el, { zoomControl: false, attributionControl: false, fadeAnimation: false, zoomAnimation: false }).setView([lat, lon], z);
+    const layer = fieldLayer(data, options).addTo(map);
+    const pixelOf = ([lo, la]) => map.latLngToContainerPoint([la, lo]);
+    // Leaflet's tiles are the layer's canvases: read the tile's own.
+    const read = (tz, tx, ty) => {
+      const canvas = layer._tiles[`${tx}:${ty}:${tz}`]?.el;
+      if (!canvas) throw new Error(`tile ${tz}/${tx}/${ty} is not on the map`);
+      return canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
+    };
+    return { map, layer, pixelOf, read, settle: async () => {} };
+  },
+
+  async maplibre([lon, lat], z, data, options) {
+    const { Map } = await import("maplibre-gl");
+    const { fieldLayer } = await import("rgeofield/maplibre");
+    const map = new Map({
+      container: el,
+      style: { version: 8, sources: {}, layers: [] },
+      center: [lon, lat],
+      zoom: z - 1, // MapLibre counts 512-pixel tiles
+      fadeDuration: 0,
+      attributionControl: false,
+      canvasContextAttributes: { preserveDrawingBuffer: true },
+    });
+    await new Promise((resolve) => map.once("load", resolve));
+    const layer = fieldLayer(data, options).addTo(map);
+    const pixelOf = (p) => map.project(p);
+    const read = screenReader(() => map.getCanvas(), pixelOf);
+    const settle = () =>
+      new Promise((resolve) => {
+        map.once("idle", resolve);
+        map.triggerRepaint();
+      });
+    return { map, layer, pixelOf, read, settle };
+  },
+
+  async openlayers([lon, lat], z, data, options) {
+    const [{ default: OlMap }, { default: View }, { fromLonLat }] = await Promise.all([import("ol/Map.js"), import("ol/View.js"), import("ol/proj.js")]);
+    const { FieldLayer } = await import("rgeofield/openlayers");
+    const layer = new FieldLayer(data, options);
+    const map = new OlMap({ target: el, layers: [layer], controls: [], interactions: [], view: new View({ center: fromLonLat([lon, lat]), zoom: z }) });
+    const pixelOf = (p) => {
+      const [x, y] = map.getPixelFromCoordinate(fromLonLat(p));
+      return { x, y };
+    };
+    const read = screenReader(() => el.querySelector(".rgeofield-layer canvas"), pixelOf);
+    return { map, layer, pixelOf, read, settle: async () => map.renderSync() };
+  },
+};
+
+/** Reads tile z/x/y off a map canvas (device pixels) where the map shows it. */
+function screenReader(canvasOf, pixelOf) {
+  return (z, x, y) => {
+    const ratio = devicePixelRatio;
+    const { x: left, y: top } = pixelOf(corner(z, x, y));
+    const size = Math.round(256 * ratio);
+    const copy = document.createElement("canvas");
+    copy.width = size;
+    copy.height = size;
+    const context = copy.getContext("2d");
+    context.drawImage(canvasOf(), Math.round(left * ratio), Math.round(top * ratio), size, size, 0, 0, size, size);
+    return context.getImageData(0, 0, size, size).data;
+  };
+}
+
+/** Makes the map of `lib` centred on the north-west corner of tile z/x/y, with the layer of `data`. */
+window.start = async (lib, { z, x, y, data, options }) => {
+  if (options.sources === "missing") {
+    const { rgeojsonSource } = await import("rgeofield/sources");
+    options = { ...options, sources: [rgeojsonSource("/no-such-file.rgeojson")] };
+  }
+  const made = await MAKERS[lib](corner(z, x, y), z, data, options);
+  Object.assign(state, made, { lib });
+  made.layer.on("tiledraw", (e) => state.drawn.push(`${e.coords.z}/${e.coords.x}/${e.coords.y}`));
+  made.layer.on("redraw", (e) => state.redraws.push(e.tiles));
+  made.layer.on("dataerror", (e) => state.errors.push(e.errors.map((error) => error.message)));
+  await window.idle();
+};
+
+/** Resolves once the layer has nothing left to draw (three checks in a row) and the map has shown it. */
+window.idle = async () => {
+  for (let calm = 0; calm < 3; ) {
+    await new Promise((resolve) => setTimeout(resolve, 50));
+    calm = state.layer.isDrawing() ? 0 : calm + 1;
+  }
+  await state.settle();
+};
+
+/**
+ * Tile z/x/y as the map shows it against Field.renderTile of the field at the layer's `at`
+ * (built here from getField(), not the layer's snapshot): the largest difference of a channel,
+ * how many channels differ by more than 1, the tile's size, and the colour at its centre.
+ */
+window.compareTile = (z, x, y, ramp) => {
+  const got = state.read(z, x, y);
+  const size = Math.round(256 * devicePixelRatio);
+  const at = state.layer.getAt();
+  const field = at ? state.layer.getField().at(at) : state.layer.getField();
+  let want;
+  try {
+    want = field.renderTile(z, x, y, { size, ramp });
+  } finally {
+    if (at) field.free();
+  }
+  let max = 0;
+  let differing = 0;
+  for (let i = 0; i < want.length; i++) {
+    const d = Math.abs(got[i] - want[i]);
+    max = Math.max(max, d);
+    if (d > 1) differing++;
+  }
+  const mid = 4 * (size * (size >> 1) + (size >> 1));
+  return { max, differing, size, length: got.length, centre: [...got.slice(mid, mid + 4)] };
+};

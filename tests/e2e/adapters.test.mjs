@@ -1,0 +1,151 @@
+// The three map layers of the package — rgeofield/leaflet, rgeofield/maplibre (MapLibre GL JS on
+// software WebGL) and rgeofield/openlayers — through one suite, in headless Chromium with the
+// real libraries from www/node_modules, served by the dev server: the pixels each map shows for a
+// tile are Field.renderTile's for that tile (±1 per channel), at device pixel ratios 1 and 2; an
+// upsert re-draws only the tile it touches; setAt draws the field at that time; a source that
+// fails is a "dataerror". The page is adapters-page.js, served at the dev server's origin.
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { after, before, describe, test } from "node:test";
+import { launchBrowser, startDevServer } from "./browser.mjs";
+
+const LIBRARIES = ["leaflet", "maplibre", "openlayers"];
+const HARNESS = readFileSync(new URL("./adapters-page.js", import.meta.url), "utf8");
+const IMPORTS = {
+  leaflet: "/vendor/leaflet/leaflet-src.esm.js",
+  "maplibre-gl": "/app/maplibre-gl.js",
+  "ol/": "/vendor/ol/",
+  rbush: "/vendor/rbush/index.js",
+  quickselect: "/vendor/quickselect/index.js",
+  rgeofield: "/pkg/rgeofield.js",
+  "rgeofield/leaflet": "/pkg/leaflet.js",
+  "rgeofield/maplibre": "/pkg/maplibre.js",
+  "rgeofield/openlayers": "/pkg/openlayers.js",
+  "rgeofield/sources": "/pkg/sources.js",
+};
+const PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>adapters</title>
+<link rel="stylesheet" href="/vendor/leaflet/leaflet.css"><link rel="stylesheet" href="/vendor/maplibre-gl/maplibre-gl.css">
+<link rel="stylesheet" href="/vendor/ol/ol.css"><script type="importmap">${JSON.stringify({ imports: IMPORTS })}</script>
+<style>body { margin: 0 } #map { width: 768px; height: 768px }</style></head>
+<body><div id="map"></div><script type="module" src="/__adapters/page.js"></script></body></html>`;
+
+/** Opaque everywhere, so that WebGL's premultiplied alpha cannot round a pixel. */
+const RAMP = [[0, [0, 96, 0, 255]], [1, [220, 0, 0, 255]]];
+const KERNEL = [[40000, 0], [0, 40000]]; // 200 m
+const Z = 14;
+
+/** Tile x, y at zoom z of [lon, lat] (Web Mercator). */
+function tileOf(z, [lon, lat]) {
+  const n = 2 ** z;
+  const s = Math.sin((lat * Math.PI) / 180);
+  return { x: Math.floor(((lon + 180) / 360) * n), y: Math.floor((0.5 - Math.log((1 + s) / (1 - s)) / (4 * Math.PI)) * n) };
+}
+
+/** [lon, lat] at fractions (fx, fy) across tile z/x/y. */
+function inTile(z, x, y, fx, fy) {
+  const n = 2 ** z;
+  return [((x + fx) / n) * 360 - 180, (Math.atan(Math.sinh(Math.PI * (1 - (2 * (y + fy)) / n))) * 180) / Math.PI];
+}
+
+// The map is centred on the north-west corner of tile (X + 1, Y + 1): tile X/Y fills pixels
+// 128–383 of the 768-pixel map both ways, tile X + 1/Y the next 256 to the east.
+const { x: X, y: Y } = tileOf(Z, [-86.91, 40.42]);
+const point = (lonLat, name) => ({ type: "Feature", properties: { name }, geometry: { type: "Point", coordinates: lonLat, repulsion: KERNEL } });
+const DATA = { type: "FeatureCollection", features: [point(inTile(Z, X, Y, 0.3, 0.4), "a"), point(inTile(Z, X, Y, 0.8, 0.9), "b"), point(inTile(Z, X - 1, Y + 1, 0.5, 0.5), "c")] };
+const OPTIONS = { ramp: RAMP, opacity: 1, liveInterval: 0 };
+
+let server;
+let browser;
+
+before(async () => {
+  server = await startDevServer({ tiles: "none" });
+  browser = await launchBrowser({ webgl: true });
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** A page of the harness showing `lib`'s map of tile Z/X + 1/Y + 1's corner, device pixel ratio `ratio`. */
+async function open(t, lib, { ratio = 1, data = DATA, options = OPTIONS } = {}) {
+  const context = await browser.browser.newContext({ viewport: { width: 768, height: 768 }, deviceScaleFactor: ratio });
+  t.after(() => context.close());
+  const page = await context.newPage();
+  const problems = [];
+  page.on("pageerror", (e) => problems.push(e.message));
+  await page.route("**/__adapters/index.html", (route) => route.fulfill({ contentType: "text/html", body: PAGE }));
+  await page.route("**/__adapters/page.js", (route) => route.fulfill({ contentType: "text/javascript", body: HARNESS }));
+  await page.goto(`${server.url}__adapters/index.html`);
+  await page.waitForFunction(() => typeof window.start === "function");
+  await page.evaluate(([l, args]) => window.start(l, args), [lib, { z: Z, x: X + 1, y: Y + 1, data, options }]);
+  return { page, problems };
+}
+
+const compare = (page, x, y) => page.evaluate(([z, tx, ty, ramp]) => window.compareTile(z, tx, ty, ramp), [Z, x, y, RAMP]);
+
+for (const lib of LIBRARIES) {
+  describe(`rgeofield/${lib}`, () => {
+    for (const ratio of [1, 2]) {
+      test(`the tiles shown are renderTile's, ±1 per channel (device pixel ratio ${ratio})`, async (t) => {
+        const { page, problems } = await open(t, lib, { ratio });
+        for (const [x, y] of [[X, Y], [X + 1, Y]]) {
+          const r = await compare(page, x, y);
+          assert.equal(r.size, 256 * ratio);
+          assert.equal(r.length, 4 * r.size * r.size, "a tile of 256 CSS pixels in device pixels");
+          assert.equal(r.differing, 0, `tile ${Z}/${x}/${y}: ${r.differing} channels differ by more than 1 (largest ${r.max})`);
+        }
+        assert.deepEqual(problems, []);
+      });
+    }
+
+    test("an upsert re-draws only the tile it touches", async (t) => {
+      const { page } = await open(t, lib);
+      const where = inTile(Z, X + 1, Y, 0.5, 0.5);
+      const before = await compare(page, X + 1, Y);
+      const bounds = await page.evaluate((lonLat) => {
+        window.harness.drawn.length = 0;
+        window.harness.redraws.length = 0;
+        const feature = { type: "Feature", geometry: { type: "Point", coordinates: lonLat, repulsion: [[400, 0], [0, 400]] } };
+        return window.harness.layer.upsert("probe", feature).bounds;
+      }, where);
+      assert.equal(bounds.length, 1);
+      await page.evaluate(() => window.idle());
+      const { drawn, redraws } = await page.evaluate(() => ({ drawn: window.harness.drawn, redraws: window.harness.redraws }));
+      assert.deepEqual(drawn, [`${Z}/${X + 1}/${Y}`], "only the touched tile was drawn");
+      assert.deepEqual(redraws, [1]);
+      const afterwards = await compare(page, X + 1, Y);
+      assert.equal(afterwards.differing, 0, `the re-drawn tile: largest difference ${afterwards.max}`);
+      assert.ok(afterwards.centre[0] > before.centre[0] + 100, `red at the new unit: ${before.centre} → ${afterwards.centre}`);
+      assert.equal((await compare(page, X, Y)).differing, 0, "the tile beside it, not re-drawn, still right");
+    });
+
+    test("setAt draws the field at that time: a unit expired then is gone", async (t) => {
+      const { page } = await open(t, lib);
+      const T0 = Date.parse("2026-06-01T14:00:00Z");
+      const where = inTile(Z, X + 1, Y, 0.5, 0.5);
+      await page.evaluate(([lonLat, t0]) => {
+        const feature = { type: "Feature", geometry: { type: "Point", coordinates: lonLat, repulsion: [[400, 0], [0, 400]] } };
+        window.harness.layer.setAt({ time: t0 });
+        window.harness.layer.upsert("short", feature, { expires: t0 + 10000 });
+      }, [where, T0]);
+      await page.evaluate(() => window.idle());
+      const live = await compare(page, X + 1, Y);
+      assert.equal(live.differing, 0);
+      assert.deepEqual(await page.evaluate(() => window.harness.layer.getAt()), { time: T0 });
+      await page.evaluate((t1) => window.harness.layer.setAt({ time: t1 }), T0 + 20000);
+      await page.evaluate(() => window.idle());
+      const gone = await compare(page, X + 1, Y);
+      assert.equal(gone.differing, 0, `at the later time: largest difference ${gone.max}`);
+      assert.ok(gone.centre[0] < live.centre[0] - 100, `the expired unit is not drawn: ${live.centre} → ${gone.centre}`);
+    });
+
+    test('a source that fails is a "dataerror"; the layer draws what it has', async (t) => {
+      const { page } = await open(t, lib, { options: { ...OPTIONS, sources: "missing" } });
+      await page.waitForFunction(() => window.harness.errors.length > 0);
+      const errors = await page.evaluate(() => window.harness.errors);
+      assert.match(errors[0][0], /404|not found/i);
+      assert.equal((await compare(page, X, Y)).differing, 0, "the data given is drawn");
+    });
+  });
+}
