@@ -85,6 +85,19 @@ function screenReader(canvasOf, pixelOf) {
   };
 }
 
+/** Puts the package's legend and value controls of the layer on the map. */
+window.addControls = async () => {
+  const { lib, map, layer } = state;
+  const { legendControl, valueControl } = await import(`rgeofield/${lib}`);
+  if (lib === "leaflet") {
+    legendControl(layer).addTo(map);
+    valueControl(layer).addTo(map);
+  } else {
+    map.addControl(legendControl(layer));
+    map.addControl(valueControl(layer));
+  }
+};
+
 /** Makes the map of `lib` centred on the north-west corner of tile z/x/y, with the layer of `data`. */
 window.start = async (lib, { z, x, y, data, options }) => {
   if (options.sources === "missing") {

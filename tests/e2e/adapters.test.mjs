@@ -140,6 +140,33 @@ for (const lib of LIBRARIES) {
       assert.ok(gone.centre[0] < live.centre[0] - 100, `the expired unit is not drawn: ${live.centre} → ${gone.centre}`);
     });
 
+    test("the legend and the value under the cursor, as controls of the map", async (t) => {
+      const { page, problems } = await open(t, lib);
+      await page.evaluate(() => window.addControls());
+      assert.deepEqual(await page.locator(".rgeofield-legend-ticks span").allTextContents(), ["0", "0.25", "0.5", "0.75", "1"]);
+      const ends = await page.evaluate(() => {
+        const bar = document.querySelector(".rgeofield-legend-bar");
+        const data = bar.getContext("2d").getImageData(0, 0, bar.width, 1).data;
+        return [[...data.slice(0, 4)], [...data.slice(-4)]];
+      });
+      assert.deepEqual(ends, [RAMP[0][1], RAMP[1][1]], "the bar runs from the ramp's Ω = 0 colour to its Ω = 1 colour");
+      // The centre of tile X/Y is at pixel (256, 256) of the map.
+      await page.mouse.move(250, 250);
+      await page.mouse.move(256, 256);
+      await page.waitForFunction(() => /^Ω = /.test(document.querySelector(".rgeofield-readout-value")?.textContent ?? ""));
+      const text = await page.textContent(".rgeofield-readout-value");
+      const [, value, lat, ns, lon, ew] = /^Ω = (\d\.\d{4}) at (\d+\.\d{5})° ([NS]), (\d+\.\d{5})° ([EW])$/.exec(text) ?? [];
+      assert.ok(value, text);
+      const [wantLon, wantLat] = inTile(Z, X, Y, 0.5, 0.5);
+      const shown = [(ew === "W" ? -1 : 1) * Number(lon), (ns === "S" ? -1 : 1) * Number(lat)];
+      const pixel = 360 / 2 ** Z / 256; // degrees of longitude per pixel
+      assert.ok(Math.abs(shown[0] - wantLon) <= pixel && Math.abs(shown[1] - wantLat) <= pixel, `${text}: the pointer is at ${wantLon}, ${wantLat}`);
+      const exact = await page.evaluate((p) => window.harness.layer.getShownField().valueAt(p[0], p[1]), shown);
+      assert.equal(value, exact.toFixed(4), "Ω of the field drawn, rounded for reading");
+      assert.match(await page.textContent(".rgeofield-readout-units"), /\ba\b/, "unit a reaches here");
+      assert.deepEqual(problems, []);
+    });
+
     test('a source that fails is a "dataerror"; the layer draws what it has', async (t) => {
       const { page } = await open(t, lib, { options: { ...OPTIONS, sources: "missing" } });
       await page.waitForFunction(() => window.harness.errors.length > 0);
