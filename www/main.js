@@ -1,22 +1,23 @@
 // The demo page: a Leaflet map with the potential field of the restrictions in view, fetched from
 // the LAR backend (the dev server's bundled Lafayette dataset by default) and from plain RGeoJSON
 // files, merged into one field. Settings: app/settings.js (query string, /config.json).
+// ?map=maplibre or ?map=openlayers shows the field on that library instead (app/other-maps.js).
 import { latLng, map as leafletMap, tileLayer } from "leaflet";
 import init from "rgeofield";
 import { fieldLayer } from "rgeofield/leaflet";
 import { LarBackend, larBackend, ogcFeatures, rgeojsonSource } from "rgeofield/sources";
-import { drawLegend } from "./app/legend.js";
+import { Legend, ValueReadout } from "rgeofield/controls";
 import { addOutlinePane, outlinesOf } from "./app/outlines.js";
 import {
   CollectionToggles,
   hideBanner,
+  labelOf,
   loadFailureText,
   rejectedText,
   setStatus,
   showBanner,
   showBaseMap,
   showCounts,
-  showProbe,
   wireBanner,
 } from "./app/panel.js";
 import { AgentSimulation } from "./app/agents.js";
@@ -24,6 +25,7 @@ import { receivedOf } from "./app/received.js";
 import { UnknownAreas } from "./app/unknown.js";
 import { ZoneDetails } from "./app/zones.js";
 import { RoutePanel } from "./app/route.js";
+import { startOtherMap } from "./app/other-maps.js";
 import { syntheticSource } from "./app/scene.js";
 import { DEMO, OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
 import { TimeControl } from "./app/time.js";
@@ -122,21 +124,13 @@ function wireOutlines(map, layer, toggles) {
 }
 
 function wireLayer(map, layer, toggles, zones) {
-  let units = null;
   const refresh = () => {
     const field = layer.getField();
     if (field) showCounts(field, receivedOf(layer.getData(), field), layer.options.collections);
   };
-  // The probe's units are those of the field drawn (the snapshot at the time and altitude chosen),
-  // read when the probe needs them (converting every unit at each change of the temporary ones
-  // would cost more than the change).
-  const shown = () => {
-    units = null;
-  };
   const retry = () => layer.reload();
   const unknown = new UnknownAreas(map);
   layer.on("fieldchange", refresh);
-  layer.on("fieldchange shownchange livechange", shown);
   layer.on("tiledraw", (e) => perf.tile(e));
   layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
   layer.on("dataload", ({ documents }) => {
@@ -162,27 +156,30 @@ function wireLayer(map, layer, toggles, zones) {
   layer.on("dataidle", ({ aborted }) => {
     if (!aborted && $("status").dataset.state === "loading") setStatus("ready", "Up to date.");
   });
+  // The package's readout (rgeofield/controls) in the panel's probe: the units of the field drawn
+  // (the snapshot at the time and altitude chosen), read when first needed after a change.
+  const unitName = (u) => `${typeof u?.properties?.name === "string" ? u.properties.name : u?.path} (${labelOf(u?.collection)})`;
+  const readout = new ValueReadout(layer, { value: $("probe-value"), units: $("probe-units"), label: unitName });
   let latest = null;
   let pending = null;
   map.on("mousemove", (e) => {
     latest = e.latlng;
     pending ??= requestAnimationFrame(() => {
       pending = null;
-      const [value, at] = [layer.valueAt(latest), layer.unitsAt(latest)];
-      units ??= layer.getShownField()?.units ?? [];
-      showProbe(latest, value, at, units);
-      zones.hover(latest, at);
+      const { lat, lng } = latest.wrap();
+      zones.hover(latest, readout.show(lng, lat).units);
     });
   });
 }
 
 function wireControls(map, layer, settings) {
   $("overlay").addEventListener("change", (e) => (e.target.checked ? layer.addTo(map) : layer.remove()));
+  const legend = new Legend({ bar: $("legend-bar"), ticks: $("legend-ticks"), ramp: settings.ramp }); // rgeofield/controls
   const opacity = $("opacity");
   const setOpacity = () => {
     layer.setOpacity(Number(opacity.value));
     $("opacity-value").textContent = Number(opacity.value).toFixed(2);
-    $("legend-bar").style.opacity = opacity.value;
+    legend.setOpacity(opacity.value);
   };
   opacity.addEventListener("input", setOpacity);
   setOpacity();
@@ -190,7 +187,7 @@ function wireControls(map, layer, settings) {
   ramp.value = settings.ramp;
   const setRamp = () => {
     layer.setRamp(ramp.value);
-    drawLegend($("legend-bar"), $("legend-ticks"), ramp.value);
+    legend.setRamp(ramp.value);
   };
   ramp.addEventListener("change", setRamp);
   setRamp();
@@ -213,6 +210,9 @@ function wireControls(map, layer, settings) {
 async function main() {
   const wasm = init().then(() => performance.mark("rgeofield:wasm-ready"));
   const [settings] = await Promise.all([readSettings(), wasm]);
+  // ?map=maplibre | openlayers: the same field on another map library (app/other-maps.js).
+  const library = new URLSearchParams(location.search).get("map") ?? "leaflet";
+  if (library === "maplibre" || library === "openlayers") return startOtherMap(library, settings, sourcesOf(settings));
   setStatus("loading", "Loading restrictions…");
   const map = leafletMap("map", { zoomControl: true }).setView([settings.view.lat, settings.view.lon], settings.view.zoom);
   addBaseMap(map, settings.tiles);

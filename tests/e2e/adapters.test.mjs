@@ -3,11 +3,15 @@
 // real libraries from www/node_modules, served by the dev server: the pixels each map shows for a
 // tile are Field.renderTile's for that tile (±1 per channel), at device pixel ratios 1 and 2; an
 // upsert re-draws only the tile it touches; setAt draws the field at that time; a source that
-// fails is a "dataerror". The page is adapters-page.js, served at the dev server's origin.
+// fails is a "dataerror"; the package's legend and value controls on each map. The page is
+// adapters-page.js, served at the dev server's origin. Then the demo page on ?map=maplibre and
+// ?map=openlayers (the Leaflet page has its own tests): the bundled data drawn under the page's
+// Content-Security-Policy, the panel's legend and probe.
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
+import { HOSPITAL, recordViolations } from "./page.mjs";
 
 const LIBRARIES = ["leaflet", "maplibre", "openlayers"];
 const HARNESS = readFileSync(new URL("./adapters-page.js", import.meta.url), "utf8");
@@ -174,5 +178,37 @@ for (const lib of LIBRARIES) {
       assert.match(errors[0][0], /404|not found/i);
       assert.equal((await compare(page, X, Y)).differing, 0, "the data given is drawn");
     });
+  });
+}
+
+for (const lib of ["maplibre", "openlayers"]) {
+  test(`the demo page on ?map=${lib}: the bundled data drawn, the legend and the probe, no CSP violation`, async (t) => {
+    const context = await browser.browser.newContext({ viewport: { width: 1024, height: 768 } });
+    t.after(() => context.close());
+    const page = await context.newPage();
+    const problems = [];
+    page.on("pageerror", (e) => problems.push(e.message));
+    page.on("console", (m) => m.type() === "error" && problems.push(m.text()));
+    await page.addInitScript(recordViolations);
+    await page.goto(`${server.url}?tiles=none&map=${lib}`);
+    await page.waitForFunction(
+      () => {
+        const d = window.rgeofieldDemo;
+        return d?.layer.getField() && !d.loader.busy && !d.layer.isDrawing() && document.getElementById("status").dataset.state === "ready";
+      },
+      null,
+      { timeout: 30000, polling: 50 },
+    );
+    const hospital = await page.evaluate(([lat, lon]) => window.rgeofieldDemo.layer.valueAt([lon, lat]), HOSPITAL);
+    assert.ok(hospital > 0.9, `Ω at the hospital: ${hospital}`);
+    assert.match(await page.textContent("#basemap"), lib === "maplibre" ? /MapLibre GL JS/ : /OpenLayers/);
+    assert.deepEqual(await page.locator("#legend-ticks span").allTextContents(), ["0", "0.25", "0.5", "0.75", "1"]);
+    const box = await page.locator("#map").boundingBox();
+    await page.mouse.move(box.x + box.width / 2 - 5, box.y + box.height / 2);
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.waitForFunction(() => /^Ω = \d\.\d{4} at /.test(document.getElementById("probe-value").textContent));
+    assert.equal(await page.evaluate(() => document.getElementById("route").hidden), true, "the route panel is the Leaflet page's");
+    assert.deepEqual(problems, []);
+    assert.deepEqual(await page.evaluate(() => window.__violations), []);
   });
 }

@@ -51,26 +51,29 @@ function make(tag, className) {
 /**
  * The legend: a bar of the ramp's colours from Ω = 0 to 1, value labels under it, a caption.
  * Options: `ramp`, `opacity` (of the bar, as the layer's), `caption`, and `bar` (a canvas),
- * `ticks` (an element) to draw into instead of making them.
+ * `ticks` (an element) to draw into instead of making them (given both, the legend is the page's
+ * own: `element` is their parent, no caption is made).
  */
 export class Legend {
   constructor({ ramp = "prototype", opacity = 1, caption = "Ω, the potential field: 0 free, 1 restricted", bar, ticks } = {}) {
-    this.element = make("figure", "rgeofield-legend");
     this.bar = bar ?? make("canvas", "rgeofield-legend-bar");
-    if (!bar) {
-      this.bar.width = 256;
-      this.bar.height = 12;
-      this.bar.setAttribute("aria-hidden", "true");
-    }
     this.ticks = ticks ?? make("div", "rgeofield-legend-ticks");
     this._styleTicks = !ticks;
-    if (!ticks) Object.assign(this.ticks.style, TICKS_STYLE);
-    Object.assign(this.element.style, PANEL_STYLE);
-    const figcaption = make("figcaption");
-    figcaption.textContent = caption;
-    if (!bar) this.element.append(this.bar);
-    if (!ticks) this.element.append(this.ticks);
-    this.element.append(figcaption);
+    if (bar && ticks) {
+      this.element = bar.parentElement; // the page's own legend, drawn into
+    } else {
+      this.element = make("figure", "rgeofield-legend");
+      Object.assign(this.element.style, PANEL_STYLE);
+      if (!bar) {
+        this.bar.width = 256;
+        this.bar.height = 12;
+        this.bar.setAttribute("aria-hidden", "true");
+      }
+      if (!ticks) Object.assign(this.ticks.style, TICKS_STYLE);
+      const figcaption = make("figcaption");
+      figcaption.textContent = caption;
+      this.element.append(this.bar, this.ticks, figcaption);
+    }
     this.setRamp(ramp);
     this.setOpacity(opacity);
   }

@@ -1,0 +1,189 @@
+// The demo page on MapLibre GL JS or OpenLayers (?map=maplibre | ?map=openlayers): the same field
+// of the same sources through rgeofield/maplibre or rgeofield/openlayers, with the panel's
+// collections, opacity, colours, legend and value under the cursor (the package's Legend and
+// ValueReadout, rgeofield/controls), time and altitude, the status and the banner. What is built
+// on Leaflet (the route panel, outlines, zone details) stays on the Leaflet map (?map=leaflet,
+// the default), and the panel says so. Areas whose data failed to arrive are drawn hatched grey
+// here too: unknown, never free.
+import { Legend, readoutFollower, ValueReadout } from "rgeofield/controls";
+import { AgentSimulation } from "./agents.js";
+import { CollectionToggles, hideBanner, labelOf, loadFailureText, setStatus, showBanner, showCounts, wireBanner } from "./panel.js";
+import { receivedOf } from "./received.js";
+import { OSM_ATTRIBUTION } from "./settings.js";
+import { TimeControl } from "./time.js";
+
+const $ = (id) => document.getElementById(id);
+
+/** A unit named as the Leaflet page's probe names it: "Name (Hospitals)". */
+const unitName = (u) => `${typeof u?.properties?.name === "string" ? u.properties.name : u?.path} (${labelOf(u?.collection)})`;
+
+/** A stylesheet of the dev server, added to the page. */
+function addStyle(href) {
+  const link = document.createElement("link");
+  link.rel = "stylesheet";
+  link.href = href;
+  document.head.append(link);
+}
+
+/** The ring of a circle ({ lat, lon, radius } in metres) as [lon, lat] pairs, for the unknown areas. */
+function ringOf({ lat, lon, radius }) {
+  const dLat = radius / 111320;
+  const dLon = dLat / Math.max(0.01, Math.cos((lat * Math.PI) / 180));
+  return Array.from({ length: 65 }, (_, i) => {
+    const a = (2 * Math.PI * (i % 64)) / 64;
+    return [lon + dLon * Math.cos(a), lat + dLat * Math.sin(a)];
+  });
+}
+
+/** The base map as the Leaflet page shows it (`tiles`: URL template or "none"). */
+const baseText = (tiles) => (tiles === "none" ? "No base map (tiles=none)." : `Base map: ${new URL(tiles.replace(/\{[^}]*\}/g, "0"), location.href).host}`);
+
+/** The MapLibre map and field layer: { map, layer, fit(circle), centre(), unknown(areas) }. */
+async function makeMapLibre(settings, sources) {
+  addStyle("/vendor/maplibre-gl/maplibre-gl.css");
+  const { Map, NavigationControl } = await import("maplibre-gl");
+  const { fieldLayer } = await import("rgeofield/maplibre");
+  const base = settings.tiles === "none" ? {} : { base: { type: "raster", tiles: [settings.tiles], tileSize: 256, attribution: OSM_ATTRIBUTION } };
+  const style = { version: 8, sources: base, layers: settings.tiles === "none" ? [] : [{ id: "base", type: "raster", source: "base" }] };
+  const { lat, lon, zoom } = settings.view;
+  const map = new Map({ container: "map", style, center: [lon, lat], zoom: zoom - 1 });
+  map.addControl(new NavigationControl(), "top-left");
+  await new Promise((resolve) => map.once("load", resolve));
+  map.addSource("unknown", { type: "geojson", data: { type: "FeatureCollection", features: [] } });
+  map.addLayer({ id: "unknown", type: "fill", source: "unknown", paint: { "fill-color": "#777", "fill-opacity": 0.3, "fill-outline-color": "#555" } });
+  const layer = fieldLayer(null, { sources, ramp: settings.ramp }).addTo(map);
+  return {
+    map,
+    layer,
+    fit: (c) => map.fitBounds([[c.lon - c.radius / 111320, c.lat - c.radius / 111320], [c.lon + c.radius / 111320, c.lat + c.radius / 111320]]),
+    centre: () => map.getCenter().wrap().toArray(),
+    onPointer: (move, leave, settled) => {
+      map.on("mousemove", (e) => move(e.lngLat.wrap().lng, e.lngLat.lat));
+      map.on("mouseout", leave);
+      map.on("moveend", settled);
+    },
+    unknown: (areas) =>
+      map.getSource("unknown").setData({ type: "FeatureCollection", features: areas.map((a) => ({ type: "Feature", properties: {}, geometry: { type: "Polygon", coordinates: [ringOf(a)] } })) }),
+  };
+}
+
+/** The OpenLayers map and field layer, as makeMapLibre's. */
+async function makeOpenLayers(settings, sources) {
+  addStyle("/vendor/ol/ol.css");
+  const [{ default: OlMap }, { default: View }, { fromLonLat, toLonLat, transformExtent }, { default: TileLayer }, { default: XYZ }, { default: VectorLayer }, { default: VectorSource }, { default: Feature }, { default: Polygon }] = await Promise.all(
+    ["Map", "View", "proj", "layer/Tile", "source/XYZ", "layer/Vector", "source/Vector", "Feature", "geom/Polygon"].map((m) => import(`ol/${m}.js`)),
+  );
+  const { FieldLayer } = await import("rgeofield/openlayers");
+  const { lat, lon, zoom } = settings.view;
+  const layers = settings.tiles === "none" ? [] : [new TileLayer({ source: new XYZ({ url: settings.tiles, attributions: OSM_ATTRIBUTION }) })];
+  const unknownSource = new VectorSource();
+  const layer = new FieldLayer(null, { sources, ramp: settings.ramp });
+  layers.push(layer, new VectorLayer({ source: unknownSource, style: { "fill-color": "rgba(119, 119, 119, 0.3)", "stroke-color": "#555", "stroke-line-dash": [6, 4] } }));
+  const map = new OlMap({ target: "map", layers, view: new View({ center: fromLonLat([lon, lat]), zoom }) });
+  const wrap = ([x, y]) => [((((x + 180) % 360) + 360) % 360) - 180, y];
+  return {
+    map,
+    layer,
+    fit: (c) => {
+      const d = c.radius / 111320;
+      map.getView().fit(transformExtent([c.lon - d, c.lat - d, c.lon + d, c.lat + d], "EPSG:4326", "EPSG:3857"));
+    },
+    centre: () => wrap(toLonLat(map.getView().getCenter())),
+    onPointer: (move, leave, settled) => {
+      map.on("pointermove", (e) => !e.dragging && move(...wrap(toLonLat(e.coordinate))));
+      map.getViewport().addEventListener("pointerleave", leave);
+      map.on("moveend", settled);
+    },
+    unknown: (areas) => {
+      unknownSource.clear();
+      unknownSource.addFeatures(areas.map((a) => new Feature(new Polygon([ringOf(a).map((p) => fromLonLat(p))]))));
+    },
+  };
+}
+
+/** The panel's controls of the field on `made`'s map. */
+function wirePanel(made, settings) {
+  const { layer } = made;
+  const legend = new Legend({ bar: $("legend-bar"), ticks: $("legend-ticks"), ramp: settings.ramp });
+  const opacity = $("opacity");
+  const setOpacity = () => {
+    layer.setOpacity(Number(opacity.value));
+    $("opacity-value").textContent = Number(opacity.value).toFixed(2);
+    legend.setOpacity(opacity.value);
+  };
+  opacity.addEventListener("input", setOpacity);
+  setOpacity();
+  $("ramp").value = settings.ramp;
+  $("ramp").addEventListener("change", () => {
+    layer.setRamp($("ramp").value);
+    legend.setRamp($("ramp").value);
+  });
+  $("overlay").addEventListener("change", (e) => layer.setOpacity(e.target.checked ? Number(opacity.value) : 0));
+  const readout = new ValueReadout(layer, { value: $("probe-value"), units: $("probe-units"), label: unitName });
+  const follower = readoutFollower(readout, made.centre);
+  made.onPointer(follower.move, follower.leave, follower.settled);
+  $("search").addEventListener("submit", async (e) => {
+    e.preventDefault();
+    try {
+      setStatus("loading", `Searching for ${$("search-text").value}…`);
+      const c = await layer.getLoader().search($("search-text").value);
+      made.fit(c);
+      setStatus("ready", `Showing ${c.lat.toFixed(5)}, ${c.lon.toFixed(5)} within ${Math.round(c.radius)} m.`);
+    } catch (error) {
+      showBanner(`Search failed: ${error.message}`, { retry: () => $("search").requestSubmit() });
+      setStatus("error", "The search failed (see the banner).");
+    }
+  });
+  for (const id of ["route", "zone-details"]) $(id).hidden = true;
+  $("outlines").disabled = true;
+  $("outlines-note").textContent = "(on the Leaflet map only)";
+  wireBanner();
+}
+
+/** The layer's data events on the panel: status, counts, collections, banner, unknown areas. */
+function wireData(made) {
+  const { layer } = made;
+  const unknown = [];
+  const toggles = new CollectionToggles($("collection-list"), (hidden) => layer.setCollections(hidden.size ? toggles.shown() : null));
+  const retry = () => layer.reload();
+  layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
+  layer.on("dataload", ({ documents }) => {
+    unknown.length = 0;
+    made.unknown(unknown);
+    const field = layer.getField();
+    const received = receivedOf(documents, field);
+    toggles.update(Object.fromEntries([...received.collections].map(([name, c]) => [name, c.entries.length - c.copies])));
+    showCounts(field, received, layer.fieldOptions?.collections ?? layer.options?.collections ?? null);
+    hideBanner();
+  });
+  layer.on("dataerror", ({ errors, area }) => {
+    if (area) unknown.push(area);
+    made.unknown(unknown);
+    showBanner(loadFailureText(errors), { retry });
+    setStatus("error", "The last load failed (see the banner).");
+  });
+  layer.on("dataidle", ({ aborted }) => {
+    if (!aborted && $("status").dataset.state === "loading") setStatus("ready", "Up to date.");
+  });
+}
+
+/** Starts the demo on `kind` ("maplibre" | "openlayers") with the page's settings and sources. */
+export async function startOtherMap(kind, settings, sources) {
+  setStatus("loading", "Loading restrictions…");
+  const made = await (kind === "maplibre" ? makeMapLibre : makeOpenLayers)(settings, sources);
+  $("basemap").textContent = `${baseText(settings.tiles)} Map library: ${kind === "maplibre" ? "MapLibre GL JS" : "OpenLayers"}.`;
+  wireData(made);
+  wirePanel(made, settings);
+  const sim = settings.demo ? new AgentSimulation(made.layer, { count: settings.agents, start: settings.start }) : null;
+  const time = new TimeControl(made.layer, { start: settings.demo ? settings.start : null, clock: sim });
+  if (sim) {
+    const first = () => {
+      made.layer.un?.("fieldchange", first);
+      made.layer.off?.("fieldchange", first);
+      sim.reportAll(settings.start);
+      if (settings.play) time.play();
+    };
+    made.layer.on("fieldchange", first);
+  }
+  window.rgeofieldDemo = { kind, map: made.map, layer: made.layer, loader: made.layer.getLoader(), settings, time, sim };
+}
