@@ -12,6 +12,9 @@
 #        pkg/rgeofield_bg.wasm                 one wasm, shared by both builds
 #        pkg/leaflet.js, leaflet.d.ts          the Leaflet layer (exports: ./leaflet), from the template
 #        pkg/sources.js, sources.d.ts          LAR-backend client, area loader (exports: ./sources)
+#        pkg/maplibre.js, openlayers.js, controls.js and their .d.ts   the other map layers and the
+#                                              controls (exports: ./maplibre, ./openlayers, ./controls),
+#                                              on the shared core (layer-core.js, tile-scheduler.js, …)
 #   5. prints raw and gzipped sizes, and OVER BUDGET when the wasm and the web glue pass 256 KiB
 #      gzipped.
 #

@@ -15,34 +15,48 @@ before(async () => {
 });
 after(() => project?.cleanup());
 
-test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet, sources and timezones modules and the README", () => {
+test("the tarball holds exactly the two builds, the wasm, the types, the map layers and their core, the controls, sources and timezones modules and the README", () => {
   const files = project.packed.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
     "README.md",
     "circles.js",
+    "controls-leaflet.js",
+    "controls-maplibre.js",
+    "controls-openlayers.js",
+    "controls.d.ts",
+    "controls.js",
     "draw-queue.js",
     "http.js",
+    "layer-core.d.ts",
+    "layer-core.js",
+    "layer-events.js",
     "leaflet.d.ts",
     "leaflet.js",
     "live-batch.js",
     "live-units.js",
+    "maplibre.d.ts",
+    "maplibre.js",
     "node/index.d.ts",
     "node/index.js",
     "node/rgeofield.d.ts",
     "node/rgeofield.js",
     "ogc-features.js",
+    "openlayers.d.ts",
+    "openlayers.js",
     "package.json",
+    "renderer.js",
     "rgeofield.d.ts",
     "rgeofield.js",
     "rgeofield_bg.wasm",
     "sources.d.ts",
     "sources.js",
+    "tile-scheduler.js",
     "timezones.d.ts",
     "timezones.js",
   ]);
 });
 
-test("package.json: name, the crate's version, ESM, optional leaflet peer, no dependencies", async () => {
+test("package.json: name, the crate's version, ESM, optional peers (leaflet, maplibre-gl, ol), no dependencies", async () => {
   const cargo = await readFile(join(ROOT, "Cargo.toml"), "utf8");
   const version = cargo.match(/^\[package\][^[]*?^version\s*=\s*"([^"]+)"/m)?.[1];
   assert.equal(installed.name, "rgeofield");
@@ -51,6 +65,10 @@ test("package.json: name, the crate's version, ESM, optional leaflet peer, no de
   assert.equal(installed.dependencies, undefined);
   assert.match(installed.peerDependencies.leaflet, /^\^1\.9/);
   assert.equal(installed.peerDependenciesMeta.leaflet.optional, true);
+  assert.match(installed.peerDependencies["maplibre-gl"], /^\^5\./);
+  assert.match(installed.peerDependencies.ol, /^\^10\./);
+  assert.equal(installed.peerDependenciesMeta["maplibre-gl"].optional, true);
+  assert.equal(installed.peerDependenciesMeta.ol.optional, true);
 });
 
 test("exports: browser comes before node, so --conditions=browser wins in Node too", () => {

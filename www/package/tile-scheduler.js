@@ -139,7 +139,8 @@ export class TileScheduler {
 
   /** One job of the queue: the renderer's pixels put on the tile. */
   _draw({ record, redraw }) {
-    const { source, done } = { source: this._source(), done: record.done };
+    const source = this._source();
+    const done = record.done; // once: the first draw's
     record.done = null;
     if (!source.field) {
       record.put(null);
