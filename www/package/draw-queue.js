@@ -1,6 +1,7 @@
 // rgeofield's tile draw queue: tiles wait here and are drawn one after another in short tasks, so
-// that a map stays responsive while a view fills. Free of any map library: the map adapter
-// (leaflet.js) gives each job a `tile` (its element, the job's key) and draws a job when asked.
+// that a map stays responsive while a view fills. Free of any map library: the tile scheduler
+// (tile-scheduler.js, for the three map adapters) gives each job a `tile` (the library's object,
+// the job's key) and draws a job when asked.
 //
 //   const queue = new DrawQueue((job) => drawTile(job));
 //   queue.push({ tile, coords, redraw: false });   // drawn in a later task

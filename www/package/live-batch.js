@@ -2,8 +2,9 @@
 // removed or expired, a move of the time drawn) are gathered and re-drawn together, at most once
 // per `interval` ms, not before the re-draws of the last batch are done, and not more often than
 // once per LIVE_COST_FACTOR times the last batch's cost, so a busy map re-draws less often rather
-// than falling behind. Free of any map library: the adapter runs a batch (rebuilds what it draws,
-// queues the tiles meeting the boxes, see tileTest) and reports the cost of its re-draws.
+// than falling behind. Free of any map library: the tile scheduler (tile-scheduler.js) runs a
+// batch (the layer rebuilds what it draws, the tiles meeting the boxes are queued, see tileTest)
+// and reports the cost of its re-draws.
 import { touchedTiles } from "./rgeofield.js";
 
 /** Batches are re-drawn at most once per this many times their cost. */
