@@ -1,6 +1,7 @@
-// The packed package's two extra entry points, as a consumer resolves them: rgeofield/leaflet
-// and rgeofield/sources (with their types), and sources working in Node; the modules the layer
-// is split into; one Earth radius; and the demo page importing only what the package exports.
+// The packed package's extra entry points, as a consumer resolves them: rgeofield/leaflet
+// and rgeofield/sources (with their types), and sources working in Node; the modules the map
+// layers are split into; one Earth radius; and the demo page importing only what the package
+// exports.
 import assert from "node:assert/strict";
 import { readdir, readFile } from "node:fs/promises";
 import { dirname, join, resolve, sep } from "node:path";
@@ -30,22 +31,35 @@ test("rgeofield/sources works in Node without Leaflet", async () => {
   assert.deepEqual(JSON.parse(out), [{ kind: "circle", lat: 40.4, lon: -86.9, radius: 500 }, 5, { dbs: { B: [2] } }, 20]);
 });
 
-test("rgeofield/leaflet imports only leaflet and the package's own modules; only the layer knows Leaflet", async () => {
+test("each map module imports only its library and the shared core; the core knows no map library", async () => {
   const pkg = join(project.dir, "node_modules/rgeofield");
   const importsOf = async (file) => [...(await readFile(join(pkg, file), "utf8")).matchAll(/^import .* from "([^"]+)";$/gm)].map((m) => m[1]);
-  assert.deepEqual(await importsOf("leaflet.js"), ["leaflet", "./draw-queue.js", "./live-batch.js", "./live-units.js", "./rgeofield.js", "./sources.js", "./timezones.js"]);
-  // The draw queue, the live batching, the record of temporary units and the time zones serve
-  // any map library.
+  assert.deepEqual(await importsOf("leaflet.js"), ["leaflet", "./layer-core.js", "./sources.js"]);
+  assert.deepEqual(await importsOf("maplibre.js"), ["maplibre-gl", "./layer-core.js", "./layer-events.js"]);
+  assert.deepEqual(await importsOf("openlayers.js"), ["ol/events/Event.js", "ol/layer/Tile.js", "ol/proj.js", "ol/source/DataTile.js", "./layer-core.js", "./layer-events.js"]);
+  assert.deepEqual(await importsOf("controls-leaflet.js"), ["leaflet", "./controls.js"]);
+  assert.deepEqual(await importsOf("controls-maplibre.js"), ["./controls.js"]);
+  assert.deepEqual(await importsOf("controls-openlayers.js"), ["ol/control/Control.js", "ol/Observable.js", "ol/proj.js", "./controls.js"]);
+  // The core (data, temporary units, tile scheduling, the renderer), the draw queue, the live
+  // batching, the record of temporary units, the time zones and the controls' parts serve any
+  // map library.
+  assert.deepEqual(await importsOf("layer-core.js"), ["./live-units.js", "./renderer.js", "./rgeofield.js", "./sources.js", "./tile-scheduler.js", "./timezones.js"]);
+  assert.deepEqual(await importsOf("tile-scheduler.js"), ["./draw-queue.js", "./live-batch.js"]);
+  assert.deepEqual(await importsOf("renderer.js"), []);
   assert.deepEqual(await importsOf("draw-queue.js"), []);
   assert.deepEqual(await importsOf("live-batch.js"), ["./rgeofield.js"]);
   assert.deepEqual(await importsOf("live-units.js"), []);
   assert.deepEqual(await importsOf("timezones.js"), []);
-  for (const file of ["draw-queue.js", "live-batch.js", "live-units.js", "timezones.js"]) {
-    assert.doesNotMatch(await readFile(join(pkg, file), "utf8"), /\bL\.|from "leaflet"/, `${file} is free of Leaflet`);
+  assert.deepEqual(await importsOf("controls.js"), ["./rgeofield.js"]);
+  const free = ["layer-core.js", "tile-scheduler.js", "renderer.js", "layer-events.js", "draw-queue.js", "live-batch.js", "live-units.js", "timezones.js", "controls.js"];
+  for (const file of free) {
+    assert.doesNotMatch(await readFile(join(pkg, file), "utf8"), /\bL\.|from "(leaflet|maplibre-gl|ol\/[^"]*)"/, `${file} is free of any map library`);
   }
   const types = await readFile(join(pkg, "leaflet.d.ts"), "utf8");
   assert.match(types, /export class FieldLayer extends GridLayer/);
   assert.match(types, /export function fieldLayer\(/);
+  assert.match(await readFile(join(pkg, "openlayers.d.ts"), "utf8"), /export class FieldLayer extends TileLayer<DataTileSource>/);
+  assert.match(await readFile(join(pkg, "maplibre.d.ts"), "utf8"), /export function fieldLayer\(/);
 });
 
 test("one Earth radius: rgeofield/sources measures search circles on the core's sphere", async () => {
@@ -83,8 +97,11 @@ test("the demo imports only what the package exports (through the page's import 
     assert.match(url, /^\/pkg\//, `${url}: the package is reached under /pkg/`);
     assert.ok(exports.has(`./${url.slice("/pkg/".length)}`), `${url} is an export of the package`);
   };
+  // The peer dependencies: the map libraries' own files (MapLibre's UMD build through the demo's
+  // module app/maplibre-gl.js; OpenLayers with the two modules it imports).
+  const libraries = { leaflet: /^\/vendor\/leaflet\//, "maplibre-gl": /^\/app\/maplibre-gl\.js$/, "ol/": /^\/vendor\/ol\/$/, rbush: /^\/vendor\/rbush\//, quickselect: /^\/vendor\/quickselect\// };
   for (const [name, url] of Object.entries(map)) {
-    if (name === "leaflet") assert.match(url, /^\/vendor\/leaflet\//, "the peer dependency, Leaflet's own file");
+    if (name in libraries) assert.match(url, libraries[name], `${name}: the peer dependency's own file`);
     else viaPkg(url);
   }
   const files = ["main.js", ...(await readdir(join(www, "app"))).filter((f) => f.endsWith(".js")).map((f) => `app/${f}`)];
@@ -102,5 +119,5 @@ test("the demo imports only what the package exports (through the page's import 
       }
     }
   }
-  for (const spec of ["rgeofield", "rgeofield/leaflet", "rgeofield/sources", "leaflet", "/pkg/rgeofield.js"]) assert.ok(seen.has(spec), `the demo imports ${spec}`);
+  for (const spec of ["rgeofield", "rgeofield/leaflet", "rgeofield/sources", "rgeofield/controls", "leaflet", "/pkg/rgeofield.js"]) assert.ok(seen.has(spec), `the demo imports ${spec}`);
 });

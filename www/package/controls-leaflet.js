@@ -15,6 +15,7 @@ export const LegendControl = Control.extend({
   onAdd() {
     this.legend = new Legend({ ramp: this._layer.options.ramp, caption: this.options.caption });
     this.legend.element.classList.add("leaflet-control");
+    this.legend.element.style.margin = "10px";
     this._layer.on("rampchange", this._onRamp);
     DomEvent.disableClickPropagation(this.legend.element);
     return this.legend.element;
@@ -36,6 +37,7 @@ export const ValueControl = Control.extend({
   onAdd(map) {
     this.readout = new ValueReadout(this._layer, this.options.label ? { label: this.options.label } : {});
     this.readout.element.classList.add("leaflet-control");
+    this.readout.element.style.margin = "10px";
     const centre = () => {
       const { lat, lng } = map.getCenter().wrap();
       return [lng, lat];

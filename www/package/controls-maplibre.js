@@ -13,6 +13,7 @@ export class LegendControl {
   onAdd() {
     this.legend = new Legend({ ramp: this._layer.options.ramp, caption: this._caption });
     this.legend.element.classList.add("maplibregl-ctrl");
+    this.legend.element.style.margin = "10px";
     this._layer.on("rampchange", this._onRamp);
     return this.legend.element;
   }
@@ -38,6 +39,7 @@ export class ValueControl {
     this._map = map;
     this.readout = new ValueReadout(this._layer, this._label ? { label: this._label } : {});
     this.readout.element.classList.add("maplibregl-ctrl");
+    this.readout.element.style.margin = "10px";
     const centre = () => map.getCenter().wrap().toArray();
     const follower = readoutFollower(this.readout, centre);
     this._follower = follower;

@@ -137,6 +137,7 @@ export class ValueReadout {
     if (!units) Object.assign(this.units.style, { margin: "0", paddingLeft: "1.2em" });
     if (!value) {
       this.value.textContent = hint;
+      this.value.style.margin = "0 0 2px";
       this.element.append(this.value);
     }
     if (!units) this.element.append(this.units);
