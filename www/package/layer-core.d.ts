@@ -94,8 +94,8 @@ export interface FieldLayerCoreOptions {
   renderer?: TileRenderer | null;
 }
 
-/** The detail of each event of a layer, by type (every adapter fires them with these properties). */
-export interface FieldLayerEventMap {
+/** The detail of each event of a layer, by type (every adapter fires its events with these properties). */
+export interface FieldLayerEventDetails {
   fieldchange: { field: Field };
   shownchange: { field: Field | null; at: FieldAt | null };
   livechange: { ids: string[]; bounds: LonLatBox[] };
@@ -104,14 +104,17 @@ export interface FieldLayerEventMap {
   rampchange: { ramp: Ramp };
   dataloading: { area: Circle };
   dataload: { field: Field; documents: SourceDocument[] };
-  /** Data that failed to arrive or load; `area`: where, when a source failed. */
-  dataerror: { errors: Error[]; error: Error; area?: Circle };
+  /**
+   * Data that failed to arrive or load: what the sources rejected with (SourceErrors for those of
+   * rgeofield/sources; then `area`: where), the Error of a load, or the temporary units dropped.
+   */
+  dataerror: { errors: unknown[]; error: unknown; area?: Circle };
   dataidle: { aborted: boolean };
   timezones: { resolved: string[]; unknown: string[]; from: number; to: number };
 }
 
-/** A position: [lon, lat], or an object with `lng` (or `lon`) and `lat`, in degrees. */
-export type LonLatLike = [number, number] | { lng: number; lat: number } | { lon: number; lat: number };
+/** A position: [lon, lat] (e.g. OpenLayers' toLonLat), or an object with `lng` (or `lon`) and `lat`, in degrees. */
+export type LonLatLike = readonly number[] | { lng: number; lat: number } | { lon: number; lat: number };
 
 /** The methods the three layers share. */
 export interface FieldLayerMethods {

@@ -2,13 +2,13 @@
 // modules the layer is built on (layer-core.js, tile-scheduler.js, renderer.js, draw-queue.js,
 // live-batch.js, live-units.js) are internal; the types it shares with rgeofield/maplibre and
 // rgeofield/openlayers are in layer-core.d.ts.
-import type { Control, ControlOptions, Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent } from "leaflet";
+import type { Control, ControlOptions, Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent, LeafletEventHandlerFn, LeafletEventHandlerFnMap } from "leaflet";
 import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
 import type { Field } from "./rgeofield.js";
 import type { AreaLoader, SourceDocument } from "./sources.js";
-import type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventMap, LiveChange, LiveEntry, LonLatBox, Ramp, UpsertOptions } from "./layer-core.js";
+import type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, Ramp, UpsertOptions } from "./layer-core.js";
 
-export type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventMap, LiveChange, LiveEntry, LonLatBox, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
+export type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
 /** The options of every rgeofield layer (layer-core.d.ts), and GridLayer's. */
 export interface FieldLayerOptions extends GridLayerOptions, FieldLayerCoreOptions {}
@@ -35,7 +35,8 @@ export interface LiveChangeEvent extends LeafletEvent {
 /** "tiledraw": a tile was drawn (also when new data re-draws it). */
 export interface TileDrawEvent extends LeafletEvent {
   tile: HTMLCanvasElement;
-  coords: Coords;
+  /** The tile drawn, x wrapped into 0…2^z − 1 (as renderTile takes it). */
+  coords: { z: number; x: number; y: number };
   /** performance.now() when drawing began, and how long it took (ms). */
   start: number;
   duration: number;
@@ -53,6 +54,18 @@ export interface TileDrawEvent extends LeafletEvent {
 export class FieldLayer extends GridLayer {
   constructor(data?: FieldData | null, options?: FieldLayerOptions);
   options: FieldLayerOptions;
+  on<K extends keyof FieldLayerEventDetails>(type: K, fn: (event: LeafletEvent & FieldLayerEventDetails[K]) => void, context?: unknown): this;
+  on(type: "tiledraw", fn: (event: TileDrawEvent) => void, context?: unknown): this;
+  on(type: string, fn: LeafletEventHandlerFn, context?: unknown): this;
+  on(eventMap: LeafletEventHandlerFnMap): this;
+  once<K extends keyof FieldLayerEventDetails>(type: K, fn: (event: LeafletEvent & FieldLayerEventDetails[K]) => void, context?: unknown): this;
+  once(type: "tiledraw", fn: (event: TileDrawEvent) => void, context?: unknown): this;
+  once(type: string, fn: LeafletEventHandlerFn, context?: unknown): this;
+  once(eventMap: LeafletEventHandlerFnMap): this;
+  off<K extends keyof FieldLayerEventDetails>(type: K, fn?: (event: LeafletEvent & FieldLayerEventDetails[K]) => void, context?: unknown): this;
+  off(type: "tiledraw", fn?: (event: TileDrawEvent) => void, context?: unknown): this;
+  off(type?: string, fn?: LeafletEventHandlerFn, context?: unknown): this;
+  off(eventMap: LeafletEventHandlerFnMap): this;
   /** Tiles drawn since the layer was made (every renderTile: new tiles, re-draws, refreshes). */
   readonly drawnTiles: number;
   /** Tiles queued again by redrawBounds and its callers (upsert, remove, expire, a time move). */

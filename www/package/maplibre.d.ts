@@ -2,9 +2,9 @@
 // MapLibre GL JS 5 map. MapLibre's own types come with maplibre-gl.
 import type { ControlPosition, IControl, Map as MapLibreMap } from "maplibre-gl";
 import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
-import type { FieldData, FieldLayerCoreOptions, FieldLayerEventMap, FieldLayerMethods, LonLatLike } from "./layer-core.js";
+import type { FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldLayerMethods, LonLatLike } from "./layer-core.js";
 
-export type { FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventMap, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
+export type { FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
 export interface FieldLayerOptions extends FieldLayerCoreOptions {
   /** Of the source and the style layer (default "rgeofield"). */
@@ -16,7 +16,7 @@ export interface FieldLayerOptions extends FieldLayerCoreOptions {
 }
 
 /** A layer event: the detail of its type, with `type` and `target`. */
-export type FieldLayerEvent<K extends keyof FieldLayerEventMap> = FieldLayerEventMap[K] & { type: K; target: FieldLayer };
+export type FieldLayerEvent<K extends keyof FieldLayerEventDetails> = FieldLayerEventDetails[K] & { type: K; target: FieldLayer };
 
 /** "tiledraw": a tile was drawn (`tile`: the request it answered). */
 export interface TileDrawEvent {
@@ -28,7 +28,7 @@ export interface TileDrawEvent {
   duration: number;
 }
 
-export interface FieldLayerEvents extends FieldLayerEventMap {
+export interface FieldLayerEvents extends FieldLayerEventDetails {
   add: Record<string, never>;
   remove: Record<string, never>;
 }

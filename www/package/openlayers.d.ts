@@ -7,21 +7,21 @@ import type TileLayer from "ol/layer/Tile.js";
 import type { Options as TileLayerOptions } from "ol/layer/BaseTile.js";
 import type DataTileSource from "ol/source/DataTile.js";
 import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
-import type { FieldData, FieldLayerCoreOptions, FieldLayerEventMap, FieldLayerMethods, LonLatLike } from "./layer-core.js";
+import type { FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldLayerMethods, LonLatLike } from "./layer-core.js";
 
-export type { FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventMap, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
+export type { FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
 /** The options of every rgeofield layer, and ol/layer/Tile's (but its source, which the layer makes). */
 export type FieldLayerOptions = FieldLayerCoreOptions & Omit<TileLayerOptions<DataTileSource>, "source" | "opacity">;
 
 /** An event of the layer: an OpenLayers event carrying the detail of its type. */
-export type FieldEvent<K extends keyof FieldLayerEventMap> = BaseEvent & FieldLayerEventMap[K] & { type: K };
+export type FieldEvent<K extends keyof FieldLayerEventDetails> = BaseEvent & FieldLayerEventDetails[K] & { type: K };
 
 /** "tiledraw": a tile was drawn into its canvas. */
 export type TileDrawEvent = BaseEvent & { type: "tiledraw"; tile: HTMLCanvasElement; coords: { z: number; x: number; y: number }; start: number; duration: number };
 
 type FieldOn = {
-  <K extends keyof FieldLayerEventMap>(type: K, listener: (event: FieldEvent<K>) => unknown): EventsKey;
+  <K extends keyof FieldLayerEventDetails>(type: K, listener: (event: FieldEvent<K>) => unknown): EventsKey;
   (type: "tiledraw", listener: (event: TileDrawEvent) => unknown): EventsKey;
 };
 
