@@ -29,7 +29,8 @@ const MAKERS = {
       if (!canvas) throw new Error(`tile ${tz}/${tx}/${ty} is not on the map`);
       return canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
     };
-    return { map, layer, pixelOf, read, settle: async () => {} };
+    const moveTo = ([lo, la]) => map.setView([la, lo], z, { animate: false });
+    return { map, layer, pixelOf, read, moveTo, settle: async () => {} };
   },
 
   async maplibre([lon, lat], z, data, options) {
@@ -53,7 +54,8 @@ const MAKERS = {
         map.once("idle", resolve);
         map.triggerRepaint();
       });
-    return { map, layer, pixelOf, read, settle };
+    const moveTo = (p) => map.jumpTo({ center: p });
+    return { map, layer, pixelOf, read, moveTo, settle };
   },
 
   async openlayers([lon, lat], z, data, options) {
@@ -66,7 +68,8 @@ const MAKERS = {
       return { x, y };
     };
     const read = screenReader(() => el.querySelector(".rgeofield-layer canvas"), pixelOf);
-    return { map, layer, pixelOf, read, settle: async () => map.renderSync() };
+    const moveTo = (p) => map.getView().setCenter(fromLonLat(p));
+    return { map, layer, pixelOf, read, moveTo, settle: async () => map.renderSync() };
   },
 };
 
@@ -84,6 +87,12 @@ function screenReader(canvasOf, pixelOf) {
     return context.getImageData(0, 0, size, size).data;
   };
 }
+
+/** Centres the map on the north-west corner of tile z/x/y (the zoom kept) and waits until it is drawn. */
+window.moveTo = async (z, x, y) => {
+  state.moveTo(corner(z, x, y));
+  await window.idle();
+};
 
 /** Puts the package's legend and value controls of the layer on the map. */
 window.addControls = async () => {

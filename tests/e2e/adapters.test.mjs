@@ -2,7 +2,8 @@
 // software WebGL) and rgeofield/openlayers — through one suite, in headless Chromium with the
 // real libraries from www/node_modules, served by the dev server: the pixels each map shows for a
 // tile are Field.renderTile's for that tile (±1 per channel), at device pixel ratios 1 and 2; an
-// upsert re-draws only the tile it touches; setAt draws the field at that time; a source that
+// upsert re-draws only the tile it touches; a tile touched while off screen (in the library's
+// cache) shows the change once back in view; setAt draws the field at that time; a source that
 // fails is a "dataerror"; the package's legend and value controls on each map. The page is
 // adapters-page.js, served at the dev server's origin. Then the demo page on ?map=maplibre and
 // ?map=openlayers (the Leaflet page has its own tests): the bundled data drawn under the page's
@@ -122,6 +123,23 @@ for (const lib of LIBRARIES) {
       assert.equal(afterwards.differing, 0, `the re-drawn tile: largest difference ${afterwards.max}`);
       assert.ok(afterwards.centre[0] > before.centre[0] + 100, `red at the new unit: ${before.centre} → ${afterwards.centre}`);
       assert.equal((await compare(page, X, Y)).differing, 0, "the tile beside it, not re-drawn, still right");
+    });
+
+    test("a tile touched while off screen shows the change when it comes back into view", async (t) => {
+      const { page } = await open(t, lib);
+      const before = await compare(page, X + 1, Y);
+      await page.evaluate(([z, x, y]) => window.moveTo(z, x, y), [Z, X + 7, Y + 1]); // 6 tiles east: X + 1 is off screen
+      await page.evaluate((lonLat) => {
+        window.harness.drawn.length = 0;
+        const feature = { type: "Feature", geometry: { type: "Point", coordinates: lonLat, repulsion: [[400, 0], [0, 400]] } };
+        window.harness.layer.upsert("away", feature);
+      }, inTile(Z, X + 1, Y, 0.5, 0.5));
+      await page.evaluate(() => window.idle());
+      assert.ok(!(await page.evaluate(() => window.harness.drawn)).includes(`${Z}/${X + 1}/${Y}`), "not drawn while off screen");
+      await page.evaluate(([z, x, y]) => window.moveTo(z, x, y), [Z, X + 1, Y + 1]);
+      const back = await compare(page, X + 1, Y);
+      assert.equal(back.differing, 0, `back in view: largest difference ${back.max}`);
+      assert.ok(back.centre[0] > before.centre[0] + 100, `the unit added meanwhile is shown: ${before.centre} → ${back.centre}`);
     });
 
     test("setAt draws the field at that time: a unit expired then is gone", async (t) => {

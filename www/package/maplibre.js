@@ -48,8 +48,17 @@ export class FieldLayer {
       attached: () => this._map !== null,
       viewBounds: () => this._map.getBounds().toArray().flat(),
     });
-    this._onMoveEnd = () => {
+    // Touched tiles coming back into view are refreshed after the next frame: only then are they
+    // among the tiles MapLibre shows (refreshTiles reaches no other).
+    this._awaitingFrame = false;
+    this._onRendered = () => {
+      this._awaitingFrame = false;
       this._core.tiles.viewChanged();
+    };
+    this._onMoveEnd = () => {
+      this._awaitingFrame = true;
+      this._map?.once("render", this._onRendered);
+      this._map?.triggerRepaint();
       this._core.viewSettled();
     };
   }
@@ -73,6 +82,8 @@ export class FieldLayer {
     const map = this._map;
     if (!map) return this;
     map.off("moveend", this._onMoveEnd);
+    map.off("render", this._onRendered);
+    this._awaitingFrame = false;
     this._core.detach();
     if (map.getLayer(this.options.id)) map.removeLayer(this.options.id);
     if (map.getSource(this.options.id)) map.removeSource(this.options.id);
@@ -119,10 +130,13 @@ export class FieldLayer {
     return this;
   }
 
-  /** True while tiles wait to be drawn, temporary changes wait, or MapLibre still loads tiles of the layer. */
+  /**
+   * True while tiles wait to be drawn, temporary changes wait, MapLibre still loads tiles of the
+   * layer, or a move's touched tiles wait for the next frame.
+   */
   isDrawing() {
     const loading = this._map?.getSource(this.options.id) ? !this._map.isSourceLoaded(this.options.id) : false;
-    return this._core.isDrawing() || loading;
+    return this._core.isDrawing() || loading || this._awaitingFrame;
   }
 
   /** Ω at a position ([lon, lat] or a LngLat) of the field drawn (0 without a field). */
