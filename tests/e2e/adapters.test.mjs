@@ -3,7 +3,8 @@
 // real libraries from www/node_modules, served by the dev server: the pixels each map shows for a
 // tile are Field.renderTile's for that tile (±1 per channel), at device pixel ratios 1 and 2; an
 // upsert re-draws only the tile it touches; a tile touched while off screen (in the library's
-// cache) shows the change once back in view; setAt draws the field at that time; a source that
+// cache) shows the change once back in view; setRamp and setCollections re-draw every tile held;
+// setAt draws the field at that time; a source that
 // fails is a "dataerror"; the package's legend and value controls on each map. The page is
 // adapters-page.js, served at the dev server's origin. Then the demo page on ?map=maplibre and
 // ?map=openlayers (the Leaflet page has its own tests): the bundled data drawn under the page's
@@ -123,6 +124,28 @@ for (const lib of LIBRARIES) {
       assert.equal(afterwards.differing, 0, `the re-drawn tile: largest difference ${afterwards.max}`);
       assert.ok(afterwards.centre[0] > before.centre[0] + 100, `red at the new unit: ${before.centre} → ${afterwards.centre}`);
       assert.equal((await compare(page, X, Y)).differing, 0, "the tile beside it, not re-drawn, still right");
+    });
+
+    test("setRamp and setCollections re-draw the tiles held with the new ramp and field", async (t) => {
+      const documents = [
+        { text: JSON.stringify({ type: "FeatureCollection", features: [DATA.features[0]] }), collection: "A" },
+        { text: JSON.stringify({ type: "FeatureCollection", features: [DATA.features[1]] }), collection: "B" },
+      ];
+      const { page } = await open(t, lib, { data: documents });
+      const other = [[0, [0, 0, 160, 255]], [1, [255, 255, 0, 255]]];
+      await page.evaluate((ramp) => window.harness.layer.setRamp(ramp), other);
+      await page.evaluate(() => window.idle());
+      const recoloured = await page.evaluate(([z, x, y, ramp]) => window.compareTile(z, x, y, ramp), [Z, X, Y, other]);
+      assert.equal(recoloured.differing, 0, `the new ramp: largest difference ${recoloured.max}`);
+      const beside = await page.evaluate(([z, x, y, ramp]) => window.compareTile(z, x, y, ramp), [Z, X + 1, Y, other]);
+      assert.equal(beside.differing, 0, "every tile held");
+      const units = () => page.evaluate(() => window.harness.layer.getField().unitCount);
+      assert.equal(await units(), 2);
+      await page.evaluate(() => window.harness.layer.setCollections(["A"]));
+      await page.evaluate(() => window.idle());
+      assert.equal(await units(), 1, "collection B left out");
+      const only = await page.evaluate(([z, x, y, ramp]) => window.compareTile(z, x, y, ramp), [Z, X, Y, other]);
+      assert.equal(only.differing, 0, `collection A alone: largest difference ${only.max}`);
     });
 
     test("a tile touched while off screen shows the change when it comes back into view", async (t) => {
