@@ -2,13 +2,12 @@
 // software WebGL) and rgeofield/openlayers — through one suite, in headless Chromium with the
 // real libraries from www/node_modules, served by the dev server: the pixels each map shows for a
 // tile are Field.renderTile's for that tile (±1 per channel), at device pixel ratios 1 and 2; an
-// upsert re-draws only the tile it touches; a tile touched while off screen (in the library's
-// cache) shows the change once back in view; setRamp and setCollections re-draw every tile held;
-// setAt draws the field at that time; a source that
-// fails is a "dataerror"; the package's legend and value controls on each map. The page is
-// adapters-page.js, served at the dev server's origin. Then the demo page on ?map=maplibre and
-// ?map=openlayers (the Leaflet page has its own tests): the bundled data drawn under the page's
-// Content-Security-Policy, the panel's legend and probe.
+// upsert re-draws only the tile it touches; setRamp and setCollections re-draw every tile held;
+// a tile touched while off screen (in the library's cache) shows the change once back in view;
+// setAt draws the field at that time; a source that fails is a "dataerror"; the package's legend
+// and value controls on each map. The page is adapters-page.js, served at the dev server's
+// origin. Then the demo page on ?map=maplibre and ?map=openlayers (the Leaflet page has its own
+// tests): the bundled data drawn under the page's Content-Security-Policy, the legend and probe.
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { after, before, describe, test } from "node:test";
