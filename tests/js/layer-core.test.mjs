@@ -4,7 +4,8 @@
 // drawn with renderTile's pixels in a later task; a tile let go of is never drawn and its render
 // is cancelled; after an upsert only the tiles the change touches are drawn again, those off
 // screen once they come into view; a library that reloads tiles itself is asked for exactly those;
-// a temporary unit later data rejects is a "dataerror".
+// a renderer keeping its own copy of the field (what a worker pool does) gets all it needs; a
+// temporary unit later data rejects is a "dataerror".
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
@@ -112,6 +113,42 @@ describe("LayerCore and TileScheduler", () => {
     await tick();
     assert.deepEqual(drawn, []);
     assert.equal(layer.isDrawing(), false);
+  });
+
+  test("a renderer keeping its own copy of the field (as workers do), rebuilt from `made`, draws the same pixels", async () => {
+    const host = makeHost();
+    // The copy: a Field of made.data and made.load, the temporary units upserted, Field.at of
+    // made.at; rebuilt whenever `version` changes. Only what `made` says reaches it.
+    const copy = { version: -1, field: null, builds: 0 };
+    const renderer = {
+      render: async (z, x, y, size, { version, ramp, made }) => {
+        if (copy.version !== version) {
+          copy.field?.free();
+          const base = core.Field.fromRGeoJSON(made.data, made.load);
+          for (const [id, { feature, options }] of made.live) base.upsert(id, feature, options ?? undefined);
+          copy.field = made.at ? base.at(made.at) : base;
+          if (made.at) base.free();
+          copy.version = version;
+          copy.builds++;
+        }
+        return copy.field.renderTile(z, x, y, { size, ramp });
+      },
+    };
+    const t0 = Date.parse("2026-06-01T14:00:00Z");
+    const layer = new LayerCore(DATA, options({ renderer, at: { time: t0 } }), host);
+    addTiles(layer, host);
+    await idle(layer);
+    layer.upsert("short", point(inTile(Z, X + 1, Y, 0.5, 0.5)), { expires: t0 + 1000 });
+    await idle(layer);
+    const mine = (r) => layer.getShownField().renderTile(Z, r.coords.x, r.coords.y, { size: 64, ramp: "viridis" });
+    for (const record of host.records) assert.deepEqual(record.pixels, mine(record), `tile ${record.coords.x}/${record.coords.y}`);
+    const later = layer.getField().at({ time: t0 + 2000 }); // the unit expired
+    const without = later.renderTile(Z, X + 1, Y, { size: 64, ramp: "viridis" });
+    later.free();
+    assert.ok(host.records[5].pixels.some((v, i) => v !== without[i]), "the temporary unit is in the copy");
+    assert.equal(copy.builds, 2, "one copy per change");
+    copy.field.free();
+    layer.dispose();
   });
 
   test("an upsert re-draws only the tiles it touches; a touched tile off screen once it comes into view", async () => {

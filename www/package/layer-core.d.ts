@@ -56,6 +56,12 @@ export interface RenderOptions {
   /** Grows whenever what is drawn changes (data, collections, snapshot, temporary units, ramp). */
   version: number;
   ramp: Ramp;
+  /**
+   * What the field drawn is made of, for a renderer keeping copies of it (workers): the data as
+   * given (texts as they arrived; null for a Field given as it is), its load options, the
+   * temporary units held (their versions grow with each change) and the `at` drawn.
+   */
+  made: { data: Exclude<FieldData, Field> | null; load: object; live: ReadonlyMap<string, LiveEntry>; at: FieldAt | null };
   /** Aborted when the map no longer needs the tile: the promise then rejects with its reason. */
   signal: AbortSignal;
 }

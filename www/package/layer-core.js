@@ -69,7 +69,7 @@ export class LayerCore {
     this._live = new LiveUnits();
     this.tiles = new TileScheduler({
       host,
-      source: () => ({ field: this._shown ?? this._field, version: this._version, ramp: this.options.ramp }),
+      source: () => ({ field: this._shown ?? this._field, version: this._version, ramp: this.options.ramp, made: this._made() }),
       emit: (type, detail) => host.emit(type, detail),
       renderer: options.renderer ?? new MainThreadRenderer(),
       interval: () => this.options.liveInterval,
@@ -283,12 +283,26 @@ export class LayerCore {
 
   /** A new Field of `data` (not a Field), the collections of options.collections only (the core's `collections` load option). */
   _load(data) {
-    const names = this.options.collections;
-    const options = { ...(this.options.fieldOptions ?? {}), ...(names ? { collections: names } : {}) };
+    const options = this._loadOptions();
     if (Array.isArray(data) && data.every((d) => typeof d === "string" || typeof d?.text === "string")) {
       return Field.fromDocuments(data, options);
     }
     return Field.fromRGeoJSON(data, options);
+  }
+
+  /** The load options of the field: fieldOptions, and options.collections as the core's `collections`. */
+  _loadOptions() {
+    const names = this.options.collections;
+    return { ...(this.options.fieldOptions ?? {}), ...(names ? { collections: names } : {}) };
+  }
+
+  /**
+   * What the field drawn is made of, for a renderer that keeps copies of it (workers): the data as
+   * given (null for a Field given as it is), its load options, the temporary units held (with
+   * their versions) and `at`.
+   */
+  _made() {
+    return { data: this._data, load: this._loadOptions(), live: this._live.entries, at: this.options.at };
   }
 
   _liveChanged(ids, bounds) {

@@ -4,12 +4,15 @@
 // workers gives the same answer to the same call and replaces it through the layers' `renderer`
 // option, the adapters unchanged.
 //
-//   renderer.render(z, x, y, size, { field, version, ramp, signal }) → Promise<Uint8ClampedArray>
+//   renderer.render(z, x, y, size, { field, version, ramp, made, signal }) → Promise<Uint8ClampedArray>
 //
 // `field`: the Field drawn (Field.at of the layer's field when it draws a time and altitude);
 // `version`: grows whenever what is drawn changes (new data, other collections, a new snapshot,
-// temporary units), so a renderer holding copies of the field knows when to bring them up to
-// date; `ramp`: the colour ramp; `signal`: an AbortSignal, aborted when the map no longer needs
+// temporary units, the ramp), so a renderer holding copies of the field knows when to bring them
+// up to date; `made`: what the field drawn is made of, for such copies — `{ data, load, live, at }`
+// (the data as given, texts as they arrived, or null for a Field given as it is; its load
+// options; the temporary units held, id → { feature, options, version }; the `at` drawn);
+// `ramp`: the colour ramp; `signal`: an AbortSignal, aborted when the map no longer needs
 // the tile (the promise then rejects with its reason, and the pixels are not wanted). The pixels:
 // size × size RGBA, row by row from the north-west corner.
 

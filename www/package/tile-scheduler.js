@@ -22,8 +22,7 @@ export class TileScheduler {
    * `host`: the adapter: `tiles()` (the records it holds), `inView(record)` (on screen now),
    * optional `refresh(records, { all })` (the library asks for these tiles again, e.g. MapLibre's
    * refreshTiles, instead of the scheduler drawing them in place; `all`: every tile it holds, in
-   * view or not); `source()` → { field, version,
-   * ramp } to draw; `emit(type, detail)`; `renderer`; `interval()` (ms between batches); `onBatch()`
+   * view or not); `source()` → { field, version, ramp, made } to draw (renderer.js); `emit(type, detail)`; `renderer`; `interval()` (ms between batches); `onBatch()`
    * runs first in each batch (the layer rebuilds its snapshot there).
    */
   constructor({ host, source, emit, renderer, interval, onBatch }) {
@@ -161,7 +160,7 @@ export class TileScheduler {
       done?.(error);
     };
     this.renderer
-      .render(z, x, y, record.size, { field: source.field, version: source.version, ramp: source.ramp, signal: controller.signal })
+      .render(z, x, y, record.size, { field: source.field, version: source.version, ramp: source.ramp, made: source.made, signal: controller.signal })
       .then((rgba) => {
         if (controller.signal.aborted) return settle(null);
         record.put(rgba);
