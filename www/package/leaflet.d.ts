@@ -1,67 +1,17 @@
 // Types of rgeofield/leaflet (leaflet.js). Leaflet's own types come from @types/leaflet. The
-// modules the layer is built on (draw-queue.js, live-batch.js, live-units.js) are internal.
-import type { Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent, LeafletEventHandlerFn, LeafletEventHandlerFnMap } from "leaflet";
-import type { Field, LoadOptions, LonLatBox, Ramp, UnitValue, UpsertOptions } from "./rgeofield.js";
-import type { AreaLoader, AreaLoaderOptions, Circle, Source, SourceDocument } from "./sources.js";
+// modules the layer is built on (layer-core.js, tile-scheduler.js, renderer.js, draw-queue.js,
+// live-batch.js, live-units.js) are internal; the types it shares with rgeofield/maplibre and
+// rgeofield/openlayers are in layer-core.d.ts.
+import type { Control, ControlOptions, Coords, DoneCallback, GridLayer, GridLayerOptions, LatLng, LeafletEvent, LeafletEventHandlerFn, LeafletEventHandlerFnMap } from "leaflet";
+import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
+import type { Field } from "./rgeofield.js";
+import type { AreaLoader, SourceDocument } from "./sources.js";
+import type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, Ramp, UpsertOptions } from "./layer-core.js";
 
-export type { LonLatBox, Ramp, UpsertOptions } from "./rgeofield.js";
+export type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
-/**
- * RGeoJSON text or object (Field.fromRGeoJSON), documents (texts or `{ text, collection }`,
- * loaded together by Field.fromDocuments: what `sources` give), or a Field drawn as it is.
- */
-export type FieldData = string | object | Array<string | SourceDocument> | Field;
-
-/** An instant (RFC 3339 text or ms since 1970) and an operating altitude in metres. */
-export interface FieldAt {
-  time?: string | number | null;
-  altitude?: number | null;
-}
-
-export interface FieldLayerOptions extends GridLayerOptions {
-  /** Layer opacity, 0–1 (default 0.5). */
-  opacity?: number;
-  /** Colour ramp (default "prototype": red where restricted, green where free). */
-  ramp?: Ramp;
-  /** Collections drawn (LAR-backend `dbs` keys); null (default) draws all. */
-  collections?: string[] | null;
-  /** Options of Field.fromRGeoJSON: defaultRepulsion, collectionRepulsion, combine, cutoff. */
-  fieldOptions?: LoadOptions | null;
-  /** Sources to fetch the visible area from when the map stops moving. */
-  sources?: Source[] | null;
-  /** Options of the AreaLoader made for `sources`. */
-  loaderOptions?: AreaLoaderOptions | null;
-  /** Canvas pixels per CSS pixel; null (default) follows window.devicePixelRatio. */
-  pixelRatio?: number | null;
-  /** Draw the field at this time and altitude (Field.at); null (default) draws every unit. */
-  at?: FieldAt | null;
-  /**
-   * ms at least between two re-draws of temporary changes (default 100); a busy layer waits
-   * longer (4 times the cost of the last batch), gathering the changes meanwhile.
-   */
-  liveInterval?: number;
-}
-
-/** What a temporary change touched: outside these boxes the drawn field cannot change (σ < e⁻⁸). */
-export interface LiveChange {
-  bounds: LonLatBox[];
-}
-
-/** What expire dropped: the ids and where. */
-export interface ExpireResult extends LiveChange {
-  ids: string[];
-}
-
-/** A temporary feature the layer holds (and applies again to the fields of later data). */
-export interface LiveEntry {
-  /** As given to upsert: an RGeoJSON Feature, as an object or as JSON text. */
-  readonly feature: string | object;
-  readonly options: UpsertOptions | null | undefined;
-  /** The boxes its last upsert returned. */
-  readonly bounds: LonLatBox[];
-  /** Grows with every upsert of any id: tells a copy (a worker's field) what changed. */
-  readonly version: number;
-}
+/** The options of every rgeofield layer (layer-core.d.ts), and GridLayer's. */
+export interface FieldLayerOptions extends GridLayerOptions, FieldLayerCoreOptions {}
 
 /**
  * "redraw": a batch of changes (upsert, remove, expire, redrawBounds, a move of the time drawn
@@ -85,67 +35,11 @@ export interface LiveChangeEvent extends LeafletEvent {
 /** "tiledraw": a tile was drawn (also when new data re-draws it). */
 export interface TileDrawEvent extends LeafletEvent {
   tile: HTMLCanvasElement;
-  coords: Coords;
+  /** The tile drawn, x wrapped into 0…2^z − 1 (as renderTile takes it). */
+  coords: { z: number; x: number; y: number };
   /** performance.now() when drawing began, and how long it took (ms). */
   start: number;
   duration: number;
-}
-
-/** "fieldchange" and "shownchange" ({ at }: what setAt was given): the field held or drawn changed. */
-export interface FieldChangeEvent extends LeafletEvent {
-  field: Field;
-}
-export interface ShownChangeEvent extends FieldChangeEvent {
-  at: FieldAt | null;
-}
-
-/** "dataloading": the sources were asked for `area`. */
-export interface DataLoadingEvent extends LeafletEvent {
-  area: Circle;
-}
-
-/** "dataload": the sources' documents became the field. */
-export interface DataLoadEvent extends LeafletEvent {
-  field: Field;
-  documents: SourceDocument[];
-}
-
-/**
- * "dataerror": some data failed — SourceErrors of the sources (then `area`), the Error
- * (FieldError) of a load, or the issues of features rejected; `error` is the first.
- */
-export interface DataErrorEvent extends LeafletEvent {
-  errors: unknown[];
-  error: unknown;
-  area?: Circle;
-}
-
-/** "dataidle": a load of the sources ended (`aborted` by a newer one, or done). */
-export interface DataIdleEvent extends LeafletEvent {
-  area: Circle;
-  aborted: boolean;
-}
-
-/** "timezones": the field took time-zone offsets from Intl for `from`–`to` (ms). */
-export interface TimeZonesEvent extends LeafletEvent {
-  resolved: string[];
-  unknown: string[];
-  from: number;
-  to: number;
-}
-
-/** The layer's own events by type. */
-export interface FieldLayerEventMap {
-  fieldchange: FieldChangeEvent;
-  shownchange: ShownChangeEvent;
-  dataloading: DataLoadingEvent;
-  dataload: DataLoadEvent;
-  dataerror: DataErrorEvent;
-  dataidle: DataIdleEvent;
-  tiledraw: TileDrawEvent;
-  livechange: LiveChangeEvent;
-  redraw: RedrawEvent;
-  timezones: TimeZonesEvent;
 }
 
 /**
@@ -160,13 +54,16 @@ export interface FieldLayerEventMap {
 export class FieldLayer extends GridLayer {
   constructor(data?: FieldData | null, options?: FieldLayerOptions);
   options: FieldLayerOptions;
-  on<K extends keyof FieldLayerEventMap>(type: K, fn: (event: FieldLayerEventMap[K]) => void, context?: unknown): this;
+  on<K extends keyof FieldLayerEventDetails>(type: K, fn: (event: LeafletEvent & FieldLayerEventDetails[K]) => void, context?: unknown): this;
+  on(type: "tiledraw", fn: (event: TileDrawEvent) => void, context?: unknown): this;
   on(type: string, fn: LeafletEventHandlerFn, context?: unknown): this;
   on(eventMap: LeafletEventHandlerFnMap): this;
-  once<K extends keyof FieldLayerEventMap>(type: K, fn: (event: FieldLayerEventMap[K]) => void, context?: unknown): this;
+  once<K extends keyof FieldLayerEventDetails>(type: K, fn: (event: LeafletEvent & FieldLayerEventDetails[K]) => void, context?: unknown): this;
+  once(type: "tiledraw", fn: (event: TileDrawEvent) => void, context?: unknown): this;
   once(type: string, fn: LeafletEventHandlerFn, context?: unknown): this;
   once(eventMap: LeafletEventHandlerFnMap): this;
-  off<K extends keyof FieldLayerEventMap>(type: K, fn?: (event: FieldLayerEventMap[K]) => void, context?: unknown): this;
+  off<K extends keyof FieldLayerEventDetails>(type: K, fn?: (event: LeafletEvent & FieldLayerEventDetails[K]) => void, context?: unknown): this;
+  off(type: "tiledraw", fn?: (event: TileDrawEvent) => void, context?: unknown): this;
   off(type?: string, fn?: LeafletEventHandlerFn, context?: unknown): this;
   off(eventMap: LeafletEventHandlerFnMap): this;
   /** Tiles drawn since the layer was made (every renderTile: new tiles, re-draws, refreshes). */
@@ -219,11 +116,28 @@ export class FieldLayer extends GridLayer {
   /** Ω at a position (0 without a field). */
   valueAt(latlng: LatLng): number;
   /** The units reaching a position: `unit` indexes getField().units. */
-  unitsAt(latlng: LatLng): UnitValue[];
+  unitsAt(latlng: LatLng): Array<{ unit: number; value: number }>;
 }
 
 /** `new FieldLayer(data, options)`. */
 export function fieldLayer(data?: FieldData | null, options?: FieldLayerOptions): FieldLayer;
+
+/** The legend of `layer`'s ramp (following setRamp) as a Leaflet control. */
+export class LegendControl extends Control {
+  constructor(layer: FieldLayer, options?: ControlOptions & { caption?: string });
+  /** The legend (rgeofield/controls), made when the control is added to a map. */
+  legend: Legend;
+}
+
+/** Ω under the pointer (at the map's centre after a move, read aloud then) and the units making it. */
+export class ValueControl extends Control {
+  constructor(layer: FieldLayer, options?: ControlOptions & { label?: (unit: FieldUnit) => string });
+  /** The readout (rgeofield/controls), made when the control is added to a map. */
+  readout: ValueReadout;
+}
+
+export function legendControl(layer: FieldLayer, options?: ControlOptions & { caption?: string }): LegendControl;
+export function valueControl(layer: FieldLayer, options?: ControlOptions & { label?: (unit: FieldUnit) => string }): ValueControl;
 
 /** Keeps the named collections of a LAR-backend-shaped document (all when null); rgeofield/sources' own, exported here too. */
 export { filterCollections } from "./sources.js";
