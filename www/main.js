@@ -1,15 +1,17 @@
 // The demo page: a Leaflet map with the potential field of the restrictions in view, fetched from
 // the LAR backend (the dev server's bundled Lafayette dataset by default) and from plain RGeoJSON
 // files, merged into one field. Settings: app/settings.js (query string, /config.json).
+// ?map=maplibre or ?map=openlayers shows the field on that library instead (app/other-maps.js).
 import { latLng, map as leafletMap, tileLayer } from "leaflet";
 import init from "rgeofield";
 import { fieldLayer } from "rgeofield/leaflet";
 import { LarBackend, larBackend, ogcFeatures, rgeojsonSource } from "rgeofield/sources";
-import { drawLegend, drawUnknownKey } from "./app/legend.js";
+import { Legend, ValueReadout } from "rgeofield/controls";
 import { addOutlinePane, outlinesOf } from "./app/outlines.js";
 import {
   CollectionToggles,
   hideBanner,
+  labelOf,
   loadFailureStatus,
   loadFailureText,
   rejectedText,
@@ -18,7 +20,6 @@ import {
   showMissing,
   showBaseMap,
   showCounts,
-  showProbe,
   wireBanner,
 } from "./app/panel.js";
 import { AgentSimulation } from "./app/agents.js";
@@ -27,6 +28,7 @@ import { FIELD_PANE, sourceName, UnknownAreas } from "./app/unknown.js";
 import { ZoneDetails } from "./app/zones.js";
 import { searchFailure } from "./app/readable.js";
 import { RoutePanel } from "./app/route.js";
+import { startOtherMap } from "./app/other-maps.js";
 import { syntheticSource } from "./app/scene.js";
 import { DEMO, OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
 import { TimeControl } from "./app/time.js";
@@ -149,21 +151,13 @@ function wireUnknown(map, layer, unknown, retry) {
 }
 
 function wireLayer(map, layer, toggles, zones, unknown) {
-  let units = null;
   const refresh = () => {
     const field = layer.getField();
     if (field) showCounts(field, receivedOf(layer.getData(), field), layer.options.collections);
   };
-  // The probe's units are those of the field drawn (the snapshot at the time and altitude chosen),
-  // read when the probe needs them (converting every unit at each change of the temporary ones
-  // would cost more than the change).
-  const shown = () => {
-    units = null;
-  };
   const retry = () => layer.reload();
   const loader = layer.getLoader();
   layer.on("fieldchange", refresh);
-  layer.on("fieldchange shownchange livechange", shown);
   layer.on("tiledraw", (e) => perf.tile(e));
   layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
   wireUnknown(map, layer, unknown, retry);
@@ -184,27 +178,33 @@ function wireLayer(map, layer, toggles, zones, unknown) {
   layer.on("dataidle", ({ aborted }) => {
     if (!aborted && $("status").dataset.state === "loading") setStatus("ready", "Up to date.");
   });
+  // The package's readout (rgeofield/controls) in the panel's probe: the units of the field drawn
+  // (the snapshot at the time and altitude chosen), read when first needed after a change.
+  const unitName = (u) => `${typeof u?.properties?.name === "string" ? u.properties.name : u?.path} (${labelOf(u?.collection)})`;
+  // Where a source holds no data, the readout says so first (app/unknown.js).
+  const unknownHere = (lon, lat) => unknown.words(latLng(lat, lon));
+  const readout = new ValueReadout(layer, { value: $("probe-value"), units: $("probe-units"), label: unitName, unknown: unknownHere });
   let latest = null;
   let pending = null;
   map.on("mousemove", (e) => {
     latest = e.latlng;
     pending ??= requestAnimationFrame(() => {
       pending = null;
-      const [value, at] = [layer.valueAt(latest), layer.unitsAt(latest)];
-      units ??= layer.getShownField()?.units ?? [];
-      showProbe(latest, value, at, units, unknown.at(latest));
-      zones.hover(latest, at);
+      const { lat, lng } = latest.wrap();
+      zones.hover(latest, readout.show(lng, lat).units);
     });
   });
 }
 
 function wireControls(map, layer, settings) {
   $("overlay").addEventListener("change", (e) => (e.target.checked ? layer.addTo(map) : layer.remove()));
+  // rgeofield/controls, with the key of the unknown areas' hatch (app/unknown.js)
+  const legend = new Legend({ bar: $("legend-bar"), ticks: $("legend-ticks"), ramp: settings.ramp, unknown: true });
   const opacity = $("opacity");
   const setOpacity = () => {
     layer.setOpacity(Number(opacity.value));
     $("opacity-value").textContent = Number(opacity.value).toFixed(2);
-    $("legend-bar").style.opacity = opacity.value;
+    legend.setOpacity(opacity.value);
   };
   opacity.addEventListener("input", setOpacity);
   setOpacity();
@@ -212,9 +212,8 @@ function wireControls(map, layer, settings) {
   ramp.value = settings.ramp;
   const setRamp = () => {
     layer.setRamp(ramp.value);
-    drawLegend($("legend-bar"), $("legend-ticks"), ramp.value);
+    legend.setRamp(ramp.value);
   };
-  drawUnknownKey($("legend"));
   ramp.addEventListener("change", setRamp);
   setRamp();
   wireBanner();
@@ -239,6 +238,9 @@ function wireControls(map, layer, settings) {
 async function main() {
   const wasm = init().then(() => performance.mark("rgeofield:wasm-ready"));
   const [settings] = await Promise.all([readSettings(), wasm]);
+  // ?map=maplibre | openlayers: the same field on another map library (app/other-maps.js).
+  const library = new URLSearchParams(location.search).get("map") ?? "leaflet";
+  if (library === "maplibre" || library === "openlayers") return startOtherMap(library, settings, sourcesOf(settings));
   setStatus("loading", "Loading restrictions…");
   const map = leafletMap("map", { zoomControl: true }).setView([settings.view.lat, settings.view.lon], settings.view.zoom);
   addBaseMap(map, settings.tiles);

@@ -105,9 +105,9 @@ describe("the backend down at start-up", () => {
       // Under the cursor: what is unknown there, and why.
       const at = await screenPoint(page, HOSPITAL);
       await page.mouse.move(at.x, at.y);
-      await page.waitForFunction(() => document.querySelector("#probe-units li.unknown"));
+      await page.waitForFunction(() => document.querySelector("#probe-units li.rgeofield-readout-unknown"));
       assert.match(await page.textContent("#probe-value"), /^Ω = [\d.]+ from the restrictions loaded; the others are unknown here at /);
-      assert.match(await page.textContent("#probe-units li.unknown"), new RegExp(`^Restrictions unknown here: nothing from ${SERVER.source} \\(.*cannot reach the server`));
+      assert.match(await page.textContent("#probe-units li.rgeofield-readout-unknown"), new RegExp(`^Restrictions unknown here: nothing from ${SERVER.source} \\(.*cannot reach the server`));
 
       // A plan there is compliant only for what is known: the verdict says so.
       const planned = await planFreeRoute(page);

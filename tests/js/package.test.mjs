@@ -4,7 +4,7 @@ import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { installPackage, nodeEval, ROOT } from "./helpers.mjs";
+import { installPackage, nodeEval, ROOT, sh } from "./helpers.mjs";
 
 let project;
 let installed; // the installed package.json
@@ -15,34 +15,63 @@ before(async () => {
 });
 after(() => project?.cleanup());
 
-test("the tarball holds exactly the two builds, the wasm, the types, the Leaflet, sources and timezones modules and the README", () => {
+test("the tarball holds exactly the two builds, the wasm, the types, the map layers and their core, the controls, sources and timezones modules, the CLI and the README", () => {
   const files = project.packed.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
     "README.md",
     "circles.js",
+    "cli/args.js",
+    "cli/check.js",
+    "cli/load.js",
+    "cli/main.js",
+    "cli/plan.js",
+    "cli/pmtiles.js",
+    "cli/png.js",
+    "cli/progress.js",
+    "cli/render.js",
+    "cli/tile-grid.js",
+    "cli/tile-pool.js",
+    "cli/tile-render.js",
+    "cli/tile-worker.js",
+    "cli/tiles.js",
+    "cli/validate.js",
+    "controls-leaflet.js",
+    "controls-maplibre.js",
+    "controls-openlayers.js",
+    "controls.d.ts",
+    "controls.js",
     "draw-queue.js",
     "http.js",
+    "layer-core.d.ts",
+    "layer-core.js",
+    "layer-events.js",
     "leaflet.d.ts",
     "leaflet.js",
     "live-batch.js",
     "live-units.js",
+    "maplibre.d.ts",
+    "maplibre.js",
     "node/index.d.ts",
     "node/index.js",
     "node/rgeofield.d.ts",
     "node/rgeofield.js",
     "ogc-features.js",
+    "openlayers.d.ts",
+    "openlayers.js",
     "package.json",
+    "renderer.js",
     "rgeofield.d.ts",
     "rgeofield.js",
     "rgeofield_bg.wasm",
     "sources.d.ts",
     "sources.js",
+    "tile-scheduler.js",
     "timezones.d.ts",
     "timezones.js",
   ]);
 });
 
-test("package.json: name, the crate's version, ESM, optional leaflet peer, no dependencies", async () => {
+test("package.json: name, the crate's version, ESM, optional peers (leaflet, maplibre-gl, ol), no dependencies", async () => {
   const cargo = await readFile(join(ROOT, "Cargo.toml"), "utf8");
   const version = cargo.match(/^\[package\][^[]*?^version\s*=\s*"([^"]+)"/m)?.[1];
   assert.equal(installed.name, "rgeofield");
@@ -51,6 +80,10 @@ test("package.json: name, the crate's version, ESM, optional leaflet peer, no de
   assert.equal(installed.dependencies, undefined);
   assert.match(installed.peerDependencies.leaflet, /^\^1\.9/);
   assert.equal(installed.peerDependenciesMeta.leaflet.optional, true);
+  assert.match(installed.peerDependencies["maplibre-gl"], /^\^5\./);
+  assert.match(installed.peerDependencies.ol, /^\^10\./);
+  assert.equal(installed.peerDependenciesMeta["maplibre-gl"].optional, true);
+  assert.equal(installed.peerDependenciesMeta.ol.optional, true);
 });
 
 test("exports: browser comes before node, so --conditions=browser wins in Node too", () => {
@@ -59,6 +92,14 @@ test("exports: browser comes before node, so --conditions=browser wins in Node t
   for (const condition of Object.values(dot)) {
     assert.equal(Object.keys(condition)[0], "types", "types must come first in each condition");
   }
+});
+
+test("the bin: `npx rgeofield` in the installed project runs the CLI", async () => {
+  assert.deepEqual(installed.bin, { rgeofield: "./cli/main.js" });
+  const { stdout } = await sh("npx", ["--offline", "--no-install", "rgeofield", "--help"], { cwd: project.dir });
+  assert.match(stdout, /^Usage: rgeofield COMMAND/);
+  const { stdout: validated } = await sh("npx", ["--offline", "--no-install", "rgeofield", "validate", join(ROOT, "www/data/lafayette.rgeojson")], { cwd: project.dir });
+  assert.match(validated, /lafayette\.rgeojson: \d+ units loaded, 0 errors, 0 warnings/);
 });
 
 test("Node resolves the Node build", async () => {

@@ -232,37 +232,6 @@ export function showCounts(field, received, shown = null) {
   return totals;
 }
 
-/** Units with σ below this are not listed under the cursor (they show as 0.000). */
-const PROBE_MIN = 0.0005;
-
-/**
- * Ω at the cursor and the units that make it, strongest first; `unknown` (UnknownAreas.at: the
- * sources that hold no data there) first, as Ω there is only that of the data loaded.
- */
-export function showProbe(latlng, value, unitsAt, units, unknown = []) {
-  const ns = latlng.lat >= 0 ? "N" : "S";
-  const ew = latlng.lng >= 0 ? "E" : "W";
-  const partial = unknown.length ? " from the restrictions loaded; the others are unknown here" : "";
-  $("probe-value").textContent =
-    `Ω = ${value.toFixed(4)}${partial} at ${Math.abs(latlng.lat).toFixed(5)}° ${ns}, ${Math.abs(latlng.lng).toFixed(5)}° ${ew}`;
-  const missing = unknown.map(({ name, reason }) =>
-    element("li", `Restrictions unknown here: nothing from ${name} ${reason ? `(${reason})` : "has arrived yet"}`, { class: "unknown" }),
-  );
-  const top = unitsAt.filter((u) => u.value >= PROBE_MIN).sort((a, b) => b.value - a.value).slice(0, 4);
-  if (top.length === 0) {
-    const none = unknown.length ? "no restriction loaded reaches here" : "no restriction reaches here";
-    return $("probe-units").replaceChildren(...missing, element("li", none));
-  }
-  $("probe-units").replaceChildren(
-    ...missing,
-    ...top.map(({ unit, value: v }) => {
-      const u = units[unit];
-      const name = typeof u?.properties?.name === "string" ? u.properties.name : u?.path;
-      return element("li", `${v.toFixed(3)}  ${name} (${labelOf(u?.collection)})`);
-    }),
-  );
-}
-
 export function showBaseMap(state, message) {
   $("basemap").dataset.state = state;
   $("basemap").textContent = message;

@@ -2,36 +2,18 @@
 // (down, too large, an OGC area past the source's cap) or has not arrived yet (the first load, a
 // pan to a new area, a Retry under way) — the map must not look free. Each source says what it
 // holds (`has(circle)`, rgeofield/sources' Source); the view is cut into cells and every cell that
-// some source does not hold is drawn hatched grey, a pattern no colour ramp uses, on a canvas
-// above the field (most of the ramp's colour under it is covered), below the routes. `at(latlng)`
-// says which sources are missing there and why.
+// some source does not hold is drawn hatched grey (rgeofield/controls' paintUnknown, a pattern no
+// colour ramp uses) on a canvas above the field (most of the ramp's colour under it is covered),
+// below the routes. `at(latlng)` says which sources are missing there and why.
 import { DomUtil, point } from "leaflet";
+import { paintUnknown } from "rgeofield/controls";
 import { LarBackend, OgcFeatures, RGeoJSONSource } from "rgeofield/sources";
 
-/** The hatch: a neutral grey (no ramp has it), almost opaque, with light stripes. */
-export const HATCH = { fill: "rgba(110, 110, 110, 0.8)", stripe: "rgba(225, 225, 225, 0.85)", spacing: 10, width: 2 };
 const CELL = 10; // px: the grid the view is tested on (a cell partly held counts as unknown)
 const PADDING = 0.25; // of the view on each side, drawn ahead of a pan
 const PANE = "rgeofield-unknown";
 /** The pane the page puts the field layer in (z-index 380): the hatch's pane (390) lies over it, the overlay pane (400: routes, markers) and the outlines (450) over both. */
 export const FIELD_PANE = "rgeofield-field";
-
-/** Fills `path` (a Path2D) with the hatch on `ctx`. */
-export function paintHatch(ctx, path, width, height) {
-  ctx.save();
-  ctx.fillStyle = HATCH.fill;
-  ctx.fill(path);
-  ctx.clip(path);
-  ctx.strokeStyle = HATCH.stripe;
-  ctx.lineWidth = HATCH.width;
-  ctx.beginPath();
-  for (let x = -height; x < width; x += HATCH.spacing) {
-    ctx.moveTo(x, height);
-    ctx.lineTo(x + height, 0);
-  }
-  ctx.stroke();
-  ctx.restore();
-}
 
 const hostOf = (url) => {
   try {
@@ -101,6 +83,11 @@ export class UnknownAreas {
       .map((source) => ({ source, name: sourceName(source), reason: this.reasons.get(source) ?? null }));
   }
 
+  /** What is unknown at `latlng`, in sentences (none: every source holds its data there). */
+  words(latlng) {
+    return this.at(latlng).map(({ name, reason }) => `Restrictions unknown here: nothing from ${name} ${reason ? `(${reason})` : "has arrived yet"}`);
+  }
+
   /** Re-draws the hatch over the view (and a margin around it). */
   redraw() {
     const map = this.map;
@@ -115,7 +102,7 @@ export class UnknownAreas {
     const ctx = this.canvas.getContext("2d");
     ctx.clearRect(0, 0, w, h);
     const path = this._unknownPath(pad, w, h);
-    if (path) paintHatch(ctx, path, w, h);
+    if (path) paintUnknown(ctx, w, h, path);
   }
 
   /** The cells some source does not hold, as a Path2D (runs of cells per row), or null. */

@@ -3,15 +3,21 @@
 // a geozone's properties), and for RGeoJSON the name and collection. The units come from the
 // field drawn (`unitsAt`, `units[i].properties`). Every text is set with textContent.
 //
-// Keyboard: with the map focused, Enter shows the details at the map's centre; the panel gets the
-// focus, and Escape (or its Close button) gives it back to the map.
+// Keyboard: with the map focused, Enter shows the details at the map's centre (unless a route's
+// points are being picked: app/pick.js); the panel gets the focus, and Escape (or its Close
+// button) gives it back. The Overlay section lists the zones of the field drawn, a button each
+// (in a closed <details> while not needed: one tab stop), for their details without the map.
 import { Tooltip, tooltip } from "leaflet";
+import { boundsOf } from "./outlines.js";
 import { labelOf } from "./panel.js";
+import { receivedOf } from "./received.js";
 
 const $ = (id) => document.getElementById(id);
 
 /** A unit counts as the zone under the pointer where its σ reaches this (inside a polygon: 1). */
 const ZONE_MIN = 0.5;
+/** Zones listed in the panel at most (the rest are counted). */
+const LISTED = 500;
 
 /** "text (lang)" of ED-318 texts `[{ text, lang }]`, or a plain string. */
 function texts(value) {
@@ -81,10 +87,70 @@ export class ZoneDetails {
     map.on("click", (e) => !this.busy() && this.show(e.latlng));
     map.on("mouseout", () => this.tip.remove());
     map.getContainer().addEventListener("keydown", (e) => {
-      if (e.key === "Enter" && e.target === map.getContainer()) this.show(map.getCenter());
+      if (e.key === "Enter" && e.target === map.getContainer() && !this.busy()) this.show(map.getCenter());
     });
     $("zone-close").addEventListener("click", () => this.close());
     $("zone-details").addEventListener("keydown", (e) => e.key === "Escape" && this.close());
+    this.returnTo = null; // the path of the list's button the focus goes back to on close (null: the map)
+    this._wireList();
+  }
+
+  /**
+   * The list of the zones drawn: its count kept up (live units change it often: at most once a
+   * second then, read from unitCount, no unit converted), its buttons made while it is open.
+   */
+  _wireList() {
+    const details = $("restrictions");
+    let later = null;
+    const count = () => {
+      clearTimeout(later);
+      later = null;
+      $("restrictions-count").textContent = `(${this.layer.getShownField()?.unitCount ?? 0})`;
+    };
+    details.addEventListener("toggle", () => details.open && this._fillList());
+    this.layer.on("livechange", () => (later ??= setTimeout(count, 1000)));
+    this.layer.on("fieldchange shownchange", () => {
+      count();
+      if (details.open) this._fillList();
+    });
+  }
+
+  _fillList() {
+    const units = this._units();
+    const focused = document.activeElement?.closest?.("#restriction-list button")?.dataset.path;
+    const items = units.slice(0, LISTED).map((unit, i) => {
+      const button = document.createElement("button");
+      button.type = "button";
+      button.dataset.path = String(unit?.path);
+      button.textContent = `${titleOf(unit)} · ${labelOf(unit?.collection)}`;
+      button.addEventListener("click", () => {
+        this.returnTo = button.dataset.path;
+        this._showZones([{ unit: i, value: null }]);
+        this._fitTo(unit);
+      });
+      const li = document.createElement("li");
+      li.append(button);
+      return li;
+    });
+    if (units.length > LISTED) {
+      const li = document.createElement("li");
+      li.textContent = `… and ${units.length - LISTED} more (zoom in, or switch collections off)`;
+      items.push(li);
+    }
+    $("restriction-list").replaceChildren(...items);
+    if (focused != null) this._listButton(focused)?.focus();
+  }
+
+  /** The list's button of the unit at `path`, if listed. */
+  _listButton(path) {
+    return [...$("restriction-list").querySelectorAll("button")].find((b) => b.dataset.path === path) ?? null;
+  }
+
+  /** Moves the map onto a unit's outline (the feature received at its path), when it has one. */
+  _fitTo(unit) {
+    const feature = receivedOf(this.layer.getData(), this.layer.getField()).featureAt(unit?.path ?? "");
+    const bounds = feature && boundsOf(feature);
+    if (bounds) this.map.fitBounds(bounds, { maxZoom: 16, padding: [40, 40] });
   }
 
   _units() {
@@ -115,7 +181,12 @@ export class ZoneDetails {
 
   /** The details panel of every zone at `latlng`, focused. */
   show(latlng) {
-    const zones = zonesOf(this.layer.unitsAt(latlng));
+    this.returnTo = null;
+    this._showZones(zonesOf(this.layer.unitsAt(latlng)));
+  }
+
+  /** The details panel of `zones` ([{ unit, value }], value null when not at a place), focused. */
+  _showZones(zones) {
     const units = this._units();
     const list = $("zone-list");
     if (!zones.length) {
@@ -128,7 +199,7 @@ export class ZoneDetails {
           const article = document.createElement("article");
           article.dataset.unit = String(unit);
           const h = document.createElement("h3");
-          h.textContent = `${titleOf(units[unit])} (σ = ${value.toFixed(3)})`;
+          h.textContent = value == null ? titleOf(units[unit]) : `${titleOf(units[unit])} (σ = ${value.toFixed(3)})`;
           article.append(h, definitionList(units[unit]));
           return article;
         }),
@@ -140,6 +211,7 @@ export class ZoneDetails {
 
   close() {
     $("zone-details").hidden = true;
-    this.map.getContainer().focus();
+    const button = this.returnTo == null ? null : this._listButton(this.returnTo);
+    (button ?? this.map.getContainer()).focus();
   }
 }

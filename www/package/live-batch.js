@@ -2,8 +2,9 @@
 // removed or expired, a move of the time drawn) are gathered and re-drawn together, at most once
 // per `interval` ms, not before the re-draws of the last batch are done, and not more often than
 // once per LIVE_COST_FACTOR times the last batch's cost, so a busy map re-draws less often rather
-// than falling behind. Free of any map library: the adapter runs a batch (rebuilds what it draws,
-// queues the tiles meeting the boxes, see tileTest) and reports the cost of its re-draws.
+// than falling behind. Free of any map library: the tile scheduler (tile-scheduler.js) runs a
+// batch (the layer rebuilds what it draws, the tiles meeting the boxes are queued, see tileTest)
+// and reports the cost of its re-draws.
 import { touchedTiles } from "./rgeofield.js";
 
 /** Batches are re-drawn at most once per this many times their cost. */
@@ -105,4 +106,14 @@ export function tileTest(boxes, z, area) {
   const keys = new Set();
   for (let i = 0; i + 1 < xy.length; i += 2) keys.add(xy[i] * n + xy[i + 1]);
   return (x, y) => keys.has((((x % n) + n) % n) * n + y);
+}
+
+/**
+ * The lon/lat box `[west, south, east, north]` of Web Mercator tile z/x/y; x may count world
+ * copies (past 0…2^z − 1), its longitudes then past ±180°.
+ */
+export function tileBox(z, x, y) {
+  const n = 2 ** z;
+  const lat = (row) => (Math.atan(Math.sinh(Math.PI * (1 - (2 * row) / n))) * 180) / Math.PI;
+  return [(x / n) * 360 - 180, lat(y + 1), ((x + 1) / n) * 360 - 180, lat(y)];
 }
