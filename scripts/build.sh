@@ -16,7 +16,7 @@
 #        pkg/maplibre.js, openlayers.js, controls.js and their .d.ts   the other map layers and the
 #                                              controls (exports: ./maplibre, ./openlayers, ./controls),
 #                                              on the shared core (layer-core.js, tile-scheduler.js, …)
-#   5. prints raw and gzipped sizes, and OVER BUDGET when the wasm and the web glue pass 256 KiB
+#   5. prints raw and gzipped sizes, and fails when the wasm and the web glue pass 256 KiB
 #      gzipped.
 #
 # Needs what scripts/setup.sh installs. Usage: bash scripts/build.sh
@@ -181,11 +181,8 @@ print_sizes() {
   local total
   total=$(($(gzip -9c "$PKG/rgeofield_bg.wasm" | wc -c) + $(gzip -9c "$PKG/rgeofield.js" | wc -c)))
   echo "build.sh: wasm + web glue ${total} B gzip (budget ${BUDGET} B)"
-  # Over the budget the package still builds (the tests need it), and says so loudly: the
-  # excess is a known defect being worked on (BENCHMARKS.md, "Package size"), not a pass.
-  if ((total > BUDGET)); then
-    echo "build.sh: OVER BUDGET: wasm + web glue is ${total} B gzipped, $((total - BUDGET)) B over the ${BUDGET} B budget" >&2
-  fi
+  ((total <= BUDGET)) ||
+    die "OVER BUDGET: wasm + web glue is ${total} B gzipped, $((total - BUDGET)) B over the ${BUDGET} B budget (BENCHMARKS.md, \"Package size\": measure with twiggy)"
 }
 
 main() {
