@@ -186,14 +186,17 @@ function wireLayer(map, layer, toggles, zones, unknown) {
   const readout = new ValueReadout(layer, { value: $("probe-value"), units: $("probe-units"), label: unitName, unknown: unknownHere });
   let latest = null;
   let pending = null;
+  const showLatest = () => {
+    pending = null;
+    const { lat, lng } = latest.wrap();
+    zones.hover(latest, readout.show(lng, lat).units);
+  };
   map.on("mousemove", (e) => {
     latest = e.latlng;
-    pending ??= requestAnimationFrame(() => {
-      pending = null;
-      const { lat, lng } = latest.wrap();
-      zones.hover(latest, readout.show(lng, lat).units);
-    });
+    pending ??= requestAnimationFrame(showLatest);
   });
+  // What arrived or failed changes what is known where the pointer last was: said again.
+  layer.on("dataload dataerror", () => latest && (pending ??= requestAnimationFrame(showLatest)));
 }
 
 function wireControls(map, layer, settings) {
