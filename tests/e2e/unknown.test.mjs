@@ -23,24 +23,40 @@ after(async () => {
 });
 
 /**
- * Points every 16 px over the visible map (not under the banner, the panel or a control), each
- * with its viewport position and Ω there in the field the page holds.
+ * Points every 16 px over the visible map (not under the banner, the panel, a control or the
+ * value readout on the map), each with its viewport position and Ω there in the field the page holds.
  */
 const mapPoints = (page) =>
   page.evaluate(() => {
     const { map, layer } = window.rgeofieldDemo;
     const box = map.getContainer().getBoundingClientRect();
+    const probe = document.getElementById("probe").getBoundingClientRect(); // (pointer-events: none, so not elementFromPoint's)
+    const underProbe = (x, y) => x >= probe.left && x <= probe.right && y >= probe.top && y <= probe.bottom;
     const out = [];
     for (let y = box.top + 8; y < box.bottom; y += 16) {
       for (let x = box.left + 8; x < box.right; x += 16) {
         const el = document.elementFromPoint(x, y);
-        if (!el?.closest("#map") || el.closest(".leaflet-control-container")) continue;
+        if (!el?.closest("#map") || el.closest(".leaflet-control-container") || underProbe(x, y)) continue;
         const at = map.containerPointToLatLng([x - box.left, y - box.top]);
         out.push({ x, y, lat: at.lat, lon: at.lng, value: layer.valueAt(at) });
       }
     }
     return out;
   });
+
+/**
+ * Those of `points` nothing covers now: the readout on the map (it grows with what it says) and a
+ * zone's tooltip (both out of elementFromPoint's reach: pointer-events none).
+ */
+const uncovered = (page, points) =>
+  page.evaluate((points) => {
+    const boxes = [...document.querySelectorAll("#probe, .leaflet-tooltip")].map((el) => el.getBoundingClientRect());
+    const covered = (x, y) => boxes.some((b) => x >= b.left && x <= b.right && y >= b.top && y <= b.bottom);
+    return points.filter(({ x, y }) => {
+      const el = document.elementFromPoint(x, y);
+      return el?.closest("#map") && !el.closest(".leaflet-control-container") && !covered(x, y);
+    });
+  }, points);
 
 const texts = (page) =>
   page.evaluate(() => ({
@@ -130,7 +146,11 @@ describe("the backend down at start-up", () => {
       await page.waitForFunction(() => window.rgeofieldDemo.layer.getField().units.some((u) => u.collection === "HOSPITALS"), null, { timeout: 15000 });
       await settled(page);
       assert.equal(await page.evaluate(() => window.rgeofieldDemo.unknown.unknownCells), 0);
-      assert.ok((await shownPixels(page, free)).every(looksGreen), "free again once known");
+      const freeNow = await uncovered(page, free);
+      assert.ok(freeNow.length >= 0.8 * free.length, `${freeNow.length} of ${free.length} free points in sight`);
+      const shownNow = await shownPixels(page, freeNow);
+      const notGreen = freeNow.map((p, i) => ({ x: p.x, y: p.y, rgb: shownNow[i].slice(0, 3) })).filter((p) => !looksGreen(p.rgb));
+      assert.deepEqual(notGreen.slice(0, 5), [], `free again once known: ${notGreen.length} of ${freeNow.length} not green`);
       assert.equal((await texts(page)).banner, null);
       assert.equal(await page.isVisible("#data-missing"), false);
       assert.equal((await planFreeRoute(page)).results.compliant, "yes", "known: a plain yes");
