@@ -3,9 +3,10 @@
 // collections, opacity, colours, legend and value under the cursor (the package's Legend and
 // ValueReadout, rgeofield/controls), time and altitude, the status and the banner. What is built
 // on Leaflet (the route panel, outlines, zone details) stays on the Leaflet map (?map=leaflet,
-// the default), and the panel says so. Areas whose data failed to arrive are drawn hatched grey
-// here too: unknown, never free.
-import { Legend, readoutFollower, ValueReadout } from "rgeofield/controls";
+// the default), and the panel says so. Areas whose data failed or has not arrived yet (the area of
+// a load under way) are drawn with the unknown hatch here too (rgeofield/controls' paintUnknown,
+// keyed by the legend): unknown, never free.
+import { Legend, paintUnknown, readoutFollower, UNKNOWN_HATCH, ValueReadout } from "rgeofield/controls";
 import { AgentSimulation } from "./agents.js";
 import { CollectionToggles, hideBanner, labelOf, loadFailureText, setStatus, showBanner, showCounts, wireBanner } from "./panel.js";
 import { receivedOf } from "./received.js";
@@ -35,6 +36,14 @@ function ringOf({ lat, lon, radius }) {
   });
 }
 
+/** A square canvas of the unknown hatch that tiles seamlessly (two stripe spacings across). */
+function hatchTile() {
+  const canvas = document.createElement("canvas");
+  canvas.width = canvas.height = 2 * UNKNOWN_HATCH.spacing;
+  paintUnknown(canvas.getContext("2d"), canvas.width, canvas.height);
+  return canvas;
+}
+
 /** The base map as the Leaflet page shows it (`tiles`: URL template or "none"). */
 const baseText = (tiles) => (tiles === "none" ? "No base map (tiles=none)." : `Base map: ${new URL(tiles.replace(/\{[^}]*\}/g, "0"), location.href).host}`);
 
@@ -49,9 +58,11 @@ async function makeMapLibre(settings, sources) {
   const map = new Map({ container: "map", style, center: [lon, lat], zoom: zoom - 1 });
   map.addControl(new NavigationControl(), "top-left");
   await new Promise((resolve) => map.once("load", resolve));
+  const tile = hatchTile();
+  map.addImage("rgeofield-unknown", tile.getContext("2d").getImageData(0, 0, tile.width, tile.height));
   map.addSource("unknown", { type: "geojson", data: { type: "FeatureCollection", features: [] } });
-  map.addLayer({ id: "unknown", type: "fill", source: "unknown", paint: { "fill-color": "#777", "fill-opacity": 0.3, "fill-outline-color": "#555" } });
-  const layer = fieldLayer(null, { sources, ramp: settings.ramp }).addTo(map);
+  map.addLayer({ id: "unknown", type: "fill", source: "unknown", paint: { "fill-pattern": "rgeofield-unknown" } });
+  const layer = fieldLayer(null, { sources, ramp: settings.ramp, beforeId: "unknown" }).addTo(map); // (under the hatch)
   return {
     map,
     layer,
@@ -70,15 +81,16 @@ async function makeMapLibre(settings, sources) {
 /** The OpenLayers map and field layer, as makeMapLibre's. */
 async function makeOpenLayers(settings, sources) {
   addStyle("/vendor/ol/ol.css");
-  const [{ default: OlMap }, { default: View }, { fromLonLat, toLonLat, transformExtent }, { default: TileLayer }, { default: XYZ }, { default: VectorLayer }, { default: VectorSource }, { default: Feature }, { default: Polygon }] = await Promise.all(
-    ["Map", "View", "proj", "layer/Tile", "source/XYZ", "layer/Vector", "source/Vector", "Feature", "geom/Polygon"].map((m) => import(`ol/${m}.js`)),
-  );
+  const modules = ["Map", "View", "proj", "layer/Tile", "source/XYZ", "layer/Vector", "source/Vector", "Feature", "geom/Polygon", "style/Style", "style/Fill"];
+  const [{ default: OlMap }, { default: View }, { fromLonLat, toLonLat, transformExtent }, { default: TileLayer }, { default: XYZ }, { default: VectorLayer }, { default: VectorSource }, { default: Feature }, { default: Polygon }, { default: Style }, { default: Fill }] =
+    await Promise.all(modules.map((m) => import(`ol/${m}.js`)));
   const { FieldLayer } = await import("rgeofield/openlayers");
   const { lat, lon, zoom } = settings.view;
   const layers = settings.tiles === "none" ? [] : [new TileLayer({ source: new XYZ({ url: settings.tiles, attributions: OSM_ATTRIBUTION }) })];
   const unknownSource = new VectorSource();
   const layer = new FieldLayer(null, { sources, ramp: settings.ramp });
-  layers.push(layer, new VectorLayer({ source: unknownSource, style: { "fill-color": "rgba(119, 119, 119, 0.3)", "stroke-color": "#555", "stroke-line-dash": [6, 4] } }));
+  const hatch = document.createElement("canvas").getContext("2d").createPattern(hatchTile(), "repeat");
+  layers.push(layer, new VectorLayer({ source: unknownSource, style: new Style({ fill: new Fill({ color: hatch }) }) }));
   const map = new OlMap({ target: "map", layers, view: new View({ center: fromLonLat([lon, lat]), zoom }) });
   const wrap = ([x, y]) => [((((x + 180) % 360) + 360) % 360) - 180, y];
   return {
@@ -104,7 +116,7 @@ async function makeOpenLayers(settings, sources) {
 /** The panel's controls of the field on `made`'s map. */
 function wirePanel(made, settings) {
   const { layer } = made;
-  const legend = new Legend({ bar: $("legend-bar"), ticks: $("legend-ticks"), ramp: settings.ramp });
+  const legend = new Legend({ bar: $("legend-bar"), ticks: $("legend-ticks"), ramp: settings.ramp, unknown: true });
   const opacity = $("opacity");
   const setOpacity = () => {
     layer.setOpacity(Number(opacity.value));
@@ -140,16 +152,25 @@ function wirePanel(made, settings) {
   wireBanner();
 }
 
-/** The layer's data events on the panel: status, counts, collections, banner, unknown areas. */
+/**
+ * The layer's data events on the panel: status, counts, collections, banner, unknown areas (those
+ * whose load failed, and the area of the load under way until it ends).
+ */
 function wireData(made) {
   const { layer } = made;
   const unknown = [];
+  let pending = null;
+  const drawUnknown = () => made.unknown(pending ? [...unknown, pending] : unknown);
   const toggles = new CollectionToggles($("collection-list"), (hidden) => layer.setCollections(hidden.size ? toggles.shown() : null));
   const retry = () => layer.reload();
-  layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
+  layer.on("dataloading", ({ area }) => {
+    pending = area ?? null;
+    drawUnknown();
+    setStatus("loading", "Loading restrictions for this area…");
+  });
   layer.on("dataload", ({ documents }) => {
     unknown.length = 0;
-    made.unknown(unknown);
+    drawUnknown();
     const field = layer.getField();
     const received = receivedOf(documents, field);
     toggles.update(Object.fromEntries([...received.collections].map(([name, c]) => [name, c.entries.length - c.copies])));
@@ -158,12 +179,15 @@ function wireData(made) {
   });
   layer.on("dataerror", ({ errors, area }) => {
     if (area) unknown.push(area);
-    made.unknown(unknown);
+    drawUnknown();
     showBanner(loadFailureText(errors), { retry });
     setStatus("error", "The last load failed (see the banner).");
   });
   layer.on("dataidle", ({ aborted }) => {
-    if (!aborted && $("status").dataset.state === "loading") setStatus("ready", "Up to date.");
+    if (aborted) return; // a newer load is under way: its area stays unknown
+    pending = null;
+    drawUnknown();
+    if ($("status").dataset.state === "loading") setStatus("ready", "Up to date.");
   });
 }
 

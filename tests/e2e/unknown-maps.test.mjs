@@ -1,0 +1,121 @@
+// Unknown is never free on the demo's other maps too (?map=maplibre, ?map=openlayers; the Leaflet
+// page is unknown.test.mjs): with the LAR backend down at start-up the view is hatched grey, not
+// one point of it green, and the legend keys the hatch; a pan to a new area while the backend is
+// slow is hatched until its answer arrives, then green where nothing restricts. Headless
+// Chromium with software WebGL (MapLibre), the real libraries, pixels read off screenshots.
+import assert from "node:assert/strict";
+import { after, before, describe, test } from "node:test";
+import { launchBrowser, startDevServer } from "./browser.mjs";
+import { looksGreen, setFault, shownPixels } from "./page.mjs";
+
+let dev;
+let chrome;
+
+before(async () => {
+  dev = await startDevServer({ faults: true });
+  chrome = await launchBrowser({ webgl: true });
+});
+after(async () => {
+  if (dev) await setFault(dev, "none");
+  await chrome?.close();
+  await dev?.close();
+});
+
+/** Points every 24 px over the map that nothing covers (controls, the readout, the banner). */
+const mapPoints = (page) =>
+  page.evaluate(() => {
+    const map = document.getElementById("map");
+    const box = map.getBoundingClientRect();
+    const covers = [...document.querySelectorAll("#probe, #banner:not([hidden])")].map((el) => el.getBoundingClientRect());
+    const covered = (x, y) => covers.some((b) => x >= b.left - 2 && x <= b.right + 2 && y >= b.top - 2 && y <= b.bottom + 2);
+    const out = [];
+    for (let y = box.top + 12; y < box.bottom; y += 24) {
+      for (let x = box.left + 12; x < box.right; x += 24) {
+        const el = document.elementFromPoint(x, y);
+        if (el?.tagName === "CANVAS" && el.closest("#map") && !el.closest(".maplibregl-ctrl, .ol-control") && !covered(x, y)) out.push({ x, y });
+      }
+    }
+    return out;
+  });
+
+/** Resolves once the map has drawn everything it has (MapLibre: idle; OpenLayers: rendercomplete). */
+const drawn = (page) =>
+  page.evaluate(async () => {
+    const { kind, map } = window.rgeofieldDemo;
+    await new Promise((resolve) => {
+      if (kind === "maplibre") map.once("idle", resolve);
+      else map.once("rendercomplete", resolve);
+      if (kind === "maplibre") map.triggerRepaint();
+      else map.render();
+    });
+  });
+
+/** Opens the demo on `lib`, waiting for a status other than loading. */
+async function open(lib) {
+  const context = await chrome.browser.newContext({ viewport: { width: 1024, height: 768 } });
+  const page = await context.newPage();
+  const problems = [];
+  page.on("pageerror", (e) => problems.push(e.message));
+  await page.goto(`${dev.url}?tiles=none&map=${lib}`);
+  await page.waitForFunction(() => window.rgeofieldDemo && ["ready", "error"].includes(document.getElementById("status").dataset.state), null, { timeout: 30000, polling: 50 });
+  await drawn(page);
+  return { page, problems, close: () => context.close() };
+}
+
+const grey = ([r, g, b]) => Math.max(r, g, b) - Math.min(r, g, b) <= 40;
+
+for (const lib of ["maplibre", "openlayers"]) {
+  describe(`?map=${lib}`, () => {
+    test("the backend down at start-up: the view is hatched grey, nothing green; the legend keys the hatch", async () => {
+      await setFault(dev, "drop");
+      const s = await open(lib);
+      try {
+        const { page } = s;
+        assert.equal(await page.getAttribute("#status", "data-state"), "error");
+        const points = await mapPoints(page);
+        assert.ok(points.length >= 300, `${points.length} points`);
+        const shown = await shownPixels(page, points);
+        assert.equal(shown.filter(looksGreen).length, 0, "nothing looks free where the restrictions are unknown");
+        assert.ok(shown.filter(grey).length >= 0.9 * shown.length, `${shown.filter(grey).length} of ${shown.length} grey`);
+        const legend = (await page.textContent("#legend")).replace(/\s+/g, " ");
+        assert.match(legend, /Hatched grey: restrictions unknown \(their data failed to load or has not arrived yet\), never free/);
+        assert.match(legend, /0 none of them near, 1 restricted/);
+        assert.deepEqual(s.problems, []);
+      } finally {
+        await setFault(dev, "none");
+        await s.close();
+      }
+    });
+
+    test("a pan to a new area while the backend is slow: hatched until its answer arrives", async () => {
+      const s = await open(lib);
+      try {
+        const { page } = s;
+        assert.equal(await page.getAttribute("#status", "data-state"), "ready");
+        await setFault(dev, "slow", "&delay=6000&count=1"); // (within the page's 10 s timeout)
+        // Far north of everything cached: the old field (nothing there) would draw it all green.
+        await page.evaluate(() => {
+          const { kind, map } = window.rgeofieldDemo;
+          const [lon, lat] = [-86.9, 41.2];
+          if (kind === "maplibre") return map.jumpTo({ center: [lon, lat] });
+          const r = 6378137; // EPSG:3857
+          map.getView().setCenter([(r * lon * Math.PI) / 180, r * Math.log(Math.tan(Math.PI / 4 + (lat * Math.PI) / 360))]);
+        });
+        await page.waitForFunction(() => document.getElementById("status").dataset.state === "loading", null, { timeout: 5000, polling: 20 });
+        await drawn(page);
+        const points = await mapPoints(page);
+        const waiting = await shownPixels(page, points);
+        assert.equal(await page.getAttribute("#status", "data-state"), "loading", "(the screen was read while loading)");
+        assert.equal(waiting.filter(looksGreen).length, 0, "nothing looks free while its data is on the way");
+        await page.waitForFunction(() => document.getElementById("status").dataset.state === "ready", null, { timeout: 15000, polling: 50 });
+        await drawn(page);
+        const arrived = await shownPixels(page, await mapPoints(page));
+        assert.ok(arrived.filter(looksGreen).length >= 0.9 * arrived.length, "the free farmland is green once known");
+        assert.deepEqual(s.problems, []);
+      } finally {
+        await setFault(dev, "none");
+        await s.close();
+      }
+    });
+  });
+}
