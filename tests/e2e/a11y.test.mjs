@@ -180,8 +180,13 @@ describe("the page at 1366 × 768", () => {
     });
     assert.deepEqual(mark, { onScreen: true, inside: true });
     await assertAccessible(page, "route");
+    assert.deepEqual(await smallTargets(page), [], "with the Download button shown");
     await page.mouse.move(box.x + box.width / 2, box.y - 40);
     assert.equal(await page.locator("path.route-sample").count(), 0, "the mark goes with the pointer");
+    // Results for another altitude: marked out of date, in words that pass too.
+    await page.selectOption("#altitude", { index: 1 });
+    await page.waitForSelector("#route-results li.route-stale");
+    await assertAccessible(page, "route-stale");
   });
 
   test("no console errors but the failed search", () => {
@@ -194,6 +199,11 @@ test("with the fault banner: no serious or critical violation", async () => {
   const s = await openPage(chrome, dev, "?tiles=none", { context: DESKTOP });
   try {
     await s.page.waitForFunction(() => !document.getElementById("banner").hidden);
+    // The readout on the map says what is unknown under the pointer (the backend's data is missing).
+    const { x, y } = await screenPoint(s.page, HOSPITAL);
+    await s.page.mouse.move(x, y);
+    await s.page.waitForSelector("#probe-units li.rgeofield-readout-unknown");
+    assert.ok(await s.page.isVisible("#data-missing"));
     await assertAccessible(s.page, "fault");
     assert.deepEqual(s.problems.filter((p) => !EXPECTED.test(p)), []);
   } finally {
