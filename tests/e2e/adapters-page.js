@@ -94,15 +94,15 @@ window.moveTo = async (z, x, y) => {
   await window.idle();
 };
 
-/** Puts the package's legend and value controls of the layer on the map. */
+/** Puts the package's legend (with the key of the unknown hatch) and value controls of the layer on the map. */
 window.addControls = async () => {
   const { lib, map, layer } = state;
   const { legendControl, valueControl } = await import(`rgeofield/${lib}`);
   if (lib === "leaflet") {
-    legendControl(layer).addTo(map);
+    legendControl(layer, { unknown: true }).addTo(map);
     valueControl(layer).addTo(map);
   } else {
-    map.addControl(legendControl(layer));
+    map.addControl(legendControl(layer, { unknown: true }));
     map.addControl(valueControl(layer));
   }
 };

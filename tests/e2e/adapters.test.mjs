@@ -194,6 +194,17 @@ for (const lib of LIBRARIES) {
         return [[...data.slice(0, 4)], [...data.slice(-4)]];
       });
       assert.deepEqual(ends, [RAMP[0][1], RAMP[1][1]], "the bar runs from the ramp's Ω = 0 colour to its Ω = 1 colour");
+      const legend = await page.evaluate(() => {
+        const key = document.querySelector(".rgeofield-legend-unknown");
+        const swatch = key?.querySelector("canvas");
+        const [r, g, b, a] = swatch ? swatch.getContext("2d").getImageData(1, swatch.height - 2, 1, 1).data : [];
+        return { caption: document.querySelector(".rgeofield-legend figcaption")?.textContent, key: key?.textContent, grey: Math.max(r, g, b) - Math.min(r, g, b) <= 40 && a > 150 };
+      });
+      assert.deepEqual(legend, {
+        caption: "Ω, the potential field of the restrictions loaded: 0 none of them near, 1 restricted",
+        key: " Hatched grey: restrictions unknown (their data failed to load or has not arrived yet), never free",
+        grey: true,
+      });
       // The centre of tile X/Y is at pixel (256, 256) of the map.
       await page.mouse.move(250, 250);
       await page.mouse.move(256, 256);

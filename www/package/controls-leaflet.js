@@ -4,7 +4,7 @@ import { Control, DomEvent, Util } from "leaflet";
 import { Legend, readoutFollower, ValueReadout } from "./controls.js";
 
 export const LegendControl = Control.extend({
-  options: { position: "bottomright", caption: undefined },
+  options: { position: "bottomright", caption: undefined, unknown: false },
 
   initialize(layer, options) {
     Util.setOptions(this, options);
@@ -13,7 +13,7 @@ export const LegendControl = Control.extend({
   },
 
   onAdd() {
-    this.legend = new Legend({ ramp: this._layer.options.ramp, caption: this.options.caption });
+    this.legend = new Legend({ ramp: this._layer.options.ramp, caption: this.options.caption, unknown: this.options.unknown });
     this.legend.element.classList.add("leaflet-control");
     this.legend.element.style.margin = "10px";
     this._layer.on("rampchange", this._onRamp);
@@ -64,7 +64,7 @@ export const ValueControl = Control.extend({
   },
 });
 
-/** The legend of `layer`'s ramp (following setRamp) as a Leaflet control; options: position, caption. */
+/** The legend of `layer`'s ramp (following setRamp) as a Leaflet control; options: position, caption, unknown (Legend's). */
 export function legendControl(layer, options) {
   return new LegendControl(layer, options);
 }

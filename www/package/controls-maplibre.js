@@ -3,15 +3,16 @@
 import { Legend, readoutFollower, ValueReadout } from "./controls.js";
 
 export class LegendControl {
-  /** `layer`: rgeofield/maplibre's FieldLayer; options: caption. */
-  constructor(layer, { caption } = {}) {
+  /** `layer`: rgeofield/maplibre's FieldLayer; options: caption, unknown (Legend's). */
+  constructor(layer, { caption, unknown = false } = {}) {
     this._layer = layer;
     this._caption = caption;
+    this._unknown = unknown;
     this._onRamp = ({ ramp }) => this.legend.setRamp(ramp);
   }
 
   onAdd() {
-    this.legend = new Legend({ ramp: this._layer.options.ramp, caption: this._caption });
+    this.legend = new Legend({ ramp: this._layer.options.ramp, caption: this._caption, unknown: this._unknown });
     this.legend.element.classList.add("maplibregl-ctrl");
     this.legend.element.style.margin = "10px";
     this._layer.on("rampchange", this._onRamp);

@@ -7,9 +7,9 @@ import { toLonLat } from "ol/proj.js";
 import { Legend, readoutFollower, ValueReadout } from "./controls.js";
 
 export class LegendControl extends Control {
-  /** `layer`: rgeofield/openlayers' FieldLayer; options: caption, and ol/control/Control's target. */
-  constructor(layer, { caption, target } = {}) {
-    const legend = new Legend({ ramp: layer.fieldOptions.ramp, caption });
+  /** `layer`: rgeofield/openlayers' FieldLayer; options: caption, unknown (Legend's), and ol/control/Control's target. */
+  constructor(layer, { caption, unknown = false, target } = {}) {
+    const legend = new Legend({ ramp: layer.fieldOptions.ramp, caption, unknown });
     legend.element.classList.add("ol-unselectable", "ol-control");
     if (!target) Object.assign(legend.element.style, { right: "0.5em", bottom: "0.5em" });
     super({ element: legend.element, target });

@@ -124,7 +124,7 @@ export function fieldLayer(data?: FieldData | null, options?: FieldLayerOptions)
 
 /** The legend of `layer`'s ramp (following setRamp) as a Leaflet control. */
 export class LegendControl extends Control {
-  constructor(layer: FieldLayer, options?: ControlOptions & { caption?: string });
+  constructor(layer: FieldLayer, options?: ControlOptions & { caption?: string; unknown?: boolean | string });
   /** The legend (rgeofield/controls), made when the control is added to a map. */
   legend: Legend;
 }
@@ -136,7 +136,7 @@ export class ValueControl extends Control {
   readout: ValueReadout;
 }
 
-export function legendControl(layer: FieldLayer, options?: ControlOptions & { caption?: string }): LegendControl;
+export function legendControl(layer: FieldLayer, options?: ControlOptions & { caption?: string; unknown?: boolean | string }): LegendControl;
 export function valueControl(layer: FieldLayer, options?: ControlOptions & { label?: (unit: FieldUnit) => string }): ValueControl;
 
 /** Keeps the named collections of a LAR-backend-shaped document (all when null); rgeofield/sources' own, exported here too. */

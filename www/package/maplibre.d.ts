@@ -70,7 +70,7 @@ export function fieldLayer(data?: FieldData | null, options?: FieldLayerOptions)
 
 /** The legend of `layer`'s ramp (following setRamp) as a MapLibre control (map.addControl). */
 export class LegendControl implements IControl {
-  constructor(layer: FieldLayer, options?: { caption?: string });
+  constructor(layer: FieldLayer, options?: { caption?: string; unknown?: boolean | string });
   legend: Legend;
   onAdd(map: MapLibreMap): HTMLElement;
   onRemove(map: MapLibreMap): void;
@@ -86,5 +86,5 @@ export class ValueControl implements IControl {
   getDefaultPosition(): ControlPosition;
 }
 
-export function legendControl(layer: FieldLayer, options?: { caption?: string }): LegendControl;
+export function legendControl(layer: FieldLayer, options?: { caption?: string; unknown?: boolean | string }): LegendControl;
 export function valueControl(layer: FieldLayer, options?: { label?: (unit: FieldUnit) => string }): ValueControl;

@@ -55,7 +55,7 @@ export function fieldLayer(data?: FieldData | null, options?: FieldLayerOptions)
 
 /** The legend of `layer`'s ramp (following setRamp) as an OpenLayers control. */
 export class LegendControl extends Control {
-  constructor(layer: FieldLayer, options?: { caption?: string; target?: HTMLElement | string });
+  constructor(layer: FieldLayer, options?: { caption?: string; unknown?: boolean | string; target?: HTMLElement | string });
   legend: Legend;
 }
 
@@ -65,5 +65,5 @@ export class ValueControl extends Control {
   readout: ValueReadout;
 }
 
-export function legendControl(layer: FieldLayer, options?: { caption?: string; target?: HTMLElement | string }): LegendControl;
+export function legendControl(layer: FieldLayer, options?: { caption?: string; unknown?: boolean | string; target?: HTMLElement | string }): LegendControl;
 export function valueControl(layer: FieldLayer, options?: { label?: (unit: FieldUnit) => string; target?: HTMLElement | string }): ValueControl;
