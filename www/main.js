@@ -24,7 +24,8 @@ import {
 } from "./app/panel.js";
 import { AgentSimulation } from "./app/agents.js";
 import { receivedOf } from "./app/received.js";
-import { FIELD_PANE, sourceName, UnknownAreas } from "./app/unknown.js";
+import { sourceName } from "./app/source-names.js";
+import { FIELD_PANE, UnknownAreas } from "./app/unknown.js";
 import { ZoneDetails } from "./app/zones.js";
 import { searchFailure } from "./app/readable.js";
 import { RoutePanel } from "./app/route.js";

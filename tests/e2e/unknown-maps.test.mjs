@@ -1,6 +1,6 @@
 // Unknown is never free on the demo's other maps too (?map=maplibre, ?map=openlayers; the Leaflet
 // page is unknown.test.mjs): with the LAR backend down at start-up the view is hatched grey, not
-// one point of it green, and the legend keys the hatch; a pan to a new area while the backend is
+// one point of it green, the legend keys the hatch and the probe says what is unknown; a pan to a new area while the backend is
 // slow is hatched until its answer arrives, then green where nothing restricts. Headless
 // Chromium with software WebGL (MapLibre), the real libraries, pixels read off screenshots.
 import assert from "node:assert/strict";
@@ -80,6 +80,13 @@ for (const lib of ["maplibre", "openlayers"]) {
         const legend = (await page.textContent("#legend")).replace(/\s+/g, " ");
         assert.match(legend, /Hatched grey: restrictions unknown \(their data failed to load or has not arrived yet\), never free/);
         assert.match(legend, /0 none of them near, 1 restricted/);
+        // Under the pointer: what is unknown there.
+        const box = await page.locator("#map").boundingBox();
+        await page.mouse.move(box.x + box.width / 2 - 5, box.y + box.height / 2);
+        await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+        await page.waitForSelector("#probe-units li.rgeofield-readout-unknown");
+        assert.match(await page.textContent("#probe-value"), /^Ω = [\d.]+ from the restrictions loaded; the others are unknown here at /);
+        assert.match(await page.textContent("#probe-units li.rgeofield-readout-unknown"), /^Restrictions unknown here: nothing from the restrictions server \(127\.0\.0\.1:\d+\) \(its load failed\)$/);
         assert.deepEqual(s.problems, []);
       } finally {
         await setFault(dev, "none");

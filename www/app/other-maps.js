@@ -10,6 +10,7 @@ import { Legend, paintUnknown, readoutFollower, UNKNOWN_HATCH, ValueReadout } fr
 import { AgentSimulation } from "./agents.js";
 import { CollectionToggles, hideBanner, labelOf, loadFailureText, setStatus, showBanner, showCounts, wireBanner } from "./panel.js";
 import { receivedOf } from "./received.js";
+import { sourceName } from "./source-names.js";
 import { OSM_ATTRIBUTION } from "./settings.js";
 import { TimeControl } from "./time.js";
 
@@ -113,8 +114,8 @@ async function makeOpenLayers(settings, sources) {
   };
 }
 
-/** The panel's controls of the field on `made`'s map. */
-function wirePanel(made, settings) {
+/** The panel's controls of the field on `made`'s map; `unknownAt(lon, lat)`: wireData's. */
+function wirePanel(made, settings, unknownAt) {
   const { layer } = made;
   const legend = new Legend({ bar: $("legend-bar"), ticks: $("legend-ticks"), ramp: settings.ramp, unknown: true });
   const opacity = $("opacity");
@@ -131,7 +132,7 @@ function wirePanel(made, settings) {
     legend.setRamp($("ramp").value);
   });
   $("overlay").addEventListener("change", (e) => layer.setOpacity(e.target.checked ? Number(opacity.value) : 0));
-  const readout = new ValueReadout(layer, { value: $("probe-value"), units: $("probe-units"), label: unitName });
+  const readout = new ValueReadout(layer, { value: $("probe-value"), units: $("probe-units"), label: unitName, unknown: unknownAt });
   const follower = readoutFollower(readout, made.centre);
   made.onPointer(follower.move, follower.leave, follower.settled);
   $("search").addEventListener("submit", async (e) => {
@@ -152,9 +153,17 @@ function wirePanel(made, settings) {
   wireBanner();
 }
 
+/** Whether [lon, lat] lies in `circle` ({ lat, lon, radius } in metres; as ringOf, locally flat). */
+function inside([lon, lat], c) {
+  const dy = (lat - c.lat) * 111320;
+  const dx = (lon - c.lon) * 111320 * Math.cos((c.lat * Math.PI) / 180);
+  return Math.hypot(dx, dy) <= c.radius;
+}
+
 /**
  * The layer's data events on the panel: status, counts, collections, banner, unknown areas (those
- * whose load failed, and the area of the load under way until it ends).
+ * whose load failed, and the area of the load under way until it ends). Returns `unknownAt(lon,
+ * lat)`: the sentences saying which sources hold nothing there, for the readout.
  */
 function wireData(made) {
   const { layer } = made;
@@ -189,6 +198,12 @@ function wireData(made) {
     drawUnknown();
     if ($("status").dataset.state === "loading") setStatus("ready", "Up to date.");
   });
+  return (lon, lat) => {
+    const failed = unknown.some((area) => inside([lon, lat], area));
+    return (layer.getLoader()?.sources ?? [])
+      .filter((s) => !s.has({ lat, lon, radius: 1 }))
+      .map((s) => `Restrictions unknown here: nothing from ${sourceName(s)} ${failed ? "(its load failed)" : "has arrived yet"}`);
+  };
 }
 
 /** Starts the demo on `kind` ("maplibre" | "openlayers") with the page's settings and sources. */
@@ -196,8 +211,8 @@ export async function startOtherMap(kind, settings, sources) {
   setStatus("loading", "Loading restrictions…");
   const made = await (kind === "maplibre" ? makeMapLibre : makeOpenLayers)(settings, sources);
   $("basemap").textContent = `${baseText(settings.tiles)} Map library: ${kind === "maplibre" ? "MapLibre GL JS" : "OpenLayers"}.`;
-  wireData(made);
-  wirePanel(made, settings);
+  const unknownAt = wireData(made);
+  wirePanel(made, settings, unknownAt);
   const sim = settings.demo ? new AgentSimulation(made.layer, { count: settings.agents, start: settings.start }) : null;
   const time = new TimeControl(made.layer, { start: settings.demo ? settings.start : null, clock: sim });
   if (sim) {

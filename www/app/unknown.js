@@ -7,33 +7,13 @@
 // below the routes. `at(latlng)` says which sources are missing there and why.
 import { DomUtil, point } from "leaflet";
 import { paintUnknown } from "rgeofield/controls";
-import { LarBackend, OgcFeatures, RGeoJSONSource } from "rgeofield/sources";
+import { sourceName } from "./source-names.js";
 
 const CELL = 10; // px: the grid the view is tested on (a cell partly held counts as unknown)
 const PADDING = 0.25; // of the view on each side, drawn ahead of a pan
 const PANE = "rgeofield-unknown";
 /** The pane the page puts the field layer in (z-index 380): the hatch's pane (390) lies over it, the overlay pane (400: routes, markers) and the outlines (450) over both. */
 export const FIELD_PANE = "rgeofield-field";
-
-const hostOf = (url) => {
-  try {
-    return new URL(url).host;
-  } catch {
-    return String(url);
-  }
-};
-
-/** A source in words: "the restrictions server 127.0.0.1:8080", "the file data/demo.rgeojson", … */
-export function sourceName(source) {
-  if (source.label) return source.label;
-  if (source instanceof LarBackend) return `the restrictions server (${hostOf(source.base)})`;
-  if (source instanceof RGeoJSONSource) {
-    const { pathname, host } = source.url;
-    return `the file ${host === location.host ? pathname.replace(/^\//, "") : source.url.href}`;
-  }
-  if (source instanceof OgcFeatures) return `the OGC API server ${hostOf(source.url)} (collection ${source.collection})`;
-  return "a data source";
-}
 
 /** The base URL a source's requests start with (to tell whose error an error is), or null. */
 function baseOf(source) {
