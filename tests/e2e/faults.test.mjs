@@ -28,11 +28,15 @@ let s;
 let normal; // the field and the accounting of the page before any fault
 
 const TIMEOUT_MS = 1000;
+// The page's size limit in this session (the sources' default is 32 MiB): a `huge` answer is
+// read only up to it, and reading 32 MiB does not fit in the 1 s timeout on a loaded machine.
+// The default limit's own case is "huge but under maxBytes" below, on a page of its own.
+const MAX_BYTES = 1024 * 1024;
 
 before(async () => {
   dev = await startDevServer({ faults: true });
   chrome = await launchBrowser();
-  s = await openPage(chrome, dev, `?tiles=none&timeout=${TIMEOUT_MS}`);
+  s = await openPage(chrome, dev, `?tiles=none&timeout=${TIMEOUT_MS}&maxbytes=${MAX_BYTES}`);
   normal = { units: await unitSummary(s.page), accounting: await accounting(s.page) };
 });
 after(async () => {
@@ -134,7 +138,7 @@ describe("a failing backend: the banner says what happened, the last field stays
     ["slow", `&delay=${3 * TIMEOUT_MS}`, /the server did not answer in time/, /no answer within 1 s/],
     ["500", "", /the server answered with an error \(HTTP 500\)/, /HTTP 500 Internal Server Error: injected fault/],
     ["invalid-json", "", /the answer was cut off or is not valid JSON/, /the answer is cut off or not valid JSON/],
-    ["huge", "", /the answer is too large to load/, /the answer is over the limit of 32 MiB \(maxBytes\): \d+(\.\d)? MiB had arrived when reading stopped; nothing of it was loaded/],
+    ["huge", "", /the answer is too large to load/, /the answer is over the limit of 1 MiB \(maxBytes\): \d+(\.\d)? MiB had arrived when reading stopped; nothing of it was loaded/],
   ];
   for (const [mode, extra, words, detail] of cases) {
     test(`${mode}${extra}`, async () => {
