@@ -1,11 +1,11 @@
 // Types shared by rgeofield's map layers (rgeofield/leaflet, rgeofield/maplibre,
 // rgeofield/openlayers): their data, options, results, events, and the tile renderer a layer
 // draws with (renderer.js; a worker pool may take its place through the `renderer` option).
-import type { Field } from "./rgeofield.js";
+import type { Field, LoadOptions, LonLatBox, Ramp, UpsertOptions } from "./rgeofield.js";
 import type { AreaLoader, AreaLoaderOptions, Circle, Source, SourceDocument } from "./sources.js";
 
-/** A colour ramp by name, or colour stops [[value, [r, g, b, a]], …]. */
-export type Ramp = "prototype" | "heat" | "viridis" | Array<[number, [number, number, number, number]]>;
+/** The ramp, box and upsert options of the web build (rgeofield.js), as the layers take them. */
+export type { LonLatBox, Ramp, UpsertOptions };
 
 /**
  * RGeoJSON text or object (Field.fromRGeoJSON), documents (texts or `{ text, collection }`,
@@ -17,15 +17,6 @@ export type FieldData = string | object | Array<string | SourceDocument> | Field
 export interface FieldAt {
   time?: string | number | null;
   altitude?: number | null;
-}
-
-/** A lon/lat box `[west, south, east, north]` in degrees. */
-export type LonLatBox = [number, number, number, number];
-
-/** Options of FieldLayer.upsert (Field.upsert's). */
-export interface UpsertOptions {
-  /** From this instant on (ms since 1970 or RFC 3339) the units are inactive; expire() drops them. */
-  expires?: string | number;
 }
 
 /** What a temporary change touched: outside these boxes the drawn field cannot change (σ < e⁻⁸). */
@@ -61,7 +52,7 @@ export interface RenderOptions {
    * given (texts as they arrived; null for a Field given as it is), its load options, the
    * temporary units held (their versions grow with each change) and the `at` drawn.
    */
-  made: { data: Exclude<FieldData, Field> | null; load: object; live: ReadonlyMap<string, LiveEntry>; at: FieldAt | null };
+  made: { data: Exclude<FieldData, Field> | null; load: LoadOptions; live: ReadonlyMap<string, LiveEntry>; at: FieldAt | null };
   /** Aborted when the map no longer needs the tile: the promise then rejects with its reason. */
   signal: AbortSignal;
 }
@@ -82,7 +73,7 @@ export interface FieldLayerCoreOptions {
   /** Collections drawn (LAR-backend `dbs` keys); null (default) draws all. */
   collections?: string[] | null;
   /** Options of Field.fromRGeoJSON: defaultRepulsion, collectionRepulsion, combine, cutoff. */
-  fieldOptions?: object | null;
+  fieldOptions?: LoadOptions | null;
   /** Draw the field at this time and altitude (Field.at); null (default) draws every unit. */
   at?: FieldAt | null;
   /** Sources to fetch the visible area from when the map stops moving. */
