@@ -5,6 +5,13 @@ import init, * as rgeofield from "rgeofield";
 
 await init();
 window.rgeofield = rgeofield;
+// Tiles drawn on this thread (by the layer's main-thread renderer, or compareTile).
+window.mainThreadRenders = 0;
+const renderTile = rgeofield.Field.prototype.renderTile;
+rgeofield.Field.prototype.renderTile = function (...args) {
+  window.mainThreadRenders++;
+  return renderTile.apply(this, args);
+};
 
 const el = document.getElementById("map");
 const state = { lib: null, map: null, layer: null, drawn: [], redraws: [], errors: [] };
@@ -112,6 +119,17 @@ window.start = async (lib, { z, x, y, data, options }) => {
   if (options.sources === "missing") {
     const { rgeojsonSource } = await import("rgeofield/sources");
     options = { ...options, sources: [rgeojsonSource("/no-such-file.rgeojson")] };
+  }
+  if (options.sources === "backend") {
+    // The dev server's LAR backend: the bundled data, as the demo page loads it.
+    const { larBackend } = await import("rgeofield/sources");
+    options = { ...options, sources: [larBackend("/")] };
+  }
+  if (options.pool) {
+    // A tile pool of the test's own (pool.test.mjs), its counters read back.
+    const { WorkerPool } = await import("rgeofield/pool");
+    state.pool = new WorkerPool(options.pool);
+    options = { ...options, renderer: state.pool };
   }
   const made = await MAKERS[lib](corner(z, x, y), z, data, options);
   Object.assign(state, made, { lib });

@@ -87,7 +87,13 @@ export interface FieldLayerCoreOptions {
    * longer (4 times the cost of the last batch), gathering the changes meanwhile.
    */
   liveInterval?: number;
-  /** Draws the tiles (default: Field.renderTile on the main thread, renderer.js). */
+  /**
+   * Module workers drawing the tiles (a WorkerPool of rgeofield/pool; null, the default:
+   * min(hardwareConcurrency − 1, 4)); 0 draws on the main thread (Field.renderTile, renderer.js),
+   * as does an environment without module workers.
+   */
+  workers?: number | null;
+  /** Draws the tiles instead (a TileRenderer of your own, or a WorkerPool shared by layers); `workers` is then not read. */
   renderer?: TileRenderer | null;
 }
 

@@ -12,6 +12,7 @@
 // duration }, rampchange { ramp }, dataloading { area }, dataload { field, documents }, dataerror { errors, error,
 // area? }, dataidle { aborted }, timezones { resolved, unknown, from, to }.
 import { LiveUnits } from "./live-units.js";
+import { canUseWorkers, defaultWorkers, WorkerPool } from "./pool.js";
 import { MainThreadRenderer } from "./renderer.js";
 import { Field, validateOptions } from "./rgeofield.js";
 import { AreaLoader, circleOfBounds } from "./sources.js";
@@ -30,6 +31,7 @@ export const CORE_DEFAULTS = Object.freeze({
   pixelRatio: null,
   liveInterval: 100,
   renderer: null,
+  workers: null,
 });
 
 /** Checks `bounds` is a list of [west, south, east, north] boxes of finite numbers. */
@@ -43,6 +45,17 @@ function checkBounds(bounds) {
 export function viewCircle([west, south, east, north]) {
   const c = circleOfBounds(Math.max(south, -85), west, Math.min(north, 85), east);
   return { ...c, lon: ((((c.lon + 180) % 360) + 360) % 360) - 180 };
+}
+
+/**
+ * The renderer a layer draws with when not given one: a WorkerPool of `workers` (null: the
+ * default, min(hardwareConcurrency − 1, 4)), or the main-thread renderer for `workers: 0` and
+ * where module workers cannot run.
+ */
+export function defaultRenderer(workers) {
+  if (workers != null && (!Number.isInteger(workers) || workers < 0)) throw new RangeError(`options.workers takes an integer ≥ 0, found ${workers}`);
+  if (workers === 0 || !canUseWorkers()) return new MainThreadRenderer();
+  return new WorkerPool({ workers: workers ?? defaultWorkers() });
 }
 
 /** Canvas pixels per side of a 256-pixel tile at `pixelRatio` (null: the window's). */
@@ -67,11 +80,12 @@ export class LayerCore {
     this._shownStale = false; // temporary units changed (or the time moved) since _shown was built
     this._version = 0; // grows with every change of what is drawn (the renderer's `version`)
     this._live = new LiveUnits();
+    this._ownsRenderer = !options.renderer;
     this.tiles = new TileScheduler({
       host,
       source: () => ({ field: this._shown ?? this._field, version: this._version, ramp: this.options.ramp, made: this._made() }),
       emit: (type, detail) => host.emit(type, detail),
-      renderer: options.renderer ?? new MainThreadRenderer(),
+      renderer: options.renderer ?? defaultRenderer(options.workers),
       interval: () => this.options.liveInterval,
       onBatch: () => this._shownStale && this._refreshShown(),
     });
@@ -93,13 +107,14 @@ export class LayerCore {
     this._loader.load(viewCircle(this._host.viewBounds()));
   }
 
-  /** The layer left its map: loads aborted, jobs and batches dropped. */
+  /** The layer left its map: loads aborted, jobs and batches dropped, the workers of its own pool let go (started again when needed). */
   detach() {
     if (this._loader) {
       for (const [type, fn] of Object.entries(this._loaderEvents)) this._loader.removeEventListener(type, fn);
       this._loader.abort();
     }
     this.tiles.clear();
+    if (this._ownsRenderer) this.tiles.renderer.dispose?.();
   }
 
   /** The map stopped moving: the sources are asked for the view (debounced by the loader). */

@@ -32,6 +32,7 @@ export class TileScheduler {
     this.renderer = renderer;
     this._onBatch = onBatch;
     this.queue = new DrawQueue((job) => this._draw(job));
+    this._reported = new WeakSet(); // render Errors emitted as "dataerror" already
     this._running = new Map(); // tile → { controller, redraw }: handed to the renderer, not back yet
     this._stale = new Map(); // tile → record: touched while off screen, re-drawn once in view
     this.batch = new LiveBatch((boxes, start) => this._runBatch(boxes, start), {
@@ -170,7 +171,22 @@ export class TileScheduler {
         this._emit("tiledraw", { tile: record.tile, coords: { z, x, y }, start, duration });
         settle(null);
       })
-      .catch((error) => settle(controller.signal.aborted ? null : error));
+      .catch((error) => {
+        if (!controller.signal.aborted) this._failed(error);
+        settle(controller.signal.aborted ? null : error);
+      });
+  }
+
+  /**
+   * A tile the renderer could not draw stays empty (unknown, never drawn as free) and its Error is
+   * a "dataerror", once per Error (a failed worker rejects all its tiles with one).
+   */
+  _failed(error) {
+    if (error !== null && typeof error === "object") {
+      if (this._reported.has(error)) return;
+      this._reported.add(error);
+    }
+    this._emit("dataerror", { errors: [error], error });
   }
 }
 

@@ -1,0 +1,239 @@
+// The package's tile pool (rgeofield/pool: module workers, each holding a copy of the field), on
+// the three map layers in headless Chromium with the real libraries, served by the dev server
+// (the harness page of adapters.test.mjs, adapters-page.js): with `workers: 2` the tiles shown are
+// Field.renderTile's and none is drawn on the main thread; tiles the map lets go of before their
+// turn are never started; temporary units changed quickly, in order (upserts replacing upserts,
+// a removal, an expiry) reach the workers' copies in that order; a worker whose script crashes or
+// whose wasm cannot load is a "dataerror", its tiles left empty, never drawn free; `workers: 0`
+// draws on the main thread. Then the demo page under its Content-Security-Policy, its tiles in
+// workers: no long task (> 50 ms, PerformanceObserver "longtask") on the main thread while the
+// bundled data loads and while the map pans (the longest printed).
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { after, before, describe, test } from "node:test";
+import { launchBrowser, startDevServer } from "./browser.mjs";
+
+const LIBRARIES = ["leaflet", "maplibre", "openlayers"];
+const HARNESS = readFileSync(new URL("./adapters-page.js", import.meta.url), "utf8");
+const IMPORTS = {
+  leaflet: "/vendor/leaflet/leaflet-src.esm.js",
+  "maplibre-gl": "/app/maplibre-gl.js",
+  "ol/": "/vendor/ol/",
+  rbush: "/vendor/rbush/index.js",
+  quickselect: "/vendor/quickselect/index.js",
+  rgeofield: "/pkg/rgeofield.js",
+  "rgeofield/leaflet": "/pkg/leaflet.js",
+  "rgeofield/maplibre": "/pkg/maplibre.js",
+  "rgeofield/openlayers": "/pkg/openlayers.js",
+  "rgeofield/sources": "/pkg/sources.js",
+  "rgeofield/pool": "/pkg/pool.js",
+};
+const PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>pool</title>
+<link rel="stylesheet" href="/vendor/leaflet/leaflet.css"><link rel="stylesheet" href="/vendor/maplibre-gl/maplibre-gl.css">
+<link rel="stylesheet" href="/vendor/ol/ol.css"><script type="importmap">${JSON.stringify({ imports: IMPORTS })}</script>
+<style>body { margin: 0 } #map { width: 768px; height: 768px }</style></head>
+<body><div id="map"></div><script type="module" src="/__adapters/page.js"></script></body></html>`;
+/** A worker script that throws as it starts. */
+const CRASHING = 'throw new Error("this worker crashes");';
+
+/** Opaque everywhere; free is this green. */
+const GREEN = [0, 96, 0, 255];
+const RAMP = [[0, GREEN], [1, [220, 0, 0, 255]]];
+const KERNEL = [[40000, 0], [0, 40000]]; // 200 m
+const Z = 14;
+
+function tileOf(z, [lon, lat]) {
+  const n = 2 ** z;
+  const s = Math.sin((lat * Math.PI) / 180);
+  return { x: Math.floor(((lon + 180) / 360) * n), y: Math.floor((0.5 - Math.log((1 + s) / (1 - s)) / (4 * Math.PI)) * n) };
+}
+
+function inTile(z, x, y, fx, fy) {
+  const n = 2 ** z;
+  return [((x + fx) / n) * 360 - 180, (Math.atan(Math.sinh(Math.PI * (1 - (2 * (y + fy)) / n))) * 180) / Math.PI];
+}
+
+// The map is centred on the north-west corner of tile (X + 1, Y + 1): tiles X/Y and X + 1/Y are
+// on screen whole.
+const { x: X, y: Y } = tileOf(Z, [-86.91, 40.42]);
+const point = (lonLat, name, repulsion = KERNEL) => ({ type: "Feature", properties: { name }, geometry: { type: "Point", coordinates: lonLat, repulsion } });
+const DATA = { type: "FeatureCollection", features: [point(inTile(Z, X, Y, 0.3, 0.4), "a"), point(inTile(Z, X, Y, 0.8, 0.9), "b")] };
+const OPTIONS = { ramp: RAMP, opacity: 1, liveInterval: 0 };
+/** 1000 units of some 30 km each, along the views the cancelling test passes: every tile meets them all (slow tiles). */
+const BUSY = {
+  type: "FeatureCollection",
+  features: Array.from({ length: 1000 }, (_, i) => point(inTile(Z, X + (i % 125), Y + ((i * 7) % 5) - 2, 0.5, 0.5), `u${i}`, [[1e9, 0], [0, 1e9]])),
+};
+
+let server;
+let browser;
+
+before(async () => {
+  server = await startDevServer({ tiles: "none" });
+  browser = await launchBrowser({ webgl: true });
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+async function open(t, lib, options, data = DATA) {
+  const context = await browser.browser.newContext({ viewport: { width: 768, height: 768 } });
+  t.after(() => context.close());
+  const page = await context.newPage();
+  const problems = [];
+  page.on("pageerror", (e) => problems.push(e.message));
+  await page.route("**/__adapters/index.html", (route) => route.fulfill({ contentType: "text/html", body: PAGE }));
+  await page.route("**/__adapters/page.js", (route) => route.fulfill({ contentType: "text/javascript", body: HARNESS }));
+  await page.route("**/__adapters/crashing-worker.js", (route) => route.fulfill({ contentType: "text/javascript", body: CRASHING }));
+  await page.goto(`${server.url}__adapters/index.html`);
+  await page.waitForFunction(() => typeof window.start === "function");
+  await page.evaluate(([l, args]) => window.start(l, args), [lib, { z: Z, x: X + 1, y: Y + 1, data, options: { ...OPTIONS, ...options } }]);
+  return { page, problems };
+}
+
+/** Tiles X/Y and X + 1/Y against renderTile; the main thread's renderTile calls of the layer (compareTile's own left out). */
+async function compareShown(page) {
+  return page.evaluate(([z, tiles, ramp]) => {
+    const before = window.mainThreadRenders;
+    const results = tiles.map(([x, y]) => ({ tile: `${z}/${x}/${y}`, ...window.compareTile(z, x, y, ramp) }));
+    window.mainThreadRenders = before;
+    return results;
+  }, [Z, [[X, Y], [X + 1, Y]], RAMP]);
+}
+
+function assertSame(results) {
+  for (const r of results) assert.equal(r.differing, 0, `tile ${r.tile}: ${r.differing} channels differ by more than 1 (largest ${r.max})`);
+}
+
+/** How many pixels of tile X/Y, as the map shows it, are the free green (±2). */
+const greenPixels = (page) =>
+  page.evaluate(([z, x, y, g]) => {
+    const data = window.harness.read(z, x, y);
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4) if ([0, 1, 2, 3].every((c) => Math.abs(data[i + c] - g[c]) <= 2)) n++;
+    return n;
+  }, [Z, X, Y, GREEN]);
+
+for (const lib of LIBRARIES) {
+  describe(`rgeofield/${lib} with the tile pool`, () => {
+    test("workers: 2 — the tiles shown are renderTile's, none drawn on the main thread", async (t) => {
+      const { page, problems } = await open(t, lib, { workers: 2 });
+      assertSame(await compareShown(page));
+      assert.equal(await page.evaluate(() => window.mainThreadRenders), 0, "no tile of the layer drawn on the main thread");
+      assert.ok((await page.evaluate(() => window.harness.drawn.length)) >= 4, "tiles were drawn");
+      assert.deepEqual(problems, []);
+    });
+
+    test("workers: 0 — the main-thread renderer, the same pixels", async (t) => {
+      const { page, problems } = await open(t, lib, { workers: 0 });
+      assertSame(await compareShown(page));
+      assert.ok((await page.evaluate(() => window.mainThreadRenders)) >= 4, "the tiles were drawn on the main thread");
+      assert.deepEqual(problems, []);
+    });
+
+    test("tiles the map lets go of before their turn are never started", async (t) => {
+      const { page } = await open(t, lib, { pool: { workers: 1 } }, BUSY);
+      // Far away and back, without waiting: the tiles of the views passed through are queued in
+      // the pool while its one worker is busy, then let go of by the map (Leaflet and MapLibre
+      // prune them; OpenLayers keeps the tiles it started loading in its cache, and drops from
+      // its own queue those it had not). Then a view left while loading: the layer removed.
+      const views = [40, 80, 120, 0, 60].map((dx) => inTile(Z, X + 1 + dx, Y + 1, 0, 0));
+      const { moving, removed } = await page.evaluate(async ([lonLats, library]) => {
+        const { pool, map, layer } = window.harness;
+        const since = (before) => Object.fromEntries(Object.keys(pool.stats).map((k) => [k, pool.stats[k] - before[k]]));
+        const before = { ...pool.stats };
+        for (const lonLat of lonLats.slice(0, -1)) {
+          window.harness.moveTo(lonLat);
+          await new Promise((resolve) => setTimeout(resolve, 30));
+        }
+        await window.idle();
+        const moving = since(before);
+        const again = { ...pool.stats };
+        window.harness.moveTo(lonLats.at(-1));
+        await new Promise(requestAnimationFrame);
+        await new Promise(requestAnimationFrame);
+        await new Promise((resolve) => setTimeout(resolve, 0));
+        if (library === "openlayers") map.removeLayer(layer);
+        else layer.remove();
+        await new Promise((resolve) => setTimeout(resolve, 500));
+        return { moving, removed: since(again) };
+      }, [views, lib]);
+      const say = JSON.stringify({ moving, removed });
+      if (lib !== "openlayers") assert.ok(moving.cancelled > 0, `tiles the map pruned left the queue unstarted: ${say}`);
+      assert.equal(moving.started + moving.cancelled, moving.requested, `every tile asked for was started or cancelled: ${say}`);
+      assert.equal(moving.failed, 0);
+      assert.ok(removed.cancelled > 0, `the tiles of a layer removed while loading left the queue unstarted: ${say}`);
+      assert.equal(removed.started + removed.cancelled, removed.requested, say);
+      t.diagnostic(say);
+    });
+
+    test("temporary units changed in quick succession reach the workers in order", async (t) => {
+      const { page, problems } = await open(t, lib, { pool: { workers: 2 } });
+      const wheres = [0.2, 0.4, 0.6, 0.8].map((f) => inTile(Z, X + 1, Y, f, f));
+      await page.evaluate(async ([spots, kernel, past]) => {
+        const { layer } = window.harness;
+        const unit = (lonLat) => ({ type: "Feature", geometry: { type: "Point", coordinates: lonLat, repulsion: kernel } });
+        for (const [i, spot] of spots.entries()) {
+          layer.upsert("mover", unit(spot)); // each replaces the one before
+          layer.upsert(`trail-${i}`, unit(spot));
+          if (i > 0) layer.removeUnit(`trail-${i - 1}`);
+          await new Promise((resolve) => setTimeout(resolve, i * 5));
+        }
+        layer.upsert("gone", unit(spots[0]), { expires: past });
+        layer.expire(Date.now());
+      }, [wheres, KERNEL, Date.now() - 1000]);
+      await page.evaluate(() => window.idle());
+      const live = await page.evaluate(() => [...window.harness.layer.getLive().keys()].sort());
+      assert.deepEqual(live, ["mover", "trail-3"]);
+      assertSame(await compareShown(page));
+      assert.equal(await page.evaluate(() => window.harness.pool.stats.failed), 0);
+      assert.deepEqual(problems, []);
+    });
+
+    for (const [what, pool, pattern] of [
+      ["a worker that crashes", { workers: 2, workerUrl: "/__adapters/crashing-worker.js" }, /tile worker failed/],
+      ["a wasm that cannot load", { workers: 2, wasmUrl: "/no-such-file.wasm" }, /could not draw/],
+    ]) {
+      test(`${what} is a dataerror, its tiles empty, never drawn free`, async (t) => {
+        const { page } = await open(t, lib, { pool });
+        await page.waitForFunction(() => window.harness.errors.length > 0);
+        const errors = await page.evaluate(() => window.harness.errors.flat());
+        assert.match(errors[0], pattern);
+        assert.equal(await greenPixels(page), 0, "no pixel of the tile is the free colour");
+        assert.equal(await page.evaluate(() => window.harness.drawn.length), 0, "no tile was drawn");
+      });
+    }
+  });
+}
+
+for (const lib of LIBRARIES) {
+  test(`rgeofield/${lib}: no long task on the main thread while the bundled data loads (LAR backend) and while panning, tiles in workers`, async (t) => {
+    const { page, problems } = await open(t, lib, { opacity: 0.5, sources: "backend" }, null);
+    const { loading, panning, units } = await page.evaluate(async ([lon, lat]) => {
+      const tasks = [];
+      new PerformanceObserver((list) => tasks.push(...list.getEntries().map((e) => e.duration))).observe({ type: "longtask" });
+      const { layer, moveTo } = window.harness;
+      // The sources asked again: the bundled data fetched, loaded and every tile drawn anew.
+      const loaded = new Promise((resolve) => layer.once("dataload", resolve));
+      layer.reload();
+      await loaded;
+      await window.idle();
+      const loading = tasks.splice(0);
+      for (let i = 0; i < 60; i++) {
+        moveTo([lon + 0.01 * Math.sin(i / 10), lat + 0.005 * (1 - Math.cos(i / 10))]);
+        await new Promise(requestAnimationFrame);
+      }
+      await window.idle();
+      return { loading, panning: tasks.splice(0), units: layer.getField()?.unitCount ?? 0 };
+    }, inTile(Z, X + 1, Y + 1, 0, 0));
+    const longest = (d) => Math.max(0, ...d).toFixed(0);
+    t.diagnostic(`${lib}: ${units} units; longest main-thread task over 50 ms: loading ${longest(loading)} ms (${loading.length}), panning ${longest(panning)} ms (${panning.length})`);
+    assert.ok(units > 0, "the bundled data was loaded");
+    assert.equal(await page.evaluate(() => window.mainThreadRenders), 0, "no tile drawn on the main thread");
+    assert.deepEqual(loading, [], "no long task while the bundled data loads");
+    assert.deepEqual(panning, [], "no long task while panning");
+    assert.deepEqual(problems, []);
+  });
+}
