@@ -2,7 +2,7 @@
 // Chromium (playwright-core driving /usr/bin/chromium; the dev server on 127.0.0.1; no base map).
 //
 //   bash scripts/build.sh          # once: pkg/ (the wasm, the layer) is what the dev server serves
-//   node benches/pan_fps.mjs [--seconds 12] [--agents 1000] [--static 10000]
+//   node benches/pan_fps.mjs [--seconds 12] [--agents 1000] [--static 10000] [--workers 0,default]
 //
 // Each scene opens www/index.html?demo=agents&agents=N&static=S&play=1 (backend and plain files
 // off, so the field is the S synthetic units plus the 63 filed demo tracks; the simulation's clock
@@ -14,6 +14,9 @@
 // every tile drawn, new ones included; redrawnTiles: re-queued by changes), its batches ("redraw"
 // events) and snapshot rebuilds ("shownchange"), the simulation's reports, and long animation
 // frames (PerformanceObserver, when the browser has it).
+// Each scene runs once per --workers value (?workers=N: the layer's tile workers, 0 drawing on the
+// main thread; "default": the package's pool). The longest main-thread task (PerformanceObserver
+// "longtask", over 50 ms; 0 when none) while the page loads (up to the panning) and while it pans.
 // The baseline is the same page with 0 agents, in the same run. Prints one table.
 import { launchBrowser, startDevServer } from "../tests/e2e/browser.mjs";
 
@@ -25,6 +28,14 @@ const SECONDS = arg("seconds", 12);
 const AGENTS = arg("agents", 1000);
 const STATIC = arg("static", 10000);
 const START = "2026-06-01T15:00:00Z";
+const i = process.argv.indexOf("--workers");
+const WORKERS = (i > 0 ? process.argv[i + 1] : "0,default").split(",");
+
+/** Runs in the page before its scripts: records its long tasks. */
+function recordLongTasks() {
+  window.__longTasks = [];
+  new PerformanceObserver((list) => window.__longTasks.push(...list.getEntries().map((e) => e.duration))).observe({ type: "longtask", buffered: true });
+}
 
 /** Runs in the page: pans for `ms`, returns the measures. */
 function panAndMeasure(ms) {
@@ -43,6 +54,7 @@ function panAndMeasure(ms) {
   layer.on("redraw", onRedraw);
   layer.on("shownchange", onShown);
   const before = { drawn: layer.drawnTiles, redrawn: layer.redrawnTiles, upserts: sim.upserts };
+  const loadingTasks = window.__longTasks.splice(0);
   return new Promise((done) => {
     const t0 = performance.now();
     const step = (t) => {
@@ -64,13 +76,15 @@ function panAndMeasure(ms) {
         batches: redraws.length / seconds,
         rebuilds: rebuilds / seconds,
         tiles: Object.keys(layer._tiles).length,
+        loadingTask: Math.max(0, ...loadingTasks),
+        panningTask: Math.max(0, ...window.__longTasks),
       });
     };
     requestAnimationFrame(step);
   });
 }
 
-function summary(name, m) {
+function summary(name, workers, m) {
   const gaps = m.frames.slice(1).map((t, i) => t - m.frames[i]).sort((a, b) => a - b);
   // The worst 1-second window: the fewest frames that begin within any second of the run.
   let worst = Infinity;
@@ -81,6 +95,7 @@ function summary(name, m) {
   const p95 = gaps[Math.floor(0.95 * (gaps.length - 1))];
   return {
     scene: name,
+    workers,
     "mean fps": (gaps.length / m.seconds).toFixed(1),
     "worst 1 s (frames)": String(worst),
     "p95 frame (ms)": p95.toFixed(1),
@@ -91,16 +106,20 @@ function summary(name, m) {
     "batches/s": m.batches.toFixed(1),
     "snapshots/s": m.rebuilds.toFixed(1),
     "upserts/s": m.upserts.toFixed(0),
+    "longest task loading (ms)": m.loadingTask.toFixed(0),
+    "longest task panning (ms)": m.panningTask.toFixed(0),
   };
 }
 
-async function scene(chrome, dev, agents) {
+async function scene(chrome, dev, agents, workers) {
   const context = await chrome.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const problems = [];
   page.on("pageerror", (e) => problems.push(e.message));
   page.on("console", (m) => m.type() === "error" && problems.push(m.text()));
-  const query = `?tiles=none&backend=none&data=none&demo=agents&agents=${agents}&static=${STATIC}&play=1&start=${START}`;
+  await page.addInitScript(recordLongTasks);
+  const pool = workers === "default" ? "" : `&workers=${workers}`;
+  const query = `?tiles=none&backend=none&data=none&demo=agents&agents=${agents}&static=${STATIC}&play=1&start=${START}${pool}`;
   await page.goto(`${dev.url}${query}`);
   // Every agent has reported (at least one full round), and the tiles of the first view are drawn.
   await page.waitForFunction((n) => {
@@ -118,11 +137,13 @@ const dev = await startDevServer({ tiles: "none" });
 const chrome = await launchBrowser();
 try {
   const rows = [];
-  for (const agents of [0, AGENTS]) {
-    const name = `${agents} agents, ${STATIC} static units`;
-    process.stderr.write(`${name}: panning ${SECONDS} s…\n`);
-    const m = await scene(chrome, dev, agents);
-    rows.push(summary(name, m));
+  for (const workers of WORKERS) {
+    for (const agents of [0, AGENTS]) {
+      const name = `${agents} agents, ${STATIC} static units`;
+      process.stderr.write(`${name}, workers ${workers}: panning ${SECONDS} s…\n`);
+      const m = await scene(chrome, dev, agents, workers);
+      rows.push(summary(name, workers, m));
+    }
   }
   const keys = Object.keys(rows[0]);
   const width = keys.map((k) => Math.max(k.length, ...rows.map((r) => r[k].length)));

@@ -216,7 +216,7 @@ async function main() {
   setStatus("loading", "Loading restrictions…");
   const map = leafletMap("map", { zoomControl: true }).setView([settings.view.lat, settings.view.lon], settings.view.zoom);
   addBaseMap(map, settings.tiles);
-  const layer = fieldLayer(null, { sources: sourcesOf(settings), ramp: settings.ramp });
+  const layer = fieldLayer(null, { sources: sourcesOf(settings), ramp: settings.ramp, workers: settings.workers });
   const toggles = new CollectionToggles($("collection-list"), (hidden) =>
     layer.setCollections(hidden.size ? toggles.shown() : null),
   );

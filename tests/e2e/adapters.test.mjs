@@ -9,31 +9,12 @@
 // origin. Then the demo page on ?map=maplibre and ?map=openlayers (the Leaflet page has its own
 // tests): the bundled data drawn under the page's Content-Security-Policy, the legend and probe.
 import assert from "node:assert/strict";
-import { readFileSync } from "node:fs";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
+import { gotoHarness, openHarness } from "./harness.mjs";
 import { HOSPITAL, recordViolations } from "./page.mjs";
 
 const LIBRARIES = ["leaflet", "maplibre", "openlayers"];
-const HARNESS = readFileSync(new URL("./adapters-page.js", import.meta.url), "utf8");
-const IMPORTS = {
-  leaflet: "/vendor/leaflet/leaflet-src.esm.js",
-  "maplibre-gl": "/app/maplibre-gl.js",
-  "ol/": "/vendor/ol/",
-  rbush: "/vendor/rbush/index.js",
-  quickselect: "/vendor/quickselect/index.js",
-  rgeofield: "/pkg/rgeofield.js",
-  "rgeofield/leaflet": "/pkg/leaflet.js",
-  "rgeofield/maplibre": "/pkg/maplibre.js",
-  "rgeofield/openlayers": "/pkg/openlayers.js",
-  "rgeofield/sources": "/pkg/sources.js",
-};
-const PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>adapters</title>
-<link rel="stylesheet" href="/vendor/leaflet/leaflet.css"><link rel="stylesheet" href="/vendor/maplibre-gl/maplibre-gl.css">
-<link rel="stylesheet" href="/vendor/ol/ol.css"><script type="importmap">${JSON.stringify({ imports: IMPORTS })}</script>
-<style>body { margin: 0 } #map { width: 768px; height: 768px }</style></head>
-<body><div id="map"></div><script type="module" src="/__adapters/page.js"></script></body></html>`;
-
 /** Opaque everywhere, so that WebGL's premultiplied alpha cannot round a pixel. */
 const RAMP = [[0, [0, 96, 0, 255]], [1, [220, 0, 0, 255]]];
 const KERNEL = [[40000, 0], [0, 40000]]; // 200 m
@@ -76,13 +57,10 @@ after(async () => {
 async function open(t, lib, { ratio = 1, data = DATA, options = OPTIONS } = {}) {
   const context = await browser.browser.newContext({ viewport: { width: 768, height: 768 }, deviceScaleFactor: ratio });
   t.after(() => context.close());
-  const page = await context.newPage();
+  const page = await openHarness(context, server);
   const problems = [];
   page.on("pageerror", (e) => problems.push(e.message));
-  await page.route("**/__adapters/index.html", (route) => route.fulfill({ contentType: "text/html", body: PAGE }));
-  await page.route("**/__adapters/page.js", (route) => route.fulfill({ contentType: "text/javascript", body: HARNESS }));
-  await page.goto(`${server.url}__adapters/index.html`);
-  await page.waitForFunction(() => typeof window.start === "function");
+  await gotoHarness(page, server);
   await page.evaluate(([l, args]) => window.start(l, args), [lib, { z: Z, x: X + 1, y: Y + 1, data, options }]);
   return { page, problems };
 }

@@ -9,30 +9,11 @@
 // workers: no long task (> 50 ms, PerformanceObserver "longtask") on the main thread while the
 // bundled data loads and while the map pans (the longest printed).
 import assert from "node:assert/strict";
-import { readFileSync } from "node:fs";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
+import { gotoHarness, openHarness } from "./harness.mjs";
 
 const LIBRARIES = ["leaflet", "maplibre", "openlayers"];
-const HARNESS = readFileSync(new URL("./adapters-page.js", import.meta.url), "utf8");
-const IMPORTS = {
-  leaflet: "/vendor/leaflet/leaflet-src.esm.js",
-  "maplibre-gl": "/app/maplibre-gl.js",
-  "ol/": "/vendor/ol/",
-  rbush: "/vendor/rbush/index.js",
-  quickselect: "/vendor/quickselect/index.js",
-  rgeofield: "/pkg/rgeofield.js",
-  "rgeofield/leaflet": "/pkg/leaflet.js",
-  "rgeofield/maplibre": "/pkg/maplibre.js",
-  "rgeofield/openlayers": "/pkg/openlayers.js",
-  "rgeofield/sources": "/pkg/sources.js",
-  "rgeofield/pool": "/pkg/pool.js",
-};
-const PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>pool</title>
-<link rel="stylesheet" href="/vendor/leaflet/leaflet.css"><link rel="stylesheet" href="/vendor/maplibre-gl/maplibre-gl.css">
-<link rel="stylesheet" href="/vendor/ol/ol.css"><script type="importmap">${JSON.stringify({ imports: IMPORTS })}</script>
-<style>body { margin: 0 } #map { width: 768px; height: 768px }</style></head>
-<body><div id="map"></div><script type="module" src="/__adapters/page.js"></script></body></html>`;
 /** A worker script that throws as it starts. */
 const CRASHING = 'throw new Error("this worker crashes");';
 
@@ -81,14 +62,10 @@ after(async () => {
 async function open(t, lib, options, data = DATA) {
   const context = await browser.browser.newContext({ viewport: { width: 768, height: 768 } });
   t.after(() => context.close());
-  const page = await context.newPage();
+  const page = await openHarness(context, server, { routes: [["/__adapters/crashing-worker.js", CRASHING]] });
   const problems = [];
   page.on("pageerror", (e) => problems.push(e.message));
-  await page.route("**/__adapters/index.html", (route) => route.fulfill({ contentType: "text/html", body: PAGE }));
-  await page.route("**/__adapters/page.js", (route) => route.fulfill({ contentType: "text/javascript", body: HARNESS }));
-  await page.route("**/__adapters/crashing-worker.js", (route) => route.fulfill({ contentType: "text/javascript", body: CRASHING }));
-  await page.goto(`${server.url}__adapters/index.html`);
-  await page.waitForFunction(() => typeof window.start === "function");
+  await gotoHarness(page, server);
   await page.evaluate(([l, args]) => window.start(l, args), [lib, { z: Z, x: X + 1, y: Y + 1, data, options: { ...OPTIONS, ...options } }]);
   return { page, problems };
 }

@@ -23,6 +23,8 @@
 //   &start=RFC3339                      the simulation's first instant (default DEMO.start)
 //   ?static=N                           N synthetic static units around the first view merged in
 //                                       (app/scene.js; the benchmark's large field)
+//   ?workers=N                          the layer's tile workers (0: tiles drawn on the main
+//                                       thread; default: the package's, rgeofield/pool)
 export const OSM_TILES = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
 export const OSM_ATTRIBUTION = '&copy; <a href="https://www.openstreetmap.org/copyright">OpenStreetMap</a> contributors';
 
@@ -54,6 +56,7 @@ const DEFAULTS = {
   play: false,
   start: null, // ms: the simulation's first instant (DEMO.start in demo mode)
   static: 0,
+  workers: null, // the layer's default tile pool
 };
 
 /** /config.json of the dev server, or {} (another server, or none). */
@@ -127,6 +130,7 @@ export async function readSettings(search = location.search) {
     if (!Number.isFinite(s.start)) throw new Error(`?start must be an RFC 3339 time like ${DEMO.start}, found "${q.get("start")}"`);
   }
   if (q.has("static")) s.static = parseCount(q, "static", MAX_STATIC);
+  if (q.has("workers")) s.workers = parseCount(q, "workers", 16);
   if (q.has("view")) s.view = parseView(q.get("view"));
   if (q.has("timeout")) {
     s.timeout = Number(q.get("timeout"));
