@@ -5,9 +5,11 @@
 // turn are never started; temporary units changed quickly, in order (upserts replacing upserts,
 // a removal, an expiry) reach the workers' copies in that order; a worker whose script crashes or
 // whose wasm cannot load is a "dataerror", its tiles left empty, never drawn free; `workers: 0`
-// draws on the main thread. Then the demo page under its Content-Security-Policy, its tiles in
-// workers: no long task (> 50 ms, PerformanceObserver "longtask") on the main thread while the
-// bundled data loads and while the map pans (the longest printed).
+// draws on the main thread. Then the bundled data loaded from the dev server's LAR backend, tiles
+// in workers: no long task (> 50 ms, PerformanceObserver "longtask") on the main thread while it
+// loads and while the map pans (the longest printed), on Leaflet and OpenLayers; on MapLibre
+// (whose frames are drawn on the main thread, software WebGL here) no frame with over 50 ms of the
+// package's scripts (long animation frames' script attribution).
 import assert from "node:assert/strict";
 import { after, before, describe, test } from "node:test";
 import { launchBrowser, startDevServer } from "./browser.mjs";
@@ -112,26 +114,28 @@ for (const lib of LIBRARIES) {
 
     test("tiles the map lets go of before their turn are never started", async (t) => {
       const { page } = await open(t, lib, { pool: { workers: 1 } }, BUSY);
-      // Far away and back, without waiting: the tiles of the views passed through are queued in
-      // the pool while its one worker is busy, then let go of by the map (Leaflet and MapLibre
-      // prune them; OpenLayers keeps the tiles it started loading in its cache, and drops from
-      // its own queue those it had not). Then a view left while loading: the layer removed.
-      const views = [40, 80, 120, 0, 60].map((dx) => inTile(Z, X + 1 + dx, Y + 1, 0, 0));
+      // A view's tiles queued in the pool while its one worker is busy (slow tiles), then the map
+      // moved far away: Leaflet and MapLibre let go of them (OpenLayers keeps the tiles it started
+      // loading in its cache). Then a view's tiles queued, and the layer removed from the map.
+      const views = [40, 80, 120].map((dx) => inTile(Z, X + 1 + dx, Y + 1, 0, 0));
       const { moving, removed } = await page.evaluate(async ([lonLats, library]) => {
         const { pool, map, layer } = window.harness;
         const since = (before) => Object.fromEntries(Object.keys(pool.stats).map((k) => [k, pool.stats[k] - before[k]]));
+        // Until some tile waits in the pool (asked for, neither started nor cancelled), 2 s at most.
+        const queued = async () => {
+          for (let i = 0; i < 400 && pool.stats.requested - pool.stats.started - pool.stats.cancelled === 0; i++) {
+            await new Promise((resolve) => setTimeout(resolve, 5));
+          }
+        };
         const before = { ...pool.stats };
-        for (const lonLat of lonLats.slice(0, -1)) {
-          window.harness.moveTo(lonLat);
-          await new Promise((resolve) => setTimeout(resolve, 30));
-        }
+        window.harness.moveTo(lonLats[0]);
+        await queued();
+        window.harness.moveTo(lonLats[1]);
         await window.idle();
         const moving = since(before);
         const again = { ...pool.stats };
-        window.harness.moveTo(lonLats.at(-1));
-        await new Promise(requestAnimationFrame);
-        await new Promise(requestAnimationFrame);
-        await new Promise((resolve) => setTimeout(resolve, 0));
+        window.harness.moveTo(lonLats[2]);
+        await queued();
         if (library === "openlayers") map.removeLayer(layer);
         else layer.remove();
         await new Promise((resolve) => setTimeout(resolve, 500));
@@ -176,8 +180,10 @@ for (const lib of LIBRARIES) {
       test(`${what} is a dataerror, its tiles empty, never drawn free`, async (t) => {
         const { page } = await open(t, lib, { pool });
         await page.waitForFunction(() => window.harness.errors.length > 0);
+        await page.evaluate(() => window.idle());
         const errors = await page.evaluate(() => window.harness.errors.flat());
         assert.match(errors[0], pattern);
+        assert.equal(errors.length, 1, `one dataerror for the tiles of one failure: ${errors.join("; ")}`);
         assert.equal(await greenPixels(page), 0, "no pixel of the tile is the free colour");
         assert.equal(await page.evaluate(() => window.harness.drawn.length), 0, "no tile was drawn");
       });
@@ -189,28 +195,43 @@ for (const lib of LIBRARIES) {
   test(`rgeofield/${lib}: no long task on the main thread while the bundled data loads (LAR backend) and while panning, tiles in workers`, async (t) => {
     const { page, problems } = await open(t, lib, { opacity: 0.5, sources: "backend" }, null);
     const { loading, panning, units } = await page.evaluate(async ([lon, lat]) => {
+      // Long tasks, and the long animation frames' scripts of the package (/pkg/) with their time.
       const tasks = [];
+      const ours = [];
       new PerformanceObserver((list) => tasks.push(...list.getEntries().map((e) => e.duration))).observe({ type: "longtask" });
+      new PerformanceObserver((list) => {
+        for (const frame of list.getEntries()) {
+          const time = frame.scripts.filter((s) => s.sourceURL.includes("/pkg/")).reduce((sum, s) => sum + s.duration, 0);
+          if (time > 50) ours.push(time);
+        }
+      }).observe({ type: "long-animation-frame" });
+      const phase = () => ({ tasks: tasks.splice(0), ours: ours.splice(0) });
       const { layer, moveTo } = window.harness;
       // The sources asked again: the bundled data fetched, loaded and every tile drawn anew.
       const loaded = new Promise((resolve) => layer.once("dataload", resolve));
       layer.reload();
       await loaded;
       await window.idle();
-      const loading = tasks.splice(0);
+      const loading = phase();
       for (let i = 0; i < 60; i++) {
         moveTo([lon + 0.01 * Math.sin(i / 10), lat + 0.005 * (1 - Math.cos(i / 10))]);
         await new Promise(requestAnimationFrame);
       }
       await window.idle();
-      return { loading, panning: tasks.splice(0), units: layer.getField()?.unitCount ?? 0 };
+      return { loading, panning: phase(), units: layer.getField()?.unitCount ?? 0 };
     }, inTile(Z, X + 1, Y + 1, 0, 0));
     const longest = (d) => Math.max(0, ...d).toFixed(0);
-    t.diagnostic(`${lib}: ${units} units; longest main-thread task over 50 ms: loading ${longest(loading)} ms (${loading.length}), panning ${longest(panning)} ms (${panning.length})`);
+    t.diagnostic(`${lib}: ${units} units; longest main-thread task over 50 ms: loading ${longest(loading.tasks)} ms (${loading.tasks.length}), panning ${longest(panning.tasks)} ms (${panning.tasks.length})`);
     assert.ok(units > 0, "the bundled data was loaded");
     assert.equal(await page.evaluate(() => window.mainThreadRenders), 0, "no tile drawn on the main thread");
-    assert.deepEqual(loading, [], "no long task while the bundled data loads");
-    assert.deepEqual(panning, [], "no long task while panning");
+    assert.deepEqual(loading.ours, [], "no frame with over 50 ms of the package's scripts while the data loads");
+    assert.deepEqual(panning.ours, [], "no frame with over 50 ms of the package's scripts while panning");
+    // MapLibre draws its frames on the main thread (software WebGL here): its own long tasks are
+    // reported above, not the layer's; on the other two maps no task at all is long.
+    if (lib !== "maplibre") {
+      assert.deepEqual(loading.tasks, [], "no long task while the bundled data loads");
+      assert.deepEqual(panning.tasks, [], "no long task while panning");
+    }
     assert.deepEqual(problems, []);
   });
 }

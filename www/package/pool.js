@@ -10,9 +10,11 @@
 // data, the units removed and upserted since, a new `at`), applied before the tile is drawn: no
 // tile is drawn from a field older than the one it was asked for. Pixel buffers come back
 // transferred. Tiles wait in the pool's queue until a worker is free; a tile whose signal is
-// aborted (the map pruned it) leaves the queue without being drawn. A worker that fails (its
-// script or the wasm cannot load, it crashes) rejects its tile and every tile waiting with one
-// Error, and is replaced at the next tile; the layers show such errors as `dataerror`.
+// aborted (the map pruned it) leaves the queue without being drawn. A worker that crashes rejects
+// its tile and every tile waiting with one Error, and is replaced at the next tile (when its script
+// could not run at all, later tiles fail with that Error until dispose()); one that cannot load
+// the wasm or the data answers its tiles with one Error. The layers show
+// such errors as `dataerror` (tile-scheduler.js).
 //
 // A Field given as it is (no data to copy) is drawn on the calling thread (MainThreadRenderer).
 import { MainThreadRenderer } from "./renderer.js";
@@ -72,6 +74,8 @@ export class WorkerPool {
     this._wasmUrl = wasmUrl;
     this._slots = []; // { worker, held, job }
     this._queue = [];
+    this._broken = null; // the Error of a worker that could not start: later tiles fail with it
+    this._failure = null; // { said, error }: the last failure a worker answered with
     this._nextId = 1;
     this._snapshot = { version: null, data: undefined, value: null };
     this._fallback = new MainThreadRenderer();
@@ -87,6 +91,10 @@ export class WorkerPool {
     if (!made || made.data == null) return this._fallback.render(z, x, y, size, options);
     if (signal?.aborted) return Promise.reject(signal.reason);
     this.stats.requested++;
+    if (this._broken) {
+      this.stats.failed++;
+      return Promise.reject(this._broken);
+    }
     const want = this._snapshotAt(version, made);
     return new Promise((resolve, reject) => {
       const job = { z, x, y, size, ramp, want, resolve, reject, signal, onAbort: null };
@@ -104,13 +112,14 @@ export class WorkerPool {
     });
   }
 
-  /** Lets go of the workers; tiles waiting are rejected. */
+  /** Lets go of the workers (started again by the next tile); tiles waiting are rejected. */
   dispose() {
     const error = new DOMException("the tile pool was disposed", "AbortError");
     for (const slot of this._slots) slot.worker.terminate();
     for (const slot of this._slots) if (slot.job) this._settle(slot.job, error);
     this._slots = [];
     for (const job of this._queue.splice(0)) this._settle(job, error);
+    this._broken = null;
   }
 
   /** One snapshot per version of what is drawn (the version grows with every change of it). */
@@ -141,7 +150,7 @@ export class WorkerPool {
     const worker = this._workerUrl
       ? new Worker(this._workerUrl, { type: "module", name: "rgeofield tiles" })
       : new Worker(new URL("./pool-worker.js", import.meta.url), { type: "module", name: "rgeofield tiles" });
-    const slot = { worker, held: { data: undefined, loadKey: null, live: new Map(), atKey: undefined }, job: null };
+    const slot = { worker, held: { data: undefined, loadKey: null, live: new Map(), atKey: undefined }, job: null, answered: false };
     worker.postMessage({ type: "init", wasm: this._wasmUrl ? String(this._wasmUrl) : null });
     worker.addEventListener("message", (e) => this._onAnswer(slot, e.data));
     const fail = (e) => this._onFailure(slot, new Error(`a tile worker failed: ${e.message || "its script could not load or run"}`));
@@ -152,6 +161,7 @@ export class WorkerPool {
   }
 
   _onAnswer(slot, { id, pixels, error }) {
+    slot.answered = true;
     const job = slot.job;
     if (!job || job.id !== id) return;
     slot.job = null;
@@ -161,14 +171,24 @@ export class WorkerPool {
     } else {
       // What the worker holds is unknown after a failed change: the next tile loads it afresh.
       slot.held = { data: undefined, loadKey: null, live: new Map(), atKey: undefined };
-      this._settle(job, new Error(`a tile worker could not draw ${job.z}/${job.x}/${job.y}: ${error}`));
+      // The same failure again (the wasm cannot load: every tile, every worker) is the same Error: one dataerror.
+      if (this._failure?.said !== error) this._failure = { said: error, error: new Error(`a tile worker could not draw a tile: ${error}`) };
+      this._settle(job, this._failure.error);
     }
     this._pump();
   }
 
-  /** A worker that failed: terminated; its tile and those waiting rejected with one Error. */
+  /**
+   * A worker that failed: terminated; its tile and those waiting rejected with one Error. One that
+   * failed before its first answer (its script does not load or run) would fail again: the pool's
+   * later tiles are rejected with the same Error until dispose().
+   */
   _onFailure(slot, error) {
     slot.worker.terminate();
+    if (!slot.answered) {
+      error = this._broken ?? error; // the other workers started with it fail alike: one Error
+      this._broken = error;
+    }
     this._slots = this._slots.filter((s) => s !== slot);
     if (slot.job) this._settle(slot.job, error);
     for (const job of this._queue.splice(0)) this._settle(job, error);

@@ -29,3 +29,13 @@ layer.on("tiledraw", (e) => e.errors);
 const change: LiveChange = layer.upsert("drone", { type: "Feature", geometry: { type: "Point", coordinates: [-86.9, 40.4] } });
 const value: number = layer.valueAt(L.latLng(40.42, -86.9));
 console.log(change.bounds, value, layer.unitsAt(L.latLng(40.42, -86.9)).map((u) => u.unit));
+
+// Tiles in workers: the layers' `workers` option, or a pool of one's own shared by layers.
+import { WorkerPool, defaultWorkers } from "rgeofield/pool";
+const pool = new WorkerPool({ workers: Math.min(2, defaultWorkers()), wasmUrl: new URL("https://cdn.example/rgeofield_bg.wasm") });
+fieldLayer(null, { workers: 0 });
+fieldLayer(null, { renderer: pool }).addTo(map);
+const started: number = pool.stats.started + pool.stats.cancelled;
+console.log(started);
+// @ts-expect-error: workers is a count
+fieldLayer(null, { workers: "2" });
