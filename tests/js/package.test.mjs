@@ -15,7 +15,7 @@ before(async () => {
 });
 after(() => project?.cleanup());
 
-test("the tarball holds exactly the two builds, the wasm, the types, the map layers and their core, the controls, sources and timezones modules, the CLI and the README", () => {
+test("the tarball holds exactly the two builds, the wasm, the types, the map layers and their core, the tile pool, the controls, sources and timezones modules, the CLI and the README", () => {
   const files = project.packed.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
     "README.md",
@@ -59,6 +59,9 @@ test("the tarball holds exactly the two builds, the wasm, the types, the map lay
     "openlayers.d.ts",
     "openlayers.js",
     "package.json",
+    "pool-worker.js",
+    "pool.d.ts",
+    "pool.js",
     "renderer.js",
     "rgeofield.d.ts",
     "rgeofield.js",
