@@ -160,14 +160,18 @@ export class TileScheduler {
       if (this._running.get(record.tile) === entry) this._running.delete(record.tile);
       done?.(error);
     };
-    this.renderer
-      .render(z, x, y, record.size, { field: source.field, version: source.version, ramp: source.ramp, made: source.made, signal: controller.signal })
+    const rendering = this.renderer.render(z, x, y, record.size, { field: source.field, version: source.version, ramp: source.ramp, made: source.made, signal: controller.signal });
+    // What a re-draw costs the batches is this thread's time: the call (the whole render on the
+    // main thread; a message to a worker) and putting the pixels, not the wait for a worker.
+    const called = performance.now() - start;
+    rendering
       .then((rgba) => {
         if (controller.signal.aborted) return settle(null);
+        const putting = performance.now();
         record.put(rgba);
         this.drawnTiles++;
         const duration = performance.now() - start;
-        if (redraw) this.batch.addCost(duration);
+        if (redraw) this.batch.addCost(called + performance.now() - putting);
         this._emit("tiledraw", { tile: record.tile, coords: { z, x, y }, start, duration });
         settle(null);
       })
