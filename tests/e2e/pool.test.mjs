@@ -201,8 +201,9 @@ for (const lib of LIBRARIES) {
       new PerformanceObserver((list) => tasks.push(...list.getEntries().map((e) => e.duration))).observe({ type: "longtask" });
       new PerformanceObserver((list) => {
         for (const frame of list.getEntries()) {
-          const time = frame.scripts.filter((s) => s.sourceURL.includes("/pkg/")).reduce((sum, s) => sum + s.duration, 0);
-          if (time > 50) ours.push(time);
+          const scripts = frame.scripts.filter((s) => s.sourceURL.includes("/pkg/"));
+          const time = scripts.reduce((sum, s) => sum + s.duration, 0);
+          if (time > 50) ours.push(scripts.map((s) => `${s.sourceURL.split("/").pop()} ${s.sourceFunctionName} (${s.invoker}) ${s.duration.toFixed(0)} ms`).join(", "));
         }
       }).observe({ type: "long-animation-frame" });
       const phase = () => ({ tasks: tasks.splice(0), ours: ours.splice(0) });

@@ -72,12 +72,12 @@ export class WorkerPool {
     this.size = workers;
     this._workerUrl = workerUrl;
     this._wasmUrl = wasmUrl;
-    this._slots = []; // { worker, held, job }
+    this._slots = []; // { worker, held (what its copy is made of), job (the tile it draws), answered }
     this._queue = [];
     this._broken = null; // the Error of a worker that could not start: later tiles fail with it
     this._failure = null; // { said, error }: the last failure a worker answered with
     this._nextId = 1;
-    this._snapshot = { version: null, data: undefined, value: null };
+    this._snapshot = { version: null, data: undefined, live: null, value: null };
     this._fallback = new MainThreadRenderer();
     /**
      * Tiles asked for, handed to a worker, left the queue before their turn (their signal
@@ -97,7 +97,7 @@ export class WorkerPool {
     }
     const want = this._snapshotAt(version, made);
     return new Promise((resolve, reject) => {
-      const job = { z, x, y, size, ramp, want, resolve, reject, signal, onAbort: null };
+      const job = { z, x, y, size, key: `${z}/${x}/${y}/${size}`, ramp, want, resolve, reject, signal, onAbort: null };
       job.onAbort = () => {
         const i = this._queue.indexOf(job);
         if (i >= 0) {
@@ -125,19 +125,27 @@ export class WorkerPool {
   /** One snapshot per version of what is drawn (the version grows with every change of it). */
   _snapshotAt(version, made) {
     const s = this._snapshot;
-    if (s.version !== version || s.data !== made.data || version == null) {
-      this._snapshot = { version, data: made.data, value: snapshotOf(made) };
+    // The data and the temporary units by identity too: layers sharing a pool count versions apart.
+    if (s.version !== version || s.data !== made.data || s.live !== made.live || version == null) {
+      this._snapshot = { version, data: made.data, live: made.live, value: snapshotOf(made) };
     }
     return this._snapshot.value;
   }
 
-  /** Hands waiting tiles to free workers, starting workers up to `size`. */
+  /**
+   * Hands waiting tiles to free workers, starting workers up to `size`. A tile asked for again
+   * while its earlier render runs waits for it, so that the renders of one tile finish in the
+   * order asked (a map showing whichever answer comes last shows the newest).
+   */
   _pump() {
     while (this._queue.length) {
+      const busy = new Set(this._slots.filter((s) => s.job).map((s) => s.job.key));
+      const next = this._queue.findIndex((job) => !busy.has(job.key));
+      if (next < 0) return;
       let slot = this._slots.find((s) => !s.job);
       if (!slot && this._slots.length < this.size) slot = this._start();
       if (!slot) return;
-      const job = this._queue.shift();
+      const [job] = this._queue.splice(next, 1);
       slot.job = job;
       job.id = this._nextId++;
       this.stats.started++;
