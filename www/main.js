@@ -251,7 +251,7 @@ async function main() {
   // The field in a pane of its own below the overlay pane, so that the hatch of the unknown areas
   // (app/unknown.js) lies over the field but under the routes and their markers.
   map.createPane(FIELD_PANE).style.zIndex = 380;
-  const layer = fieldLayer(null, { sources: sourcesOf(settings), ramp: settings.ramp, pane: FIELD_PANE });
+  const layer = fieldLayer(null, { sources: sourcesOf(settings), ramp: settings.ramp, pane: FIELD_PANE, workers: settings.workers });
   const toggles = new CollectionToggles($("collection-list"), (hidden) =>
     layer.setCollections(hidden.size ? toggles.shown() : null),
   );
