@@ -39,6 +39,27 @@ pub struct LiveReader {
 struct Entry {
     id: String,
     units: Vec<u32>,
+    /// The filed flight `units` are the vertices of (`None`: units upserted as features).
+    track: Option<Box<Track>>,
+}
+
+/// A filed flight as the field holds it: one point unit per vertex, vertex `i` at
+/// `positions[i]`, reached at `times[i]` and active in `windows[i]` (format §8.2).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Track {
+    pub positions: Vec<DVec2>,
+    /// Seconds since the epoch, increasing.
+    pub times: Vec<f64>,
+    /// `[start, end)` of each vertex's unit; each ends where the next starts.
+    pub windows: Vec<(f64, f64)>,
+}
+
+/// A filed flight held: its id, its track and the slots of its vertex units (in order).
+#[derive(Clone, Copy, Debug)]
+pub struct Flight<'a> {
+    pub id: &'a str,
+    pub track: &'a Track,
+    pub units: &'a [u32],
 }
 
 /// The temporary units of a field.
@@ -176,6 +197,7 @@ impl Field {
             Ok(at) => {
                 if let Some(e) = self.live.entries.get_mut(at) {
                     e.units = slots;
+                    e.track = None;
                 }
             }
             Err(at) => self.live.entries.insert(
@@ -183,6 +205,7 @@ impl Field {
                 Entry {
                     id: id.to_string(),
                     units: slots,
+                    track: None,
                 },
             ),
         }
@@ -276,6 +299,29 @@ impl Field {
         self.live.entries = kept;
         self.compact_if_needed();
         (dropped, touched)
+    }
+
+    /// [`Field::upsert_units`] of a filed flight's vertex units (in the order of `track`'s
+    /// vertices), recorded as the flight `track`.
+    pub(crate) fn upsert_flight(&mut self, id: &str, read: LiveUnits, track: Track) -> Touched {
+        let touched = self.upsert_units(id, read, None);
+        if let Ok(at) = self.live.find(id) {
+            if let Some(e) = self.live.entries.get_mut(at) {
+                e.track = Some(Box::new(track));
+            }
+        }
+        touched
+    }
+
+    /// The filed flights held, by id.
+    pub fn flights(&self) -> impl Iterator<Item = Flight<'_>> {
+        self.live.entries.iter().filter_map(|e| {
+            Some(Flight {
+                id: &e.id,
+                track: e.track.as_deref()?,
+                units: &e.units,
+            })
+        })
     }
 
     /// The ids of the temporary units held, sorted.

@@ -19,7 +19,7 @@ pub(crate) use build::{cutoff_q, Contents};
 pub use combine::Combine;
 pub use index::{GridIndex, Index};
 pub(crate) use live::{check_expiry, LiveUnits};
-pub use live::{LiveReader, Touched};
+pub use live::{Flight, LiveReader, Touched, Track};
 pub use metric::Metric;
 pub use part::Part;
 pub use touched::{touched_tiles, MAX_SWITCHED_BOXES, MAX_TOUCHED_TILES};

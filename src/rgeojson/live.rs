@@ -6,8 +6,9 @@ use super::feature::Inherited;
 use super::path::Path;
 use super::{container, describe, feature, geometry, read, repeats};
 use crate::error::{quoted, Issue};
-use crate::field::{check_expiry, Field, LiveReader, LiveUnits, Metric, Touched, UnitInfo};
+use crate::field::{check_expiry, Field, LiveReader, LiveUnits, Metric, Touched, Track, UnitInfo};
 use crate::time::{parse_rfc3339, TimeWindow};
+use glam::DVec2;
 use serde_json::Value;
 
 impl Field {
@@ -124,6 +125,25 @@ fn track(
         }
     };
     let at = track_times(times, coords.len(), &times_path)?;
+    let geometry_path = path.key("geometry");
+    let coords_path = geometry_path.key("coordinates");
+    let mut positions = Vec::with_capacity(coords.len());
+    for (i, c) in coords.iter().enumerate() {
+        positions.push(read::position(c, &coords_path.index(i), r.mode)?);
+    }
+    Ok(track_units(info, root, r.mode, metric, &positions, &at))
+}
+
+/// The point units of a track: vertex `i` at `positions[i]` with `metric`, active in its
+/// [`vertex_window`] of `at`; each keeps `info` but its path, kind and time.
+fn track_units(
+    info: UnitInfo,
+    root: &str,
+    mode: crate::geo::CoordMode,
+    metric: Metric,
+    positions: &[DVec2],
+    at: &[f64],
+) -> LiveUnits {
     // Each vertex's unit keeps the feature's properties but the track's times (ten copies of
     // ten times would be most of an agent's update).
     let mut info = info;
@@ -134,13 +154,10 @@ fn track(
         kept.remove("times");
         info.properties = std::sync::Arc::new(Value::Object(kept));
     }
-    let geometry_path = path.key("geometry");
-    let coords_path = geometry_path.key("coordinates");
-    let mut out = Vec::with_capacity(coords.len());
-    for (i, c) in coords.iter().enumerate() {
-        let vertex = read::position(c, &coords_path.index(i), r.mode)?;
-        let vparts = vec![geometry::point_part(vertex, r.mode, metric)];
-        let (start, end) = vertex_window(&at, i);
+    let mut out = Vec::with_capacity(positions.len());
+    for (i, &vertex) in positions.iter().enumerate() {
+        let vparts = vec![geometry::point_part(vertex, mode, metric)];
+        let (start, end) = vertex_window(at, i);
         let mut vinfo = info.clone();
         // As coords_path.index(i).render(), without walking the path for every vertex.
         vinfo.path = format!("{root}.geometry.coordinates[{i}]");
@@ -155,7 +172,56 @@ fn track(
         );
         out.push((vinfo, vparts));
     }
-    Ok(out)
+    out
+}
+
+impl Field {
+    /// Files flight `id`: a predicted track through `positions` (input coordinates, checked by
+    /// the caller), reached at `times` (seconds since the epoch, increasing), each vertex a
+    /// point unit of repulsion `metric` (`None`: the load's default), as an upsert of the
+    /// LineString feature with `properties.times` would hold it, and recorded as a flight
+    /// ([`Field::flights`]). Replaces what `id` held before.
+    pub fn file_track(
+        &mut self,
+        id: &str,
+        positions: &[DVec2],
+        times: &[f64],
+        metric: Option<Metric>,
+    ) -> Result<Touched, Issue> {
+        let Some(&reader) = self.live_reader() else {
+            return Err(Issue::error(
+                String::new(),
+                "this field takes no temporary units",
+            ));
+        };
+        let root = format!("fileFlight[{}]", quoted(id));
+        if positions.len() > reader.max_positions {
+            return Err(Issue::error(
+                root,
+                format!(
+                    "the track's {} vertices are more than maxPositions = {}",
+                    positions.len(),
+                    reader.max_positions
+                ),
+            ));
+        }
+        let info = UnitInfo {
+            path: root.clone(),
+            kind: "LineString".into(),
+            id: Some(Value::String(id.to_string())),
+            properties: std::sync::Arc::new(Value::Object(Default::default())),
+            ..UnitInfo::default()
+        };
+        let metric = metric.unwrap_or(reader.metric);
+        let read = track_units(info, &root, reader.mode, metric, positions, times);
+        let windows = (0..times.len()).map(|i| vertex_window(times, i)).collect();
+        let track = Track {
+            positions: positions.to_vec(),
+            times: times.to_vec(),
+            windows,
+        };
+        Ok(self.upsert_flight(id, read, track))
+    }
 }
 
 /// `properties.times` of a track of `vertices` vertices: one RFC 3339 time per vertex,

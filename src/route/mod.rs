@@ -24,8 +24,10 @@
 mod along;
 mod astar;
 mod check;
+mod conflicts;
 mod envelope;
 mod error;
+mod filed;
 mod gather;
 mod geojson;
 mod grid;
@@ -41,7 +43,9 @@ mod timed;
 pub use along::{profile_samples, RouteProfile, PROFILE_SAMPLES};
 pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats, Stopped};
 pub use check::{Timing, When};
+pub use conflicts::{Conflict, ConflictInput, CONFLICT_OPTIONS};
 pub use error::{NoRoute, RouteError};
+pub use filed::{FileInput, FileRequest, FlightError, FILE_OPTIONS};
 pub use geojson::{
     json_text, plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
 };

@@ -1,0 +1,200 @@
+//! Conflicts between filed flights (format §8.2): when one flight, flying its route, is in
+//! another's field at a value at or above the limit.
+//!
+//! Flight `a` is in `b`'s field at instant `t` at `σ = exp(−q)` of `b`'s vertex unit active
+//! at `t`, at `a`'s position then (linear along its route between its vertex times: where it
+//! flies, as a flown check has it). Between consecutive instants where `a` turns or `b`'s
+//! active vertex changes, `a` moves on a line and `b`'s unit stands still, so `q` is a convex
+//! quadratic in time and the value has one peak: each such piece is sampled at its ends and
+//! three inner instants, the peaks refined by golden-section search and the instants where the
+//! value crosses the limit by bisection (`minimize::analyse`), to machine precision. What is
+//! modelled rather than exact is the track itself: the field holds a flight at its vertices,
+//! not between them (format §8.2 on the vertex spacing).
+
+use super::check::validate_limit_lambda;
+use super::minimize::{analyse, Analysis};
+use super::{CheckOptions, RouteError};
+use crate::field::{Field, Flight};
+use crate::geo::Aabb;
+use glam::DVec2;
+
+/// The option names of `conflicts`.
+pub const CONFLICT_OPTIONS: &[&str] = &["limit"];
+
+/// The options of `conflicts`, as callers give them.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ConflictInput {
+    /// A conflict is a value at or above this; in (0, 1], default the check's (1).
+    pub limit: Option<f64>,
+}
+
+impl ConflictInput {
+    /// The limit, checked.
+    pub fn resolve(&self) -> Result<f64, RouteError> {
+        let limit = self.limit.unwrap_or(CheckOptions::default().limit);
+        validate_limit_lambda(limit, 0.0)?;
+        Ok(limit)
+    }
+}
+
+/// Two filed flights that come within each other's limit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Conflict {
+    /// The flights' ids, `a < b`.
+    pub a: String,
+    pub b: String,
+    /// `a` is in `b`'s field at or above the limit at some instant; `b` in `a`'s.
+    pub a_in_b: bool,
+    pub b_in_a: bool,
+    /// The stretches `[start, end]` (seconds since the epoch) where either is, in order.
+    pub intervals: Vec<(f64, f64)>,
+    /// The closest approach: the largest value, when, and where `a` and `b` are then.
+    pub max_value: f64,
+    pub time: f64,
+    pub positions: [DVec2; 2],
+}
+
+/// One flight with what the pair tests need: where it flies and how far its field reaches.
+struct Held<'a> {
+    flight: Flight<'a>,
+    path: Aabb,
+    reach: Aabb,
+}
+
+impl Field {
+    /// The pairs of filed flights of which one comes into the other's field at a value at or
+    /// above `limit` (checked by [`ConflictInput::resolve`]), sorted by ids, each pair once.
+    pub fn conflicts(&self, limit: f64) -> Vec<Conflict> {
+        let q_cut = -limit.ln();
+        let held: Vec<Held> = self
+            .flights()
+            .filter_map(|flight| {
+                let path = Aabb::of_points(flight.track.positions.iter().copied())?;
+                let reach = flight
+                    .units
+                    .iter()
+                    .flat_map(|&u| self.unit_parts(u as usize))
+                    .map(|p| p.reach(q_cut))
+                    .reduce(Aabb::union)?;
+                Some(Held {
+                    flight,
+                    path,
+                    reach,
+                })
+            })
+            .collect();
+        let mut out = Vec::new();
+        for (i, a) in held.iter().enumerate() {
+            for b in held.iter().skip(i + 1) {
+                let near = meets(a.path, b.reach) || meets(b.path, a.reach);
+                if let Some(c) = near
+                    .then(|| self.pair(&a.flight, &b.flight, limit))
+                    .flatten()
+                {
+                    out.push(c);
+                }
+            }
+        }
+        out
+    }
+
+    /// The conflict of `a` and `b`, if they have one.
+    fn pair(&self, a: &Flight, b: &Flight, limit: f64) -> Option<Conflict> {
+        let ab = self.inside(a, b, limit);
+        let ba = self.inside(b, a, limit);
+        let hits = |x: &Option<Analysis>| x.as_ref().is_some_and(|x| !x.below.is_empty());
+        if !hits(&ab) && !hits(&ba) {
+            return None;
+        }
+        let mut intervals: Vec<(f64, f64)> = [&ab, &ba]
+            .into_iter()
+            .flatten()
+            .flat_map(|x| x.below.iter().map(|r| (r.lo, r.hi)))
+            .collect();
+        crate::math::sort_small_by(&mut intervals, |x, y| x.0 < y.0);
+        let mut merged: Vec<(f64, f64)> = Vec::with_capacity(intervals.len());
+        for (lo, hi) in intervals {
+            match merged.last_mut() {
+                Some(last) if lo <= last.1 => last.1 = last.1.max(hi),
+                _ => merged.push((lo, hi)),
+            }
+        }
+        let best = [&ab, &ba]
+            .into_iter()
+            .flatten()
+            .min_by(|x, y| x.f_min.total_cmp(&y.f_min))?;
+        let time = best.t_min;
+        Some(Conflict {
+            a: a.id.to_string(),
+            b: b.id.to_string(),
+            a_in_b: hits(&ab),
+            b_in_a: hits(&ba),
+            intervals: merged,
+            max_value: -best.f_min,
+            time,
+            positions: [position(a, time)?, position(b, time)?],
+        })
+    }
+
+    /// `−σ` of `y`'s field at `x`'s position over the time both are there, analysed against
+    /// `−limit`; `None` when they never are.
+    fn inside(&self, x: &Flight, y: &Flight, limit: f64) -> Option<Analysis> {
+        let (xt, yw) = (&x.track.times, &y.track.windows);
+        let t0 = xt.first()?.max(yw.first()?.0);
+        let t1 = xt.last()?.min(yw.last()?.1);
+        if !(t0 < t1) {
+            return None;
+        }
+        // The instants where x turns or y's active vertex changes, and three inside each piece.
+        let mut cuts: Vec<f64> = xt.iter().copied().chain(yw.iter().map(|w| w.0)).collect();
+        cuts.extend([t0, t1]);
+        cuts.retain(|&t| t >= t0 && t <= t1);
+        crate::math::sort_f64(&mut cuts);
+        cuts.dedup();
+        let mut extra = Vec::with_capacity(4 * cuts.len());
+        for w in cuts.windows(2) {
+            extra.extend([0.25, 0.5, 0.75].map(|f| w[0] + f * (w[1] - w[0])));
+        }
+        extra.extend(cuts);
+        let mut f = |t: f64| -self.value_of(y, position(x, t), t);
+        Some(analyse(&mut f, t0, t1, 2, &extra, -limit))
+    }
+
+    /// σ of `y`'s vertex unit active at `t` at `p` (0 where either is missing).
+    fn value_of(&self, y: &Flight, p: Option<DVec2>, t: f64) -> f64 {
+        let windows = &y.track.windows;
+        let k = windows.partition_point(|w| w.1 <= t);
+        let part = windows
+            .get(k)
+            .filter(|w| w.0 <= t)
+            .and_then(|_| y.units.get(k))
+            .and_then(|&u| self.unit_parts(u as usize).first());
+        match (part, p) {
+            (Some(part), Some(p)) => crate::math::exp(-part.q_at(p)),
+            _ => 0.0,
+        }
+    }
+}
+
+/// Where flight `x` is at `t`: linear between its vertex times, at its first position before
+/// it leaves and at its last after it arrives.
+fn position(x: &Flight, t: f64) -> Option<DVec2> {
+    let (times, positions) = (&x.track.times, &x.track.positions);
+    let k = times.partition_point(|&s| s < t);
+    let Some((&t1, &p1)) = times.get(k).zip(positions.get(k)) else {
+        return positions.last().copied();
+    };
+    match k
+        .checked_sub(1)
+        .and_then(|j| times.get(j).zip(positions.get(j)))
+    {
+        Some((&t0, &p0)) if t < t1 => Some(p0.lerp(p1, (t - t0) / (t1 - t0))),
+        _ => Some(p1),
+    }
+}
+
+/// The boxes share a point.
+fn meets(a: Aabb, b: Aabb) -> bool {
+    a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y
+}

@@ -1,0 +1,168 @@
+//! Filed flights (format §8.2): a route flown from a departure at a ground speed becomes a
+//! predicted track — one point unit per vertex, each active around the instant the drone is
+//! there — held under an id like any temporary unit ([`Field::remove`] cancels it).
+//!
+//! The times come from the route's lengths as a flown check measures them (`seg_length`: each
+//! segment in the east–north frame at its midpoint, metres in `lonlat`), positions on a
+//! segment linear in input coordinates. The route is cut so that consecutive vertices are no
+//! farther apart than the smaller half-axis of the repulsion's `q = 1` box (`√A11`, `√A22`):
+//! between two vertex times the field holds the drone at the nearer vertex, never farther than
+//! half that from where it is.
+
+use super::check::validate_positions;
+use super::segment::seg_length;
+use super::{flight_ends, validate_when, RouteError, Timing, When};
+use crate::error::Issue;
+use crate::field::{Field, Metric, Touched};
+use crate::options::{Instant, OptionError};
+use glam::DVec2;
+use std::fmt;
+
+/// The option names of `fileFlight`.
+pub const FILE_OPTIONS: &[&str] = &["departure", "speed", "repulsion"];
+
+/// The options of `fileFlight`, as callers give them.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FileInput {
+    pub departure: Option<Instant>,
+    pub speed: Option<f64>,
+    /// The track's repulsion matrix (none: the load's `defaultRepulsion`).
+    pub repulsion: Option<[[f64; 2]; 2]>,
+}
+
+/// A flight to file: when it leaves, how fast it flies, its repulsion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FileRequest {
+    pub timing: Timing,
+    pub metric: Option<Metric>,
+}
+
+impl FileInput {
+    /// Every option checked: `departure` and `speed` are required.
+    pub fn resolve(&self) -> Result<FileRequest, RouteError> {
+        const CALL: &str = "fileFlight";
+        let timing = match (&self.departure, self.speed) {
+            (Some(d), Some(speed)) => Timing {
+                departure: d.seconds("departure")?,
+                speed,
+            },
+            (Some(_), None) => return Err(OptionError::DepartureWithoutSpeed { call: CALL }.into()),
+            (None, Some(_)) => return Err(OptionError::SpeedWithoutDeparture { call: CALL }.into()),
+            (None, None) => {
+                return Err(OptionError::invalid(
+                    "departure",
+                    "fileFlight needs a departure time and a speed",
+                )
+                .into())
+            }
+        };
+        validate_when(When::Flown(timing), None)?;
+        let metric = self
+            .repulsion
+            .map(|a| Metric::new(a).map_err(|m| OptionError::invalid("repulsion", m)))
+            .transpose()?;
+        Ok(FileRequest { timing, metric })
+    }
+}
+
+/// An error of `fileFlight`: the route or an option ([`RouteError`]), or a field that takes
+/// no temporary units or a track with more vertices than the load allows ([`Issue`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum FlightError {
+    Route(RouteError),
+    Field(Issue),
+}
+
+impl FlightError {
+    /// The kind of the error inside (see [`crate::error`]).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            FlightError::Route(e) => e.kind(),
+            FlightError::Field(e) => e.kind(),
+        }
+    }
+}
+
+impl fmt::Display for FlightError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FlightError::Route(e) => e.fmt(f),
+            FlightError::Field(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for FlightError {}
+
+impl From<RouteError> for FlightError {
+    fn from(e: RouteError) -> FlightError {
+        FlightError::Route(e)
+    }
+}
+
+impl Field {
+    /// Files flight `id` along `route` (input coordinates) as `req` flies it: its predicted
+    /// track replaces what `id` held (an upsert); returns where the field changed.
+    pub fn file_flight(
+        &mut self,
+        id: &str,
+        route: &[DVec2],
+        req: &FileRequest,
+    ) -> Result<Touched, FlightError> {
+        if route.len() < 2 {
+            return Err(RouteError::TooFewPositions(route.len()).into());
+        }
+        validate_positions(self.mode(), route)?;
+        let lengths: Vec<f64> = route
+            .windows(2)
+            .map(|w| seg_length(self, w[0], w[1]))
+            .collect();
+        let total: f64 = lengths.iter().sum();
+        flight_ends(req.timing, total)?;
+        let Some(&reader) = self.live_reader() else {
+            let e = Issue::error(String::new(), "this field takes no temporary units");
+            return Err(FlightError::Field(e));
+        };
+        let (max, metric) = (reader.max_positions, req.metric.unwrap_or(reader.metric));
+        // Vertices no farther apart than the repulsion's smaller half-axis, and no more of
+        // them than the load takes (half of it: the cuts round up).
+        let step = metric
+            .half
+            .min_element()
+            .max(total / (max / 2).max(1) as f64);
+        let (positions, times) = track_of(route, &lengths, req.timing, step);
+        self.file_track(id, &positions, &times, Some(metric))
+            .map_err(FlightError::Field)
+    }
+}
+
+/// The vertices of a track along `route` (segment lengths `lengths`) flown at `timing`: the
+/// route's positions and cuts no more than `step` apart, each with its time (increasing: a
+/// vertex no later than the one before is left out).
+fn track_of(route: &[DVec2], lengths: &[f64], timing: Timing, step: f64) -> (Vec<DVec2>, Vec<f64>) {
+    let mut positions = Vec::with_capacity(route.len());
+    let mut times = Vec::with_capacity(route.len());
+    let mut push = |p: DVec2, t: f64| {
+        if times.last().is_none_or(|&prev| t > prev) {
+            positions.push(p);
+            times.push(t);
+        }
+    };
+    let mut along = 0.0;
+    for (w, &len) in route.windows(2).zip(lengths) {
+        let cuts = (len / step).ceil().max(1.0) as usize;
+        for k in 0..cuts {
+            let f = k as f64 / cuts as f64;
+            push(
+                w[0].lerp(w[1], f),
+                timing.departure + (along + f * len) / timing.speed,
+            );
+        }
+        along += len;
+    }
+    if let Some(&last) = route.last() {
+        push(last, timing.departure + along / timing.speed);
+    }
+    (positions, times)
+}
