@@ -116,7 +116,11 @@ impl Field {
         let mut merged: Vec<(f64, f64)> = Vec::with_capacity(intervals.len());
         for (lo, hi) in intervals {
             match merged.last_mut() {
-                Some(last) if lo <= last.1 => last.1 = last.1.max(hi),
+                // Stretches that meet (where one flight's stretch ends as the other's begins,
+                // a vertex switch: the bisections stop an ulp or so apart) are one.
+                Some(last) if lo <= last.1 + 4.0 * f64::EPSILON * last.1.abs() => {
+                    last.1 = last.1.max(hi)
+                }
                 _ => merged.push((lo, hi)),
             }
         }

@@ -4,6 +4,7 @@
 //! |------------------|------------------------------------------------------------------------|
 //! | `field`          | unit types, gradients, evaluation limits, golden values, properties,   |
 //! |                  | temporary units, the opt-in Larp cross-check (`src/field/`)            |
+//! | `flights`        | filed flights and their conflicts (`src/route/filed.rs`, `conflicts.rs`) |
 //! | `rgeojson`       | the appendix examples, containers and options, the bad-input tables,   |
 //! |                  | load limits, ED-318 and ED-269 zones and the opt-in shared samples     |
 //! |                  | (`src/rgeojson/`)                                                      |
@@ -27,6 +28,7 @@
 mod common;
 
 mod field;
+mod flights;
 mod fuzz;
 mod layering;
 mod raster;
