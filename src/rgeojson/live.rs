@@ -178,30 +178,23 @@ fn track_units(
 impl Field {
     /// Files flight `id`: a predicted track through `positions` (input coordinates, checked by
     /// the caller), reached at `times` (seconds since the epoch, increasing), each vertex a
-    /// point unit of repulsion `metric` (`None`: the load's default), as an upsert of the
-    /// LineString feature with `properties.times` would hold it, and recorded as a flight
-    /// ([`Field::flights`]). Replaces what `id` held before.
-    pub fn file_track(
+    /// point unit of repulsion `metric`, as an upsert of the LineString feature with
+    /// `properties.times` would hold it, and recorded as a flight ([`Field::flights`]).
+    /// Replaces what `id` held before. `reader` is the field's ([`Field::live_reader`]).
+    pub(crate) fn file_track(
         &mut self,
         id: &str,
-        positions: &[DVec2],
-        times: &[f64],
-        metric: Option<Metric>,
+        (positions, times): (&[DVec2], &[f64]),
+        metric: Metric,
+        reader: &LiveReader,
     ) -> Result<Touched, Issue> {
-        let Some(&reader) = self.live_reader() else {
-            return Err(Issue::error(
-                String::new(),
-                "this field takes no temporary units",
-            ));
-        };
         let root = format!("fileFlight[{}]", quoted(id));
         if positions.len() > reader.max_positions {
             return Err(Issue::error(
                 root,
                 format!(
-                    "the track's {} vertices are more than maxPositions = {}",
-                    positions.len(),
-                    reader.max_positions
+                    "the track's {} vertices are more than maxPositions",
+                    positions.len()
                 ),
             ));
         }
@@ -212,7 +205,6 @@ impl Field {
             properties: std::sync::Arc::new(Value::Object(Default::default())),
             ..UnitInfo::default()
         };
-        let metric = metric.unwrap_or(reader.metric);
         let read = track_units(info, &root, reader.mode, metric, positions, times);
         let windows = (0..times.len()).map(|i| vertex_window(times, i)).collect();
         let track = Track {

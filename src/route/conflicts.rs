@@ -5,14 +5,14 @@
 //! at `t`, at `a`'s position then (linear along its route between its vertex times: where it
 //! flies, as a flown check has it). Between consecutive instants where `a` turns or `b`'s
 //! active vertex changes, `a` moves on a line and `b`'s unit stands still, so `q` is a convex
-//! quadratic in time and the value has one peak: each such piece is sampled at its ends and
-//! three inner instants, the peaks refined by golden-section search and the instants where the
-//! value crosses the limit by bisection (`minimize::analyse`), to machine precision. What is
-//! modelled rather than exact is the track itself: the field holds a flight at its vertices,
-//! not between them (format §8.2 on the vertex spacing).
+//! quadratic in time and the value has one peak: on each such piece the peak is found by
+//! golden-section search and the instants where the value crosses the limit by bisection
+//! (`minimize`), to the resolution of the times. Nothing is sampled between the pieces' ends;
+//! what is modelled rather than exact is the track itself: the field holds a flight at its
+//! vertices, not between them (format §8.2 on the vertex spacing).
 
 use super::check::validate_limit_lambda;
-use super::minimize::{analyse, Analysis};
+use super::minimize::{crossing, golden};
 use super::{CheckOptions, RouteError};
 use crate::field::{Field, Flight};
 use crate::geo::Aabb;
@@ -103,82 +103,110 @@ impl Field {
     fn pair(&self, a: &Flight, b: &Flight, limit: f64) -> Option<Conflict> {
         let ab = self.inside(a, b, limit);
         let ba = self.inside(b, a, limit);
-        let hits = |x: &Option<Analysis>| x.as_ref().is_some_and(|x| !x.below.is_empty());
-        if !hits(&ab) && !hits(&ba) {
+        if ab.stretches.is_empty() && ba.stretches.is_empty() {
             return None;
         }
-        let mut intervals: Vec<(f64, f64)> = [&ab, &ba]
-            .into_iter()
-            .flatten()
-            .flat_map(|x| x.below.iter().map(|r| (r.lo, r.hi)))
-            .collect();
+        let best = if ab.value >= ba.value { &ab } else { &ba };
+        let (time, max_value) = (best.time, best.value);
+        let mut intervals = [ab.stretches.as_slice(), ba.stretches.as_slice()].concat();
         crate::math::sort_small_by(&mut intervals, |x, y| x.0 < y.0);
-        let mut merged: Vec<(f64, f64)> = Vec::with_capacity(intervals.len());
-        for (lo, hi) in intervals {
-            match merged.last_mut() {
-                // Stretches that meet (where one flight's stretch ends as the other's begins,
-                // a vertex switch: the bisections stop an ulp or so apart) are one.
-                Some(last) if lo <= last.1 + 4.0 * f64::EPSILON * last.1.abs() => {
-                    last.1 = last.1.max(hi)
-                }
-                _ => merged.push((lo, hi)),
-            }
-        }
-        let best = [&ab, &ba]
-            .into_iter()
-            .flatten()
-            .min_by(|x, y| x.f_min.total_cmp(&y.f_min))?;
-        let time = best.t_min;
         Some(Conflict {
             a: a.id.to_string(),
             b: b.id.to_string(),
-            a_in_b: hits(&ab),
-            b_in_a: hits(&ba),
-            intervals: merged,
-            max_value: -best.f_min,
+            a_in_b: !ab.stretches.is_empty(),
+            b_in_a: !ba.stretches.is_empty(),
+            intervals: merged(intervals),
+            max_value,
             time,
             positions: [position(a, time)?, position(b, time)?],
         })
     }
 
-    /// `−σ` of `y`'s field at `x`'s position over the time both are there, analysed against
-    /// `−limit`; `None` when they never are.
-    fn inside(&self, x: &Flight, y: &Flight, limit: f64) -> Option<Analysis> {
+    /// Where `x` is in `y`'s field at or above `limit` while both are there, and the largest
+    /// value: each piece between the instants where `x` turns or `y`'s active vertex changes
+    /// has one peak (golden-section search), the limit crossed at most once on either side of
+    /// it (bisection).
+    fn inside(&self, x: &Flight, y: &Flight, limit: f64) -> Inside {
+        let mut out = Inside::default();
         let (xt, yw) = (&x.track.times, &y.track.windows);
-        let t0 = xt.first()?.max(yw.first()?.0);
-        let t1 = xt.last()?.min(yw.last()?.1);
-        if !(t0 < t1) {
-            return None;
-        }
-        // The instants where x turns or y's active vertex changes, and three inside each piece.
+        let (Some(&x0), Some(&x1), Some(y0), Some(y1)) =
+            (xt.first(), xt.last(), yw.first(), yw.last())
+        else {
+            return out;
+        };
+        let (t0, t1) = (x0.max(y0.0), x1.min(y1.1));
         let mut cuts: Vec<f64> = xt.iter().copied().chain(yw.iter().map(|w| w.0)).collect();
         cuts.extend([t0, t1]);
         cuts.retain(|&t| t >= t0 && t <= t1);
         crate::math::sort_f64(&mut cuts);
         cuts.dedup();
-        let mut extra = Vec::with_capacity(4 * cuts.len());
+        // −σ, as the minimisers take it; each piece evaluated inside, short of its ends, so
+        // that it sees one vertex of y (the one active at the piece's start).
+        let mut stretches = Vec::new();
         for w in cuts.windows(2) {
-            extra.extend([0.25, 0.5, 0.75].map(|f| w[0] + f * (w[1] - w[0])));
+            let (a, b) = (w[0], w[1]);
+            let mut f = |t: f64| -self.value_of(x, y, t.max(a).min(b), a);
+            let (tm, fm) = golden(&mut f, a, b);
+            if -fm > out.value {
+                (out.value, out.time) = (-fm, tm);
+            }
+            if -fm >= limit {
+                let lo = if -f(a) >= limit {
+                    a
+                } else {
+                    crossing(&mut f, tm, a, -limit)
+                };
+                let hi = if -f(b) >= limit {
+                    b
+                } else {
+                    crossing(&mut f, tm, b, -limit)
+                };
+                stretches.push((lo, hi));
+            }
         }
-        extra.extend(cuts);
-        let mut f = |t: f64| -self.value_of(y, position(x, t), t);
-        Some(analyse(&mut f, t0, t1, 2, &extra, -limit))
+        out.stretches = merged(stretches);
+        out
     }
 
-    /// σ of `y`'s vertex unit active at `t` at `p` (0 where either is missing).
-    fn value_of(&self, y: &Flight, p: Option<DVec2>, t: f64) -> f64 {
+    /// σ at `x`'s position at `t` of `y`'s vertex unit active at `at` (0 where there is none).
+    #[inline(never)]
+    fn value_of(&self, x: &Flight, y: &Flight, t: f64, at: f64) -> f64 {
         let windows = &y.track.windows;
-        let k = windows.partition_point(|w| w.1 <= t);
+        let k = windows.partition_point(|w| w.1 <= at);
         let part = windows
             .get(k)
-            .filter(|w| w.0 <= t)
+            .filter(|w| w.0 <= at)
             .and_then(|_| y.units.get(k))
             .and_then(|&u| self.unit_parts(u as usize).first());
-        match (part, p) {
+        match (part, position(x, t)) {
             (Some(part), Some(p)) => crate::math::exp(-part.q_at(p)),
             _ => 0.0,
         }
     }
+}
+
+/// What [`Field::inside`] found: the stretches at or above the limit, the largest value and
+/// when.
+#[derive(Default)]
+struct Inside {
+    stretches: Vec<(f64, f64)>,
+    value: f64,
+    time: f64,
+}
+
+/// Sorted stretches with those that meet made one (where one ends as the next begins, at a
+/// vertex switch, the bisections stop an ulp or so apart).
+fn merged(sorted: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(sorted.len());
+    for (lo, hi) in sorted {
+        match out.last_mut() {
+            Some(last) if lo <= last.1 + 4.0 * f64::EPSILON * last.1.abs() => {
+                last.1 = last.1.max(hi)
+            }
+            _ => out.push((lo, hi)),
+        }
+    }
+    out
 }
 
 /// Where flight `x` is at `t`: linear between its vertex times, at its first position before

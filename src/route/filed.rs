@@ -132,7 +132,7 @@ impl Field {
             .min_element()
             .max(total / (max / 2).max(1) as f64);
         let (positions, times) = track_of(route, &lengths, req.timing, step);
-        self.file_track(id, &positions, &times, Some(metric))
+        self.file_track(id, (&positions, &times), metric, &reader)
             .map_err(FlightError::Field)
     }
 }

@@ -24,7 +24,7 @@ struct JsTouched {
     bounds: Vec<[f64; 4]>,
 }
 
-fn touched_js(t: &Touched, ids: Option<Vec<String>>) -> Result<JsValue, JsValue> {
+pub(super) fn touched_js(t: &Touched, ids: Option<Vec<String>>) -> Result<JsValue, JsValue> {
     let bounds = t
         .boxes
         .iter()

@@ -8,6 +8,7 @@
 //! - `render.rs`: tiles and areas, with the last ramp and scratch kept
 //! - `live.rs`: snapshots (`at`), temporary units, switches between instants
 //! - `route.rs`: `checkRoute` and `planRoute`
+//! - `flights.rs`: filed flights (`fileFlight`) and their `conflicts`
 //! - `time_zones.rs`: the zones of weekly schedules and their tables of offsets
 //! - `api.rs`: free functions (touched tiles, option validation, constants, memory)
 //! - `types.rs`: the TypeScript types of options, results and errors (the `.d.ts` only)
@@ -15,6 +16,7 @@
 mod api;
 mod convert;
 mod error;
+mod flights;
 mod live;
 mod load;
 mod query;

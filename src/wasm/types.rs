@@ -127,6 +127,34 @@ export interface PlanOptions extends FlightOptions {
   onProgress?: ((fraction: number) => boolean | void) | null;
 }
 
+/** The options of `fileFlight` (format §8.2): when the flight leaves, its ground speed, its repulsion. */
+export interface FileFlightOptions {
+  departure: Time;
+  speed: number;
+  repulsion?: Matrix2 | null;
+}
+
+/** The options of `conflicts`: a value at or above `limit` (in (0, 1], default 1) is a conflict. */
+export interface ConflictOptions {
+  limit?: number | null;
+}
+
+/**
+ * Two filed flights within each other's limit (format §8.2), `a < b`: whether `a` comes into
+ * `b`'s field (`aInB`) and `b` into `a`'s, the stretches `[startMs, endMs]` where either does,
+ * and the closest approach: the largest value, when (ms), and where `a` and `b` are then.
+ */
+export interface Conflict {
+  a: string;
+  b: string;
+  aInB: boolean;
+  bInA: boolean;
+  intervals: Array<[number, number]>;
+  maxValue: number;
+  time: number;
+  positions: [[number, number], [number, number]];
+}
+
 /** The calls `validateOptions` checks options for. */
 export type OptionsKind = "load" | "render" | "check" | "plan" | "at";
 

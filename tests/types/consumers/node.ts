@@ -6,6 +6,7 @@ import {
   touchedTiles,
   validateOptions,
   type CheckReport,
+  type Conflict,
   type ErrorKind,
   type FieldError,
   type Issue,
@@ -110,6 +111,17 @@ const switched = field.switchedBetween("2030-01-01T00:00:00Z", Date.now());
 console.log(west + south + east + north, tiles?.length, expired.ids, removed?.bounds.length, switched.all);
 // @ts-expect-error: an instant is ms or RFC 3339 text
 field.expire(new Date());
+
+if (plan) field.fileFlight("flight-1", plan, { departure: Date.now(), speed: 12, repulsion: [[900, 0], [0, 900]] });
+const refiled = field.fileFlight("flight-2", [[-86.9, 40.4], [-86.8, 40.5]], { departure: "2030-01-01T00:00:00Z", speed: 12 });
+const conflicts: Conflict[] = field.conflicts({ limit: 0.5 });
+for (const c of conflicts) {
+  const [[ax, ay], [bx, by]] = c.positions;
+  const [start, end] = c.intervals[0] ?? [0, 0];
+  console.log(c.a, c.b, c.aInB, c.bInA, c.maxValue, c.time, ax + ay + bx + by, end - start, refiled.bounds.length);
+}
+// @ts-expect-error: a filed flight needs its departure and speed
+field.fileFlight("flight-3", [[0, 0], [1, 1]], { speed: 12 });
 
 const rgba: Uint8ClampedArray = field.renderTile(12, 1058, 1539, { size: 512, ramp: "heat" });
 const area = field.renderArea(-87, 40.3, -86.8, 40.5, 64, 64, { ramp: [[0, [0, 0, 0, 0]], [1, [255, 0, 0, 255]]] });
