@@ -1,4 +1,4 @@
-//! Conflicts between filed flights (format §8.2): when one flight, flying its route, is in
+//! Conflicts between filed flights (format §8.4): when one flight, flying its route, is in
 //! another's field at a value at or above the limit.
 //!
 //! Flight `a` is in `b`'s field at instant `t` at `σ = exp(−q)` of `b`'s vertex unit active
@@ -9,7 +9,7 @@
 //! golden-section search and the instants where the value crosses the limit by bisection
 //! (`minimize`), to the resolution of the times. Nothing is sampled between the pieces' ends;
 //! what is modelled rather than exact is the track itself: the field holds a flight at its
-//! vertices, not between them (format §8.2 on the vertex spacing).
+//! vertices, not between them (format §8.4 on the vertex spacing).
 
 use super::check::validate_limit_lambda;
 use super::minimize::{crossing, golden};
@@ -47,8 +47,10 @@ pub struct Conflict {
     /// `a` is in `b`'s field at or above the limit at some instant; `b` in `a`'s.
     pub a_in_b: bool,
     pub b_in_a: bool,
-    /// The stretches `[start, end]` (seconds since the epoch) where either is, in order.
-    pub intervals: Vec<(f64, f64)>,
+    /// From the first instant either is to the last (seconds since the epoch); the value may
+    /// dip below the limit between.
+    pub start: f64,
+    pub end: f64,
     /// The closest approach: the largest value, when, and where `a` and `b` are then.
     pub max_value: f64,
     pub time: f64,
@@ -103,31 +105,36 @@ impl Field {
     fn pair(&self, a: &Flight, b: &Flight, limit: f64) -> Option<Conflict> {
         let ab = self.inside(a, b, limit);
         let ba = self.inside(b, a, limit);
-        if ab.stretches.is_empty() && ba.stretches.is_empty() {
+        let (a_in_b, b_in_a) = (ab.start <= ab.end, ba.start <= ba.end);
+        if !a_in_b && !b_in_a {
             return None;
         }
         let best = if ab.value >= ba.value { &ab } else { &ba };
-        let (time, max_value) = (best.time, best.value);
-        let mut intervals = [ab.stretches.as_slice(), ba.stretches.as_slice()].concat();
-        crate::math::sort_small_by(&mut intervals, |x, y| x.0 < y.0);
+        let time = best.time;
         Some(Conflict {
             a: a.id.to_string(),
             b: b.id.to_string(),
-            a_in_b: !ab.stretches.is_empty(),
-            b_in_a: !ba.stretches.is_empty(),
-            intervals: merged(intervals),
-            max_value,
+            a_in_b,
+            b_in_a,
+            start: ab.start.min(ba.start),
+            end: ab.end.max(ba.end),
+            max_value: best.value,
             time,
             positions: [position(a, time)?, position(b, time)?],
         })
     }
 
-    /// Where `x` is in `y`'s field at or above `limit` while both are there, and the largest
+    /// When `x` is in `y`'s field at or above `limit` while both are there, and the largest
     /// value: each piece between the instants where `x` turns or `y`'s active vertex changes
     /// has one peak (golden-section search), the limit crossed at most once on either side of
     /// it (bisection).
     fn inside(&self, x: &Flight, y: &Flight, limit: f64) -> Inside {
-        let mut out = Inside::default();
+        let mut out = Inside {
+            start: f64::INFINITY,
+            end: f64::NEG_INFINITY,
+            value: 0.0,
+            time: 0.0,
+        };
         let (xt, yw) = (&x.track.times, &y.track.windows);
         let (Some(&x0), Some(&x1), Some(y0), Some(y1)) =
             (xt.first(), xt.last(), yw.first(), yw.last())
@@ -140,34 +147,31 @@ impl Field {
         cuts.retain(|&t| t >= t0 && t <= t1);
         crate::math::sort_f64(&mut cuts);
         cuts.dedup();
-        // −σ, as the minimisers take it; each piece evaluated inside, short of its ends, so
-        // that it sees one vertex of y (the one active at the piece's start).
-        let mut stretches = Vec::new();
         for w in cuts.windows(2) {
             let (a, b) = (w[0], w[1]);
+            // −σ, as the minimisers take it, of the vertex of y active at the piece's start.
             let mut f = |t: f64| -self.value_of(x, y, t.max(a).min(b), a);
             let (tm, fm) = golden(&mut f, a, b);
             if -fm > out.value {
                 (out.value, out.time) = (-fm, tm);
             }
-            if -fm >= limit {
-                let lo = if -f(a) >= limit {
+            if -fm >= limit && out.start > out.end {
+                out.start = if -f(a) >= limit {
                     a
                 } else {
                     crossing(&mut f, tm, a, -limit)
                 };
-                let hi = if -f(b) >= limit {
+            }
+            if -fm >= limit {
+                out.end = if -f(b) >= limit {
                     b
                 } else {
                     crossing(&mut f, tm, b, -limit)
                 };
-                stretches.push((lo, hi));
             }
         }
-        out.stretches = merged(stretches);
         out
     }
-
     /// σ at `x`'s position at `t` of `y`'s vertex unit active at `at` (0 where there is none).
     #[inline(never)]
     fn value_of(&self, x: &Flight, y: &Flight, t: f64, at: f64) -> f64 {
@@ -185,28 +189,13 @@ impl Field {
     }
 }
 
-/// What [`Field::inside`] found: the stretches at or above the limit, the largest value and
-/// when.
-#[derive(Default)]
+/// What [`Field::inside`] found: the first and last instant at or above the limit (none:
+/// `start > end`), the largest value and when.
 struct Inside {
-    stretches: Vec<(f64, f64)>,
+    start: f64,
+    end: f64,
     value: f64,
     time: f64,
-}
-
-/// Sorted stretches with those that meet made one (where one ends as the next begins, at a
-/// vertex switch, the bisections stop an ulp or so apart).
-fn merged(sorted: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
-    let mut out: Vec<(f64, f64)> = Vec::with_capacity(sorted.len());
-    for (lo, hi) in sorted {
-        match out.last_mut() {
-            Some(last) if lo <= last.1 + 4.0 * f64::EPSILON * last.1.abs() => {
-                last.1 = last.1.max(hi)
-            }
-            _ => out.push((lo, hi)),
-        }
-    }
-    out
 }
 
 /// Where flight `x` is at `t`: linear between its vertex times, at its first position before

@@ -1,4 +1,4 @@
-//! Filed flights (format §8.2): a route flown from a departure at a ground speed becomes a
+//! Filed flights (format §8.4): a route flown from a departure at a ground speed becomes a
 //! predicted track — one point unit per vertex, each active around the instant the drone is
 //! there — held under an id like any temporary unit ([`Field::remove`] cancels it).
 //!
@@ -119,6 +119,9 @@ impl Field {
             .map(|w| seg_length(self, w[0], w[1]))
             .collect();
         let total: f64 = lengths.iter().sum();
+        if total <= 0.0 {
+            return Err(RouteError::NotARoute("a flight's route has no length".into()).into());
+        }
         flight_ends(req.timing, total)?;
         let Some(&reader) = self.live_reader() else {
             let e = Issue::error(String::new(), "this field takes no temporary units");

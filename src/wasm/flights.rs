@@ -1,27 +1,39 @@
 //! Filed flights: `fileFlight` (a route or a plan flown at a speed, held as a predicted track)
 //! and `conflicts` (the pairs of filed flights within each other's limit).
 
-use super::convert::{options_from_js, text_of, to_js};
+use super::convert::{options_from_js, set, text_of};
+use super::error::ArgError;
 use super::live::touched_js;
 use super::Field;
 use crate::route::{
-    json_text, read_route, ConflictInput, FileInput, FlightError, CONFLICT_OPTIONS, FILE_OPTIONS,
+    json_text, read_route, Conflict, ConflictInput, FileInput, FlightError, CONFLICT_OPTIONS,
+    FILE_OPTIONS,
 };
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// One conflict as JavaScript gets it: times in ms since 1970.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct JsConflict<'a> {
-    a: &'a str,
-    b: &'a str,
-    a_in_b: bool,
-    b_in_a: bool,
-    intervals: Vec<[f64; 2]>,
-    max_value: f64,
-    time: f64,
-    positions: [[f64; 2]; 2],
+/// One conflict as JavaScript gets it (times in ms since 1970), built member by member.
+fn conflict_js(c: &Conflict) -> Result<JsValue, ArgError> {
+    let o: JsValue = js_sys::Object::new().into();
+    let pair = |x: f64, y: f64| JsValue::from(js_sys::Array::of2(&x.into(), &y.into()));
+    let [pa, pb] = c.positions;
+    let members: [(&str, JsValue); 9] = [
+        ("a", c.a.as_str().into()),
+        ("b", c.b.as_str().into()),
+        ("aInB", c.a_in_b.into()),
+        ("bInA", c.b_in_a.into()),
+        ("start", (c.start * 1000.0).into()),
+        ("end", (c.end * 1000.0).into()),
+        ("maxValue", c.max_value.into()),
+        ("time", (c.time * 1000.0).into()),
+        (
+            "positions",
+            js_sys::Array::of2(&pair(pa.x, pa.y), &pair(pb.x, pb.y)).into(),
+        ),
+    ];
+    for (key, value) in &members {
+        set(&o, key, value)?;
+    }
+    Ok(o)
 }
 
 impl From<FlightError> for JsValue {
@@ -37,7 +49,7 @@ impl From<FlightError> for JsValue {
 impl Field {
     /// Files flight `id`: `route` (a plan, a LineString, a Feature holding one, or positions)
     /// flown from `departure` at `speed` becomes a predicted track, replacing what `id` held
-    /// (format §8.2); `remove(id)` cancels it. Returns `{ bounds }`: where the field changed.
+    /// (format §8.4); `remove(id)` cancels it. Returns `{ bounds }`: where the field changed.
     #[wasm_bindgen(js_name = fileFlight, unchecked_return_type = "Touched")]
     pub fn file_flight(
         &mut self,
@@ -54,28 +66,17 @@ impl Field {
     }
 
     /// The pairs of filed flights of which one comes into the other's field at a value at or
-    /// above `limit` (default 1), sorted by ids, each pair once (format §8.2).
+    /// above `limit` (default 1), sorted by ids, each pair once (format §8.4).
     #[wasm_bindgen(unchecked_return_type = "Conflict[]")]
     pub fn conflicts(
         &self,
         #[wasm_bindgen(unchecked_optional_param_type = "ConflictOptions | null")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
         let o: ConflictInput = options_from_js(options, "conflicts", CONFLICT_OPTIONS)?;
-        let found = self.inner.conflicts(o.resolve()?);
-        let ms = |t: f64| t * 1000.0;
-        let out: Vec<JsConflict> = found
-            .iter()
-            .map(|c| JsConflict {
-                a: &c.a,
-                b: &c.b,
-                a_in_b: c.a_in_b,
-                b_in_a: c.b_in_a,
-                intervals: c.intervals.iter().map(|&(s, e)| [ms(s), ms(e)]).collect(),
-                max_value: c.max_value,
-                time: ms(c.time),
-                positions: c.positions.map(|p| [p.x, p.y]),
-            })
-            .collect();
-        Ok(to_js(&out)?)
+        let out = js_sys::Array::new();
+        for c in self.inner.conflicts(o.resolve()?) {
+            out.push(&conflict_js(&c)?);
+        }
+        Ok(out.into())
     }
 }

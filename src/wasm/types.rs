@@ -127,7 +127,7 @@ export interface PlanOptions extends FlightOptions {
   onProgress?: ((fraction: number) => boolean | void) | null;
 }
 
-/** The options of `fileFlight` (format §8.2): when the flight leaves, its ground speed, its repulsion. */
+/** The options of `fileFlight` (format §8.4): when the flight leaves, its ground speed, its repulsion. */
 export interface FileFlightOptions {
   departure: Time;
   speed: number;
@@ -140,8 +140,8 @@ export interface ConflictOptions {
 }
 
 /**
- * Two filed flights within each other's limit (format §8.2), `a < b`: whether `a` comes into
- * `b`'s field (`aInB`) and `b` into `a`'s, the stretches `[startMs, endMs]` where either does,
+ * Two filed flights within each other's limit (format §8.4), `a < b`: whether `a` comes into
+ * `b`'s field (`aInB`) and `b` into `a`'s, from when (`start`, ms) to when (`end`) either does,
  * and the closest approach: the largest value, when (ms), and where `a` and `b` are then.
  */
 export interface Conflict {
@@ -149,7 +149,8 @@ export interface Conflict {
   b: string;
   aInB: boolean;
   bInA: boolean;
-  intervals: Array<[number, number]>;
+  start: number;
+  end: number;
   maxValue: number;
   time: number;
   positions: [[number, number], [number, number]];

@@ -39,8 +39,7 @@ describe("fileFlight and conflicts", () => {
     assert.ok(Math.abs(c.time - (T + 50000)) < 2000, `${c.time - T} ms`);
     for (const [x, y] of c.positions) assert.ok(Math.hypot(x - 500, y - 500) < 30, `${x}, ${y}`);
     assert.ok(c.maxValue >= 0.5 && c.maxValue <= 1);
-    assert.equal(c.intervals.length, 1);
-    const [start, end] = c.intervals[0];
+    const { start, end } = c;
     assert.ok(start <= c.time && c.time <= end && end - start < 10000, `${start - T} … ${end - T}`);
     // The field holds the flights as tracks: A is at its start at T.
     const at = f.at({ time: T });

@@ -85,8 +85,7 @@ fn a_crossing_pair_conflicts_where_and_when_the_flown_check_says() {
     assert!(c.time > T + 10.0 && c.time < T + 11.0, "{}", c.time - T);
     let [pa, pb] = c.positions;
     assert!(pa.y == 0.0 && pb.x == 0.0 && pa.x.abs() < 10.0 && pb.y.abs() < 10.0);
-    assert_eq!(c.intervals.len(), 1, "{:?}", c.intervals);
-    let (lo, hi) = c.intervals[0];
+    let (lo, hi) = (c.start, c.end);
     assert!(
         lo <= c.time && c.time <= hi && hi - lo < 2.0,
         "{:?}",

@@ -117,8 +117,7 @@ const refiled = field.fileFlight("flight-2", [[-86.9, 40.4], [-86.8, 40.5]], { d
 const conflicts: Conflict[] = field.conflicts({ limit: 0.5 });
 for (const c of conflicts) {
   const [[ax, ay], [bx, by]] = c.positions;
-  const [start, end] = c.intervals[0] ?? [0, 0];
-  console.log(c.a, c.b, c.aInB, c.bInA, c.maxValue, c.time, ax + ay + bx + by, end - start, refiled.bounds.length);
+  console.log(c.a, c.b, c.aInB, c.bInA, c.maxValue, c.time, ax + ay + bx + by, c.end - c.start, refiled.bounds.length);
 }
 // @ts-expect-error: a filed flight needs its departure and speed
 field.fileFlight("flight-3", [[0, 0], [1, 1]], { speed: 12 });
