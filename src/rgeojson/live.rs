@@ -180,24 +180,16 @@ impl Field {
     /// the caller), reached at `times` (seconds since the epoch, increasing), each vertex a
     /// point unit of repulsion `metric`, as an upsert of the LineString feature with
     /// `properties.times` would hold it, and recorded as a flight ([`Field::flights`]).
-    /// Replaces what `id` held before. `reader` is the field's ([`Field::live_reader`]).
+    /// Replaces what `id` held before. `reader` is the field's ([`Field::live_reader`]); the
+    /// caller keeps the vertices within its `maxPositions`.
     pub(crate) fn file_track(
         &mut self,
         id: &str,
         (positions, times): (&[DVec2], &[f64]),
         metric: Metric,
         reader: &LiveReader,
-    ) -> Result<Touched, Issue> {
+    ) -> Touched {
         let root = format!("fileFlight[{}]", quoted(id));
-        if positions.len() > reader.max_positions {
-            return Err(Issue::error(
-                root,
-                format!(
-                    "the track's {} vertices are more than maxPositions",
-                    positions.len()
-                ),
-            ));
-        }
         let info = UnitInfo {
             path: root.clone(),
             kind: "LineString".into(),
@@ -212,7 +204,7 @@ impl Field {
             times: times.to_vec(),
             windows,
         };
-        Ok(self.upsert_flight(id, read, track))
+        self.upsert_flight(id, read, track)
     }
 }
 

@@ -67,7 +67,7 @@ impl FileInput {
 }
 
 /// An error of `fileFlight`: the route or an option ([`RouteError`]), or a field that takes
-/// no temporary units or a track with more vertices than the load allows ([`Issue`]).
+/// no temporary units ([`Issue`]).
 #[derive(Clone, Debug, PartialEq)]
 pub enum FlightError {
     Route(RouteError),
@@ -135,8 +135,11 @@ impl Field {
             .min_element()
             .max(total / (max / 2).max(1) as f64);
         let (positions, times) = track_of(route, &lengths, req.timing, step);
-        self.file_track(id, (&positions, &times), metric, &reader)
-            .map_err(FlightError::Field)
+        if positions.len() > max {
+            let e = "the track would have more vertices than the load's maxPositions";
+            return Err(RouteError::NotARoute(e.into()).into());
+        }
+        Ok(self.file_track(id, (&positions, &times), metric, &reader))
     }
 }
 

@@ -6,8 +6,8 @@ use super::error::ArgError;
 use super::live::touched_js;
 use super::Field;
 use crate::route::{
-    json_text, read_route, Conflict, ConflictInput, FileInput, FlightError, CONFLICT_OPTIONS,
-    FILE_OPTIONS,
+    json_text, read_route, CheckInput, Conflict, ConflictInput, FileInput, FlightError,
+    CONFLICT_OPTIONS, FILE_OPTIONS,
 };
 use wasm_bindgen::prelude::*;
 
@@ -72,7 +72,10 @@ impl Field {
         &self,
         #[wasm_bindgen(unchecked_optional_param_type = "ConflictOptions | null")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
-        let o: ConflictInput = options_from_js(options, "conflicts", CONFLICT_OPTIONS)?;
+        // Its one option is checkRoute's `limit`: read by checkRoute's reader (one copy of it
+        // in the wasm), against conflicts' own names.
+        let o: CheckInput = options_from_js(options, "conflicts", CONFLICT_OPTIONS)?;
+        let o = ConflictInput { limit: o.limit };
         let out = js_sys::Array::new();
         for c in self.inner.conflicts(o.resolve()?) {
             out.push(&conflict_js(&c)?);
