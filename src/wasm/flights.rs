@@ -1,13 +1,13 @@
 //! Filed flights: `fileFlight` (a route or a plan flown at a speed, held as a predicted track)
 //! and `conflicts` (the pairs of filed flights within each other's limit).
 
-use super::convert::{options_from_js, set, text_of};
+use super::convert::{options_from_js, set};
 use super::error::ArgError;
 use super::live::touched_js;
+use super::route::route_of;
 use super::Field;
 use crate::route::{
-    json_text, read_route, CheckInput, Conflict, ConflictInput, FileInput, FlightError,
-    CONFLICT_OPTIONS, FILE_OPTIONS,
+    CheckInput, Conflict, ConflictInput, FileInput, FlightError, CONFLICT_OPTIONS, FILE_OPTIONS,
 };
 use wasm_bindgen::prelude::*;
 
@@ -59,8 +59,7 @@ impl Field {
     ) -> Result<JsValue, JsValue> {
         let o: FileInput = options_from_js(options, "fileFlight", FILE_OPTIONS)?;
         let request = o.resolve()?;
-        let text = text_of(&route, "a route", "a route")?;
-        let positions = read_route(&json_text(&text, "a route")?)?;
+        let positions = route_of(&route)?;
         let touched = self.inner.file_flight(id, &positions, &request)?;
         touched_js(&touched, None)
     }

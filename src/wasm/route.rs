@@ -48,7 +48,7 @@ fn take_on_progress(options: JsValue) -> Result<(JsValue, Option<js_sys::Functio
 }
 
 /// A route argument as positions.
-fn route_of(route: &JsValue) -> Result<Vec<DVec2>, JsValue> {
+pub(super) fn route_of(route: &JsValue) -> Result<Vec<DVec2>, JsValue> {
     let text = text_of(route, "a route", "a route")?;
     Ok(read_route(&json_text(&text, "a route")?)?)
 }
