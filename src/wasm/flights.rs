@@ -4,10 +4,12 @@
 use super::convert::{options_from_js, set};
 use super::error::ArgError;
 use super::live::touched_js;
+use super::load::matrix_of;
 use super::route::route_of;
 use super::Field;
 use crate::route::{
-    CheckInput, Conflict, ConflictInput, FileInput, FlightError, CONFLICT_OPTIONS, FILE_OPTIONS,
+    CheckInput, Conflict, ConflictInput, FileInput, FlightError, PlanInput, CONFLICT_OPTIONS,
+    FILE_OPTIONS,
 };
 use wasm_bindgen::prelude::*;
 
@@ -57,8 +59,20 @@ impl Field {
         #[wasm_bindgen(unchecked_param_type = "RouteInput | Plan")] route: JsValue,
         #[wasm_bindgen(unchecked_param_type = "FileFlightOptions")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
-        let o: FileInput = options_from_js(options, "fileFlight", FILE_OPTIONS)?;
-        let request = o.resolve()?;
+        // `departure` and `speed` read by planRoute's reader, `repulsion` by the load's matrix
+        // reader (one copy of each in the wasm), against fileFlight's own names.
+        let o: PlanInput = options_from_js(options.clone(), "fileFlight", FILE_OPTIONS)?;
+        let repulsion = js_sys::Reflect::get(&options, &"repulsion".into()).unwrap_or_default();
+        let repulsion = match repulsion.is_undefined() || repulsion.is_null() {
+            true => None,
+            false => Some(matrix_of(repulsion, "repulsion")?),
+        };
+        let input = FileInput {
+            departure: o.departure,
+            speed: o.speed,
+            repulsion,
+        };
+        let request = input.resolve()?;
         let positions = route_of(&route)?;
         let touched = self.inner.file_flight(id, &positions, &request)?;
         touched_js(&touched, None)

@@ -46,11 +46,15 @@ fn named_matrices(
     for entry in js_sys::Object::entries(map).iter() {
         let pair = js_sys::Array::from(&entry);
         let entry = pair.get(0).as_string().unwrap_or_default();
-        let m: Matrix = serde_wasm_bindgen::from_value(pair.get(1))
-            .map_err(|e| OptionError::invalid(format!("{name}.{entry}"), e))?;
+        let m = matrix_of(pair.get(1), &format!("{name}.{entry}"))?;
         out.push((entry, m));
     }
     Ok(out)
+}
+
+/// A repulsion matrix given as option `name`.
+pub(super) fn matrix_of(v: JsValue, name: &str) -> Result<Matrix, OptionError> {
+    serde_wasm_bindgen::from_value(v).map_err(|e| OptionError::invalid(name, e))
 }
 
 /// `timeZones: { NAME: [[fromMs, toMs, offsetMinutes], …] }`, entry by entry.
