@@ -246,3 +246,36 @@ fn bad_options_say_which() {
     assert_eq!(e.kind(), "input");
     assert!(f.is_static());
 }
+
+#[test]
+fn on_the_sphere_the_times_are_the_lengths_a_check_measures() {
+    let mut f = load_str(
+        r#"{"type": "Point", "coordinates": [10, 10]}"#,
+        &LoadOptions::default(),
+    )
+    .unwrap();
+    let r = route(&[[-86.93, 40.42], [-86.90, 40.43], [-86.90, 40.45]]);
+    let req = FileInput {
+        departure: Some(Instant::Text("2026-06-01T14:00:00Z".into())),
+        speed: Some(12.0),
+        repulsion: Some([[2500.0, 0.0], [0.0, 2500.0]]),
+    }
+    .resolve()
+    .unwrap();
+    f.file_flight("f", &r, &req).unwrap();
+    let flight = f.flights().next().unwrap();
+    let (p, t) = (&flight.track.positions, &flight.track.times);
+    let length = |k: usize| {
+        f.check_route(&r[..=k], &CheckOptions::default())
+            .unwrap()
+            .length
+    };
+    for k in 1..r.len() {
+        let i = p.iter().position(|&q| q == r[k]).unwrap();
+        assert!((t[i] - (T + length(k) / 12.0)).abs() < 1e-6, "vertex {k}");
+    }
+    // No two consecutive vertices more than 50 m apart (√2500), measured as the check does.
+    for w in p.windows(2) {
+        assert!(f.check_route(w, &CheckOptions::default()).unwrap().length <= 50.0 + 1e-9);
+    }
+}
