@@ -270,8 +270,8 @@ fn on_the_sphere_the_times_are_the_lengths_a_check_measures() {
             .unwrap()
             .length
     };
-    for k in 1..r.len() {
-        let i = p.iter().position(|&q| q == r[k]).unwrap();
+    for (k, &vertex) in r.iter().enumerate().skip(1) {
+        let i = p.iter().position(|&q| q == vertex).unwrap();
         assert!((t[i] - (T + length(k) / 12.0)).abs() < 1e-6, "vertex {k}");
     }
     // No two consecutive vertices more than 50 m apart (√2500), measured as the check does.
