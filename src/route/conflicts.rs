@@ -14,7 +14,7 @@
 use super::check::validate_limit_lambda;
 use super::minimize::{crossing, golden};
 use super::{CheckOptions, RouteError};
-use crate::field::{Field, Flight};
+use crate::field::{Field, Flight, Part};
 use crate::geo::Aabb;
 use glam::DVec2;
 
@@ -147,10 +147,20 @@ impl Field {
         cuts.retain(|&t| t >= t0 && t <= t1);
         crate::math::sort_f64(&mut cuts);
         cuts.dedup();
+        let q_cut = -limit.ln();
         for w in cuts.windows(2) {
             let (a, b) = (w[0], w[1]);
-            // −σ, as the minimisers take it, of the vertex of y active at the piece's start.
-            let mut f = |t: f64| -self.value_of(x, y, t.max(a).min(b), a);
+            // The vertex of y active on the piece; a piece whose stretch of x's line stays
+            // outside its reach at the limit is below it throughout.
+            let Some(part) = self.vertex_part(y, a) else {
+                continue;
+            };
+            let line = Aabb::of_points([a, b].into_iter().filter_map(|t| position(x, t)));
+            if !line.is_some_and(|l| meets(l, part.reach(q_cut))) {
+                continue;
+            }
+            // −σ, as the minimisers take it.
+            let mut f = |t: f64| -value_at(x, part, t.max(a).min(b));
             let (tm, fm) = golden(&mut f, a, b);
             if -fm > out.value {
                 (out.value, out.time) = (-fm, tm);
@@ -172,21 +182,20 @@ impl Field {
         }
         out
     }
-    /// σ at `x`'s position at `t` of `y`'s vertex unit active at `at` (0 where there is none).
-    #[inline(never)]
-    fn value_of(&self, x: &Flight, y: &Flight, t: f64, at: f64) -> f64 {
+
+    /// The part of `y`'s vertex unit active at `t`.
+    fn vertex_part(&self, y: &Flight, t: f64) -> Option<&Part> {
         let windows = &y.track.windows;
-        let k = windows.partition_point(|w| w.1 <= at);
-        let part = windows
-            .get(k)
-            .filter(|w| w.0 <= at)
-            .and_then(|_| y.units.get(k))
-            .and_then(|&u| self.unit_parts(u as usize).first());
-        match (part, position(x, t)) {
-            (Some(part), Some(p)) => crate::math::exp(-part.q_at(p)),
-            _ => 0.0,
-        }
+        let k = windows.partition_point(|w| w.1 <= t);
+        windows.get(k).filter(|w| w.0 <= t)?;
+        self.unit_parts(*y.units.get(k)? as usize).first()
     }
+}
+
+/// σ of `part` at `x`'s position at `t`.
+#[inline(never)]
+fn value_at(x: &Flight, part: &Part, t: f64) -> f64 {
+    position(x, t).map_or(0.0, |p| crate::math::exp(-part.q_at(p)))
 }
 
 /// What [`Field::inside`] found: the first and last instant at or above the limit (none:
