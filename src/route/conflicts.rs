@@ -7,7 +7,9 @@
 //! active vertex changes, `a` moves on a line and `b`'s unit stands still, so `q` is a convex
 //! quadratic in time and the value has one peak: on each such piece the peak is found by
 //! golden-section search and the instants where the value crosses the limit by bisection
-//! (`minimize`), to the resolution of the times. Nothing is sampled between the pieces' ends;
+//! (`minimize`), to the resolution of the times; a piece whose stretch of `a`'s line stays
+//! outside the box where `b`'s vertex reaches the limit is skipped (below it throughout).
+//! Nothing is sampled between the pieces' ends;
 //! what is modelled rather than exact is the track itself: the field holds a flight at its
 //! vertices, not between them (format §8.4 on the vertex spacing).
 
