@@ -92,7 +92,11 @@ test("vite build emits the wasm among the assets", async () => {
   assert.ok(assets.some((f) => /^rgeofield_bg-.+\.wasm$/.test(f)), assets.join(", "));
 });
 
-test("the built page (vite preview) loads the wasm and computes what the Node build does", async () => {
+// A browser step that never answers fails its test after TEST_TIMEOUT_MS instead of stopping the
+// test command (playwright's newPage and evaluate wait without limit).
+const TEST_TIMEOUT_MS = 120000;
+
+test("the built page (vite preview) loads the wasm and computes what the Node build does", { timeout: TEST_TIMEOUT_MS }, async () => {
   const server = await serve("preview");
   try {
     const { result, status, wasm } = await loadPage(server.url);
@@ -107,7 +111,7 @@ test("the built page (vite preview) loads the wasm and computes what the Node bu
   }
 });
 
-test("vite dev with the documented configuration serves the same page", async () => {
+test("vite dev with the documented configuration serves the same page", { timeout: TEST_TIMEOUT_MS }, async () => {
   const server = await serve("dev");
   try {
     const { result } = await loadPage(server.url);
