@@ -83,8 +83,10 @@ stage_build() {
   bash "$ROOT/scripts/build.sh"
 }
 
+# One test file at a time: the Vite consumer test's page in Chromium hung in a clean clone while
+# the CLI's tile workers and the other files ran beside it (two cores).
 stage_package() {
-  node --test --test-reporter=spec "$ROOT/tests/js/" "$ROOT/tests/types/"
+  node --test --test-reporter=spec --test-concurrency=1 "$ROOT/tests/js/" "$ROOT/tests/types/"
 }
 
 # One test file at a time: the browser tests and the client tests share two cores.
