@@ -128,9 +128,12 @@ describe("keyboard only", () => {
 
   test("a route file loaded from its focusable control", async () => {
     const { page } = s;
+    // Listen before moving the focus: Playwright turns the chooser's interception on without
+    // waiting for it, and a key press sent at once can reach the page before it is on (the
+    // dialog then opens unintercepted and no event comes).
+    const chooser = page.waitForEvent("filechooser");
     await tabTo(page, "#route-file");
     const line = { type: "LineString", coordinates: [FREE_START, FREE_GOAL].map((p) => p.split(",").map(Number).reverse()) };
-    const chooser = page.waitForEvent("filechooser");
     await page.keyboard.press("Space");
     await (await chooser).setFiles({ name: "free.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(line)) });
     // The file is read before its check starts: until then the panel still shows the last plan.

@@ -66,6 +66,7 @@ async function serve(mode) {
     child.stdout.on("data", listen);
     child.stderr.on("data", listen);
     child.on("exit", (code) => reject(new Error(`vite ${mode} exited (${code}):\n${output}`)));
+    setTimeout(() => reject(new Error(`vite ${mode} did not say it listens in 30 s:\n${output}`)), 30000).unref();
   });
   const stop = () =>
     new Promise((resolve) => {
@@ -76,19 +77,39 @@ async function serve(mode) {
   return { url: `http://127.0.0.1:${port}/`, stop };
 }
 
-/** The page's result in Chromium, and the wasm responses it received. */
+/**
+ * The page's result in Chromium, and the wasm responses it received. A step that does not finish
+ * in time fails with the step's name and what the page printed and requested until then.
+ */
 async function loadPage(url) {
-  const page = await chrome.browser.newPage();
+  const seen = [];
+  const step = async (name, work, ms = 30000) => {
+    let timer;
+    const late = new Promise((_, reject) => {
+      timer = setTimeout(() => reject(new Error(`${name} did not finish in ${ms / 1000} s; the page until then:\n${seen.join("\n") || "(nothing)"}`)), ms);
+    });
+    try {
+      return await Promise.race([work(), late]);
+    } finally {
+      clearTimeout(timer);
+    }
+  };
+  const page = await step("newPage", () => chrome.browser.newPage());
   const wasm = [];
+  page.on("console", (m) => seen.push(`console ${m.type()}: ${m.text()}`));
+  page.on("pageerror", (e) => seen.push(`page error: ${e.message}`));
+  page.on("requestfailed", (r) => seen.push(`request failed: ${r.url()} (${r.failure()?.errorText})`));
   page.on("response", (r) => {
+    seen.push(`response ${r.status()} ${r.url()}`);
     if (r.url().endsWith(".wasm")) wasm.push({ url: r.url(), status: r.status(), type: r.headers()["content-type"] });
   });
   try {
-    await page.goto(url);
-    await page.waitForFunction(() => window.rgeofieldResult !== undefined, null, { timeout: 30000 });
-    return { result: await page.evaluate(() => window.rgeofieldResult), status: await page.textContent("#status"), wasm };
+    await step("goto", () => page.goto(url));
+    await step("the page's result", () => page.waitForFunction(() => window.rgeofieldResult !== undefined, null, { timeout: 0 }));
+    const result = await step("reading the result", () => page.evaluate(() => window.rgeofieldResult));
+    return { result, status: await step("reading the status", () => page.textContent("#status")), wasm };
   } finally {
-    await page.close();
+    await step("closing the page", () => page.close(), 10000).catch((e) => seen.push(String(e)));
   }
 }
 
