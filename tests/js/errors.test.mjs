@@ -1,17 +1,11 @@
 // Errors reach JavaScript as Error objects with a stable `kind` (the list is in src/error.rs):
 // one case or more for every kind a call can throw.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { installPackage } from "./helpers.mjs";
+import { describe, test } from "node:test";
+import { withInstalledPackage } from "./helpers.mjs";
 
-let project;
 let rg;
-
-before(async () => {
-  project = await installPackage();
-  rg = await project.importConsumer();
-});
-after(() => project?.cleanup());
+withInstalledPackage((module) => (rg = module));
 
 const PLANAR = { coordinates: "planar" };
 const A = [[4, 0], [0, 4]];

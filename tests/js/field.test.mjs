@@ -1,16 +1,10 @@
 // The installed npm package, used from plain Node ESM: `import { Field } from "rgeofield"`.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { installPackage } from "./helpers.mjs";
+import { describe, test } from "node:test";
+import { withInstalledPackage } from "./helpers.mjs";
 
-let project;
 let rg; // the module namespace of "rgeofield", as the consumer project resolves it
-
-before(async () => {
-  project = await installPackage();
-  rg = await project.importConsumer();
-});
-after(() => project?.cleanup());
+withInstalledPackage((module) => (rg = module));
 
 const PLANAR = { coordinates: "planar" };
 const POINT_25 = { type: "Point", coordinates: [100, 0], repulsion: [[25, 0], [0, 25]] };

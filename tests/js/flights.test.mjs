@@ -2,17 +2,11 @@
 // departure at a speed, held as a predicted track), conflicts, re-filing and cancelling, and
 // the errors of bad options.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { installPackage } from "./helpers.mjs";
+import { describe, test } from "node:test";
+import { withInstalledPackage } from "./helpers.mjs";
 
-let project;
 let rg;
-
-before(async () => {
-  project = await installPackage();
-  rg = await project.importConsumer();
-});
-after(() => project?.cleanup());
+withInstalledPackage((module) => (rg = module));
 
 const T = Date.parse("2026-06-01T14:00:00Z");
 const REPULSION = [[900, 0], [0, 900]];

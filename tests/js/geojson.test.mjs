@@ -2,17 +2,11 @@
 // §1.10, §6.3), through the installed npm package: issue severities, repeated keys decided per
 // feature, the collections load option, and field.toGeoJSON in both encodings.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { installPackage } from "./helpers.mjs";
+import { describe, test } from "node:test";
+import { withInstalledPackage } from "./helpers.mjs";
 
-let project;
 let rg;
-
-before(async () => {
-  project = await installPackage();
-  rg = await project.importConsumer();
-});
-after(() => project?.cleanup());
+withInstalledPackage((module) => (rg = module));
 
 const PLANAR = { coordinates: "planar" };
 const feature = (geometry, properties = {}) => ({ type: "Feature", properties, geometry });

@@ -6,6 +6,7 @@ import { existsSync } from "node:fs";
 import { mkdtemp, rm, writeFile } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
+import { after, before } from "node:test";
 import { fileURLToPath, pathToFileURL } from "node:url";
 import { promisify } from "node:util";
 
@@ -55,6 +56,19 @@ export async function installPackage() {
     importConsumer: () => import(pathToFileURL(join(dir, "consumer.mjs")).href),
     cleanup: () => rm(dir, { recursive: true, force: true }),
   };
+}
+
+/**
+ * The installed package for one test file: installs it before the file's tests, removes it after
+ * them, and hands "rgeofield" (as the consumer project resolves it) to `use` before any test runs.
+ */
+export function withInstalledPackage(use) {
+  let project;
+  before(async () => {
+    project = await installPackage();
+    use(await project.importConsumer());
+  });
+  after(() => project?.cleanup());
 }
 
 /** Runs ESM `code` with Node in the consumer project (bare imports resolve from there). */

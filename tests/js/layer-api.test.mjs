@@ -1,17 +1,11 @@
 // What the Leaflet layer asks the core, through the installed package: units switching between
 // two instants, touched tiles, route profiles, option validation and the Earth's radius.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { installPackage } from "./helpers.mjs";
+import { describe, test } from "node:test";
+import { withInstalledPackage } from "./helpers.mjs";
 
-let project;
 let rg;
-
-before(async () => {
-  project = await installPackage();
-  rg = await project.importConsumer();
-});
-after(() => project?.cleanup());
+withInstalledPackage((module) => (rg = module));
 
 const PLANAR = { coordinates: "planar" };
 const A = [[25, 0], [0, 25]];

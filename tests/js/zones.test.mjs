@@ -2,17 +2,11 @@
 // reach the core, and what a zone document loads is visible from JavaScript.
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
-import { after, before, describe, test } from "node:test";
-import { installPackage } from "./helpers.mjs";
+import { describe, test } from "node:test";
+import { withInstalledPackage } from "./helpers.mjs";
 
-let project;
 let rg;
-
-before(async () => {
-  project = await installPackage();
-  rg = await project.importConsumer();
-});
-after(() => project?.cleanup());
+withInstalledPackage((module) => (rg = module));
 
 const fixture = (name) => readFileSync(new URL(`../fixtures/geozones/${name}`, import.meta.url), "utf8");
 const ED318 = fixture("ed318.json");
