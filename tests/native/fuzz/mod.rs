@@ -212,6 +212,9 @@ fn exercise(bytes: &[u8], opts: &LoadOptions, r: &mut Rng, t: &mut Tally) -> Res
     Ok(())
 }
 
+/// Mutated inputs every run goes through, however long they take (then more until the time ends).
+const MIN_INPUTS: usize = 200;
+
 #[test]
 fn fuzz_the_pipeline() {
     let secs: f64 = std::env::var("RGEOFIELD_FUZZ_SECS")
@@ -240,7 +243,9 @@ fn fuzz_the_pipeline() {
         s.push_str("]}");
         s.into_bytes()
     }];
-    while Instant::now() < end || !inputs.is_empty() {
+    // At least MIN_INPUTS whatever the clock says: on a loaded machine the hostile case alone can
+    // take the whole time, and what the run covers must not depend on the machine's speed.
+    while t.inputs < MIN_INPUTS || Instant::now() < end || !inputs.is_empty() {
         let input = inputs.pop().unwrap_or_else(|| {
             let mut s = r.pick(&seeds).clone().into_bytes();
             let other = r.pick(&seeds).clone().into_bytes();
