@@ -9,26 +9,15 @@ import assert from "node:assert/strict";
 import { mkdir } from "node:fs/promises";
 import { join } from "node:path";
 import { after, before, describe, test } from "node:test";
-import { ARTIFACTS, launchBrowser, startDevServer } from "./browser.mjs";
-import { axeViolations, HOSPITAL, openPage, planFreeRoute, screenPoint, setFault, settled } from "./page.mjs";
+import { ARTIFACTS } from "./browser.mjs";
+import { axeViolations, HOSPITAL, openPage, planFreeRoute, screenPoint, serverAndBrowser, setFault, settled } from "./page.mjs";
 
 const DESKTOP = { viewport: { width: 1366, height: 768 }, bypassCSP: true };
 const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, bypassCSP: true };
 /** Requests that fail on purpose in these tests (the search, the injected fault). */
 const EXPECTED = /^console: Failed to load resource: the server responded with a status of (404|500)/;
 
-let dev;
-let chrome;
-
-before(async () => {
-  dev = await startDevServer({ faults: true });
-  chrome = await launchBrowser();
-  await mkdir(ARTIFACTS, { recursive: true });
-});
-after(async () => {
-  await chrome?.close();
-  await dev?.close();
-});
+const env = serverAndBrowser({ server: { faults: true }, start: () => mkdir(ARTIFACTS, { recursive: true }) });
 
 const shoot = (page, state) => page.screenshot({ path: join(ARTIFACTS, `a11y-${state}.png`) });
 
@@ -67,7 +56,7 @@ const startFrom = (page, point, latlon) =>
 describe("the page at 1366 × 768", () => {
   let s;
   before(async () => {
-    s = await openPage(chrome, dev, "?tiles=none", { context: DESKTOP });
+    s = await openPage(env.chrome, env.dev, "?tiles=none", { context: DESKTOP });
   });
   after(() => s?.close());
 
@@ -195,8 +184,8 @@ describe("the page at 1366 × 768", () => {
 });
 
 test("with the fault banner: no serious or critical violation", async () => {
-  await setFault(dev, "500");
-  const s = await openPage(chrome, dev, "?tiles=none", { context: DESKTOP });
+  await setFault(env.dev, "500");
+  const s = await openPage(env.chrome, env.dev, "?tiles=none", { context: DESKTOP });
   try {
     await s.page.waitForFunction(() => !document.getElementById("banner").hidden);
     // The readout on the map says what is unknown under the pointer (the backend's data is missing).
@@ -207,13 +196,13 @@ test("with the fault banner: no serious or critical violation", async () => {
     await assertAccessible(s.page, "fault");
     assert.deepEqual(s.problems.filter((p) => !EXPECTED.test(p)), []);
   } finally {
-    await setFault(dev, "none");
+    await setFault(env.dev, "none");
     await s.close();
   }
 });
 
 test("the agents demo: no serious or critical violation", async () => {
-  const s = await openPage(chrome, dev, "?demo=agents&tiles=none", { context: DESKTOP });
+  const s = await openPage(env.chrome, env.dev, "?demo=agents&tiles=none", { context: DESKTOP });
   try {
     await s.page.waitForFunction(() => /simulated agents, \d+ reporting/.test(document.getElementById("agents-note").textContent));
     await assertAccessible(s.page, "agents");
@@ -224,7 +213,7 @@ test("the agents demo: no serious or critical violation", async () => {
 });
 
 test("at a phone's width with touch: no serious or critical violation, 24 px targets, a tap sets the start where it was", async () => {
-  const s = await openPage(chrome, dev, "?tiles=none", { context: PHONE });
+  const s = await openPage(env.chrome, env.dev, "?tiles=none", { context: PHONE });
   try {
     const { page } = s;
     await assertAccessible(page, "phone");

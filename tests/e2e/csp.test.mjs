@@ -4,39 +4,27 @@
 // no policy violation and no console error; and the policy is really enforced (an inline script
 // is refused).
 import assert from "node:assert/strict";
-import { after, before, test } from "node:test";
-import { launchBrowser, startDevServer } from "./browser.mjs";
-import { HOSPITAL, openPage, planFreeRoute, recordViolations, routeDone, RUNWAY, screenPoint, settled } from "./page.mjs";
+import { test } from "node:test";
+import { HOSPITAL, openPage, planFreeRoute, recordViolations, routeDone, RUNWAY, screenPoint, serverAndBrowser, settled } from "./page.mjs";
 
-let dev;
-let chrome;
-
-before(async () => {
-  dev = await startDevServer();
-  chrome = await launchBrowser();
-});
-after(async () => {
-  await chrome?.close();
-  await dev?.close();
-});
-
+const env = serverAndBrowser();
 
 const violations = (page) => page.evaluate(() => window.__violations);
 const cspMessages = (problems) => problems.filter((p) => /Content.Security.Policy|Refused to/i.test(p));
 
 test("the policy: no 'unsafe-eval' nor 'unsafe-inline', WebAssembly allowed, on the page and what it loads", async () => {
-  assert.doesNotMatch(dev.policy, /'unsafe-eval'|'unsafe-inline'/);
-  assert.match(dev.policy, /script-src 'self' 'wasm-unsafe-eval' 'sha256-[A-Za-z0-9+/]+=*'(;|$)/);
-  assert.match(dev.policy, /style-src 'self'(;|$)/);
-  assert.match(dev.policy, /worker-src 'self'(;|$)/);
+  assert.doesNotMatch(env.dev.policy, /'unsafe-eval'|'unsafe-inline'/);
+  assert.match(env.dev.policy, /script-src 'self' 'wasm-unsafe-eval' 'sha256-[A-Za-z0-9+/]+=*'(;|$)/);
+  assert.match(env.dev.policy, /style-src 'self'(;|$)/);
+  assert.match(env.dev.policy, /worker-src 'self'(;|$)/);
   for (const path of ["", "main.js", "app/route-worker.js", "pkg/rgeofield.js", "pkg/rgeofield_bg.wasm", "style.css", "locs/40.42,-86.92,100/0"]) {
-    const response = await fetch(`${dev.url}${path}`);
-    assert.equal(response.headers.get("content-security-policy"), dev.policy, `/${path}`);
+    const response = await fetch(`${env.dev.url}${path}`);
+    assert.equal(response.headers.get("content-security-policy"), env.dev.policy, `/${path}`);
   }
 });
 
 test("a whole session under the policy: no violation, no console error", async () => {
-  const s = await openPage(chrome, dev, "?tiles=none", { init: recordViolations });
+  const s = await openPage(env.chrome, env.dev, "?tiles=none", { init: recordViolations });
   try {
     const { page } = s;
     assert.deepEqual(await violations(page), [], "loading the page and the overlay");

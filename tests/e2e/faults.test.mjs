@@ -5,9 +5,8 @@
 // words, the last good field stays drawn, and the banner's Retry asks again and recovers once the
 // fault is cleared. Throughout, the Data section accounts for every feature received.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
+import { describe, test } from "node:test";
 import { HUGE_FEATURES, PARTIAL_FAULTS } from "../../www/server/faults.mjs";
-import { launchBrowser, startDevServer } from "./browser.mjs";
 import {
   accounting,
   assertNothingLost,
@@ -17,13 +16,12 @@ import {
   openPage,
   planFreeRoute,
   RUNWAY,
+  serverAndBrowser,
   setFault,
   settled,
   unitSummary,
 } from "./page.mjs";
 
-let dev;
-let chrome;
 let s;
 let normal; // the field and the accounting of the page before any fault
 
@@ -33,17 +31,13 @@ const TIMEOUT_MS = 1000;
 // The default limit's own case is "huge but under maxBytes" below, on a page of its own.
 const MAX_BYTES = 1024 * 1024;
 
-before(async () => {
-  dev = await startDevServer({ faults: true });
-  chrome = await launchBrowser();
-  s = await openPage(chrome, dev, `?tiles=none&timeout=${TIMEOUT_MS}&maxbytes=${MAX_BYTES}`);
-  normal = { units: await unitSummary(s.page), accounting: await accounting(s.page) };
-});
-after(async () => {
-  if (dev) await setFault(dev, "none");
-  await s?.close();
-  await chrome?.close();
-  await dev?.close();
+const env = serverAndBrowser({
+  server: { faults: true },
+  start: async ({ chrome, dev }) => {
+    s = await openPage(chrome, dev, `?tiles=none&timeout=${TIMEOUT_MS}&maxbytes=${MAX_BYTES}`);
+    normal = { units: await unitSummary(s.page), accounting: await accounting(s.page) };
+  },
+  stop: () => s?.close(),
 });
 
 const banner = (page) =>
@@ -144,7 +138,7 @@ describe("a failing backend: the banner says what happened, the last field stays
     test(`${mode}${extra}`, async () => {
       const { page } = s;
       const home = await view(page);
-      await setFault(dev, mode, extra);
+      await setFault(env.dev, mode, extra);
       await refetch(page);
       const shown = await bannerShown(page);
       assert.equal(shown.kind, "error");
@@ -169,7 +163,7 @@ describe("a failing backend: the banner says what happened, the last field stays
       // The fault is cleared: Retry recovers.
       await restore(page, home);
       await settled(page);
-      await setFault(dev, "none");
+      await setFault(env.dev, "none");
       if ((await banner(page)).shown) await retry(page);
       assert.equal((await banner(page)).shown, false, "the banner is gone");
       assert.equal(await page.getAttribute("#status", "data-state"), "ready");
@@ -181,7 +175,7 @@ describe("a failing backend: the banner says what happened, the last field stays
 
   test("a slow answer within the timeout shows the loading state, then the field", async () => {
     const { page } = s;
-    await setFault(dev, "slow", `&delay=${TIMEOUT_MS / 2}&count=1`);
+    await setFault(env.dev, "slow", `&delay=${TIMEOUT_MS / 2}&count=1`);
     await refetch(page);
     await page.waitForFunction(
       () => document.getElementById("status").dataset.state === "loading" && document.getElementById("map").classList.contains("is-loading"),
@@ -199,7 +193,7 @@ describe("answers that load, with problems", () => {
   test("partial: the bad features are rejected with their reasons, the good ones load, nothing is lost", async () => {
     const { page } = s;
     const home = await view(page);
-    await setFault(dev, "partial");
+    await setFault(env.dev, "partial");
     await refetch(page);
     const shown = await bannerShown(page);
     assert.equal(shown.kind, "warning");
@@ -231,7 +225,7 @@ describe("answers that load, with problems", () => {
     assert.equal((await banner(page)).kind, "warning", "still partial: the warning is back");
     await restore(page, home);
     await settled(page);
-    await setFault(dev, "none");
+    await setFault(env.dev, "none");
     await retry(page);
     assert.equal((await banner(page)).shown, false);
     const recovered = await accounting(page);
@@ -243,14 +237,14 @@ describe("answers that load, with problems", () => {
   test("huge but under maxBytes: 100 000 extra features load, and the counts add up", async (t) => {
     // A page of its own, with the default timeout (10 s): a field of 100 000 units keeps the
     // page's thread (and its garbage collector) busier than the 1 s the other tests wait.
-    const big = await openPage(chrome, dev, "?tiles=none");
+    const big = await openPage(env.chrome, env.dev, "?tiles=none");
     t.after(() => big.close());
     const { page } = big;
     const home = await view(page);
     const began = Date.now();
     const extra = 100000;
     assert.ok(extra < HUGE_FEATURES);
-    await setFault(dev, "huge", `&features=${extra}`);
+    await setFault(env.dev, "huge", `&features=${extra}`);
     await refetch(page);
     await page.waitForFunction((n) => window.rgeofieldDemo.layer.getField().unitCount >= n, normal.units.count + extra, { timeout: 30000 });
     await settled(page, 30000);
@@ -269,7 +263,7 @@ describe("answers that load, with problems", () => {
     // Nothing failed, so there is no Retry button; the layer's reload() is what it would call.
     await restore(page, home);
     await settled(page);
-    await setFault(dev, "none");
+    await setFault(env.dev, "none");
     await page.evaluate(() => {
       window.rgeofieldDemo.layer.reload();
     });

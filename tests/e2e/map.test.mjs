@@ -9,7 +9,7 @@ import assert from "node:assert/strict";
 import { copyFile, mkdir, writeFile } from "node:fs/promises";
 import { join } from "node:path";
 import { after, before, describe, test } from "node:test";
-import { ARTIFACTS, launchBrowser, ROOT, startDevServer } from "./browser.mjs";
+import { ARTIFACTS, ROOT, startDevServer } from "./browser.mjs";
 import {
   accounting,
   assertGreen,
@@ -23,23 +23,14 @@ import {
   routeDone,
   RUNWAY,
   screenPoint,
+  serverAndBrowser,
   settled,
   unitSummary,
 } from "./page.mjs";
 
-let dev;
-let chrome;
+const env = serverAndBrowser();
 
-before(async () => {
-  dev = await startDevServer();
-  chrome = await launchBrowser();
-});
-after(async () => {
-  await chrome?.close();
-  await dev?.close();
-});
-
-const openPage = (query, options) => open(chrome, dev, query, options);
+const openPage = (query, options) => open(env.chrome, env.dev, query, options);
 
 /** The page's tile measures (rgeofield:tile): count, size, median, p90 and max ms. */
 async function tileStats(page) {

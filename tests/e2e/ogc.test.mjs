@@ -11,8 +11,8 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { after, before, describe, test } from "node:test";
 import { ogcFeatures, SourceError } from "../../www/package/sources.js";
-import { launchBrowser, ROOT, startDevServer } from "./browser.mjs";
-import { openPage, screenPoint, settled } from "./page.mjs";
+import { ROOT } from "./browser.mjs";
+import { openPage, screenPoint, serverAndBrowser, settled } from "./page.mjs";
 import { startPygeoapi, VENV } from "./pygeoapi.mjs";
 import { failure } from "./failure.mjs";
 
@@ -157,22 +157,13 @@ describe("ogcFeatures against pygeoapi", () => {
 });
 
 describe("the page pointed at pygeoapi", () => {
-  let dev;
-  let chrome;
-  before(async () => {
-    dev = await startDevServer();
-    chrome = await launchBrowser();
-  });
-  after(async () => {
-    await chrome?.close();
-    await dev?.close();
-  });
+  const env = serverAndBrowser();
 
   const query = (collection, view, more = "") =>
     `?tiles=none&backend=none&data=none&ogc=${encodeURIComponent(ogc.url)}&collection=${collection}&view=${view}${more}`;
 
   test("?ogc=URL&collection=…: the field drawn is the one of the same data loaded directly", async () => {
-    const s = await openPage(chrome, dev, query("plain", "40.425,-86.92,13", "&ogclimit=6"));
+    const s = await openPage(env.chrome, env.dev, query("plain", "40.425,-86.92,13", "&ogclimit=6"));
     try {
       const text = await readFile(PLAIN, "utf8");
       const result = await s.page.evaluate(async (fixture) => {
@@ -204,7 +195,7 @@ describe("the page pointed at pygeoapi", () => {
   });
 
   test("the bundled dataset served in the standard encoding draws the field of the file itself", async () => {
-    const s = await openPage(chrome, dev, query("lafayette", "40.43,-86.9,13", "&ogclimit=10"));
+    const s = await openPage(env.chrome, env.dev, query("lafayette", "40.43,-86.9,13", "&ogclimit=10"));
     try {
       const text = await readFile(LAFAYETTE, "utf8");
       const result = await s.page.evaluate(async (file) => {
@@ -235,7 +226,7 @@ describe("the page pointed at pygeoapi", () => {
   });
 
   test("an area past the source's cap is reported, not drawn in part", async () => {
-    const s = await openPage(chrome, dev, query("plain", "40.425,-86.92,13", "&ogclimit=1"), { settle: false });
+    const s = await openPage(env.chrome, env.dev, query("plain", "40.425,-86.92,13", "&ogclimit=1"), { settle: false });
     try {
       await s.page.waitForFunction(() => document.getElementById("status").dataset.state === "error", null, { timeout: 20000 });
       const banner = await s.page.locator("#banner-text").textContent();
@@ -257,7 +248,7 @@ describe("the page pointed at pygeoapi", () => {
 
   test("a zone's properties: a tooltip where it is hovered, the details panel where it is clicked or asked with Enter", async () => {
     const zoneA = [40.4347, -86.9169];
-    const s = await openPage(chrome, dev, query("zones", `${zoneA[0]},${zoneA[1]},15`));
+    const s = await openPage(env.chrome, env.dev, query("zones", `${zoneA[0]},${zoneA[1]},15`));
     try {
       const { page } = s;
       const at = await screenPoint(page, zoneA);

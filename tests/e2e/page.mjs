@@ -266,19 +266,34 @@ export function recordViolations() {
  */
 export function sharedPage(query, options) {
   const shared = {};
-  let dev;
-  let chrome;
-  before(async () => {
-    dev = await startDevServer();
-    chrome = await launchBrowser();
-    Object.assign(shared, await openPage(chrome, dev, query, options));
-  });
-  after(async () => {
-    await shared.close?.();
-    await chrome?.close();
-    await dev?.close();
+  serverAndBrowser({
+    start: async ({ chrome, dev }) => Object.assign(shared, await openPage(chrome, dev, query, options)),
+    stop: () => shared.close?.(),
   });
   return shared;
+}
+
+/**
+ * The dev server (`server`: its options) and Chromium (`browser`: launchBrowser's) for the tests
+ * of a file or suite: started before them and closed after them. Returns { dev, chrome }, filled
+ * in before the first test. `start(env)` runs once both are up (to open a shared page, say),
+ * `stop()` before they close; a server with faults has them switched off first, so that no held
+ * answer keeps a page from closing.
+ */
+export function serverAndBrowser({ server = {}, browser = {}, start, stop } = {}) {
+  const env = {};
+  before(async () => {
+    env.dev = await startDevServer(server);
+    env.chrome = await launchBrowser(browser);
+    await start?.(env);
+  });
+  after(async () => {
+    if (server.faults && env.dev) await setFault(env.dev, "none");
+    await stop?.();
+    await env.chrome?.close();
+    await env.dev?.close();
+  });
+  return env;
 }
 
 /** axe-core's browser build (www/node_modules): an inline script, so its pages open with `bypassCSP`. */

@@ -2,9 +2,8 @@
 // typed positions in the worker, check a hand-drawn and a loaded route across the KLAF runway,
 // re-plan when λ and the limit change, cancel, and the page keeps drawing frames while planning.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { launchBrowser, startDevServer } from "./browser.mjs";
-import { readNumber, screenPoint } from "./page.mjs";
+import { describe, test } from "node:test";
+import { readNumber, screenPoint, serverAndBrowser } from "./page.mjs";
 
 /** Both north of the Wabash (a restricted line: a wall at any limit), either side of the runway. */
 const START = "40.4118,-86.965";
@@ -15,13 +14,12 @@ const ACROSS_RUNWAY = [
   [40.4085, -86.935],
 ];
 
-let dev;
-let chrome;
 let session;
 
-before(async () => {
-  dev = await startDevServer();
-  chrome = await launchBrowser();
+const env = serverAndBrowser({ start: openSession, stop: () => session?.close() });
+
+/** The page of every test in this file, ready: { page, problems, close() }. */
+async function openSession({ chrome, dev }) {
   const context = await chrome.browser.newContext({ viewport: { width: 1280, height: 800 } });
   const page = await context.newPage();
   const problems = [];
@@ -37,12 +35,7 @@ before(async () => {
     { timeout: 20000, polling: 50 },
   );
   session = { page, problems, close: () => context.close() };
-});
-after(async () => {
-  await session?.close();
-  await chrome?.close();
-  await dev?.close();
-});
+}
 
 /** Waits for the route panel to finish (ready, error or cancelled; not busy or idle) and returns it. */
 async function routeDone(page) {

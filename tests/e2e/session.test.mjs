@@ -4,17 +4,14 @@
 // layer's draw queue never holds one, and the canvases that still have pixels are never more than
 // the tiles of the view plus Leaflet's keepBuffer around them.
 import assert from "node:assert/strict";
-import { after, before, test } from "node:test";
-import { launchBrowser, startDevServer } from "./browser.mjs";
-import { openPage, settled } from "./page.mjs";
+import { test } from "node:test";
+import { openPage, serverAndBrowser, settled } from "./page.mjs";
 
-let dev;
-let chrome;
 let s;
 
-before(async () => {
-  dev = await startDevServer();
-  chrome = await launchBrowser();
+const env = serverAndBrowser({ start: openSession, stop: () => s?.close() });
+
+async function openSession({ chrome, dev }) {
   s = await openPage(chrome, dev, "?tiles=none");
   // Every canvas the layer makes, and every one Leaflet unloads (the test keeps them to look at).
   await s.page.evaluate(() => {
@@ -24,12 +21,7 @@ before(async () => {
     layer.on("tileunload", (e) => seen.unloaded.push(e.tile));
     window.__canvases = seen;
   });
-});
-after(async () => {
-  await s?.close();
-  await chrome?.close();
-  await dev?.close();
-});
+}
 
 /** Views over Lafayette, zoom 11–16, from a fixed pseudo-random sequence (the same every run). */
 function moves(n) {

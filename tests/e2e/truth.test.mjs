@@ -6,9 +6,18 @@
 // when the data has no time windows, a route downloads as GeoJSON.
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
-import { after, before, describe, test } from "node:test";
-import { launchBrowser, startDevServer } from "./browser.mjs";
-import { FREE_GOAL, FREE_START, openPage, planFreeRoute, readNumber, recordViolations, routeDone, setFault } from "./page.mjs";
+import { describe, test } from "node:test";
+import {
+  FREE_GOAL,
+  FREE_START,
+  openPage,
+  planFreeRoute,
+  readNumber,
+  recordViolations,
+  routeDone,
+  serverAndBrowser,
+  setFault,
+} from "./page.mjs";
 
 /** 240 m north of a hospital (400 m kernel): Ω ≈ 0.7 there, so a plan works at limit 1, not at 0.5. */
 const NEAR_HOSPITAL = "40.42935,-86.8807";
@@ -21,20 +30,12 @@ const ACROSS_RIVER = ["40.4237,-86.925", "40.4237,-86.88"];
 /** A line straight across runway 10/28, [lon, lat]: Ω reaches 1 on it. */
 const ACROSS_RUNWAY = [[-86.935, 40.417], [-86.935, 40.4085]];
 
-let dev;
-let chrome;
 let s;
 
-before(async () => {
-  dev = await startDevServer({ faults: true });
-  chrome = await launchBrowser();
-  s = await openPage(chrome, dev, "?tiles=none", { init: recordViolations });
-});
-after(async () => {
-  if (dev) await setFault(dev, "none");
-  await s?.close();
-  await chrome?.close();
-  await dev?.close();
+const env = serverAndBrowser({
+  server: { faults: true },
+  start: async ({ chrome, dev }) => (s = await openPage(chrome, dev, "?tiles=none", { init: recordViolations })),
+  stop: () => s?.close(),
 });
 
 /** Sets λ and the limit, waits out the re-plan they start (if any), then plans start → goal. */
@@ -173,7 +174,7 @@ describe("messages in plain words", () => {
 
   test("a search the server fails (HTTP 500): said in words, with a Retry that searches again and succeeds", async () => {
     const { page } = s;
-    await setFault(dev, "500", "&count=1");
+    await setFault(env.dev, "500", "&count=1");
     await page.fill("#search-text", "Purdue University");
     await page.press("#search-text", "Enter");
     await page.waitForFunction(() => !document.getElementById("banner").hidden);

@@ -4,22 +4,10 @@
 // slow is hatched until its answer arrives, then green where nothing restricts. Headless
 // Chromium with software WebGL (MapLibre), the real libraries, pixels read off screenshots.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { launchBrowser, startDevServer } from "./browser.mjs";
-import { looksGreen, setFault, shownPixels } from "./page.mjs";
+import { describe, test } from "node:test";
+import { looksGreen, serverAndBrowser, setFault, shownPixels } from "./page.mjs";
 
-let dev;
-let chrome;
-
-before(async () => {
-  dev = await startDevServer({ faults: true });
-  chrome = await launchBrowser({ webgl: true });
-});
-after(async () => {
-  if (dev) await setFault(dev, "none");
-  await chrome?.close();
-  await dev?.close();
-});
+const env = serverAndBrowser({ server: { faults: true }, browser: { webgl: true } });
 
 /** Points every 24 px over the map that nothing covers (controls, the readout, the banner). */
 const mapPoints = (page) =>
@@ -38,9 +26,13 @@ const mapPoints = (page) =>
     return out;
   });
 
-/** Resolves once the map has drawn everything it has (MapLibre: idle; OpenLayers: rendercomplete). */
-const drawn = (page) =>
-  page.evaluate(async () => {
+/**
+ * Resolves once the layer has no tile waiting to be drawn (in the workers or on the main thread)
+ * and the map has then drawn everything it has (MapLibre: idle; OpenLayers: rendercomplete).
+ */
+const drawn = async (page) => {
+  await page.waitForFunction(() => !window.rgeofieldDemo.layer.isDrawing(), null, { timeout: 30000, polling: 50 });
+  await page.evaluate(async () => {
     const { kind, map } = window.rgeofieldDemo;
     await new Promise((resolve) => {
       if (kind === "maplibre") map.once("idle", resolve);
@@ -49,14 +41,15 @@ const drawn = (page) =>
       else map.render();
     });
   });
+};
 
 /** Opens the demo on `lib`, waiting for a status other than loading. */
 async function open(lib) {
-  const context = await chrome.browser.newContext({ viewport: { width: 1024, height: 768 } });
+  const context = await env.chrome.browser.newContext({ viewport: { width: 1024, height: 768 } });
   const page = await context.newPage();
   const problems = [];
   page.on("pageerror", (e) => problems.push(e.message));
-  await page.goto(`${dev.url}?tiles=none&map=${lib}`);
+  await page.goto(`${env.dev.url}?tiles=none&map=${lib}`);
   await page.waitForFunction(() => window.rgeofieldDemo && ["ready", "error"].includes(document.getElementById("status").dataset.state), null, { timeout: 30000, polling: 50 });
   await drawn(page);
   return { page, problems, close: () => context.close() };
@@ -67,7 +60,7 @@ const grey = ([r, g, b]) => Math.max(r, g, b) - Math.min(r, g, b) <= 40;
 for (const lib of ["maplibre", "openlayers"]) {
   describe(`?map=${lib}`, () => {
     test("the backend down at start-up: the view is hatched grey, nothing green; the legend keys the hatch", async () => {
-      await setFault(dev, "drop");
+      await setFault(env.dev, "drop");
       const s = await open(lib);
       try {
         const { page } = s;
@@ -89,7 +82,7 @@ for (const lib of ["maplibre", "openlayers"]) {
         assert.match(await page.textContent("#probe-units li.rgeofield-readout-unknown"), /^Restrictions unknown here: nothing from the restrictions server \(127\.0\.0\.1:\d+\) \(its load failed\)$/);
         assert.deepEqual(s.problems, []);
       } finally {
-        await setFault(dev, "none");
+        await setFault(env.dev, "none");
         await s.close();
       }
     });
@@ -99,7 +92,7 @@ for (const lib of ["maplibre", "openlayers"]) {
       try {
         const { page } = s;
         assert.equal(await page.getAttribute("#status", "data-state"), "ready");
-        await setFault(dev, "slow", "&delay=6000&count=1"); // (within the page's 10 s timeout)
+        await setFault(env.dev, "slow", "&delay=6000&count=1"); // (within the page's 10 s timeout)
         // Far north of everything cached: the old field (nothing there) would draw it all green.
         await page.evaluate(() => {
           const { kind, map } = window.rgeofieldDemo;
@@ -117,10 +110,10 @@ for (const lib of ["maplibre", "openlayers"]) {
         await page.waitForFunction(() => document.getElementById("status").dataset.state === "ready", null, { timeout: 15000, polling: 50 });
         await drawn(page);
         const arrived = await shownPixels(page, await mapPoints(page));
-        assert.ok(arrived.filter(looksGreen).length >= 0.9 * arrived.length, "the free farmland is green once known");
+        assert.ok(arrived.filter(looksGreen).length >= 0.9 * arrived.length, `the free farmland is green once known: ${arrived.filter(looksGreen).length} of ${arrived.length} points`);
         assert.deepEqual(s.problems, []);
       } finally {
-        await setFault(dev, "none");
+        await setFault(env.dev, "none");
         await s.close();
       }
     });

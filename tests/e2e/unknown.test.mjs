@@ -5,22 +5,10 @@
 // and the banner does not claim a last field that never was. Data not arrived yet (a pan to a new
 // area while the backend is slow) is hatched too, until it arrives.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { launchBrowser, startDevServer } from "./browser.mjs";
-import { HOSPITAL, looksGreen, openPage, planFreeRoute, screenPoint, setFault, settled, shownPixels } from "./page.mjs";
+import { describe, test } from "node:test";
+import { HOSPITAL, looksGreen, openPage, planFreeRoute, screenPoint, serverAndBrowser, setFault, settled, shownPixels } from "./page.mjs";
 
-let dev;
-let chrome;
-
-before(async () => {
-  dev = await startDevServer({ faults: true });
-  chrome = await launchBrowser();
-});
-after(async () => {
-  if (dev) await setFault(dev, "none");
-  await chrome?.close();
-  await dev?.close();
-});
+const env = serverAndBrowser({ server: { faults: true } });
 
 /**
  * Points every 16 px over the visible map (not under the banner, the panel, a control or the
@@ -73,7 +61,7 @@ describe("the backend down at start-up", () => {
   let free;
 
   test("with the backend up, the same view has restricted (not green) and free (green) points", async () => {
-    const s = await openPage(chrome, dev, "?tiles=none");
+    const s = await openPage(env.chrome, env.dev, "?tiles=none");
     try {
       const points = await mapPoints(s.page);
       restricted = points.filter((p) => p.value >= 0.5);
@@ -91,8 +79,8 @@ describe("the backend down at start-up", () => {
   });
 
   test("no restricted area is drawn green; the whole view is hatched unknown; the page says so", async () => {
-    await setFault(dev, "drop");
-    const s = await openPage(chrome, dev, "?tiles=none");
+    await setFault(env.dev, "drop");
+    const s = await openPage(env.chrome, env.dev, "?tiles=none");
     try {
       const { page } = s;
       const said = await texts(page);
@@ -140,7 +128,7 @@ describe("the backend down at start-up", () => {
       // first view: the plan may have brought the map to the route).
       await page.evaluate(() => window.rgeofieldDemo.map.setView([40.43, -86.9], 13, { animate: false }));
       await settled(page);
-      await setFault(dev, "none");
+      await setFault(env.dev, "none");
       // (Retry, unless a load of the map's own got there first.)
       await page.evaluate(() => document.getElementById("banner").hidden || document.getElementById("banner-retry").click());
       await page.waitForFunction(() => window.rgeofieldDemo.layer.getField().units.some((u) => u.collection === "HOSPITALS"), null, { timeout: 15000 });
@@ -163,10 +151,10 @@ describe("the backend down at start-up", () => {
 
 describe("data not arrived yet", () => {
   test("a pan to a new area while the backend is slow: hatched until its answer arrives", async () => {
-    const s = await openPage(chrome, dev, "?tiles=none");
+    const s = await openPage(env.chrome, env.dev, "?tiles=none");
     try {
       const { page } = s;
-      await setFault(dev, "slow", "&delay=6000&count=1"); // (within the page's 10 s timeout)
+      await setFault(env.dev, "slow", "&delay=6000&count=1"); // (within the page's 10 s timeout)
       // Far north of everything cached: the old field (nothing there) would draw it all green.
       await page.evaluate(() => window.rgeofieldDemo.map.setView([41.2, -86.9], 13, { animate: false }));
       await page.waitForFunction(() => document.getElementById("status").dataset.state === "loading", null, { timeout: 5000, polling: 20 });
