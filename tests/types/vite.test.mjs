@@ -15,11 +15,6 @@ const VITE = join(ROOT, "www", "node_modules", "vite", "bin", "vite.js");
 let project;
 let chrome;
 let expected;
-// The two page tests (vite preview, vite dev) hung in their browser step on the first run in a
-// fresh clone, twice, and passed on every later run in the same clone; until that is understood
-// they run when RGEOFIELD_VITE_PAGES=1, and say so when skipped. The build test always runs.
-const PAGES = process.env.RGEOFIELD_VITE_PAGES === "1";
-const SKIP_PAGES = PAGES ? false : "skipped: RGEOFIELD_VITE_PAGES is not set (the page tests hang on a fresh clone's first run; see tests/types/vite.test.mjs)";
 
 before(async () => {
   project = await installPackage();
@@ -27,7 +22,7 @@ before(async () => {
     await cp(join(ROOT, "tests", "types", "vite-page", file), join(project.dir, file));
   }
   await sh(process.execPath, [VITE, "build", "--logLevel", "warn"], { cwd: project.dir });
-  if (PAGES) chrome = await launchBrowser();
+  chrome = await launchBrowser();
   const { Field } = await import(pathToFileURL(join(PKG, "node", "index.js")).href);
   const field = Field.fromRGeoJSON({ type: "Feature", geometry: { type: "Point", coordinates: [-86.9, 40.4] } });
   const tile = field.renderTile(12, 1058, 1539, { size: 256 });
@@ -53,14 +48,17 @@ function freePort() {
 /** Runs `vite MODE` on a free port until stopped: { url, stop() }. */
 async function serve(mode) {
   const port = await freePort();
+  // No colours: with CI set (as .ci/run does) Vite colours its output even into a pipe, and the
+  // address it prints is then split by escape codes.
   const child = spawn(process.execPath, [VITE, mode, "--host", "127.0.0.1", "--port", String(port), "--strictPort"], {
     cwd: project.dir,
+    env: { ...process.env, NO_COLOR: "1" },
     stdio: ["ignore", "pipe", "pipe"],
   });
   let output = "";
   await new Promise((resolve, reject) => {
     const listen = (chunk) => {
-      output += chunk;
+      output += String(chunk).replace(/\x1b\[[0-9;]*m/g, "");
       if (output.includes(`127.0.0.1:${port}`)) resolve();
     };
     child.stdout.on("data", listen);
@@ -122,7 +120,7 @@ test("vite build emits the wasm among the assets", async () => {
 // test command (playwright's newPage and evaluate wait without limit).
 const TEST_TIMEOUT_MS = 120000;
 
-test("the built page (vite preview) loads the wasm and computes what the Node build does", { timeout: TEST_TIMEOUT_MS, skip: SKIP_PAGES }, async () => {
+test("the built page (vite preview) loads the wasm and computes what the Node build does", { timeout: TEST_TIMEOUT_MS }, async () => {
   const server = await serve("preview");
   try {
     const { result, status, wasm } = await loadPage(server.url);
@@ -137,7 +135,7 @@ test("the built page (vite preview) loads the wasm and computes what the Node bu
   }
 });
 
-test("vite dev with the documented configuration serves the same page", { timeout: TEST_TIMEOUT_MS, skip: SKIP_PAGES }, async () => {
+test("vite dev with the documented configuration serves the same page", { timeout: TEST_TIMEOUT_MS }, async () => {
   const server = await serve("dev");
   try {
     const { result } = await loadPage(server.url);
