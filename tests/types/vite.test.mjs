@@ -65,6 +65,9 @@ async function serve(mode) {
     child.stderr.on("data", listen);
     child.on("exit", (code) => reject(new Error(`vite ${mode} exited (${code}):\n${output}`)));
     setTimeout(() => reject(new Error(`vite ${mode} did not say it listens in 30 s:\n${output}`)), 30000).unref();
+  }).catch((e) => {
+    child.kill(); // a server left running would keep the test file from ending
+    throw e;
   });
   const stop = () =>
     new Promise((resolve) => {
