@@ -108,9 +108,16 @@ for (const lib of ["maplibre", "openlayers"]) {
         assert.equal(await page.getAttribute("#status", "data-state"), "loading", "(the screen was read while loading)");
         assert.equal(waiting.filter(looksGreen).length, 0, "nothing looks free while its data is on the way");
         await page.waitForFunction(() => document.getElementById("status").dataset.state === "ready", null, { timeout: 15000, polling: 50 });
-        await drawn(page);
-        const arrived = await shownPixels(page, await mapPoints(page));
-        assert.ok(arrived.filter(looksGreen).length >= 0.9 * arrived.length, `the free farmland is green once known: ${arrived.filter(looksGreen).length} of ${arrived.length} points`);
+        // Once known, the area is drawn: its tiles may still be on their way from the workers
+        // when the status turns, so the screen is read until it is green or 20 s have passed.
+        const until = Date.now() + 20000;
+        let arrived;
+        do {
+          await drawn(page);
+          arrived = await shownPixels(page, await mapPoints(page));
+        } while (arrived.filter(looksGreen).length < 0.9 * arrived.length && Date.now() < until);
+        const greys = arrived.filter(grey).length;
+        assert.ok(arrived.filter(looksGreen).length >= 0.9 * arrived.length, `the free farmland is green once known: ${arrived.filter(looksGreen).length} of ${arrived.length} points green, ${greys} grey`);
         assert.deepEqual(s.problems, []);
       } finally {
         await setFault(env.dev, "none");
