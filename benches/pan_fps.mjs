@@ -18,6 +18,7 @@
 // main thread; "default": the package's pool). The longest main-thread task (PerformanceObserver
 // "longtask", over 50 ms; 0 when none) while the page loads (up to the panning) and while it pans.
 // The baseline is the same page with 0 agents, in the same run. Prints one table.
+import { loadavg } from "node:os";
 import { launchBrowser, startDevServer } from "../tests/e2e/browser.mjs";
 
 const arg = (name, fallback) => {
@@ -31,10 +32,31 @@ const START = "2026-06-01T15:00:00Z";
 const i = process.argv.indexOf("--workers");
 const WORKERS = (i > 0 ? process.argv[i + 1] : "0,default").split(",");
 
-/** Runs in the page before its scripts: records its long tasks. */
+/**
+ * Runs in the page before its scripts: records its long tasks, and the long animation frames'
+ * scripts (where the time went: source, function, how it was invoked).
+ */
 function recordLongTasks() {
   window.__longTasks = [];
+  window.__frames = [];
   new PerformanceObserver((list) => window.__longTasks.push(...list.getEntries().map((e) => e.duration))).observe({ type: "longtask", buffered: true });
+  if (!PerformanceObserver.supportedEntryTypes?.includes("long-animation-frame")) return;
+  new PerformanceObserver((list) => {
+    for (const f of list.getEntries()) {
+      const scripts = f.scripts
+        .map((x) => ({ what: `${x.sourceURL.split("/").pop() || "(page)"} ${x.sourceFunctionName || ""} (${x.invoker})`.replace("  ", " "), ms: x.duration }))
+        .sort((a, b) => b.ms - a.ms);
+      window.__frames.push({ duration: f.duration, blocking: f.blockingDuration, scripts: scripts.slice(0, 3), render: f.duration - scripts.reduce((sum, x) => sum + x.ms, 0) });
+    }
+  }).observe({ type: "long-animation-frame", buffered: true });
+}
+
+/** The longest long animation frame of `frames`, in words: its length and its top scripts. */
+function longestFrame(frames) {
+  const f = frames.reduce((a, b) => (b.duration > (a?.duration ?? 0) ? b : a), null);
+  if (!f) return "none";
+  const scripts = f.scripts.map((x) => `${x.what} ${x.ms.toFixed(0)} ms`).join(", ") || "no script";
+  return `${f.duration.toFixed(0)} ms: ${scripts}; the rest (style, layout, paint, idle waits) ${Math.max(0, f.render).toFixed(0)} ms`;
 }
 
 /** Runs in the page: pans for `ms`, returns the measures. */
@@ -55,6 +77,7 @@ function panAndMeasure(ms) {
   layer.on("shownchange", onShown);
   const before = { drawn: layer.drawnTiles, redrawn: layer.redrawnTiles, upserts: sim.upserts };
   const loadingTasks = window.__longTasks.splice(0);
+  const loadingFrames = window.__frames.splice(0);
   return new Promise((done) => {
     const t0 = performance.now();
     const step = (t) => {
@@ -78,6 +101,10 @@ function panAndMeasure(ms) {
         tiles: Object.keys(layer._tiles).length,
         loadingTask: Math.max(0, ...loadingTasks),
         panningTask: Math.max(0, ...window.__longTasks),
+        loadingFrame: loadingFrames,
+        panningFrame: window.__frames.splice(0),
+        // The layer's Field on the main thread: none while its field lives in the workers only.
+        mainField: layer._core._field !== null,
       });
     };
     requestAnimationFrame(step);
@@ -108,6 +135,7 @@ function summary(name, workers, m) {
     "upserts/s": m.upserts.toFixed(0),
     "longest task loading (ms)": m.loadingTask.toFixed(0),
     "longest task panning (ms)": m.panningTask.toFixed(0),
+    "Field on the main thread": m.mainField ? "yes" : "no",
   };
 }
 
@@ -119,7 +147,9 @@ async function scene(chrome, dev, agents, workers) {
   page.on("console", (m) => m.type() === "error" && problems.push(m.text()));
   await page.addInitScript(recordLongTasks);
   const pool = workers === "default" ? "" : `&workers=${workers}`;
-  const query = `?tiles=none&backend=none&data=none&demo=agents&agents=${agents}&static=${STATIC}&play=1&start=${START}${pool}`;
+  // --static 0: the dev server's bundled data (its LAR backend and data files) instead of synthetic units.
+  const data = STATIC > 0 ? `backend=none&data=none&static=${STATIC}` : "";
+  const query = `?tiles=none&${data}&demo=agents&agents=${agents}&play=1&start=${START}${pool}`;
   await page.goto(`${dev.url}${query}`);
   // Every agent has reported (at least one full round), and the tiles of the first view are drawn.
   await page.waitForFunction((n) => {
@@ -130,16 +160,18 @@ async function scene(chrome, dev, agents, workers) {
   const m = await page.evaluate(panAndMeasure, SECONDS * 1000);
   await context.close();
   if (problems.length) throw new Error(`the page reported: ${problems.join("; ")}`);
+  process.stderr.write(`  longest frame loading ${longestFrame(m.loadingFrame)}\n  longest frame panning ${longestFrame(m.panningFrame)}\n`);
   return m;
 }
 
+const loadAtStart = loadavg();
 const dev = await startDevServer({ tiles: "none" });
 const chrome = await launchBrowser();
 try {
   const rows = [];
   for (const workers of WORKERS) {
     for (const agents of [0, AGENTS]) {
-      const name = `${agents} agents, ${STATIC} static units`;
+      const name = `${agents} agents, ${STATIC > 0 ? `${STATIC} static units` : "the bundled data"}`;
       process.stderr.write(`${name}, workers ${workers}: panning ${SECONDS} s…\n`);
       const m = await scene(chrome, dev, agents, workers);
       rows.push(summary(name, workers, m));
@@ -151,7 +183,7 @@ try {
   console.log(line(keys));
   console.log(`|${width.map((w, i) => (i === 0 ? `${"-".repeat(w + 1)}-` : `${"-".repeat(w + 1)}:`)).join("|")}|`);
   for (const r of rows) console.log(line(keys.map((k) => r[k])));
-  console.log(`\nChromium headless (software compositing), 1280×800 CSS px, devicePixelRatio 1; ${SECONDS} s of panning per scene; ${new Date().toISOString().slice(0, 10)}.`);
+  console.log(`\nChromium headless (software compositing), 1280×800 CSS px, devicePixelRatio 1; ${SECONDS} s of panning per scene; ${new Date().toISOString()}; load average at the start ${loadAtStart.map((l) => l.toFixed(2)).join(", ")}, at the end ${loadavg().map((l) => l.toFixed(2)).join(", ")}.`);
 } finally {
   await chrome.close();
   await dev.close();

@@ -8,8 +8,9 @@
 // The field: --units points uniform over the viewport around z14 tile 4236/6177 (viewportScene of
 // benches/scenes.mjs, 250 m kernels), given to the layer as JSON text. For each library and
 // worker count, a new page: the map centred on that tile at z14 with the layer (`workers: N`; 0
-// draws on the main thread), then, once every tile is drawn, `setData` of the same text again
-// (a new field: the main thread's, and the workers' copies) timed to the end of the last tile
+// draws on the main thread), then, once every tile is drawn, `setData` of the same JSON again as a
+// new text (a new field: parsed on the main thread with `workers: 0`, in every worker with the
+// pool, none on the main thread) timed to the end of the last tile
 // drawn ("tiledraw" events), --runs times; and the longest main-thread task of those runs
 // (PerformanceObserver "longtask": tasks over 50 ms; 0 when none). "first view": from the call
 // making the map to its last tile, workers started and the wasm loaded in each. Prints one table;
@@ -58,21 +59,36 @@ async function measure([lib, view, text, options, runs]) {
   const tasks = [];
   const observer = new PerformanceObserver((list) => tasks.push(...list.getEntries().map((e) => e.duration)));
   observer.observe({ type: "longtask" });
+  // Where the longest animation frame's time went: its scripts (source, function, invoker).
+  let frame = null;
+  const frames = new PerformanceObserver((list) => {
+    for (const f of list.getEntries()) if (f.duration > (frame?.duration ?? 0)) frame = f;
+  });
+  frames.observe({ type: "long-animation-frame" });
   let tiles = 0;
   for (let i = 0; i < runs; i++) {
     const done = lastTile();
     const start = performance.now();
-    window.harness.layer.setData(text);
+    // A new text each run (trailing spaces: the same JSON), so that every renderer parses it anew.
+    window.harness.layer.setData(text + " ".repeat(i + 1));
     const { last, tiles: n } = await done;
     times.push(last - start);
     tiles = n;
   }
   observer.disconnect();
-  return { firstDone, times, tiles, longest: Math.max(0, ...tasks) };
+  frames.disconnect();
+  const scripts = (frame?.scripts ?? []).map((x) => ({ what: `${x.sourceURL.split("/").pop() || "(page)"} ${x.sourceFunctionName} (${x.invoker})`, ms: x.duration }));
+  scripts.sort((a, b) => b.ms - a.ms);
+  const inScripts = scripts.reduce((sum, x) => sum + x.ms, 0);
+  const where = frame
+    ? `${frame.duration.toFixed(0)} ms: ${scripts.slice(0, 3).map((x) => `${x.what} ${x.ms.toFixed(0)} ms`).join(", ") || "no script"}; outside scripts ${(frame.duration - inScripts).toFixed(0)} ms`
+    : "none";
+  return { firstDone, times, tiles, longest: Math.max(0, ...tasks), where };
 }
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor((xs.length - 1) / 2)];
 
+const loadAtStart = loadavg();
 const text = JSON.stringify(viewportScene(UNITS));
 const view = { z: TILE.z, x: TILE.x + 0.5, y: TILE.y + 0.5 };
 const dev = await startDevServer({ tiles: "none" });
@@ -110,4 +126,6 @@ for (const r of rows) {
   const ratio = base.has(r.lib) ? (r.time / base.get(r.lib)).toFixed(2) : "–";
   console.log(`| ${r.lib} | ${r.workers} | ${r.tiles} | ${r.time.toFixed(0)} | ${ratio} | ${r.times.map((t) => t.toFixed(0)).join(", ")} | ${r.longest.toFixed(0)} | ${r.firstDone.toFixed(0)} |`);
 }
-console.log(`\n${UNITS} units, 1920×1080 CSS px at z14, devicePixelRatio 1, ${RUNS} runs; ${availableParallelism()} cores; load average at the end ${loadavg().map((l) => l.toFixed(2)).join(", ")}; ${new Date().toISOString()}.`);
+console.log("\nThe longest animation frame of each row's runs (long-animation-frame: its scripts, by time):");
+for (const r of rows) console.log(`- ${r.lib}, ${r.workers} workers: ${r.where}`);
+console.log(`\n${UNITS} units, 1920×1080 CSS px at z14, devicePixelRatio 1, ${RUNS} runs; ${availableParallelism()} cores; load average at the start ${loadAtStart.map((l) => l.toFixed(2)).join(", ")}, at the end ${loadavg().map((l) => l.toFixed(2)).join(", ")}; ${new Date().toISOString()}.`);

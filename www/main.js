@@ -105,16 +105,20 @@ function addBaseMap(map, tiles) {
 const OUTLINE_LIMIT = 5000;
 
 /** The outlines of what the field shows, re-drawn whenever the field changes. */
-function wireOutlines(map, layer, toggles) {
+function wireOutlines(map, layer, toggles, about) {
   addOutlinePane(map);
   let group = null;
-  const redraw = () => {
+  let asked = 0;
+  const redraw = async () => {
+    const mine = ++asked;
+    const loaded = $("outlines").checked && map.hasLayer(layer) ? await about() : null;
+    if (mine !== asked) return; // a later change redraws
     group?.remove();
     group = null;
     $("outlines-note").textContent = "";
-    if ($("outlines").checked && map.hasLayer(layer)) {
+    if (loaded) {
       const shown = toggles.hidden.size ? toggles.shown() : null;
-      const received = receivedOf(layer.getData(), layer.getField());
+      const received = receivedOf(layer.getData(), loaded);
       const n = [...received.collections].reduce((sum, [name, c]) => sum + (!shown || shown.includes(name) ? c.entries.length - c.copies : 0), 0);
       if (n > OUTLINE_LIMIT) {
         $("outlines-note").textContent = `(not drawn: ${n} features, more than ${OUTLINE_LIMIT})`;
@@ -151,10 +155,10 @@ function wireUnknown(map, layer, unknown, retry) {
   });
 }
 
-function wireLayer(map, layer, toggles, zones, unknown) {
-  const refresh = () => {
-    const field = layer.getField();
-    if (field) showCounts(field, receivedOf(layer.getData(), field), layer.options.collections);
+function wireLayer(map, layer, toggles, zones, unknown, about) {
+  const refresh = async () => {
+    const loaded = await about();
+    if (loaded) showCounts(loaded, receivedOf(layer.getData(), loaded), layer.options.collections);
   };
   const retry = () => layer.reload();
   const loader = layer.getLoader();
@@ -162,17 +166,19 @@ function wireLayer(map, layer, toggles, zones, unknown) {
   layer.on("tiledraw", (e) => perf.tile(e));
   layer.on("dataloading", () => setStatus("loading", "Loading restrictions for this area…"));
   wireUnknown(map, layer, unknown, retry);
-  layer.on("dataload", ({ documents }) => {
+  layer.on("dataload", async ({ documents }) => {
     if (!perf.firstData) {
       perf.firstData = true;
       performance.mark("rgeofield:first-data");
     }
-    const received = receivedOf(documents, layer.getField());
+    const loaded = await about();
+    if (layer.getData() !== documents) return; // newer data came meanwhile
+    const received = receivedOf(documents, loaded);
     const counts = Object.fromEntries([...received.collections].map(([name, c]) => [name, c.entries.length - c.copies]));
     const before = toggles.boxes.size;
     toggles.update(counts);
     if (toggles.hidden.size && toggles.boxes.size !== before) layer.setCollections(toggles.shown());
-    const rejected = backendIssues(loader.sources.find((s) => s instanceof LarBackend), layer.getField(), received);
+    const rejected = backendIssues(loader.sources.find((s) => s instanceof LarBackend), loaded, received);
     if (rejected.length) showBanner(rejectedText(rejected, received), { kind: "warning", retry });
     else hideBanner();
   });
@@ -187,10 +193,13 @@ function wireLayer(map, layer, toggles, zones, unknown) {
   const readout = new ValueReadout(layer, { value: $("probe-value"), units: $("probe-units"), label: unitName, unknown: unknownHere });
   let latest = null;
   let pending = null;
-  const showLatest = () => {
+  // The readout asks the layer (a worker with the tile pool: no Field on the main thread).
+  const showLatest = async () => {
     pending = null;
-    const { lat, lng } = latest.wrap();
-    zones.hover(latest, readout.show(lng, lat).units);
+    const at = latest;
+    const { lat, lng } = at.wrap();
+    const shown = await readout.update(lng, lat).catch(() => null);
+    if (shown) zones.hover(at, shown.units);
   };
   map.on("mousemove", (e) => {
     latest = e.latlng;
@@ -258,8 +267,13 @@ async function main() {
   let route = null; // the RoutePanel, made below: map clicks pick its points while it asks
   const zones = new ZoneDetails(map, layer, { busy: () => route?.mode != null });
   const unknown = new UnknownAreas(map, layer.getLoader()?.sources ?? []);
-  wireLayer(map, layer, toggles, zones, unknown);
-  wireOutlines(map, layer, toggles);
+  // What was loaded, with its units (the counts, the outlines, the rejected), asked once per field:
+  // a worker answers with the tile pool, no Field is built on the main thread.
+  let loaded = null;
+  layer.on("fieldchange", () => (loaded = null));
+  const about = () => (loaded ??= layer.describe({ units: true }).catch(() => null));
+  wireLayer(map, layer, toggles, zones, unknown, about);
+  wireOutlines(map, layer, toggles, about);
   wireControls(map, layer, settings);
   layer.addTo(map);
   const sim = settings.demo ? new AgentSimulation(layer, { count: settings.agents, start: settings.start }) : null;

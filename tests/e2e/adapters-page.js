@@ -13,6 +13,17 @@ rgeofield.Field.prototype.renderTile = function (...args) {
   return renderTile.apply(this, args);
 };
 
+// Fields built on this thread from data (Field.fromRGeoJSON, Field.fromDocuments: the layer's
+// parse, or compareTile's getField): with the tile pool the layer parses in its workers only.
+window.mainThreadLoads = 0;
+for (const name of ["fromRGeoJSON", "fromDocuments"]) {
+  const load = rgeofield.Field[name];
+  rgeofield.Field[name] = function (...args) {
+    window.mainThreadLoads++;
+    return load.apply(this, args);
+  };
+}
+
 const el = document.getElementById("map");
 const state = { lib: null, map: null, layer: null, drawn: [], redraws: [], errors: [] };
 window.harness = state;

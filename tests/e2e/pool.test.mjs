@@ -172,9 +172,90 @@ for (const lib of LIBRARIES) {
       assert.deepEqual(problems, []);
     });
 
+    test("the data is parsed in the workers only, and the async answers are those of workers: 0", async (t) => {
+      const run = async (options) => {
+        const { page, problems } = await open(t, lib, options);
+        const answers = await page.evaluate(async ([spot, kernel, at]) => {
+          const { layer } = window.harness;
+          const unit = (lonLat) => ({ type: "Feature", properties: { name: "live" }, geometry: { type: "Point", coordinates: lonLat, repulsion: kernel } });
+          const upserted = await layer.upsertAsync("live", unit(spot));
+          await layer.upsertAsync("gone", unit(at), { expires: Date.now() - 1000 });
+          const expired = await layer.expireAsync(Date.now());
+          const removed = await layer.removeUnitAsync("nobody");
+          let refused = null;
+          await layer.upsertAsync("bad", { type: "Feature", geometry: { type: "Point", coordinates: "here" } }).catch((e) => (refused = e.message));
+          await window.idle();
+          return {
+            upserted,
+            expired,
+            removed,
+            refused: refused !== null,
+            live: [...layer.getLive().keys()].sort(),
+            probe: await layer.probe(at),
+            described: await layer.describe({ units: true }),
+            shown: await layer.describe({ shown: true, units: true }),
+            summary: layer.getSummary(),
+            loads: window.mainThreadLoads,
+            renders: window.mainThreadRenders,
+          };
+        }, [inTile(Z, X + 1, Y, 0.5, 0.5), KERNEL, inTile(Z, X, Y, 0.3, 0.4)]);
+        return { page, problems, answers };
+      };
+      const pooled = await run({ workers: 2 });
+      assert.equal(pooled.answers.loads, 0, "no Field built on the main thread");
+      assert.equal(pooled.answers.renders, 0, "no tile drawn on the main thread");
+      assert.ok(pooled.answers.probe.units.length > 0, "units reach the position probed");
+      assertSame(await compareShown(pooled.page)); // the temporary unit drawn where it was put
+      const main = await run({ workers: 0 });
+      assert.ok(main.answers.loads > 0, "workers: 0 builds its Field on the main thread");
+      for (const key of ["upserted", "expired", "removed", "refused", "live", "probe", "described", "shown", "summary"]) {
+        assert.deepEqual(pooled.answers[key], main.answers[key], `${key}: the workers' answer is the main thread's`);
+      }
+      assert.deepEqual([...pooled.problems, ...main.problems], []);
+    });
+
+    test("a synchronous answer builds a Field on the main thread once, kept in step with later changes", async (t) => {
+      const { page, problems } = await open(t, lib, { workers: 2 });
+      const got = await page.evaluate(async ([[lon, lat], spot, kernel]) => {
+        const { layer } = window.harness;
+        const before = window.mainThreadLoads;
+        const probed = await layer.probe([lon, lat]);
+        const value = layer.getShownField().valueAt(lon, lat);
+        const loads = window.mainThreadLoads - before;
+        layer.upsert("near", { type: "Feature", geometry: { type: "Point", coordinates: spot, repulsion: kernel } });
+        const after = await layer.probe([lon, lat]);
+        return { before, probed: probed.value, value, loads, afterProbe: after.value, afterValue: layer.getField().valueAt(lon, lat), total: window.mainThreadLoads - before };
+      }, [inTile(Z, X, Y, 0.35, 0.4), inTile(Z, X, Y, 0.35, 0.4), KERNEL]);
+      assert.equal(got.before, 0, "none before a synchronous call");
+      assert.equal(got.loads, 1, "one Field built on the first synchronous call");
+      assert.equal(got.total, 1, "and not again");
+      // The same Ω to 1e-9: a Field that has drawn tiles (the worker's) and a fresh one (built
+      // here) can differ in the last digits.
+      assert.ok(Math.abs(got.value - got.probed) < 1e-9, `the worker's ${got.probed}, the main thread's ${got.value}`);
+      assert.ok(got.afterValue > got.value, "the upsert reached the main thread's Field");
+      assert.equal(got.afterProbe, got.afterValue, "probe answers from the main thread's Field once there is one");
+      assert.deepEqual(problems, []);
+    });
+
+    test("data the workers cannot load is one dataerror; the field before stays drawn", async (t) => {
+      const { page, problems } = await open(t, lib, { workers: 2 });
+      await page.evaluate(async () => {
+        const { layer } = window.harness;
+        layer.setData('{ "type": "FeatureCollection", "features": [');
+        for (let i = 0; i < 400 && window.harness.errors.length === 0; i++) await new Promise((resolve) => setTimeout(resolve, 10));
+        await window.idle();
+      });
+      const errors = await page.evaluate(() => window.harness.errors.flat());
+      assert.equal(errors.length, 1, `one dataerror: ${errors.join("; ")}`);
+      assert.match(errors[0], /could not load the data or draw/);
+      assert.equal(await page.evaluate(() => window.mainThreadLoads), 0, "the bad text was parsed in the workers only");
+      assertSame(await compareShown(page)); // getField(): the data before, drawn still
+      assert.deepEqual(problems, []);
+    });
+
     for (const [what, pool, pattern] of [
       ["a worker that crashes", { workers: 2, workerUrl: "/__adapters/crashing-worker.js" }, /tile worker failed/],
-      ["a wasm that cannot load", { workers: 2, wasmUrl: "/no-such-file.wasm" }, /could not draw/],
+      ["a wasm that cannot load", { workers: 2, wasmUrl: "/no-such-file.wasm" }, /could not load the data or draw/],
     ]) {
       test(`${what} is a dataerror, its tiles empty, never drawn free`, async (t) => {
         const { page } = await open(t, lib, { pool });
@@ -218,12 +299,13 @@ for (const lib of LIBRARIES) {
         await new Promise(requestAnimationFrame);
       }
       await window.idle();
-      return { loading, panning: phase(), units: layer.getField()?.unitCount ?? 0 };
+      return { loading, panning: phase(), units: layer.getSummary()?.unitCount ?? 0 };
     }, inTile(Z, X + 1, Y + 1, 0, 0));
     const longest = (d) => Math.max(0, ...d).toFixed(0);
     t.diagnostic(`${lib}: ${units} units; longest main-thread task over 50 ms: loading ${longest(loading.tasks)} ms (${loading.tasks.length}), panning ${longest(panning.tasks)} ms (${panning.tasks.length})`);
     assert.ok(units > 0, "the bundled data was loaded");
     assert.equal(await page.evaluate(() => window.mainThreadRenders), 0, "no tile drawn on the main thread");
+    assert.equal(await page.evaluate(() => window.mainThreadLoads), 0, "no Field built on the main thread: the documents were parsed in the workers");
     // Times are reported, not asserted: they follow the machine's load (benches/pool.mjs and
     // benches/pan_fps.mjs measure them). What is asserted is where the tiles were drawn.
     t.diagnostic(`${lib}: frames with over 50 ms of the package's scripts: loading ${JSON.stringify(loading.ours)}, panning ${JSON.stringify(panning.ours)}`);

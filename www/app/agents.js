@@ -123,7 +123,7 @@ export class AgentSimulation {
   reportAll(ms = this.now) {
     this.now = ms;
     for (const agent of this.agents) this._report(agent, ms);
-    this.layer.expire(ms);
+    this._expire(ms);
     this._emit();
   }
 
@@ -169,7 +169,7 @@ export class AgentSimulation {
       if (++this._next === n) {
         this._next = 0;
         this._round += 1000;
-        this.layer.expire(this.now);
+        this._expire(this.now);
       }
     }
     if (!n && this.now - this._round >= 1000) this._round += 1000;
@@ -177,14 +177,18 @@ export class AgentSimulation {
     this._timer = setTimeout(this._tick, TICK_MS);
   }
 
+  // The layer's async changes: with the tile pool they go to its workers, no Field on the main thread.
   _report(agent, ms) {
-    try {
-      this.layer.upsert(agent.id, trackAt(agent, ms), { expires: expiresOf(ms) });
-      this.upserts++;
-    } catch (e) {
+    this.upserts++;
+    this.layer.upsertAsync(agent.id, trackAt(agent, ms), { expires: expiresOf(ms) }).catch((e) => {
+      this.upserts--;
       this.failures++;
       console.warn(`agent ${agent.id}: report refused: ${e.message}`);
-    }
+    });
+  }
+
+  _expire(ms) {
+    this.layer.expireAsync(ms).catch((e) => console.warn(`agents: expire failed: ${e.message}`));
   }
 
   _emit() {

@@ -177,10 +177,11 @@ function wireData(made) {
     drawUnknown();
     setStatus("loading", "Loading restrictions for this area…");
   });
-  layer.on("dataload", ({ documents }) => {
+  layer.on("dataload", async ({ documents }) => {
     unknown.length = 0;
     drawUnknown();
-    const field = layer.getField();
+    // What was loaded, a worker's answer with the tile pool (no Field on the main thread).
+    const field = await layer.describe({ units: true });
     const received = receivedOf(documents, field);
     toggles.update(Object.fromEntries([...received.collections].map(([name, c]) => [name, c.entries.length - c.copies])));
     showCounts(field, received, layer.fieldOptions?.collections ?? layer.options?.collections ?? null);

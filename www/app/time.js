@@ -90,7 +90,7 @@ export class TimeControl {
 
   /** The slider's window from the data (or the next 24 h); keeps the instant chosen. */
   _fitWindow() {
-    const span = this.layer.getField()?.timeSpan ?? null; // the core's span of the loaded windows
+    const span = this.layer.getSummary()?.timeSpan ?? null; // the core's span of the loaded windows (no Field needed)
     let start;
     let end;
     if (span) {

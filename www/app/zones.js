@@ -105,7 +105,8 @@ export class ZoneDetails {
     const count = () => {
       clearTimeout(later);
       later = null;
-      $("restrictions-count").textContent = `(${this.layer.getShownField()?.unitCount ?? 0})`;
+      // The layer's async answer (a worker's with the tile pool: no Field on the main thread).
+      this.layer.describe({ shown: true }).then((s) => ($("restrictions-count").textContent = `(${s?.unitCount ?? 0})`), () => {});
     };
     details.addEventListener("toggle", () => details.open && this._fillList());
     this.layer.on("livechange", () => (later ??= setTimeout(count, 1000)));
@@ -115,8 +116,8 @@ export class ZoneDetails {
     });
   }
 
-  _fillList() {
-    const units = this._units();
+  async _fillList() {
+    const units = await this._units();
     const focused = document.activeElement?.closest?.("#restriction-list button")?.dataset.path;
     const items = units.slice(0, LISTED).map((unit, i) => {
       const button = document.createElement("button");
@@ -125,7 +126,7 @@ export class ZoneDetails {
       button.textContent = `${titleOf(unit)} · ${labelOf(unit?.collection)}`;
       button.addEventListener("click", () => {
         this.returnTo = button.dataset.path;
-        this._showZones([{ unit: i, value: null }]);
+        this._showZones([{ unit: i, value: null, info: unit }]);
         this._fitTo(unit);
       });
       const li = document.createElement("li");
@@ -148,21 +149,22 @@ export class ZoneDetails {
 
   /** Moves the map onto a unit's outline (the feature received at its path), when it has one. */
   _fitTo(unit) {
-    const feature = receivedOf(this.layer.getData(), this.layer.getField()).featureAt(unit?.path ?? "");
+    const feature = receivedOf(this.layer.getData(), null).featureAt(unit?.path ?? "");
     const bounds = feature && boundsOf(feature);
     if (bounds) this.map.fitBounds(bounds, { maxZoom: 16, padding: [40, 40] });
   }
 
+  /** The units of the field drawn (a promise: the layer's async answer, asked once per change). */
   _units() {
-    this.units ??= this.layer.getShownField()?.units ?? [];
+    this.units ??= this.layer.describe({ shown: true, units: true }).then((s) => s?.units ?? [], () => []);
     return this.units;
   }
 
-  /** The tooltip at `latlng` (`unitsAt`: the layer's there): the strongest zone's title and kind, or none. */
-  hover(latlng, unitsAt = this.layer.unitsAt(latlng)) {
+  /** The tooltip at `latlng` (`unitsAt`: the layer's probe there, `[{ unit, value, info }]`): the strongest zone's title and kind, or none. */
+  hover(latlng, unitsAt) {
     const [top] = zonesOf(unitsAt);
     if (!top || this._outlineTip()) return this.tip.remove();
-    const unit = this._units()[top.unit];
+    const unit = top.info;
     const el = document.createElement("span");
     const type = typeof unit?.properties?.type === "string" ? ` · ${unit.properties.type}` : "";
     el.textContent = `${titleOf(unit)}${type} · ${labelOf(unit?.collection)}`;
@@ -182,12 +184,11 @@ export class ZoneDetails {
   /** The details panel of every zone at `latlng`, focused. */
   show(latlng) {
     this.returnTo = null;
-    this._showZones(zonesOf(this.layer.unitsAt(latlng)));
+    this.layer.probe(latlng).then(({ units }) => this._showZones(zonesOf(units)));
   }
 
-  /** The details panel of `zones` ([{ unit, value }], value null when not at a place), focused. */
+  /** The details panel of `zones` ([{ unit, value, info }], value null when not at a place), focused. */
   _showZones(zones) {
-    const units = this._units();
     const list = $("zone-list");
     if (!zones.length) {
       const p = document.createElement("p");
@@ -195,12 +196,12 @@ export class ZoneDetails {
       list.replaceChildren(p);
     } else {
       list.replaceChildren(
-        ...zones.map(({ unit, value }) => {
+        ...zones.map(({ unit, value, info }) => {
           const article = document.createElement("article");
           article.dataset.unit = String(unit);
           const h = document.createElement("h3");
-          h.textContent = value == null ? titleOf(units[unit]) : `${titleOf(units[unit])} (σ = ${value.toFixed(3)})`;
-          article.append(h, definitionList(units[unit]));
+          h.textContent = value == null ? titleOf(info) : `${titleOf(info)} (σ = ${value.toFixed(3)})`;
+          article.append(h, definitionList(info));
           return article;
         }),
       );

@@ -1,7 +1,7 @@
 // Types of rgeofield/controls (controls.js): the legend and the value under the cursor, free of
 // any map library. The map libraries' controls over them are exported by rgeofield/leaflet,
 // rgeofield/maplibre and rgeofield/openlayers (legendControl, valueControl).
-import type { Ramp } from "./layer-core.js";
+import type { FieldProbe, Ramp } from "./layer-core.js";
 import type { Field } from "./rgeofield.js";
 
 /** The labels under the legend's bar: 0, 0.25, 0.5, 0.75, 1. */
@@ -67,6 +67,8 @@ export class Legend {
 /** What a readout needs of a layer: any of the package's three. */
 export interface ReadoutLayer {
   getShownField(): Field | null;
+  /** The async answer update() and the valueControls use (no Field on the main thread with the tile pool). */
+  probe?(position: [number, number]): Promise<FieldProbe>;
   on(type: "fieldchange" | "shownchange" | "livechange", handler: () => void): unknown;
 }
 
@@ -89,11 +91,17 @@ export interface ValueReadoutOptions {
 /** Ω of the field a layer draws at a position, and the units making it, strongest first. */
 export class ValueReadout {
   constructor(layer: ReadoutLayer, options?: ValueReadoutOptions);
+  readonly layer: ReadoutLayer;
   readonly element: HTMLElement;
   readonly value: HTMLElement;
   readonly units: HTMLElement;
-  /** Shows Ω at lon/lat and the units reaching it. */
+  /** Shows Ω at lon/lat and the units reaching it (reads the layer's Field: getShownField). */
   show(lon: number, lat: number): { value: number; units: Array<{ unit: number; value: number }>; unknown: string[] };
+  /**
+   * show() from the layer's probe (a worker's answer with the tile pool, no Field on the main
+   * thread); null when a later update overtook it.
+   */
+  update(lon: number, lat: number): Promise<{ value: number; units: FieldProbe["units"]; unknown: string[] } | null>;
   /** Whether screen readers hear each new value (aria-live polite) or not. */
   setLive(live: boolean): void;
   dispose(): void;

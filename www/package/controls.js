@@ -182,6 +182,7 @@ export class ValueReadout {
     this._label = label;
     this._unknown = unknown;
     this._units = null; // the field's units, read when first needed after a change
+    this._asked = 0; // updates asked for (the answer of the last one only is shown)
     this.element = make("section", "rgeofield-readout");
     this.value = value ?? make("p", "rgeofield-readout-value");
     this.units = units ?? make("ul", "rgeofield-readout-units");
@@ -197,23 +198,42 @@ export class ValueReadout {
     for (const type of ["fieldchange", "shownchange", "livechange"]) layer.on(type, this._forget);
   }
 
-  /** Shows Ω at lon/lat, what is unknown there and the units reaching it; returns `{ value, units, unknown }`. */
+  /** Shows Ω at lon/lat, what is unknown there and the units reaching it; returns `{ value, units, unknown }` (reads the layer's Field: getShownField). */
   show(lon, lat) {
     const field = this.layer.getShownField();
     const value = field ? field.valueAt(lon, lat) : 0;
     const at = field ? field.unitsAt(lon, lat) : [];
+    const top = at.filter((u) => u.value >= READOUT_MIN);
+    if (top.length) this._units ??= field.units;
+    return this._say(lon, lat, value, at, (unit) => this._units[unit]);
+  }
+
+  /**
+   * show() from the layer's async answer (its probe: a worker's, with the tile pool), no Field on
+   * the main thread; an answer overtaken by a later update is not shown. The promise: show()'s
+   * result, with each unit's `info`.
+   */
+  async update(lon, lat) {
+    const asked = ++this._asked;
+    const { value, units } = await this.layer.probe([lon, lat]);
+    if (asked !== this._asked) return null;
+    const infos = new Map(units.map((u) => [u.unit, u.info]));
+    return this._say(lon, lat, value, units, (unit) => infos.get(unit));
+  }
+
+  /** Writes Ω and the strongest units (`infoOf(unit)`: its UnitInfo) at lon/lat. */
+  _say(lon, lat, value, at, infoOf) {
     const unknown = this._unknown(lon, lat);
     const partial = unknown.length ? " from the restrictions loaded; the others are unknown here" : "";
     this.value.textContent = `Ω = ${value.toFixed(4)}${partial} at ${formatLonLat(lon, lat)}`;
     const top = at.filter((u) => u.value >= READOUT_MIN).sort((a, b) => b.value - a.value).slice(0, READOUT_UNITS);
-    if (top.length) this._units ??= field.units;
     const item = (text, className) => {
       const li = make("li", className);
       li.textContent = text;
       return li;
     };
     const items = unknown.map((text) => item(text, "rgeofield-readout-unknown"));
-    for (const { unit, value: v } of top) items.push(item(`${v.toFixed(3)}  ${this._label(this._units[unit])}`));
+    for (const { unit, value: v } of top) items.push(item(`${v.toFixed(3)}  ${this._label(infoOf(unit))}`));
     if (!top.length) items.push(item(unknown.length ? "no restriction loaded reaches here" : "no restriction reaches here"));
     this.units.replaceChildren(...items);
     return { value, units: at, unknown };
@@ -244,9 +264,11 @@ export function readoutFollower(readout, centre) {
   let latest = null;
   let frame = null;
   let pointer = false;
+  // The layer's async answer where it has one (no Field on the main thread), else show().
+  const say = (lon, lat) => (readout.layer.probe ? readout.update(lon, lat).catch(() => {}) : readout.show(lon, lat));
   const atCentre = () => {
     readout.setLive(true);
-    readout.show(...centre());
+    say(...centre());
   };
   return {
     move(lon, lat) {
@@ -255,7 +277,7 @@ export function readoutFollower(readout, centre) {
       readout.setLive(false);
       frame ??= requestAnimationFrame(() => {
         frame = null;
-        if (pointer) readout.show(...latest);
+        if (pointer) say(...latest);
       });
     },
     leave() {

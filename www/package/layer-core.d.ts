@@ -1,7 +1,7 @@
 // Types shared by rgeofield's map layers (rgeofield/leaflet, rgeofield/maplibre,
 // rgeofield/openlayers): their data, options, results, events, and the tile renderer a layer
 // draws with (renderer.js; a worker pool may take its place through the `renderer` option).
-import type { Field, LoadOptions, LonLatBox, Ramp, UpsertOptions } from "./rgeofield.js";
+import type { CollectionCount, ExcludedZone, Field, Issue, LoadOptions, LonLatBox, Ramp, UnitInfo, UpsertOptions } from "./rgeofield.js";
 import type { AreaLoader, AreaLoaderOptions, Circle, Source, SourceDocument } from "./sources.js";
 
 /** The ramp, box and upsert options of the web build (rgeofield.js), as the layers take them. */
@@ -97,16 +97,45 @@ export interface FieldLayerCoreOptions {
   renderer?: TileRenderer | null;
 }
 
+/**
+ * What a field loaded, without the Field itself (answered by a worker of the tile pool, or read
+ * from a Field on the main thread): as Field's properties of those names, `timeSpan` as
+ * `[first, last]` ms or null; `units` only when asked for (describe({ units: true })).
+ */
+export interface FieldSummary {
+  coordinates: "lonlat" | "planar";
+  unitCount: number;
+  collections: CollectionCount[];
+  issues: Issue[];
+  excluded: ExcludedZone[];
+  timeSpan: [number, number] | null;
+  timeZones: string[];
+  units?: Array<UnitInfo | null>;
+}
+
+/** The options of describe: of the field drawn (Field.at of `at`) instead of the field; with Field.units. */
+export interface DescribeOptions {
+  shown?: boolean;
+  units?: boolean;
+}
+
+/** Ω at a position of the field drawn, and each unit reaching it (`unit`: its index in Field.units of the field drawn; `info`: that entry). */
+export interface FieldProbe {
+  value: number;
+  units: Array<{ unit: number; value: number; info: UnitInfo | null }>;
+}
+
 /** The detail of each event of a layer, by type (every adapter fires its events with these properties). */
 export interface FieldLayerEventDetails {
-  fieldchange: { field: Field };
+  /** `field`: null while the field lives in the tile pool's workers only (no Field on the main thread). */
+  fieldchange: { field: Field | null; summary: FieldSummary };
   shownchange: { field: Field | null; at: FieldAt | null };
   livechange: { ids: string[]; bounds: LonLatBox[] };
   /** A batch of changes queued the tiles on screen it touches (`tiles`: how many). */
   redraw: { tiles: number; bounds: LonLatBox[]; start: number; duration: number };
   rampchange: { ramp: Ramp };
   dataloading: { area: Circle };
-  dataload: { field: Field; documents: SourceDocument[] };
+  dataload: { field: Field | null; documents: SourceDocument[]; summary: FieldSummary };
   /**
    * Data that failed to arrive or load: what the sources rejected with (SourceErrors for those of
    * rgeofield/sources; then `area`: where), the Error of a load, or the temporary units dropped.
@@ -143,12 +172,32 @@ export interface FieldLayerMethods {
   /** Drops the temporary units expired at `time` (ms since 1970 or RFC 3339). */
   expire(time: string | number): ExpireResult;
   getLive(): ReadonlyMap<string, LiveEntry>;
+  /**
+   * upsert as a promise of its result. With the field in the tile pool's workers (the default)
+   * no Field is built on the main thread: the change goes to the workers in order, and the
+   * promise rejects (the unit dropped) when the field refuses the feature. (upsert itself builds
+   * a Field on the main thread on first use.)
+   */
+  upsertAsync(id: string, feature: string | object, options?: UpsertOptions | null): Promise<LiveChange>;
+  /** removeUnit as a promise (see upsertAsync). */
+  removeUnitAsync(id: string): Promise<LiveChange | null>;
+  /** expire as a promise (see upsertAsync). */
+  expireAsync(time: string | number): Promise<ExpireResult>;
+  /**
+   * What was loaded, as a promise (null without data): of the field, or of the field drawn with
+   * `shown`; `units` adds Field.units. Answered by a worker with the tile pool (no Field on the
+   * main thread).
+   */
+  describe(options?: DescribeOptions): Promise<FieldSummary | null>;
+  /** The summary of what was loaded last, as "fieldchange" gave it (no units), or null. */
+  getSummary(): FieldSummary | null;
   /** Re-draws the tiles meeting these boxes, batched with the other changes of the next liveInterval ms. */
   redrawBounds(bounds: LonLatBox[]): this;
   /** With `sources`: asks them again for the view. */
   reload(): this;
   /** True while tiles wait to be drawn, or temporary changes wait for their re-draw. */
   isDrawing(): boolean;
+  /** The Field of the data (with the tile pool: built on the main thread on first call, kept in step after). */
   getField(): Field | null;
   getData(): string | object | SourceDocument[] | null;
   getLoader(): AreaLoader | null;

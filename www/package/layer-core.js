@@ -7,10 +7,24 @@
 // part its library needs: it hands over tiles, says which are on screen, and turns the core's
 // events into its library's.
 //
-// Events (emit(type, detail)): fieldchange { field }, shownchange { field, at }, livechange
+// With the tile pool (a renderer that can `ask` and `change`: pool.js) the data goes to the workers
+// as it was given and is parsed there: the core holds no Field of it. What was loaded comes back
+// as a summary (fieldchange, dataload), the async answers (describe, probe) are asked of a worker,
+// and the temporary changes made through upsertAsync, removeUnitAsync and expireAsync go to the
+// pool's first worker in order (layer-core-ops.js), which answers where each touched. A caller of
+// a synchronous method that needs a Field (getField, getShownField, valueAt, unitsAt, upsert,
+// removeUnit, expire) has one built on the main thread on first use (_mainField), kept in step
+// with every later change until new data replaces it. A Field given as it is, and `workers: 0`,
+// keep the Field on the main thread as before.
+//
+// Events (emit(type, detail)): fieldchange { field, summary }, shownchange { field, at }, livechange
 // { ids, bounds }, redraw { tiles, bounds, start, duration }, tiledraw { tile, coords, start,
-// duration }, rampchange { ramp }, dataloading { area }, dataload { field, documents }, dataerror { errors, error,
-// area? }, dataidle { aborted }, timezones { resolved, unknown, from, to }.
+// duration }, rampchange { ramp }, dataloading { area }, dataload { field, documents, summary },
+// dataerror { errors, error, area? }, dataidle { aborted }, timezones { resolved, unknown, from,
+// to }. `field` is null in them while the field lives in the workers only.
+import { summaryOf } from "./layer-core-answers.js";
+import { PendingOps } from "./layer-core-ops.js";
+import { IN_WORKERS } from "./layer-core-workers.js";
 import { LiveUnits } from "./live-units.js";
 import { canUseWorkers, defaultWorkers, WorkerPool } from "./pool.js";
 import { MainThreadRenderer } from "./renderer.js";
@@ -81,11 +95,21 @@ export class LayerCore {
     this._version = 0; // grows with every change of what is drawn (the renderer's `version`)
     this._live = new LiveUnits();
     this._ownsRenderer = !options.renderer;
+    const renderer = options.renderer ?? defaultRenderer(options.workers);
+    // A renderer holding copies of the field that answers about them: the data is parsed there only.
+    this._pooled = typeof renderer.ask === "function" && typeof renderer.change === "function";
+    this._remote = false; // true while the field of _data lives in the workers only (_field null until asked for)
+    this._summary = null; // the summary of what was loaded (layer-core-answers.js)
+    this._ops = new PendingOps((ops) => renderer.change(ops, { version: this._version, made: this._made() }));
     this.tiles = new TileScheduler({
       host,
-      source: () => ({ field: this._shown ?? this._field, version: this._version, ramp: this.options.ramp, made: this._made() }),
+      source: () => {
+        this._ops.flush(); // a worker sees the changes made before this tile, in order
+        const field = this._shown ?? this._field;
+        return { field, empty: !field && !this._remote, version: this._version, ramp: this.options.ramp, made: this._made() };
+      },
       emit: (type, detail) => host.emit(type, detail),
-      renderer: options.renderer ?? defaultRenderer(options.workers),
+      renderer,
       interval: () => this.options.liveInterval,
       onBatch: () => this._shownStale && this._refreshShown(),
     });
@@ -137,6 +161,7 @@ export class LayerCore {
   setAt(at) {
     const next = at && (at.time != null || at.altitude != null) ? { ...at } : null;
     if (next) validateOptions("at", next); // throws what Field.at would: nothing changed yet
+    if (this._remote && !this._field) return this._setAtInWorkers(next);
     // New time-zone tables may change the field at any instant: everything is re-drawn then.
     const zoned = this._resolveTimeZones(this._field, next);
     const only = this._host.attached() && this._shown && !zoned ? this._switchedBetween(this.options.at, next) : null;
@@ -157,13 +182,14 @@ export class LayerCore {
   }
 
   getShownField() {
+    this._mainField();
     if (this._shownStale) this._refreshShown();
     return this._shown ?? this._field;
   }
 
   upsert(id, feature, options) {
     if (typeof id !== "string") throw new TypeError(`FieldLayer.upsert(id, …) takes a string id, found ${typeof id}`);
-    const field = this._field;
+    const field = this._mainField();
     if (!field) throw new Error(`FieldLayer.upsert("${id}"): the layer has no field yet; give it data first`);
     const result = field.upsert(id, feature, options ?? undefined);
     this._live.set(id, feature, options, result.bounds);
@@ -173,14 +199,14 @@ export class LayerCore {
 
   removeUnit(id) {
     if (typeof id !== "string") throw new TypeError(`FieldLayer.removeUnit(id) takes the id of temporary units (a string), found ${typeof id}`);
-    const result = this._field?.remove(id) ?? null;
+    const result = this._mainField()?.remove(id) ?? null;
     this._live.delete(id);
     if (result) this._liveChanged([id], result.bounds);
     return result;
   }
 
   expire(time) {
-    if (!this._field) return { ids: [], bounds: [] };
+    if (!this._mainField()) return { ids: [], bounds: [] };
     const result = this._field.expire(time);
     for (const id of result.ids) this._live.delete(id);
     if (result.ids.length) this._liveChanged(result.ids, result.bounds);
@@ -214,7 +240,7 @@ export class LayerCore {
   }
 
   getField() {
-    return this._field;
+    return this._mainField();
   }
 
   getData() {
@@ -258,6 +284,7 @@ export class LayerCore {
 
   _setField(data) {
     const given = data instanceof Field;
+    if (this._pooled && !given) return this._setInWorkers(data);
     let field;
     if (given) {
       if (this.options.collections) throw new Error("options.collections needs RGeoJSON data, not a Field");
@@ -283,9 +310,11 @@ export class LayerCore {
     this._field = field;
     this._ownsField = !given;
     this._data = given ? null : data;
+    this._remote = false;
     this._shownStale = false;
     this._version++;
-    this._host.emit("fieldchange", { field });
+    this._summary = summaryOf(field);
+    this._host.emit("fieldchange", { field, summary: this._summary });
     if (errors.length) this._host.emit("dataerror", { errors, error: errors[0] });
   }
 
@@ -344,18 +373,79 @@ export class LayerCore {
   }
 
   _onLoaderData({ documents }) {
+    let loading;
     try {
-      this.setData(documents);
-      this._host.emit("dataload", { field: this._field, documents });
+      loading = this._setField(documents);
+      this.tiles.redrawAll();
     } catch (e) {
-      this._host.emit("dataerror", { errors: [e], error: e });
+      return this._host.emit("dataerror", { errors: [e], error: e });
     }
+    if (!loading) return this._host.emit("dataload", { field: this._field, documents, summary: this._summary });
+    // In the workers: "dataload" once they loaded it (a failure was a "dataerror" already).
+    loading.then(
+      (summary) => this._data === documents && this._host.emit("dataload", { field: this._field, documents, summary }),
+      () => {},
+    );
+  }
+
+  /**
+   * The Field of the data on the main thread: while the field lives in the workers, built here on
+   * first use (with the temporary units and the snapshot of `at`), kept in step with every later
+   * change until new data replaces it. Throws, the layer unchanged, when the data cannot be loaded.
+   */
+  _mainField() {
+    if (!this._remote || this._field || this._data == null) return this._field;
+    const field = this._load(this._data);
+    let shown = null;
+    try {
+      if (field.coordinates !== "lonlat") throw new Error('a map layer needs a lonlat field; remove fieldOptions.coordinates = "planar"');
+      this._resolveTimeZones(field, this.options.at);
+      shown = this.options.at ? field.at(this.options.at) : null;
+    } catch (e) {
+      field.free();
+      throw e;
+    }
+    const errors = this._live.applyTo(field);
+    if (shown && errors.length) this._shownStale = true;
+    Object.assign(this, { _field: field, _ownsField: true, _shown: shown });
+    if (errors.length) {
+      this._version++;
+      this._host.emit("dataerror", { errors, error: errors[0] });
+    }
+    return field;
+  }
+
+  /** Frees the Field of the main thread the core built (new data replaces it: built again when asked for). */
+  _dropMainField() {
+    this._shown?.free();
+    this._shown = null;
+    this._shownStale = false;
+    if (this._ownsField) this._field?.free();
+    this._field = null;
+    this._ownsField = false;
   }
 }
 
+Object.assign(LayerCore.prototype, IN_WORKERS);
+
 /** Methods of the core an adapter offers as they are: those returning the layer (chained), and those returning the core's answer. */
 const CHAINED = ["setData", "setCollections", "setAt", "redrawBounds", "setRamp", "reload"];
-const ANSWERING = ["getShownField", "upsert", "removeUnit", "expire", "getLive", "isDrawing", "getField", "getData", "getLoader"];
+const ANSWERING = [
+  "getShownField",
+  "upsert",
+  "removeUnit",
+  "expire",
+  "upsertAsync",
+  "removeUnitAsync",
+  "expireAsync",
+  "describe",
+  "getSummary",
+  "getLive",
+  "isDrawing",
+  "getField",
+  "getData",
+  "getLoader",
+];
 
 /**
  * Gives the prototype of an adapter's layer class (its core in `this._core`) the core's methods it does not define itself:

@@ -6,7 +6,7 @@ import type { Control, ControlOptions, Coords, DoneCallback, GridLayer, GridLaye
 import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
 import type { Field } from "./rgeofield.js";
 import type { AreaLoader, SourceDocument } from "./sources.js";
-import type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, Ramp, UpsertOptions } from "./layer-core.js";
+import type { DescribeOptions, ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldProbe, FieldSummary, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, UpsertOptions } from "./layer-core.js";
 
 export type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
@@ -100,6 +100,27 @@ export class FieldLayer extends GridLayer {
   expire(time: string | number): ExpireResult;
   /** The temporary features held, by id. */
   getLive(): ReadonlyMap<string, LiveEntry>;
+  /**
+   * upsert as a promise of its result. With the field in the tile pool's workers (the default)
+   * no Field is built on the main thread: the change goes to the workers in order, and the
+   * promise rejects (the unit dropped) when the field refuses the feature. (upsert itself builds
+   * a Field on the main thread on first use.)
+   */
+  upsertAsync(id: string, feature: string | object, options?: UpsertOptions | null): Promise<LiveChange>;
+  /** removeUnit as a promise (see upsertAsync). */
+  removeUnitAsync(id: string): Promise<LiveChange | null>;
+  /** expire as a promise (see upsertAsync). */
+  expireAsync(time: string | number): Promise<ExpireResult>;
+  /**
+   * What was loaded, as a promise (null without data): of the field, or of the field drawn with
+   * `shown`; `units` adds Field.units. Answered by a worker with the tile pool (no Field on the
+   * main thread).
+   */
+  describe(options?: DescribeOptions): Promise<FieldSummary | null>;
+  /** The summary of what was loaded last, as "fieldchange" gave it (no units), or null. */
+  getSummary(): FieldSummary | null;
+  /** Ω and the units reaching a position of the field drawn, as a promise (a worker's answer with the tile pool). */
+  probe(position: LatLng | LonLatLike): Promise<FieldProbe>;
   /**
    * Re-draws the tiles meeting these boxes (world copies included), batched with the other
    * changes of the next liveInterval ms; the snapshot of `at` is rebuilt first when stale.

@@ -21,6 +21,7 @@
 // without a bundler maps it with an import map to Leaflet's dist/leaflet-src.esm.js.
 import { DomUtil, GridLayer, Util } from "leaflet";
 import { CORE_DEFAULTS, LayerCore, tilePixels } from "./layer-core.js";
+import { lonLatOf } from "./layer-events.js";
 import { filterCollections } from "./sources.js";
 
 /** rgeofield/sources' collection filter, which the layer applies: exported here too, as before. */
@@ -141,6 +142,38 @@ export const FieldLayer = GridLayer.extend({
     return this._core.expire(time);
   },
 
+  /**
+   * upsert, removeUnit and expire as promises of their results: with the field in the workers
+   * (the tile pool, the default) no Field is built on the main thread for them (upsert and the
+   * others build one there on first use).
+   */
+  upsertAsync(id, feature, options) {
+    return this._core.upsertAsync(id, feature, options);
+  },
+
+  removeUnitAsync(id) {
+    return this._core.removeUnitAsync(id);
+  },
+
+  expireAsync(time) {
+    return this._core.expireAsync(time);
+  },
+
+  /** What was loaded, as a promise (`{ shown, units }`: of the field drawn, with Field.units); answered by a worker with the tile pool. */
+  describe(options) {
+    return this._core.describe(options);
+  },
+
+  /** The summary of what was loaded last (as fieldchange gave it), or null. */
+  getSummary() {
+    return this._core.getSummary();
+  },
+
+  /** `{ value, units: [{ unit, value, info }] }` at a LatLng (or [lon, lat]) of the field drawn, as a promise (a worker's answer with the tile pool). */
+  probe(position) {
+    return this._core.probe(...lonLatOf(position));
+  },
+
   /** The temporary features held: id → { feature, options, bounds, version }. */
   getLive() {
     return this._core.getLive();
@@ -175,7 +208,7 @@ export const FieldLayer = GridLayer.extend({
     return this._core.isDrawing();
   },
 
-  /** The current Field, or null. */
+  /** The current Field, or null (with the tile pool: calling getField builds a Field on the main thread). */
   getField() {
     return this._core.getField();
   },

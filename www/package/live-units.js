@@ -9,6 +9,11 @@ export class LiveUnits {
     this._version = 0;
   }
 
+  /** The version of the newest upsert (every later one's is greater). */
+  get version() {
+    return this._version;
+  }
+
   /** Records the upsert of `id` (`bounds`: the boxes it returned); its version is the newest. */
   set(id, feature, options, bounds) {
     this.entries.set(id, { feature, options, bounds, version: ++this._version });

@@ -2,7 +2,7 @@
 // MapLibre GL JS 5 map. MapLibre's own types come with maplibre-gl.
 import type { ControlPosition, IControl, Map as MapLibreMap } from "maplibre-gl";
 import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
-import type { FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldLayerMethods, LonLatLike } from "./layer-core.js";
+import type { FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldLayerMethods, FieldProbe, LonLatLike } from "./layer-core.js";
 
 export type { FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
@@ -55,6 +55,8 @@ export class FieldLayer {
   getOpacity(): number;
   /** Ω at a position of the field drawn (0 without a field). */
   valueAt(position: LonLatLike): number;
+  /** Ω and the units reaching a position of the field drawn, as a promise (a worker's answer with the tile pool). */
+  probe(position: LonLatLike): Promise<FieldProbe>;
   /** The units reaching a position: `unit` indexes getShownField().units. */
   unitsAt(position: LonLatLike): Array<{ unit: number; value: number }>;
   /** Takes the layer off its map and frees the field it built. */

@@ -139,6 +139,11 @@ export class FieldLayer {
     return this._core.isDrawing() || loading || this._awaitingFrame;
   }
 
+  /** `{ value, units: [{ unit, value, info }] }` at a position of the field drawn, as a promise (a worker's answer with the tile pool). */
+  probe(position) {
+    return this._core.probe(...lonLatOf(position));
+  }
+
   /** Ω at a position ([lon, lat] or a LngLat) of the field drawn (0 without a field). */
   valueAt(position) {
     return this._core.valueAt(...lonLatOf(position));

@@ -7,7 +7,7 @@ import type TileLayer from "ol/layer/Tile.js";
 import type { Options as TileLayerOptions } from "ol/layer/BaseTile.js";
 import type DataTileSource from "ol/source/DataTile.js";
 import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
-import type { FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldLayerMethods, LonLatLike } from "./layer-core.js";
+import type { FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldLayerMethods, FieldProbe, LonLatLike } from "./layer-core.js";
 
 export type { FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
@@ -37,6 +37,8 @@ export class FieldLayer extends TileLayer<DataTileSource> {
   once: TileLayer<DataTileSource>["once"] & FieldOn;
   /** Ω at [lon, lat] (toLonLat of a map coordinate) of the field drawn (0 without a field). */
   valueAt(position: LonLatLike): number;
+  /** Ω and the units reaching a position of the field drawn, as a promise (a worker's answer with the tile pool). */
+  probe(position: LonLatLike): Promise<FieldProbe>;
   /** The units reaching [lon, lat]: `unit` indexes getShownField().units. */
   unitsAt(position: LonLatLike): Array<{ unit: number; value: number }>;
 

@@ -90,6 +90,11 @@ export class FieldLayer extends TileLayer {
     return this;
   }
 
+  /** `{ value, units: [{ unit, value, info }] }` at a position of the field drawn, as a promise (a worker's answer with the tile pool). */
+  probe(position) {
+    return this._core.probe(...lonLatOf(position));
+  }
+
   /** Ω at [lon, lat] (toLonLat of a map coordinate) of the field drawn (0 without a field). */
   valueAt(position) {
     return this._core.valueAt(...lonLatOf(position));

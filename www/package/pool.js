@@ -1,20 +1,24 @@
 // rgeofield's tile pool: a renderer (renderer.js's interface) drawing tiles in module workers
 // (pool-worker.js), each holding its own copy of the field a map layer draws, so that the main
-// thread does not render. The layers use one by default (layer-core.js; `workers: 0` keeps the
-// main-thread renderer).
+// thread neither parses nor renders. The layers use one by default (layer-core.js; `workers: 0`
+// keeps the main-thread renderer).
 //
 // A worker's copy is made from what the layer's field is made of (the renderer's `made`: the data
-// as given — texts stay texts —, the load options, the temporary units with their versions, the
-// `at` drawn). The pool remembers what each worker holds; a tile handed to a worker carries, in
-// the same message, the changes that bring its copy up to the field the tile was asked for (new
-// data, the units removed and upserted since, a new `at`), applied before the tile is drawn: no
-// tile is drawn from a field older than the one it was asked for. Pixel buffers come back
-// transferred. Tiles wait in the pool's queue until a worker is free; a tile whose signal is
-// aborted (the map pruned it) leaves the queue without being drawn. A worker that crashes rejects
-// its tile and every tile waiting with one Error, and is replaced at the next tile (when its script
-// could not run at all, later tiles fail with that Error until dispose()); one that cannot load
-// the wasm or the data answers its tiles with one Error. The layers show
-// such errors as `dataerror` (tile-scheduler.js).
+// as given — texts stay texts, parsed in the worker —, the load options, the temporary units with
+// their versions, the `at` drawn). The pool remembers what each worker holds; a tile handed to a
+// worker carries, in the same message, the changes that bring its copy up to the field the tile
+// was asked for (new data, the units removed and upserted since, a new `at`), applied before the
+// tile is drawn: no tile is drawn from a field older than the one it was asked for. Pixel buffers
+// come back transferred. Tiles wait in the pool's queue until a worker is free; a tile whose signal
+// is aborted (the map pruned it) leaves the queue without being drawn. Questions about the field
+// (ask: what was loaded, the value at a place, where a move of the time switches units) go to the
+// first free worker before the tiles waiting, brought up to date the same way. Temporary changes
+// whose results the layer needs (change: the boxes each touched) go to the first worker in the
+// order made, in one message per batch, so that its copy passes through every version. A worker
+// that crashes rejects its tile and every tile waiting with one Error, and is replaced at the next
+// tile (when its script could not run at all, later tiles fail with that Error until dispose());
+// one that cannot load the wasm or the data answers its tiles and questions with one Error. The
+// layers show such errors as `dataerror` (tile-scheduler.js).
 //
 // A Field given as it is (no data to copy) is drawn on the calling thread (MainThreadRenderer).
 import { MainThreadRenderer } from "./renderer.js";
@@ -31,8 +35,9 @@ export function canUseWorkers() {
 }
 
 /** What a worker is to be brought to: a copy of `made` taken when a tile was asked for. */
-function snapshotOf(made) {
+function snapshotOf(version, made) {
   return {
+    version,
     data: made.data,
     load: made.load,
     loadKey: JSON.stringify(made.load ?? {}),
@@ -47,8 +52,12 @@ function syncFor(held, want) {
   const sync = { remove: [], upsert: [] };
   if (held.data !== want.data || held.loadKey !== want.loadKey) {
     sync.load = { data: want.data, options: want.load };
-    Object.assign(held, { data: want.data, loadKey: want.loadKey, live: new Map(), atKey: undefined });
+    Object.assign(held, { data: want.data, loadKey: want.loadKey, live: new Map(), atKey: undefined, version: -Infinity });
+  } else if (want.version < held.version) {
+    // The copy is newer already (changes sent since this tile was asked for): drawn as it is, never taken back.
+    return sync;
   }
+  held.version = want.version;
   for (const id of held.live.keys()) if (!want.live.has(id)) sync.remove.push(id);
   for (const [id, entry] of want.live) {
     if (held.live.get(id) !== entry.version) sync.upsert.push([id, entry.feature, entry.options ?? null]);
@@ -59,6 +68,11 @@ function syncFor(held, want) {
     held.atKey = want.atKey;
   }
   return sync;
+}
+
+/** What a worker holds before its first message (or after a failure: nothing known). */
+function emptyHeld() {
+  return { data: undefined, loadKey: null, live: new Map(), atKey: undefined, version: -Infinity };
 }
 
 export class WorkerPool {
@@ -112,11 +126,48 @@ export class WorkerPool {
     });
   }
 
+  /**
+   * An answer about the field of `made` at `version` (as render's options): `{ type: "summary",
+   * shown?, units? }`, `{ type: "probe", lon, lat }` or `{ type: "switched", from, to }`
+   * (pool-worker.js). Asked of the first free worker, before the tiles waiting.
+   */
+  ask(question, { version, made }) {
+    if (!made || made.data == null) return Promise.reject(new Error("the tile pool has no data to answer from"));
+    if (this._broken) return Promise.reject(this._broken);
+    const want = this._snapshotAt(version, made);
+    return new Promise((resolve, reject) => {
+      this._queue.unshift({ key: `ask ${this._nextId++}`, ask: question, want, resolve, reject, signal: null, onAbort: null });
+      this._pump();
+    });
+  }
+
+  /**
+   * Temporary changes `ops` (`["upsert", id, feature, options, version]`, `["remove", id]`,
+   * `["expire", time]`) in the order made, already in `made`: applied by the first worker one
+   * after another; resolves to each one's `{ result }` (Field.upsert's, remove's, expire's) or
+   * `{ error }` (a message).
+   */
+  change(ops, { version, made }) {
+    if (this._broken) return Promise.reject(this._broken);
+    const slot = this._slots[0] ?? this._start();
+    const want = this._snapshotAt(version, made);
+    // The worker's copy takes the changes one by one: what it holds is their versions.
+    for (const [kind, id, , , v] of ops) {
+      if (kind === "upsert") slot.held.live.set(id, v);
+      else if (kind === "remove") slot.held.live.delete(id);
+    }
+    const id = this._nextId++;
+    return new Promise((resolve, reject) => {
+      slot.pinned.set(id, { resolve, reject });
+      slot.worker.postMessage({ id, sync: syncFor(slot.held, want), ops: ops.map(([kind, ...args]) => [kind, ...args.slice(0, 3)]) });
+    });
+  }
+
   /** Lets go of the workers (started again by the next tile); tiles waiting are rejected. */
   dispose() {
     const error = new DOMException("the tile pool was disposed", "AbortError");
     for (const slot of this._slots) slot.worker.terminate();
-    for (const slot of this._slots) if (slot.job) this._settle(slot.job, error);
+    for (const slot of this._slots) this._settleSlot(slot, error);
     this._slots = [];
     for (const job of this._queue.splice(0)) this._settle(job, error);
     this._broken = null;
@@ -127,7 +178,7 @@ export class WorkerPool {
     const s = this._snapshot;
     // The data and the temporary units by identity too: layers sharing a pool count versions apart.
     if (s.version !== version || s.data !== made.data || s.live !== made.live || version == null) {
-      this._snapshot = { version, data: made.data, live: made.live, value: snapshotOf(made) };
+      this._snapshot = { version, data: made.data, live: made.live, value: snapshotOf(version, made) };
     }
     return this._snapshot.value;
   }
@@ -148,9 +199,13 @@ export class WorkerPool {
       const [job] = this._queue.splice(next, 1);
       slot.job = job;
       job.id = this._nextId++;
-      this.stats.started++;
-      const { z, x, y, size, ramp } = job;
-      slot.worker.postMessage({ id: job.id, sync: syncFor(slot.held, job.want), z, x, y, size, ramp });
+      const sync = syncFor(slot.held, job.want);
+      if (job.ask) slot.worker.postMessage({ id: job.id, sync, ask: job.ask });
+      else {
+        this.stats.started++;
+        const { z, x, y, size, ramp } = job;
+        slot.worker.postMessage({ id: job.id, sync, z, x, y, size, ramp });
+      }
     }
   }
 
@@ -158,7 +213,8 @@ export class WorkerPool {
     const worker = this._workerUrl
       ? new Worker(this._workerUrl, { type: "module", name: "rgeofield tiles" })
       : new Worker(new URL("./pool-worker.js", import.meta.url), { type: "module", name: "rgeofield tiles" });
-    const slot = { worker, held: { data: undefined, loadKey: null, live: new Map(), atKey: undefined }, job: null, answered: false };
+    // pinned: id → { resolve, reject } of the changes sent to this worker (change()), not answered yet.
+    const slot = { worker, held: emptyHeld(), job: null, pinned: new Map(), answered: false };
     worker.postMessage({ type: "init", wasm: this._wasmUrl ? String(this._wasmUrl) : null });
     worker.addEventListener("message", (e) => this._onAnswer(slot, e.data));
     const fail = (e) => this._onFailure(slot, new Error(`a tile worker failed: ${e.message || "its script could not load or run"}`));
@@ -168,22 +224,33 @@ export class WorkerPool {
     return slot;
   }
 
-  _onAnswer(slot, { id, pixels, error }) {
+  _onAnswer(slot, { id, pixels, answer, error }) {
     slot.answered = true;
+    const pinned = slot.pinned.get(id);
+    if (pinned) {
+      slot.pinned.delete(id);
+      if (error === undefined) return pinned.resolve(answer);
+      slot.held = emptyHeld();
+      return pinned.reject(this._failureOf(error));
+    }
     const job = slot.job;
     if (!job || job.id !== id) return;
     slot.job = null;
     if (error === undefined) {
-      this.stats.drawn++;
-      this._settle(job, null, pixels);
+      if (!job.ask) this.stats.drawn++;
+      this._settle(job, null, job.ask ? answer : pixels);
     } else {
       // What the worker holds is unknown after a failed change: the next tile loads it afresh.
-      slot.held = { data: undefined, loadKey: null, live: new Map(), atKey: undefined };
-      // The same failure again (the wasm cannot load: every tile, every worker) is the same Error: one dataerror.
-      if (this._failure?.said !== error) this._failure = { said: error, error: new Error(`a tile worker could not draw a tile: ${error}`) };
-      this._settle(job, this._failure.error);
+      slot.held = emptyHeld();
+      this._settle(job, this._failureOf(error));
     }
     this._pump();
+  }
+
+  /** The Error of a worker's failure `said`: the same failure again (the wasm or the data cannot load: every tile, every worker) is the same Error, one dataerror. */
+  _failureOf(said) {
+    if (this._failure?.said !== said) this._failure = { said, error: new Error(`a tile worker could not load the data or draw: ${said}`) };
+    return this._failure.error;
   }
 
   /**
@@ -198,15 +265,23 @@ export class WorkerPool {
       this._broken = error;
     }
     this._slots = this._slots.filter((s) => s !== slot);
-    if (slot.job) this._settle(slot.job, error);
+    this._settleSlot(slot, error);
     for (const job of this._queue.splice(0)) this._settle(job, error);
   }
 
-  _settle(job, error, pixels) {
+  _settle(job, error, value) {
     job.signal?.removeEventListener("abort", job.onAbort);
     if (error) {
-      this.stats.failed++;
+      if (!job.ask) this.stats.failed++;
       job.reject(error);
-    } else job.resolve(pixels);
+    } else job.resolve(value);
+  }
+
+  /** The tile and the changes a worker was given, rejected with `error` (it failed or was let go of). */
+  _settleSlot(slot, error) {
+    if (slot.job) this._settle(slot.job, error);
+    slot.job = null;
+    for (const { reject } of slot.pinned.values()) reject(error);
+    slot.pinned.clear();
   }
 }

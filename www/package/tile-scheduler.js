@@ -22,7 +22,8 @@ export class TileScheduler {
    * `host`: the adapter: `tiles()` (the records it holds), `inView(record)` (on screen now),
    * optional `refresh(records, { all })` (the library asks for these tiles again, e.g. MapLibre's
    * refreshTiles, instead of the scheduler drawing them in place; `all`: every tile it holds, in
-   * view or not); `source()` → { field, version, ramp, made } to draw (renderer.js); `emit(type, detail)`; `renderer`; `interval()` (ms between batches); `onBatch()`
+   * view or not); `source()` → { field, empty, version, ramp, made } to draw (renderer.js; `empty`:
+   * nothing to draw, the tile cleared — default: no field); `emit(type, detail)`; `renderer`; `interval()` (ms between batches); `onBatch()`
    * runs first in each batch (the layer rebuilds its snapshot there).
    */
   constructor({ host, source, emit, renderer, interval, onBatch }) {
@@ -142,7 +143,7 @@ export class TileScheduler {
     const source = this._source();
     const done = record.done; // once: the first draw's
     record.done = null;
-    if (!source.field) {
+    if (source.empty ?? !source.field) {
       record.put(null);
       done?.(null);
       return;
@@ -176,7 +177,7 @@ export class TileScheduler {
         settle(null);
       })
       .catch((error) => {
-        if (!controller.signal.aborted) this._failed(error);
+        if (!controller.signal.aborted) this.failed(error);
         settle(controller.signal.aborted ? null : error);
       });
   }
@@ -185,7 +186,7 @@ export class TileScheduler {
    * A tile the renderer could not draw stays empty (unknown, never drawn as free) and its Error is
    * a "dataerror", once per Error (a failed worker rejects all its tiles with one).
    */
-  _failed(error) {
+  failed(error) {
     if (error !== null && typeof error === "object") {
       if (this._reported.has(error)) return;
       this._reported.add(error);
