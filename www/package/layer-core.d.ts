@@ -55,11 +55,13 @@ export interface RenderOptions {
   made: { data: Exclude<FieldData, Field> | null; load: LoadOptions; live: ReadonlyMap<string, LiveEntry>; at: FieldAt | null };
   /** Aborted when the map no longer needs the tile: the promise then rejects with its reason. */
   signal: AbortSignal;
+  /** The caller takes an ImageBitmap of the pixels too (MapLibre): a worker may answer with one, made off the main thread. */
+  bitmap?: boolean;
 }
 
 /** Turns a Web Mercator tile of the field into size × size RGBA pixels, row by row from the north-west. */
 export interface TileRenderer {
-  render(z: number, x: number, y: number, size: number, options: RenderOptions): Promise<Uint8ClampedArray>;
+  render(z: number, x: number, y: number, size: number, options: RenderOptions): Promise<Uint8ClampedArray | ImageBitmap>;
   /** Lets go of what the renderer holds (workers, copies of the field). */
   dispose?(): void;
 }

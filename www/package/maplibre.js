@@ -189,6 +189,7 @@ export class FieldLayer {
         coords: { z, x, y },
         size,
         tile: { z, x, y, url },
+        bitmap: true, // a worker makes the ImageBitmap MapLibre takes
         put: (rgba) => (pixels = rgba),
         done: (error) => (error ? reject(error) : resolve(this._bitmap(record, pixels))),
       };
@@ -200,13 +201,17 @@ export class FieldLayer {
     });
   }
 
-  /** The response of a drawn tile; the tile is remembered as held (for re-draws of touched tiles). */
+  /**
+   * The response of a drawn tile (the ImageBitmap a worker made, or one made here of the pixels);
+   * the tile is remembered as held (for re-draws of touched tiles).
+   */
   async _bitmap(record, rgba) {
     const { size } = record;
     const key = `${record.coords.z}/${record.coords.x}/${record.coords.y}`;
     this._held.delete(key);
     this._held.set(key, { coords: record.coords, size, tile: key, put: () => {} });
     if (this._held.size > HELD_TILES) this._held.delete(this._held.keys().next().value);
+    if (typeof ImageBitmap === "function" && rgba instanceof ImageBitmap) return { data: rgba };
     const image = rgba ? new ImageData(rgba, size, size) : new ImageData(size, size);
     return { data: await createImageBitmap(image) };
   }

@@ -6,7 +6,8 @@
 //
 //   { id, sync: { load?: { data, options }, remove: [id…], upsert: [[id, feature, options]…],
 //     at?: { at } }, …one of:
-//     z, x, y, size, ramp }    a tile → { id, pixels } (the buffer transferred)
+//     z, x, y, size, ramp,     a tile → { id, pixels } (the buffer transferred), or with
+//     bitmap }                 `bitmap` → { id, image }: an ImageBitmap of them (transferred)
 //     ask: { type, … }         a question about the copy (answerOf) → { id, answer }
 //     ops: [[kind, …]…]        temporary changes in the order made (applyOps) → { id, answer }
 //   }
@@ -111,6 +112,11 @@ async function onMessage({ data: job }) {
     if (job.ask) return self.postMessage({ id: job.id, answer: answerOf(job.ask) });
     if (job.ops) return self.postMessage({ id: job.id, answer: applyOps(job.ops) });
     const pixels = drawn().renderTile(job.z, job.x, job.y, { size: job.size, ramp: job.ramp });
+    if (job.bitmap && typeof createImageBitmap === "function") {
+      // Made here, not on the page's thread: the map takes the bitmap as it is (MapLibre).
+      const image = await createImageBitmap(new ImageData(pixels, job.size, job.size));
+      return self.postMessage({ id: job.id, image }, [image]);
+    }
     self.postMessage({ id: job.id, pixels }, [pixels.buffer]);
   } catch (e) {
     self.postMessage({ id: job.id, error: e instanceof Error ? e.message : String(e) });

@@ -30,7 +30,8 @@ export class WorkerPool implements TileRenderer {
   constructor(options?: WorkerPoolOptions);
   readonly size: number;
   readonly stats: WorkerPoolStats;
-  render(z: number, x: number, y: number, size: number, options: RenderOptions): Promise<Uint8ClampedArray>;
+  /** The pixels, or with `bitmap` an ImageBitmap of them made in the worker. */
+  render(z: number, x: number, y: number, size: number, options: RenderOptions): Promise<Uint8ClampedArray | ImageBitmap>;
   /** An answer about the field of `made` (the layers' describe, probe, and setAt's switched boxes), asked of the first free worker. */
   ask(question: { type: "summary"; shown?: boolean; units?: boolean }, of: PoolFieldOf): Promise<FieldSummary & { refused: Array<[string, string]> }>;
   ask(question: { type: "probe"; lon: number; lat: number }, of: PoolFieldOf): Promise<FieldProbe>;

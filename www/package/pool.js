@@ -9,7 +9,8 @@
 // worker carries, in the same message, the changes that bring its copy up to the field the tile
 // was asked for (new data, the units removed and upserted since, a new `at`), applied before the
 // tile is drawn: no tile is drawn from a field older than the one it was asked for. Pixel buffers
-// come back transferred. Tiles wait in the pool's queue until a worker is free; a tile whose signal
+// come back transferred (or an ImageBitmap of them made in the worker, for a caller asking for
+// one: `bitmap`). Tiles wait in the pool's queue until a worker is free; a tile whose signal
 // is aborted (the map pruned it) leaves the queue without being drawn. Questions about the field
 // (ask: what was loaded, the value at a place, where a move of the time switches units) go to the
 // first free worker before the tiles waiting, brought up to date the same way. Temporary changes
@@ -101,7 +102,7 @@ export class WorkerPool {
   }
 
   render(z, x, y, size, options = {}) {
-    const { version, ramp, made, signal } = options;
+    const { version, ramp, made, signal, bitmap = false } = options;
     if (!made || made.data == null) return this._fallback.render(z, x, y, size, options);
     if (signal?.aborted) return Promise.reject(signal.reason);
     this.stats.requested++;
@@ -111,7 +112,7 @@ export class WorkerPool {
     }
     const want = this._snapshotAt(version, made);
     return new Promise((resolve, reject) => {
-      const job = { z, x, y, size, key: `${z}/${x}/${y}/${size}`, ramp, want, resolve, reject, signal, onAbort: null };
+      const job = { z, x, y, size, key: `${z}/${x}/${y}/${size}`, ramp, bitmap, want, resolve, reject, signal, onAbort: null };
       job.onAbort = () => {
         const i = this._queue.indexOf(job);
         if (i >= 0) {
@@ -203,8 +204,8 @@ export class WorkerPool {
       if (job.ask) slot.worker.postMessage({ id: job.id, sync, ask: job.ask });
       else {
         this.stats.started++;
-        const { z, x, y, size, ramp } = job;
-        slot.worker.postMessage({ id: job.id, sync, z, x, y, size, ramp });
+        const { z, x, y, size, ramp, bitmap } = job;
+        slot.worker.postMessage({ id: job.id, sync, z, x, y, size, ramp, bitmap });
       }
     }
   }
@@ -224,7 +225,7 @@ export class WorkerPool {
     return slot;
   }
 
-  _onAnswer(slot, { id, pixels, answer, error }) {
+  _onAnswer(slot, { id, pixels, image, answer, error }) {
     slot.answered = true;
     const pinned = slot.pinned.get(id);
     if (pinned) {
@@ -238,7 +239,7 @@ export class WorkerPool {
     slot.job = null;
     if (error === undefined) {
       if (!job.ask) this.stats.drawn++;
-      this._settle(job, null, job.ask ? answer : pixels);
+      this._settle(job, null, job.ask ? answer : (image ?? pixels));
     } else {
       // What the worker holds is unknown after a failed change: the next tile loads it afresh.
       slot.held = emptyHeld();

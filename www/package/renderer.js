@@ -4,7 +4,7 @@
 // workers gives the same answer to the same call and replaces it through the layers' `renderer`
 // option, the adapters unchanged.
 //
-//   renderer.render(z, x, y, size, { field, version, ramp, made, signal }) → Promise<Uint8ClampedArray>
+//   renderer.render(z, x, y, size, { field, version, ramp, made, signal, bitmap }) → Promise<Uint8ClampedArray | ImageBitmap>
 //
 // `field`: the Field drawn (Field.at of the layer's field when it draws a time and altitude);
 // `version`: grows whenever what is drawn changes (new data, other collections, a new snapshot,
@@ -13,8 +13,10 @@
 // (the data as given, texts as they arrived, or null for a Field given as it is; its load
 // options; the temporary units held, id → { feature, options, version }; the `at` drawn);
 // `ramp`: the colour ramp; `signal`: an AbortSignal, aborted when the map no longer needs
-// the tile (the promise then rejects with its reason, and the pixels are not wanted). The pixels:
-// size × size RGBA, row by row from the north-west corner.
+// the tile (the promise then rejects with its reason, and the pixels are not wanted); `bitmap`:
+// the caller takes an ImageBitmap of the pixels too (a worker makes one off the main thread;
+// this renderer answers with the pixels). The pixels: size × size RGBA, row by row from the
+// north-west corner.
 
 /** Draws on the calling thread: Field.renderTile, within the call. */
 export class MainThreadRenderer {

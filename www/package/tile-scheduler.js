@@ -11,7 +11,9 @@
 //     size,                 pixels per side (256 · devicePixelRatio)
 //     tile,                 the library's own object, given back in "tiledraw" events and the draw
 //                           queue's key (a Leaflet canvas, an OpenLayers canvas, a MapLibre request)
-//     put(rgba),            shows the pixels (null: clear the tile, there is no field)
+//     put(rgba),            shows the pixels (null: clear the tile, there is no field; an
+//                           ImageBitmap of them when `bitmap` and the renderer made one)
+//     bitmap?,              true: an ImageBitmap of the pixels is welcome (MapLibre takes one)
 //     done?(error),         called once, after the first draw or its failure
 //     alive?() }            false: the library let go of the tile already; it is not drawn
 import { DrawQueue } from "./draw-queue.js";
@@ -161,13 +163,17 @@ export class TileScheduler {
       if (this._running.get(record.tile) === entry) this._running.delete(record.tile);
       done?.(error);
     };
-    const rendering = this.renderer.render(z, x, y, record.size, { field: source.field, version: source.version, ramp: source.ramp, made: source.made, signal: controller.signal });
+    const { field, version, ramp, made } = source;
+    const rendering = this.renderer.render(z, x, y, record.size, { field, version, ramp, made, signal: controller.signal, bitmap: record.bitmap === true });
     // What a re-draw costs the batches is this thread's time: the call (the whole render on the
     // main thread; a message to a worker) and putting the pixels, not the wait for a worker.
     const called = performance.now() - start;
     rendering
       .then((rgba) => {
-        if (controller.signal.aborted) return settle(null);
+        if (controller.signal.aborted) {
+          rgba?.close?.(); // an ImageBitmap not wanted: its memory now
+          return settle(null);
+        }
         const putting = performance.now();
         record.put(rgba);
         this.drawnTiles++;
