@@ -5,7 +5,10 @@
 // is cancelled; after an upsert only the tiles the change touches are drawn again, those off
 // screen once they come into view; a library that reloads tiles itself is asked for exactly those;
 // a renderer keeping its own copy of the field (what a worker pool does) gets all it needs; a
-// temporary unit later data rejects is a "dataerror".
+// temporary unit later data rejects is a "dataerror". With the field on the main thread (no
+// worker pool in Node) the async answers — probe, describe, upsertAsync, removeUnitAsync,
+// expireAsync — are the synchronous ones; PendingOps hands the changes of one task over in one
+// batch, in the order made.
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
@@ -15,12 +18,14 @@ import { PKG } from "./helpers.mjs";
 let core;
 let LayerCore;
 let TileScheduler;
+let PendingOps;
 
 before(async () => {
   core = await import(join(PKG, "rgeofield.js"));
   core.initSync({ module: readFileSync(join(PKG, "rgeofield_bg.wasm")) });
   ({ LayerCore } = await import(join(PKG, "layer-core.js")));
   ({ TileScheduler } = await import(join(PKG, "tile-scheduler.js")));
+  ({ PendingOps } = await import(join(PKG, "layer-core-ops.js")));
 });
 
 const Z = 14;
@@ -206,5 +211,44 @@ describe("LayerCore and TileScheduler", () => {
     const error = host.events.find((e) => e.type === "dataerror");
     assert.match(error?.error.message ?? "", /^temporary unit "bad" dropped: /);
     layer.dispose();
+  });
+
+  test("with the field on the main thread the async answers are the synchronous ones", async () => {
+    const host = makeHost();
+    const layer = new LayerCore(DATA, options(), host);
+    const where = inTile(Z, X, Y, 0.45, 0.5);
+    const change = await layer.upsertAsync("near", point(inTile(Z, X, Y, 0.4, 0.5)));
+    assert.ok(change.bounds.length > 0);
+    const probed = await layer.probe(...where);
+    assert.equal(probed.value, layer.valueAt(...where));
+    assert.deepEqual(probed.units.map(({ unit, value }) => ({ unit, value })), layer.unitsAt(...where));
+    assert.deepEqual(probed.units.map((u) => u.info), probed.units.map((u) => layer.getField().units[u.unit]));
+    const described = await layer.describe({ units: true });
+    assert.equal(described.unitCount, layer.getField().unitCount);
+    assert.deepEqual(described.units, layer.getField().units);
+    assert.deepEqual(layer.getSummary().collections, layer.getField().collections);
+    assert.equal(host.events.find((e) => e.type === "fieldchange")?.summary.unitCount, 1, "fieldchange carries the summary");
+    assert.notEqual(await layer.removeUnitAsync("near"), null);
+    assert.equal(await layer.removeUnitAsync("near"), null, "not held any more");
+    await assert.rejects(layer.upsertAsync("bad", { type: "Feature", geometry: { type: "Point", coordinates: [0] } }), /./);
+    assert.deepEqual((await layer.expireAsync(Date.now())).ids, []);
+    await assert.rejects(layer.upsertAsync(7, point(where)), TypeError);
+    layer.dispose();
+  });
+
+  test("PendingOps: the changes of one task in one batch, in the order made, each answered", async () => {
+    const batches = [];
+    const ops = new PendingOps(async (batch) => {
+      batches.push(batch);
+      return batch.map(([kind, id]) => (id === "refused" ? { error: "no" } : { result: `${kind} ${id}` }));
+    });
+    const answers = Promise.all([ops.push(["upsert", "a"]), ops.push(["remove", "b"]), ops.push(["upsert", "refused"])]);
+    assert.deepEqual(batches, [], "sent after the task");
+    ops.flush(); // before another message to the workers: sent now
+    assert.deepEqual(await answers, [{ result: "upsert a" }, { result: "remove b" }, { error: "no" }]);
+    const later = ops.push(["expire", 5]);
+    await tick();
+    assert.deepEqual(await later, { result: "expire 5" });
+    assert.deepEqual(batches, [[["upsert", "a"], ["remove", "b"], ["upsert", "refused"]], [["expire", 5]]]);
   });
 });

@@ -29,6 +29,17 @@ layer.on("tiledraw", (e) => e.errors);
 const change: LiveChange = layer.upsert("drone", { type: "Feature", geometry: { type: "Point", coordinates: [-86.9, 40.4] } });
 const value: number = layer.valueAt(L.latLng(40.42, -86.9));
 console.log(change.bounds, value, layer.unitsAt(L.latLng(40.42, -86.9)).map((u) => u.unit));
+// The async answers (a worker's with the tile pool: no Field on the main thread).
+layer.on("fieldchange", (e) => console.log(e.summary.unitCount, e.summary.collections.map((c) => c.loaded + c.rejected)));
+async function answers(): Promise<string> {
+  const { value: omega, units } = await layer.probe(L.latLng(40.42, -86.9));
+  const loaded = await layer.describe({ shown: true, units: true });
+  const moved = await layer.upsertAsync("drone", { type: "Feature" }, { expires: Date.now() + 60000 });
+  return `${omega} ${units[0]?.info?.collection ?? ""} ${loaded?.issues.length ?? 0} ${moved.bounds.length}`;
+}
+void answers();
+// @ts-expect-error: describe takes options, not a position
+void layer.describe(L.latLng(40.42, -86.9));
 
 // Tiles in workers: the layers' `workers` option, or a pool of one's own shared by layers.
 import { WorkerPool, defaultWorkers } from "rgeofield/pool";

@@ -13,6 +13,10 @@ const change: LiveChange = layer.upsert("drone-7", { type: "Feature" }, { expire
 const boxes: number = change.bounds.length + layer.expire(Date.now()).ids.length;
 const value: number = layer.valueAt([-86.9, 40.43]) + layer.valueAt({ lng: -86.9, lat: 40.43 });
 layer.setAt({ time: 0 }).setRamp("heat").setOpacity(0.4).rerender();
+const probed: Promise<number> = layer.probe({ lng: -86.9, lat: 40.43 }).then((p) => p.value);
+const moved: Promise<number> = layer.upsertAsync("drone-7", { type: "Feature" }).then((c) => c.bounds.length);
+const removed: Promise<boolean> = layer.removeUnitAsync("drone-7").then((c) => c === null);
+console.log(probed, moved, removed, layer.getSummary()?.timeSpan?.[0]);
 map.addControl(legendControl(layer));
 map.addControl(valueControl(layer, { label: (unit) => unit.path }), "top-right");
 console.log(boxes, value, layer.getShownField()?.unitCount, layer.drawnTiles);

@@ -10,7 +10,13 @@ const layer = new FieldLayer(null, options);
 map.addLayer(layer);
 map.addControl(legendControl(layer));
 map.addControl(valueControl(layer));
-layer.on("dataload", (e) => console.log(e.documents.length, e.field.unitCount));
+layer.on("dataload", (e) => console.log(e.documents.length, e.summary.unitCount, e.field?.unitCount));
+// With the tile pool the field lives in the workers: the async answers need no Field here.
+void layer.probe([-86.9, 40.43]).then((p) => p.units.map((u) => `${u.value.toFixed(3)} ${u.info?.path ?? ""}`));
+void layer.describe({ units: true }).then((s) => s?.units?.length ?? s?.unitCount);
+void layer.expireAsync(Date.now()).then((r) => r.ids);
+// @ts-expect-error: the field of an event is null while it lives in the workers
+layer.on("fieldchange", (e) => e.field.unitCount);
 layer.on("livechange", (e) => console.log(e.ids.join(", ")));
 map.on("click", (e) => console.log(layer.valueAt(toLonLat(e.coordinate))));
 const held: number = layer.getLive().size + (layer.getFieldData() === null ? 0 : 1);
