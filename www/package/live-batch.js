@@ -10,6 +10,19 @@ import { touchedTiles } from "./rgeofield.js";
 /** Batches are re-drawn at most once per this many times their cost. */
 export const LIVE_COST_FACTOR = 4;
 
+/**
+ * The boxes of a batch are rounded outwards to 1/BOX_GRID of a degree (about 100 m) and kept once
+ * each: units moved again and again (live agents) touch nearly the same boxes, which then cost
+ * the batch one box, not one per report.
+ */
+export const BOX_GRID = 1024;
+
+/**
+ * A batch gathering more boxes than this re-draws every tile held instead (the whole world's
+ * box): telling which tiles so many boxes meet would be a long task of its own.
+ */
+export const MAX_BATCH_BOXES = 2048;
+
 
 export class LiveBatch {
   /**
@@ -22,6 +35,7 @@ export class LiveBatch {
     this._interval = interval;
     this._drawing = drawing;
     this._boxes = [];
+    this._keys = new Set(); // the rounded boxes gathered, as text
     this._timer = null;
     this._last = -Infinity; // performance.now() of the last batch
     this._cost = 0; // ms of the last batch: its run and its re-draws
@@ -33,9 +47,16 @@ export class LiveBatch {
     return this._timer !== null;
   }
 
-  /** Adds boxes `[west, south, east, north]` to the next batch and schedules it. */
+  /** Adds boxes `[west, south, east, north]` to the next batch (rounded outwards, each once: BOX_GRID) and schedules it. */
   add(boxes) {
-    for (const b of boxes) this._boxes.push(b);
+    for (const [w, s, e, n] of boxes) {
+      if (this._boxes.length > MAX_BATCH_BOXES) break; // every tile, at the flush
+      const [gw, gs, ge, gn] = [Math.floor(w * BOX_GRID), Math.floor(s * BOX_GRID), Math.ceil(e * BOX_GRID), Math.ceil(n * BOX_GRID)];
+      const key = `${gw},${gs},${ge},${gn}`;
+      if (this._keys.has(key)) continue;
+      this._keys.add(key);
+      this._boxes.push([gw / BOX_GRID, gs / BOX_GRID, ge / BOX_GRID, gn / BOX_GRID]);
+    }
     if (this._timer !== null) return;
     const wait = Math.max(0, this._last + this._interval() - performance.now());
     this._timer = setTimeout(this._flush, wait);
@@ -51,6 +72,7 @@ export class LiveBatch {
     clearTimeout(this._timer);
     this._timer = null;
     this._boxes = [];
+    this._keys.clear();
   }
 
   _flush() {
@@ -62,8 +84,9 @@ export class LiveBatch {
       return;
     }
     this._last = now;
-    const boxes = this._boxes;
+    const boxes = this._boxes.length > MAX_BATCH_BOXES ? [[-180, -90, 180, 90]] : this._boxes;
     this._boxes = [];
+    this._keys.clear();
     this._run(boxes, now);
     this._cost = performance.now() - now;
   }

@@ -48,10 +48,15 @@ function snapshotOf(version, made) {
   };
 }
 
-/** The changes bringing a worker holding `held` to `want` (both snapshots' shapes); updates `held`. */
-function syncFor(held, want) {
+/**
+ * The changes bringing a worker holding `held` to `want` (both snapshots' shapes); updates `held`.
+ * `live: false`: the temporary units left as held (change() sends them itself), unless new data
+ * must be loaded (the units then all go with it).
+ */
+function syncFor(held, want, { live = true } = {}) {
   const sync = { remove: [], upsert: [] };
-  if (held.data !== want.data || held.loadKey !== want.loadKey) {
+  const load = held.data !== want.data || held.loadKey !== want.loadKey;
+  if (load) {
     sync.load = { data: want.data, options: want.load };
     Object.assign(held, { data: want.data, loadKey: want.loadKey, live: new Map(), atKey: undefined, version: -Infinity });
   } else if (want.version < held.version) {
@@ -59,16 +64,21 @@ function syncFor(held, want) {
     return sync;
   }
   held.version = want.version;
-  for (const id of held.live.keys()) if (!want.live.has(id)) sync.remove.push(id);
-  for (const [id, entry] of want.live) {
-    if (held.live.get(id) !== entry.version) sync.upsert.push([id, entry.feature, entry.options ?? null]);
-  }
-  held.live = new Map([...want.live].map(([id, entry]) => [id, entry.version]));
+  if (load || live) syncLive(held, want, sync);
   if (held.atKey !== want.atKey) {
     sync.at = { at: want.at };
     held.atKey = want.atKey;
   }
   return sync;
+}
+
+/** The temporary units removed and upserted between `held` and `want`, into `sync`; `held` takes want's versions. */
+function syncLive(held, want, sync) {
+  for (const id of held.live.keys()) if (!want.live.has(id)) sync.remove.push(id);
+  for (const [id, entry] of want.live) {
+    if (held.live.get(id) !== entry.version) sync.upsert.push([id, entry.feature, entry.options ?? null]);
+  }
+  held.live = new Map([...want.live].map(([id, entry]) => [id, entry.version]));
 }
 
 /** What a worker holds before its first message (or after a failure: nothing known). */
@@ -151,7 +161,8 @@ export class WorkerPool {
   change(ops, { version, made }) {
     if (this._broken) return Promise.reject(this._broken);
     const slot = this._slots[0] ?? this._start();
-    const want = this._snapshotAt(version, made);
+    // No copy of the units: they are read only when new data must be loaded first (syncFor).
+    const want = { version, data: made.data, load: made.load, loadKey: JSON.stringify(made.load ?? {}), live: made.live, at: made.at, atKey: JSON.stringify(made.at ?? null) };
     // The worker's copy takes the changes one by one: what it holds is their versions.
     for (const [kind, id, , , v] of ops) {
       if (kind === "upsert") slot.held.live.set(id, v);
@@ -160,7 +171,8 @@ export class WorkerPool {
     const id = this._nextId++;
     return new Promise((resolve, reject) => {
       slot.pinned.set(id, { resolve, reject });
-      slot.worker.postMessage({ id, sync: syncFor(slot.held, want), ops: ops.map(([kind, ...args]) => [kind, ...args.slice(0, 3)]) });
+      const sync = syncFor(slot.held, want, { live: false });
+      slot.worker.postMessage({ id, sync, ops: ops.map(([kind, ...args]) => [kind, ...args.slice(0, 3)]) });
     });
   }
 
