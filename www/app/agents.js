@@ -181,6 +181,7 @@ export class AgentSimulation {
   _report(agent, ms) {
     this.upserts++;
     this.layer.upsertAsync(agent.id, trackAt(agent, ms), { expires: expiresOf(ms) }).catch((e) => {
+      if (e.name === "AbortError") return; // the layer left its map: the report is kept, drawn when it is back
       this.upserts--;
       this.failures++;
       console.warn(`agent ${agent.id}: report refused: ${e.message}`);
@@ -188,7 +189,7 @@ export class AgentSimulation {
   }
 
   _expire(ms) {
-    this.layer.expireAsync(ms).catch((e) => console.warn(`agents: expire failed: ${e.message}`));
+    this.layer.expireAsync(ms).catch((e) => e.name !== "AbortError" && console.warn(`agents: expire failed: ${e.message}`));
   }
 
   _emit() {

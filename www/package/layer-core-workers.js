@@ -21,7 +21,6 @@ function attempt(fn) {
   }
 }
 
-
 export const IN_WORKERS = {
   /**
    * upsert without a Field on the main thread while the field lives in the workers: the feature
@@ -122,6 +121,8 @@ export const IN_WORKERS = {
       return summary;
     });
     loading.catch((error) => {
+      // The layer left its map and its pool was let go of: asked again when it is back (attach).
+      if (error?.name === "AbortError") return void (this._data === data && (this._unanswered = true));
       if (this._data === data) {
         Object.assign(this, { _data: before.data, _remote: before.remote && before.data != null, _summary: before.summary, _field: before.given });
         this._version++;
@@ -164,5 +165,4 @@ export const IN_WORKERS = {
     this._ops.flush();
     return this.tiles.renderer.ask(question, { version: this._version, made: this._made() });
   },
-
 };

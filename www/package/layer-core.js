@@ -100,6 +100,7 @@ export class LayerCore {
     this._pooled = typeof renderer.ask === "function" && typeof renderer.change === "function";
     this._remote = false; // true while the field of _data lives in the workers only (_field null until asked for)
     this._summary = null; // the summary of what was loaded (layer-core-answers.js)
+    this._unanswered = false; // the workers were let go of before they said what the data held
     this._ops = new PendingOps((ops) => renderer.change(ops, { version: this._version, made: this._made() }));
     this.tiles = new TileScheduler({
       host,
@@ -126,6 +127,10 @@ export class LayerCore {
   /** The layer was put on a map: the snapshot brought up to date, the sources asked for the view. */
   attach() {
     if (this._shownStale) this._refreshShown();
+    if (this._unanswered) {
+      this._unanswered = false; // the summary of the data was never answered (the pool was let go of)
+      this._setField(this._data);
+    }
     if (!this._loader) return;
     for (const [type, fn] of Object.entries(this._loaderEvents)) this._loader.addEventListener(type, fn);
     this._loader.load(viewCircle(this._host.viewBounds()));

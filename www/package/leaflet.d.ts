@@ -8,7 +8,7 @@ import type { Field } from "./rgeofield.js";
 import type { AreaLoader, SourceDocument } from "./sources.js";
 import type { DescribeOptions, ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldProbe, FieldSummary, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, UpsertOptions } from "./layer-core.js";
 
-export type { ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
+export type { DescribeOptions, ExpireResult, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldProbe, FieldSummary, LiveChange, LiveEntry, LonLatBox, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
 /** The options of every rgeofield layer (layer-core.d.ts), and GridLayer's. */
 export interface FieldLayerOptions extends GridLayerOptions, FieldLayerCoreOptions {}
@@ -26,7 +26,7 @@ export interface RedrawEvent extends LeafletEvent {
   duration: number;
 }
 
-/** "livechange": upsert, remove or expire changed these ids (fired at once; the tiles follow). */
+/** "livechange": upsert, remove or expire changed these ids (fired at once, or when a worker answered an async change; the tiles follow). */
 export interface LiveChangeEvent extends LeafletEvent {
   ids: string[];
   bounds: LonLatBox[];
@@ -130,6 +130,7 @@ export class FieldLayer extends GridLayer {
   reload(): this;
   /** True while tiles wait to be drawn, or temporary changes wait for their re-draw. */
   isDrawing(): boolean;
+  /** The Field of the data (with the tile pool: calling getField builds a Field on the main thread, kept in step after). */
   getField(): Field | null;
   /** The data the field was built from, as given (with `sources`: their documents). */
   getData(): string | object | SourceDocument[] | null;

@@ -4,7 +4,7 @@ import type { ControlPosition, IControl, Map as MapLibreMap } from "maplibre-gl"
 import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
 import type { FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldLayerMethods, FieldProbe, LonLatLike } from "./layer-core.js";
 
-export type { FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
+export type { DescribeOptions, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldProbe, FieldSummary, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
 export interface FieldLayerOptions extends FieldLayerCoreOptions {
   /** Of the source and the style layer (default "rgeofield"). */

@@ -9,7 +9,7 @@ import type DataTileSource from "ol/source/DataTile.js";
 import type { FieldUnit, Legend, ValueReadout } from "./controls.js";
 import type { FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldLayerMethods, FieldProbe, LonLatLike } from "./layer-core.js";
 
-export type { FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
+export type { DescribeOptions, FieldAt, FieldData, FieldLayerCoreOptions, FieldLayerEventDetails, FieldProbe, FieldSummary, LiveChange, LiveEntry, LonLatBox, LonLatLike, Ramp, RenderOptions, TileRenderer, UpsertOptions } from "./layer-core.js";
 
 /** The options of every rgeofield layer, and ol/layer/Tile's (but its source, which the layer makes). */
 export type FieldLayerOptions = FieldLayerCoreOptions & Omit<TileLayerOptions<DataTileSource>, "source" | "opacity">;
