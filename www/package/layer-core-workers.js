@@ -4,7 +4,8 @@
 // of the time (a worker says where units switch), and the temporary changes without a Field on
 // the main thread (upsertAsync, removeUnitAsync, expireAsync: sent in order to the pool's first
 // worker, layer-core-ops.js, which answers where each touched). With a Field on the main thread
-// (`workers: 0`, a Field given, or one built on demand) the async methods answer from it.
+// (`workers: 0`, a Field given, or one built on demand) the async methods answer from it. The
+// loader's events keep their order although a load's "dataload" waits for a worker (_inOrder).
 import { probeOf, summaryOf } from "./layer-core-answers.js";
 
 /** A worker's summary without its `refused` (the units it left out, for the core only). */
@@ -157,6 +158,28 @@ export const IN_WORKERS = {
       ({ all, bounds }) => (all ? this.tiles.redrawAll() : bounds.length && this.redrawBounds(bounds)),
       (error) => this.tiles.failed(error),
     );
+  },
+
+  /**
+   * Runs `emit` (one loader event's) now, or after the load the workers are answering and the
+   * events waiting behind it; an `emit` returning a promise (a load) holds the later ones back.
+   */
+  _inOrder(emit) {
+    const run = () => {
+      try {
+        return emit();
+      } catch (e) {
+        (globalThis.reportError ?? console.error)(e); // a handler's error, as the browser reports one
+      }
+    };
+    if (this._afterLoad) this._afterLoad = this._afterLoad.then(run);
+    else {
+      const waiting = run();
+      if (!waiting) return;
+      this._afterLoad = waiting;
+    }
+    const chain = this._afterLoad;
+    chain.then(() => this._afterLoad === chain && (this._afterLoad = null));
   },
 
   /** An answer of the pool about the field drawn (pool.js ask), the changes made so far sent first. */

@@ -115,11 +115,13 @@ export class LayerCore {
       onBatch: () => this._shownStale && this._refreshShown(),
     });
     this._loader = options.sources ? new AreaLoader(options.sources, options.loaderOptions ?? {}) : null;
+    // The loader's events in the order it fires them, even when the workers answer a load later.
+    this._afterLoad = null; // while a load of the loader's documents waits for the workers: the events after it
     this._loaderEvents = {
-      loading: (e) => host.emit("dataloading", e.detail),
-      data: (e) => this._onLoaderData(e.detail),
-      error: (e) => host.emit("dataerror", { errors: e.detail.errors, error: e.detail.errors[0], area: e.detail.area }),
-      idle: (e) => host.emit("dataidle", e.detail),
+      loading: (e) => this._inOrder(() => host.emit("dataloading", e.detail)),
+      data: (e) => this._inOrder(() => this._onLoaderData(e.detail)),
+      error: (e) => this._inOrder(() => host.emit("dataerror", { errors: e.detail.errors, error: e.detail.errors[0], area: e.detail.area })),
+      idle: (e) => this._inOrder(() => host.emit("dataidle", e.detail)),
     };
     if (data != null) this._setField(data);
   }
@@ -377,17 +379,18 @@ export class LayerCore {
     return all ? null : bounds;
   }
 
+  /** The loader's documents as the data; with the workers, the promise of their "dataload". */
   _onLoaderData({ documents }) {
     let loading;
     try {
       loading = this._setField(documents);
       this.tiles.redrawAll();
     } catch (e) {
-      return this._host.emit("dataerror", { errors: [e], error: e });
+      return void this._host.emit("dataerror", { errors: [e], error: e });
     }
-    if (!loading) return this._host.emit("dataload", { field: this._field, documents, summary: this._summary });
+    if (!loading) return void this._host.emit("dataload", { field: this._field, documents, summary: this._summary });
     // In the workers: "dataload" once they loaded it (a failure was a "dataerror" already).
-    loading.then(
+    return loading.then(
       (summary) => this._data === documents && this._host.emit("dataload", { field: this._field, documents, summary }),
       () => {},
     );
