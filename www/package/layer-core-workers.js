@@ -175,7 +175,7 @@ export const IN_WORKERS = {
     if (this._afterLoad) this._afterLoad = this._afterLoad.then(run);
     else {
       const waiting = run();
-      if (!waiting) return;
+      if (!(waiting instanceof Promise)) return; // an adapter's emit answers with the layer (Leaflet's fire)
       this._afterLoad = waiting;
     }
     const chain = this._afterLoad;
