@@ -25,7 +25,7 @@ for (const name of ["fromRGeoJSON", "fromDocuments"]) {
 }
 
 const el = document.getElementById("map");
-const state = { lib: null, map: null, layer: null, drawn: [], redraws: [], errors: [] };
+const state = { lib: null, map: null, layer: null, drawn: [], redraws: [], errors: [], loads: [] };
 window.harness = state;
 
 /** The lon/lat of the north-west corner of tile z/x/y. */
@@ -131,6 +131,11 @@ window.start = async (lib, { z, x, y, data, options }) => {
     const { rgeojsonSource } = await import("rgeofield/sources");
     options = { ...options, sources: [rgeojsonSource("/no-such-file.rgeojson")] };
   }
+  if (options.sources === "backend and missing") {
+    // The bundled data, and a file that is not there: one source loads, the other fails.
+    const { larBackend, rgeojsonSource } = await import("rgeofield/sources");
+    options = { ...options, sources: [larBackend("/"), rgeojsonSource("/no-such-file.rgeojson")] };
+  }
   if (options.sources === "backend") {
     // The dev server's LAR backend: the bundled data, as the demo page loads it.
     const { larBackend } = await import("rgeofield/sources");
@@ -147,6 +152,8 @@ window.start = async (lib, { z, x, y, data, options }) => {
   made.layer.on("tiledraw", (e) => state.drawn.push(`${e.coords.z}/${e.coords.x}/${e.coords.y}`));
   made.layer.on("redraw", (e) => state.redraws.push(e.tiles));
   made.layer.on("dataerror", (e) => state.errors.push(e.errors.map((error) => error.message)));
+  // The loader's events in the order the layer fired them.
+  for (const type of ["dataloading", "dataload", "dataerror", "dataidle"]) made.layer.on(type, () => state.loads.push(type));
   await window.idle();
 };
 

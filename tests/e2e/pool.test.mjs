@@ -253,6 +253,22 @@ for (const lib of LIBRARIES) {
       assert.deepEqual(problems, []);
     });
 
+    test("the loader's events keep their order while the workers load: as with workers: 0", async (t) => {
+      const order = async (workers) => {
+        const { page, problems } = await open(t, lib, { workers, sources: "backend and missing" }, null);
+        await page.waitForFunction(() => window.harness.loads.includes("dataidle") && window.harness.loads.includes("dataload"));
+        await page.evaluate(() => window.idle());
+        const loads = await page.evaluate(() => window.harness.loads);
+        return { loads, problems, counted: await page.evaluate(() => window.harness.layer.getSummary()?.unitCount ?? 0) };
+      };
+      const pooled = await order(2);
+      const main = await order(0);
+      assert.ok(pooled.loads.includes("dataerror"), `the missing file is a dataerror: ${pooled.loads}`);
+      assert.deepEqual(pooled.loads, main.loads, "the same events in the same order");
+      assert.ok(pooled.counted > 0 && pooled.counted === main.counted, "the same units loaded");
+      assert.deepEqual([...pooled.problems, ...main.problems], []);
+    });
+
     for (const [what, pool, pattern] of [
       ["a worker that crashes", { workers: 2, workerUrl: "/__adapters/crashing-worker.js" }, /tile worker failed/],
       ["a wasm that cannot load", { workers: 2, wasmUrl: "/no-such-file.wasm" }, /could not load the data or draw/],
