@@ -5,7 +5,8 @@
 //   node benches/pan_fps.mjs [--seconds 12] [--agents 1000] [--static 10000] [--workers 0,default]
 //
 // Each scene opens www/index.html?demo=agents&agents=N&static=S&play=1 (backend and plain files
-// off, so the field is the S synthetic units plus the 63 filed demo tracks; the simulation's clock
+// off, so the field is the S synthetic units plus the 63 filed demo tracks; with --static 0 the
+// dev server's bundled data instead, its LAR backend and data files on; the simulation's clock
 // starts at 15:00Z, after those tracks' windows, and runs at real speed; each agent reports a
 // 10-vertex track once a second through layer.upsert), waits until every agent has reported,
 // then pans the map continuously (map.panBy of 4 px every animation frame, the direction turning
@@ -17,7 +18,9 @@
 // Each scene runs once per --workers value (?workers=N: the layer's tile workers, 0 drawing on the
 // main thread; "default": the package's pool). The longest main-thread task (PerformanceObserver
 // "longtask", over 50 ms; 0 when none) while the page loads (up to the panning) and while it pans.
-// The baseline is the same page with 0 agents, in the same run. Prints one table.
+// The baseline is the same page with 0 agents, in the same run. Prints one table, whether the
+// layer held a Field on the main thread at the end, and (on stderr) the longest long animation
+// frame of the loading and of the panning with its top scripts; the load average.
 import { loadavg } from "node:os";
 import { launchBrowser, startDevServer } from "../tests/e2e/browser.mjs";
 
