@@ -44,7 +44,7 @@ const OPTIONS = { ramp: RAMP, opacity: 1, liveInterval: 0 };
 /** 1000 units of some 30 km each, along the views the cancelling test passes: every tile meets them all (slow tiles). */
 const BUSY = {
   type: "FeatureCollection",
-  features: Array.from({ length: 1000 }, (_, i) => point(inTile(Z, X + (i % 125), Y + ((i * 7) % 5) - 2, 0.5, 0.5), `u${i}`, [[1e9, 0], [0, 1e9]])),
+  features: Array.from({ length: 3000 }, (_, i) => point(inTile(Z, X + (i % 125), Y + ((i * 7) % 5) - 2, 0.5, 0.5), `u${i}`, [[1e9, 0], [0, 1e9]])),
 };
 
 let server;
