@@ -18,6 +18,12 @@ import { fileURLToPath, pathToFileURL } from "node:url";
 import { FLEET_DEFAULTS, FleetRun, hasSpaceTime, makeRequests, slotOf, soloPlans } from "../www/app/fleet-sim.js";
 import { summarize } from "../www/app/fleet-stats.js";
 
+/** The process's CPU time (user + system), ms: plan times apart from how loaded the machine is. */
+const cpuMs = () => {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1000;
+};
+
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), "..");
 const PKG = process.env.RGEOFIELD_PKG ? resolve(process.env.RGEOFIELD_PKG) : join(ROOT, "pkg");
 
@@ -48,7 +54,7 @@ const pct = (x) => (Number.isFinite(x) ? `${(100 * x + 0).toFixed(2).replace(/^-
 const ms = (x) => (Number.isFinite(x) ? `${x.toFixed(0)} ms` : "–");
 
 function row(s) {
-  return `| ${s.mode} | ${s.flights} of ${s.requests} | ${s.conflicts} (${s.conflictingFlights} flights) | ${s.compliant} of ${s.flights} | ${pct(s.costOverhead.mean)} / ${pct(s.costOverhead.p95)} | ${pct(s.lengthOverhead.mean)} / ${pct(s.lengthOverhead.p95)} | ${ms(s.planMs.p50)} / ${ms(s.planMs.p95)} (${s.planMs.calls}) | ${s.delayed} (mean ${s.delaySeconds.mean.toFixed(0)} s) |`;
+  return `| ${s.mode} | ${s.flights} of ${s.requests} | ${s.conflicts} (${s.conflictingFlights} flights) | ${s.compliant} of ${s.flights} | ${pct(s.costOverhead.mean)} / ${pct(s.costOverhead.p95)} | ${pct(s.lengthOverhead.mean)} / ${pct(s.lengthOverhead.p95)} | ${ms(s.plannedMs.p50)} / ${ms(s.plannedMs.p95)} | ${ms(s.plannedCpuMs.p50)} / ${ms(s.plannedCpuMs.p95)} (${s.plannedMs.calls}) | ${ms(s.planCpuMs.p50)} / ${ms(s.planCpuMs.p95)} (${s.planMs.calls}) | ${s.delayed} (by ${Number.isFinite(s.delaySeconds.meanOfDelayed) ? s.delaySeconds.meanOfDelayed.toFixed(0) : 0} s on average) |`;
 }
 
 function runMode(rg, text, mode, requests, solo, options, start) {
@@ -74,7 +80,7 @@ async function main() {
   if (mode === "spaceTime" && !spaceTime) throw new Error("--mode spaceTime: this build of the package has no space-time planning (planRoute does not know spaceTime)");
   const span = a.quick ? 600000 : FLEET_DEFAULTS.span;
   const start = FLEET_DEFAULTS.start;
-  const options = { span, wait: a.wait > 0 ? { max: a.wait, costPerSecond: 1 } : null };
+  const options = { span, wait: a.wait > 0 ? { max: a.wait, costPerSecond: 1 } : null, cpu: cpuMs };
   const requests = makeRequests(sites, { count: a.n, seed: a.seed, start, span });
   console.log(`Fleet simulation: ${sites.city}, ${a.n} requests over ${span / 60000} min, seed ${a.seed}; ${sites.depots.length} depots, ${sites.destinations.length} destinations; package ${PKG}`);
   console.log(`Space-time planning: ${spaceTime ? "present in this package" : "ABSENT from this package (planRoute does not know spaceTime): the collaborative mode is the conservative planner, and there is no space-time row"}`);
@@ -91,8 +97,8 @@ async function main() {
     console.log(`  ${m}: ${s.flights} flown, ${s.conflicts} conflicts, ${s.seconds.toFixed(0)} s`);
   }
   console.log(`\nLimit ${FLEET_DEFAULTS.limit} (planned, checked flown and conflicts counted at it), λ ${FLEET_DEFAULTS.lambda}, ${FLEET_DEFAULTS.speed} m/s, filed flights' kernel ${FLEET_DEFAULTS.kernel} m, ground delay ${FLEET_DEFAULTS.delayStep / 1000} s × at most ${FLEET_DEFAULTS.maxDelays}, pad slot ${slotOf(FLEET_DEFAULTS) / 1000} s\n`);
-  console.log("| mode | flown | conflicts | flown checks compliant | cost overhead mean / p95 | length overhead mean / p95 | plan p50 / p95 (calls) | delayed on the ground |");
-  console.log("|---|---:|---:|---:|---:|---:|---:|---:|");
+  console.log("| mode | flown | conflicts | flown checks compliant | cost overhead mean / p95 | length overhead mean / p95 | plans made: wall p50 / p95 | CPU p50 / p95 (plans) | every call, failed ones too: CPU p50 / p95 (calls) | delayed on the ground |");
+  console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
   for (const s of summaries) console.log(row(s));
   console.log("\nFlights in the live field (the most in each 5 minutes of departures):");
   for (const s of summaries) console.log(`  ${s.mode}: ${s.live.join(" ")}`);

@@ -33,6 +33,7 @@ import { startOtherMap } from "./app/other-maps.js";
 import { syntheticSource } from "./app/scene.js";
 import { DEMO, OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
 import { TimeControl } from "./app/time.js";
+import { startFleet } from "./app/fleet-page.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -240,6 +241,7 @@ function wireControls(map, layer, settings) {
 }
 
 async function main() {
+  if (new URLSearchParams(location.search).get("demo") === "fleet") return startFleet(); // app/fleet-page.js
   const wasm = init().then(() => performance.mark("rgeofield:wasm-ready"));
   const [settings] = await Promise.all([readSettings(), wasm]);
   // ?map=maplibre | openlayers: the same field on another map library (app/other-maps.js).

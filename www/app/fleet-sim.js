@@ -30,6 +30,7 @@ export const FLEET_DEFAULTS = Object.freeze({
   slot: null, // ms between two departures from one depot, or two landings at one destination (null: slotOf)
   wait: null, // spaceTime only: { max, costPerSecond } to let the drone hover
   load: null, // Field.fromRGeoJSON's options (e.g. { coordinates: "planar" })
+  cpu: null, // a CPU clock in ms (Node: process.cpuUsage), to time plans apart from the machine's load
 });
 
 export const MODES = ["independent", "conservative", "spaceTime"];
@@ -97,13 +98,15 @@ export function soloPlans(rg, staticText, requests, options = {}) {
   const o = { ...FLEET_DEFAULTS, ...options };
   const field = rg.Field.fromRGeoJSON(staticText, o.load ?? undefined);
   try {
+    const cpu = o.cpu ?? (() => NaN);
     return requests.map((r) => {
       const t0 = now();
+      const c0 = cpu();
       try {
         const plan = field.planRoute(r.from, r.to, { limit: o.limit, lambda: o.lambda });
-        return { plan, ms: now() - t0 };
+        return { plan, ms: now() - t0, cpuMs: cpu() - c0 };
       } catch (e) {
-        return { error: e.message, ms: now() - t0 };
+        return { error: e.message, ms: now() - t0, cpuMs: cpu() - c0 };
       }
     });
   } finally {
@@ -149,7 +152,10 @@ export class FleetRun {
     this.next = 0;
     this.results = [];
     this.landings = []; // { id, arrival } of the flights in the live field
-    this.planMs = []; // every planRoute call of this mode
+    this.planMs = []; // every planRoute call of this mode (wall time)
+    this.planCpuMs = []; // the same calls' CPU time (NaN without a CPU clock)
+    this.planOk = []; // whether that call returned a plan (a failed one is often quick: the start is held)
+    this.cpu = this.o.cpu ?? (() => NaN);
     this.slot = this.o.slot ?? slotOf(this.o);
     this.pads = new Map(); // site → the departures and landings filed there (ms)
   }
@@ -199,6 +205,8 @@ export class FleetRun {
   planWithDelays(r, solo) {
     if (this.mode === "independent") {
       this.planMs.push(solo.ms);
+      this.planCpuMs.push(solo.cpuMs);
+      this.planOk.push(Boolean(solo.plan));
       if (!solo.plan) return { error: solo.error };
       return { plan: solo.plan, departure: r.departure, delays: 0, check: this.flownCheck(solo.plan, r.departure) };
     }
@@ -206,6 +214,7 @@ export class FleetRun {
     for (let delays = 0; delays <= this.o.maxDelays; delays++) {
       const departure = r.departure + delays * this.o.delayStep;
       const t0 = now();
+      const c0 = this.cpu();
       let plan;
       try {
         plan = this.live.planRoute(r.from, r.to, this.planOptions(departure));
@@ -215,6 +224,8 @@ export class FleetRun {
         continue;
       } finally {
         this.planMs.push(now() - t0);
+        this.planCpuMs.push(this.cpu() - c0);
+        this.planOk.push(plan !== undefined);
       }
       const check = this.flownCheck(plan, departure);
       if (this.keepsSlots(r, departure, check.arrival)) return { plan, departure, delays, check };

@@ -8,6 +8,12 @@ export function quantile(values, q) {
   return sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil(q * sorted.length) - 1))];
 }
 
+/** p50 and p95 of `times` over the plan calls that returned a plan. */
+function timesOf(run, times) {
+  const ok = times.filter((_, i) => run.planOk[i]);
+  return { calls: ok.length, p50: quantile(ok, 0.5), p95: quantile(ok, 0.95) };
+}
+
 const mean = (v) => (v.length ? v.reduce((s, x) => s + x, 0) / v.length : NaN);
 
 /** Each flown flight's overhead over its solo optimum, both in the static field: cost and length, as fractions. */
@@ -48,9 +54,12 @@ export function summarize(run, conflicts, { start, bin = 300000 } = {}) {
     costOverhead: { mean: mean(over.map((o) => o.cost)), p95: quantile(over.map((o) => o.cost), 0.95), min: Math.min(...over.map((o) => o.cost)) },
     lengthOverhead: { mean: mean(over.map((o) => o.length)), p95: quantile(over.map((o) => o.length), 0.95) },
     planMs: { calls: run.planMs.length, p50: quantile(run.planMs, 0.5), p95: quantile(run.planMs, 0.95) },
+    planCpuMs: { p50: quantile(run.planCpuMs, 0.5), p95: quantile(run.planCpuMs, 0.95) },
+    plannedMs: timesOf(run, run.planMs), // the calls that returned a plan
+    plannedCpuMs: timesOf(run, run.planCpuMs),
     requestMs: { p50: quantile(run.results.map((r) => r.ms), 0.5), p95: quantile(run.results.map((r) => r.ms), 0.95) },
     delayed: flown.filter((r) => r.delays > 0).length,
-    delaySeconds: { mean: mean(delays), p95: quantile(delays, 0.95) },
+    delaySeconds: { mean: mean(delays), p95: quantile(delays, 0.95), meanOfDelayed: mean(delays.filter((d) => d > 0)) },
     hovered: waits.filter((w) => w > 0).length,
     live: liveOverTime(run, start ?? run.requests[0]?.departure ?? 0, bin),
   };
