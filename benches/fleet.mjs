@@ -6,10 +6,11 @@
 // and time, the conservative planner (how much longer).
 //
 // Usage: node benches/fleet.mjs [--n 1000] [--seed 1] [--mode spaceTime|conservative|independent]
-//                               [--wait SECONDS] [--quick] [--json FILE]
+//                               [--minutes 60] [--wait SECONDS] [--quick] [--json FILE]
 //   (build first: bash scripts/build.sh; RGEOFIELD_PKG=DIR runs another build of the package)
 //   --mode   the collaborative mode (default: spaceTime when the package has it, else conservative)
 //   --wait   spaceTime only: let the drone hover up to this many seconds (costPerSecond 1)
+//   --minutes  the span of the departures (default one hour)
 //   --quick  40 requests over 10 minutes
 import { readFileSync, writeFileSync } from "node:fs";
 import { availableParallelism, loadavg } from "node:os";
@@ -28,7 +29,7 @@ const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), "..");
 const PKG = process.env.RGEOFIELD_PKG ? resolve(process.env.RGEOFIELD_PKG) : join(ROOT, "pkg");
 
 function args(argv) {
-  const a = { n: 1000, seed: 1, mode: null, wait: 0, quick: false, json: null };
+  const a = { n: 1000, seed: 1, mode: null, wait: 0, minutes: 60, quick: false, json: null };
   for (let i = 2; i < argv.length; i++) {
     const k = argv[i];
     const value = () => {
@@ -40,12 +41,14 @@ function args(argv) {
     else if (k === "--seed") a.seed = Number(value());
     else if (k === "--mode") a.mode = value();
     else if (k === "--wait") a.wait = Number(value());
+    else if (k === "--minutes") a.minutes = Number(value());
     else if (k === "--json") a.json = value();
     else throw new Error(`unknown argument ${k} (see the usage at the top of benches/fleet.mjs)`);
   }
   if (!(Number.isInteger(a.n) && a.n > 0)) throw new Error("--n must be a positive whole number");
   if (!(Number.isInteger(a.seed) && a.seed >= 0)) throw new Error("--seed must be a whole number ≥ 0");
   if (!(a.wait >= 0)) throw new Error("--wait must be a number of seconds ≥ 0");
+  if (!(a.minutes > 0 && a.minutes <= 1440)) throw new Error("--minutes must be a number of minutes in (0, 1440]");
   if (a.quick) a.n = Math.min(a.n, 40);
   return a;
 }
@@ -57,6 +60,16 @@ function row(s) {
   return `| ${s.mode} | ${s.flights} of ${s.requests} | ${s.conflicts} (${s.conflictingFlights} flights) | ${s.compliant} of ${s.flights} | ${pct(s.costOverhead.mean)} / ${pct(s.costOverhead.p95)} | ${pct(s.lengthOverhead.mean)} / ${pct(s.lengthOverhead.p95)} | ${ms(s.plannedMs.p50)} / ${ms(s.plannedMs.p95)} | ${ms(s.plannedCpuMs.p50)} / ${ms(s.plannedCpuMs.p95)} (${s.plannedMs.calls}) | ${ms(s.planCpuMs.p50)} / ${ms(s.planCpuMs.p95)} (${s.planMs.calls}) | ${s.delayed} (by ${Number.isFinite(s.delaySeconds.meanOfDelayed) ? s.delaySeconds.meanOfDelayed.toFixed(0) : 0} s on average) |`;
 }
 
+/** A conflict of a collaborative mode in words: who, when, where, and the two flights. */
+function describeConflict(c, run, start) {
+  const flight = (id) => {
+    const r = run.results.find((x) => x.id === id);
+    return `${id} ${r.request.fromName} → ${r.request.toName}, leaves +${((r.departure - start) / 1000).toFixed(1)} s, lands +${((r.arrival - start) / 1000).toFixed(1)} s`;
+  };
+  const where = c.positions.map(([x, y]) => `${x.toFixed(5)},${y.toFixed(5)}`).join(" / ");
+  return `${c.a} and ${c.b} at +${((c.time - start) / 1000).toFixed(1)} s (${c.aInB ? "a in b's field" : ""}${c.aInB && c.bInA ? ", " : ""}${c.bInA ? "b in a's field" : ""}), Ω ${c.maxValue.toFixed(3)} at ${where}; ${flight(c.a)}; ${flight(c.b)}`;
+}
+
 function runMode(rg, text, mode, requests, solo, options, start) {
   const t0 = performance.now();
   const run = new FleetRun(rg, text, mode, requests, solo, options);
@@ -66,6 +79,7 @@ function runMode(rg, text, mode, requests, solo, options, start) {
   }
   const conflicts = run.conflicts();
   const summary = { ...summarize(run, conflicts, { start }), seconds: (performance.now() - t0) / 1000 };
+  if (mode !== "independent") summary.conflictList = conflicts.map((c) => describeConflict(c, run, start));
   run.free();
   return summary;
 }
@@ -78,7 +92,7 @@ async function main() {
   const spaceTime = hasSpaceTime(rg);
   const mode = a.mode ?? (spaceTime ? "spaceTime" : "conservative");
   if (mode === "spaceTime" && !spaceTime) throw new Error("--mode spaceTime: this build of the package has no space-time planning (planRoute does not know spaceTime)");
-  const span = a.quick ? 600000 : FLEET_DEFAULTS.span;
+  const span = a.quick ? 600000 : a.minutes * 60000;
   const start = FLEET_DEFAULTS.start;
   const options = { span, wait: a.wait > 0 ? { max: a.wait, costPerSecond: 1 } : null, cpu: cpuMs };
   const requests = makeRequests(sites, { count: a.n, seed: a.seed, start, span });
@@ -100,6 +114,7 @@ async function main() {
   console.log("| mode | flown | conflicts | flown checks compliant | cost overhead mean / p95 | length overhead mean / p95 | plans made: wall p50 / p95 | CPU p50 / p95 (plans) | every call, failed ones too: CPU p50 / p95 (calls) | delayed on the ground |");
   console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
   for (const s of summaries) console.log(row(s));
+  for (const s of summaries) for (const line of s.conflictList ?? []) console.log(`${s.mode} conflict: ${line}`);
   console.log("\nFlights in the live field (the most in each 5 minutes of departures):");
   for (const s of summaries) console.log(`  ${s.mode}: ${s.live.join(" ")}`);
   console.log(`\nLoad average ${loadavg().map((x) => x.toFixed(2)).join(" ")} at the end; total ${((performance.now() - t0) / 1000).toFixed(0)} s`);

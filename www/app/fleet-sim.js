@@ -11,7 +11,7 @@
 //
 // A request whose plan fails (a depot or destination held by another flight at the time, no
 // compliant route), or whose plan leaves a depot or lands at a destination within `slot` of
-// another flight filed there, is delayed on the ground by `delayStep` and planned again, at most
+// another flight filed there or at a pad nearby (`padReachOf`), is delayed on the ground by `delayStep` and planned again, at most
 // `maxDelays` times; after that it is not flown (counted). The slot is the site's rule, not the
 // planner's: a filed track holds its first vertex from half a vertex spacing before its departure
 // (and its last one as long after its landing, format §8.2), so a drone that has just left, or is
@@ -88,10 +88,13 @@ const now = () => globalThis.performance.now();
  * field reaches the limit (kernel·√(−ln limit)), plus two kernel widths for the held vertices.
  */
 export function slotOf({ kernel, limit, speed }) {
-  return Math.ceil((kernel * Math.sqrt(-Math.log(limit)) + 2 * kernel) / speed) * 1000;
+  return Math.ceil(padReachOf({ kernel, limit }) / speed) * 1000;
 }
 
-const siteKey = ([lon, lat]) => `${lon},${lat}`;
+/** How near two pads share their slots (m): where one's field at the limit and two kernel widths reach. */
+export function padReachOf({ kernel, limit }) {
+  return kernel * Math.sqrt(-Math.log(limit)) + 2 * kernel;
+}
 
 /** The solo optimum of every request: its plan alone in the static field (no time: nothing in it moves). */
 export function soloPlans(rg, staticText, requests, options = {}) {
@@ -157,7 +160,8 @@ export class FleetRun {
     this.planOk = []; // whether that call returned a plan (a failed one is often quick: the start is held)
     this.cpu = this.o.cpu ?? (() => NaN);
     this.slot = this.o.slot ?? slotOf(this.o);
-    this.pads = new Map(); // site → the departures and landings filed there (ms)
+    this.padReach = padReachOf(this.o);
+    this.padEvents = []; // { at, t }: the departures and landings filed
   }
 
   get done() {
@@ -182,19 +186,26 @@ export class FleetRun {
     this.landings = keep;
   }
 
-  /** Whether a flight leaving `from` at `departure` and landing at `to` at `arrival` keeps the slot at both pads. */
+  /** Metres (plane units in `planar`) between two pads: near enough apart, the core's measure is not needed. */
+  padDistance(a, b) {
+    if (this.static.coordinates === "planar") return Math.hypot(b[0] - a[0], b[1] - a[1]);
+    const rad = Math.PI / 180;
+    const x = (b[0] - a[0]) * rad * Math.cos(((a[1] + b[1]) / 2) * rad);
+    return this.rg.earthRadius() * Math.hypot(x, (b[1] - a[1]) * rad);
+  }
+
+  /**
+   * Whether a flight leaving `r.from` at `departure` and landing at `r.to` at `arrival` keeps the
+   * slot: no other departure or landing within `slot` ms at a pad within `padReach` of either.
+   */
   keepsSlots(r, departure, arrival) {
-    const clear = (at, t) => (this.pads.get(siteKey(at)) ?? []).every((u) => Math.abs(u - t) >= this.slot);
+    const clear = (at, t) => this.padEvents.every((e) => Math.abs(e.t - t) >= this.slot || this.padDistance(e.at, at) >= this.padReach);
     return clear(r.from, departure) && clear(r.to, arrival);
   }
 
   /** Records a filed flight's departure and landing at their pads. */
   holdPads(r, departure, arrival) {
-    for (const [at, t] of [[r.from, departure], [r.to, arrival]]) {
-      const key = siteKey(at);
-      if (!this.pads.has(key)) this.pads.set(key, []);
-      this.pads.get(key).push(t);
-    }
+    this.padEvents.push({ at: r.from, t: departure }, { at: r.to, t: arrival });
   }
 
   /**
