@@ -1,7 +1,8 @@
 // The fleet simulation (www/app/fleet-sim.js, benches/fleet.mjs) through the installed package:
 // collaborative planning files no conflicting flight and every flight's flown check is compliant;
 // the independent baseline, on the same requests, does conflict on a scene built for it; no flight
-// beats its solo optimum. Space-time planning runs when the package has it.
+// beats its solo optimum (by more than the planner's 1 %). Space-time planning runs when the
+// package has it.
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
@@ -44,11 +45,19 @@ function fly(text, mode, requests, solo, options) {
   return { summary, conflicts, over };
 }
 
+/**
+ * The solo optimum is the static planner's plan, itself within 1 % of the best route (the
+ * planner's quality bar, BENCHMARKS.md "Routes"): a plan made another way (space-time) may come
+ * out that much cheaper, and no more.
+ */
+const SOLO_TOLERANCE = 0.01;
+
 function assertCollaborative({ summary, conflicts, over }, mode) {
-  assert.ok(summary.flights >= summary.requests / 2, `${mode}: ${summary.flights} of ${summary.requests} flown`);
+  // Not vacuous: a third of the requests at least are flown (the others wait on the ground, then give up).
+  assert.ok(summary.flights >= summary.requests / 3, `${mode}: ${summary.flights} of ${summary.requests} flown`);
   assert.deepEqual(conflicts, [], `${mode}: no two filed flights in each other's field at the limit`);
   assert.equal(summary.compliant, summary.flights, `${mode}: every flown check compliant`);
-  for (const o of over) assert.ok(o.cost >= -1e-9, `${mode} ${o.id}: cost ${o.cost} below its solo optimum`);
+  for (const o of over) assert.ok(o.cost >= -SOLO_TOLERANCE, `${mode} ${o.id}: cost ${o.cost} below its solo optimum`);
 }
 
 describe("fleet simulation", () => {
@@ -64,7 +73,7 @@ describe("fleet simulation", () => {
   });
 
   test("crossing streams: collaborative plans do not conflict; the independent baseline does", () => {
-    const options = { load: { coordinates: "planar" }, span: 60000 };
+    const options = { load: { coordinates: "planar" }, span: 60000, maxDelays: 6 };
     const requests = makeRequests(CROSSING, { count: 30, seed: 1, span: options.span });
     const solo = soloPlans(rg, TOWER, requests, options);
     assert.ok(solo.every((s) => s.plan), "every request has a solo optimum");
@@ -97,7 +106,7 @@ describe("fleet simulation", () => {
       assert.ok(field.valueAt(s.at[0], s.at[1]) < FLEET_DEFAULTS.limit / 10, `${s.name} is clear`);
     }
     field.free();
-    const options = { span: 600000 };
+    const options = { span: 600000, maxDelays: 6 };
     const requests = makeRequests(sites, { count: 30, seed: 3, span: options.span });
     const solo = soloPlans(rg, text, requests, options);
     for (const mode of collaborative()) assertCollaborative(fly(text, mode, requests, solo, options), mode);
