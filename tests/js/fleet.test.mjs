@@ -6,21 +6,17 @@
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { after, before, describe, test } from "node:test";
+import { describe, test } from "node:test";
 import { FLEET_DEFAULTS, FleetRun, hasSpaceTime, legsOf, makeRequests, soloPlans } from "../../www/app/fleet-sim.js";
 import { overheads, summarize } from "../../www/app/fleet-stats.js";
-import { installPackage, ROOT } from "./helpers.mjs";
+import { ROOT, withInstalledPackage } from "./helpers.mjs";
 
-let project;
 let rg;
 let spaceTime;
-
-before(async () => {
-  project = await installPackage();
-  rg = await project.importConsumer();
+withInstalledPackage((module) => {
+  rg = module;
   spaceTime = hasSpaceTime(rg);
 });
-after(() => project?.cleanup());
 
 /** The collaborative modes this package has. */
 const collaborative = () => (spaceTime ? ["conservative", "spaceTime"] : ["conservative"]);
