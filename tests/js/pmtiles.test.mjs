@@ -6,21 +6,12 @@ import { createRequire } from "node:module";
 import { join } from "node:path";
 import { test } from "node:test";
 import { pathToFileURL } from "node:url";
+import { mulberry32 } from "../../www/app/random.js";
 import { PKG, ROOT } from "./helpers.mjs";
 
 const require = createRequire(join(ROOT, "www", "package.json"));
 const pmtiles = await import(pathToFileURL(require.resolve("pmtiles")).href);
 const { tileId, writePmtiles } = await import(pathToFileURL(join(PKG, "cli", "pmtiles.js")).href);
-
-/** A small seeded generator (mulberry32): the same "random" tiles on every run. */
-function random(seed) {
-  return () => {
-    seed = (seed + 0x6d2b79f5) | 0;
-    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function reader(bytes) {
   return new pmtiles.PMTiles({
@@ -35,7 +26,7 @@ test("tileId agrees with the pmtiles reader's zxyToTileId on every tile to zoom 
   for (let z = 0; z <= 7; z++) {
     for (let x = 0; x < 2 ** z; x++) for (let y = 0; y < 2 ** z; y++) assert.equal(tileId(z, x, y), pmtiles.zxyToTileId(z, x, y));
   }
-  const next = random(7);
+  const next = mulberry32(7);
   for (let z = 8; z <= 20; z++) {
     for (let i = 0; i < 500; i++) {
       const [x, y] = [Math.floor(next() * 2 ** z), Math.floor(next() * 2 ** z)];
@@ -45,7 +36,7 @@ test("tileId agrees with the pmtiles reader's zxyToTileId on every tile to zoom 
 });
 
 test("a directory too large for the root goes to leaf directories; every tile reads back", async () => {
-  const next = random(42);
+  const next = mulberry32(42);
   const seen = new Set();
   const tiles = [];
   while (tiles.length < 20000) {

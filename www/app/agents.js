@@ -7,6 +7,7 @@
 // real speed while started (the time control's Play) and stands still otherwise; a position is a
 // function of the time alone, so the clock may jump (the slider).
 import { earthRadius } from "rgeofield";
+import { mulberry32 } from "./random.js";
 
 /** Metres per degree of latitude on the core's sphere (format §2). */
 const metresPerDegree = () => (earthRadius() * Math.PI) / 180;
@@ -36,18 +37,6 @@ const FIXED = [
 /** Where further agents fly: loop centres uniform in this box around the demo view (degrees). */
 const SPREAD = { lon: -86.975, lat: 40.475, dLon: 0.06, dLat: 0.04 };
 const NATO = ["Alpha", "Bravo", "Charlie", "Delta", "Echo", "Foxtrot", "Golf", "Hotel", "India", "Juliett"];
-
-/** A small seeded generator (mulberry32), as benches/scenes.mjs. */
-export function mulberry32(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const iso = (ms) => new Date(ms).toISOString();
 

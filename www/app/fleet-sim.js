@@ -16,6 +16,7 @@
 // planner's: a filed track holds its first vertex from half a vertex spacing before its departure
 // (and its last one as long after its landing, format §8.2), so a drone that has just left, or is
 // about to land, on the same pad would be in the other's field there.
+import { mulberry32 } from "./random.js";
 
 /** The simulation's defaults: the drones, the field's limit, the simulated hour. */
 export const FLEET_DEFAULTS = Object.freeze({
@@ -35,24 +36,12 @@ export const FLEET_DEFAULTS = Object.freeze({
 
 export const MODES = ["independent", "conservative", "spaceTime"];
 
-/** A seeded generator of numbers in [0, 1) (mulberry32). */
-export function seeded(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 /**
  * `count` requests, sorted by departure: each from a depot to a destination of `sites`
  * (`{ depots, destinations }`, each `{ name, at: [lon, lat] }`), departures uniform over the span.
  */
 export function makeRequests(sites, { count, seed = 1, start = FLEET_DEFAULTS.start, span = FLEET_DEFAULTS.span }) {
-  const rand = seeded(seed);
+  const rand = mulberry32(seed);
   const pick = (list) => list[Math.min(list.length - 1, Math.floor(rand() * list.length))];
   const out = [];
   for (let i = 0; i < count; i++) {

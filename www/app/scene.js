@@ -2,7 +2,7 @@
 // and ellipses, seeded, uniform over a box around the first view, in the collection SYNTHETIC. A
 // source for AreaLoader (rgeofield/sources' Source: has, load, documents, clear) that holds them
 // all from the first load on, so panning never fetches again.
-import { mulberry32 } from "./agents.js";
+import { mulberry32 } from "./random.js";
 
 export const SYNTHETIC = "SYNTHETIC";
 
