@@ -9,6 +9,7 @@
 
 use super::profile::{coefficients, q_of, Kind, Piece};
 use super::quad::{integrate, Integral};
+use super::segment::Tol;
 use crate::field::{Field, Part};
 use crate::math;
 use std::ops::Range;
@@ -58,12 +59,12 @@ fn lower_on(l: &Live, min: f64, u: f64, v: f64) -> f64 {
 }
 
 /// `[∫Ω dt, ∫T dt]` over `[0, 1]` (`T` skipped when `with_t` is false) from the pieces and their
-/// minima, to relative tolerance `rel_tol` on every interval.
+/// minima, to `tol` on every interval (its absolute part in proportion to the interval).
 pub fn integrate_max(
     field: &Field,
     pieces: &[Piece],
     minima: &[(f64, f64)],
-    rel_tol: f64,
+    tol: Tol,
     with_t: bool,
     (breaks, stack): (&mut Vec<f64>, &mut Vec<u32>),
 ) -> [f64; 2] {
@@ -86,7 +87,7 @@ pub fn integrate_max(
     let mut w = Work {
         all: &all,
         budget: WORK_PER_PIECE * all.len() + 4096,
-        rel_tol,
+        tol,
         with_t,
         live: Vec::new(),
         breaks: std::mem::take(breaks),
@@ -106,7 +107,7 @@ struct Work<'a, 'f> {
     all: &'a [(Live<'f>, f64)],
     /// Candidates the halvings may still examine.
     budget: usize,
-    rel_tol: f64,
+    tol: Tol,
     with_t: bool,
     live: Vec<Live<'f>>,
     breaks: Vec<f64>,
@@ -158,6 +159,8 @@ impl Work<'_, '_> {
             }
             self.stack.truncate(here.start);
             let (live, with_t) = (&self.live, self.with_t);
+            // ∫Ω not wanted (a cost only): not computed.
+            let with_omega = self.tol.abs[0] < f64::MAX;
             let mut f = |t: f64| {
                 let mut q = f64::INFINITY;
                 for l in live {
@@ -166,11 +169,12 @@ impl Work<'_, '_> {
                     }
                 }
                 [
-                    math::exp(-q),
+                    if with_omega { math::exp(-q) } else { 0.0 },
                     if with_t { 1.0 / math::exp_m1(q) } else { 0.0 },
                 ]
             };
-            let Integral { value, .. } = integrate(&mut f, &[a, b], self.rel_tol, [1e-15, 1e-15]);
+            let abs = self.tol.abs.map(|x| (x * (b - a)).max(1e-15));
+            let Integral { value, .. } = integrate(&mut f, &[a, b], self.tol.rel, abs);
             total[0] += value[0];
             total[1] += value[1];
         }

@@ -256,13 +256,52 @@ fn values(field: &Field, pieces: &[Piece], t: f64, buf: &mut Vec<(u32, f64)>) ->
     }
 }
 
-/// Analyses segment `p0 → p1`.
+/// How precisely a segment's integrals are wanted: `rel` of each, and at least `abs[j]` per
+/// unit of `t` for component `j` (`[∫Ω, ∫T]`; `f64::MAX` when a component does not matter).
+#[derive(Clone, Copy, Debug)]
+pub struct Tol {
+    pub rel: f64,
+    pub abs: [f64; 2],
+}
+
+impl Tol {
+    /// Both integrals to `rel` of themselves (the check's report).
+    pub fn report(rel: f64) -> Tol {
+        Tol {
+            rel,
+            abs: [1e-15, 1e-15],
+        }
+    }
+
+    /// Only the cost `length·(1 + λ∫T dt)`, to `rel` of itself: `∫T` to `rel/λ` absolute
+    /// (what moves the cost by `rel·length`), `∫Ω` not at all.
+    pub fn cost(rel: f64, lambda: f64) -> Tol {
+        Tol {
+            rel,
+            abs: [f64::MAX, math::clamp(rel / lambda, 1e-15, f64::MAX)],
+        }
+    }
+}
+
+/// Analyses segment `p0 → p1`, both integrals to `rel_tol`.
 pub fn analyse_segment(
     field: &Field,
     p0: DVec2,
     p1: DVec2,
     lim: Limit,
     rel_tol: f64,
+    s: &mut Scratch,
+) -> SegReport {
+    analyse_segment_to(field, p0, p1, lim, Tol::report(rel_tol), s)
+}
+
+/// Analyses segment `p0 → p1`, the integrals to `tol`.
+pub fn analyse_segment_to(
+    field: &Field,
+    p0: DVec2,
+    p1: DVec2,
+    lim: Limit,
+    tol: Tol,
     s: &mut Scratch,
 ) -> SegReport {
     let length = seg_length(field, p0, p1);
@@ -296,7 +335,7 @@ pub fn analyse_segment(
                 field,
                 &s.pieces,
                 &s.minima,
-                rel_tol,
+                tol,
                 !reaches_one,
                 (&mut s.breaks, &mut s.stack),
             ),
@@ -307,7 +346,7 @@ pub fn analyse_segment(
                     let v = values(field, pieces, t, &mut buf);
                     [v[0], if reaches_one { 0.0 } else { v[1] }]
                 };
-                integrate(&mut f, &s.breaks, rel_tol, [1e-15, 1e-15]).value
+                integrate(&mut f, &s.breaks, tol.rel, tol.abs).value
             }
         };
         r.energy = value[0] * length;
