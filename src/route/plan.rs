@@ -5,7 +5,7 @@ use super::check::{check, validate_limit_lambda, validate_positions};
 use super::error::{NoRoute, RouteError};
 use super::grid::PlanGrid;
 use super::refine::{drop_vertices, refine, shorten, subdivide, Coster};
-use super::segment::{Limit, Scratch};
+use super::segment::Limit;
 use super::{CheckOptions, Plan, PlanOptions};
 use crate::field::Field;
 use crate::geo::Frame;
@@ -88,14 +88,7 @@ pub fn plan(
     }
     let (frame, lo, nx, ny, h) = layout(field, from, to, o)?;
     let grid = PlanGrid::build(field, frame, lo, (nx, ny, h), lim.q_lim, o.lambda);
-    let mut coster = Coster {
-        field,
-        frame,
-        lim,
-        lambda: o.lambda,
-        scratch: Scratch::default(),
-        evaluations: 0,
-    };
+    let mut coster = Coster::new(field, frame, lim, o.lambda);
     // The true start and goal join the grid through exact, compliant segments to free cells
     // near them: every leg of the path is then compliant by construction.
     let (from_l, to_l) = (frame.to_local(from), frame.to_local(to));

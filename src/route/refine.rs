@@ -6,7 +6,8 @@
 // `!(a <= b)` is meant: it is also true for NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::segment::{analyse_segment, Limit, Scratch};
+use super::gather::gather;
+use super::segment::{analyse_segment_to, Limit, Scratch, Tol};
 use crate::field::Field;
 use crate::geo::Frame;
 use crate::math;
@@ -33,19 +34,35 @@ pub struct Coster<'f> {
     pub scratch: Scratch,
     /// Segment evaluations so far.
     pub evaluations: usize,
+    /// The parts that can be nearest somewhere on the segment last gathered for a gradient.
+    parts: Vec<u32>,
 }
 
-impl Coster<'_> {
+impl<'f> Coster<'f> {
+    pub fn new(field: &'f Field, frame: Frame, lim: Limit, lambda: f64) -> Coster<'f> {
+        Coster {
+            field,
+            frame,
+            lim,
+            lambda,
+            scratch: Scratch::default(),
+            evaluations: 0,
+            parts: Vec::new(),
+        }
+    }
+
     /// `length + λ·risk` of the segment `a → b` (local coordinates), `None` when it reaches the
-    /// limit.
+    /// limit. The integral is only as precise as the cost needs (1e-6 of it).
     pub fn seg(&mut self, a: DVec2, b: DVec2) -> Option<f64> {
         self.evaluations += 1;
         let (pa, pb) = (self.frame.to_input(a), self.frame.to_input(b));
-        let r = analyse_segment(self.field, pa, pb, self.lim, 1e-6, &mut self.scratch);
+        let tol = Tol::cost(1e-6, self.lambda);
+        let r = analyse_segment_to(self.field, pa, pb, self.lim, tol, &mut self.scratch);
         (r.max_value < self.lim.limit).then(|| super::check::cost_of(r.length, r.risk, self.lambda))
     }
 
-    /// `f = 1 + λT(Ω)` and `∇f` per local unit at local position `x`.
+    /// `f = 1 + λT(Ω)` and `∇f` per local unit at local position `x` on the segment whose
+    /// parts were last gathered.
     fn f_grad(&self, x: DVec2) -> (f64, DVec2) {
         let p = self.frame.to_input(x);
         let (omega, g) = self.omega_grad(p);
@@ -59,15 +76,37 @@ impl Coster<'_> {
         )
     }
 
-    /// Ω and `∇Ω` per local unit at input position `p` (one nearest-part look-up under the
-    /// max rule).
+    /// Under the max rule, the parts that can be nearest somewhere on `a → b` (local): every
+    /// part the segment's integrand sees (`gather.rs`), so the nearest of them at a point of
+    /// the segment is the field's nearest part there.
+    fn gather_parts(&mut self, a: DVec2, b: DVec2) {
+        self.parts.clear();
+        if self.field.combine() != crate::Combine::Max {
+            return;
+        }
+        let (pa, pb) = (self.frame.to_input(a), self.frame.to_input(b));
+        gather(self.field, pa, pb, self.lim, &mut self.scratch);
+        // The pieces come in part order.
+        self.parts
+            .extend(self.scratch.pieces.iter().map(|p| p.part));
+        self.parts.dedup();
+    }
+
+    /// Ω and `∇Ω` per local unit at input position `p` (under the max rule from the parts of
+    /// [`Coster::gather_parts`], `p` on that segment).
     fn omega_grad(&self, p: DVec2) -> (f64, DVec2) {
         let f = self.field;
         if f.combine() != crate::Combine::Max {
             let g = f.gradient_at(p) * f.mode().units_per_input(p) / self.frame.scale;
             return (f.value_at(p), g);
         }
-        let Some(part) = f.nearest(p).and_then(|(i, _)| f.parts().get(i)) else {
+        let nearest = self
+            .parts
+            .iter()
+            .filter_map(|&i| f.parts().get(i as usize))
+            .map(|part| (part, part.q_at(p)))
+            .min_by(|x, y| x.1.total_cmp(&y.1));
+        let Some((part, _)) = nearest.filter(|n| n.1 <= f.cutoff_q()) else {
             return (0.0, DVec2::ZERO);
         };
         let (q, gq) = part.q_grad_at(p);
@@ -82,7 +121,7 @@ impl Coster<'_> {
     }
 
     /// Gradient of the cost of segments `a → x` and `x → b` with respect to `x`.
-    fn vertex_grad(&self, a: DVec2, x: DVec2, b: DVec2) -> DVec2 {
+    fn vertex_grad(&mut self, a: DVec2, x: DVec2, b: DVec2) -> DVec2 {
         let mut g = DVec2::ZERO;
         for (from, to) in [(a, x), (b, x)] {
             let d = to - from;
@@ -91,6 +130,7 @@ impl Coster<'_> {
                 continue;
             }
             let u = d / len;
+            self.gather_parts(from, to);
             for &(t, w) in &GL {
                 let (f, gf) = self.f_grad(from + d * t);
                 g += w * (t * len * gf + f * u);
@@ -159,6 +199,9 @@ pub fn refine(c: &mut Coster, pts: &mut [DVec2], step: f64, sweeps: usize, gain:
     let mut steps = vec![step; n];
     for _ in 0..sweeps {
         let before: f64 = seg.iter().sum();
+        // A convex cost gains at most |g|·s from a step s: steps that cannot gain a tenth of
+        // the sweep's bar spread over the vertices are not tried.
+        let floor = 0.1 * gain * before / n as f64;
         for k in 1..n - 1 {
             let g = c.vertex_grad(pts[k - 1], pts[k], pts[k + 1]);
             let gl = g.length();
@@ -170,17 +213,32 @@ pub fn refine(c: &mut Coster, pts: &mut [DVec2], step: f64, sweeps: usize, gain:
             let mut s = steps[k];
             let mut moved = false;
             for _ in 0..6 {
-                let x = pts[k] + d * s;
-                if let (Some(l), Some(r)) = (c.seg(pts[k - 1], x), c.seg(x, pts[k + 1])) {
-                    if l + r < old {
-                        pts[k] = x;
-                        seg[k - 1] = l;
-                        seg[k] = r;
-                        moved = true;
-                        break;
-                    }
+                if gl * s < floor {
+                    break;
                 }
-                s *= 0.5;
+                let x = pts[k] + d * s;
+                let trial = c
+                    .seg(pts[k - 1], x)
+                    .and_then(|l| Some((l, c.seg(x, pts[k + 1])?)));
+                let Some((l, r)) = trial else {
+                    s *= 0.5;
+                    continue;
+                };
+                if l + r < old {
+                    pts[k] = x;
+                    seg[k - 1] = l;
+                    seg[k] = r;
+                    moved = true;
+                    break;
+                }
+                // Next, the minimum of the parabola through the slope at 0 and the cost at s
+                // (between a tenth and a half of s).
+                let excess = l + r - old + gl * s;
+                s *= if excess > 0.0 {
+                    math::clamp(0.5 * gl * s / excess, 0.1, 0.5)
+                } else {
+                    0.5
+                };
             }
             steps[k] = if moved { (s * 1.5).min(4.0 * step) } else { s };
         }
