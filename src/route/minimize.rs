@@ -12,7 +12,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 /// Golden-section search for a minimum of `f` on `[a, b]`, to machine precision.
-pub fn golden(f: &mut impl FnMut(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
+pub fn golden(f: &mut dyn FnMut(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
     const R: f64 = 0.618_033_988_749_894_8;
     let mut c = b - R * (b - a);
     let mut d = a + R * (b - a);
@@ -44,7 +44,7 @@ pub fn golden(f: &mut impl FnMut(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f
 
 /// The point in `[a, b]` where `f` crosses `thresh`, given `f(a) ≤ thresh < f(b)` (or the
 /// reverse), by bisection to machine precision; returns the side where `f ≤ thresh`.
-pub fn crossing(f: &mut impl FnMut(f64) -> f64, mut a: f64, mut b: f64, thresh: f64) -> f64 {
+pub fn crossing(f: &mut dyn FnMut(f64) -> f64, mut a: f64, mut b: f64, thresh: f64) -> f64 {
     // Invariant: f(a) ≤ thresh, f(b) > thresh.
     for _ in 0..200 {
         let m = 0.5 * (a + b);
@@ -82,7 +82,7 @@ pub struct Below {
 /// Minimum of `f` on `[t0, t1]` and the intervals where `f ≤ thresh`, from `n` grid steps and
 /// the special points `extra` (those outside `[t0, t1]` are ignored).
 pub fn analyse(
-    f: &mut impl FnMut(f64) -> f64,
+    f: &mut dyn FnMut(f64) -> f64,
     t0: f64,
     t1: f64,
     n: usize,
