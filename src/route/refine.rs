@@ -100,16 +100,19 @@ impl<'f> Coster<'f> {
             let g = f.gradient_at(p) * f.mode().units_per_input(p) / self.frame.scale;
             return (f.value_at(p), g);
         }
-        let nearest = self
-            .parts
-            .iter()
-            .filter_map(|&i| f.parts().get(i as usize))
-            .map(|part| (part, part.q_at(p)))
-            .min_by(|x, y| x.1.total_cmp(&y.1));
-        let Some((part, _)) = nearest.filter(|n| n.1 <= f.cutoff_q()) else {
+        let mut nearest = (f64::INFINITY, DVec2::ZERO);
+        for &i in &self.parts {
+            if let Some(part) = f.parts().get(i as usize) {
+                let qg = part.q_grad_at(p);
+                if qg.0 < nearest.0 {
+                    nearest = qg;
+                }
+            }
+        }
+        let (q, gq) = nearest;
+        if !(q <= f.cutoff_q()) {
             return (0.0, DVec2::ZERO);
-        };
-        let (q, gq) = part.q_grad_at(p);
+        }
         let omega = crate::math::exp(-q);
         // ∇σ = −σ∇q per input unit; per local unit divide by the frame's scale.
         let g = if omega > 0.0 && gq.is_finite() {
