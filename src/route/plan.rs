@@ -168,7 +168,7 @@ pub fn plan(
 }
 
 /// Grids of at least this many cells are searched coarse to fine.
-const CORRIDOR_CELLS: usize = 1 << 18;
+const CORRIDOR_CELLS: usize = 1 << 16;
 /// Cells per side of a coarse block, and the corridor's half-width in blocks.
 const COARSE: usize = 4;
 const CORRIDOR_HALF_WIDTH: usize = 6;
