@@ -14,11 +14,11 @@ use glam::DVec2;
 /// Cells along the longer side of the box when no resolution is given.
 const DEFAULT_CELLS: f64 = 256.0;
 /// Segment spacing of the first and the last refinement level, as divisions of the route.
-const COARSEST_DIVISIONS: f64 = 24.0;
+const COARSEST_DIVISIONS: f64 = 12.0;
 const FINEST_DIVISIONS: f64 = 96.0;
 /// A refinement level ends when a sweep gains less than this fraction of the cost (coarser
 /// levels only prepare the last one).
-const LEVEL_GAIN: f64 = 1e-4;
+const LEVEL_GAIN: f64 = 3e-4;
 const FINAL_GAIN: f64 = 1e-5;
 
 /// The grid of a plan: frame, corner, cell counts and size (validated options).
@@ -118,7 +118,7 @@ pub fn plan(
     };
     let mut pts = corners(&grid, &cells, from_l, to_l);
     if o.refine {
-        // Coarse to fine: shorten with shortcuts up to 1/24 of the route, refine at that
+        // Coarse to fine: shorten with shortcuts up to 1/12 of the route, refine at that
         // spacing, then halve the spacing and refine again down to 1/96 (at least a cell).
         let total: f64 = pts.windows(2).map(|w| (w[1] - w[0]).length()).sum();
         let finest = (total / FINEST_DIVISIONS).max(h);

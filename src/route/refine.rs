@@ -202,9 +202,9 @@ pub fn refine(c: &mut Coster, pts: &mut [DVec2], step: f64, sweeps: usize, gain:
     let mut steps = vec![step; n];
     for _ in 0..sweeps {
         let before: f64 = seg.iter().sum();
-        // A convex cost gains at most |g|·s from a step s: steps that cannot gain a tenth of
-        // the sweep's bar spread over the vertices are not tried.
-        let floor = 0.1 * gain * before / n as f64;
+        // A convex cost gains at most |g|·s from a step s: steps that cannot gain a vertex's
+        // share of the sweep's bar are not tried.
+        let floor = gain * before / n as f64;
         for k in 1..n - 1 {
             let g = c.vertex_grad(pts[k - 1], pts[k], pts[k + 1]);
             let gl = g.length();
