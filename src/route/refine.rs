@@ -36,6 +36,8 @@ pub struct Coster<'f> {
     pub evaluations: usize,
     /// The parts that can be nearest somewhere on the segment last gathered for a gradient.
     parts: Vec<u32>,
+    /// The segment whose pieces the scratch holds (local ends).
+    gathered: (DVec2, DVec2),
 }
 
 impl<'f> Coster<'f> {
@@ -48,6 +50,7 @@ impl<'f> Coster<'f> {
             scratch: Scratch::default(),
             evaluations: 0,
             parts: Vec::new(),
+            gathered: (DVec2::NAN, DVec2::NAN),
         }
     }
 
@@ -55,6 +58,7 @@ impl<'f> Coster<'f> {
     /// limit. The integral is only as precise as the cost needs (1e-6 of it).
     pub fn seg(&mut self, a: DVec2, b: DVec2) -> Option<f64> {
         self.evaluations += 1;
+        self.gathered = (a, b);
         let (pa, pb) = (self.frame.to_input(a), self.frame.to_input(b));
         let tol = Tol::cost(1e-6, self.lambda);
         let r = analyse_segment_to(self.field, pa, pb, self.lim, tol, &mut self.scratch);
@@ -84,8 +88,13 @@ impl<'f> Coster<'f> {
         if self.field.combine() != crate::Combine::Max {
             return;
         }
-        let (pa, pb) = (self.frame.to_input(a), self.frame.to_input(b));
-        gather(self.field, pa, pb, self.lim, &mut self.scratch);
+        // The scratch may hold this segment already (the last one evaluated or gathered,
+        // either way round: the same parts can be nearest on it).
+        if self.gathered != (a, b) && self.gathered != (b, a) {
+            let (pa, pb) = (self.frame.to_input(a), self.frame.to_input(b));
+            gather(self.field, pa, pb, self.lim, &mut self.scratch);
+            self.gathered = (a, b);
+        }
         // The pieces come in part order.
         self.parts
             .extend(self.scratch.pieces.iter().map(|p| p.part));
