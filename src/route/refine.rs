@@ -1,7 +1,8 @@
 //! After the grid search: shortening (drop waypoints where the direct segment is compliant and
 //! no dearer) and a continuous refinement of the interior waypoints along the analytic gradient
 //! of the cost, with a line search that keeps every segment compliant. Segment costs here are
-//! the exact check's (adaptive quadrature), so a step is taken only when it really is cheaper.
+//! the check's integrals to 10⁻⁶ of the cost (adaptive quadrature) with the exact maximum, so
+//! a step is taken only when it really is cheaper and compliant.
 
 // `!(a <= b)` is meant: it is also true for NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
