@@ -454,4 +454,36 @@ mod tests {
         }
         assert!(violations > 0, "the route should meet some units");
     }
+
+    /// A cost to `Tol::cost` is within its tolerance of the cost from the full report, with
+    /// the same maximum.
+    #[test]
+    fn a_cost_alone_is_as_precise_as_asked() {
+        let doc = r#"{"type": "FeatureCollection", "features": [
+          {"type": "Feature", "geometry": {"type": "Point", "coordinates": [50, 4],
+           "repulsion": [[100, 0], [0, 100]]}},
+          {"type": "Feature", "geometry": {"type": "LineString",
+           "coordinates": [[120, 50], [140, 70]], "repulsion": [[600, 0], [0, 600]]}}
+        ]}"#;
+        let field = load_str(doc, &LoadOptions::planar()).unwrap();
+        let lim = Limit::new(0.99);
+        let mut s = Scratch::default();
+        let mut compared = 0;
+        for (k, lambda) in [(0, 1.0), (1, 10.0), (2, 0.1)] {
+            for j in 0..20 {
+                let y = -40.0 + 4.0 * f64::from(j) + f64::from(k);
+                let (p0, p1) = (DVec2::new(0.0, y), DVec2::new(200.0, -y));
+                let full = analyse_segment(&field, p0, p1, lim, 1e-12, &mut s);
+                let cost = analyse_segment_to(&field, p0, p1, lim, Tol::cost(1e-6, lambda), &mut s);
+                assert_eq!(cost.max_value, full.max_value);
+                if full.max_value < 1.0 {
+                    let exact = full.length + lambda * full.risk;
+                    let got = cost.length + lambda * cost.risk;
+                    assert!((got - exact).abs() <= 1e-6 * exact, "{got} vs {exact}");
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 30, "{compared}");
+    }
 }
