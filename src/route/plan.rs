@@ -5,7 +5,7 @@ use super::check::{check, validate_limit_lambda, validate_positions};
 use super::error::{NoRoute, RouteError};
 use super::grid::PlanGrid;
 use super::refine::{drop_vertices, refine, shorten, subdivide, Coster};
-use super::segment::{Limit, Scratch};
+use super::segment::Limit;
 use super::{CheckOptions, Plan, PlanOptions};
 use crate::field::Field;
 use crate::geo::Frame;
@@ -14,11 +14,11 @@ use glam::DVec2;
 /// Cells along the longer side of the box when no resolution is given.
 const DEFAULT_CELLS: f64 = 256.0;
 /// Segment spacing of the first and the last refinement level, as divisions of the route.
-const COARSEST_DIVISIONS: f64 = 24.0;
+const COARSEST_DIVISIONS: f64 = 12.0;
 const FINEST_DIVISIONS: f64 = 96.0;
 /// A refinement level ends when a sweep gains less than this fraction of the cost (coarser
 /// levels only prepare the last one).
-const LEVEL_GAIN: f64 = 1e-4;
+const LEVEL_GAIN: f64 = 3e-4;
 const FINAL_GAIN: f64 = 1e-5;
 
 /// The grid of a plan: frame, corner, cell counts and size (validated options).
@@ -88,14 +88,7 @@ pub fn plan(
     }
     let (frame, lo, nx, ny, h) = layout(field, from, to, o)?;
     let grid = PlanGrid::build(field, frame, lo, (nx, ny, h), lim.q_lim, o.lambda);
-    let mut coster = Coster {
-        field,
-        frame,
-        lim,
-        lambda: o.lambda,
-        scratch: Scratch::default(),
-        evaluations: 0,
-    };
+    let mut coster = Coster::new(field, frame, lim, o.lambda);
     // The true start and goal join the grid through exact, compliant segments to free cells
     // near them: every leg of the path is then compliant by construction.
     let (from_l, to_l) = (frame.to_local(from), frame.to_local(to));
@@ -125,7 +118,7 @@ pub fn plan(
     };
     let mut pts = corners(&grid, &cells, from_l, to_l);
     if o.refine {
-        // Coarse to fine: shorten with shortcuts up to 1/24 of the route, refine at that
+        // Coarse to fine: shorten with shortcuts up to 1/12 of the route, refine at that
         // spacing, then halve the spacing and refine again down to 1/96 (at least a cell).
         let total: f64 = pts.windows(2).map(|w| (w[1] - w[0]).length()).sum();
         let finest = (total / FINEST_DIVISIONS).max(h);
@@ -175,7 +168,7 @@ pub fn plan(
 }
 
 /// Grids of at least this many cells are searched coarse to fine.
-const CORRIDOR_CELLS: usize = 1 << 18;
+const CORRIDOR_CELLS: usize = 1 << 16;
 /// Cells per side of a coarse block, and the corridor's half-width in blocks.
 const COARSE: usize = 4;
 const CORRIDOR_HALF_WIDTH: usize = 6;
