@@ -2,15 +2,19 @@
 //!
 //! The image is cut into 16×16 blocks. Pass 0 fills the interiors of rectangles and polygons
 //! (q = 0, cheap). Pass 1 scans every part over its *home* blocks (those its restricted set
-//! touches, or its centre's block for large shapes). After each pass, `U = max over the block of
-//! the running minimum q` bounds the final minimum from above at every pixel of the block (any
-//! value in the buffer is some part's q there). Pass 2 scans each part over the other
-//! blocks it reaches, but only where `{q ≤ U}` meets the block, and with `U` as the cut-off: a
-//! part with `q > U` across a block can never be the minimum there. The result is identical,
-//! bit for bit, to scanning every part over every pixel; dense scenes scan a small fraction.
+//! touches, or its centre's block for large shapes). `U = max over the block of the running
+//! minimum q` bounds the final minimum from above at every pixel of the block (any value in the
+//! buffer is some part's q there); in pass 1 it is kept up to date for loose blocks after every
+//! part, so that later parts scan with tighter cut-offs. A block still loose after pass 1 gets
+//! one exact scan of the part nearest its centre. Pass 2 scans each part over the other blocks
+//! it reaches (segments and polygon edges tested against each block, `reach`), but only where
+//! `{q ≤ U}` meets the block, and with `U` as the cut-off: a part with `q > U` across a block
+//! can never be the minimum there. The result is the minimum over every part at every pixel
+//! (to f32); dense scenes scan a small fraction.
 
 use super::part::{fill_interior, scan_part_in, scan_part_rows, Region};
 use super::pixels::PixelGrid;
+use super::reach::part_meets;
 use crate::field::shape::Shape;
 use crate::field::{Field, Part};
 use crate::geo::Aabb;
@@ -20,8 +24,8 @@ use glam::DVec2;
 /// Block side in pixels.
 pub const BLOCK: usize = 16;
 
-/// Block bounds above this are worth tightening with a Lipschitz bound.
-const LOOSE: f32 = 1.0;
+/// Block bounds above this are worth tightening with an exact scan of the nearest part.
+const LOOSE: f64 = 1.0;
 
 /// A part whose restricted set spans at most this many blocks is exact over all of them in
 /// pass 1; a larger one over the block of its centre only.
@@ -170,7 +174,8 @@ pub fn scan_max(
         }
     }
     s.update_bounds(&blocks, q);
-    // Pass 1: every part over its home blocks, with the bounds so far as cut-off.
+    // Pass 1: every part over its home blocks, with the bounds so far as cut-off (kept up to
+    // date block by block, so that later parts scan less).
     s.home.clear();
     for &i in cands {
         let home = parts
@@ -179,14 +184,15 @@ pub fn scan_max(
         if let Some((p, hb)) = home {
             let cut = s.max_bound(&blocks, hb);
             if cut > 0.0 {
-                scan_part_in(p, grid, cut, &blocks.span(hb), q, xs);
+                scan_part_in(p, grid, cut, &blocks.span(hb), q);
             }
             s.touch(&blocks, hb);
+            s.rebound(&blocks, hb, q);
         }
         s.home.push(home.map(|(_, hb)| hb));
     }
     s.update_bounds(&blocks, q);
-    s.lipschitz_bounds(field);
+    s.tighten_loose(field, &blocks, grid, q);
     // Pass 2: every part over the other blocks where it can still be the minimum.
     s.root.clear();
     s.root.extend(s.bound.iter().map(|&u| f64::from(u).sqrt()));
@@ -198,7 +204,7 @@ pub fn scan_max(
     }));
     for (&i, &home) in cands.iter().zip(&s.home) {
         if let Some(p) = parts.get(i as usize) {
-            s.scan_rest(p, home, &blocks, grid, q_cut, q, xs);
+            s.scan_rest(p, home, &blocks, grid, q_cut, q);
         }
     }
 }
@@ -220,62 +226,74 @@ impl BlockScratch {
         }
     }
 
-    /// Tightens loose block bounds from one exact evaluation at the block's centre `c`: for the
-    /// unit nearest there (not an ellipse), `√q` is Lipschitz with constant `L = √λmax(A⁻¹)` per
-    /// local metre (its displacement is a Euclidean distance to convex pieces), so over the
-    /// block `q ≤ (√q(c) + L·R)²`, R the block's half-diagonal in the unit's frame.
-    fn lipschitz_bounds(&mut self, field: &Field) {
-        for (bound, bx) in self.bound.iter_mut().zip(&self.boxes) {
-            if *bound <= LOOSE {
+    /// Tightens loose block bounds with one exact scan: the part nearest the block's centre
+    /// (usually the minimum over most of the block) is scanned over the block with the bound as
+    /// cut-off, and the bound becomes the block's largest `q` again.
+    fn tighten_loose(&mut self, field: &Field, blocks: &Blocks, grid: &PixelGrid, q: &mut [f32]) {
+        for b in 0..self.bound.len() {
+            let u = f64::from(self.bound[b]);
+            if u <= LOOSE {
                 continue;
             }
-            let c = bx.centre();
             // Only a q below the bound can tighten it: one look-up in the near index.
-            let Some((i, q)) = field.nearest_within(c, f64::from(*bound)) else {
+            let Some(p) = field
+                .nearest_within(self.boxes[b].centre(), u)
+                .and_then(|(i, _)| field.parts().get(i))
+            else {
                 continue;
             };
-            let Some(p) = field.parts().get(i) else {
-                continue;
-            };
-            if matches!(p.shape, Shape::Ellipse(_)) {
-                continue;
-            }
-            let m = &p.metric;
-            let l = (0.5 * (m.m00 + m.m11)
-                + (0.25 * (m.m00 - m.m11).powi(2) + m.m01 * m.m01).sqrt())
-            .sqrt();
-            let r = (0.5 * bx.size() * p.frame.scale).length();
-            let u = (q.sqrt() + l * r).powi(2);
-            if u < f64::from(*bound) {
-                // Rounded up so that the f32 bound stays above the f64 one.
-                *bound = (u as f32).max(f32::MIN_POSITIVE) * (1.0 + 4.0 * f32::EPSILON);
-            }
+            scan_part_in(p, grid, u, &blocks.region(b), q);
+            self.touched[b] = true;
+            self.block_bound(blocks, b, q);
         }
     }
 
     /// `bound[b]` = the largest `q` over block `b`, and `row_bound` per row of it, for every
     /// touched block (untouched ones keep the cut-off).
     fn update_bounds(&mut self, blocks: &Blocks, q: &[f32]) {
-        let w = blocks.w;
         self.row_bound
             .resize(self.bound.len() * BLOCK, f32::INFINITY);
-        for (b, (bound, &t)) in self.bound.iter_mut().zip(&self.touched).enumerate() {
-            let rows = &mut self.row_bound[b * BLOCK..(b + 1) * BLOCK];
-            if !t {
-                rows.fill(*bound);
-                continue;
-            }
-            let r = blocks.region(b);
-            rows.fill(0.0);
-            for (k, j) in r.rows.enumerate() {
-                rows[k] = q
-                    .get(j * w + r.cols.start..j * w + r.cols.end)
-                    .unwrap_or(&[])
-                    .iter()
-                    .fold(0.0f32, |m, &v| if v > m { v } else { m });
-            }
-            *bound = rows.iter().fold(0.0f32, |m, &v| m.max(v));
+        for b in 0..self.bound.len() {
+            self.block_bound(blocks, b, q);
         }
+    }
+
+    /// [`Self::block_bound`] for the blocks `(bx0, by0, bx1, by1)` that are still loose (a
+    /// tight bound is not worth its re-reading for every part at home there).
+    fn rebound(&mut self, blocks: &Blocks, (bx0, by0, bx1, by1): BlockRange, q: &[f32]) {
+        for by in by0..=by1 {
+            for bx in bx0..=bx1 {
+                let b = by * blocks.nx + bx;
+                if self.bound.get(b).is_some_and(|&u| f64::from(u) > LOOSE) {
+                    self.block_bound(blocks, b, q);
+                }
+            }
+        }
+    }
+
+    /// [`Self::update_bounds`] for block `b`.
+    fn block_bound(&mut self, blocks: &Blocks, b: usize, q: &[f32]) {
+        let (Some(bound), Some(rows)) = (
+            self.bound.get_mut(b),
+            self.row_bound.get_mut(b * BLOCK..(b + 1) * BLOCK),
+        ) else {
+            return;
+        };
+        if !self.touched.get(b).copied().unwrap_or(false) {
+            rows.fill(*bound);
+            return;
+        }
+        let r = blocks.region(b);
+        let w = blocks.w;
+        rows.fill(0.0);
+        for (k, j) in r.rows.enumerate() {
+            rows[k] = q
+                .get(j * w + r.cols.start..j * w + r.cols.end)
+                .unwrap_or(&[])
+                .iter()
+                .fold(0.0f32, |m, &v| if v > m { v } else { m });
+        }
+        *bound = rows.iter().fold(0.0f32, |m, &v| m.max(v));
     }
 
     fn max_bound(&self, blocks: &Blocks, (bx0, by0, bx1, by1): BlockRange) -> f64 {
@@ -305,7 +323,6 @@ impl BlockScratch {
         grid: &PixelGrid,
         q_cut: f64,
         q: &mut [f32],
-        xs: &mut Vec<f64>,
     ) {
         let (w, h) = (blocks.w, blocks.h);
         let col = |x: f64| math::clamp((x - grid.x0) / grid.dx, 0.0, w as f64 - 1.0);
@@ -320,7 +337,7 @@ impl BlockScratch {
             let row_box =
                 self.boxes[by * blocks.nx].union(self.boxes[by * blocks.nx + blocks.nx - 1]);
             let near = p.bounds.grow(p.grow * rr);
-            if rr <= 0.0 || !near.intersects(row_box) {
+            if rr <= 0.0 || !part_meets(p, row_box, rr) {
                 continue;
             }
             let (c0, c1) = (
@@ -339,9 +356,7 @@ impl BlockScratch {
                     && ((at_home && run.is_some())
                         || (!at_home
                             && self.root[b] > 0.0
-                            && p.bounds
-                                .grow(p.grow * self.root[b])
-                                .intersects(self.boxes[b])));
+                            && part_meets(p, self.boxes[b], self.root[b])));
                 match (&mut run, hit) {
                     (Some((_, end, cut)), true) => {
                         *end = bx;
@@ -363,7 +378,7 @@ impl BlockScratch {
                                 *c = c.max(u.min(self.bound[b]));
                             }
                         }
-                        scan_part_rows(p, grid, *cut, Some(&cuts), &region, q, xs);
+                        scan_part_rows(p, grid, *cut, Some(&cuts), &region, q);
                         run = None;
                     }
                     (None, false) => {}

@@ -2,11 +2,15 @@
 //! every pixel centre, shared by the renderer (`raster`) and the planner's grid (`route`).
 //!
 //! [`part`] scans one part (closed-form spans of row quadratics); [`blocks`] prunes whole
-//! blocks of pixels where a part cannot be the minimum, for the maximum combination.
+//! blocks of pixels where a part cannot be the minimum, for the maximum combination; [`reach`]
+//! says where a part can still matter.
 
 mod blocks;
+mod lanes;
 mod part;
 mod pixels;
+mod reach;
+mod segment;
 
 pub(crate) use part::scan_part;
 pub use pixels::PixelGrid;

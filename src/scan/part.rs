@@ -11,19 +11,16 @@
 // `!(a <= b)` is deliberate throughout: a NaN bound must skip the span, not scan it.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use super::lanes::min_lanes;
 use super::pixels::PixelGrid;
 use crate::field::shape::{Ellipse, Segment, Shape};
 use crate::field::{Metric, Part};
 use crate::math;
 use glam::DVec2;
 
-/// Rows at most this many columns wide are evaluated whole instead of solving their span:
-/// writing a `q` above the cut is harmless, every pixel already holds one at or below it.
-const NARROW: f64 = 96.0;
-
 /// `x.ceil()` for pixel positions (|x| < 2⁵³; ±∞ saturate), without a libm call natively.
 #[inline]
-fn ceil(x: f64) -> f64 {
+pub(super) fn ceil(x: f64) -> f64 {
     let t = x as i64 as f64;
     if t < x {
         t + 1.0
@@ -34,7 +31,7 @@ fn ceil(x: f64) -> f64 {
 
 /// `x.floor()` for pixel positions, as [`ceil`].
 #[inline]
-fn floor(x: f64) -> f64 {
+pub(super) fn floor(x: f64) -> f64 {
     let t = x as i64 as f64;
     if t > x {
         t - 1.0
@@ -43,43 +40,35 @@ fn floor(x: f64) -> f64 {
     }
 }
 
-/// The f32 kernel: `row[s + k] = min(row[s + k], a·(k − i0)² + q_min)`.
-#[inline]
+/// The f32 kernel: `row[s + k] = min(row[s + k], a·(k − i0)² + q_min)`. (One copy for every
+/// caller: the wasm is at its size budget.)
+#[inline(never)]
 fn splat(span: &mut [f32], a: f32, i0: f32, q_min: f32) {
-    // Four lanes at a time with a lane offset vector (what f32x4 does), then the tail.
-    let mut chunks = span.chunks_exact_mut(4);
-    let mut d0 = -i0;
-    for c in &mut chunks {
-        let d = [d0, d0 + 1.0, d0 + 2.0, d0 + 3.0];
-        for (v, d) in c.iter_mut().zip(d) {
-            let q = a * d * d + q_min;
-            *v = if q < *v { q } else { *v };
-        }
-        d0 += 4.0;
-    }
-    for (v, k) in chunks.into_remainder().iter_mut().zip(0i32..) {
-        let d = d0 + k as f32;
-        let q = a * d * d + q_min;
-        *v = if q < *v { q } else { *v };
-    }
+    let d0 = -i0;
+    min_lanes(span, |k| {
+        let d = d0 + k;
+        a * d * d + q_min
+    });
 }
 
 /// What one part's scan shares between rows: local column coordinates `e(i) = e0 + i·de`,
 /// the columns it may touch `[lo, hi]`, the cut-off, and the metric's row constants.
-struct Scan<'m> {
-    e0: f64,
-    de: f64,
+pub(super) struct Scan<'m> {
+    pub(super) e0: f64,
+    pub(super) de: f64,
     /// `1/de`.
-    inv_de: f64,
-    lo: f64,
-    hi: f64,
-    cut: f64,
-    m: &'m Metric,
+    pub(super) inv_de: f64,
+    pub(super) lo: f64,
+    pub(super) hi: f64,
+    pub(super) cut: f64,
+    /// `Metric::half·√cut`: how far (local units, per axis) from the shape `q ≤ cut` reaches.
+    pub(super) reach: DVec2,
+    pub(super) m: &'m Metric,
     /// `m00·de²`: the curvature in `i` of every piece whose `g` moves with `e` only.
-    a: f64,
+    pub(super) a: f64,
     /// `m01/m00` and `m11 − m01²/m00` (`det(M)/m00`).
-    k1: f64,
-    dmin: f64,
+    pub(super) k1: f64,
+    pub(super) dmin: f64,
 }
 
 impl Scan<'_> {
@@ -89,12 +78,10 @@ impl Scan<'_> {
         if q_min >= self.cut {
             return;
         }
-        let (mut lo, mut hi) = (lo.max(self.lo), hi.min(self.hi));
-        if a > 0.0 && hi - lo > NARROW {
-            let half = ((self.cut - q_min) / a).sqrt();
-            lo = lo.max(i0 - half);
-            hi = hi.min(i0 + half);
-        }
+        // The columns where q ≤ cut (all of them for a = 0: the half-width is then infinite).
+        let half = ((self.cut - q_min) / a).sqrt();
+        let lo = lo.max(self.lo).max(i0 - half);
+        let hi = hi.min(self.hi).min(i0 + half);
         let (s, e) = (ceil(lo), floor(hi));
         if !(s <= e) {
             return;
@@ -106,7 +93,7 @@ impl Scan<'_> {
 
     /// A piece with `g = (e(i) − cx, ny)`: a point at `(cx, ·)` seen from a row `ny` away.
     #[inline]
-    fn point(&self, row: &mut [f32], lo: f64, hi: f64, cx: f64, ny: f64) {
+    pub(super) fn point(&self, row: &mut [f32], lo: f64, hi: f64, cx: f64, ny: f64) {
         let i0 = -((self.e0 - cx) + self.k1 * ny) * self.inv_de;
         self.vertex(row, lo, hi, self.a, i0, self.dmin * ny * ny);
     }
@@ -126,7 +113,6 @@ impl Scan<'_> {
     ) {
         let w = grid.width;
         let (lo, hi) = (self.lo, self.hi);
-        let wide = hi - lo > NARROW;
         let (Some(ys), Some(lines)) = (
             grid.rows.get(rows.clone()),
             buf.get_mut(rows.start * w..rows.end * w),
@@ -147,59 +133,14 @@ impl Scan<'_> {
                 continue;
             }
             let i0 = -(ex + self.k1 * ny) * self.inv_de;
-            let (s, e) = if wide {
-                let half = ((cut - q_min) / self.a).sqrt();
-                (ceil(lo.max(i0 - half)), floor(hi.min(i0 + half)))
-            } else {
-                (lo, hi)
-            };
+            let half = ((cut - q_min) / self.a).sqrt();
+            let (s, e) = (ceil(lo.max(i0 - half)), floor(hi.min(i0 + half)));
             if s <= e {
                 if let Some(span) = row.get_mut(s as usize..=e as usize) {
                     splat(span, self.a as f32, (i0 - s) as f32, q_min.max(0.0) as f32);
                 }
             }
         }
-    }
-
-    /// A segment: end, interior and end pieces, split where the projection parameter
-    /// `t(i) = t0 + i·dt` crosses 0 and 1. In the interior `g = s·ν` (ν the unit normal,
-    /// `s` linear in `i`), so `q = κ·s²` with `κ = νᵀMν` and its minimum 0 where `s = 0`.
-    fn segment(&self, row: &mut [f32], seg: &Segment, n: f64) {
-        let (a, d, inv) = (seg.a, seg.d, seg.inv_len2);
-        let b = a + d;
-        let r0 = DVec2::new(self.e0 - a.x, n - a.y);
-        let t0 = d.dot(r0) * inv;
-        let dt = d.x * self.de * inv;
-        let (inf, ninf) = (f64::INFINITY, f64::NEG_INFINITY);
-        let interior = |lo: f64, hi: f64, row: &mut [f32]| {
-            let nu = DVec2::new(-d.y, d.x) * inv.sqrt();
-            let kappa = self.m.q(nu);
-            let (s0, sd) = (nu.dot(r0), nu.x * self.de);
-            if sd != 0.0 {
-                self.vertex(row, lo, hi, kappa * sd * sd, -s0 / sd, 0.0);
-            } else {
-                self.vertex(row, lo, hi, 0.0, 0.0, kappa * s0 * s0);
-            }
-        };
-        if dt == 0.0 {
-            if inv == 0.0 || t0 <= 0.0 {
-                self.point(row, ninf, inf, a.x, n - a.y);
-            } else if t0 >= 1.0 {
-                self.point(row, ninf, inf, b.x, n - b.y);
-            } else {
-                interior(ninf, inf, row);
-            }
-            return;
-        }
-        let (ia, ib) = (-t0 / dt, (1.0 - t0) / dt);
-        let ((first, p), (second, q)) = if dt > 0.0 {
-            ((ia, a), (ib, b))
-        } else {
-            ((ib, b), (ia, a))
-        };
-        self.point(row, ninf, first, p.x, n - p.y);
-        interior(first, second, row);
-        self.point(row, second, inf, q.x, n - q.y);
     }
 
     /// An axis-aligned rectangle `[min, max]`: left face, inside, right face.
@@ -217,7 +158,17 @@ impl Scan<'_> {
     /// An ellipse: `q = max(1 − 1/r, 0)²·vᵀMv` with `r² = ‖B⁻¹v‖²` and `vᵀMv` both quadratics
     /// in `i`, written in vertex form so that f32 loses nothing to cancellation.
     fn ellipse(&self, row: &mut [f32], el: &Ellipse, n: f64) {
-        let (s, e) = (ceil(self.lo.max(0.0)), floor(self.hi));
+        // Only columns within the reach of the ellipse's box can have q ≤ cut.
+        let ext = el.half + self.reach;
+        if !((n - el.c.y).abs() <= ext.y) {
+            return;
+        }
+        let (left, right) = (
+            (el.c.x - ext.x - self.e0) * self.inv_de,
+            (el.c.x + ext.x - self.e0) * self.inv_de,
+        );
+        let s = ceil(self.lo.max(0.0).max(left));
+        let e = floor(self.hi.min(right));
         if !(s <= e) {
             return;
         }
@@ -233,15 +184,13 @@ impl Scan<'_> {
         };
         let (ar, ir, r_min) = (ar as f32, ir as f32, r_min as f32);
         let (aq, iq, q_min) = (self.a as f32, iq as f32, q_min.max(0.0) as f32);
-        for (v, k) in span.iter_mut().zip(0i32..) {
-            let k = k as f32;
+        min_lanes(span, |k| {
             let r2 = ar * (k - ir) * (k - ir) + r_min;
             let vmv = aq * (k - iq) * (k - iq) + q_min;
             let f = 1.0 - 1.0 / r2.sqrt();
             let f = if f > 0.0 { f } else { 0.0 };
-            let q = f * f * vmv;
-            *v = if q < *v { q } else { *v };
-        }
+            f * f * vmv
+        });
     }
 
     /// Pixels inside a polygon (even–odd, same crossing rule as `Polygon::contains`) get q = 0.
@@ -283,7 +232,8 @@ pub fn scan_part(part: &Part, grid: &PixelGrid, q_cut: f64, buf: &mut [f32], xs:
         rows: 0..grid.height(),
         cols: 0..grid.width,
     };
-    scan_part_in(part, grid, q_cut, &region, buf, xs);
+    fill_interior(part, grid, &region, buf, xs);
+    scan_part_in(part, grid, q_cut, &region, buf);
 }
 
 /// The rows of `region` within the part's reach at `q_cut` and the scan constants, or `None`
@@ -319,6 +269,7 @@ fn prepare<'p>(
         lo,
         hi,
         cut: q_cut,
+        reach: m.half * q_cut.max(0.0).sqrt(),
         m,
         a: m.m00 * de * de,
         k1: m.k1,
@@ -327,16 +278,10 @@ fn prepare<'p>(
     Some((rows, scan))
 }
 
-/// [`scan_part`] restricted to the pixels of `region`.
-pub fn scan_part_in(
-    part: &Part,
-    grid: &PixelGrid,
-    q_cut: f64,
-    region: &Region,
-    buf: &mut [f32],
-    xs: &mut Vec<f64>,
-) {
-    scan_part_rows(part, grid, q_cut, None, region, buf, xs);
+/// [`scan_part`] restricted to the pixels of `region`, without the inside of polygons (which
+/// [`fill_interior`] sets).
+pub fn scan_part_in(part: &Part, grid: &PixelGrid, q_cut: f64, region: &Region, buf: &mut [f32]) {
+    scan_part_rows(part, grid, q_cut, None, region, buf);
 }
 
 /// [`scan_part_in`] with a cut-off per row of the region (`row_cuts[j − region.rows.start]`,
@@ -348,7 +293,6 @@ pub fn scan_part_rows(
     row_cuts: Option<&[f32]>,
     region: &Region,
     buf: &mut [f32],
-    xs: &mut Vec<f64>,
 ) {
     let Some((rows, mut scan)) = prepare(part, grid, q_cut, region) else {
         return;
@@ -359,15 +303,13 @@ pub fn scan_part_rows(
         scan.point_rows(grid, rows, region.rows.start, row_cuts, (o, sc), p.c, buf);
         return;
     }
-    // The reach in local units along each axis, and the local x of the columns scanned.
-    let reach_local = m.half * q_cut.max(0.0).sqrt();
-    let (e_lo, e_hi) = (scan.e0 + scan.lo * scan.de, scan.e0 + scan.hi * scan.de);
     for j in rows {
         let (Some(&y), Some(row)) = (grid.rows.get(j), buf.get_mut(j * w..(j + 1) * w)) else {
             continue;
         };
         if let Some(cut) = row_cuts.and_then(|c| c.get(j - region.rows.start)) {
             scan.cut = f64::from(*cut);
+            scan.reach = m.half * scan.cut.max(0.0).sqrt();
         }
         let n = sc.y * (y - o.y);
         match &part.shape {
@@ -376,15 +318,9 @@ pub fn scan_part_rows(
             Shape::Rect(r) => scan.rect(row, r.min, r.max, n),
             Shape::Ellipse(e) => scan.ellipse(row, e, n),
             Shape::Polygon(p) => {
-                scan.fill_inside(row, &p.edges, n, xs);
+                // The inside is filled beforehand (`fill_interior`); here only the edges.
                 for e in &p.edges {
-                    // Edges whose reach misses this row's columns are skipped.
-                    let (a, b) = (e.a, e.a + e.d);
-                    let gy = n - math::clamp(n, a.y.min(b.y), a.y.max(b.y));
-                    let gx = (a.x.min(b.x) - e_hi).max(e_lo - a.x.max(b.x)).max(0.0);
-                    if gy.abs() <= reach_local.y && gx <= reach_local.x {
-                        scan.segment(row, e, n);
-                    }
+                    scan.segment(row, e, n);
                 }
             }
         }
