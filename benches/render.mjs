@@ -10,7 +10,7 @@
 // Usage: node benches/render.mjs [--quick]   (build first: bash scripts/build.sh)
 
 import { Field } from "../pkg/node/index.js";
-import { KINDS, R, TILE, mercatorLat, mercatorY, scene, viewportScene, viewportTiles } from "./scenes.mjs";
+import { KINDS, R, STREETS_ZOOM, TILE, mercatorLat, mercatorY, scene, streets, viewportScene, viewportTiles } from "./scenes.mjs";
 import { time } from "./timing.mjs";
 
 const quick = process.argv.includes("--quick");
@@ -155,5 +155,20 @@ for (const kind of ["Points", "Mixed", "Points spread over the viewport"]) {
     for (const [z, x, y] of tiles) field.renderTile(z, x, y);
   });
   say(`| ${kind} | 10000 | ${tiles.length} | ${v.ms.toFixed(2)} |`);
+  field.free();
+}
+
+// A city's road network: 1 500 street segments and 100 facilities, its z15 viewport.
+say("");
+say("| street scene (1 500 segments + 100 facilities), 1920×1080 at z15 | tiles | total ms | ms per tile | × points case (10 000, one tile) |");
+say("|---|---|---|---|---|");
+{
+  const field = Field.fromRGeoJSON(streets());
+  const zTiles = viewportTiles(STREETS_ZOOM);
+  const v = time(RUNS, () => {
+    for (const [z, x, y] of zTiles) field.renderTile(z, x, y);
+  });
+  const per = v.ms / zTiles.length;
+  say(`| Streets | ${zTiles.length} | ${v.ms.toFixed(2)} | ${per.toFixed(3)} | ${(per / pointsMs[10000]).toFixed(2)} |`);
   field.free();
 }

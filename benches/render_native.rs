@@ -7,7 +7,7 @@ mod scenes;
 
 use rgeofield::raster::{PixelGrid, Ramp, Scratch};
 use rgeofield::{load_str, LoadOptions};
-use scenes::{scene, Kind, KINDS, TILE};
+use scenes::{scene, streets, viewport_tiles_at, Kind, KINDS, STREETS_ZOOM, TILE};
 use std::time::Instant;
 
 fn median_ms(runs: usize, mut f: impl FnMut()) -> f64 {
@@ -56,4 +56,32 @@ fn main() {
             );
         }
     }
+    // The street scene: every tile of its z15 viewport, against the reference tile by tile.
+    let field = load_str(&streets(), &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    let grids: Vec<PixelGrid> = viewport_tiles_at(STREETS_ZOOM)
+        .into_iter()
+        .map(|(z, x, y)| PixelGrid::tile(z, x, y, 256).unwrap_or_else(|e| panic!("{e}")))
+        .collect();
+    let mut scratch = Scratch::default();
+    let mut out = Vec::new();
+    let fast = median_ms(11, || {
+        for g in &grids {
+            field.render_grid(g, &ramp, &mut scratch, &mut out);
+        }
+    });
+    let mut diff = 0;
+    for g in &grids {
+        field.render_grid(g, &ramp, &mut scratch, &mut out);
+        let reference = field.render_reference(g, &ramp);
+        diff = out
+            .iter()
+            .zip(&reference)
+            .map(|(a, b)| a.abs_diff(*b))
+            .fold(diff, u8::max);
+    }
+    println!(
+        "| Streets (z15 viewport, {} tiles; ms per tile) | 1600 | {:.3} | – | – | {diff} |",
+        grids.len(),
+        fast / grids.len() as f64
+    );
 }

@@ -36,7 +36,7 @@ function rotated(a, b, th) {
   return [[a * a * c * c + b * b * s * s, xy], [xy, a * a * s * s + b * b * c * c]];
 }
 
-export const KINDS = ["Points", "Anisotropic", "Lines", "Rectangles", "Ellipses", "Polygons", "Mixed"];
+export const KINDS = ["Points", "Anisotropic", "Lines", "Rectangles", "Ellipses", "Polygons", "Mixed", "Footprints"];
 const K100 = [[10000, 0], [0, 10000]];
 
 function geometry(kind, i, rng) {
@@ -67,9 +67,59 @@ function geometry(kind, i, rng) {
     }
     case "Mixed":
       return geometry(KINDS[i % 6], i, rng);
+    case "Footprints":
+      return footprint(lon, lat, rng);
     default:
       throw new Error(`unknown scene kind ${kind}`);
   }
+}
+
+/** A building-sized quadrilateral: a rotated rectangle of sides 60–140 m, corners moved by ≤ 10 m. */
+function footprint(lon, lat, rng) {
+  const [a, b, th] = [60 + 80 * rng(), 60 + 80 * rng(), Math.PI * rng()];
+  const [s, c] = [Math.sin(th), Math.cos(th)];
+  const ring = [[0, 0], [a, 0], [a, b], [0, b]].map(([u0, v0]) => {
+    const [u, v] = [u0 + 20 * rng() - 10, v0 + 20 * rng() - 10];
+    return offset(lon, lat, u * c - v * s, u * s + v * c);
+  });
+  ring.push(ring[0]);
+  return { type: "Polygon", coordinates: [ring], repulsion: K100 };
+}
+
+/** The street scene's viewport zoom (1920×1080, centred on the benchmark tile's centre). */
+export const STREETS_ZOOM = 15;
+
+/**
+ * A city's road network and facilities (as benches/scenes/mod.rs): 1 500 street segments (a
+ * 28 × 28 grid of crossings 120 m apart, each moved by up to 15 m; its first 1 500 edges, 50 m
+ * kernels) and 100 facilities (points, 250 m kernels, uniform over the grid).
+ */
+export function streets() {
+  const rng = mulberry32(1500);
+  const n = 2 ** TILE.z;
+  const lon = ((TILE.x + 0.5) / n) * 360 - 180;
+  const lat = mercatorLat((TILE.y + 0.5) / n);
+  const side = 27 * 120;
+  const nodes = [];
+  for (let k = 0; k < 28 * 28; k++) {
+    const [i, j] = [k % 28, Math.floor(k / 28)];
+    const [de, dn] = [30 * rng() - 15, 30 * rng() - 15];
+    nodes.push(offset(lon, lat, i * 120 - side / 2 + de, j * 120 - side / 2 + dn));
+  }
+  const geometries = [];
+  for (let k = 0; k < 28 * 28; k++) {
+    if (k % 28 < 27) geometries.push([k, k + 1]);
+    if (Math.floor(k / 28) < 27) geometries.push([k, k + 28]);
+  }
+  const lines = geometries.slice(0, 1500).map(([a, b]) => ({
+    type: "LineString", coordinates: [nodes[a], nodes[b]], repulsion: [[2500, 0], [0, 2500]] }));
+  const points = [];
+  for (let k = 0; k < 100; k++) {
+    const [de, dn] = [side * (rng() - 0.5), side * (rng() - 0.5)];
+    points.push({ type: "Point", coordinates: offset(lon, lat, de, dn), repulsion: [[62500, 0], [0, 62500]] });
+  }
+  const features = [...lines, ...points].map((geometry) => ({ type: "Feature", properties: {}, geometry }));
+  return { type: "FeatureCollection", features };
 }
 
 /** A FeatureCollection of n units of one kind, seeded like benches/scenes.rs. */
@@ -80,13 +130,14 @@ export function scene(kind, n) {
   return { type: "FeatureCollection", features };
 }
 
-/** The z14 tiles covering a 1920×1080 viewport centred on the benchmark tile's centre. */
-export function viewportTiles() {
-  const cx = TILE.x * 256 + 128;
-  const cy = TILE.y * 256 + 128;
+/** The tiles at zoom z (z14 unless given) covering a 1920×1080 viewport centred on the benchmark tile's centre. */
+export function viewportTiles(z = TILE.z) {
+  const k = 2 ** (z - TILE.z);
+  const cx = (TILE.x + 0.5) * 256 * k;
+  const cy = (TILE.y + 0.5) * 256 * k;
   const tiles = [];
   for (let ty = Math.floor((cy - 540) / 256); ty < Math.ceil((cy + 540) / 256); ty++)
-    for (let tx = Math.floor((cx - 960) / 256); tx < Math.ceil((cx + 960) / 256); tx++) tiles.push([TILE.z, tx, ty]);
+    for (let tx = Math.floor((cx - 960) / 256); tx < Math.ceil((cx + 960) / 256); tx++) tiles.push([z, tx, ty]);
   return tiles;
 }
 

@@ -49,11 +49,14 @@ pub enum Kind {
     Ellipses,
     /// Pentagons of 50–250 m radius, 100 m kernels.
     Polygons,
-    /// A mix of all the above, in equal shares.
+    /// A mix of the six above, in equal shares.
     Mixed,
+    /// Building footprints: quadrilaterals of ≈ 100 m (sides 60–140 m, rotated, corners
+    /// moved by up to 10 m), 100 m kernels.
+    Footprints,
 }
 
-pub const KINDS: [Kind; 7] = [
+pub const KINDS: [Kind; 8] = [
     Kind::Points,
     Kind::Anisotropic,
     Kind::Lines,
@@ -61,6 +64,7 @@ pub const KINDS: [Kind; 7] = [
     Kind::Ellipses,
     Kind::Polygons,
     Kind::Mixed,
+    Kind::Footprints,
 ];
 
 fn offset(lon: f64, lat: f64, de: f64, dn: f64) -> [f64; 2] {
@@ -138,7 +142,102 @@ fn geometry(kind: Kind, i: usize, rng: &mut Rng) -> String {
             let k = KINDS[i % 6];
             geometry(k, i, rng)
         }
+        Kind::Footprints => footprint(lon, lat, rng),
     }
+}
+
+/// A building-sized quadrilateral at (lon, lat): a rotated rectangle of sides 60–140 m whose
+/// corners move by up to 10 m each way.
+fn footprint(lon: f64, lat: f64, rng: &mut Rng) -> String {
+    let (a, b, th) = (
+        60.0 + 80.0 * rng.uniform(),
+        60.0 + 80.0 * rng.uniform(),
+        std::f64::consts::PI * rng.uniform(),
+    );
+    let (s, c) = th.sin_cos();
+    let mut ring: Vec<[f64; 2]> = [(0.0, 0.0), (a, 0.0), (a, b), (0.0, b)]
+        .iter()
+        .map(|&(u, v)| {
+            let (du, dv) = (20.0 * rng.uniform() - 10.0, 20.0 * rng.uniform() - 10.0);
+            let (u, v) = (u + du, v + dv);
+            offset(lon, lat, u * c - v * s, u * s + v * c)
+        })
+        .collect();
+    ring.push(ring[0]);
+    format!(r#"{{"type":"Polygon","coordinates":[{ring:?}],"repulsion":[[10000,0],[0,10000]]}}"#)
+}
+
+/// The street scene's viewport: 1920×1080 at z15, centred on the centre of [`TILE`].
+pub const STREETS_ZOOM: u32 = 15;
+
+/// A city's road network and facilities: 1 500 street segments (a 28 × 28 grid of crossings
+/// 120 m apart, each moved by up to 15 m; its first 1 500 edges, 50 m kernels) and 100
+/// facilities (points with 250 m kernels, uniform over the grid), centred on [`TILE`]'s centre.
+pub fn streets() -> String {
+    let mut rng = Rng::new(1500);
+    let (z, x, y) = TILE;
+    let n = f64::from(1u32 << z);
+    let lon = (f64::from(x) + 0.5) / n * 360.0 - 180.0;
+    let lat = mercator_lat((f64::from(y) + 0.5) / n);
+    let side = 27.0 * 120.0;
+    let nodes: Vec<[f64; 2]> = (0..28 * 28)
+        .map(|k| {
+            let (i, j) = ((k % 28) as f64, (k / 28) as f64);
+            let (de, dn) = (30.0 * rng.uniform() - 15.0, 30.0 * rng.uniform() - 15.0);
+            offset(
+                lon,
+                lat,
+                i * 120.0 - side / 2.0 + de,
+                j * 120.0 - side / 2.0 + dn,
+            )
+        })
+        .collect();
+    let edges = (0..28 * 28).flat_map(|k| {
+        let right = (k % 28 < 27).then(|| (k, k + 1));
+        let up = (k / 28 < 27).then(|| (k, k + 28));
+        right.into_iter().chain(up)
+    });
+    let mut feats: Vec<String> = edges
+        .take(1500)
+        .map(|(a, b)| {
+            let (a, b) = (nodes[a], nodes[b]);
+            format!(r#"{{"type":"LineString","coordinates":[{a:?},{b:?}],"repulsion":[[2500,0],[0,2500]]}}"#)
+        })
+        .collect();
+    feats.extend((0..100).map(|_| {
+        let (de, dn) = (side * (rng.uniform() - 0.5), side * (rng.uniform() - 0.5));
+        let c = offset(lon, lat, de, dn);
+        format!(r#"{{"type":"Point","coordinates":{c:?},"repulsion":[[62500,0],[0,62500]]}}"#)
+    }));
+    let feats: Vec<String> = feats
+        .into_iter()
+        .map(|g| format!(r#"{{"type":"Feature","properties":{{}},"geometry":{g}}}"#))
+        .collect();
+    format!(
+        r#"{{"type":"FeatureCollection","features":[{}]}}"#,
+        feats.join(",")
+    )
+}
+
+/// The tiles at `z` covering a 1920×1080 viewport centred on the centre of [`TILE`].
+pub fn viewport_tiles_at(z: u32) -> Vec<(u32, u32, u32)> {
+    let (z0, x, y) = TILE;
+    let k = f64::from(1u32 << (z - z0));
+    let (cx, cy) = (
+        (f64::from(x) + 0.5) * 256.0 * k,
+        (f64::from(y) + 0.5) * 256.0 * k,
+    );
+    let (x0, x1) = (
+        ((cx - 960.0) / 256.0).floor() as u32,
+        ((cx + 960.0) / 256.0).ceil() as u32,
+    );
+    let (y0, y1) = (
+        ((cy - 540.0) / 256.0).floor() as u32,
+        ((cy + 540.0) / 256.0).ceil() as u32,
+    );
+    (y0..y1)
+        .flat_map(|ty| (x0..x1).map(move |tx| (z, tx, ty)))
+        .collect()
 }
 
 /// A FeatureCollection of `n` units of `kind` (seeded by `n` and the kind).
