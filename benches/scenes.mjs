@@ -1,20 +1,12 @@
 // Benchmark scenes (same generator and shapes as benches/scenes.rs): N units uniform over the
 // 3×3 tiles around z14 tile 4236/6177 (Lafayette, Indiana).
+import { mulberry32 } from "../www/app/random.js";
+
+export { mulberry32 };
 
 export const TILE = { z: 14, x: 4236, y: 6177 };
 export const R = 6378137;
 const M = (R * Math.PI) / 180;
-
-export function mulberry32(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 export const mercatorLat = (v) => (Math.atan(Math.sinh(Math.PI * (1 - 2 * v))) * 180) / Math.PI;
 export const mercatorY = (lat) => {
