@@ -6,7 +6,7 @@ import { latLng, map as leafletMap, tileLayer } from "leaflet";
 import init from "rgeofield";
 import { fieldLayer } from "rgeofield/leaflet";
 import { LarBackend, larBackend, ogcFeatures, rgeojsonSource } from "rgeofield/sources";
-import { Legend, ValueReadout } from "rgeofield/controls";
+import { ValueReadout } from "rgeofield/controls";
 import { addOutlinePane, outlinesOf } from "./app/outlines.js";
 import {
   CollectionToggles,
@@ -27,7 +27,7 @@ import { receivedOf } from "./app/received.js";
 import { sourceName } from "./app/source-names.js";
 import { FIELD_PANE, UnknownAreas } from "./app/unknown.js";
 import { ZoneDetails } from "./app/zones.js";
-import { searchFailure } from "./app/readable.js";
+import { wireLook, wireSearch } from "./app/panel-controls.js";
 import { RoutePanel } from "./app/route.js";
 import { startOtherMap } from "./app/other-maps.js";
 import { syntheticSource } from "./app/scene.js";
@@ -212,41 +212,9 @@ function wireLayer(map, layer, toggles, zones, unknown, about) {
 
 function wireControls(map, layer, settings) {
   $("overlay").addEventListener("change", (e) => (e.target.checked ? layer.addTo(map) : layer.remove()));
-  // rgeofield/controls, with the key of the unknown areas' hatch (app/unknown.js)
-  const legend = new Legend({ bar: $("legend-bar"), ticks: $("legend-ticks"), ramp: settings.ramp, unknown: true });
-  const opacity = $("opacity");
-  const setOpacity = () => {
-    layer.setOpacity(Number(opacity.value));
-    $("opacity-value").textContent = Number(opacity.value).toFixed(2);
-    legend.setOpacity(opacity.value);
-  };
-  opacity.addEventListener("input", setOpacity);
-  setOpacity();
-  const ramp = $("ramp");
-  ramp.value = settings.ramp;
-  const setRamp = () => {
-    layer.setRamp(ramp.value);
-    legend.setRamp(ramp.value);
-  };
-  ramp.addEventListener("change", setRamp);
-  setRamp();
+  wireLook(layer, settings);
   wireBanner();
-  $("search").addEventListener("submit", async (e) => {
-    e.preventDefault();
-    const text = $("search-text").value;
-    try {
-      setStatus("loading", `Searching for ${text}…`);
-      const { lat, lon, radius } = await layer.getLoader().search(text);
-      map.fitBounds(latLng(lat, lon).toBounds(2 * radius));
-      setStatus("ready", `Showing ${lat.toFixed(5)}, ${lon.toFixed(5)} within ${Math.round(radius)} m.`);
-    } catch (error) {
-      // In words; Retry only where asking again can succeed (not for a place the server does not know).
-      const { message, retry } = searchFailure(text, error);
-      showBanner(message, { retry: retry ? () => $("search").requestSubmit() : null });
-      setStatus("error", retry ? "The search failed (see the banner)." : "Nothing found (see the banner).");
-      console.info(`rgeofield: search "${text}": ${error.message}`); // the exact error, for developers
-    }
-  });
+  wireSearch(layer, ({ lat, lon, radius }) => map.fitBounds(latLng(lat, lon).toBounds(2 * radius)));
 }
 
 async function main() {

@@ -87,6 +87,22 @@ for (const lib of ["maplibre", "openlayers"]) {
       }
     });
 
+    test("a place the search does not know: said in words as on the Leaflet page, no Retry", async () => {
+      const s = await open(lib);
+      try {
+        const { page } = s;
+        await page.fill("#search-text", "Atlantis");
+        await page.press("#search-text", "Enter");
+        await page.waitForFunction(() => !document.getElementById("banner").hidden);
+        assert.equal(await page.textContent("#banner-text"), 'No place called "Atlantis" was found. Try another address, or type lat,lon,radius (degrees, metres).');
+        assert.equal(await page.isVisible("#banner-retry"), false, "asking again cannot find it");
+        assert.equal(await page.textContent("#status"), "Nothing found (see the banner).");
+        assert.deepEqual(s.problems, []);
+      } finally {
+        await s.close();
+      }
+    });
+
     test("a pan to a new area while the backend is slow: hatched until its answer arrives", async () => {
       const s = await open(lib);
       try {

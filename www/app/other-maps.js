@@ -6,11 +6,12 @@
 // the default), and the panel says so. Areas whose data failed or has not arrived yet (the area of
 // a load under way) are drawn with the unknown hatch here too (rgeofield/controls' paintUnknown,
 // keyed by the legend): unknown, never free.
-import { Legend, paintUnknown, readoutFollower, UNKNOWN_HATCH, ValueReadout } from "rgeofield/controls";
+import { paintUnknown, readoutFollower, UNKNOWN_HATCH, ValueReadout } from "rgeofield/controls";
 import { AgentSimulation } from "./agents.js";
 import { CollectionToggles, hideBanner, labelOf, loadFailureText, setStatus, showBanner, showCounts, wireBanner } from "./panel.js";
 import { receivedOf } from "./received.js";
 import { sourceName } from "./source-names.js";
+import { wireLook, wireSearch } from "./panel-controls.js";
 import { OSM_ATTRIBUTION } from "./settings.js";
 import { TimeControl } from "./time.js";
 
@@ -117,36 +118,12 @@ async function makeOpenLayers(settings, sources) {
 /** The panel's controls of the field on `made`'s map; `unknownAt(lon, lat)`: wireData's. */
 function wirePanel(made, settings, unknownAt) {
   const { layer } = made;
-  const legend = new Legend({ bar: $("legend-bar"), ticks: $("legend-ticks"), ramp: settings.ramp, unknown: true });
-  const opacity = $("opacity");
-  const setOpacity = () => {
-    layer.setOpacity(Number(opacity.value));
-    $("opacity-value").textContent = Number(opacity.value).toFixed(2);
-    legend.setOpacity(opacity.value);
-  };
-  opacity.addEventListener("input", setOpacity);
-  setOpacity();
-  $("ramp").value = settings.ramp;
-  $("ramp").addEventListener("change", () => {
-    layer.setRamp($("ramp").value);
-    legend.setRamp($("ramp").value);
-  });
-  $("overlay").addEventListener("change", (e) => layer.setOpacity(e.target.checked ? Number(opacity.value) : 0));
+  const { opacity } = wireLook(layer, settings);
+  $("overlay").addEventListener("change", (e) => layer.setOpacity(e.target.checked ? opacity() : 0));
   const readout = new ValueReadout(layer, { value: $("probe-value"), units: $("probe-units"), label: unitName, unknown: unknownAt });
   const follower = readoutFollower(readout, made.centre);
   made.onPointer(follower.move, follower.leave, follower.settled);
-  $("search").addEventListener("submit", async (e) => {
-    e.preventDefault();
-    try {
-      setStatus("loading", `Searching for ${$("search-text").value}…`);
-      const c = await layer.getLoader().search($("search-text").value);
-      made.fit(c);
-      setStatus("ready", `Showing ${c.lat.toFixed(5)}, ${c.lon.toFixed(5)} within ${Math.round(c.radius)} m.`);
-    } catch (error) {
-      showBanner(`Search failed: ${error.message}`, { retry: () => $("search").requestSubmit() });
-      setStatus("error", "The search failed (see the banner).");
-    }
-  });
+  wireSearch(layer, made.fit);
   for (const id of ["route", "zone-details"]) $(id).hidden = true;
   $("outlines").disabled = true;
   $("outlines-note").textContent = "(on the Leaflet map only)";
