@@ -85,6 +85,9 @@ pub struct PlanProperties<'a> {
     pub report: &'a RouteReport,
     pub cells: usize,
     pub resolution: f64,
+    /// Hovers of a space-time plan (absent when it has none).
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub waits: &'a [super::Hover],
 }
 
 /// A plan as a GeoJSON `Feature<LineString>`, ready to serialise. (serde_json writes an
@@ -109,6 +112,7 @@ pub fn plan_feature(p: &Plan) -> PlanFeature<'_> {
             report: &p.report,
             cells: p.cells,
             resolution: p.resolution,
+            waits: &p.waits,
         },
     }
 }

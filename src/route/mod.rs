@@ -25,7 +25,9 @@ mod along;
 mod astar;
 mod check;
 mod envelope;
+mod epochs;
 mod error;
+mod flight;
 mod gather;
 mod geojson;
 mod grid;
@@ -36,17 +38,21 @@ mod profile;
 mod quad;
 mod refine;
 mod segment;
+mod sipp;
 mod timed;
 
 pub use along::{profile_samples, RouteProfile, PROFILE_SAMPLES};
 pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats, Stopped};
 pub use check::{Timing, When};
 pub use error::{NoRoute, RouteError};
+pub use flight::{Hover, Wait};
 pub use geojson::{
     json_text, plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
 };
 pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
-pub use options::{CheckInput, CheckRequest, PlanInput, PlanRequest, CHECK_OPTIONS, PLAN_OPTIONS};
+pub use options::{
+    CheckInput, CheckRequest, PlanInput, PlanRequest, WaitInput, CHECK_OPTIONS, PLAN_OPTIONS,
+};
 pub use plan::search;
 
 use crate::field::Field;
@@ -182,8 +188,11 @@ pub struct Plan {
     /// Cells A* expanded, and the grid cost of the raw grid path.
     pub expanded: usize,
     pub grid_cost: f64,
-    /// Exact segment evaluations of the shortening and refinement.
+    /// Exact segment evaluations of the shortening and refinement (space-time plans: flights
+    /// checked).
     pub evaluations: usize,
+    /// Hovers of a space-time plan (format §5.5), none otherwise.
+    pub waits: Vec<Hover>,
 }
 
 impl Field {

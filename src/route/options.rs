@@ -2,7 +2,7 @@
 //! defaults, checks, and `time` / `departure` + `speed` combined into a [`When`].
 
 use super::along::profile_samples;
-use super::{CheckOptions, PlanOptions, RouteError, Timing, When};
+use super::{CheckOptions, PlanOptions, RouteError, Timing, Wait, When};
 use crate::altitude::Height;
 use crate::options::{height_of, seconds_of, Instant, OptionError};
 
@@ -33,6 +33,8 @@ pub const PLAN_OPTIONS: &[&str] = &[
     "speed",
     "altitude",
     "ground",
+    "spaceTime",
+    "wait",
 ];
 
 /// The options of `checkRoute`, as callers give them.
@@ -99,14 +101,27 @@ pub struct PlanInput {
     pub altitude: Option<f64>,
     /// The ground's metres above mean sea level (format §7.2; only with `altitude`).
     pub ground: Option<f64>,
+    /// Plan in space and time (format §5.5; default: when `wait` is given).
+    pub space_time: Option<bool>,
+    pub wait: Option<WaitInput>,
 }
 
-/// A plan asked for: its options (no progress callback yet), when and at what altitude.
+/// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct WaitInput {
+    pub max: f64,
+    pub cost_per_second: Option<f64>,
+}
+
+/// A plan asked for: its options (no progress callback yet), when and at what altitude, and
+/// whether in space and time (with how it may hover).
 #[derive(Debug)]
 pub struct PlanRequest<'a> {
     pub options: PlanOptions<'a>,
     pub when: When,
     pub altitude: Option<Height>,
+    pub space_time: Option<Wait>,
 }
 
 impl PlanInput {
@@ -132,10 +147,32 @@ impl PlanInput {
         options.validate()?;
         let altitude = height_of(self.altitude, self.ground)?;
         super::validate_when(when, altitude)?;
+        let wait = self.wait.as_ref().map(|w| Wait {
+            max: w.max,
+            cost_per_second: w.cost_per_second.unwrap_or(0.0),
+        });
+        let space_time = match (self.space_time.unwrap_or(wait.is_some()), when) {
+            (false, _) if wait.is_some() => {
+                return Err(RouteError::BadOption(
+                    "wait needs spaceTime (hovers are planned in space and time)".into(),
+                ))
+            }
+            (false, _) => None,
+            (true, When::Flown(_)) => Some(wait.unwrap_or_default()),
+            (true, _) => {
+                return Err(RouteError::BadOption(
+                    "spaceTime and wait need departure and speed (a flight)".into(),
+                ))
+            }
+        };
+        if let Some(w) = space_time {
+            super::flight::validate_wait(w)?;
+        }
         Ok(PlanRequest {
             options,
             when,
             altitude,
+            space_time,
         })
     }
 }

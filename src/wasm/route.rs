@@ -145,9 +145,7 @@ impl Field {
         if on_progress.is_some() {
             plan.options.progress = Some(&mut report);
         }
-        let result =
-            self.inner
-                .plan_route_timed(from, to, &mut plan.options, plan.when, plan.altitude);
+        let result = self.inner.plan_request(from, to, &mut plan);
         if let Some(e) = thrown {
             return Err(ArgError::Thrown(thrown_message(&e)).into());
         }

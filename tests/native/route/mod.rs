@@ -2,3 +2,4 @@
 
 mod check;
 mod plan;
+mod space_time;
