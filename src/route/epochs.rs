@@ -1,7 +1,8 @@
 //! The field of a flight in epochs: between two instants where a unit near the search box
 //! switches on or off, the field is constant, so one planning grid per epoch holds, for every
 //! cell, whether it is free *then* and what it costs then. The epochs start at the departure and
-//! end at a horizon; past [`MAX_EPOCHS`] switches, neighbouring ones are merged and a merged
+//! end at a horizon; past a number of switches that shrinks as the grid grows (16 to 1 024),
+//! neighbouring ones are merged and a merged
 //! epoch counts every unit active at some instant of it (conservative, never optimistic).
 //!
 //! Under the max rule the units that never change are filled once and each epoch's grid is
@@ -15,8 +16,11 @@ use crate::field::Field;
 use crate::geo::{Aabb, Frame};
 use glam::DVec2;
 
-/// Epochs at most (each holds one grid).
-pub const MAX_EPOCHS: usize = 64;
+/// Grid cells of all epochs together at most (each epoch holds one grid of 6 bytes a cell),
+/// and the fewest and most epochs whatever the grid.
+const EPOCH_CELLS: usize = 1 << 22;
+const MIN_EPOCHS: usize = 16;
+const MAX_EPOCHS: usize = 1024;
 
 /// The grids of a flight's epochs: epoch `k` runs from `starts[k]` to `starts[k + 1]` (the
 /// last to `end`).
@@ -80,12 +84,13 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Epochs {
         .collect();
     crate::math::sort_f64(&mut cuts);
     cuts.dedup();
+    let most = (EPOCH_CELLS / (nx * ny).max(1)).clamp(MIN_EPOCHS, MAX_EPOCHS);
     let mut starts = vec![t0];
-    if cuts.len() < MAX_EPOCHS {
+    if cuts.len() < most {
         starts.extend(cuts);
     } else {
         let n = cuts.len();
-        starts.extend((1..MAX_EPOCHS).filter_map(|k| cuts.get(k * n / MAX_EPOCHS).copied()));
+        starts.extend((1..most).filter_map(|k| cuts.get(k * n / most).copied()));
         starts.dedup();
     }
     let max_rule = field.combine() == crate::Combine::Max;

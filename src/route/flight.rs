@@ -39,8 +39,10 @@ struct Flight {
     leaves: Vec<(usize, f64)>,
 }
 
-/// Shortening passes over the waypoints at most.
-const PASSES: usize = 3;
+/// Shortening passes over the waypoints at most, and the fractions of the way to the
+/// neighbours' midpoint a waypoint is moved by.
+const PASSES: usize = 4;
+const NUDGES: [f64; 3] = [0.5, 0.25, 0.125];
 
 impl Field {
     /// A space-time plan of a flight at `timing` (see the module notes); `wait`: how it may
@@ -146,7 +148,11 @@ impl Field {
             ..CheckOptions::default()
         };
         let fly = |f: &Flight| fly(self, f, &check, timing, alt, wait);
-        let (flight, evaluations) = shorten(flight, &fly);
+        let score = |f: &Flight| {
+            let (r, hovers) = fly(f).filter(|(r, _)| r.compliant)?;
+            Some(r.cost + wait.cost_per_second * hovers.iter().map(|h| h.seconds).sum::<f64>())
+        };
+        let (flight, evaluations) = shorten(flight, &score);
         let Some((report, waits)) = fly(&flight).filter(|(r, _)| r.compliant) else {
             return Ok(None);
         };
@@ -201,25 +207,27 @@ fn waypoints(steps: &[Step], from: DVec2, to: DVec2, centre: impl Fn(usize) -> D
             _ => false,
         };
         if hover || !straight {
-            f.positions.push(centre(s.cell));
+            let p = centre(s.cell);
+            if f.positions.last() != Some(&p) {
+                f.positions.push(p);
+            }
             if hover {
                 f.leaves.push((f.positions.len() - 1, s.leave));
             }
         }
     }
-    f.positions.push(to);
-    f.positions.dedup();
+    if f.positions.last() != Some(&to) || f.positions.len() < 2 {
+        f.positions.push(to);
+    }
     f
 }
 
-/// Drops waypoints (not hovers, not the ends) while the flight stays compliant and gets
-/// cheaper; returns it with the number of flights checked.
-fn shorten(
-    mut f: Flight,
-    fly: &dyn Fn(&Flight) -> Option<(RouteReport, Vec<Hover>)>,
-) -> (Flight, usize) {
+/// Drops waypoints and moves them towards their neighbours' midpoint (hovers and the ends
+/// stay) while the flight stays compliant and gets cheaper; `score` is a flight's total cost
+/// (`None`: not compliant). Returns it with the number of flights checked.
+fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, usize) {
     let mut checks = 1;
-    let Some((mut best, _)) = fly(&f).filter(|(r, _)| r.compliant) else {
+    let Some(mut best) = score(&f) else {
         return (f, checks);
     };
     for _ in 0..PASSES {
@@ -230,21 +238,30 @@ fn shorten(
                 i += 1;
                 continue;
             }
-            let mut trial = Flight {
-                positions: f.positions.clone(),
-                leaves: f
-                    .leaves
-                    .iter()
-                    .map(|&(v, t)| (if v > i { v - 1 } else { v }, t))
-                    .collect(),
-            };
-            trial.positions.remove(i);
-            checks += 1;
-            match fly(&trial) {
-                Some((r, _)) if r.compliant && r.cost < best.cost => {
-                    (f, best, changed) = (trial, r, true);
+            let mut trials = vec![dropped(&f, i)];
+            if let (Some(&a), Some(&b)) = (f.positions.get(i - 1), f.positions.get(i + 1)) {
+                let p = f.positions.get(i).copied().unwrap_or(a);
+                for k in NUDGES {
+                    let mut t = Flight {
+                        positions: f.positions.clone(),
+                        leaves: f.leaves.clone(),
+                    };
+                    if let Some(q) = t.positions.get_mut(i) {
+                        *q = p + (0.5 * (a + b) - p) * k;
+                    }
+                    trials.push(t);
                 }
-                _ => i += 1,
+            }
+            let mut kept = false;
+            for (n, trial) in trials.into_iter().enumerate() {
+                checks += 1;
+                if let Some(c) = score(&trial).filter(|&c| c < best) {
+                    (f, best, changed, kept) = (trial, c, true, n == 0);
+                    break;
+                }
+            }
+            if !kept {
+                i += 1;
             }
         }
         if !changed {
@@ -252,6 +269,18 @@ fn shorten(
         }
     }
     (f, checks)
+}
+
+/// `f` without waypoint `i` (not a hover).
+fn dropped(f: &Flight, i: usize) -> Flight {
+    let mut positions = f.positions.clone();
+    positions.remove(i);
+    let leaves = f
+        .leaves
+        .iter()
+        .map(|&(v, t)| (if v > i { v - 1 } else { v }, t))
+        .collect();
+    Flight { positions, leaves }
 }
 
 /// The flown check of `f`, leg by leg, with its hovers; `None` when a hover would be negative or
