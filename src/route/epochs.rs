@@ -1,7 +1,8 @@
 //! The field of a flight in epochs: between two instants where a unit near the search box
 //! switches on or off, the field is constant, so one planning grid per epoch holds, for every
 //! cell, whether it is free *then* and what it costs then. The epochs start at the departure and
-//! end at a horizon; past a number of switches that shrinks as the grid grows (16 to 1 024),
+//! end at a horizon; past a number of switches that shrinks as the grid grows (at most 1 024;
+//! a grid allowing fewer than two is not planned in time),
 //! neighbouring ones are merged and a merged
 //! epoch counts every unit active at some instant of it (conservative, never optimistic).
 //!
@@ -17,9 +18,8 @@ use crate::geo::{Aabb, Frame};
 use glam::DVec2;
 
 /// Grid cells of all epochs together at most (each epoch holds one grid of 6 bytes a cell),
-/// and the fewest and most epochs whatever the grid.
+/// and the most epochs whatever the grid.
 const EPOCH_CELLS: usize = 1 << 22;
-const MIN_EPOCHS: usize = 16;
 const MAX_EPOCHS: usize = 1024;
 
 /// The grids of a flight's epochs: epoch `k` runs from `starts[k]` to `starts[k + 1]` (the
@@ -33,10 +33,22 @@ pub struct Epochs {
 impl Epochs {
     /// The epoch holding instant `t`; `None` before the departure or at the horizon and after.
     pub fn of(&self, t: f64) -> Option<usize> {
-        if !(t < self.end) {
+        if t.is_nan() || t >= self.end {
             return None;
         }
         self.starts.partition_point(|&s| s <= t).checked_sub(1)
+    }
+
+    /// The start of the run of epochs up to the one of `t` in which cell `c` is free (`t`
+    /// itself when it is not free then).
+    pub fn free_since(&self, c: usize, t: f64) -> f64 {
+        let Some(mut k) = self.of(t).filter(|&k| self.free(c, k, k)) else {
+            return t;
+        };
+        while k > 0 && self.free(c, k - 1, k - 1) {
+            k -= 1;
+        }
+        self.starts.get(k).copied().unwrap_or(t)
     }
 
     /// Whether cell `c` is free in every epoch from `a` to `b` (inclusive).
@@ -59,9 +71,15 @@ pub struct Layout {
     pub alt: Option<Height>,
 }
 
-/// The epochs of `field` from `t0` to `end` over the grid of `l`.
-pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Epochs {
+/// The epochs of `field` from `t0` to `end` over the grid of `l`; `None` for a grid too large
+/// for two epochs.
+#[inline(never)]
+pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
     let (nx, ny, h) = l.cells;
+    let most = (EPOCH_CELLS / (nx * ny).max(1)).min(MAX_EPOCHS);
+    if most < 2 {
+        return None;
+    }
     let area = search_box(l, nx, ny, h);
     let q = field.cutoff_q();
     let units = field.units();
@@ -84,7 +102,6 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Epochs {
         .collect();
     crate::math::sort_f64(&mut cuts);
     cuts.dedup();
-    let most = (EPOCH_CELLS / (nx * ny).max(1)).clamp(MIN_EPOCHS, MAX_EPOCHS);
     let mut starts = vec![t0];
     if cuts.len() < most {
         starts.extend(cuts);
@@ -129,7 +146,7 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Epochs {
         };
         grids.push(grid);
     }
-    Epochs { starts, end, grids }
+    Some(Epochs { starts, end, grids })
 }
 
 /// The grid of the max of two fields from their grids: the larger cost, blocked where either is.

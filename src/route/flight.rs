@@ -5,8 +5,10 @@
 //! returned, so a space-time plan is never worse than the conservative one.
 //!
 //! A flight with hovers is flown leg by leg: the first leg leaves at the departure, each later
-//! one when its hover ends; every leg has the flown check, and every hover the largest value at
-//! its point over its duration (exact: the field is constant between switches).
+//! one when its hover ends; every leg has the flown check. A hover point is the centre of a cell
+//! the search kept free in every epoch of the hover, and the shortening never moves it: free
+//! cells are conservative (`grid.rs`) and an epoch's grid counts every unit active at some
+//! instant of it, so Ω stays below the limit there all the hover long.
 
 use super::check::{check_timed, validate_limit_lambda, validate_positions};
 use super::epochs::{self, Layout};
@@ -33,10 +35,12 @@ pub struct Hover {
     pub seconds: f64,
 }
 
-/// A flight: its waypoints (input coordinates) and, per hover vertex, when the drone leaves it.
+/// A flight: its waypoints (input coordinates), per hover vertex when the drone leaves it, and
+/// per hover since when its cell has been free.
 struct Flight {
     positions: Vec<DVec2>,
     leaves: Vec<(usize, f64)>,
+    free_from: Vec<f64>,
 }
 
 /// Shortening passes over the waypoints at most, and the fractions of the way to the
@@ -48,6 +52,7 @@ impl Field {
     /// A space-time plan of a flight at `timing` (see the module notes); `wait`: how it may
     /// hover (`max` 0: never). The plan's report is the flown check of its legs (unit indices
     /// are this field's) and its `waits` the hovers.
+    #[inline(never)]
     pub fn plan_route_space_time(
         &self,
         from: DVec2,
@@ -90,6 +95,7 @@ impl Field {
 
     /// The space-time plan, `None` when the search finds none within its horizon or the flight
     /// is not compliant flown.
+    #[inline(never)]
     fn space_time(
         &self,
         from: DVec2,
@@ -113,7 +119,9 @@ impl Field {
         if !end.is_finite() {
             return Ok(None);
         }
-        let ep = epochs::build(self, &layout, timing.departure, end);
+        let Some(ep) = epochs::build(self, &layout, timing.departure, end) else {
+            return Ok(None);
+        };
         let Some(grid) = ep.grids.first() else {
             return Ok(None);
         };
@@ -141,7 +149,7 @@ impl Field {
             return Ok(None);
         };
         let centre = |c: usize| grid.centre(c % nx, c / nx);
-        let flight = waypoints(&steps, from, to, centre);
+        let flight = waypoints(&steps, (from, to), centre, |c, t| ep.free_since(c, t));
         let check = CheckOptions {
             limit: opts.limit,
             lambda: opts.lambda,
@@ -191,10 +199,17 @@ pub fn validate_wait(w: Wait) -> Result<(), RouteError> {
 }
 
 /// The start, the centres where the path turns or hovers, and the goal.
-fn waypoints(steps: &[Step], from: DVec2, to: DVec2, centre: impl Fn(usize) -> DVec2) -> Flight {
+/// `free_since(cell, t)`: since when the cell has been free without a break up to `t`.
+fn waypoints(
+    steps: &[Step],
+    (from, to): (DVec2, DVec2),
+    centre: impl Fn(usize) -> DVec2,
+    free_since: impl Fn(usize, f64) -> f64,
+) -> Flight {
     let mut f = Flight {
         positions: vec![from],
         leaves: Vec::new(),
+        free_from: Vec::new(),
     };
     for (k, s) in steps.iter().enumerate() {
         let hover = s.leave > s.arrive;
@@ -213,6 +228,7 @@ fn waypoints(steps: &[Step], from: DVec2, to: DVec2, centre: impl Fn(usize) -> D
             }
             if hover {
                 f.leaves.push((f.positions.len() - 1, s.leave));
+                f.free_from.push(free_since(s.cell, s.arrive));
             }
         }
     }
@@ -225,6 +241,7 @@ fn waypoints(steps: &[Step], from: DVec2, to: DVec2, centre: impl Fn(usize) -> D
 /// Drops waypoints and moves them towards their neighbours' midpoint (hovers and the ends
 /// stay) while the flight stays compliant and gets cheaper; `score` is a flight's total cost
 /// (`None`: not compliant). Returns it with the number of flights checked.
+#[inline(never)]
 fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, usize) {
     let mut checks = 1;
     let Some(mut best) = score(&f) else {
@@ -245,6 +262,7 @@ fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, us
                     let mut t = Flight {
                         positions: f.positions.clone(),
                         leaves: f.leaves.clone(),
+                        free_from: f.free_from.clone(),
                     };
                     if let Some(q) = t.positions.get_mut(i) {
                         *q = p + (0.5 * (a + b) - p) * k;
@@ -280,11 +298,16 @@ fn dropped(f: &Flight, i: usize) -> Flight {
         .iter()
         .map(|&(v, t)| (if v > i { v - 1 } else { v }, t))
         .collect();
-    Flight { positions, leaves }
+    Flight {
+        positions,
+        leaves,
+        free_from: f.free_from.clone(),
+    }
 }
 
-/// The flown check of `f`, leg by leg, with its hovers; `None` when a hover would be negative or
+/// The flown check of `f`, leg by leg, and its hovers; `None` when a hover would be negative or
 /// longer than the longest wait.
+#[inline(never)]
 fn fly(
     field: &Field,
     f: &Flight,
@@ -320,10 +343,11 @@ fn fly(
         if !(seconds >= -1e-9 && seconds <= wait.max + 1e-9) {
             return None;
         }
-        let p = *leg.last()?;
-        total.max_value = total
-            .max_value
-            .max(hover_max(field, p, (arrive, leave), alt));
+        // Reached earlier than the search planned, the hover must still start where its cell
+        // is free.
+        if f.free_from.get(hovers.len()).is_none_or(|&t| arrive < t) {
+            return None;
+        }
         hovers.push(Hover {
             vertex: last,
             seconds: seconds.max(0.0),
@@ -347,33 +371,4 @@ fn add(total: &mut RouteReport, r: RouteReport, first: usize) {
             v.segment += first;
             v
         }));
-}
-
-/// The largest value at `p` from `a` to `b`: in the field of each stretch between switches of
-/// the units near `p` (at the stretch's middle instant), at altitude `alt`.
-pub fn hover_max(field: &Field, p: DVec2, (a, b): (f64, f64), alt: Option<Height>) -> f64 {
-    let mut near = Vec::new();
-    field.near_segment(p, p, &mut near);
-    let mut cuts = vec![a, b];
-    for &i in &near {
-        let unit = field.parts().get(i as usize).map(|q| q.unit as usize);
-        if let Some(info) = unit.and_then(|u| field.units().get(u)) {
-            cuts.extend(
-                info.changes_between(a, b, 4096)
-                    .into_iter()
-                    .filter(|&c| c > a && c < b),
-            );
-        }
-    }
-    crate::math::sort_f64(&mut cuts);
-    cuts.dedup();
-    cuts.windows(2)
-        .map(|w| {
-            let mid = 0.5 * (w[0] + w[1]);
-            field
-                .local(&near, |u| u.active(Some(mid), alt))
-                .0
-                .value_at(p)
-        })
-        .fold(0.0, f64::max)
 }

@@ -108,7 +108,7 @@ pub struct PlanInput {
 
 /// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[serde(rename_all = "camelCase")]
 pub struct WaitInput {
     pub max: f64,
     pub cost_per_second: Option<f64>,
@@ -275,6 +275,54 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "invalid planRoute option maxCells: expected a positive integer, found 0.5"
+        );
+    }
+
+    #[test]
+    fn space_time_needs_a_flight_and_wait_turns_it_on() {
+        let flight = |space_time: Option<bool>, wait: Option<WaitInput>| PlanInput {
+            departure: Some(Instant::Millis(0.0)),
+            speed: Some(10.0),
+            space_time,
+            wait,
+            ..PlanInput::default()
+        };
+        assert_eq!(flight(None, None).resolve().unwrap().space_time, None);
+        assert_eq!(
+            flight(Some(true), None).resolve().unwrap().space_time,
+            Some(Wait::default())
+        );
+        let hover = WaitInput {
+            max: 30.0,
+            cost_per_second: Some(2.0),
+        };
+        let w = Wait {
+            max: 30.0,
+            cost_per_second: 2.0,
+        };
+        assert_eq!(
+            flight(None, Some(hover.clone()))
+                .resolve()
+                .unwrap()
+                .space_time,
+            Some(w)
+        );
+        let e = flight(Some(false), Some(hover.clone()))
+            .resolve()
+            .unwrap_err();
+        assert_eq!(e.kind(), "option");
+        let negative = WaitInput {
+            max: -1.0,
+            cost_per_second: None,
+        };
+        assert!(flight(None, Some(negative)).resolve().is_err());
+        let instant = PlanInput {
+            space_time: Some(true),
+            ..PlanInput::default()
+        };
+        assert_eq!(
+            instant.resolve().unwrap_err().to_string(),
+            "invalid route option: spaceTime and wait need departure and speed (a flight)"
         );
     }
 

@@ -13,7 +13,7 @@
 use super::astar::{successors, Move, Stopped};
 use super::epochs::Epochs;
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::BinaryHeap;
 
 /// The drone's ground speed and how it may hover.
 #[derive(Clone, Copy, Debug)]
@@ -68,6 +68,7 @@ const EXPANSIONS_PER_CELL: usize = 8;
 
 /// The lowest-cost space-time path from cell `start` (reached at `t`) to cell `goal`, its
 /// cost and the states expanded; `None` when there is none within the horizon.
+#[inline(never)]
 pub fn search(
     ep: &Epochs,
     moves: &[Move],
@@ -85,12 +86,15 @@ pub fn search(
     let (gx, gy) = xy(goal);
     let heuristic = |c: usize| {
         let (x, y) = xy(c);
-        (x - gx).hypot(y - gy) * h
+        ((x - gx) * (x - gx) + (y - gy) * (y - gy)).sqrt() * h
     };
     let Some(k0) = ep.of(t).filter(|&k| ep.free(start, k, k)) else {
         return Ok(None);
     };
-    let mut nodes: HashMap<u64, Node> = HashMap::new();
+    let mut nodes = Nodes {
+        slot: vec![u32::MAX; g0.nx * g0.ny * ep.grids.len()],
+        list: Vec::new(),
+    };
     let mut open = BinaryHeap::new();
     let key0 = start as u64 * epochs + k0 as u64;
     nodes.insert(
@@ -134,7 +138,8 @@ pub fn search(
             for &(to, cost) in &out {
                 let (x0, y0) = xy(c);
                 let (x1, y1) = xy(to);
-                let reach = leave + (x1 - x0).hypot(y1 - y0) * h / m.speed;
+                let reach =
+                    leave + ((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0)).sqrt() * h / m.speed;
                 let Some(ka) = ep.of(reach) else { continue };
                 let mv = moves
                     .iter()
@@ -188,15 +193,46 @@ fn departures(
     out.push((arrive, k));
     for j in k + 1..ep.starts.len() {
         let Some(&s) = ep.starts.get(j) else { break };
-        if !(s - arrive <= m.wait_max) || !ep.free(c, j, j) {
+        if s - arrive > m.wait_max || !ep.free(c, j, j) {
             break;
         }
         out.push((s, j));
     }
 }
 
+/// The states reached: an index per state into a list of nodes.
+struct Nodes {
+    slot: Vec<u32>,
+    list: Vec<Node>,
+}
+
+impl Nodes {
+    fn get(&self, key: &u64) -> Option<&Node> {
+        let i = *self.slot.get(*key as usize)?;
+        self.list.get(i as usize)
+    }
+
+    fn get_mut(&mut self, key: &u64) -> Option<&mut Node> {
+        let i = *self.slot.get(*key as usize)?;
+        self.list.get_mut(i as usize)
+    }
+
+    fn insert(&mut self, key: u64, node: Node) {
+        let Some(slot) = self.slot.get_mut(key as usize) else {
+            return;
+        };
+        match self.list.get_mut(*slot as usize) {
+            Some(n) => *n = node,
+            None => {
+                *slot = self.list.len() as u32;
+                self.list.push(node);
+            }
+        }
+    }
+}
+
 /// The steps from the start to the state `key`.
-fn path(nodes: &HashMap<u64, Node>, mut key: u64, epochs: u64) -> Vec<Step> {
+fn path(nodes: &Nodes, mut key: u64, epochs: u64) -> Vec<Step> {
     let mut steps = Vec::new();
     let mut leave = nodes.get(&key).map_or(0.0, |n| n.arrive);
     while let Some(n) = nodes.get(&key) {

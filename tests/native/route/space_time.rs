@@ -199,7 +199,7 @@ fn small_problem(wait: Wait) -> Problem {
         lambda: 0.2,
         speed: 10.0,
         departure: secs(100),
-        steps: 600,
+        steps: 400,
         wait_max: wait.max,
         wait_cost: wait.cost_per_second,
     }
@@ -335,4 +335,52 @@ fn a_drone_hovers_while_an_agent_holds_the_only_opening_and_only_when_allowed() 
     assert!(f
         .plan_route_timed(from, to, &mut options(200.0), When::Flown(timing), None)
         .is_err());
+}
+
+/// BENCHMARKS.md, the crossing scene: cost and plan time, space-time against conservative
+/// (`cargo test --release --test native crossing_timings -- --ignored --nocapture`; prints,
+/// asserts nothing about time).
+#[test]
+#[ignore]
+fn crossing_timings() {
+    let wall = r#"{"type": "LineString", "coordinates": [[500, -3000], [500, 300]],
+                   "repulsion": [[900, 0], [0, 900]]}"#;
+    let f = scene(wall, &north(500.0, 300.0, 1500.0, 40), 900.0);
+    let (from, to) = (DVec2::new(0.0, 500.0), DVec2::new(1000.0, 500.0));
+    for departure in [0, 20] {
+        let timing = Timing {
+            departure: secs(departure),
+            speed: 10.0,
+        };
+        let median = |run: &dyn Fn() -> Plan| {
+            let mut times = Vec::new();
+            let mut plan = run();
+            for _ in 0..7 {
+                let t = std::time::Instant::now();
+                plan = run();
+                times.push(t.elapsed().as_secs_f64() * 1e3);
+            }
+            times.sort_by(f64::total_cmp);
+            (plan, times[3])
+        };
+        let (c, tc) = median(&|| {
+            f.plan_route_timed(from, to, &mut options(1000.0), When::Flown(timing), None)
+                .unwrap()
+        });
+        let (s, ts) = median(&|| {
+            f.plan_route_space_time(
+                from,
+                to,
+                &mut options(1000.0),
+                timing,
+                None,
+                Wait::default(),
+            )
+            .unwrap()
+        });
+        eprintln!(
+            "departure {departure}: conservative cost {:.1} length {:.1} {tc:.1} ms; space-time cost {:.1} length {:.1} {ts:.1} ms ({} cells, {} expanded, {} flights checked)",
+            c.report.cost, c.report.length, s.report.cost, s.report.length, s.cells, s.expanded, s.evaluations
+        );
+    }
 }
