@@ -43,10 +43,8 @@ struct Flight {
     free_from: Vec<f64>,
 }
 
-/// Shortening passes over the waypoints at most, and the fractions of the way to the
-/// neighbours' midpoint a waypoint is moved by.
+/// Shortening passes over the waypoints at most.
 const PASSES: usize = 4;
-const NUDGES: [f64; 3] = [0.5, 0.25, 0.125];
 
 impl Field {
     /// A space-time plan of a flight at `timing` (see the module notes); `wait`: how it may
@@ -238,9 +236,9 @@ fn waypoints(
     f
 }
 
-/// Drops waypoints and moves them towards their neighbours' midpoint (hovers and the ends
-/// stay) while the flight stays compliant and gets cheaper; `score` is a flight's total cost
-/// (`None`: not compliant). Returns it with the number of flights checked.
+/// Drops waypoints (hovers and the ends stay) while the flight stays compliant and gets
+/// cheaper; `score` is a flight's total cost (`None`: not compliant). Returns it with the
+/// number of flights checked.
 #[inline(never)]
 fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, usize) {
     let mut checks = 1;
@@ -255,31 +253,11 @@ fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, us
                 i += 1;
                 continue;
             }
-            let mut trials = vec![dropped(&f, i)];
-            if let (Some(&a), Some(&b)) = (f.positions.get(i - 1), f.positions.get(i + 1)) {
-                let p = f.positions.get(i).copied().unwrap_or(a);
-                for k in NUDGES {
-                    let mut t = Flight {
-                        positions: f.positions.clone(),
-                        leaves: f.leaves.clone(),
-                        free_from: f.free_from.clone(),
-                    };
-                    if let Some(q) = t.positions.get_mut(i) {
-                        *q = p + (0.5 * (a + b) - p) * k;
-                    }
-                    trials.push(t);
-                }
-            }
-            let mut kept = false;
-            for (n, trial) in trials.into_iter().enumerate() {
-                checks += 1;
-                if let Some(c) = score(&trial).filter(|&c| c < best) {
-                    (f, best, changed, kept) = (trial, c, true, n == 0);
-                    break;
-                }
-            }
-            if !kept {
-                i += 1;
+            let trial = dropped(&f, i);
+            checks += 1;
+            match score(&trial) {
+                Some(c) if c < best => (f, best, changed) = (trial, c, true),
+                _ => i += 1,
             }
         }
         if !changed {
