@@ -69,6 +69,33 @@ pub fn read_route(v: &Value) -> Result<Vec<DVec2>, RouteError> {
         .collect()
 }
 
+/// The hovers of a route given as a plan: a Feature's `properties.waits` (format §5.5), each
+/// `{ vertex, seconds }`; none for any other route or when the member is absent.
+pub fn read_hovers(v: &Value) -> Result<Vec<super::Hover>, RouteError> {
+    let waits = match v.get("properties").and_then(|p| p.get("waits")) {
+        Some(w) if !w.is_null() && v.get("type").and_then(Value::as_str) == Some("Feature") => w,
+        _ => return Ok(Vec::new()),
+    };
+    let bad = |i: usize, w: &Value| {
+        RouteError::NotARoute(format!(
+            "properties.waits[{i}] is not a hover {{ vertex, seconds }}, found {}",
+            brief(w)
+        ))
+    };
+    let list = waits.as_array().ok_or_else(|| bad(0, waits))?;
+    list.iter()
+        .enumerate()
+        .map(|(i, w)| {
+            let vertex = w.get("vertex").and_then(Value::as_u64);
+            let seconds = w.get("seconds").and_then(Value::as_f64);
+            match (vertex.and_then(|v| usize::try_from(v).ok()), seconds) {
+                (Some(vertex), Some(seconds)) => Ok(super::Hover { vertex, seconds }),
+                _ => Err(bad(i, w)),
+            }
+        })
+        .collect()
+}
+
 /// A LineString geometry.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct LineGeometry {

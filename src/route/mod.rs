@@ -51,7 +51,8 @@ pub use error::{NoRoute, RouteError};
 pub use filed::{FileInput, FileRequest, FlightError, FILE_OPTIONS};
 pub use flight::{Hover, Wait};
 pub use geojson::{
-    json_text, plan_feature, read_position, read_route, LineGeometry, PlanFeature, PlanProperties,
+    json_text, plan_feature, read_hovers, read_position, read_route, LineGeometry, PlanFeature,
+    PlanProperties,
 };
 pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
 pub use options::{

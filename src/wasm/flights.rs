@@ -5,11 +5,11 @@ use super::convert::{options_from_js, set};
 use super::error::ArgError;
 use super::live::touched_js;
 use super::load::matrix_of;
-use super::route::route_of;
+use super::route::route_json;
 use super::Field;
 use crate::route::{
-    CheckInput, Conflict, ConflictInput, FileInput, FlightError, PlanInput, CONFLICT_OPTIONS,
-    FILE_OPTIONS,
+    read_hovers, read_route, CheckInput, Conflict, ConflictInput, FileInput, FlightError,
+    PlanInput, CONFLICT_OPTIONS, FILE_OPTIONS,
 };
 use wasm_bindgen::prelude::*;
 
@@ -73,8 +73,12 @@ impl Field {
             repulsion,
         };
         let request = input.resolve()?;
-        let positions = route_of(&route)?;
-        let touched = self.inner.file_flight(id, &positions, &request)?;
+        // A space-time plan hovers where its `properties.waits` say.
+        let route = route_json(&route)?;
+        let (positions, hovers) = (read_route(&route)?, read_hovers(&route)?);
+        let touched = self
+            .inner
+            .file_flight_hovering(id, &positions, &hovers, &request)?;
         touched_js(&touched, None)
     }
 

@@ -47,10 +47,15 @@ fn take_on_progress(options: JsValue) -> Result<(JsValue, Option<js_sys::Functio
     Ok((copy.into(), on_progress))
 }
 
-/// A route argument as positions.
-pub(super) fn route_of(route: &JsValue) -> Result<Vec<DVec2>, JsValue> {
+/// A route argument as JSON.
+pub(super) fn route_json(route: &JsValue) -> Result<serde_json::Value, JsValue> {
     let text = text_of(route, "a route", "a route")?;
-    Ok(read_route(&json_text(&text, "a route")?)?)
+    Ok(json_text(&text, "a route")?)
+}
+
+/// A route argument as positions.
+fn route_of(route: &JsValue) -> Result<Vec<DVec2>, JsValue> {
+    Ok(read_route(&route_json(route)?)?)
 }
 
 /// A start or goal argument as a position; `what` is "start" or "goal".

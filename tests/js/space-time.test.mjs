@@ -60,3 +60,51 @@ describe("planRoute spaceTime", () => {
     field.free();
   });
 });
+
+// Two crossing flights planned and filed in order (format §8.4): "a" west to east along y = 0,
+// "b" south to north along x = 0, at the crossing when "a" is there unless it gives way.
+describe("planRoute spaceTime among filed flights", () => {
+  const REPULSION = [[100, 0], [0, 100]];
+  const flight = (departure) => ({ limit: 0.5, lambda: 0.2, resolution: 2, margin: 80, departure, speed: 10 });
+  const filed = (departure) => ({ departure, speed: 10, repulsion: REPULSION });
+  const twoFlights = () => {
+    const field = rg.Field.fromRGeoJSON({ type: "Point", coordinates: [-5000, -5000] }, { coordinates: "planar" });
+    const a = field.planRoute([-40, 0], [40, 0], { ...flight(T), spaceTime: true });
+    field.fileFlight("a", a, filed(T));
+    return field;
+  };
+  const [from, to, departure] = [[0, -100], [0, 100], T - 6000];
+
+  test("the second passes behind the first, shorter than the conservative plan, and files without conflict", () => {
+    const field = twoFlights();
+    const plan = field.planRoute(from, to, { ...flight(departure), spaceTime: true });
+    const conservative = field.planRoute(from, to, flight(departure));
+    assert.equal(plan.properties.compliant, true);
+    assert.ok(plan.properties.length < conservative.properties.length - 10,
+      `space-time ${plan.properties.length}, conservative ${conservative.properties.length}`);
+    field.fileFlight("b", plan, filed(departure));
+    assert.deepEqual(field.conflicts({ limit: 0.5 }), []);
+    assert.deepEqual(field.conflicts(), []);
+    // The conservative plan keeps clear too; the straight line does not.
+    field.fileFlight("b", conservative, filed(departure));
+    assert.deepEqual(field.conflicts({ limit: 0.5 }), []);
+    field.fileFlight("b", [from, to], filed(departure));
+    assert.equal(field.conflicts({ limit: 0.5 }).length, 1);
+    field.free();
+  });
+
+  test("a plan that hovers is filed with its hovers", () => {
+    const field = twoFlights();
+    const plan = field.planRoute(from, to, { ...flight(departure), wait: { max: 30 } });
+    assert.ok(plan.properties.waits?.length > 0, "it waits for the first flight to pass");
+    assert.ok(plan.properties.length < 201, `length ${plan.properties.length}`);
+    field.fileFlight("b", plan, filed(departure));
+    assert.deepEqual(field.conflicts({ limit: 0.5 }), []);
+    // Its positions alone, without the hovers, are at the crossing with "a".
+    field.fileFlight("b", plan.geometry, filed(departure));
+    assert.equal(field.conflicts({ limit: 0.5 }).length, 1);
+    const bad = { ...plan, properties: { ...plan.properties, waits: [{ vertex: plan.geometry.coordinates.length - 1, seconds: 1 }] } };
+    assert.throws(() => field.fileFlight("b", bad, filed(departure)), /a hover must be at a vertex before the last/);
+    field.free();
+  });
+});

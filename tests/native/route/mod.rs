@@ -3,3 +3,4 @@
 mod check;
 mod plan;
 mod space_time;
+mod space_time_filed;
