@@ -76,24 +76,23 @@ pub fn read_hovers(v: &Value) -> Result<Vec<super::Hover>, RouteError> {
         Some(w) if !w.is_null() && v.get("type").and_then(Value::as_str) == Some("Feature") => w,
         _ => return Ok(Vec::new()),
     };
-    let bad = |i: usize, w: &Value| {
+    let bad = |at: String, w: &Value| {
         RouteError::NotARoute(format!(
-            "properties.waits[{i}] is not a hover {{ vertex, seconds }}, found {}",
+            "properties.waits{at}: expected hovers {{ vertex, seconds }}, found {}",
             brief(w)
         ))
     };
-    let list = waits.as_array().ok_or_else(|| bad(0, waits))?;
-    list.iter()
-        .enumerate()
-        .map(|(i, w)| {
-            let vertex = w.get("vertex").and_then(Value::as_u64);
-            let seconds = w.get("seconds").and_then(Value::as_f64);
-            match (vertex.and_then(|v| usize::try_from(v).ok()), seconds) {
-                (Some(vertex), Some(seconds)) => Ok(super::Hover { vertex, seconds }),
-                _ => Err(bad(i, w)),
-            }
-        })
-        .collect()
+    let list = waits.as_array().ok_or_else(|| bad(String::new(), waits))?;
+    let mut out = Vec::with_capacity(list.len());
+    for (i, w) in list.iter().enumerate() {
+        let vertex = w.get("vertex").and_then(Value::as_u64);
+        let seconds = w.get("seconds").and_then(Value::as_f64);
+        match (vertex.and_then(|v| usize::try_from(v).ok()), seconds) {
+            (Some(vertex), Some(seconds)) => out.push(super::Hover { vertex, seconds }),
+            _ => return Err(bad(format!("[{i}]"), w)),
+        }
+    }
+    Ok(out)
 }
 
 /// A LineString geometry.
