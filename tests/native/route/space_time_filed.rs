@@ -160,3 +160,55 @@ fn hovers_are_filed_as_a_vertex_held_and_checked() {
         assert_eq!(e.kind(), "input", "{bad:?}: {e}");
     }
 }
+
+/// The numbers of BENCHMARKS.md, "Space-time plans": the second flight conservative, in space
+/// and time, hovering, and planned as if the first were not there, each filed as "b" — its
+/// length and cost, and the pair's closest approach (`conflicts` at a limit below it)
+/// (`cargo test --test native crossing_flights_numbers -- --ignored --nocapture`; prints).
+#[test]
+#[ignore]
+fn crossing_flights_numbers() {
+    let (f, from, to, departure) = first_filed();
+    let hover = Wait {
+        max: 30.0,
+        cost_per_second: 0.0,
+    };
+    let plans = [
+        (
+            "conservative",
+            f.plan_route_timed(
+                from,
+                to,
+                &mut options(),
+                When::Flown(timing(departure)),
+                None,
+            )
+            .unwrap(),
+        ),
+        (
+            "space-time",
+            space_time(&f, from, to, departure, Wait::default()),
+        ),
+        (
+            "space-time, wait 30 s",
+            space_time(&f, from, to, departure, hover),
+        ),
+        (
+            "ignoring a",
+            space_time(&field(), from, to, departure, Wait::default()),
+        ),
+    ];
+    for (name, p) in &plans {
+        let mut g = f.clone();
+        g.file_flight_hovering("b", &p.positions, &p.waits, &request(departure))
+            .unwrap();
+        let closest = g.conflicts(1e-9).first().map_or(0.0, |c| c.max_value);
+        let hovered = p.waits.iter().fold(0.0, |s, w| s + w.seconds);
+        eprintln!(
+            "{name}: length {:.1} cost {:.1} hovered {hovered:.1} s, conflicts at {LIMIT}: {}, closest approach {closest:.3}",
+            p.report.length,
+            p.report.cost,
+            g.conflicts(LIMIT).len()
+        );
+    }
+}
