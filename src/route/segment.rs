@@ -256,13 +256,52 @@ fn values(field: &Field, pieces: &[Piece], t: f64, buf: &mut Vec<(u32, f64)>) ->
     }
 }
 
-/// Analyses segment `p0 → p1`.
+/// How precisely a segment's integrals are wanted: `rel` of each, and at least `abs[j]` per
+/// unit of `t` for component `j` (`[∫Ω, ∫T]`; `f64::MAX` when a component does not matter).
+#[derive(Clone, Copy, Debug)]
+pub struct Tol {
+    pub rel: f64,
+    pub abs: [f64; 2],
+}
+
+impl Tol {
+    /// Both integrals to `rel` of themselves (the check's report).
+    pub fn report(rel: f64) -> Tol {
+        Tol {
+            rel,
+            abs: [1e-15, 1e-15],
+        }
+    }
+
+    /// Only the cost `length·(1 + λ∫T dt)`, to `rel` of itself: `∫T` to `rel/λ` absolute
+    /// (what moves the cost by `rel·length`), `∫Ω` not at all.
+    pub fn cost(rel: f64, lambda: f64) -> Tol {
+        Tol {
+            rel,
+            abs: [f64::MAX, math::clamp(rel / lambda, 1e-15, f64::MAX)],
+        }
+    }
+}
+
+/// Analyses segment `p0 → p1`, both integrals to `rel_tol`.
 pub fn analyse_segment(
     field: &Field,
     p0: DVec2,
     p1: DVec2,
     lim: Limit,
     rel_tol: f64,
+    s: &mut Scratch,
+) -> SegReport {
+    analyse_segment_to(field, p0, p1, lim, Tol::report(rel_tol), s)
+}
+
+/// Analyses segment `p0 → p1`, the integrals to `tol`.
+pub fn analyse_segment_to(
+    field: &Field,
+    p0: DVec2,
+    p1: DVec2,
+    lim: Limit,
+    tol: Tol,
     s: &mut Scratch,
 ) -> SegReport {
     let length = seg_length(field, p0, p1);
@@ -296,7 +335,7 @@ pub fn analyse_segment(
                 field,
                 &s.pieces,
                 &s.minima,
-                rel_tol,
+                tol,
                 !reaches_one,
                 (&mut s.breaks, &mut s.stack),
             ),
@@ -307,7 +346,7 @@ pub fn analyse_segment(
                     let v = values(field, pieces, t, &mut buf);
                     [v[0], if reaches_one { 0.0 } else { v[1] }]
                 };
-                integrate(&mut f, &s.breaks, rel_tol, [1e-15, 1e-15]).value
+                integrate(&mut f, &s.breaks, tol.rel, tol.abs).value
             }
         };
         r.energy = value[0] * length;
@@ -414,5 +453,37 @@ mod tests {
             violations += a.violations.len();
         }
         assert!(violations > 0, "the route should meet some units");
+    }
+
+    /// A cost to `Tol::cost` is within its tolerance of the cost from the full report, with
+    /// the same maximum.
+    #[test]
+    fn a_cost_alone_is_as_precise_as_asked() {
+        let doc = r#"{"type": "FeatureCollection", "features": [
+          {"type": "Feature", "geometry": {"type": "Point", "coordinates": [50, 4],
+           "repulsion": [[100, 0], [0, 100]]}},
+          {"type": "Feature", "geometry": {"type": "LineString",
+           "coordinates": [[120, 50], [140, 70]], "repulsion": [[600, 0], [0, 600]]}}
+        ]}"#;
+        let field = load_str(doc, &LoadOptions::planar()).unwrap();
+        let lim = Limit::new(0.99);
+        let mut s = Scratch::default();
+        let mut compared = 0;
+        for (k, lambda) in [(0, 1.0), (1, 10.0), (2, 0.1)] {
+            for j in 0..20 {
+                let y = -40.0 + 4.0 * f64::from(j) + f64::from(k);
+                let (p0, p1) = (DVec2::new(0.0, y), DVec2::new(200.0, -y));
+                let full = analyse_segment(&field, p0, p1, lim, 1e-12, &mut s);
+                let cost = analyse_segment_to(&field, p0, p1, lim, Tol::cost(1e-6, lambda), &mut s);
+                assert_eq!(cost.max_value, full.max_value);
+                if full.max_value < 1.0 {
+                    let exact = full.length + lambda * full.risk;
+                    let got = cost.length + lambda * cost.risk;
+                    assert!((got - exact).abs() <= 1e-6 * exact, "{got} vs {exact}");
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 30, "{compared}");
     }
 }

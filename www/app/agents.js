@@ -7,6 +7,7 @@
 // real speed while started (the time control's Play) and stands still otherwise; a position is a
 // function of the time alone, so the clock may jump (the slider).
 import { earthRadius } from "rgeofield";
+import { mulberry32 } from "./random.js";
 
 /** Metres per degree of latitude on the core's sphere (format §2). */
 const metresPerDegree = () => (earthRadius() * Math.PI) / 180;
@@ -36,18 +37,6 @@ const FIXED = [
 /** Where further agents fly: loop centres uniform in this box around the demo view (degrees). */
 const SPREAD = { lon: -86.975, lat: 40.475, dLon: 0.06, dLat: 0.04 };
 const NATO = ["Alpha", "Bravo", "Charlie", "Delta", "Echo", "Foxtrot", "Golf", "Hotel", "India", "Juliett"];
-
-/** A small seeded generator (mulberry32), as benches/scenes.mjs. */
-export function mulberry32(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const iso = (ms) => new Date(ms).toISOString();
 
@@ -123,7 +112,7 @@ export class AgentSimulation {
   reportAll(ms = this.now) {
     this.now = ms;
     for (const agent of this.agents) this._report(agent, ms);
-    this.layer.expire(ms);
+    this._expire(ms);
     this._emit();
   }
 
@@ -169,7 +158,7 @@ export class AgentSimulation {
       if (++this._next === n) {
         this._next = 0;
         this._round += 1000;
-        this.layer.expire(this.now);
+        this._expire(this.now);
       }
     }
     if (!n && this.now - this._round >= 1000) this._round += 1000;
@@ -177,14 +166,19 @@ export class AgentSimulation {
     this._timer = setTimeout(this._tick, TICK_MS);
   }
 
+  // The layer's async changes: with the tile pool they go to its workers, no Field on the main thread.
   _report(agent, ms) {
-    try {
-      this.layer.upsert(agent.id, trackAt(agent, ms), { expires: expiresOf(ms) });
-      this.upserts++;
-    } catch (e) {
+    this.upserts++;
+    this.layer.upsertAsync(agent.id, trackAt(agent, ms), { expires: expiresOf(ms) }).catch((e) => {
+      if (e.name === "AbortError") return; // the layer left its map: the report is kept, drawn when it is back
+      this.upserts--;
       this.failures++;
       console.warn(`agent ${agent.id}: report refused: ${e.message}`);
-    }
+    });
+  }
+
+  _expire(ms) {
+    this.layer.expireAsync(ms).catch((e) => e.name !== "AbortError" && console.warn(`agents: expire failed: ${e.message}`));
   }
 
   _emit() {

@@ -11,7 +11,9 @@
 //     size,                 pixels per side (256 · devicePixelRatio)
 //     tile,                 the library's own object, given back in "tiledraw" events and the draw
 //                           queue's key (a Leaflet canvas, an OpenLayers canvas, a MapLibre request)
-//     put(rgba),            shows the pixels (null: clear the tile, there is no field)
+//     put(rgba),            shows the pixels (null: clear the tile, there is no field; an
+//                           ImageBitmap of them when `bitmap` and the renderer made one)
+//     bitmap?,              true: an ImageBitmap of the pixels is welcome (MapLibre takes one)
 //     done?(error),         called once, after the first draw or its failure
 //     alive?() }            false: the library let go of the tile already; it is not drawn
 import { DrawQueue } from "./draw-queue.js";
@@ -22,7 +24,8 @@ export class TileScheduler {
    * `host`: the adapter: `tiles()` (the records it holds), `inView(record)` (on screen now),
    * optional `refresh(records, { all })` (the library asks for these tiles again, e.g. MapLibre's
    * refreshTiles, instead of the scheduler drawing them in place; `all`: every tile it holds, in
-   * view or not); `source()` → { field, version, ramp, made } to draw (renderer.js); `emit(type, detail)`; `renderer`; `interval()` (ms between batches); `onBatch()`
+   * view or not); `source()` → { field, empty, version, ramp, made } to draw (renderer.js; `empty`:
+   * nothing to draw, the tile cleared — default: no field); `emit(type, detail)`; `renderer`; `interval()` (ms between batches); `onBatch()`
    * runs first in each batch (the layer rebuilds its snapshot there).
    */
   constructor({ host, source, emit, renderer, interval, onBatch }) {
@@ -142,7 +145,7 @@ export class TileScheduler {
     const source = this._source();
     const done = record.done; // once: the first draw's
     record.done = null;
-    if (!source.field) {
+    if (source.empty ?? !source.field) {
       record.put(null);
       done?.(null);
       return;
@@ -160,13 +163,17 @@ export class TileScheduler {
       if (this._running.get(record.tile) === entry) this._running.delete(record.tile);
       done?.(error);
     };
-    const rendering = this.renderer.render(z, x, y, record.size, { field: source.field, version: source.version, ramp: source.ramp, made: source.made, signal: controller.signal });
+    const { field, version, ramp, made } = source;
+    const rendering = this.renderer.render(z, x, y, record.size, { field, version, ramp, made, signal: controller.signal, bitmap: record.bitmap === true });
     // What a re-draw costs the batches is this thread's time: the call (the whole render on the
     // main thread; a message to a worker) and putting the pixels, not the wait for a worker.
     const called = performance.now() - start;
     rendering
       .then((rgba) => {
-        if (controller.signal.aborted) return settle(null);
+        if (controller.signal.aborted) {
+          rgba?.close?.(); // an ImageBitmap not wanted: its memory now
+          return settle(null);
+        }
         const putting = performance.now();
         record.put(rgba);
         this.drawnTiles++;
@@ -176,7 +183,7 @@ export class TileScheduler {
         settle(null);
       })
       .catch((error) => {
-        if (!controller.signal.aborted) this._failed(error);
+        if (!controller.signal.aborted) this.failed(error);
         settle(controller.signal.aborted ? null : error);
       });
   }
@@ -185,7 +192,7 @@ export class TileScheduler {
    * A tile the renderer could not draw stays empty (unknown, never drawn as free) and its Error is
    * a "dataerror", once per Error (a failed worker rejects all its tiles with one).
    */
-  _failed(error) {
+  failed(error) {
     if (error !== null && typeof error === "object") {
       if (this._reported.has(error)) return;
       this._reported.add(error);
