@@ -106,6 +106,63 @@ pub struct PlanInput {
     pub wait: Option<WaitInput>,
 }
 
+/// Every member of [`CheckInput`] and [`PlanInput`] (so of `fileFlight`'s, `conflicts`' and
+/// `Field.at`'s options too), read by one reader: the wasm holds one copy of it instead of one
+/// per input. Each call's own list of names refuses the members it does not take first.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct RouteOptionsInput {
+    pub limit: Option<f64>,
+    pub lambda: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub resolution: Option<f64>,
+    pub margin: Option<f64>,
+    pub max_cells: Option<f64>,
+    pub time: Option<Instant>,
+    pub departure: Option<Instant>,
+    pub speed: Option<f64>,
+    pub altitude: Option<f64>,
+    pub ground: Option<f64>,
+    pub profile: Option<f64>,
+    pub space_time: Option<bool>,
+    pub wait: Option<WaitInput>,
+}
+
+impl RouteOptionsInput {
+    /// The members `checkRoute` reads.
+    pub fn check(self) -> CheckInput {
+        CheckInput {
+            limit: self.limit,
+            lambda: self.lambda,
+            tolerance: self.tolerance,
+            time: self.time,
+            departure: self.departure,
+            speed: self.speed,
+            altitude: self.altitude,
+            ground: self.ground,
+            profile: self.profile,
+        }
+    }
+
+    /// The members `planRoute` reads.
+    pub fn plan(self) -> PlanInput {
+        PlanInput {
+            limit: self.limit,
+            lambda: self.lambda,
+            resolution: self.resolution,
+            margin: self.margin,
+            max_cells: self.max_cells,
+            time: self.time,
+            departure: self.departure,
+            speed: self.speed,
+            altitude: self.altitude,
+            ground: self.ground,
+            space_time: self.space_time,
+            wait: self.wait,
+        }
+    }
+}
+
 /// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -344,6 +401,21 @@ mod tests {
                 "{name}"
             );
         }
+        for name in CHECK_OPTIONS.iter().chain(PLAN_OPTIONS) {
+            let read = serde_json::from_value::<RouteOptionsInput>(refused(name));
+            assert_eq!(read.is_err(), *name != "onProgress", "{name}");
+        }
+        let all = serde_json::json!({
+            "limit": 0.5, "lambda": 2, "tolerance": 1e-3, "resolution": 10, "margin": 0.1,
+            "maxCells": 1e4, "time": 1000, "departure": "2024-01-01T00:00:00Z", "speed": 10,
+            "altitude": 50, "ground": 400, "profile": 8, "spaceTime": true, "wait": {"max": 60},
+        });
+        let one: RouteOptionsInput = serde_json::from_value(all.clone()).unwrap();
+        assert_eq!(
+            one.clone().check(),
+            serde_json::from_value(all.clone()).unwrap()
+        );
+        assert_eq!(one.plan(), serde_json::from_value(all).unwrap());
         assert!(serde_json::from_value::<CheckInput>(refused("other")).is_ok());
         assert!(serde_json::from_value::<PlanInput>(refused("onProgress")).is_ok());
     }

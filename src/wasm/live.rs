@@ -6,12 +6,19 @@ use super::Field;
 use crate::altitude::Height;
 use crate::field::{Touched, MAX_SWITCHED_BOXES};
 use crate::options::{AtInput, UpsertInput, AT_OPTIONS, UPSERT_OPTIONS};
+use crate::route::RouteOptionsInput;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// `Field.at`'s options: the instant (seconds) and the height, checked.
 pub(super) fn at_options(options: JsValue) -> Result<(Option<f64>, Option<Height>), JsValue> {
-    let o: AtInput = options_from_js(options, "at", AT_OPTIONS)?;
+    // Read by the route options' reader (one copy of it in the wasm), against at's own names.
+    let o: RouteOptionsInput = options_from_js(options, "at", AT_OPTIONS)?;
+    let o = AtInput {
+        time: o.time,
+        altitude: o.altitude,
+        ground: o.ground,
+    };
     Ok(o.resolve()?)
 }
 
