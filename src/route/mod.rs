@@ -56,7 +56,7 @@ pub use geojson::{
 };
 pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
 pub use options::{
-    CheckInput, CheckRequest, PlanInput, PlanRequest, RouteOptionsInput, WaitInput, CHECK_OPTIONS,
+    CallOptionsInput, CheckInput, CheckRequest, PlanInput, PlanRequest, WaitInput, CHECK_OPTIONS,
     PLAN_OPTIONS,
 };
 pub use plan::search;

@@ -4,7 +4,9 @@
 use super::along::profile_samples;
 use super::{CheckOptions, PlanOptions, RouteError, Timing, Wait, When};
 use crate::altitude::Height;
-use crate::options::{height_of, seconds_of, Instant, OptionError};
+use crate::options::{height_of, seconds_of, Instant, OptionError, UpsertInput};
+use crate::raster::{RampSpec, RenderInput};
+use crate::ExportInput;
 
 /// The option names of `checkRoute`.
 pub const CHECK_OPTIONS: &[&str] = &[
@@ -107,11 +109,12 @@ pub struct PlanInput {
 }
 
 /// Every member of [`CheckInput`] and [`PlanInput`] (so of `fileFlight`'s, `conflicts`' and
-/// `Field.at`'s options too), read by one reader: the wasm holds one copy of it instead of one
-/// per input. Each call's own list of names refuses the members it does not take first.
+/// `Field.at`'s options too), of `upsert`'s, `toGeoJSON`'s and the renders' options, read by
+/// one reader: the wasm holds one copy of it instead of one per input. Each call's own list of
+/// names refuses the members it does not take first. (The load's options have their own.)
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
-pub struct RouteOptionsInput {
+pub struct CallOptionsInput {
     pub limit: Option<f64>,
     pub lambda: Option<f64>,
     pub tolerance: Option<f64>,
@@ -126,9 +129,35 @@ pub struct RouteOptionsInput {
     pub profile: Option<f64>,
     pub space_time: Option<bool>,
     pub wait: Option<WaitInput>,
+    pub expires: Option<Instant>,
+    pub encoding: Option<String>,
+    pub size: Option<usize>,
+    pub ramp: Option<RampSpec>,
 }
 
-impl RouteOptionsInput {
+impl CallOptionsInput {
+    /// The members `upsert` reads.
+    pub fn upsert(self) -> UpsertInput {
+        UpsertInput {
+            expires: self.expires,
+        }
+    }
+
+    /// The members `toGeoJSON` reads.
+    pub fn export(self) -> ExportInput {
+        ExportInput {
+            encoding: self.encoding,
+        }
+    }
+
+    /// The members the renders read.
+    pub fn render(self) -> RenderInput {
+        RenderInput {
+            size: self.size,
+            ramp: self.ramp,
+        }
+    }
+
     /// The members `checkRoute` reads.
     pub fn check(self) -> CheckInput {
         CheckInput {
@@ -402,17 +431,31 @@ mod tests {
             );
         }
         for name in CHECK_OPTIONS.iter().chain(PLAN_OPTIONS) {
-            let read = serde_json::from_value::<RouteOptionsInput>(refused(name));
+            let read = serde_json::from_value::<CallOptionsInput>(refused(name));
             assert_eq!(read.is_err(), *name != "onProgress", "{name}");
         }
         let all = serde_json::json!({
             "limit": 0.5, "lambda": 2, "tolerance": 1e-3, "resolution": 10, "margin": 0.1,
             "maxCells": 1e4, "time": 1000, "departure": "2024-01-01T00:00:00Z", "speed": 10,
             "altitude": 50, "ground": 400, "profile": 8, "spaceTime": true, "wait": {"max": 60},
+            "expires": "2024-01-02T00:00:00Z", "encoding": "geojson", "size": 512,
+            "ramp": [[0, [0, 0, 0, 0]], [1, [255, 0, 0, 255]]],
         });
-        let one: RouteOptionsInput = serde_json::from_value(all.clone()).unwrap();
+        let one: CallOptionsInput = serde_json::from_value(all.clone()).unwrap();
         assert_eq!(
             one.clone().check(),
+            serde_json::from_value(all.clone()).unwrap()
+        );
+        assert_eq!(
+            one.clone().upsert(),
+            serde_json::from_value(all.clone()).unwrap()
+        );
+        assert_eq!(
+            one.clone().export(),
+            serde_json::from_value(all.clone()).unwrap()
+        );
+        assert_eq!(
+            one.clone().render(),
             serde_json::from_value(all.clone()).unwrap()
         );
         assert_eq!(one.plan(), serde_json::from_value(all).unwrap());

@@ -8,7 +8,7 @@ use super::load::matrix_of;
 use super::route::route_json;
 use super::Field;
 use crate::route::{
-    read_hovers, read_route, Conflict, ConflictInput, FileInput, FlightError, RouteOptionsInput,
+    read_hovers, read_route, CallOptionsInput, Conflict, ConflictInput, FileInput, FlightError,
     CONFLICT_OPTIONS, FILE_OPTIONS,
 };
 use wasm_bindgen::prelude::*;
@@ -59,9 +59,9 @@ impl Field {
         #[wasm_bindgen(unchecked_param_type = "RouteInput | Plan")] route: JsValue,
         #[wasm_bindgen(unchecked_param_type = "FileFlightOptions")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
-        // `departure` and `speed` read by the route options' reader, `repulsion` by the load's
+        // `departure` and `speed` read by the options' one reader, `repulsion` by the load's
         // matrix reader (one copy of each in the wasm), against fileFlight's own names.
-        let o: RouteOptionsInput = options_from_js(options.clone(), "fileFlight", FILE_OPTIONS)?;
+        let o: CallOptionsInput = options_from_js(options.clone(), "fileFlight", FILE_OPTIONS)?;
         let repulsion = js_sys::Reflect::get(&options, &"repulsion".into()).unwrap_or_default();
         let repulsion = match repulsion.is_undefined() || repulsion.is_null() {
             true => None,
@@ -89,9 +89,9 @@ impl Field {
         &self,
         #[wasm_bindgen(unchecked_optional_param_type = "ConflictOptions | null")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
-        // Its one option is checkRoute's `limit`: read by the route options' reader (one copy of
+        // Its one option is checkRoute's `limit`: read by the options' one reader (one copy of
         // it in the wasm), against conflicts' own names.
-        let o: RouteOptionsInput = options_from_js(options, "conflicts", CONFLICT_OPTIONS)?;
+        let o: CallOptionsInput = options_from_js(options, "conflicts", CONFLICT_OPTIONS)?;
         let o = ConflictInput { limit: o.limit };
         let out = js_sys::Array::new();
         for c in self.inner.conflicts(o.resolve()?) {

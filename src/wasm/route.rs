@@ -6,15 +6,15 @@ use super::error::ArgError;
 use super::Field;
 use crate::options::OptionError;
 use crate::route::{
-    json_text, plan_feature, read_position, read_route, CheckRequest, PlanRequest,
-    RouteOptionsInput, RouteProfile, When, CHECK_OPTIONS, PLAN_OPTIONS,
+    json_text, plan_feature, read_position, read_route, CallOptionsInput, CheckRequest,
+    PlanRequest, RouteProfile, When, CHECK_OPTIONS, PLAN_OPTIONS,
 };
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
 
 /// `checkRoute`'s options, read and checked.
 pub(super) fn check_options(options: JsValue) -> Result<CheckRequest, JsValue> {
-    let o: RouteOptionsInput = options_from_js(options, "checkRoute", CHECK_OPTIONS)?;
+    let o: CallOptionsInput = options_from_js(options, "checkRoute", CHECK_OPTIONS)?;
     Ok(o.check().resolve()?)
 }
 
@@ -23,7 +23,7 @@ pub(super) fn plan_options<'a>(
     options: JsValue,
 ) -> Result<(PlanRequest<'a>, Option<js_sys::Function>), JsValue> {
     let (options, on_progress) = take_on_progress(options)?;
-    let o: RouteOptionsInput = options_from_js(options, "planRoute", PLAN_OPTIONS)?;
+    let o: CallOptionsInput = options_from_js(options, "planRoute", PLAN_OPTIONS)?;
     Ok((o.plan().resolve()?, on_progress))
 }
 
