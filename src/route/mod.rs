@@ -56,8 +56,7 @@ pub use geojson::{
 };
 pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
 pub use options::{
-    CallOptionsInput, CheckInput, CheckRequest, PlanInput, PlanRequest, WaitInput, CHECK_OPTIONS,
-    PLAN_OPTIONS,
+    CheckInput, CheckRequest, PlanInput, PlanRequest, WaitInput, CHECK_OPTIONS, PLAN_OPTIONS,
 };
 pub use plan::search;
 

@@ -4,9 +4,7 @@
 use super::along::profile_samples;
 use super::{CheckOptions, PlanOptions, RouteError, Timing, Wait, When};
 use crate::altitude::Height;
-use crate::options::{height_of, seconds_of, Instant, OptionError, UpsertInput};
-use crate::raster::{RampSpec, RenderInput};
-use crate::ExportInput;
+use crate::options::{height_of, seconds_of, Instant, OptionError};
 
 /// The option names of `checkRoute`.
 pub const CHECK_OPTIONS: &[&str] = &[
@@ -106,90 +104,6 @@ pub struct PlanInput {
     /// Plan in space and time (format §5.5; default: when `wait` is given).
     pub space_time: Option<bool>,
     pub wait: Option<WaitInput>,
-}
-
-/// Every member of [`CheckInput`] and [`PlanInput`] (so of `fileFlight`'s, `conflicts`' and
-/// `Field.at`'s options too), of `upsert`'s, `toGeoJSON`'s and the renders' options, read by
-/// one reader: the wasm holds one copy of it instead of one per input. Each call's own list of
-/// names refuses the members it does not take first. (The load's options have their own.)
-#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub struct CallOptionsInput {
-    pub limit: Option<f64>,
-    pub lambda: Option<f64>,
-    pub tolerance: Option<f64>,
-    pub resolution: Option<f64>,
-    pub margin: Option<f64>,
-    pub max_cells: Option<f64>,
-    pub time: Option<Instant>,
-    pub departure: Option<Instant>,
-    pub speed: Option<f64>,
-    pub altitude: Option<f64>,
-    pub ground: Option<f64>,
-    pub profile: Option<f64>,
-    pub space_time: Option<bool>,
-    pub wait: Option<WaitInput>,
-    pub expires: Option<Instant>,
-    pub encoding: Option<String>,
-    pub size: Option<usize>,
-    pub ramp: Option<RampSpec>,
-}
-
-impl CallOptionsInput {
-    /// The members `upsert` reads.
-    pub fn upsert(self) -> UpsertInput {
-        UpsertInput {
-            expires: self.expires,
-        }
-    }
-
-    /// The members `toGeoJSON` reads.
-    pub fn export(self) -> ExportInput {
-        ExportInput {
-            encoding: self.encoding,
-        }
-    }
-
-    /// The members the renders read.
-    pub fn render(self) -> RenderInput {
-        RenderInput {
-            size: self.size,
-            ramp: self.ramp,
-        }
-    }
-
-    /// The members `checkRoute` reads.
-    pub fn check(self) -> CheckInput {
-        CheckInput {
-            limit: self.limit,
-            lambda: self.lambda,
-            tolerance: self.tolerance,
-            time: self.time,
-            departure: self.departure,
-            speed: self.speed,
-            altitude: self.altitude,
-            ground: self.ground,
-            profile: self.profile,
-        }
-    }
-
-    /// The members `planRoute` reads.
-    pub fn plan(self) -> PlanInput {
-        PlanInput {
-            limit: self.limit,
-            lambda: self.lambda,
-            resolution: self.resolution,
-            margin: self.margin,
-            max_cells: self.max_cells,
-            time: self.time,
-            departure: self.departure,
-            speed: self.speed,
-            altitude: self.altitude,
-            ground: self.ground,
-            space_time: self.space_time,
-            wait: self.wait,
-        }
-    }
 }
 
 /// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
@@ -430,35 +344,6 @@ mod tests {
                 "{name}"
             );
         }
-        for name in CHECK_OPTIONS.iter().chain(PLAN_OPTIONS) {
-            let read = serde_json::from_value::<CallOptionsInput>(refused(name));
-            assert_eq!(read.is_err(), *name != "onProgress", "{name}");
-        }
-        let all = serde_json::json!({
-            "limit": 0.5, "lambda": 2, "tolerance": 1e-3, "resolution": 10, "margin": 0.1,
-            "maxCells": 1e4, "time": 1000, "departure": "2024-01-01T00:00:00Z", "speed": 10,
-            "altitude": 50, "ground": 400, "profile": 8, "spaceTime": true, "wait": {"max": 60},
-            "expires": "2024-01-02T00:00:00Z", "encoding": "geojson", "size": 512,
-            "ramp": [[0, [0, 0, 0, 0]], [1, [255, 0, 0, 255]]],
-        });
-        let one: CallOptionsInput = serde_json::from_value(all.clone()).unwrap();
-        assert_eq!(
-            one.clone().check(),
-            serde_json::from_value(all.clone()).unwrap()
-        );
-        assert_eq!(
-            one.clone().upsert(),
-            serde_json::from_value(all.clone()).unwrap()
-        );
-        assert_eq!(
-            one.clone().export(),
-            serde_json::from_value(all.clone()).unwrap()
-        );
-        assert_eq!(
-            one.clone().render(),
-            serde_json::from_value(all.clone()).unwrap()
-        );
-        assert_eq!(one.plan(), serde_json::from_value(all).unwrap());
         assert!(serde_json::from_value::<CheckInput>(refused("other")).is_ok());
         assert!(serde_json::from_value::<PlanInput>(refused("onProgress")).is_ok());
     }

@@ -7,9 +7,10 @@ use super::live::touched_js;
 use super::load::matrix_of;
 use super::route::route_json;
 use super::Field;
+use crate::call_options::CallOptionsInput;
 use crate::route::{
-    read_hovers, read_route, CallOptionsInput, Conflict, ConflictInput, FileInput, FlightError,
-    CONFLICT_OPTIONS, FILE_OPTIONS,
+    read_hovers, read_route, Conflict, ConflictInput, FileInput, FlightError, CONFLICT_OPTIONS,
+    FILE_OPTIONS,
 };
 use wasm_bindgen::prelude::*;
 

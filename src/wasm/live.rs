@@ -4,9 +4,9 @@
 use super::convert::{options_from_js, set, text_of, time_arg, to_js};
 use super::Field;
 use crate::altitude::Height;
+use crate::call_options::CallOptionsInput;
 use crate::field::{Touched, MAX_SWITCHED_BOXES};
 use crate::options::{AtInput, AT_OPTIONS, UPSERT_OPTIONS};
-use crate::route::CallOptionsInput;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 

@@ -3,8 +3,8 @@
 
 use super::convert::options_from_js;
 use super::Field;
+use crate::call_options::CallOptionsInput;
 use crate::raster::{PixelGrid, RampSpec, RenderError, RenderInput, RENDER_OPTIONS};
-use crate::route::CallOptionsInput;
 use crate::{Aabb, CoordMode};
 use glam::DVec2;
 use wasm_bindgen::prelude::*;

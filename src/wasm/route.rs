@@ -4,10 +4,11 @@
 use super::convert::{options_from_js, set, text_of, to_js};
 use super::error::ArgError;
 use super::Field;
+use crate::call_options::CallOptionsInput;
 use crate::options::OptionError;
 use crate::route::{
-    json_text, plan_feature, read_position, read_route, CallOptionsInput, CheckRequest,
-    PlanRequest, RouteProfile, When, CHECK_OPTIONS, PLAN_OPTIONS,
+    json_text, plan_feature, read_position, read_route, CheckRequest, PlanRequest, RouteProfile,
+    When, CHECK_OPTIONS, PLAN_OPTIONS,
 };
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
