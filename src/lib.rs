@@ -54,7 +54,6 @@
 #![warn(missing_debug_implementations)]
 
 pub mod altitude;
-pub mod call_options;
 mod error;
 pub mod field;
 pub mod geo;

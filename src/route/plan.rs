@@ -164,7 +164,6 @@ pub fn plan(
         expanded: stats.expanded,
         grid_cost: stats.cost,
         evaluations: coster.evaluations,
-        waits: Vec::new(),
     })
 }
 

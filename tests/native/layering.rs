@@ -54,7 +54,7 @@ const LAYERS: &[Layer] = &[
     },
     Layer {
         rank: 6,
-        modules: &["wasm", "call_options"],
+        modules: &["wasm"],
         siblings_may_import: true,
     },
 ];

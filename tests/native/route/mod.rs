@@ -2,5 +2,3 @@
 
 mod check;
 mod plan;
-mod space_time;
-mod space_time_filed;
