@@ -3,7 +3,7 @@
 
 #![allow(dead_code)]
 
-use rgeofield::geo::{mercator_lat, mercator_y};
+use rgeofield::geo::mercator_lat;
 
 /// The benchmark tile.
 pub const TILE: (u32, u32, u32) = (14, 4236, 6177);
@@ -259,20 +259,7 @@ pub fn scene(kind: Kind, n: usize) -> String {
 
 /// The z14 tiles covering a 1920×1080 viewport centred on [`TILE`]'s centre.
 pub fn viewport_tiles() -> Vec<(u32, u32, u32)> {
-    let (z, x, y) = TILE;
-    let (cx, cy) = (f64::from(x) * 256.0 + 128.0, f64::from(y) * 256.0 + 128.0);
-    let (x0, x1) = (
-        ((cx - 960.0) / 256.0).floor() as u32,
-        ((cx + 960.0) / 256.0).ceil() as u32,
-    );
-    let (y0, y1) = (
-        ((cy - 540.0) / 256.0).floor() as u32,
-        ((cy + 540.0) / 256.0).ceil() as u32,
-    );
-    let _ = mercator_y(0.0);
-    (y0..y1)
-        .flat_map(|ty| (x0..x1).map(move |tx| (z, tx, ty)))
-        .collect()
+    viewport_tiles_at(TILE.0)
 }
 
 /// A FeatureCollection of `n` units of `kind` at constant density: uniform over a square of
