@@ -148,9 +148,12 @@ describe("the route panel", () => {
 
   test("changing the limit and λ re-plans", async () => {
     const { page } = session;
+    // Each request the panel starts counts in `generation`: the re-plan is the one after this,
+    // however quickly it ends (a poll for "busy" can miss a plan shorter than the poll).
+    const before = await page.evaluate(() => window.rgeofieldDemo.route.generation);
     await page.fill("#route-limit", "0.5");
     await page.fill("#route-lambda", "5");
-    await page.waitForFunction(() => document.getElementById("route-status").dataset.state === "busy", null, { timeout: 5000, polling: 10 });
+    await page.waitForFunction((g) => window.rgeofieldDemo.route.generation > g, before, { timeout: 10000, polling: 10 });
     const second = await routeDone(page);
     assert.equal(second.state, "ready", second.message);
     assert.equal(second.results.compliant, "yes");

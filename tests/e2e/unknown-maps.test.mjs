@@ -57,6 +57,35 @@ async function open(lib) {
 
 const grey = ([r, g, b]) => Math.max(r, g, b) - Math.min(r, g, b) <= 40;
 
+/**
+ * What the page holds, for a failure's message: the status, the banner, the layer's tiles (drawn,
+ * held, zero-sized canvases), the unknown areas drawn and the colours read (the commonest five).
+ */
+async function stateOf(page, pixels) {
+  const held = await page.evaluate(() => {
+    const { kind, map, layer } = window.rgeofieldDemo;
+    const records = kind === "openlayers" ? [...layer._records] : [];
+    const unknownAreas =
+      kind === "openlayers"
+        ? map.getLayers().item(map.getLayers().getLength() - 1).getSource().getFeatures().length
+        : map.querySourceFeatures("unknown").length;
+    return {
+      status: [document.getElementById("status").dataset.state, document.getElementById("status").textContent],
+      banner: document.getElementById("banner").hidden ? null : document.getElementById("banner-text").textContent,
+      drawing: layer.isDrawing(),
+      drawnTiles: layer.drawnTiles,
+      redrawnTiles: layer.redrawnTiles,
+      records: records.length,
+      zeroSized: records.filter((r) => r.tile.width === 0).length,
+      unknownAreas,
+    };
+  });
+  const counts = new Map();
+  for (const p of pixels) counts.set(p.join(","), (counts.get(p.join(",")) ?? 0) + 1);
+  const colours = [...counts].sort((a, b) => b[1] - a[1]).slice(0, 5);
+  return JSON.stringify({ ...held, colours });
+}
+
 for (const lib of ["maplibre", "openlayers"]) {
   describe(`?map=${lib}`, () => {
     test("the backend down at start-up: the view is hatched grey, nothing green; the legend keys the hatch", async () => {
@@ -133,7 +162,9 @@ for (const lib of ["maplibre", "openlayers"]) {
           arrived = await shownPixels(page, await mapPoints(page));
         } while (arrived.filter(looksGreen).length < 0.9 * arrived.length && Date.now() < until);
         const greys = arrived.filter(grey).length;
-        assert.ok(arrived.filter(looksGreen).length >= 0.9 * arrived.length, `the free farmland is green once known: ${arrived.filter(looksGreen).length} of ${arrived.length} points green, ${greys} grey`);
+        const green = arrived.filter(looksGreen).length;
+        const state = green >= 0.9 * arrived.length ? "" : await stateOf(page, arrived);
+        assert.ok(green >= 0.9 * arrived.length, `the free farmland is green once known: ${green} of ${arrived.length} points green, ${greys} grey; ${state}`);
         assert.deepEqual(s.problems, []);
       } finally {
         await setFault(env.dev, "none");
