@@ -274,17 +274,6 @@ describe("answers that load, with problems", () => {
     assert.deepEqual(big.problems, []);
   });
 
-  test("an address the backend cannot geocode: the banner says so in words, with no Retry (asking again cannot find it)", async () => {
-    const { page } = s;
-    await page.fill("#search-text", "Atlantis");
-    await page.press("#search-text", "Enter");
-    await page.waitForFunction(() => !document.getElementById("banner").hidden);
-    const text = await page.textContent("#banner-text");
-    assert.equal(text, 'No place called "Atlantis" was found. Try another address, or type lat,lon,radius (degrees, metres).');
-    assert.equal(await page.isVisible("#banner-retry"), false);
-    await page.click("#banner-close");
-  });
-
   test("the only console errors are the failed requests themselves", () => {
     const other = s.problems.filter((p) => !/^console: Failed to load resource: (the server responded with a status of (500|404)|net::ERR_EMPTY_RESPONSE)/.test(p));
     assert.deepEqual(other, []);

@@ -111,7 +111,8 @@ describe("LayerCore and TileScheduler", () => {
     const layer = new LayerCore(DATA, options({ renderer }), host);
     const drawn = addTiles(layer, host);
     layer.tiles.remove(host.records[0]); // before its turn
-    await tick(20);
+    // Every job left the queue for the renderer (whatever the machine's speed), the dropped one never queued.
+    while (layer.tiles.queue.size > 0) await tick(5);
     assert.equal(signals.length, 8, "the dropped tile never reached the renderer");
     for (const record of host.records.slice(1)) layer.tiles.remove(record);
     assert.ok(signals.every((s) => s.aborted), "every render under way was cancelled");
