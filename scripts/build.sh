@@ -4,7 +4,7 @@
 #   1. cargo build --release --target wasm32-unknown-unknown   (simd128: .cargo/config.toml)
 #   2. wasm-bindgen twice: --target web (browsers, bundlers) and
 #      --target experimental-nodejs-module (Node ESM, instantiated on import)
-#   3. wasm-opt -O3 --low-memory-unused (npm binaryen in www/node_modules; Debian's is too old for this wasm)
+#   3. wasm-opt -O3 -ocimfs=0 --low-memory-unused (npm binaryen in www/node_modules; Debian's is too old for this wasm)
 #   4. pkg/ assembled from the template in www/package/, version from Cargo.toml:
 #        pkg/package.json, README.md
 #        pkg/rgeofield.js, rgeofield.d.ts      web build   (exports: browser, default); the
@@ -76,10 +76,13 @@ run_bindgen() {
 
 # --low-memory-unused: the first KB of memory is never accessed (Rust's data starts at 1 MiB and
 # its stack grows down from there), so constant offsets fold into loads and stores: 1.5 KB
-# gzipped less. The producers and target-features sections are for tools, not for browsers.
+# gzipped less. -ocimfs=0 (--one-caller-inline-max-function-size): a function with one caller
+# is inlined into it only when small anyway (LLVM has inlined what the hot paths need): 1.9 KB
+# gzipped less, and fewer instructions run (BENCHMARKS.md, "Package size"). The producers and
+# target-features sections are for tools, not for browsers.
 optimise_wasm() {
-  echo "build.sh: wasm-opt -O3 --low-memory-unused"
-  "$WASM_OPT" -O3 --low-memory-unused --strip-producers --strip-target-features "${WASM_FEATURES[@]}" \
+  echo "build.sh: wasm-opt -O3 -ocimfs=0 --low-memory-unused"
+  "$WASM_OPT" -O3 -ocimfs=0 --low-memory-unused --strip-producers --strip-target-features "${WASM_FEATURES[@]}" \
     "$STAGE/web/rgeofield_bg.wasm" -o "$STAGE/rgeofield_bg.opt.wasm" ||
     die "wasm-opt failed (a new wasm feature? compare with 'wasm-opt --print-features')"
 }

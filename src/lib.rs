@@ -54,6 +54,7 @@
 #![warn(missing_debug_implementations)]
 
 pub mod altitude;
+pub mod call_options;
 mod error;
 pub mod field;
 pub mod geo;

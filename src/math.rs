@@ -144,10 +144,43 @@ pub fn sort_by_index(v: &mut [(usize, f64)]) {
     }
 }
 
-/// Sorts numbers by `total_cmp` (one routine for every such sort).
-#[inline(never)]
+/// Lists up to this long are sorted in place, without keys.
+const SMALL: usize = 20;
+
+/// The key of `x` that orders as `f64::total_cmp` orders the numbers: the sign bit flipped for
+/// positive numbers, every bit for negative ones.
+fn total_key(x: f64) -> u64 {
+    let b = x.to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | 1 << 63
+    }
+}
+
+/// The number of a [`total_key`], bit for bit.
+fn from_total_key(k: u64) -> f64 {
+    f64::from_bits(if k >> 63 == 1 { k & !(1 << 63) } else { !k })
+}
+
+/// Sorts numbers by `total_cmp`: short lists in place, longer ones through [`sort_u64`] on their
+/// [`total_key`]s (held in `keys`, a buffer the caller may reuse).
+pub fn sort_f64_with(v: &mut [f64], keys: &mut Vec<u64>) {
+    if v.len() <= SMALL {
+        sort_small_by(v, |a, b| a.total_cmp(b).is_lt());
+        return;
+    }
+    keys.clear();
+    keys.extend(v.iter().map(|&x| total_key(x)));
+    sort_u64(keys);
+    for (x, &k) in v.iter_mut().zip(keys.iter()) {
+        *x = from_total_key(k);
+    }
+}
+
+/// Sorts numbers by `total_cmp` (one routine for every sort of the crate: [`sort_f64_with`]).
 pub fn sort_f64(v: &mut [f64]) {
-    v.sort_unstable_by(f64::total_cmp);
+    sort_f64_with(v, &mut Vec::new());
 }
 
 #[cfg(test)]
@@ -190,5 +223,54 @@ mod tests {
         assert_eq!(num(250.0), "250");
         assert_eq!(num(0.1), "0.1");
         assert_eq!(num(f64::NEG_INFINITY), "-inf");
+    }
+
+    #[test]
+    fn sort_f64_orders_bit_for_bit_as_total_cmp() {
+        let special = [
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001),
+            f64::from_bits(0xfff8_0000_0000_0123),
+            0.0,
+            -0.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MIN_POSITIVE / 3.0,
+            -f64::MIN_POSITIVE / 7.0,
+            f64::from_bits(1),
+            -f64::from_bits(1),
+            f64::MAX,
+            f64::MIN,
+        ];
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut keys = Vec::new();
+        for round in 0..200 {
+            let n = (next() % 96) as usize;
+            let v: Vec<f64> = (0..n)
+                .map(|_| match next() % 4 {
+                    0 => special[(next() % special.len() as u64) as usize],
+                    1 => f64::from_bits(next()),
+                    2 => (next() % 7) as f64 - 3.0,
+                    _ => (next() as f64 / u64::MAX as f64 - 0.5) * 1e3,
+                })
+                .collect();
+            let mut want = v.clone();
+            want.sort_by(f64::total_cmp);
+            let mut got = v.clone();
+            if round % 2 == 0 {
+                sort_f64(&mut got);
+            } else {
+                sort_f64_with(&mut got, &mut keys);
+            }
+            let bits = |w: &[f64]| w.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&got), bits(&want), "{v:?}");
+        }
     }
 }

@@ -125,11 +125,48 @@ impl std::error::Error for UnknownName {}
 
 /// A time as callers give it: an RFC 3339 string, or milliseconds since the epoch
 /// (`Date.now()`, `date.getTime()`).
-#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
-#[serde(untagged)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Instant {
     Millis(f64),
     Text(String),
+}
+
+/// Read by a visitor (a number or a string), not as an untagged enum: that would buffer the
+/// value first and bring serde's buffering code into the wasm.
+impl<'de> serde::Deserialize<'de> for Instant {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(InstantVisitor)
+    }
+}
+
+struct InstantVisitor;
+
+impl serde::de::Visitor<'_> for InstantVisitor {
+    type Value = Instant;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("milliseconds since 1970 or an RFC 3339 string")
+    }
+
+    fn visit_f64<E>(self, ms: f64) -> Result<Instant, E> {
+        Ok(Instant::Millis(ms))
+    }
+
+    fn visit_i64<E>(self, ms: i64) -> Result<Instant, E> {
+        Ok(Instant::Millis(ms as f64))
+    }
+
+    fn visit_u64<E>(self, ms: u64) -> Result<Instant, E> {
+        Ok(Instant::Millis(ms as f64))
+    }
+
+    fn visit_str<E>(self, s: &str) -> Result<Instant, E> {
+        Ok(Instant::Text(s.to_string()))
+    }
+
+    fn visit_string<E>(self, s: String) -> Result<Instant, E> {
+        Ok(Instant::Text(s))
+    }
 }
 
 impl Instant {

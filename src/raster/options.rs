@@ -9,11 +9,44 @@ pub const RENDER_OPTIONS: &[&str] = &["size", "ramp"];
 pub const DEFAULT_TILE_SIZE: usize = 256;
 
 /// A ramp as callers give it: a name, or colour stops `[[value, [r, g, b, a]], …]`.
-#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
-#[serde(untagged)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum RampSpec {
     Named(String),
     Stops(Vec<(f64, [f64; 4])>),
+}
+
+/// Read by a visitor (a string or a list of stops), not as an untagged enum: that would buffer
+/// the value first and bring serde's buffering code into the wasm.
+impl<'de> serde::Deserialize<'de> for RampSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(RampVisitor)
+    }
+}
+
+struct RampVisitor;
+
+impl<'de> serde::de::Visitor<'de> for RampVisitor {
+    type Value = RampSpec;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a ramp name or colour stops [[value, [r, g, b, a]], …]")
+    }
+
+    fn visit_str<E>(self, s: &str) -> Result<RampSpec, E> {
+        Ok(RampSpec::Named(s.to_string()))
+    }
+
+    fn visit_string<E>(self, s: String) -> Result<RampSpec, E> {
+        Ok(RampSpec::Named(s))
+    }
+
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<RampSpec, A::Error> {
+        let mut stops = Vec::new();
+        while let Some(stop) = seq.next_element()? {
+            stops.push(stop);
+        }
+        Ok(RampSpec::Stops(stops))
+    }
 }
 
 impl Default for RampSpec {

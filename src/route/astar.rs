@@ -148,6 +148,7 @@ pub fn successors(g: &PlanGrid, moves: &[Move], c: usize, out: &mut Vec<(usize, 
 }
 
 /// [`successors`] of a cell at least two cells from every edge: every offset is in the grid.
+#[inline]
 fn interior_successors(g: &PlanGrid, moves: &[Move], c: usize, out: &mut Vec<(usize, f64)>) {
     let nx = g.nx as isize;
     let at = |dx: i32, dy: i32| (c as isize + dy as isize * nx + dx as isize) as usize;
@@ -310,10 +311,12 @@ impl Default for RadixHeap {
 }
 
 impl RadixHeap {
+    #[inline]
     fn bucket(&self, key: u64) -> usize {
         (64 - (key ^ self.last).leading_zeros()) as usize
     }
 
+    #[inline]
     fn push(&mut self, key: u64, value: u32) {
         let key = key.max(self.last);
         let b = self.bucket(key);
@@ -322,6 +325,7 @@ impl RadixHeap {
         }
     }
 
+    #[inline]
     fn pop(&mut self) -> Option<u32> {
         if self.buckets[0].is_empty() {
             let i = self.buckets.iter().position(|b| !b.is_empty())?;

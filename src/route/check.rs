@@ -188,8 +188,8 @@ fn check_at(
 
 /// Sorts and dedups `cuts`, keeping the earliest [`MAX_CUTS`]; `truncated` records a loss.
 #[inline(never)]
-fn bound_cuts(cuts: &mut Vec<f64>, truncated: &mut bool) {
-    crate::math::sort_f64(cuts);
+fn bound_cuts(cuts: &mut Vec<f64>, keys: &mut Vec<u64>, truncated: &mut bool) {
+    crate::math::sort_f64_with(cuts, keys);
     cuts.dedup();
     if cuts.len() > MAX_CUTS {
         cuts.truncate(MAX_CUTS);
@@ -211,6 +211,7 @@ fn check_flown(
     let mut near: Vec<u32> = Vec::new();
     let mut units: Vec<u64> = Vec::new();
     let mut cuts: Vec<f64> = Vec::new();
+    let mut keys: Vec<u64> = Vec::new();
     let mut t = timing.departure;
     for (segment, w) in positions.windows(2).enumerate() {
         let len = super::segment::seg_length(field, w[0], w[1]);
@@ -237,10 +238,10 @@ fn check_flown(
                 );
             }
             if cuts.len() > 2 * MAX_CUTS {
-                bound_cuts(&mut cuts, &mut truncated);
+                bound_cuts(&mut cuts, &mut keys, &mut truncated);
             }
         }
-        bound_cuts(&mut cuts, &mut truncated);
+        bound_cuts(&mut cuts, &mut keys, &mut truncated);
         let mut fa = 0.0;
         let ends = cuts.iter().map(|&c| (c - t0) / (t1 - t0)).chain([1.0]);
         for fb in ends {

@@ -66,7 +66,7 @@ pub fn integrate_max(
     minima: &[(f64, f64)],
     tol: Tol,
     with_t: bool,
-    (breaks, stack): (&mut Vec<f64>, &mut Vec<u32>),
+    (breaks, stack, keys): (&mut Vec<f64>, &mut Vec<u32>, &mut Vec<u64>),
 ) -> [f64; 2] {
     let all: Vec<(Live, f64)> = pieces
         .iter()
@@ -92,6 +92,7 @@ pub fn integrate_max(
         live: Vec::new(),
         breaks: std::mem::take(breaks),
         stack: std::mem::take(stack),
+        keys: std::mem::take(keys),
     };
     w.stack.clear();
     w.stack.extend(0..all.len() as u32);
@@ -99,6 +100,7 @@ pub fn integrate_max(
     // The buffers go back to the caller's scratch.
     *breaks = std::mem::take(&mut w.breaks);
     *stack = std::mem::take(&mut w.stack);
+    *keys = std::mem::take(&mut w.keys);
     total
 }
 
@@ -113,6 +115,8 @@ struct Work<'a, 'f> {
     breaks: Vec<f64>,
     /// Candidate lists of the recursion, each level's on top of its parent's.
     stack: Vec<u32>,
+    /// The sort keys of `breaks`.
+    keys: Vec<u64>,
 }
 
 impl Work<'_, '_> {
@@ -141,7 +145,7 @@ impl Work<'_, '_> {
             }
         }
         self.breaks.retain(|&t| t >= u && t <= v);
-        crate::math::sort_f64(&mut self.breaks);
+        crate::math::sort_f64_with(&mut self.breaks, &mut self.keys);
         self.breaks.dedup();
         let breaks = std::mem::take(&mut self.breaks);
         for w in breaks.windows(2) {

@@ -7,11 +7,12 @@
 //! segment linear in input coordinates. The route is cut so that consecutive vertices are no
 //! farther apart than the smaller half-axis of the repulsion's `q = 1` box (`√A11`, `√A22`):
 //! between two vertex times the field holds the drone at the nearer vertex, never farther than
-//! half that from where it is.
+//! half that from where it is. A hover (a space-time plan's `waits`) holds the drone at its
+//! vertex: the vertex comes twice, when the hover starts and when it ends.
 
 use super::check::validate_positions;
 use super::segment::seg_length;
-use super::{flight_ends, validate_when, RouteError, Timing, When};
+use super::{flight_ends, validate_when, Hover, RouteError, Timing, When};
 use crate::error::Issue;
 use crate::field::{Field, Metric, Touched};
 use crate::options::{Instant, OptionError};
@@ -110,10 +111,23 @@ impl Field {
         route: &[DVec2],
         req: &FileRequest,
     ) -> Result<Touched, FlightError> {
+        self.file_flight_hovering(id, route, &[], req)
+    }
+
+    /// [`Field::file_flight`] of a flight that hovers: at each hover's vertex (not the last)
+    /// the drone stays for its seconds, as a space-time plan's `waits` say (format §5.5).
+    pub fn file_flight_hovering(
+        &mut self,
+        id: &str,
+        route: &[DVec2],
+        hovers: &[Hover],
+        req: &FileRequest,
+    ) -> Result<Touched, FlightError> {
         if route.len() < 2 {
             return Err(RouteError::TooFewPositions(route.len()).into());
         }
         validate_positions(self.mode(), route)?;
+        validate_hovers(hovers, route.len())?;
         let lengths: Vec<f64> = route
             .windows(2)
             .map(|w| seg_length(self, w[0], w[1]))
@@ -122,7 +136,8 @@ impl Field {
         if total <= 0.0 {
             return Err(RouteError::NotARoute("a flight's route has no length".into()).into());
         }
-        flight_ends(req.timing, total)?;
+        let hovered: f64 = hovers.iter().map(|h| h.seconds).sum();
+        flight_ends(req.timing, total + hovered * req.timing.speed)?;
         let Some(&reader) = self.live_reader() else {
             let e = Issue::error(String::new(), "this field takes no temporary units");
             return Err(FlightError::Field(e));
@@ -134,7 +149,7 @@ impl Field {
             .half
             .min_element()
             .max(total / (max / 2).max(1) as f64);
-        let (positions, times) = track_of(route, &lengths, req.timing, step);
+        let (positions, times) = track_of((route, hovers), &lengths, req.timing, step);
         if positions.len() > max {
             let e = "the track would have more vertices than the load's maxPositions";
             return Err(RouteError::NotARoute(e.into()).into());
@@ -143,10 +158,32 @@ impl Field {
     }
 }
 
-/// The vertices of a track along `route` (segment lengths `lengths`) flown at `timing`: the
-/// route's positions and cuts no more than `step` apart, each with its time (increasing: a
-/// vertex no later than the one before is left out).
-fn track_of(route: &[DVec2], lengths: &[f64], timing: Timing, step: f64) -> (Vec<DVec2>, Vec<f64>) {
+/// Each hover at a vertex before the last, for a finite number of seconds ≥ 0.
+fn validate_hovers(hovers: &[Hover], vertices: usize) -> Result<(), RouteError> {
+    match hovers
+        .iter()
+        .find(|h| h.vertex + 1 >= vertices || !(h.seconds >= 0.0 && h.seconds.is_finite()))
+    {
+        Some(h) => Err(RouteError::NotARoute(format!(
+            "a hover must be at a vertex before the last ({}) for a finite number of seconds ≥ 0, found vertex {} for {} s",
+            vertices.saturating_sub(2),
+            h.vertex,
+            crate::math::num(h.seconds)
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// The vertices of a track along `route` (segment lengths `lengths`) flown at `timing`,
+/// hovering at the vertices `hovers` name: the route's positions and cuts no more than `step`
+/// apart, each with its time, and a hover's vertex again when the hover ends (times
+/// increasing: a vertex no later than the one before is left out).
+fn track_of(
+    (route, hovers): (&[DVec2], &[Hover]),
+    lengths: &[f64],
+    timing: Timing,
+    step: f64,
+) -> (Vec<DVec2>, Vec<f64>) {
     let mut positions = Vec::with_capacity(route.len());
     let mut times = Vec::with_capacity(route.len());
     let mut push = |p: DVec2, t: f64| {
@@ -155,20 +192,26 @@ fn track_of(route: &[DVec2], lengths: &[f64], timing: Timing, step: f64) -> (Vec
             times.push(t);
         }
     };
-    let mut along = 0.0;
-    for (w, &len) in route.windows(2).zip(lengths) {
+    let (mut along, mut start) = (0.0, timing.departure);
+    for (i, (w, &len)) in route.windows(2).zip(lengths).enumerate() {
+        let hover: f64 = hovers
+            .iter()
+            .filter(|h| h.vertex == i)
+            .map(|h| h.seconds)
+            .sum();
+        if hover > 0.0 {
+            push(w[0], start + along / timing.speed);
+            start += hover;
+        }
         let cuts = (len / step).ceil().max(1.0) as usize;
         for k in 0..cuts {
             let f = k as f64 / cuts as f64;
-            push(
-                w[0].lerp(w[1], f),
-                timing.departure + (along + f * len) / timing.speed,
-            );
+            push(w[0].lerp(w[1], f), start + (along + f * len) / timing.speed);
         }
         along += len;
     }
     if let Some(&last) = route.last() {
-        push(last, timing.departure + along / timing.speed);
+        push(last, start + along / timing.speed);
     }
     (positions, times)
 }

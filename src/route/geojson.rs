@@ -69,6 +69,32 @@ pub fn read_route(v: &Value) -> Result<Vec<DVec2>, RouteError> {
         .collect()
 }
 
+/// The hovers of a route given as a plan: a Feature's `properties.waits` (format §5.5), each
+/// `{ vertex, seconds }`; none for any other route or when the member is absent.
+pub fn read_hovers(v: &Value) -> Result<Vec<super::Hover>, RouteError> {
+    let waits = match v.get("properties").and_then(|p| p.get("waits")) {
+        Some(w) if !w.is_null() && v.get("type").and_then(Value::as_str) == Some("Feature") => w,
+        _ => return Ok(Vec::new()),
+    };
+    let bad = |at: String, w: &Value| {
+        RouteError::NotARoute(format!(
+            "properties.waits{at}: expected hovers {{ vertex, seconds }}, found {}",
+            brief(w)
+        ))
+    };
+    let list = waits.as_array().ok_or_else(|| bad(String::new(), waits))?;
+    let mut out = Vec::with_capacity(list.len());
+    for (i, w) in list.iter().enumerate() {
+        let vertex = w.get("vertex").and_then(Value::as_u64);
+        let seconds = w.get("seconds").and_then(Value::as_f64);
+        match (vertex.and_then(|v| usize::try_from(v).ok()), seconds) {
+            (Some(vertex), Some(seconds)) => out.push(super::Hover { vertex, seconds }),
+            _ => return Err(bad(format!("[{i}]"), w)),
+        }
+    }
+    Ok(out)
+}
+
 /// A LineString geometry.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct LineGeometry {
@@ -85,6 +111,9 @@ pub struct PlanProperties<'a> {
     pub report: &'a RouteReport,
     pub cells: usize,
     pub resolution: f64,
+    /// Hovers of a space-time plan (absent when it has none).
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub waits: &'a [super::Hover],
 }
 
 /// A plan as a GeoJSON `Feature<LineString>`, ready to serialise. (serde_json writes an
@@ -109,6 +138,7 @@ pub fn plan_feature(p: &Plan) -> PlanFeature<'_> {
             report: &p.report,
             cells: p.cells,
             resolution: p.resolution,
+            waits: &p.waits,
         },
     }
 }

@@ -2,7 +2,7 @@
 //! defaults, checks, and `time` / `departure` + `speed` combined into a [`When`].
 
 use super::along::profile_samples;
-use super::{CheckOptions, PlanOptions, RouteError, Timing, When};
+use super::{CheckOptions, PlanOptions, RouteError, Timing, Wait, When};
 use crate::altitude::Height;
 use crate::options::{height_of, seconds_of, Instant, OptionError};
 
@@ -33,6 +33,8 @@ pub const PLAN_OPTIONS: &[&str] = &[
     "speed",
     "altitude",
     "ground",
+    "spaceTime",
+    "wait",
 ];
 
 /// The options of `checkRoute`, as callers give them.
@@ -99,14 +101,27 @@ pub struct PlanInput {
     pub altitude: Option<f64>,
     /// The ground's metres above mean sea level (format §7.2; only with `altitude`).
     pub ground: Option<f64>,
+    /// Plan in space and time (format §5.5; default: when `wait` is given).
+    pub space_time: Option<bool>,
+    pub wait: Option<WaitInput>,
 }
 
-/// A plan asked for: its options (no progress callback yet), when and at what altitude.
+/// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct WaitInput {
+    pub max: f64,
+    pub cost_per_second: Option<f64>,
+}
+
+/// A plan asked for: its options (no progress callback yet), when and at what altitude, and
+/// whether in space and time (with how it may hover).
 #[derive(Debug)]
 pub struct PlanRequest<'a> {
     pub options: PlanOptions<'a>,
     pub when: When,
     pub altitude: Option<Height>,
+    pub space_time: Option<Wait>,
 }
 
 impl PlanInput {
@@ -132,10 +147,32 @@ impl PlanInput {
         options.validate()?;
         let altitude = height_of(self.altitude, self.ground)?;
         super::validate_when(when, altitude)?;
+        let wait = self.wait.as_ref().map(|w| Wait {
+            max: w.max,
+            cost_per_second: w.cost_per_second.unwrap_or(0.0),
+        });
+        let space_time = match (self.space_time.unwrap_or(wait.is_some()), when) {
+            (false, _) if wait.is_some() => {
+                return Err(RouteError::BadOption(
+                    "wait needs spaceTime (hovers are planned in space and time)".into(),
+                ))
+            }
+            (false, _) => None,
+            (true, When::Flown(_)) => Some(wait.unwrap_or_default()),
+            (true, _) => {
+                return Err(RouteError::BadOption(
+                    "spaceTime and wait need departure and speed (a flight)".into(),
+                ))
+            }
+        };
+        if let Some(w) = space_time {
+            super::flight::validate_wait(w)?;
+        }
         Ok(PlanRequest {
             options,
             when,
             altitude,
+            space_time,
         })
     }
 }
@@ -238,6 +275,54 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "invalid planRoute option maxCells: expected a positive integer, found 0.5"
+        );
+    }
+
+    #[test]
+    fn space_time_needs_a_flight_and_wait_turns_it_on() {
+        let flight = |space_time: Option<bool>, wait: Option<WaitInput>| PlanInput {
+            departure: Some(Instant::Millis(0.0)),
+            speed: Some(10.0),
+            space_time,
+            wait,
+            ..PlanInput::default()
+        };
+        assert_eq!(flight(None, None).resolve().unwrap().space_time, None);
+        assert_eq!(
+            flight(Some(true), None).resolve().unwrap().space_time,
+            Some(Wait::default())
+        );
+        let hover = WaitInput {
+            max: 30.0,
+            cost_per_second: Some(2.0),
+        };
+        let w = Wait {
+            max: 30.0,
+            cost_per_second: 2.0,
+        };
+        assert_eq!(
+            flight(None, Some(hover.clone()))
+                .resolve()
+                .unwrap()
+                .space_time,
+            Some(w)
+        );
+        let e = flight(Some(false), Some(hover.clone()))
+            .resolve()
+            .unwrap_err();
+        assert_eq!(e.kind(), "option");
+        let negative = WaitInput {
+            max: -1.0,
+            cost_per_second: None,
+        };
+        assert!(flight(None, Some(negative)).resolve().is_err());
+        let instant = PlanInput {
+            space_time: Some(true),
+            ..PlanInput::default()
+        };
+        assert_eq!(
+            instant.resolve().unwrap_err().to_string(),
+            "invalid route option: spaceTime and wait need departure and speed (a flight)"
         );
     }
 

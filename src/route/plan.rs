@@ -164,6 +164,7 @@ pub fn plan(
         expanded: stats.expanded,
         grid_cost: stats.cost,
         evaluations: coster.evaluations,
+        waits: Vec::new(),
     })
 }
 

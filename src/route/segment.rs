@@ -80,6 +80,8 @@ pub struct Scratch {
     breaks: Vec<f64>,
     /// The envelope integral's candidate lists.
     stack: Vec<u32>,
+    /// The sort keys of `breaks` (here and in the envelope integral).
+    break_keys: Vec<u64>,
     /// Near-index candidates shared by consecutive segments (see `gather.rs`).
     pub(super) chunk: Chunk,
 }
@@ -321,7 +323,7 @@ pub fn analyse_segment_to(
             s.breaks.extend([p.t0, p.t1, m.0]);
         }
         s.breaks.retain(|t| (0.0..=1.0).contains(t));
-        crate::math::sort_f64(&mut s.breaks);
+        crate::math::sort_f64_with(&mut s.breaks, &mut s.break_keys);
         s.breaks.dedup();
     }
     match field.combine() {
@@ -337,7 +339,7 @@ pub fn analyse_segment_to(
                 &s.minima,
                 tol,
                 !reaches_one,
-                (&mut s.breaks, &mut s.stack),
+                (&mut s.breaks, &mut s.stack, &mut s.break_keys),
             ),
             Combine::Union => {
                 let mut buf = Vec::new();

@@ -27,6 +27,7 @@ impl Field {
     /// [`Field::plan_route`] at one instant, or for a flight leaving at `departure` at a ground
     /// speed (see the module notes), at operating altitude `alt`. The plan's report is the
     /// time-aware check of the route in this field (unit indices are this field's).
+    #[inline(never)]
     pub fn plan_route_timed(
         &self,
         from: DVec2,

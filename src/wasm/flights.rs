@@ -5,10 +5,11 @@ use super::convert::{options_from_js, set};
 use super::error::ArgError;
 use super::live::touched_js;
 use super::load::matrix_of;
-use super::route::route_of;
+use super::route::route_json;
 use super::Field;
+use crate::call_options::CallOptionsInput;
 use crate::route::{
-    CheckInput, Conflict, ConflictInput, FileInput, FlightError, PlanInput, CONFLICT_OPTIONS,
+    read_hovers, read_route, Conflict, ConflictInput, FileInput, FlightError, CONFLICT_OPTIONS,
     FILE_OPTIONS,
 };
 use wasm_bindgen::prelude::*;
@@ -59,9 +60,9 @@ impl Field {
         #[wasm_bindgen(unchecked_param_type = "RouteInput | Plan")] route: JsValue,
         #[wasm_bindgen(unchecked_param_type = "FileFlightOptions")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
-        // `departure` and `speed` read by planRoute's reader, `repulsion` by the load's matrix
-        // reader (one copy of each in the wasm), against fileFlight's own names.
-        let o: PlanInput = options_from_js(options.clone(), "fileFlight", FILE_OPTIONS)?;
+        // `departure` and `speed` read by the options' one reader, `repulsion` by the load's
+        // matrix reader (one copy of each in the wasm), against fileFlight's own names.
+        let o: CallOptionsInput = options_from_js(options.clone(), "fileFlight", FILE_OPTIONS)?;
         let repulsion = js_sys::Reflect::get(&options, &"repulsion".into()).unwrap_or_default();
         let repulsion = match repulsion.is_undefined() || repulsion.is_null() {
             true => None,
@@ -73,8 +74,12 @@ impl Field {
             repulsion,
         };
         let request = input.resolve()?;
-        let positions = route_of(&route)?;
-        let touched = self.inner.file_flight(id, &positions, &request)?;
+        // A space-time plan hovers where its `properties.waits` say.
+        let route = route_json(&route)?;
+        let (positions, hovers) = (read_route(&route)?, read_hovers(&route)?);
+        let touched = self
+            .inner
+            .file_flight_hovering(id, &positions, &hovers, &request)?;
         touched_js(&touched, None)
     }
 
@@ -85,9 +90,9 @@ impl Field {
         &self,
         #[wasm_bindgen(unchecked_optional_param_type = "ConflictOptions | null")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
-        // Its one option is checkRoute's `limit`: read by checkRoute's reader (one copy of it
-        // in the wasm), against conflicts' own names.
-        let o: CheckInput = options_from_js(options, "conflicts", CONFLICT_OPTIONS)?;
+        // Its one option is checkRoute's `limit`: read by the options' one reader (one copy of
+        // it in the wasm), against conflicts' own names.
+        let o: CallOptionsInput = options_from_js(options, "conflicts", CONFLICT_OPTIONS)?;
         let o = ConflictInput { limit: o.limit };
         let out = js_sys::Array::new();
         for c in self.inner.conflicts(o.resolve()?) {

@@ -4,14 +4,21 @@
 use super::convert::{options_from_js, set, text_of, time_arg, to_js};
 use super::Field;
 use crate::altitude::Height;
+use crate::call_options::CallOptionsInput;
 use crate::field::{Touched, MAX_SWITCHED_BOXES};
-use crate::options::{AtInput, UpsertInput, AT_OPTIONS, UPSERT_OPTIONS};
+use crate::options::{AtInput, AT_OPTIONS, UPSERT_OPTIONS};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// `Field.at`'s options: the instant (seconds) and the height, checked.
 pub(super) fn at_options(options: JsValue) -> Result<(Option<f64>, Option<Height>), JsValue> {
-    let o: AtInput = options_from_js(options, "at", AT_OPTIONS)?;
+    // Read by the options' one reader (one copy of it in the wasm), against at's own names.
+    let o: CallOptionsInput = options_from_js(options, "at", AT_OPTIONS)?;
+    let o = AtInput {
+        time: o.time,
+        altitude: o.altitude,
+        ground: o.ground,
+    };
     Ok(o.resolve()?)
 }
 
@@ -57,8 +64,8 @@ impl Field {
         #[wasm_bindgen(unchecked_param_type = "string | object")] feature: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "UpsertOptions | null")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
-        let o: UpsertInput = options_from_js(options, "upsert", UPSERT_OPTIONS)?;
-        let expires = o.resolve()?;
+        let o: CallOptionsInput = options_from_js(options, "upsert", UPSERT_OPTIONS)?;
+        let expires = o.upsert().resolve()?;
         let text = text_of(
             &feature,
             "an RGeoJSON feature (text or object)",

@@ -5,9 +5,10 @@ use super::convert::{options_from_js, text_of};
 use super::error::ArgError;
 use super::time_zones::zone_rows;
 use super::Field;
+use crate::call_options::CallOptionsInput;
 use crate::options::OptionError;
 use crate::time::ZoneRows;
-use crate::{ExportInput, LoadInput, LoadOptions, EXPORT_OPTIONS, LOAD_OPTIONS};
+use crate::{LoadInput, LoadOptions, EXPORT_OPTIONS, LOAD_OPTIONS};
 use wasm_bindgen::prelude::*;
 
 /// The load options, read and checked.
@@ -91,8 +92,8 @@ impl Field {
         &self,
         #[wasm_bindgen(unchecked_optional_param_type = "ExportOptions | null")] options: JsValue,
     ) -> Result<String, JsValue> {
-        let input: ExportInput = options_from_js(options, "toGeoJSON", EXPORT_OPTIONS)?;
-        Ok(self.inner.to_geojson(input.resolve()?)?)
+        let input: CallOptionsInput = options_from_js(options, "toGeoJSON", EXPORT_OPTIONS)?;
+        Ok(self.inner.to_geojson(input.export().resolve()?)?)
     }
 }
 

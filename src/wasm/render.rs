@@ -3,6 +3,7 @@
 
 use super::convert::options_from_js;
 use super::Field;
+use crate::call_options::CallOptionsInput;
 use crate::raster::{PixelGrid, RampSpec, RenderError, RenderInput, RENDER_OPTIONS};
 use crate::{Aabb, CoordMode};
 use glam::DVec2;
@@ -11,7 +12,9 @@ use wasm_bindgen::Clamped;
 
 /// The render options, read (checked by the call that uses them).
 pub(super) fn render_options(options: JsValue) -> Result<RenderInput, JsValue> {
-    Ok(options_from_js(options, "render", RENDER_OPTIONS)?)
+    // Read by the options' one reader (one copy of it in the wasm), against the render's names.
+    let o: CallOptionsInput = options_from_js(options, "render", RENDER_OPTIONS)?;
+    Ok(o.render())
 }
 
 #[wasm_bindgen]

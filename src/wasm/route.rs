@@ -4,18 +4,19 @@
 use super::convert::{options_from_js, set, text_of, to_js};
 use super::error::ArgError;
 use super::Field;
+use crate::call_options::CallOptionsInput;
 use crate::options::OptionError;
 use crate::route::{
-    json_text, plan_feature, read_position, read_route, CheckInput, CheckRequest, PlanInput,
-    PlanRequest, RouteProfile, When, CHECK_OPTIONS, PLAN_OPTIONS,
+    json_text, plan_feature, read_position, read_route, CheckRequest, PlanRequest, RouteProfile,
+    When, CHECK_OPTIONS, PLAN_OPTIONS,
 };
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
 
 /// `checkRoute`'s options, read and checked.
 pub(super) fn check_options(options: JsValue) -> Result<CheckRequest, JsValue> {
-    let o: CheckInput = options_from_js(options, "checkRoute", CHECK_OPTIONS)?;
-    Ok(o.resolve()?)
+    let o: CallOptionsInput = options_from_js(options, "checkRoute", CHECK_OPTIONS)?;
+    Ok(o.check().resolve()?)
 }
 
 /// `planRoute`'s options, read and checked, and the `onProgress` callback.
@@ -23,8 +24,8 @@ pub(super) fn plan_options<'a>(
     options: JsValue,
 ) -> Result<(PlanRequest<'a>, Option<js_sys::Function>), JsValue> {
     let (options, on_progress) = take_on_progress(options)?;
-    let o: PlanInput = options_from_js(options, "planRoute", PLAN_OPTIONS)?;
-    Ok((o.resolve()?, on_progress))
+    let o: CallOptionsInput = options_from_js(options, "planRoute", PLAN_OPTIONS)?;
+    Ok((o.plan().resolve()?, on_progress))
 }
 
 /// `onProgress` is a function, not data: taken out of a copy of the options before the rest
@@ -47,10 +48,15 @@ fn take_on_progress(options: JsValue) -> Result<(JsValue, Option<js_sys::Functio
     Ok((copy.into(), on_progress))
 }
 
-/// A route argument as positions.
-pub(super) fn route_of(route: &JsValue) -> Result<Vec<DVec2>, JsValue> {
+/// A route argument as JSON.
+pub(super) fn route_json(route: &JsValue) -> Result<serde_json::Value, JsValue> {
     let text = text_of(route, "a route", "a route")?;
-    Ok(read_route(&json_text(&text, "a route")?)?)
+    Ok(json_text(&text, "a route")?)
+}
+
+/// A route argument as positions.
+fn route_of(route: &JsValue) -> Result<Vec<DVec2>, JsValue> {
+    Ok(read_route(&route_json(route)?)?)
 }
 
 /// A start or goal argument as a position; `what` is "start" or "goal".
@@ -145,9 +151,7 @@ impl Field {
         if on_progress.is_some() {
             plan.options.progress = Some(&mut report);
         }
-        let result =
-            self.inner
-                .plan_route_timed(from, to, &mut plan.options, plan.when, plan.altitude);
+        let result = self.inner.plan_request(from, to, &mut plan);
         if let Some(e) = thrown {
             return Err(ArgError::Thrown(thrown_message(&e)).into());
         }

@@ -125,6 +125,10 @@ export interface PlanOptions extends FlightOptions {
   margin?: number | null;
   maxCells?: number | null;
   onProgress?: ((fraction: number) => boolean | void) | null;
+  /** Plan against where each unit is when the drone gets there (a flight only; default: when `wait` is given). */
+  spaceTime?: boolean | null;
+  /** Hovers allowed: `max` seconds at most each, `costPerSecond` (default 0) added per second. */
+  wait?: { max: number; costPerSecond?: number | null } | null;
 }
 
 /** The options of `fileFlight` (format §8.4): when the flight leaves, its ground speed, its repulsion. */
@@ -232,6 +236,8 @@ export interface CheckReport extends RouteMeasures {
 export interface PlanProperties extends RouteMeasures {
   cells: number;
   resolution: number;
+  /** A space-time plan's hovers: at vertex `vertex` for `seconds` (absent when none). */
+  waits?: { vertex: number; seconds: number }[];
 }
 
 /** A planned route (format §5.5). */

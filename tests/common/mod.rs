@@ -19,6 +19,7 @@
 pub mod render;
 pub mod rng;
 pub mod room;
+pub mod time_expanded;
 
 use rgeofield::{load_str, Combine, DVec2, LoadOptions};
 use std::fmt::Write as _;

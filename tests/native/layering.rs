@@ -54,7 +54,7 @@ const LAYERS: &[Layer] = &[
     },
     Layer {
         rank: 6,
-        modules: &["wasm"],
+        modules: &["wasm", "call_options"],
         siblings_may_import: true,
     },
 ];

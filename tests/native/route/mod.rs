@@ -2,3 +2,5 @@
 
 mod check;
 mod plan;
+mod space_time;
+mod space_time_filed;

@@ -1,0 +1,179 @@
+//! The field of a flight in epochs: between two instants where a unit near the search box
+//! switches on or off, the field is constant, so one planning grid per epoch holds, for every
+//! cell, whether it is free *then* and what it costs then. The epochs start at the departure and
+//! end at a horizon; past a number of switches that shrinks as the grid grows (at most 1 024;
+//! a grid allowing fewer than two is not planned in time),
+//! neighbouring ones are merged and a merged
+//! epoch counts every unit active at some instant of it (conservative, never optimistic).
+//!
+//! Under the max rule the units that never change are filled once and each epoch's grid is
+//! that grid combined with the grid of its own changing units (Ω is a maximum, the cell cost
+//! `1 + λT(Ω)` grows with Ω, and a cell is blocked when either blocks it); under the union
+//! rule each epoch's grid is built from all its units.
+
+use super::grid::PlanGrid;
+use crate::altitude::Height;
+use crate::field::Field;
+use crate::geo::{Aabb, Frame};
+use glam::DVec2;
+
+/// Grid cells of all epochs together at most (each epoch holds one grid of 6 bytes a cell),
+/// and the most epochs whatever the grid.
+const EPOCH_CELLS: usize = 1 << 22;
+const MAX_EPOCHS: usize = 1024;
+
+/// The grids of a flight's epochs: epoch `k` runs from `starts[k]` to `starts[k + 1]` (the
+/// last to `end`).
+pub struct Epochs {
+    pub starts: Vec<f64>,
+    pub end: f64,
+    pub grids: Vec<PlanGrid>,
+}
+
+impl Epochs {
+    /// The epoch holding instant `t`; `None` before the departure or at the horizon and after.
+    pub fn of(&self, t: f64) -> Option<usize> {
+        if t.is_nan() || t >= self.end {
+            return None;
+        }
+        self.starts.partition_point(|&s| s <= t).checked_sub(1)
+    }
+
+    /// The start of the run of epochs up to the one of `t` in which cell `c` is free (`t`
+    /// itself when it is not free then).
+    pub fn free_since(&self, c: usize, t: f64) -> f64 {
+        let Some(mut k) = self.of(t).filter(|&k| self.free(c, k, k)) else {
+            return t;
+        };
+        while k > 0 && self.free(c, k - 1, k - 1) {
+            k -= 1;
+        }
+        self.starts.get(k).copied().unwrap_or(t)
+    }
+
+    /// Whether cell `c` is free in every epoch from `a` to `b` (inclusive).
+    pub fn free(&self, c: usize, a: usize, b: usize) -> bool {
+        (a..=b).all(|k| {
+            self.grids
+                .get(k)
+                .is_some_and(|g| !g.blocked.get(c).copied().unwrap_or(true))
+        })
+    }
+}
+
+/// Where the grid lies, and what the flight is planned for.
+pub struct Layout {
+    pub frame: Frame,
+    pub lo: DVec2,
+    pub cells: (usize, usize, f64),
+    pub q_lim: f64,
+    pub lambda: f64,
+    pub alt: Option<Height>,
+}
+
+/// The epochs of `field` from `t0` to `end` over the grid of `l`; `None` for a grid too large
+/// for two epochs.
+#[inline(never)]
+pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
+    let (nx, ny, h) = l.cells;
+    let most = (EPOCH_CELLS / (nx * ny).max(1)).min(MAX_EPOCHS);
+    if most < 2 {
+        return None;
+    }
+    let area = search_box(l, nx, ny, h);
+    let q = field.cutoff_q();
+    let units = field.units();
+    let changing = |u: usize| {
+        units.get(u).is_some_and(|i| {
+            (i.time.is_some() || i.expires.is_some())
+                && i.active(None, l.alt)
+                && field
+                    .unit_parts(u)
+                    .iter()
+                    .any(|p| p.reach(q).intersects(area))
+        })
+    };
+    let dynamic: Vec<usize> = (0..units.len()).filter(|&u| changing(u)).collect();
+    let mut cuts: Vec<f64> = dynamic
+        .iter()
+        .filter_map(|&u| units.get(u))
+        .flat_map(|i| i.changes_between(t0, end, 4096))
+        .filter(|&c| c > t0 && c < end)
+        .collect();
+    crate::math::sort_f64(&mut cuts);
+    cuts.dedup();
+    let mut starts = vec![t0];
+    if cuts.len() < most {
+        starts.extend(cuts);
+    } else {
+        let n = cuts.len();
+        starts.extend((1..most).filter_map(|k| cuts.get(k * n / most).copied()));
+        starts.dedup();
+    }
+    let max_rule = field.combine() == crate::Combine::Max;
+    let fixed = |i: &crate::field::UnitInfo| {
+        i.time.is_none() && i.expires.is_none() && i.active(None, l.alt)
+    };
+    let grid_of = |keep: &[bool]| {
+        let f = field.filtered(keep).0;
+        PlanGrid::build(&f, l.frame, l.lo, l.cells, l.q_lim, l.lambda)
+    };
+    let fixed_keep: Vec<bool> = units.iter().map(fixed).collect();
+    let base = max_rule.then(|| grid_of(&fixed_keep));
+    let mut grids = Vec::with_capacity(starts.len());
+    for (k, &a) in starts.iter().enumerate() {
+        let b = starts.get(k + 1).copied().unwrap_or(end);
+        let mut keep = if max_rule {
+            vec![false; units.len()]
+        } else {
+            fixed_keep.clone()
+        };
+        for &u in &dynamic {
+            let Some(i) = units.get(u) else { continue };
+            // Active at `a`, or switching inside the epoch: active at some instant of it.
+            let on = i.active(Some(a), l.alt)
+                || i.changes_between(a, b, 4096)
+                    .iter()
+                    .any(|&c| c > a && c < b);
+            if let Some(slot) = keep.get_mut(u) {
+                *slot = on;
+            }
+        }
+        let grid = match &base {
+            Some(base) if !keep.contains(&true) => base.clone(),
+            Some(base) => combine(base, &grid_of(&keep)),
+            None => grid_of(&keep),
+        };
+        grids.push(grid);
+    }
+    Some(Epochs { starts, end, grids })
+}
+
+/// The grid of the max of two fields from their grids: the larger cost, blocked where either is.
+fn combine(a: &PlanGrid, b: &PlanGrid) -> PlanGrid {
+    let mut g = a.clone();
+    for (x, &y) in g.cost.iter_mut().zip(&b.cost) {
+        *x = x.max(y);
+    }
+    for (x, &y) in g.blocked.iter_mut().zip(&b.blocked) {
+        *x |= y;
+    }
+    // Dilation distributes over the union of masks.
+    for (x, &y) in g.near_blocked.iter_mut().zip(&b.near_blocked) {
+        *x |= y;
+    }
+    g
+}
+
+/// The search box of `l` in input coordinates.
+fn search_box(l: &Layout, nx: usize, ny: usize, h: f64) -> Aabb {
+    let far = l.lo + DVec2::new(nx as f64, ny as f64) * h;
+    let corners = [
+        l.lo,
+        far,
+        DVec2::new(l.lo.x, far.y),
+        DVec2::new(far.x, l.lo.y),
+    ];
+    Aabb::of_points(corners.map(|p| l.frame.to_input(p)))
+        .unwrap_or_else(|| Aabb::point(l.frame.to_input(l.lo)))
+}

@@ -1,0 +1,352 @@
+//! Space-time plans (format §5.5): the flight planned against where each unit is when the drone
+//! gets there — behind an agent that has left, hovering where `wait` allows — by the space-time
+//! search of `sipp.rs` over the grids of `epochs.rs`, shortened where the flown check stays
+//! compliant, and compared with the conservative plan (`timed.rs`): the cheaper of the two is
+//! returned, so a space-time plan is never worse than the conservative one.
+//!
+//! A flight with hovers is flown leg by leg: the first leg leaves at the departure, each later
+//! one when its hover ends; every leg has the flown check. A hover point is the centre of a cell
+//! the search kept free in every epoch of the hover, and the shortening never moves it: free
+//! cells are conservative (`grid.rs`) and an epoch's grid counts every unit active at some
+//! instant of it, so Ω stays below the limit there all the hover long.
+
+use super::check::{check_timed, validate_limit_lambda, validate_positions};
+use super::epochs::{self, Layout};
+use super::error::RouteError;
+use super::segment::{seg_length, Limit};
+use super::sipp::{self, Motion, Step};
+use super::{CheckOptions, Plan, PlanOptions, RouteReport, Timing, When};
+use crate::altitude::Height;
+use crate::field::Field;
+use glam::DVec2;
+
+/// How a space-time plan may hover: `max` seconds at most per hover, `cost_per_second` added to
+/// the cost for each second hovered.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Wait {
+    pub max: f64,
+    pub cost_per_second: f64,
+}
+
+/// A hover of a plan: at vertex `vertex`, for `seconds`.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Hover {
+    pub vertex: usize,
+    pub seconds: f64,
+}
+
+/// A flight: its waypoints (input coordinates), per hover vertex when the drone leaves it, and
+/// per hover since when its cell has been free.
+struct Flight {
+    positions: Vec<DVec2>,
+    leaves: Vec<(usize, f64)>,
+    free_from: Vec<f64>,
+}
+
+/// Shortening passes over the waypoints at most.
+const PASSES: usize = 4;
+
+impl Field {
+    /// A space-time plan of a flight at `timing` (see the module notes); `wait`: how it may
+    /// hover (`max` 0: never). The plan's report is the flown check of its legs (unit indices
+    /// are this field's) and its `waits` the hovers.
+    #[inline(never)]
+    pub fn plan_route_space_time(
+        &self,
+        from: DVec2,
+        to: DVec2,
+        opts: &mut PlanOptions,
+        timing: Timing,
+        alt: Option<Height>,
+        wait: Wait,
+    ) -> Result<Plan, RouteError> {
+        validate_positions(self.mode(), &[from, to])?;
+        validate_limit_lambda(opts.limit, opts.lambda)?;
+        super::validate_when(When::Flown(timing), alt)?;
+        validate_wait(wait)?;
+        let conservative = self.plan_route_timed(from, to, opts, When::Flown(timing), alt);
+        let spaced = self.space_time(from, to, opts, timing, alt, wait)?;
+        let total = |p: &Plan| p.report.cost + wait.cost_per_second * hovered(p);
+        match (conservative, spaced) {
+            (Ok(c), Some(s)) if total(&s) < total(&c) => Ok(s),
+            (Ok(c), _) => Ok(c),
+            (Err(_), Some(s)) => Ok(s),
+            (Err(e), None) => Err(e),
+        }
+    }
+
+    /// The plan `r` asks for: in space and time when it says so, otherwise
+    /// [`Field::plan_route_timed`].
+    pub fn plan_request(
+        &self,
+        from: DVec2,
+        to: DVec2,
+        r: &mut super::PlanRequest,
+    ) -> Result<Plan, RouteError> {
+        match (r.space_time, r.when) {
+            (Some(w), When::Flown(t)) => {
+                self.plan_route_space_time(from, to, &mut r.options, t, r.altitude, w)
+            }
+            _ => self.plan_route_timed(from, to, &mut r.options, r.when, r.altitude),
+        }
+    }
+
+    /// The space-time plan, `None` when the search finds none within its horizon or the flight
+    /// is not compliant flown.
+    #[inline(never)]
+    fn space_time(
+        &self,
+        from: DVec2,
+        to: DVec2,
+        opts: &mut PlanOptions,
+        timing: Timing,
+        alt: Option<Height>,
+        wait: Wait,
+    ) -> Result<Option<Plan>, RouteError> {
+        let (frame, lo, nx, ny, h) = super::plan::layout(self, from, to, opts)?;
+        let layout = Layout {
+            frame,
+            lo,
+            cells: (nx, ny, h),
+            q_lim: Limit::new(opts.limit).q_lim,
+            lambda: opts.lambda,
+            alt,
+        };
+        // Long enough to fly twice round the box and hover once.
+        let end = timing.departure + 2.0 * (nx + ny) as f64 * h / timing.speed + wait.max;
+        if !end.is_finite() {
+            return Ok(None);
+        }
+        let Some(ep) = epochs::build(self, &layout, timing.departure, end) else {
+            return Ok(None);
+        };
+        let Some(grid) = ep.grids.first() else {
+            return Ok(None);
+        };
+        let cell = |p: DVec2| {
+            let (i, j) = grid.cell_of(p);
+            (j * nx + i, seg_length(self, p, grid.centre(i, j)))
+        };
+        let ((start, d0), (goal, _)) = (cell(from), cell(to));
+        let motion = Motion {
+            speed: timing.speed,
+            wait_max: wait.max,
+            wait_cost: wait.cost_per_second,
+        };
+        let mut keep_going = |f: f64| opts.progress.as_mut().is_none_or(|p| p(f));
+        let found = sipp::search(
+            &ep,
+            &opts.moves.list(),
+            (start, timing.departure + d0 / timing.speed),
+            goal,
+            motion,
+            &mut keep_going,
+        )
+        .map_err(|_| RouteError::Cancelled)?;
+        let Some((steps, grid_cost, expanded)) = found else {
+            return Ok(None);
+        };
+        let centre = |c: usize| grid.centre(c % nx, c / nx);
+        let flight = waypoints(&steps, (from, to), centre, |c, t| ep.free_since(c, t));
+        let check = CheckOptions {
+            limit: opts.limit,
+            lambda: opts.lambda,
+            ..CheckOptions::default()
+        };
+        let fly = |f: &Flight| fly(self, f, &check, timing, alt, wait);
+        let score = |f: &Flight| {
+            let (r, hovers) = fly(f).filter(|(r, _)| r.compliant)?;
+            Some(r.cost + wait.cost_per_second * hovers.iter().map(|h| h.seconds).sum::<f64>())
+        };
+        let (flight, evaluations) = shorten(flight, &score);
+        let Some((report, waits)) = fly(&flight).filter(|(r, _)| r.compliant) else {
+            return Ok(None);
+        };
+        Ok(Some(Plan {
+            positions: flight.positions,
+            report,
+            cells: nx * ny,
+            resolution: h,
+            expanded,
+            grid_cost,
+            evaluations,
+            waits,
+        }))
+    }
+}
+
+/// Seconds hovered in all.
+fn hovered(p: &Plan) -> f64 {
+    p.waits.iter().map(|w| w.seconds).sum()
+}
+
+/// `max` finite and ≥ 0, `cost_per_second` finite and ≥ 0.
+pub fn validate_wait(w: Wait) -> Result<(), RouteError> {
+    for (v, name) in [
+        (w.max, "wait.max"),
+        (w.cost_per_second, "wait.costPerSecond"),
+    ] {
+        if !(v >= 0.0 && v.is_finite()) {
+            return Err(RouteError::BadOption(format!(
+                "{name} must be a finite number ≥ 0, found {}",
+                crate::math::num(v)
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The start, the centres where the path turns or hovers, and the goal.
+/// `free_since(cell, t)`: since when the cell has been free without a break up to `t`.
+fn waypoints(
+    steps: &[Step],
+    (from, to): (DVec2, DVec2),
+    centre: impl Fn(usize) -> DVec2,
+    free_since: impl Fn(usize, f64) -> f64,
+) -> Flight {
+    let mut f = Flight {
+        positions: vec![from],
+        leaves: Vec::new(),
+        free_from: Vec::new(),
+    };
+    for (k, s) in steps.iter().enumerate() {
+        let hover = s.leave > s.arrive;
+        let (prev, next) = (
+            k.checked_sub(1).and_then(|i| steps.get(i)),
+            steps.get(k + 1),
+        );
+        let straight = match (prev, next) {
+            (Some(p), Some(n)) => s.cell as i64 - p.cell as i64 == n.cell as i64 - s.cell as i64,
+            _ => false,
+        };
+        if hover || !straight {
+            let p = centre(s.cell);
+            if f.positions.last() != Some(&p) {
+                f.positions.push(p);
+            }
+            if hover {
+                f.leaves.push((f.positions.len() - 1, s.leave));
+                f.free_from.push(free_since(s.cell, s.arrive));
+            }
+        }
+    }
+    if f.positions.last() != Some(&to) || f.positions.len() < 2 {
+        f.positions.push(to);
+    }
+    f
+}
+
+/// Drops waypoints (hovers and the ends stay) while the flight stays compliant and gets
+/// cheaper; `score` is a flight's total cost (`None`: not compliant). Returns it with the
+/// number of flights checked.
+#[inline(never)]
+fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, usize) {
+    let mut checks = 1;
+    let Some(mut best) = score(&f) else {
+        return (f, checks);
+    };
+    for _ in 0..PASSES {
+        let mut changed = false;
+        let mut i = 1;
+        while i + 1 < f.positions.len() {
+            if f.leaves.iter().any(|&(v, _)| v == i) {
+                i += 1;
+                continue;
+            }
+            let trial = dropped(&f, i);
+            checks += 1;
+            match score(&trial) {
+                Some(c) if c < best => (f, best, changed) = (trial, c, true),
+                _ => i += 1,
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    (f, checks)
+}
+
+/// `f` without waypoint `i` (not a hover).
+fn dropped(f: &Flight, i: usize) -> Flight {
+    let mut positions = f.positions.clone();
+    positions.remove(i);
+    let leaves = f
+        .leaves
+        .iter()
+        .map(|&(v, t)| (if v > i { v - 1 } else { v }, t))
+        .collect();
+    Flight {
+        positions,
+        leaves,
+        free_from: f.free_from.clone(),
+    }
+}
+
+/// The flown check of `f`, leg by leg, and its hovers; `None` when a hover would be negative or
+/// longer than the longest wait.
+#[inline(never)]
+fn fly(
+    field: &Field,
+    f: &Flight,
+    o: &CheckOptions,
+    timing: Timing,
+    alt: Option<Height>,
+    wait: Wait,
+) -> Option<(RouteReport, Vec<Hover>)> {
+    let mut total = RouteReport::default();
+    let mut hovers = Vec::new();
+    let (mut first, mut departure) = (0usize, timing.departure);
+    let ends = f
+        .leaves
+        .iter()
+        .copied()
+        .chain([(f.positions.len() - 1, f64::NAN)]);
+    for (last, leave) in ends {
+        let leg = f.positions.get(first..=last)?;
+        let length: f64 = leg.windows(2).map(|w| seg_length(field, w[0], w[1])).sum();
+        if leg.len() >= 2 {
+            let when = When::Flown(Timing {
+                departure,
+                ..timing
+            });
+            let r = check_timed(field, leg, o, when, alt);
+            add(&mut total, r, first);
+        }
+        if leave.is_nan() {
+            break;
+        }
+        let arrive = departure + length / timing.speed;
+        let seconds = leave - arrive;
+        if !(seconds >= -1e-9 && seconds <= wait.max + 1e-9) {
+            return None;
+        }
+        // Reached earlier than the search planned, the hover must still start where its cell
+        // is free.
+        if f.free_from.get(hovers.len()).is_none_or(|&t| arrive < t) {
+            return None;
+        }
+        hovers.push(Hover {
+            vertex: last,
+            seconds: seconds.max(0.0),
+        });
+        (first, departure) = (last, leave);
+    }
+    total.cost = super::check::cost_of(total.length, total.risk, o.lambda);
+    total.compliant = total.max_value < o.limit;
+    Some((total, hovers))
+}
+
+/// Adds the report of the leg starting at vertex `first` to `total`.
+fn add(total: &mut RouteReport, r: RouteReport, first: usize) {
+    total.length += r.length;
+    total.energy += r.energy;
+    total.risk += r.risk;
+    total.max_value = total.max_value.max(r.max_value);
+    total
+        .violations
+        .extend(r.violations.into_iter().map(|mut v| {
+            v.segment += first;
+            v
+        }));
+}
