@@ -96,6 +96,8 @@ impl CallOptionsInput {
             ground: self.ground,
             space_time: self.space_time,
             wait: self.wait,
+            // Read by the load's matrix reader (the binding's `repulsion_of`).
+            repulsion: None,
         }
     }
 }
@@ -123,7 +125,9 @@ mod tests {
         ];
         for name in lists.iter().flat_map(|l| l.iter()) {
             let read = serde_json::from_value::<CallOptionsInput>(refused(name));
-            assert_eq!(read.is_err(), *name != "onProgress", "{name}");
+            // `repulsion` is read by the load's matrix reader, not this one.
+            let other = *name == "onProgress" || *name == "repulsion";
+            assert_eq!(read.is_err(), !other, "{name}");
         }
         let all = serde_json::json!({
             "limit": 0.5, "lambda": 2, "tolerance": 1e-3, "resolution": 10, "margin": 0.1,

@@ -26,6 +26,7 @@ mod zones;
 pub use documents::{load_documents, Document};
 pub use export::{Encoding, ExportError, ExportInput, EXPORT_OPTIONS};
 pub use geometry::GEOMETRY_TYPES;
+pub(crate) use live::filed_track;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};
 pub use repeats::RESTRICTION_MEMBERS;
 pub use standard::MARKER;

@@ -16,7 +16,7 @@
 use super::check::validate_limit_lambda;
 use super::minimize::{crossing, golden};
 use super::{CheckOptions, RouteError};
-use crate::field::{Field, Flight, Part};
+use crate::field::{Field, Part, Track};
 use crate::geo::Aabb;
 use glam::DVec2;
 
@@ -59,144 +59,159 @@ pub struct Conflict {
     pub positions: [DVec2; 2],
 }
 
-/// One flight with what the pair tests need: where it flies and how far its field reaches.
-struct Held<'a> {
-    flight: Flight<'a>,
+/// One flight with what the pair tests need: its id and track, each vertex's part, where it
+/// flies and how far its field reaches at the limit.
+pub(crate) struct Held<'a> {
+    id: &'a str,
+    track: &'a Track,
+    parts: Vec<&'a Part>,
     path: Aabb,
     reach: Aabb,
+}
+
+impl<'a> Held<'a> {
+    /// Flight `id` along `track`, vertex `i` held as `parts[i]`, for pair tests at `limit`.
+    pub(crate) fn new(
+        id: &'a str,
+        track: &'a Track,
+        parts: Vec<&'a Part>,
+        limit: f64,
+    ) -> Option<Self> {
+        let path = Aabb::of_points(track.positions.iter().copied())?;
+        let q_cut = -limit.ln();
+        let reach = parts.iter().map(|p| p.reach(q_cut)).reduce(Aabb::union)?;
+        Some(Held {
+            id,
+            track,
+            parts,
+            path,
+            reach,
+        })
+    }
 }
 
 impl Field {
     /// The pairs of filed flights of which one comes into the other's field at a value at or
     /// above `limit` (checked by [`ConflictInput::resolve`]), sorted by ids, each pair once.
     pub fn conflicts(&self, limit: f64) -> Vec<Conflict> {
-        let q_cut = -limit.ln();
-        let held: Vec<Held> = self
-            .flights()
-            .filter_map(|flight| {
-                let path = Aabb::of_points(flight.track.positions.iter().copied())?;
-                let reach = flight
-                    .units
-                    .iter()
-                    .flat_map(|&u| self.unit_parts(u as usize))
-                    .map(|p| p.reach(q_cut))
-                    .reduce(Aabb::union)?;
-                Some(Held {
-                    flight,
-                    path,
-                    reach,
-                })
-            })
-            .collect();
+        let held = self.held_flights(limit);
         let mut out = Vec::new();
         for (i, a) in held.iter().enumerate() {
-            for b in held.iter().skip(i + 1) {
-                let near = meets(a.path, b.reach) || meets(b.path, a.reach);
-                if let Some(c) = near
-                    .then(|| self.pair(&a.flight, &b.flight, limit))
-                    .flatten()
-                {
-                    out.push(c);
-                }
-            }
+            out.extend(
+                held.iter()
+                    .skip(i + 1)
+                    .filter_map(|b| conflict(a, b, limit)),
+            );
         }
         out
     }
 
-    /// The conflict of `a` and `b`, if they have one.
-    fn pair(&self, a: &Flight, b: &Flight, limit: f64) -> Option<Conflict> {
-        let ab = self.inside(a, b, limit);
-        let ba = self.inside(b, a, limit);
-        let (a_in_b, b_in_a) = (ab.start <= ab.end, ba.start <= ba.end);
-        if !a_in_b && !b_in_a {
-            return None;
-        }
-        let best = if ab.value >= ba.value { &ab } else { &ba };
-        let time = best.time;
-        Some(Conflict {
-            a: a.id.to_string(),
-            b: b.id.to_string(),
-            a_in_b,
-            b_in_a,
-            start: ab.start.min(ba.start),
-            end: ab.end.max(ba.end),
-            max_value: best.value,
-            time,
-            positions: [position(a, time)?, position(b, time)?],
-        })
+    /// The filed flights, by id, for pair tests at `limit`.
+    pub(crate) fn held_flights(&self, limit: f64) -> Vec<Held<'_>> {
+        self.flights()
+            .filter_map(|f| {
+                let parts = f.units.iter().map(|&u| self.unit_parts(u as usize).first());
+                Held::new(f.id, f.track, parts.collect::<Option<_>>()?, limit)
+            })
+            .collect()
     }
+}
 
-    /// When `x` is in `y`'s field at or above `limit` while both are there, and the largest
-    /// value: each piece between the instants where `x` turns or `y`'s active vertex changes
-    /// has one peak (golden-section search), the limit crossed at most once on either side of
-    /// it (bisection).
-    fn inside(&self, x: &Flight, y: &Flight, limit: f64) -> Inside {
-        let mut out = Inside {
-            start: f64::INFINITY,
-            end: f64::NEG_INFINITY,
-            value: 0.0,
-            time: 0.0,
+/// The conflict of `a` and `b` at `limit`, if they have one (`a` named first).
+pub(crate) fn conflict(a: &Held, b: &Held, limit: f64) -> Option<Conflict> {
+    if !meets(a.path, b.reach) && !meets(b.path, a.reach) {
+        return None;
+    }
+    let ab = inside(a, b, limit);
+    let ba = inside(b, a, limit);
+    let (a_in_b, b_in_a) = (ab.start <= ab.end, ba.start <= ba.end);
+    if !a_in_b && !b_in_a {
+        return None;
+    }
+    let best = if ab.value >= ba.value { &ab } else { &ba };
+    let time = best.time;
+    Some(Conflict {
+        a: a.id.to_string(),
+        b: b.id.to_string(),
+        a_in_b,
+        b_in_a,
+        start: ab.start.min(ba.start),
+        end: ab.end.max(ba.end),
+        max_value: best.value,
+        time,
+        positions: [position(a.track, time)?, position(b.track, time)?],
+    })
+}
+
+/// When `x` is in `y`'s field at or above `limit` while both are there, and the largest
+/// value: each piece between the instants where `x` turns or `y`'s active vertex changes
+/// has one peak (golden-section search), the limit crossed at most once on either side of
+/// it (bisection).
+fn inside(x: &Held, y: &Held, limit: f64) -> Inside {
+    let mut out = Inside {
+        start: f64::INFINITY,
+        end: f64::NEG_INFINITY,
+        value: 0.0,
+        time: 0.0,
+    };
+    let (xt, yw) = (&x.track.times, &y.track.windows);
+    let (Some(&x0), Some(&x1), Some(y0), Some(y1)) = (xt.first(), xt.last(), yw.first(), yw.last())
+    else {
+        return out;
+    };
+    let (t0, t1) = (x0.max(y0.0), x1.min(y1.1));
+    let mut cuts: Vec<f64> = xt.iter().copied().chain(yw.iter().map(|w| w.0)).collect();
+    cuts.extend([t0, t1]);
+    cuts.retain(|&t| t >= t0 && t <= t1);
+    crate::math::sort_f64(&mut cuts);
+    cuts.dedup();
+    let q_cut = -limit.ln();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        // The vertex of y active on the piece; a piece whose stretch of x's line stays
+        // outside its reach at the limit is below it throughout.
+        let Some(part) = vertex_part(y, a) else {
+            continue;
         };
-        let (xt, yw) = (&x.track.times, &y.track.windows);
-        let (Some(&x0), Some(&x1), Some(y0), Some(y1)) =
-            (xt.first(), xt.last(), yw.first(), yw.last())
-        else {
-            return out;
-        };
-        let (t0, t1) = (x0.max(y0.0), x1.min(y1.1));
-        let mut cuts: Vec<f64> = xt.iter().copied().chain(yw.iter().map(|w| w.0)).collect();
-        cuts.extend([t0, t1]);
-        cuts.retain(|&t| t >= t0 && t <= t1);
-        crate::math::sort_f64(&mut cuts);
-        cuts.dedup();
-        let q_cut = -limit.ln();
-        for w in cuts.windows(2) {
-            let (a, b) = (w[0], w[1]);
-            // The vertex of y active on the piece; a piece whose stretch of x's line stays
-            // outside its reach at the limit is below it throughout.
-            let Some(part) = self.vertex_part(y, a) else {
-                continue;
+        let line = Aabb::of_points([a, b].into_iter().filter_map(|t| position(x.track, t)));
+        if !line.is_some_and(|l| meets(l, part.reach(q_cut))) {
+            continue;
+        }
+        // −σ, as the minimisers take it.
+        let mut f = |t: f64| -value_at(x.track, part, t.max(a).min(b));
+        let (tm, fm) = golden(&mut f, a, b);
+        if -fm > out.value {
+            (out.value, out.time) = (-fm, tm);
+        }
+        if -fm >= limit && out.start > out.end {
+            out.start = if -f(a) >= limit {
+                a
+            } else {
+                crossing(&mut f, tm, a, -limit)
             };
-            let line = Aabb::of_points([a, b].into_iter().filter_map(|t| position(x, t)));
-            if !line.is_some_and(|l| meets(l, part.reach(q_cut))) {
-                continue;
-            }
-            // −σ, as the minimisers take it.
-            let mut f = |t: f64| -value_at(x, part, t.max(a).min(b));
-            let (tm, fm) = golden(&mut f, a, b);
-            if -fm > out.value {
-                (out.value, out.time) = (-fm, tm);
-            }
-            if -fm >= limit && out.start > out.end {
-                out.start = if -f(a) >= limit {
-                    a
-                } else {
-                    crossing(&mut f, tm, a, -limit)
-                };
-            }
-            if -fm >= limit {
-                out.end = if -f(b) >= limit {
-                    b
-                } else {
-                    crossing(&mut f, tm, b, -limit)
-                };
-            }
         }
-        out
+        if -fm >= limit {
+            out.end = if -f(b) >= limit {
+                b
+            } else {
+                crossing(&mut f, tm, b, -limit)
+            };
+        }
     }
+    out
+}
 
-    /// The part of `y`'s vertex unit active at `t`.
-    fn vertex_part(&self, y: &Flight, t: f64) -> Option<&Part> {
-        let windows = &y.track.windows;
-        let k = windows.partition_point(|w| w.1 <= t);
-        windows.get(k).filter(|w| w.0 <= t)?;
-        self.unit_parts(*y.units.get(k)? as usize).first()
-    }
+/// The part of `y`'s vertex unit active at `t`.
+fn vertex_part<'a>(y: &Held<'a>, t: f64) -> Option<&'a Part> {
+    let windows = &y.track.windows;
+    let k = windows.partition_point(|w| w.1 <= t);
+    windows.get(k).filter(|w| w.0 <= t)?;
+    y.parts.get(k).copied()
 }
 
 /// σ of `part` at `x`'s position at `t`.
 #[inline(never)]
-fn value_at(x: &Flight, part: &Part, t: f64) -> f64 {
+fn value_at(x: &Track, part: &Part, t: f64) -> f64 {
     position(x, t).map_or(0.0, |p| crate::math::exp(-part.q_at(p)))
 }
 
@@ -211,8 +226,8 @@ struct Inside {
 
 /// Where flight `x` is at `t`: linear between its vertex times, at its first position before
 /// it leaves and at its last after it arrives.
-fn position(x: &Flight, t: f64) -> Option<DVec2> {
-    let (times, positions) = (&x.track.times, &x.track.positions);
+fn position(x: &Track, t: f64) -> Option<DVec2> {
+    let (times, positions) = (&x.times, &x.positions);
     let k = times.partition_point(|&s| s < t);
     let Some((&t1, &p1)) = times.get(k).zip(positions.get(k)) else {
         return positions.last().copied();

@@ -16,6 +16,9 @@ pub enum NoRoute {
     /// The best route found still reaches the limit (possible under the union rule only,
     /// whose sum of units can reach it between the grid's centres).
     NotCompliant { max_value: f64, limit: f64 },
+    /// Every route found, filed as asked, would conflict with this filed flight (format §8.4:
+    /// one of the two in the other's field at the limit).
+    Conflict(String),
 }
 
 impl fmt::Display for NoRoute {
@@ -33,6 +36,11 @@ impl fmt::Display for NoRoute {
                 f,
                 "the best route found reaches {max_value} (limit {limit}) between grid cells; \
                  a finer resolution may find a compliant one"
+            ),
+            NoRoute::Conflict(id) => write!(
+                f,
+                "filed as planned, the flight would conflict with filed flight {id:?} (one in \
+                 the other's field at the limit); a later departure may find a way"
             ),
             NoRoute::Enclosed { cells, resolution } => write!(
                 f,

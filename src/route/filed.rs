@@ -11,11 +11,13 @@
 //! vertex: the vertex comes twice, when the hover starts and when it ends.
 
 use super::check::validate_positions;
+use super::conflicts::{conflict, Held};
 use super::segment::seg_length;
-use super::{flight_ends, validate_when, Hover, RouteError, Timing, When};
+use super::{flight_ends, validate_when, Hover, NoRoute, RouteError, Timing, When};
 use crate::error::Issue;
-use crate::field::{Field, Metric, Touched};
+use crate::field::{Field, LiveReader, Metric, Touched};
 use crate::options::{Instant, OptionError};
+use crate::rgeojson::filed_track;
 use glam::DVec2;
 use std::fmt;
 
@@ -59,10 +61,7 @@ impl FileInput {
             }
         };
         validate_when(When::Flown(timing), None)?;
-        let metric = self
-            .repulsion
-            .map(|a| Metric::new(a).map_err(|m| OptionError::invalid("repulsion", m)))
-            .transpose()?;
+        let metric = super::options::metric_of(self.repulsion)?;
         Ok(FileRequest { timing, metric })
     }
 }
@@ -123,8 +122,48 @@ impl Field {
         hovers: &[Hover],
         req: &FileRequest,
     ) -> Result<Touched, FlightError> {
+        let Some(&reader) = self.live_reader() else {
+            let e = Issue::error(String::new(), "this field takes no temporary units");
+            return Err(FlightError::Field(e));
+        };
+        let (positions, times, metric) = self.flight_track((route, hovers), req, &reader)?;
+        Ok(self.file_track(id, (&positions, &times), metric, &reader))
+    }
+
+    /// Whether flight `route` (hovering at `hovers`), filed as `req` asks, would keep clear of
+    /// the flights `held` at `limit` both ways, as [`Field::conflicts`] counts conflicts: `Err`
+    /// naming the first flight it would conflict with, or why it could not be filed.
+    pub(crate) fn clear_if_filed(
+        &self,
+        (route, hovers): (&[DVec2], &[Hover]),
+        req: &FileRequest,
+        held: &[Held],
+        limit: f64,
+    ) -> Result<(), RouteError> {
+        // A field without a reader takes no flights: none is held.
+        let Some(reader) = self.live_reader().filter(|_| !held.is_empty()) else {
+            return Ok(());
+        };
+        let (positions, times, metric) = self.flight_track((route, hovers), req, reader)?;
+        let (track, parts) = filed_track(&positions, &times, self.mode(), metric);
+        let new = Held::new("", &track, parts.iter().collect(), limit)
+            .ok_or(RouteError::TooFewPositions(positions.len()))?;
+        match held.iter().find_map(|a| conflict(a, &new, limit)) {
+            Some(c) => Err(RouteError::NoRoute(NoRoute::Conflict(c.a))),
+            None => Ok(()),
+        }
+    }
+
+    /// The vertices of flight `route` (hovering at `hovers`) as filed at `req` in a field read
+    /// by `reader`, their times and its repulsion.
+    fn flight_track(
+        &self,
+        (route, hovers): (&[DVec2], &[Hover]),
+        req: &FileRequest,
+        reader: &LiveReader,
+    ) -> Result<(Vec<DVec2>, Vec<f64>, Metric), RouteError> {
         if route.len() < 2 {
-            return Err(RouteError::TooFewPositions(route.len()).into());
+            return Err(RouteError::TooFewPositions(route.len()));
         }
         validate_positions(self.mode(), route)?;
         validate_hovers(hovers, route.len())?;
@@ -134,14 +173,12 @@ impl Field {
             .collect();
         let total: f64 = lengths.iter().sum();
         if total <= 0.0 {
-            return Err(RouteError::NotARoute("a flight's route has no length".into()).into());
+            return Err(RouteError::NotARoute(
+                "a flight's route has no length".into(),
+            ));
         }
         let hovered: f64 = hovers.iter().map(|h| h.seconds).sum();
         flight_ends(req.timing, total + hovered * req.timing.speed)?;
-        let Some(&reader) = self.live_reader() else {
-            let e = Issue::error(String::new(), "this field takes no temporary units");
-            return Err(FlightError::Field(e));
-        };
         let (max, metric) = (reader.max_positions, req.metric.unwrap_or(reader.metric));
         // Vertices no farther apart than the repulsion's smaller half-axis, and no more of
         // them than the load takes (half of it: the cuts round up).
@@ -152,9 +189,9 @@ impl Field {
         let (positions, times) = track_of((route, hovers), &lengths, req.timing, step);
         if positions.len() > max {
             let e = "the track would have more vertices than the load's maxPositions";
-            return Err(RouteError::NotARoute(e.into()).into());
+            return Err(RouteError::NotARoute(e.into()));
         }
-        Ok(self.file_track(id, (&positions, &times), metric, &reader))
+        Ok((positions, times, metric))
     }
 }
 

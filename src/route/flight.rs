@@ -15,9 +15,9 @@ use super::epochs::{self, Layout};
 use super::error::RouteError;
 use super::segment::{seg_length, Limit};
 use super::sipp::{self, Motion, Step};
-use super::{CheckOptions, Plan, PlanOptions, RouteReport, Timing, When};
+use super::{CheckOptions, FileRequest, Plan, PlanOptions, RouteReport, Timing, When};
 use crate::altitude::Height;
-use crate::field::Field;
+use crate::field::{Field, Metric};
 use glam::DVec2;
 
 /// How a space-time plan may hover: `max` seconds at most per hover, `cost_per_second` added to
@@ -26,6 +26,24 @@ use glam::DVec2;
 pub struct Wait {
     pub max: f64,
     pub cost_per_second: f64,
+}
+
+/// A space-time plan's terms: how it may hover, and the repulsion the flight will be filed with
+/// (`None`: the load's `defaultRepulsion`, as [`Field::file_flight`] takes it), so that filed
+/// it keeps clear of the flights filed before it both ways (format §5.5).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SpaceTime {
+    pub wait: Wait,
+    pub repulsion: Option<Metric>,
+}
+
+impl From<Wait> for SpaceTime {
+    fn from(wait: Wait) -> Self {
+        SpaceTime {
+            wait,
+            repulsion: None,
+        }
+    }
 }
 
 /// A hover of a plan: at vertex `vertex`, for `seconds`.
@@ -43,13 +61,20 @@ struct Flight {
     free_from: Vec<f64>,
 }
 
+/// Whether a flight (its waypoints and hovers), filed, would keep clear of the flights filed
+/// before it.
+type Clear<'a> = &'a dyn Fn(&[DVec2], &[Hover]) -> bool;
+
 /// Shortening passes over the waypoints at most.
 const PASSES: usize = 4;
 
 impl Field {
-    /// A space-time plan of a flight at `timing` (see the module notes); `wait`: how it may
-    /// hover (`max` 0: never). The plan's report is the flown check of its legs (unit indices
-    /// are this field's) and its `waits` the hovers.
+    /// A space-time plan of a flight at `timing` (see the module notes); `st`: how it may
+    /// hover (`max` 0: never) and how it will be filed. The plan's report is the flight's flown
+    /// check (unit indices are this field's) and its `waits` the hovers. Filed as `st` says, the
+    /// plan has no conflict at the plan's limit with a flight filed in this field (either way,
+    /// as [`Field::conflicts`] counts them): a plan that would is not returned, and when every
+    /// plan found would, the error names a flight it would conflict with.
     #[inline(never)]
     pub fn plan_route_space_time(
         &self,
@@ -58,14 +83,27 @@ impl Field {
         opts: &mut PlanOptions,
         timing: Timing,
         alt: Option<Height>,
-        wait: Wait,
+        st: SpaceTime,
     ) -> Result<Plan, RouteError> {
         validate_positions(self.mode(), &[from, to])?;
         validate_limit_lambda(opts.limit, opts.lambda)?;
         super::validate_when(When::Flown(timing), alt)?;
+        let wait = st.wait;
         validate_wait(wait)?;
-        let conservative = self.plan_route_timed(from, to, opts, When::Flown(timing), alt);
-        let spaced = self.space_time(from, to, opts, timing, alt, wait)?;
+        let held = self.held_flights(opts.limit);
+        let filing = FileRequest {
+            timing,
+            metric: st.repulsion,
+        };
+        let limit = opts.limit;
+        let clear = |route: &[DVec2], hovers: &[Hover]| {
+            self.clear_if_filed((route, hovers), &filing, &held, limit)
+        };
+        let conservative = self
+            .plan_route_timed(from, to, opts, When::Flown(timing), alt)
+            .and_then(|c| clear(&c.positions, &c.waits).map(|()| c));
+        let is_clear = |route: &[DVec2], hovers: &[Hover]| clear(route, hovers).is_ok();
+        let spaced = self.space_time(from, to, opts, timing, alt, (wait, &is_clear))?;
         let total = |p: &Plan| p.report.cost + wait.cost_per_second * hovered(p);
         match (conservative, spaced) {
             (Ok(c), Some(s)) if total(&s) < total(&c) => Ok(s),
@@ -84,15 +122,15 @@ impl Field {
         r: &mut super::PlanRequest,
     ) -> Result<Plan, RouteError> {
         match (r.space_time, r.when) {
-            (Some(w), When::Flown(t)) => {
-                self.plan_route_space_time(from, to, &mut r.options, t, r.altitude, w)
+            (Some(st), When::Flown(t)) => {
+                self.plan_route_space_time(from, to, &mut r.options, t, r.altitude, st)
             }
             _ => self.plan_route_timed(from, to, &mut r.options, r.when, r.altitude),
         }
     }
 
-    /// The space-time plan, `None` when the search finds none within its horizon or the flight
-    /// is not compliant flown.
+    /// The space-time plan, `None` when the search finds none within its horizon, or the
+    /// flight is not compliant flown or not `clear` (filed, it would conflict).
     #[inline(never)]
     fn space_time(
         &self,
@@ -101,7 +139,7 @@ impl Field {
         opts: &mut PlanOptions,
         timing: Timing,
         alt: Option<Height>,
-        wait: Wait,
+        (wait, clear): (Wait, Clear),
     ) -> Result<Option<Plan>, RouteError> {
         let (frame, lo, nx, ny, h) = super::plan::layout(self, from, to, opts)?;
         let layout = Layout {
@@ -154,12 +192,14 @@ impl Field {
             ..CheckOptions::default()
         };
         let fly = |f: &Flight| fly(self, f, &check, timing, alt, wait);
+        // Compliant flown, and filed it would conflict with no flight filed before it.
+        let accepted = |f: &Flight| fly(f).filter(|(r, h)| r.compliant && clear(&f.positions, h));
         let score = |f: &Flight| {
-            let (r, hovers) = fly(f).filter(|(r, _)| r.compliant)?;
+            let (r, hovers) = accepted(f)?;
             Some(r.cost + wait.cost_per_second * hovers.iter().map(|h| h.seconds).sum::<f64>())
         };
         let (flight, evaluations) = shorten(flight, &score);
-        let Some((report, waits)) = fly(&flight).filter(|(r, _)| r.compliant) else {
+        let Some((report, waits)) = accepted(&flight) else {
             return Ok(None);
         };
         Ok(Some(Plan {

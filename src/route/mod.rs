@@ -49,7 +49,7 @@ pub use check::{Timing, When};
 pub use conflicts::{Conflict, ConflictInput, CONFLICT_OPTIONS};
 pub use error::{NoRoute, RouteError};
 pub use filed::{FileInput, FileRequest, FlightError, FILE_OPTIONS};
-pub use flight::{Hover, Wait};
+pub use flight::{Hover, SpaceTime, Wait};
 pub use geojson::{
     json_text, plan_feature, read_hovers, read_position, read_route, LineGeometry, PlanFeature,
     PlanProperties,

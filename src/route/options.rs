@@ -2,8 +2,9 @@
 //! defaults, checks, and `time` / `departure` + `speed` combined into a [`When`].
 
 use super::along::profile_samples;
-use super::{CheckOptions, PlanOptions, RouteError, Timing, Wait, When};
+use super::{CheckOptions, PlanOptions, RouteError, SpaceTime, Timing, Wait, When};
 use crate::altitude::Height;
+use crate::field::Metric;
 use crate::options::{height_of, seconds_of, Instant, OptionError};
 
 /// The option names of `checkRoute`.
@@ -35,6 +36,7 @@ pub const PLAN_OPTIONS: &[&str] = &[
     "ground",
     "spaceTime",
     "wait",
+    "repulsion",
 ];
 
 /// The options of `checkRoute`, as callers give them.
@@ -104,6 +106,9 @@ pub struct PlanInput {
     /// Plan in space and time (format §5.5; default: when `wait` is given).
     pub space_time: Option<bool>,
     pub wait: Option<WaitInput>,
+    /// With `spaceTime`: the repulsion the flight will be filed with (none: the load's
+    /// `defaultRepulsion`).
+    pub repulsion: Option<[[f64; 2]; 2]>,
 }
 
 /// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
@@ -115,13 +120,13 @@ pub struct WaitInput {
 }
 
 /// A plan asked for: its options (no progress callback yet), when and at what altitude, and
-/// whether in space and time (with how it may hover).
+/// whether in space and time (with how it may hover and will be filed).
 #[derive(Debug)]
 pub struct PlanRequest<'a> {
     pub options: PlanOptions<'a>,
     pub when: When,
     pub altitude: Option<Height>,
-    pub space_time: Option<Wait>,
+    pub space_time: Option<SpaceTime>,
 }
 
 impl PlanInput {
@@ -151,22 +156,26 @@ impl PlanInput {
             max: w.max,
             cost_per_second: w.cost_per_second.unwrap_or(0.0),
         });
+        let repulsion = metric_of(self.repulsion)?;
         let space_time = match (self.space_time.unwrap_or(wait.is_some()), when) {
-            (false, _) if wait.is_some() => {
+            (false, _) if wait.is_some() || repulsion.is_some() => {
                 return Err(RouteError::BadOption(
-                    "wait needs spaceTime (hovers are planned in space and time)".into(),
+                    "wait and repulsion need spaceTime (hovers and filed flights are planned in space and time)".into(),
                 ))
             }
             (false, _) => None,
-            (true, When::Flown(_)) => Some(wait.unwrap_or_default()),
+            (true, When::Flown(_)) => Some(SpaceTime {
+                wait: wait.unwrap_or_default(),
+                repulsion,
+            }),
             (true, _) => {
                 return Err(RouteError::BadOption(
                     "spaceTime and wait need departure and speed (a flight)".into(),
                 ))
             }
         };
-        if let Some(w) = space_time {
-            super::flight::validate_wait(w)?;
+        if let Some(st) = space_time {
+            super::flight::validate_wait(st.wait)?;
         }
         Ok(PlanRequest {
             options,
@@ -175,6 +184,12 @@ impl PlanInput {
             space_time,
         })
     }
+}
+
+/// A `repulsion` option's matrix, checked (format §1.4).
+pub(crate) fn metric_of(a: Option<[[f64; 2]; 2]>) -> Result<Option<Metric>, OptionError> {
+    a.map(|a| Metric::new(a).map_err(|m| OptionError::invalid("repulsion", m)))
+        .transpose()
 }
 
 /// `time` (one instant), or `departure` and `speed` (a flight), or neither; `call` names the
@@ -290,7 +305,7 @@ mod tests {
         assert_eq!(flight(None, None).resolve().unwrap().space_time, None);
         assert_eq!(
             flight(Some(true), None).resolve().unwrap().space_time,
-            Some(Wait::default())
+            Some(Wait::default().into())
         );
         let hover = WaitInput {
             max: 30.0,
@@ -305,7 +320,7 @@ mod tests {
                 .resolve()
                 .unwrap()
                 .space_time,
-            Some(w)
+            Some(w.into())
         );
         let e = flight(Some(false), Some(hover.clone()))
             .resolve()
@@ -324,6 +339,23 @@ mod tests {
             instant.resolve().unwrap_err().to_string(),
             "invalid route option: spaceTime and wait need departure and speed (a flight)"
         );
+        // The repulsion the flight will be filed with: a space-time plan's, checked.
+        let filed = |space_time: Option<bool>, a: [[f64; 2]; 2]| PlanInput {
+            repulsion: Some(a),
+            ..flight(space_time, None)
+        };
+        let a = [[100.0, 0.0], [0.0, 100.0]];
+        let st = filed(Some(true), a).resolve().unwrap().space_time.unwrap();
+        assert_eq!(st.repulsion, Some(Metric::new(a).unwrap()));
+        for (space_time, a, name) in [
+            (None, a, "spaceTime"),
+            (Some(false), a, "spaceTime"),
+            (Some(true), [[1.0, 0.0], [0.0, -1.0]], "repulsion"),
+        ] {
+            let e = filed(space_time, a).resolve().unwrap_err();
+            assert_eq!(e.kind(), "option");
+            assert!(e.to_string().contains(name), "{e}");
+        }
     }
 
     /// Every name of the list is a member the input reads (a value of no option's type is

@@ -39,6 +39,16 @@ fn conflict_js(c: &Conflict) -> Result<JsValue, ArgError> {
     Ok(o)
 }
 
+/// The `repulsion` member of `options` (of `fileFlight`, `planRoute`), read by the load's
+/// matrix reader (one copy of it in the wasm); `None` when absent.
+pub(super) fn repulsion_of(options: &JsValue) -> Result<Option<[[f64; 2]; 2]>, JsValue> {
+    let repulsion = js_sys::Reflect::get(options, &"repulsion".into()).unwrap_or_default();
+    match repulsion.is_undefined() || repulsion.is_null() {
+        true => Ok(None),
+        false => Ok(Some(matrix_of(repulsion, "repulsion")?)),
+    }
+}
+
 impl From<FlightError> for JsValue {
     fn from(e: FlightError) -> JsValue {
         match e {
@@ -63,15 +73,10 @@ impl Field {
         // `departure` and `speed` read by the options' one reader, `repulsion` by the load's
         // matrix reader (one copy of each in the wasm), against fileFlight's own names.
         let o: CallOptionsInput = options_from_js(options.clone(), "fileFlight", FILE_OPTIONS)?;
-        let repulsion = js_sys::Reflect::get(&options, &"repulsion".into()).unwrap_or_default();
-        let repulsion = match repulsion.is_undefined() || repulsion.is_null() {
-            true => None,
-            false => Some(matrix_of(repulsion, "repulsion")?),
-        };
         let input = FileInput {
             departure: o.departure,
             speed: o.speed,
-            repulsion,
+            repulsion: repulsion_of(&options)?,
         };
         let request = input.resolve()?;
         // A space-time plan hovers where its `properties.waits` say.

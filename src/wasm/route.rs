@@ -24,8 +24,10 @@ pub(super) fn plan_options<'a>(
     options: JsValue,
 ) -> Result<(PlanRequest<'a>, Option<js_sys::Function>), JsValue> {
     let (options, on_progress) = take_on_progress(options)?;
-    let o: CallOptionsInput = options_from_js(options, "planRoute", PLAN_OPTIONS)?;
-    Ok((o.plan().resolve()?, on_progress))
+    let o: CallOptionsInput = options_from_js(options.clone(), "planRoute", PLAN_OPTIONS)?;
+    let mut input = o.plan();
+    input.repulsion = super::flights::repulsion_of(&options)?;
+    Ok((input.resolve()?, on_progress))
 }
 
 /// `onProgress` is a function, not data: taken out of a copy of the options before the rest

@@ -182,6 +182,15 @@ fn the_track_is_timed_from_the_route_lengths() {
     assert_eq!(b.units.len(), 21);
     let at = f.at(Some(T + 35.0), None);
     assert_eq!(at.value_at(DVec2::new(3.0, 40.0)), 1.0);
+    // Held from the departure to the arrival, not before nor after (format §8.4).
+    let w = &b.track.windows;
+    assert_eq!((w[0].0, w[20].1), (T, t[20]));
+    assert!((w[0].1 - (T + 1.25)).abs() < 1e-6 && w[19].1 == w[20].0);
+    let (pad, dest) = (DVec2::new(3.0, -100.0), DVec2::new(3.0, 100.0));
+    assert!(f.at(Some(T - 0.1), None).value_at(pad) < 1e-12);
+    assert_eq!(f.at(Some(T), None).value_at(pad), 1.0);
+    assert_eq!(f.at(Some(t[20] - 0.1), None).value_at(dest), 1.0);
+    assert!(f.at(Some(t[20]), None).value_at(dest) < 1e-12);
 }
 
 #[test]

@@ -120,7 +120,7 @@ fn a_crossing_track_is_crossed_where_the_agent_is_not_instead_of_around_its_futu
             &mut options(1000.0),
             timing,
             None,
-            Wait::default(),
+            Wait::default().into(),
         )
         .unwrap();
     assert!(cons.report.length > 1500.0, "{}", cons.report.length);
@@ -133,7 +133,14 @@ fn a_crossing_track_is_crossed_where_the_agent_is_not_instead_of_around_its_futu
         ..timing
     };
     let behind = f
-        .plan_route_space_time(from, to, &mut options(1000.0), later, None, Wait::default())
+        .plan_route_space_time(
+            from,
+            to,
+            &mut options(1000.0),
+            later,
+            None,
+            Wait::default().into(),
+        )
         .unwrap();
     assert!(behind.report.length < 1001.0, "{}", behind.report.length);
     assert_flown_compliant(&f, &behind, later);
@@ -233,7 +240,7 @@ fn small_scenes_cost_within_one_percent_of_a_dense_time_expanded_search() {
             let p = small_problem(wait);
             let reference = reference_cost(&f, &p, 20 * 40 + 2, 20 * 40 + 37).unwrap();
             let plan = f
-                .plan_route_space_time(from, to, &mut small_options(), timing, None, wait)
+                .plan_route_space_time(from, to, &mut small_options(), timing, None, wait.into())
                 .unwrap();
             assert_flown_compliant(&f, &plan, timing);
             let mine = total(&plan, wait);
@@ -269,7 +276,7 @@ fn space_time_plans_are_never_worse_than_conservative_ones() {
                 &mut small_options(),
                 timing,
                 None,
-                Wait::default(),
+                Wait::default().into(),
             )
             .unwrap();
         assert_flown_compliant(&f, &plan, timing);
@@ -308,7 +315,7 @@ fn a_drone_hovers_while_an_agent_holds_the_only_opening_and_only_when_allowed() 
         cost_per_second: 1.0,
     };
     let plan = f
-        .plan_route_space_time(from, to, &mut options(200.0), timing, None, wait)
+        .plan_route_space_time(from, to, &mut options(200.0), timing, None, wait.into())
         .unwrap();
     assert_flown_compliant(&f, &plan, timing);
     let hovered: f64 = plan.waits.iter().map(|w| w.seconds).sum();
@@ -317,7 +324,9 @@ fn a_drone_hovers_while_an_agent_holds_the_only_opening_and_only_when_allowed() 
     assert!(plan.report.length < 1100.0, "{}", plan.report.length);
     // A shorter longest wait is kept too.
     let short = Wait { max: 8.0, ..wait };
-    if let Ok(p) = f.plan_route_space_time(from, to, &mut options(200.0), timing, None, short) {
+    if let Ok(p) =
+        f.plan_route_space_time(from, to, &mut options(200.0), timing, None, short.into())
+    {
         assert!(
             p.waits.iter().all(|w| w.seconds <= 8.0 + 1e-9),
             "{:?}",
@@ -326,8 +335,14 @@ fn a_drone_hovers_while_an_agent_holds_the_only_opening_and_only_when_allowed() 
         assert_flown_compliant(&f, &p, timing);
     }
     // Without `wait` it never hovers (and the conservative plan finds no way at all).
-    let none =
-        f.plan_route_space_time(from, to, &mut options(200.0), timing, None, Wait::default());
+    let none = f.plan_route_space_time(
+        from,
+        to,
+        &mut options(200.0),
+        timing,
+        None,
+        Wait::default().into(),
+    );
     if let Ok(p) = &none {
         assert!(p.waits.is_empty());
         assert_flown_compliant(&f, p, timing);
@@ -374,7 +389,7 @@ fn crossing_timings() {
                 &mut options(1000.0),
                 timing,
                 None,
-                Wait::default(),
+                Wait::default().into(),
             )
             .unwrap()
         });

@@ -4,7 +4,7 @@
 //! flies round the first flight's whole track.
 
 use rgeofield::options::Instant;
-use rgeofield::route::{FileInput, FileRequest, Plan, PlanOptions, Timing, Wait, When};
+use rgeofield::route::{FileInput, FileRequest, Plan, PlanOptions, SpaceTime, Timing, Wait, When};
 use rgeofield::{load_str, DVec2, Field, LoadOptions};
 
 /// Departure of the first flight: 2026-06-01T14:00:00Z.
@@ -50,8 +50,13 @@ fn options() -> PlanOptions<'static> {
     }
 }
 
+/// The space-time plan of a flight to be filed as [`request`] says.
 fn space_time(f: &Field, from: DVec2, to: DVec2, departure: f64, wait: Wait) -> Plan {
-    f.plan_route_space_time(from, to, &mut options(), timing(departure), None, wait)
+    let st = SpaceTime {
+        wait,
+        repulsion: request(departure).metric,
+    };
+    f.plan_route_space_time(from, to, &mut options(), timing(departure), None, st)
         .unwrap()
 }
 
@@ -107,6 +112,52 @@ fn the_second_of_two_crossing_flights_passes_behind_the_first_and_files_without_
     let alone = space_time(&field(), from, to, departure, Wait::default());
     assert!(alone.report.length < 200.0 + 1e-6);
     assert_eq!(conflicts_when_filed(&f, &alone, true, departure), 1);
+}
+
+/// The held-vertex model is not symmetric (format §8.4): "b", leaving at `T − 5.75`, passes
+/// just behind "a", compliant against the vertices the field holds "a" at, while "a", flying
+/// on, comes within the limit of a vertex the field would hold "b" at (up to half a spacing
+/// from where "b" flies). The plan checks that side too, filed as it will be: it keeps a little
+/// wider, and filed, neither is in the other's field at the limit.
+#[test]
+fn a_flight_planned_just_behind_another_files_without_conflict_either_way() {
+    let (f, from, to, _) = first_filed();
+    let departure = T - 5.75;
+    let plan = space_time(&f, from, to, departure, Wait::default());
+    assert!(plan.report.compliant);
+    // Behind "a", not round its track (more than 215 long: see the test above).
+    assert!(plan.report.length < 205.0, "{}", plan.report.length);
+    let mut g = f.clone();
+    g.file_flight_hovering("b", &plan.positions, &plan.waits, &request(departure))
+        .unwrap();
+    assert_eq!(g.conflicts(LIMIT), []);
+    // Not vacuous: the two come close.
+    let closest = g.conflicts(1e-6);
+    assert!(
+        closest.first().is_some_and(|c| c.max_value > 0.3),
+        "{closest:?}"
+    );
+}
+
+/// A flight to be filed with a repulsion whose field would reach "a" wherever the plan can go
+/// is refused, naming "a"; with the load's default repulsion (tiny here) it is planned.
+#[test]
+fn a_plan_whose_filed_field_would_reach_an_earlier_flight_is_refused_naming_it() {
+    let (f, from, to, departure) = first_filed();
+    let wide = SpaceTime {
+        wait: Wait::default(),
+        repulsion: Some(rgeofield::Metric::new([[1e4, 0.0], [0.0, 1e4]]).unwrap()),
+    };
+    let timing = timing(departure);
+    let e = f
+        .plan_route_space_time(from, to, &mut options(), timing, None, wide)
+        .unwrap_err();
+    assert_eq!(e.kind(), "no-route");
+    assert!(e.to_string().contains("filed flight \"a\""), "{e}");
+    let default = SpaceTime::from(Wait::default());
+    assert!(f
+        .plan_route_space_time(from, to, &mut options(), timing, None, default)
+        .is_ok());
 }
 
 #[test]
