@@ -52,11 +52,17 @@ describe("planRoute spaceTime", () => {
     field.free();
   });
 
-  test("wait and spaceTime need a flight; wait needs spaceTime", () => {
+  test("wait and spaceTime need a flight; wait and repulsion need spaceTime", () => {
     const field = scene();
     assert.throws(() => field.planRoute(from, to, { spaceTime: true }), /spaceTime and wait need departure and speed/);
-    assert.throws(() => field.planRoute(from, to, { ...base, departure: T, spaceTime: false, wait: { max: 5 } }), /wait needs spaceTime/);
+    assert.throws(() => field.planRoute(from, to, { ...base, departure: T, spaceTime: false, wait: { max: 5 } }), /wait and repulsion need spaceTime/);
     assert.throws(() => field.planRoute(from, to, { ...base, departure: T, wait: { max: -1 } }), /wait\.max must be a finite number/);
+    const repulsion = [[100, 0], [0, 100]];
+    assert.throws(() => field.planRoute(from, to, { ...base, departure: T, repulsion }), /wait and repulsion need spaceTime/);
+    assert.throws(() => field.planRoute(from, to, { ...base, departure: T, spaceTime: true, repulsion: [[1, 0], [0, -1]] }),
+      (e) => e.kind === "option" && /repulsion/.test(e.message));
+    assert.throws(() => rg.validateOptions("plan", { ...base, departure: T, spaceTime: true, repulsion: "wide" }),
+      (e) => e.kind === "option" && /repulsion/.test(e.message));
     field.free();
   });
 });
@@ -66,10 +72,12 @@ describe("planRoute spaceTime", () => {
 describe("planRoute spaceTime among filed flights", () => {
   const REPULSION = [[100, 0], [0, 100]];
   const flight = (departure) => ({ limit: 0.5, lambda: 0.2, resolution: 2, margin: 80, departure, speed: 10 });
+  // In space and time, planned for the repulsion it is filed with.
+  const spaceTime = (departure) => ({ ...flight(departure), spaceTime: true, repulsion: REPULSION });
   const filed = (departure) => ({ departure, speed: 10, repulsion: REPULSION });
   const twoFlights = () => {
     const field = rg.Field.fromRGeoJSON({ type: "Point", coordinates: [-5000, -5000] }, { coordinates: "planar" });
-    const a = field.planRoute([-40, 0], [40, 0], { ...flight(T), spaceTime: true });
+    const a = field.planRoute([-40, 0], [40, 0], spaceTime(T));
     field.fileFlight("a", a, filed(T));
     return field;
   };
@@ -77,7 +85,7 @@ describe("planRoute spaceTime among filed flights", () => {
 
   test("the second passes behind the first, shorter than the conservative plan, and files without conflict", () => {
     const field = twoFlights();
-    const plan = field.planRoute(from, to, { ...flight(departure), spaceTime: true });
+    const plan = field.planRoute(from, to, spaceTime(departure));
     const conservative = field.planRoute(from, to, flight(departure));
     assert.equal(plan.properties.compliant, true);
     assert.ok(plan.properties.length < conservative.properties.length - 10,
@@ -95,7 +103,7 @@ describe("planRoute spaceTime among filed flights", () => {
 
   test("a plan that hovers is filed with its hovers", () => {
     const field = twoFlights();
-    const plan = field.planRoute(from, to, { ...flight(departure), wait: { max: 30 } });
+    const plan = field.planRoute(from, to, { ...spaceTime(departure), wait: { max: 30 } });
     assert.ok(plan.properties.waits?.length > 0, "it waits for the first flight to pass");
     assert.ok(plan.properties.length < 201, `length ${plan.properties.length}`);
     field.fileFlight("b", plan, filed(departure));
@@ -105,6 +113,19 @@ describe("planRoute spaceTime among filed flights", () => {
     assert.equal(field.conflicts({ limit: 0.5 }).length, 1);
     const bad = { ...plan, properties: { ...plan.properties, waits: [{ vertex: plan.geometry.coordinates.length - 1, seconds: 1 }] } };
     assert.throws(() => field.fileFlight("b", bad, filed(departure)), /a hover must be at a vertex before the last/);
+    field.free();
+  });
+
+  test("just behind the first, the second keeps clear both ways: neither in the other's field filed", () => {
+    // Leaving 5.75 s before "a", "b" would pass so close behind it that "a", flying on, met a
+    // vertex the field holds "b" at (format §8.4); planned for its repulsion, it keeps wider.
+    const field = twoFlights();
+    const late = T - 5750;
+    const plan = field.planRoute(from, to, spaceTime(late));
+    assert.ok(plan.properties.length < 205, `length ${plan.properties.length}`);
+    field.fileFlight("b", plan, filed(late));
+    assert.deepEqual(field.conflicts({ limit: 0.5 }), []);
+    assert.ok(field.conflicts({ limit: 1e-6 })[0]?.maxValue > 0.3, "the two come close");
     field.free();
   });
 });

@@ -161,8 +161,16 @@ export class FleetRun {
   planOptions(departure) {
     const { limit, lambda, speed, wait } = this.o;
     const base = { limit, lambda, departure, speed };
-    if (this.mode === "spaceTime") return wait ? { ...base, spaceTime: true, wait } : { ...base, spaceTime: true };
-    return base;
+    if (this.mode !== "spaceTime") return base;
+    // Planned for the repulsion it is filed with: filed, it keeps clear of the earlier flights both ways.
+    const st = { ...base, spaceTime: true, repulsion: this.repulsion() };
+    return wait ? { ...st, wait } : st;
+  }
+
+  /** The repulsion each flight is filed with: kernel² · I. */
+  repulsion() {
+    const k2 = this.o.kernel ** 2;
+    return [[k2, 0], [0, k2]];
   }
 
   /** Flights landed before `time` leave the live field. */
@@ -262,7 +270,7 @@ export class FleetRun {
     }
     const { plan, departure, delays, check } = planned;
     this.holdPads(r, departure, check.arrival);
-    const flight = { departure, speed: this.o.speed, repulsion: [[this.o.kernel ** 2, 0], [0, this.o.kernel ** 2]] };
+    const flight = { departure, speed: this.o.speed, repulsion: this.repulsion() };
     this.live.fileFlight(r.id, plan, flight);
     this.ledger.fileFlight(r.id, plan, flight);
     this.landings.push({ id: r.id, arrival: check.arrival });
