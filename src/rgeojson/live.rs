@@ -6,9 +6,7 @@ use super::feature::Inherited;
 use super::path::Path;
 use super::{container, describe, feature, geometry, read, repeats};
 use crate::error::{quoted, Issue};
-use crate::field::{
-    check_expiry, Field, LiveReader, LiveUnits, Metric, Part, Touched, Track, UnitInfo,
-};
+use crate::field::{check_expiry, Field, LiveReader, LiveUnits, Metric, Touched, Track, UnitInfo};
 use crate::time::{parse_rfc3339, TimeWindow};
 use glam::DVec2;
 use serde_json::Value;
@@ -133,16 +131,25 @@ fn track(
     for (i, c) in coords.iter().enumerate() {
         positions.push(read::position(c, &coords_path.index(i), r.mode)?);
     }
-    let parts = positions
-        .iter()
-        .map(|&p| geometry::point_part(p, r.mode, metric))
-        .collect();
-    Ok(track_units(info, root, parts, &vertex_windows(&at, true)))
+    Ok(track_units(
+        info,
+        root,
+        (r.mode, metric),
+        (&positions, &at),
+        true,
+    ))
 }
 
-/// The point units of a track: vertex `i`'s unit holds `parts[i]` (a point part) and is
-/// active in `windows[i]`; each keeps `info` but its path, kind and time.
-fn track_units(info: UnitInfo, root: &str, parts: Vec<Part>, windows: &[(f64, f64)]) -> LiveUnits {
+/// The point units of a track: vertex `i` at `positions[i]` with `metric`, active in its
+/// [`vertex_window`] of `at` (`beyond`: as far out at the ends as their neighbours); each
+/// keeps `info` but its path, kind and time.
+fn track_units(
+    info: UnitInfo,
+    root: &str,
+    (mode, metric): (crate::geo::CoordMode, Metric),
+    (positions, at): (&[DVec2], &[f64]),
+    beyond: bool,
+) -> LiveUnits {
     // Each vertex's unit keeps the feature's properties but the track's times (ten copies of
     // ten times would be most of an agent's update).
     let mut info = info;
@@ -153,8 +160,10 @@ fn track_units(info: UnitInfo, root: &str, parts: Vec<Part>, windows: &[(f64, f6
         kept.remove("times");
         info.properties = std::sync::Arc::new(Value::Object(kept));
     }
-    let mut out = Vec::with_capacity(parts.len());
-    for (i, (part, &(start, end))) in parts.into_iter().zip(windows).enumerate() {
+    let mut out = Vec::with_capacity(positions.len());
+    for (i, &vertex) in positions.iter().enumerate() {
+        let vparts = vec![geometry::point_part(vertex, mode, metric)];
+        let (start, end) = vertex_window(at, i, beyond);
         let mut vinfo = info.clone();
         // As coords_path.index(i).render(), without walking the path for every vertex.
         vinfo.path = format!("{root}.geometry.coordinates[{i}]");
@@ -167,30 +176,9 @@ fn track_units(info: UnitInfo, root: &str, parts: Vec<Part>, windows: &[(f64, f6
             }
             .into(),
         );
-        out.push((vinfo, vec![part]));
+        out.push((vinfo, vparts));
     }
     out
-}
-
-/// The track of a flight filed through `positions` (input coordinates in `mode`) at `times`
-/// (increasing), and its vertices' point parts of repulsion `metric`: vertex `i` is held in its
-/// window of [`vertex_windows`], from the flight's departure to its arrival (format §8.4).
-pub(crate) fn filed_track(
-    positions: &[DVec2],
-    times: &[f64],
-    mode: crate::geo::CoordMode,
-    metric: Metric,
-) -> (Track, Vec<Part>) {
-    let parts = positions
-        .iter()
-        .map(|&p| geometry::point_part(p, mode, metric))
-        .collect();
-    let track = Track {
-        positions: positions.to_vec(),
-        times: times.to_vec(),
-        windows: vertex_windows(times, false),
-    };
-    (track, parts)
 }
 
 impl Field {
@@ -215,9 +203,26 @@ impl Field {
             properties: std::sync::Arc::new(Value::Object(Default::default())),
             ..UnitInfo::default()
         };
-        let (track, parts) = filed_track(positions, times, reader.mode, metric);
-        let read = track_units(info, &root, parts, &track.windows);
-        self.upsert_flight(id, read, track)
+        let read = track_units(
+            info,
+            &root,
+            (reader.mode, metric),
+            (positions, times),
+            false,
+        );
+        self.upsert_flight(id, read, filed_track(positions, times))
+    }
+}
+
+/// The track of a flight filed through `positions` at `times` (increasing): each vertex held
+/// in its [`vertex_window`], from the flight's departure to its arrival (format §8.4).
+pub(crate) fn filed_track(positions: &[DVec2], times: &[f64]) -> Track {
+    Track {
+        positions: positions.to_vec(),
+        times: times.to_vec(),
+        windows: (0..times.len())
+            .map(|i| vertex_window(times, i, false))
+            .collect(),
     }
 }
 
@@ -252,25 +257,26 @@ fn track_times(times: &Value, vertices: usize, times_path: &Path) -> Result<Vec<
     Ok(at)
 }
 
-/// The windows `[start, end)` of the vertices of a track at times `at`: each from half-way
-/// to the previous vertex's time to half-way to the next one's. The ends reach as far out as
-/// their one neighbour when `beyond` (a predicted track, format §8.2); otherwise (a filed
-/// flight, §8.4) the first starts at its own time and the last ends at its own.
-fn vertex_windows(at: &[f64], beyond: bool) -> Vec<(f64, f64)> {
+/// The window `[start, end)` of vertex `i` of a track whose vertices are at times `at`:
+/// half-way to the neighbours' times. The ends reach as far out as their one neighbour when
+/// `beyond` (a predicted track, format §8.2); otherwise (a filed flight, §8.4) the first starts
+/// at its own time and the last ends at its own.
+fn vertex_window(at: &[f64], i: usize, beyond: bool) -> (f64, f64) {
+    let t = at.get(i).copied().unwrap_or(0.0);
+    let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
     // The instant half-way between two vertices is computed once, from the earlier one, for
     // both windows: they meet exactly (no instant where neither vertex is active).
-    let mids: Vec<f64> = at.windows(2).map(|w| w[0] + 0.5 * (w[1] - w[0])).collect();
-    let mut out = Vec::with_capacity(at.len());
-    for (i, &t) in at.iter().enumerate() {
-        let start = i.checked_sub(1).and_then(|k| mids.get(k)).copied();
-        let end = mids.get(i).copied();
-        let out_to = |m: f64| if beyond { t + (t - m) } else { t };
-        out.push((
-            start.or(end.map(out_to)).unwrap_or(t),
-            end.or(start.map(out_to)).unwrap_or(t),
-        ));
+    let mid = |a: f64, b: f64| a + 0.5 * (b - a);
+    let start = prev.map(|&p| mid(p, t));
+    let end = next.map(|&n| mid(t, n));
+    match (start, end) {
+        (Some(s), Some(e)) => (s, e),
+        (None, Some(e)) if beyond => (t - (e - t), e),
+        (Some(s), None) if beyond => (s, t + (t - s)),
+        (None, Some(e)) => (t, e),
+        (Some(s), None) => (s, t),
+        (None, None) => (t, t),
     }
-    out
 }
 
 #[cfg(test)]

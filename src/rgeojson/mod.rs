@@ -25,6 +25,7 @@ mod zones;
 
 pub use documents::{load_documents, Document};
 pub use export::{Encoding, ExportError, ExportInput, EXPORT_OPTIONS};
+pub(crate) use geometry::point_part;
 pub use geometry::GEOMETRY_TYPES;
 pub(crate) use live::filed_track;
 pub use options::{LoadInput, LoadOptions, DEFAULT_CUTOFF, LOAD_OPTIONS};

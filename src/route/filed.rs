@@ -17,7 +17,7 @@ use super::{flight_ends, validate_when, Hover, NoRoute, RouteError, Timing, When
 use crate::error::Issue;
 use crate::field::{Field, LiveReader, Metric, Touched};
 use crate::options::{Instant, OptionError};
-use crate::rgeojson::filed_track;
+use crate::rgeojson::{filed_track, point_part};
 use glam::DVec2;
 use std::fmt;
 
@@ -145,7 +145,11 @@ impl Field {
             return Ok(());
         };
         let (positions, times, metric) = self.flight_track((route, hovers), req, reader)?;
-        let (track, parts) = filed_track(&positions, &times, self.mode(), metric);
+        let track = filed_track(&positions, &times);
+        let parts: Vec<_> = positions
+            .iter()
+            .map(|&p| point_part(p, self.mode(), metric))
+            .collect();
         let new = Held::new("", &track, parts.iter().collect(), limit)
             .ok_or(RouteError::TooFewPositions(positions.len()))?;
         match held.iter().find_map(|a| conflict(a, &new, limit)) {
