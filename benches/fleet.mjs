@@ -115,6 +115,8 @@ async function main() {
   console.log("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
   for (const s of summaries) console.log(row(s));
   for (const s of summaries) for (const line of s.conflictList ?? []) console.log(`${s.mode} conflict: ${line}`);
+  console.log("\nPlans refused, each followed by a ground delay: filed, it would conflict with an earlier flight (space-time) / no route / a pad's slot taken:");
+  for (const s of summaries) console.log(`  ${s.mode}: ${s.refusals.conflict} / ${s.refusals.noRoute} / ${s.refusals.slot}`);
   console.log("\nFlights in the live field (the most in each 5 minutes of departures):");
   for (const s of summaries) console.log(`  ${s.mode}: ${s.live.join(" ")}`);
   console.log(`\nLoad average ${loadavg().map((x) => x.toFixed(2)).join(" ")} at the end; total ${((performance.now() - t0) / 1000).toFixed(0)} s`);

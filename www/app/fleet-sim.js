@@ -7,15 +7,15 @@
 //   independent   each plan in the static field alone, ignoring the other flights (a baseline:
 //                 its flights are filed too, so their conflicts are counted)
 //   conservative  planRoute({ departure, speed }): clear of a track wherever the drone could meet it
-//   spaceTime     planRoute({ departure, speed, spaceTime: true }) when the package has it
+//   spaceTime     planRoute({ departure, speed, spaceTime: true, repulsion }) when the package has it
 //
 // A request whose plan fails (a depot or destination held by another flight at the time, no
 // compliant route), or whose plan leaves a depot or lands at a destination within `slot` of
 // another flight filed there or at a pad nearby (`padReachOf`), is delayed on the ground by `delayStep` and planned again, at most
 // `maxDelays` times; after that it is not flown (counted). The slot is the site's rule, not the
-// planner's: a filed track holds its first vertex from half a vertex spacing before its departure
-// (and its last one as long after its landing, format §8.2), so a drone that has just left, or is
-// about to land, on the same pad would be in the other's field there.
+// planner's (two drones at one pad seconds apart). A space-time plan is made for the repulsion it
+// is filed with and keeps clear of the flights filed before it both ways, at the pads too (format
+// §8.4); when it cannot, the planner says so and the request waits (counted in `refusals`).
 import { mulberry32 } from "./random.js";
 
 /** The simulation's defaults: the drones, the field's limit, the simulated hour. */
@@ -151,6 +151,9 @@ export class FleetRun {
     this.slot = this.o.slot ?? slotOf(this.o);
     this.padReach = padReachOf(this.o);
     this.padEvents = []; // { at, t }: the departures and landings filed
+    // Why plans were refused before each ground delay: the planner's "filed, it would conflict
+    // with flight …" (space-time plans), any other no-route, a pad's slot taken.
+    this.refusals = { conflict: 0, noRoute: 0, slot: 0 };
   }
 
   get done() {
@@ -229,6 +232,7 @@ export class FleetRun {
       } catch (e) {
         if (e.kind !== "no-route") throw e;
         error = e.message;
+        this.refusals[/would conflict with filed flight/.test(e.message) ? "conflict" : "noRoute"]++;
         continue;
       } finally {
         this.planMs.push(now() - t0);
@@ -237,6 +241,7 @@ export class FleetRun {
       }
       const check = this.flownCheck(plan, departure);
       if (this.keepsSlots(r, departure, check.arrival)) return { plan, departure, delays, check };
+      this.refusals.slot++;
       error = `a pad's slot is taken (another flight leaves or lands within ${this.slot / 1000} s)`;
     }
     return { error };

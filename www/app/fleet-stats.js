@@ -61,6 +61,7 @@ export function summarize(run, conflicts, { start, bin = 300000 } = {}) {
     delayed: flown.filter((r) => r.delays > 0).length,
     delaySeconds: { mean: mean(delays), p95: quantile(delays, 0.95), meanOfDelayed: mean(delays.filter((d) => d > 0)) },
     hovered: waits.filter((w) => w > 0).length,
+    refusals: { ...run.refusals },
     live: liveOverTime(run, start ?? run.requests[0]?.departure ?? 0, bin),
   };
 }
