@@ -11,6 +11,7 @@
 //! instant of it, so Ω stays below the limit there all the hover long.
 
 use super::check::{check_timed, validate_limit_lambda, validate_positions};
+use super::conflicts::Held;
 use super::epochs::{self, Layout};
 use super::error::RouteError;
 use super::segment::{seg_length, Limit};
@@ -61,10 +62,6 @@ struct Flight {
     free_from: Vec<f64>,
 }
 
-/// Whether a flight (its waypoints and hovers), filed, would keep clear of the flights filed
-/// before it.
-type Clear<'a> = &'a dyn Fn(&[DVec2], &[Hover]) -> bool;
-
 /// Shortening passes over the waypoints at most.
 const PASSES: usize = 4;
 
@@ -95,15 +92,13 @@ impl Field {
             timing,
             metric: st.repulsion,
         };
-        let limit = opts.limit;
-        let clear = |route: &[DVec2], hovers: &[Hover]| {
-            self.clear_if_filed((route, hovers), &filing, &held, limit)
-        };
         let conservative = self
             .plan_route_timed(from, to, opts, When::Flown(timing), alt)
-            .and_then(|c| clear(&c.positions, &c.waits).map(|()| c));
-        let is_clear = |route: &[DVec2], hovers: &[Hover]| clear(route, hovers).is_ok();
-        let spaced = self.space_time(from, to, opts, timing, alt, (wait, &is_clear))?;
+            .and_then(|c| {
+                self.clear_if_filed((&c.positions, &c.waits), &filing, &held, opts.limit)?;
+                Ok(c)
+            });
+        let spaced = self.space_time(from, to, opts, timing, alt, (wait, &filing, &held))?;
         let total = |p: &Plan| p.report.cost + wait.cost_per_second * hovered(p);
         match (conservative, spaced) {
             (Ok(c), Some(s)) if total(&s) < total(&c) => Ok(s),
@@ -130,7 +125,8 @@ impl Field {
     }
 
     /// The space-time plan, `None` when the search finds none within its horizon, or the
-    /// flight is not compliant flown or not `clear` (filed, it would conflict).
+    /// flight is not compliant flown, or filed as `filing` says it would conflict with one of
+    /// the flights `held`.
     #[inline(never)]
     fn space_time(
         &self,
@@ -139,7 +135,7 @@ impl Field {
         opts: &mut PlanOptions,
         timing: Timing,
         alt: Option<Height>,
-        (wait, clear): (Wait, Clear),
+        (wait, filing, held): (Wait, &FileRequest, &[Held]),
     ) -> Result<Option<Plan>, RouteError> {
         let (frame, lo, nx, ny, h) = super::plan::layout(self, from, to, opts)?;
         let layout = Layout {
@@ -193,7 +189,12 @@ impl Field {
         };
         let fly = |f: &Flight| fly(self, f, &check, timing, alt, wait);
         // Compliant flown, and filed it would conflict with no flight filed before it.
-        let accepted = |f: &Flight| fly(f).filter(|(r, h)| r.compliant && clear(&f.positions, h));
+        let limit = opts.limit;
+        let clear = |f: &Flight, h: &[Hover]| {
+            self.clear_if_filed((&f.positions, h), filing, held, limit)
+                .is_ok()
+        };
+        let accepted = |f: &Flight| fly(f).filter(|(r, h)| r.compliant && clear(f, h));
         let score = |f: &Flight| {
             let (r, hovers) = accepted(f)?;
             Some(r.cost + wait.cost_per_second * hovers.iter().map(|h| h.seconds).sum::<f64>())
