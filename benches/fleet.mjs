@@ -7,11 +7,13 @@
 //
 // Usage: node benches/fleet.mjs [--n 1000] [--seed 1] [--mode spaceTime|conservative|independent]
 //                               [--minutes 60] [--wait SECONDS] [--quick] [--json FILE]
+//                               [--no-baselines]
 //   (build first: bash scripts/build.sh; RGEOFIELD_PKG=DIR runs another build of the package)
 //   --mode   the collaborative mode (default: spaceTime when the package has it, else conservative)
 //   --wait   spaceTime only: let the drone hover up to this many seconds (costPerSecond 1)
 //   --minutes  the span of the departures (default one hour)
 //   --quick  40 requests over 10 minutes
+//   --no-baselines  the collaborative mode alone (the baselines are the slow part of a long run)
 import { readFileSync, writeFileSync } from "node:fs";
 import { availableParallelism, loadavg } from "node:os";
 import { dirname, join, resolve } from "node:path";
@@ -29,7 +31,7 @@ const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), "..");
 const PKG = process.env.RGEOFIELD_PKG ? resolve(process.env.RGEOFIELD_PKG) : join(ROOT, "pkg");
 
 function args(argv) {
-  const a = { n: 1000, seed: 1, mode: null, wait: 0, minutes: 60, quick: false, json: null };
+  const a = { n: 1000, seed: 1, mode: null, wait: 0, minutes: 60, quick: false, json: null, baselines: true };
   for (let i = 2; i < argv.length; i++) {
     const k = argv[i];
     const value = () => {
@@ -37,6 +39,7 @@ function args(argv) {
       return argv[++i];
     };
     if (k === "--quick") a.quick = true;
+    else if (k === "--no-baselines") a.baselines = false;
     else if (k === "--n") a.n = Number(value());
     else if (k === "--seed") a.seed = Number(value());
     else if (k === "--mode") a.mode = value();
@@ -103,7 +106,7 @@ async function main() {
   const solo = soloPlans(rg, text, requests, options);
   const soloFailed = solo.filter((s) => !s.plan).length;
   console.log(`Solo optima: ${requests.length - soloFailed} planned, ${soloFailed} without a route, ${((performance.now() - t0) / 1000).toFixed(0)} s`);
-  const modes = [mode, ...["conservative", "independent"].filter((m) => m !== mode)];
+  const modes = [mode, ...(a.baselines ? ["conservative", "independent"].filter((m) => m !== mode) : [])];
   const summaries = [];
   for (const m of modes) {
     const s = runMode(rg, text, m, requests, solo, options, start);
