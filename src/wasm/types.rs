@@ -129,6 +129,8 @@ export interface PlanOptions extends FlightOptions {
   spaceTime?: boolean | null;
   /** Hovers allowed: `max` seconds at most each, `costPerSecond` (default 0) added per second. */
   wait?: { max: number; costPerSecond?: number | null } | null;
+  /** With `spaceTime`: the repulsion the flight will be filed with (default the load's); filed with it, the plan conflicts with no earlier flight. */
+  repulsion?: Matrix2 | null;
 }
 
 /** The options of `fileFlight` (format §8.4): when the flight leaves, its ground speed, its repulsion. */
