@@ -160,19 +160,32 @@ fn inside(x: &Held, y: &Held, limit: f64) -> Inside {
         return out;
     };
     let (t0, t1) = (x0.max(y0.0), x1.min(y1.1));
-    let mut cuts: Vec<f64> = xt.iter().copied().chain(yw.iter().map(|w| w.0)).collect();
-    cuts.extend([t0, t1]);
-    cuts.retain(|&t| t >= t0 && t <= t1);
-    crate::math::sort_f64(&mut cuts);
-    cuts.dedup();
     let q_cut = -limit.ln();
-    for w in cuts.windows(2) {
-        let (a, b) = (w[0], w[1]);
+    // The pieces in order, each up to the next instant where x turns or y's next window starts:
+    // `i` is x's next turn, `k` y's next window (window k − 1 is active on the piece).
+    let mut i = xt.partition_point(|&t| t <= t0);
+    let mut k = yw.partition_point(|w| w.0 <= t0);
+    let mut a = t0;
+    while a < t1 {
+        let next_x = xt.get(i).copied().unwrap_or(f64::INFINITY);
+        let next_y = yw.get(k).map_or(f64::INFINITY, |w| w.0);
+        let b = next_x.min(next_y).min(t1);
         // The vertex of y active on the piece; a piece whose stretch of x's line stays
         // outside its reach at the limit is below it throughout.
-        let Some(part) = vertex_part(y, a) else {
+        let active = k
+            .checked_sub(1)
+            .filter(|&j| yw.get(j).is_some_and(|w| w.1 > a));
+        let part = active.and_then(|j| y.parts.get(j).copied());
+        let piece = (a, b);
+        (i, k, a) = (
+            i + usize::from(next_x <= b),
+            k + usize::from(next_y <= b),
+            b,
+        );
+        let Some(part) = part else {
             continue;
         };
+        let (a, b) = piece;
         let line = Aabb::of_points([a, b].into_iter().filter_map(|t| position(x.track, t)));
         if !line.is_some_and(|l| meets(l, part.reach(q_cut))) {
             continue;
@@ -201,21 +214,13 @@ fn inside(x: &Held, y: &Held, limit: f64) -> Inside {
     out
 }
 
-/// The part of `y`'s vertex unit active at `t`.
-fn vertex_part<'a>(y: &Held<'a>, t: f64) -> Option<&'a Part> {
-    let windows = &y.track.windows;
-    let k = windows.partition_point(|w| w.1 <= t);
-    windows.get(k).filter(|w| w.0 <= t)?;
-    y.parts.get(k).copied()
-}
-
 /// σ of `part` at `x`'s position at `t`.
 #[inline(never)]
 fn value_at(x: &Track, part: &Part, t: f64) -> f64 {
     position(x, t).map_or(0.0, |p| crate::math::exp(-part.q_at(p)))
 }
 
-/// What [`Field::inside`] found: the first and last instant at or above the limit (none:
+/// What [`inside`] found: the first and last instant at or above the limit (none:
 /// `start > end`), the largest value and when.
 struct Inside {
     start: f64,

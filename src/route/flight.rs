@@ -56,6 +56,7 @@ pub struct Hover {
 
 /// A flight: its waypoints (input coordinates), per hover vertex when the drone leaves it, and
 /// per hover since when its cell has been free.
+#[derive(Clone)]
 struct Flight {
     positions: Vec<DVec2>,
     leaves: Vec<(usize, f64)>,
@@ -181,26 +182,39 @@ impl Field {
             return Ok(None);
         };
         let centre = |c: usize| grid.centre(c % nx, c / nx);
-        let flight = waypoints(&steps, (from, to), centre, |c, t| ep.free_since(c, t));
+        let found = waypoints(&steps, (from, to), centre, |c, t| ep.free_since(c, t));
         let check = CheckOptions {
             limit: opts.limit,
             lambda: opts.lambda,
             ..CheckOptions::default()
         };
         let fly = |f: &Flight| fly(self, f, &check, timing, alt, wait);
-        // Compliant flown, and filed it would conflict with no flight filed before it.
+        // Compliant flown, and (`filed`) filed it would conflict with no flight filed before it.
         let limit = opts.limit;
-        let clear = |f: &Flight, h: &[Hover]| {
-            self.clear_if_filed((&f.positions, h), filing, held, limit)
-                .is_ok()
+        let accepted = |f: &Flight, filed: bool| {
+            fly(f).filter(|(r, h)| {
+                r.compliant
+                    && (!filed
+                        || self
+                            .clear_if_filed((&f.positions, h), filing, held, limit)
+                            .is_ok())
+            })
         };
-        let accepted = |f: &Flight| fly(f).filter(|(r, h)| r.compliant && clear(f, h));
-        let score = |f: &Flight| {
-            let (r, hovers) = accepted(f)?;
+        let score = |f: &Flight, filed: bool| {
+            let (r, hovers) = accepted(f, filed)?;
             Some(r.cost + wait.cost_per_second * hovers.iter().map(|h| h.seconds).sum::<f64>())
         };
-        let (flight, evaluations) = shorten(flight, &score);
-        let Some((report, waits)) = accepted(&flight) else {
+        // Shortened with the flown check alone, then checked filed: only when that fails is
+        // the shortening run again with every trial checked filed (the check is the costly part,
+        // and seldom fails).
+        let (mut flight, mut evaluations) = shorten(found.clone(), &|f| score(f, false));
+        let mut result = accepted(&flight, true);
+        if result.is_none() {
+            let (again, more) = shorten(found, &|f| score(f, true));
+            (flight, evaluations) = (again, evaluations + more);
+            result = accepted(&flight, true);
+        }
+        let Some((report, waits)) = result else {
             return Ok(None);
         };
         Ok(Some(Plan {
