@@ -93,17 +93,19 @@ impl Field {
             timing,
             metric: st.repulsion,
         };
-        let conservative = self
-            .plan_route_timed(from, to, opts, When::Flown(timing), alt)
-            .and_then(|c| {
-                self.clear_if_filed((&c.positions, &c.waits), &filing, &held, opts.limit)?;
-                Ok(c)
-            });
+        let limit = opts.limit;
+        let conservative = self.plan_route_timed(from, to, opts, When::Flown(timing), alt);
         let spaced = self.space_time(from, to, opts, timing, alt, (wait, &filing, &held))?;
         let total = |p: &Plan| p.report.cost + wait.cost_per_second * hovered(p);
+        // The space-time plan is checked filed already; the conservative one when it is taken.
+        let filed = |c: Plan| {
+            self.clear_if_filed((&c.positions, &c.waits), &filing, &held, limit)?;
+            Ok(c)
+        };
         match (conservative, spaced) {
             (Ok(c), Some(s)) if total(&s) < total(&c) => Ok(s),
-            (Ok(c), _) => Ok(c),
+            (Ok(c), Some(s)) => Ok(filed(c).unwrap_or(s)),
+            (Ok(c), None) => filed(c),
             (Err(_), Some(s)) => Ok(s),
             (Err(e), None) => Err(e),
         }
