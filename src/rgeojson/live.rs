@@ -131,18 +131,24 @@ fn track(
     for (i, c) in coords.iter().enumerate() {
         positions.push(read::position(c, &coords_path.index(i), r.mode)?);
     }
-    Ok(track_units(info, root, r.mode, metric, &positions, &at))
+    Ok(track_units(
+        info,
+        root,
+        (r.mode, metric),
+        (&positions, &at),
+        true,
+    ))
 }
 
 /// The point units of a track: vertex `i` at `positions[i]` with `metric`, active in its
-/// [`vertex_window`] of `at`; each keeps `info` but its path, kind and time.
+/// [`vertex_window`] of `at` (`beyond`: as far out at the ends as their neighbours); each
+/// keeps `info` but its path, kind and time.
 fn track_units(
     info: UnitInfo,
     root: &str,
-    mode: crate::geo::CoordMode,
-    metric: Metric,
-    positions: &[DVec2],
-    at: &[f64],
+    (mode, metric): (crate::geo::CoordMode, Metric),
+    (positions, at): (&[DVec2], &[f64]),
+    beyond: bool,
 ) -> LiveUnits {
     // Each vertex's unit keeps the feature's properties but the track's times (ten copies of
     // ten times would be most of an agent's update).
@@ -157,7 +163,7 @@ fn track_units(
     let mut out = Vec::with_capacity(positions.len());
     for (i, &vertex) in positions.iter().enumerate() {
         let vparts = vec![geometry::point_part(vertex, mode, metric)];
-        let (start, end) = vertex_window(at, i);
+        let (start, end) = vertex_window(at, i, beyond);
         let mut vinfo = info.clone();
         // As coords_path.index(i).render(), without walking the path for every vertex.
         vinfo.path = format!("{root}.geometry.coordinates[{i}]");
@@ -197,14 +203,26 @@ impl Field {
             properties: std::sync::Arc::new(Value::Object(Default::default())),
             ..UnitInfo::default()
         };
-        let read = track_units(info, &root, reader.mode, metric, positions, times);
-        let windows = (0..times.len()).map(|i| vertex_window(times, i)).collect();
-        let track = Track {
-            positions: positions.to_vec(),
-            times: times.to_vec(),
-            windows,
-        };
-        self.upsert_flight(id, read, track)
+        let read = track_units(
+            info,
+            &root,
+            (reader.mode, metric),
+            (positions, times),
+            false,
+        );
+        self.upsert_flight(id, read, filed_track(positions, times))
+    }
+}
+
+/// The track of a flight filed through `positions` at `times` (increasing): each vertex held
+/// in its [`vertex_window`], from the flight's departure to its arrival (format §8.4).
+pub(crate) fn filed_track(positions: &[DVec2], times: &[f64]) -> Track {
+    Track {
+        positions: positions.to_vec(),
+        times: times.to_vec(),
+        windows: (0..times.len())
+            .map(|i| vertex_window(times, i, false))
+            .collect(),
     }
 }
 
@@ -240,8 +258,10 @@ fn track_times(times: &Value, vertices: usize, times_path: &Path) -> Result<Vec<
 }
 
 /// The window `[start, end)` of vertex `i` of a track whose vertices are at times `at`:
-/// half-way to the neighbours' times; the ends reach as far out as their one neighbour.
-fn vertex_window(at: &[f64], i: usize) -> (f64, f64) {
+/// half-way to the neighbours' times. The ends reach as far out as their one neighbour when
+/// `beyond` (a predicted track, format §8.2); otherwise (a filed flight, §8.4) the first starts
+/// at its own time and the last ends at its own.
+fn vertex_window(at: &[f64], i: usize, beyond: bool) -> (f64, f64) {
     let t = at.get(i).copied().unwrap_or(0.0);
     let (prev, next) = (i.checked_sub(1).and_then(|k| at.get(k)), at.get(i + 1));
     // The instant half-way between two vertices is computed once, from the earlier one, for
@@ -251,8 +271,10 @@ fn vertex_window(at: &[f64], i: usize) -> (f64, f64) {
     let end = next.map(|&n| mid(t, n));
     match (start, end) {
         (Some(s), Some(e)) => (s, e),
-        (None, Some(e)) => (t - (e - t), e),
-        (Some(s), None) => (s, t + (t - s)),
+        (None, Some(e)) if beyond => (t - (e - t), e),
+        (Some(s), None) if beyond => (s, t + (t - s)),
+        (None, Some(e)) => (t, e),
+        (Some(s), None) => (s, t),
         (None, None) => (t, t),
     }
 }
