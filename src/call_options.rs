@@ -1,16 +1,17 @@
-//! One reader for the options of every call: the members of all their inputs in one struct,
-//! so that the wasm holds one copy of serde's derived reader instead of one per input. Each
-//! call's own list of names refuses the members it does not take before the read, and the
-//! struct hands each call its own input.
+//! One reader for the options of every call, the load's included: the members of all their
+//! inputs in one struct, so that the wasm holds one copy of serde's derived reader instead of
+//! one per input. Each call's own list of names refuses the members it does not take before the
+//! read, and the struct hands each call its own input.
 
 use crate::options::{AtInput, Instant, UpsertInput};
 use crate::raster::{RampSpec, RenderInput};
 use crate::route::{CheckInput, PlanInput, WaitInput};
-use crate::ExportInput;
+use crate::{ExportInput, LoadInput};
 
-/// Every member of the inputs of `Field.at`, `upsert`, `toGeoJSON`, the renders, `checkRoute`
-/// and `planRoute` (so of `fileFlight`'s and `conflicts`' options too; the load's options have
-/// their own reader).
+/// Every member of the inputs of the loads, `Field.at`, `upsert`, `toGeoJSON`, the renders,
+/// `checkRoute` and `planRoute` (so of `fileFlight`'s and `conflicts`' options too). The load's
+/// `collectionRepulsion`, `zoneRepulsion` and `timeZones` are no members: the caller reads them
+/// entry by entry (see [`LoadInput`]).
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct CallOptionsInput {
@@ -32,9 +33,40 @@ pub struct CallOptionsInput {
     pub encoding: Option<String>,
     pub size: Option<usize>,
     pub ramp: Option<RampSpec>,
+    pub coordinates: Option<String>,
+    pub default_repulsion: Option<[[f64; 2]; 2]>,
+    pub combine: Option<String>,
+    pub cutoff: Option<f64>,
+    pub max_depth: Option<usize>,
+    pub max_bytes: Option<usize>,
+    pub max_features: Option<usize>,
+    pub max_positions: Option<usize>,
+    pub format: Option<String>,
+    pub zone_types: Option<Vec<String>>,
+    pub authorizations: Option<Vec<String>>,
+    pub collections: Option<Vec<String>>,
 }
 
 impl CallOptionsInput {
+    /// The members a load reads (the caller fills in those read entry by entry).
+    pub fn load(self) -> LoadInput {
+        LoadInput {
+            coordinates: self.coordinates,
+            default_repulsion: self.default_repulsion,
+            combine: self.combine,
+            cutoff: self.cutoff,
+            max_depth: self.max_depth,
+            max_bytes: self.max_bytes,
+            max_features: self.max_features,
+            max_positions: self.max_positions,
+            format: self.format,
+            zone_types: self.zone_types,
+            authorizations: self.authorizations,
+            collections: self.collections,
+            ..LoadInput::default()
+        }
+    }
+
     /// The members `Field.at` reads.
     pub fn at(self) -> AtInput {
         AtInput {
@@ -106,10 +138,11 @@ mod tests {
     use crate::options::{AT_OPTIONS, UPSERT_OPTIONS};
     use crate::raster::RENDER_OPTIONS;
     use crate::route::{CHECK_OPTIONS, PLAN_OPTIONS};
-    use crate::EXPORT_OPTIONS;
+    use crate::{EXPORT_OPTIONS, LOAD_OPTIONS};
 
     /// Every name of every call's list is a member (a value of no option's type is refused);
-    /// `onProgress` (a function, taken out first) is none.
+    /// `onProgress` (a function, taken out first) is none, nor are the load options read entry
+    /// by entry.
     #[test]
     fn every_name_is_a_member_and_each_call_gets_its_own() {
         let refused = |name: &str| serde_json::json!({ name: [[[]]] });
@@ -120,10 +153,17 @@ mod tests {
             UPSERT_OPTIONS,
             EXPORT_OPTIONS,
             RENDER_OPTIONS,
+            LOAD_OPTIONS,
+        ];
+        let no_members = [
+            "onProgress",
+            "collectionRepulsion",
+            "zoneRepulsion",
+            "timeZones",
         ];
         for name in lists.iter().flat_map(|l| l.iter()) {
             let read = serde_json::from_value::<CallOptionsInput>(refused(name));
-            assert_eq!(read.is_err(), *name != "onProgress", "{name}");
+            assert_eq!(read.is_err(), !no_members.contains(name), "{name}");
         }
         let all = serde_json::json!({
             "limit": 0.5, "lambda": 2, "tolerance": 1e-3, "resolution": 10, "margin": 0.1,
@@ -131,6 +171,11 @@ mod tests {
             "altitude": 50, "ground": 400, "profile": 8, "spaceTime": true, "wait": {"max": 60},
             "expires": "2024-01-02T00:00:00Z", "encoding": "geojson", "size": 512,
             "ramp": [[0, [0, 0, 0, 0]], [1, [255, 0, 0, 255]]],
+            "coordinates": "planar", "defaultRepulsion": [[2, 0], [0, 3]], "combine": "union",
+            "cutoff": 1e-6, "maxDepth": 4, "maxBytes": 1000, "maxFeatures": 20,
+            "maxPositions": 300, "format": "ed318", "zoneTypes": ["PROHIBITED"],
+            "authorizations": ["Z1"], "collections": ["HOSPITALS"],
+            "collectionRepulsion": {"HOSPITALS": [[1, 0], [0, 1]]},
         });
         let one: CallOptionsInput = serde_json::from_value(all.clone()).unwrap();
         assert_eq!(
@@ -153,6 +198,11 @@ mod tests {
             one.clone().export(),
             serde_json::from_value(all.clone()).unwrap()
         );
-        assert_eq!(one.render(), serde_json::from_value(all).unwrap());
+        assert_eq!(
+            one.clone().render(),
+            serde_json::from_value(all.clone()).unwrap()
+        );
+        // LoadInput's own reader skips the members read entry by entry, as `load` leaves them.
+        assert_eq!(one.load(), serde_json::from_value(all).unwrap());
     }
 }

@@ -8,12 +8,14 @@ use super::Field;
 use crate::call_options::CallOptionsInput;
 use crate::options::OptionError;
 use crate::time::ZoneRows;
-use crate::{LoadInput, LoadOptions, EXPORT_OPTIONS, LOAD_OPTIONS};
+use crate::{LoadOptions, EXPORT_OPTIONS, LOAD_OPTIONS};
 use wasm_bindgen::prelude::*;
 
 /// The load options, read and checked.
 pub(super) fn load_options(options: JsValue) -> Result<LoadOptions, JsValue> {
-    let mut input: LoadInput = options_from_js(options.clone(), "load", LOAD_OPTIONS)?;
+    // Read by the options' one reader (one copy of it in the wasm), against the load's names.
+    let o: CallOptionsInput = options_from_js(options.clone(), "load", LOAD_OPTIONS)?;
+    let mut input = o.load();
     input.collection_repulsion = named_matrices(&options, "collectionRepulsion", "collection")?;
     input.zone_repulsion = named_matrices(&options, "zoneRepulsion", "ZONE_TYPE")?;
     input.time_zones = time_zones(&options)?;
