@@ -13,6 +13,18 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, ArgErro
         .map_err(|e| ArgError::Internal(e.to_string()))
 }
 
+/// A result holding JSON values of the input (a unit's `id` and `properties`) as JavaScript
+/// data: written as JSON text by serde_json (the writer `toGeoJSON` has, so the wasm holds one
+/// serializer of `serde_json::Value`, not a second one for serde-wasm-bindgen) and read by
+/// `JSON.parse`. So the values are what `JSON.parse` makes of the input's own text: numbers
+/// past 2^53 round as they do there (serde-wasm-bindgen refuses them), and a key `__proto__` is
+/// a key, not a prototype. serde_json writes no non-finite number as one (it writes `null`):
+/// only for results without floats of their own.
+pub(crate) fn to_js_via_json<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, ArgError> {
+    let text = serde_json::to_string(value).map_err(|e| ArgError::Internal(e.to_string()))?;
+    js_sys::JSON::parse(&text).map_err(|_| ArgError::Internal("JSON.parse refused a result".into()))
+}
+
 /// Sets `obj[key] = value` on an object this binding made.
 pub(crate) fn set(obj: &JsValue, key: &str, value: &JsValue) -> Result<(), ArgError> {
     js_sys::Reflect::set(obj, &key.into(), value)

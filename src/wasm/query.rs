@@ -1,6 +1,6 @@
 //! What a field holds (units, issues, collections, mode) and its values and gradients.
 
-use super::convert::to_js;
+use super::convert::{to_js, to_js_via_json};
 use super::error::ArgError;
 use super::Field;
 use crate::geo::CoordMode;
@@ -33,7 +33,7 @@ impl Field {
             .iter()
             .map(|u| (!u.removed).then_some(u))
             .collect();
-        Ok(to_js(&units)?)
+        Ok(to_js_via_json(&units)?)
     }
 
     /// `[{ path, identifier, reason }]`, one per zone read but not loaded (`zoneTypes`,
