@@ -104,16 +104,30 @@ pub struct LineGeometry {
 }
 
 /// `properties` of a planned route: the check's numbers (camelCase) and the grid.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
 pub struct PlanProperties<'a> {
-    #[serde(flatten)]
+    /// Written member by member beside the others (not as a member `report`).
     pub report: &'a RouteReport,
     pub cells: usize,
     pub resolution: f64,
     /// Hovers of a space-time plan (absent when it has none).
-    #[serde(skip_serializing_if = "<[_]>::is_empty")]
     pub waits: &'a [super::Hover],
+}
+
+impl serde::Serialize for PlanProperties<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let waits = !self.waits.is_empty();
+        let len = RouteReport::MEMBERS + 2 + usize::from(waits);
+        let mut out = s.serialize_struct("PlanProperties", len)?;
+        self.report.serialize_members(&mut out)?;
+        out.serialize_field("cells", &self.cells)?;
+        out.serialize_field("resolution", &self.resolution)?;
+        if waits {
+            out.serialize_field("waits", self.waits)?;
+        }
+        out.end()
+    }
 }
 
 /// A plan as a GeoJSON `Feature<LineString>`, ready to serialise. (serde_json writes an
@@ -150,4 +164,60 @@ pub fn json_text(text: &str, what: &'static str) -> Result<Value, RouteError> {
         what,
         detail: e.to_string(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Hover, Violation};
+    use super::*;
+
+    /// A plan's `properties` hold the check's members beside the grid's, in that order, and
+    /// `waits` only when the plan hovers; the report alone writes the same members.
+    #[test]
+    fn plan_properties_hold_the_report_members_flat() {
+        let report = RouteReport {
+            length: 10.0,
+            energy: 0.5,
+            risk: 0.25,
+            cost: 10.25,
+            max_value: 0.4,
+            compliant: true,
+            violations: vec![Violation {
+                segment: 1,
+                unit: 2,
+                collection: None,
+                enter: 0.5,
+                exit: 1.5,
+                peak: 0.7,
+            }],
+        };
+        let mut plan = Plan {
+            positions: vec![DVec2::new(0.0, 0.0), DVec2::new(10.0, 0.0)],
+            report,
+            cells: 400,
+            resolution: 0.5,
+            expanded: 0,
+            grid_cost: 0.0,
+            evaluations: 0,
+            waits: Vec::new(),
+        };
+        let members = r#""length":10.0,"energy":0.5,"risk":0.25,"cost":10.25,"maxValue":0.4,"compliant":true,"violations":[{"segment":1,"unit":2,"collection":null,"enter":0.5,"exit":1.5,"peak":0.7}]"#;
+        let text = |p: &Plan| serde_json::to_string(&plan_feature(p)).unwrap();
+        assert_eq!(
+            text(&plan),
+            format!(
+                r#"{{"type":"Feature","geometry":{{"type":"LineString","coordinates":[[0.0,0.0],[10.0,0.0]]}},"properties":{{{members},"cells":400,"resolution":0.5}}}}"#
+            )
+        );
+        plan.waits.push(Hover {
+            vertex: 1,
+            seconds: 4.0,
+        });
+        assert!(text(&plan)
+            .ends_with(r#""cells":400,"resolution":0.5,"waits":[{"vertex":1,"seconds":4.0}]}}"#));
+        assert_eq!(
+            serde_json::to_string(&plan.report).unwrap(),
+            format!("{{{members}}}")
+        );
+    }
 }

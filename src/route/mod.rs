@@ -102,9 +102,9 @@ pub struct Violation {
     pub peak: f64,
 }
 
-/// What [`Field::check_route`] measured (serialises with camelCase names, as JavaScript gets it).
-#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
-#[serde(rename_all = "camelCase")]
+/// What [`Field::check_route`] measured (serialises with camelCase names, as JavaScript gets it:
+/// [`RouteReport::serialize_members`]).
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct RouteReport {
     /// Metres (`lonlat`; each segment measured in the east–north frame at its midpoint) or
     /// plane units.
@@ -120,6 +120,37 @@ pub struct RouteReport {
     /// `max_value < limit`.
     pub compliant: bool,
     pub violations: Vec<Violation>,
+}
+
+impl RouteReport {
+    /// How many members [`RouteReport::serialize_members`] writes.
+    pub const MEMBERS: usize = 7;
+
+    /// The members as the report serialises them, into a struct being written: the report's
+    /// own, and a plan's `properties`, which hold them beside members of their own (one copy
+    /// of the writer for both; serde's `flatten` would write the plan's through a map, a
+    /// second serializer in the wasm).
+    pub fn serialize_members<S: serde::ser::SerializeStruct>(
+        &self,
+        s: &mut S,
+    ) -> Result<(), S::Error> {
+        s.serialize_field("length", &self.length)?;
+        s.serialize_field("energy", &self.energy)?;
+        s.serialize_field("risk", &self.risk)?;
+        s.serialize_field("cost", &self.cost)?;
+        s.serialize_field("maxValue", &self.max_value)?;
+        s.serialize_field("compliant", &self.compliant)?;
+        s.serialize_field("violations", &self.violations)
+    }
+}
+
+impl serde::Serialize for RouteReport {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut out = s.serialize_struct("RouteReport", RouteReport::MEMBERS)?;
+        self.serialize_members(&mut out)?;
+        out.end()
+    }
 }
 
 /// Options of [`Field::plan_route`].
