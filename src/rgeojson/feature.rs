@@ -174,7 +174,7 @@ fn kept_properties(p: Option<&Value>) -> Value {
 fn resolved(mut g: Value, inherited: Inherited) -> Value {
     if let (Value::Object(obj), Some(a)) = (&mut g, inherited.matrix) {
         if !obj.contains_key("repulsion") {
-            obj.insert("repulsion".into(), serde_json::json!(a));
+            obj.insert("repulsion".into(), super::standard::pairs(&a));
         }
     }
     g

@@ -15,7 +15,7 @@ use super::geometry::GEOMETRY_TYPES;
 use super::path::Path;
 use super::read::{array, describe, number};
 use crate::error::Issue;
-use serde_json::{json, Map, Value};
+use serde_json::{Map, Value};
 
 /// The member of a feature's `properties` that says which RGeoJSON geometry its standard
 /// geometry stands for.
@@ -199,7 +199,7 @@ fn corners(v: &Value, path: &Path) -> Result<Value, Issue> {
     if xy.len() != 4 || seen.contains(&false) {
         return Err(bad());
     }
-    Ok(json!([[lo.0, lo.1], [hi.0, hi.1]]))
+    Ok(pairs(&[[lo.0, lo.1], [hi.0, hi.1]]))
 }
 
 /// Standard GeoJSON of RGeoJSON geometry `g` (already read without issue) and its marker, if it
@@ -271,7 +271,20 @@ fn rect_polygon(corners: &Value) -> Value {
     };
     let (x0, x1) = (xy(0, 0).min(xy(1, 0)), xy(0, 0).max(xy(1, 0)));
     let (y0, y1) = (xy(0, 1).min(xy(1, 1)), xy(0, 1).max(xy(1, 1)));
-    json!([[[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]]])
+    let ring = pairs(&[[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]]);
+    Value::Array(vec![ring])
+}
+
+/// `[[x0, y0], [x1, y1], …]` (positions; a repulsion matrix's rows) as JSON, each number as
+/// `json!` makes it (one not finite: `null`). Not `json!` itself: it converts each number by
+/// `serde_json::to_value(…).unwrap()`, and that unwrap links the Debug formatting of
+/// serde_json's error (with `str`'s escapes and their Unicode tables) into the wasm.
+pub(super) fn pairs(p: &[[f64; 2]]) -> Value {
+    Value::Array(
+        p.iter()
+            .map(|&[x, y]| Value::Array(vec![x.into(), y.into()]))
+            .collect(),
+    )
 }
 
 /// A polygon's rings, each closed (RFC 7946 §3.1.6), as nested rings (Larp's flat ring nested).
