@@ -1,19 +1,26 @@
 //! One reader for the options of every call, the load's included: the members of all their
-//! inputs in one struct, so that the wasm holds one copy of serde's derived reader instead of
-//! one per input. Each call's own list of names refuses the members it does not take before the
-//! read, and the struct hands each call its own input.
+//! inputs in one struct, so that the wasm holds one copy of a reader instead of one per input.
+//! Each call's own list of names refuses the members it does not take before the read, and the
+//! struct hands each call its own input.
+//!
+//! The reader is written out rather than derived: serde's derived one holds each member in a
+//! local of its own until the end, so that every way out (an error at any member) drops all of
+//! them, and with thirty members that code was most of its 9.7 KB of wasm. This one fills the
+//! struct in place, as derived code would read it (unknown names skipped, a member twice an
+//! error, every member optional).
 
 use crate::options::{AtInput, Instant, UpsertInput};
 use crate::raster::{RampSpec, RenderInput};
 use crate::route::{CheckInput, PlanInput, WaitInput};
 use crate::{ExportInput, LoadInput};
+use serde::de::{self, Deserialize, Deserializer, MapAccess, Visitor};
+use std::fmt;
 
 /// Every member of the inputs of the loads, `Field.at`, `upsert`, `toGeoJSON`, the renders,
 /// `checkRoute` and `planRoute` (so of `fileFlight`'s and `conflicts`' options too). The load's
 /// `collectionRepulsion`, `zoneRepulsion` and `timeZones` are no members: the caller reads them
 /// entry by entry (see [`LoadInput`]).
-#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct CallOptionsInput {
     pub limit: Option<f64>,
     pub lambda: Option<f64>,
@@ -45,6 +52,111 @@ pub struct CallOptionsInput {
     pub zone_types: Option<Vec<String>>,
     pub authorizations: Option<Vec<String>>,
     pub collections: Option<Vec<String>>,
+}
+
+/// The members' names as callers write them (camelCase), in the order of the struct; at most 32
+/// (the reader marks those it has read in the bits of a `u32`).
+const MEMBERS: &[&str] = &[
+    "limit",
+    "lambda",
+    "tolerance",
+    "resolution",
+    "margin",
+    "maxCells",
+    "time",
+    "departure",
+    "speed",
+    "altitude",
+    "ground",
+    "profile",
+    "spaceTime",
+    "wait",
+    "expires",
+    "encoding",
+    "size",
+    "ramp",
+    "coordinates",
+    "defaultRepulsion",
+    "combine",
+    "cutoff",
+    "maxDepth",
+    "maxBytes",
+    "maxFeatures",
+    "maxPositions",
+    "format",
+    "zoneTypes",
+    "authorizations",
+    "collections",
+];
+
+impl<'de> Deserialize<'de> for CallOptionsInput {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<CallOptionsInput, D::Error> {
+        d.deserialize_struct("CallOptionsInput", MEMBERS, Reader)
+    }
+}
+
+/// Reads an options object member by member into [`CallOptionsInput`].
+struct Reader;
+
+impl<'de> Visitor<'de> for Reader {
+    type Value = CallOptionsInput;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("struct CallOptionsInput")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<CallOptionsInput, A::Error> {
+        let mut o = CallOptionsInput::default();
+        let mut read = 0u32;
+        while let Some(key) = map.next_key::<String>()? {
+            let Some(i) = MEMBERS.iter().position(|m| *m == key) else {
+                map.next_value::<de::IgnoredAny>()?;
+                continue;
+            };
+            let name = MEMBERS[i];
+            if read & (1 << i) != 0 {
+                return Err(de::Error::duplicate_field(name));
+            }
+            read |= 1 << i;
+            match name {
+                "limit" => o.limit = map.next_value()?,
+                "lambda" => o.lambda = map.next_value()?,
+                "tolerance" => o.tolerance = map.next_value()?,
+                "resolution" => o.resolution = map.next_value()?,
+                "margin" => o.margin = map.next_value()?,
+                "maxCells" => o.max_cells = map.next_value()?,
+                "time" => o.time = map.next_value()?,
+                "departure" => o.departure = map.next_value()?,
+                "speed" => o.speed = map.next_value()?,
+                "altitude" => o.altitude = map.next_value()?,
+                "ground" => o.ground = map.next_value()?,
+                "profile" => o.profile = map.next_value()?,
+                "spaceTime" => o.space_time = map.next_value()?,
+                "wait" => o.wait = map.next_value()?,
+                "expires" => o.expires = map.next_value()?,
+                "encoding" => o.encoding = map.next_value()?,
+                "size" => o.size = map.next_value()?,
+                "ramp" => o.ramp = map.next_value()?,
+                "coordinates" => o.coordinates = map.next_value()?,
+                "defaultRepulsion" => o.default_repulsion = map.next_value()?,
+                "combine" => o.combine = map.next_value()?,
+                "cutoff" => o.cutoff = map.next_value()?,
+                "maxDepth" => o.max_depth = map.next_value()?,
+                "maxBytes" => o.max_bytes = map.next_value()?,
+                "maxFeatures" => o.max_features = map.next_value()?,
+                "maxPositions" => o.max_positions = map.next_value()?,
+                "format" => o.format = map.next_value()?,
+                "zoneTypes" => o.zone_types = map.next_value()?,
+                "authorizations" => o.authorizations = map.next_value()?,
+                "collections" => o.collections = map.next_value()?,
+                // Every name of MEMBERS has its arm (the tests read each).
+                _ => {
+                    map.next_value::<de::IgnoredAny>()?;
+                }
+            }
+        }
+        Ok(o)
+    }
 }
 
 impl CallOptionsInput {
@@ -204,5 +316,32 @@ mod tests {
         );
         // LoadInput's own reader skips the members read entry by entry, as `load` leaves them.
         assert_eq!(one.load(), serde_json::from_value(all).unwrap());
+    }
+
+    /// Each member of the reader's list is read (a value of no option's type is refused), at
+    /// most 32 of them; a member twice is an error, as in derived readers; an unknown name is
+    /// skipped (the binding refuses it before).
+    #[test]
+    fn the_reader_reads_every_member_once() {
+        assert!(MEMBERS.len() <= 32);
+        for name in MEMBERS {
+            let read =
+                serde_json::from_value::<CallOptionsInput>(serde_json::json!({ name: [[[]]] }));
+            assert!(read.is_err(), "{name}");
+        }
+        let twice = serde_json::from_str::<CallOptionsInput>(r#"{"limit": 0.5, "limit": 0.6}"#);
+        assert_eq!(
+            twice.unwrap_err().to_string(),
+            "duplicate field `limit` at line 1 column 29"
+        );
+        let o: CallOptionsInput =
+            serde_json::from_str(r#"{"other": {"a": [1]}, "size": 256, "wait": null}"#).unwrap();
+        assert_eq!(
+            o,
+            CallOptionsInput {
+                size: Some(256),
+                ..CallOptionsInput::default()
+            }
+        );
     }
 }
