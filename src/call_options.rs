@@ -324,16 +324,16 @@ mod tests {
     #[test]
     fn the_reader_reads_every_member_once() {
         assert!(MEMBERS.len() <= 32);
-        for name in MEMBERS {
+        for &name in MEMBERS {
             let read =
                 serde_json::from_value::<CallOptionsInput>(serde_json::json!({ name: [[[]]] }));
             assert!(read.is_err(), "{name}");
         }
-        let twice = serde_json::from_str::<CallOptionsInput>(r#"{"limit": 0.5, "limit": 0.6}"#);
-        assert_eq!(
-            twice.unwrap_err().to_string(),
-            "duplicate field `limit` at line 1 column 29"
-        );
+        let text = r#"{"limit": 0.5, "limit": 0.6}"#;
+        let twice = serde_json::from_str::<CallOptionsInput>(text).unwrap_err();
+        let derived = serde_json::from_str::<CheckInput>(text).unwrap_err();
+        assert_eq!(twice.to_string(), derived.to_string());
+        assert!(twice.to_string().starts_with("duplicate field `limit`"));
         let o: CallOptionsInput =
             serde_json::from_str(r#"{"other": {"a": [1]}, "size": 256, "wait": null}"#).unwrap();
         assert_eq!(
