@@ -118,40 +118,27 @@ impl<'de> Visitor<'de> for Reader {
                 return Err(de::Error::duplicate_field(name));
             }
             read |= 1 << i;
-            match name {
-                "limit" => o.limit = map.next_value()?,
-                "lambda" => o.lambda = map.next_value()?,
-                "tolerance" => o.tolerance = map.next_value()?,
-                "resolution" => o.resolution = map.next_value()?,
-                "margin" => o.margin = map.next_value()?,
-                "maxCells" => o.max_cells = map.next_value()?,
-                "time" => o.time = map.next_value()?,
-                "departure" => o.departure = map.next_value()?,
-                "speed" => o.speed = map.next_value()?,
-                "altitude" => o.altitude = map.next_value()?,
-                "ground" => o.ground = map.next_value()?,
-                "profile" => o.profile = map.next_value()?,
-                "spaceTime" => o.space_time = map.next_value()?,
-                "wait" => o.wait = map.next_value()?,
-                "expires" => o.expires = map.next_value()?,
-                "encoding" => o.encoding = map.next_value()?,
-                "size" => o.size = map.next_value()?,
-                "ramp" => o.ramp = map.next_value()?,
-                "coordinates" => o.coordinates = map.next_value()?,
-                "defaultRepulsion" => o.default_repulsion = map.next_value()?,
-                "combine" => o.combine = map.next_value()?,
-                "cutoff" => o.cutoff = map.next_value()?,
-                "maxDepth" => o.max_depth = map.next_value()?,
-                "maxBytes" => o.max_bytes = map.next_value()?,
-                "maxFeatures" => o.max_features = map.next_value()?,
-                "maxPositions" => o.max_positions = map.next_value()?,
-                "format" => o.format = map.next_value()?,
-                "zoneTypes" => o.zone_types = map.next_value()?,
-                "authorizations" => o.authorizations = map.next_value()?,
-                "collections" => o.collections = map.next_value()?,
-                // Every name of MEMBERS has its arm (the tests read each).
-                _ => {
-                    map.next_value::<de::IgnoredAny>()?;
+            // One read per type of member (each read is a copy of the reader of its type).
+            if let Some(m) = o.number(name) {
+                *m = map.next_value()?;
+            } else if let Some(m) = o.count(name) {
+                *m = map.next_value()?;
+            } else if let Some(m) = o.instant(name) {
+                *m = map.next_value()?;
+            } else if let Some(m) = o.text(name) {
+                *m = map.next_value()?;
+            } else if let Some(m) = o.names(name) {
+                *m = map.next_value()?;
+            } else {
+                match name {
+                    "spaceTime" => o.space_time = map.next_value()?,
+                    "wait" => o.wait = map.next_value()?,
+                    "ramp" => o.ramp = map.next_value()?,
+                    "defaultRepulsion" => o.default_repulsion = map.next_value()?,
+                    // Every name of MEMBERS has its member (the tests read each).
+                    _ => {
+                        map.next_value::<de::IgnoredAny>()?;
+                    }
                 }
             }
         }
@@ -160,6 +147,67 @@ impl<'de> Visitor<'de> for Reader {
 }
 
 impl CallOptionsInput {
+    /// The number member called `name`, if it is one.
+    fn number(&mut self, name: &str) -> Option<&mut Option<f64>> {
+        Some(match name {
+            "limit" => &mut self.limit,
+            "lambda" => &mut self.lambda,
+            "tolerance" => &mut self.tolerance,
+            "resolution" => &mut self.resolution,
+            "margin" => &mut self.margin,
+            "maxCells" => &mut self.max_cells,
+            "speed" => &mut self.speed,
+            "altitude" => &mut self.altitude,
+            "ground" => &mut self.ground,
+            "profile" => &mut self.profile,
+            "cutoff" => &mut self.cutoff,
+            _ => return None,
+        })
+    }
+
+    /// The count member (a non-negative integer) called `name`, if it is one.
+    fn count(&mut self, name: &str) -> Option<&mut Option<usize>> {
+        Some(match name {
+            "size" => &mut self.size,
+            "maxDepth" => &mut self.max_depth,
+            "maxBytes" => &mut self.max_bytes,
+            "maxFeatures" => &mut self.max_features,
+            "maxPositions" => &mut self.max_positions,
+            _ => return None,
+        })
+    }
+
+    /// The time member called `name`, if it is one.
+    fn instant(&mut self, name: &str) -> Option<&mut Option<Instant>> {
+        Some(match name {
+            "time" => &mut self.time,
+            "departure" => &mut self.departure,
+            "expires" => &mut self.expires,
+            _ => return None,
+        })
+    }
+
+    /// The text member called `name`, if it is one.
+    fn text(&mut self, name: &str) -> Option<&mut Option<String>> {
+        Some(match name {
+            "encoding" => &mut self.encoding,
+            "coordinates" => &mut self.coordinates,
+            "combine" => &mut self.combine,
+            "format" => &mut self.format,
+            _ => return None,
+        })
+    }
+
+    /// The member called `name` that lists names, if it is one.
+    fn names(&mut self, name: &str) -> Option<&mut Option<Vec<String>>> {
+        Some(match name {
+            "zoneTypes" => &mut self.zone_types,
+            "authorizations" => &mut self.authorizations,
+            "collections" => &mut self.collections,
+            _ => return None,
+        })
+    }
+
     /// The members a load reads (the caller fills in those read entry by entry).
     pub fn load(self) -> LoadInput {
         LoadInput {
