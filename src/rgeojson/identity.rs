@@ -75,6 +75,11 @@ impl<'v> Seen<'v> {
 const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 const PRIME: u64 = 0x0100_0000_01b3;
 
+/// FNV-1a of `data` (the crate's string hash: fingerprints here, the path index of repeats).
+pub(super) fn fnv1a(data: &[u8]) -> u64 {
+    bytes(OFFSET, data)
+}
+
 fn bytes(h: u64, data: &[u8]) -> u64 {
     data.iter()
         .fold(h, |h, b| (h ^ u64::from(*b)).wrapping_mul(PRIME))
