@@ -1,0 +1,38 @@
+// One case of the package, RUNS times after a set-up and one warm-up run, for instruction counts:
+//
+//   valgrind --tool=callgrind node --no-liftoff --single-threaded benches/ir.mjs PKG CASE RUNS
+//
+// one run = (instructions with RUNS = 2 − with RUNS = 0) / 2 (repeats: with 1 − with 0). PKG: a
+// pkg/ folder built by scripts/build.sh (e.g. of an older commit in a git worktree). CASE:
+// viewport-opts, check, plan, units, repeats (BENCHMARKS.md, "Package size").
+import path from "node:path";
+import { pathToFileURL } from "node:url";
+const [pkg, kase, runsArg] = process.argv.slice(2);
+const runs = Number(runsArg);
+const { Field } = await import(pathToFileURL(path.resolve(pkg, "node/index.js")).href);
+const S = await import(new URL("./scenes.mjs", import.meta.url).href);
+let work;
+if (kase === "viewport-opts") {
+  const field = Field.fromRGeoJSON(S.scene("Points", 10000));
+  const tiles = S.viewportTiles();
+  work = () => tiles.map(([z, x, y]) => field.renderTile(z, x, y, { size: 256 }));
+} else if (kase === "check") {
+  const s = S.lonlatField(Field, 10000, 10, 11);
+  const line = S.routeAcross(s.a, s.b, 1000, 5);
+  work = () => s.field.checkRoute(line, { limit: 0.9, lambda: 1 });
+} else if (kase === "plan") {
+  const s = S.lonlatField(Field, 2000, 10, 7);
+  work = () => s.field.planRoute(s.a, s.b, { resolution: (10000 * 0.98) / 100, margin: 0, maxCells: 2e7 });
+} else if (kase === "units") {
+  const field = Field.fromRGeoJSON(S.scene("Mixed", 10000));
+  work = () => field.units;
+} else if (kase === "repeats") {
+  const feats = [];
+  for (let i = 0; i < 1000; i++) {
+    feats.push(`{"type":"Feature","id":${i},"properties":{"name":"a","name":"b"},"geometry":{"type":"Point","coordinates":[${i % 100},${Math.floor(i / 100)}],"repulsion":[[1,0],[0,1]]}}`);
+  }
+  const text = `{"type":"FeatureCollection","features":[${feats.join(",")}]}`;
+  work = () => Field.fromRGeoJSON(text, { coordinates: "planar" }).free();
+} else throw new Error("case?");
+work(); // warm-up, same in both counts
+for (let i = 0; i < runs; i++) work();
