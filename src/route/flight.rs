@@ -9,6 +9,13 @@
 //! the search kept free in every epoch of the hover, and the shortening never moves it: free
 //! cells are conservative (`grid.rs`) and an epoch's grid counts every unit active at some
 //! instant of it, so Ω stays below the limit there all the hover long.
+//!
+//! Among filed flights (format §8.4) the flight is also checked as it will be filed: cut into
+//! the track `fileFlight` would make with the plan's repulsion, it must have no conflict with
+//! any flight in the field by `conflicts()`' own pair test, both ways (`clear_if_filed`). The
+//! shortening runs with the flown check alone and its result is checked filed; only when that
+//! fails is it run again with every trial checked. The conservative plan is checked when it is
+//! the one returned; when neither passes there is no route, naming a flight.
 
 use super::check::{check_timed, validate_limit_lambda, validate_positions};
 use super::conflicts::Held;
