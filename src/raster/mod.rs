@@ -84,12 +84,8 @@ impl Field {
             Combine::Max => {
                 let q_cut = ramp.q_cut();
                 scan::min_q_grid(self, grid, q_cut, &mut scratch.scan, &mut scratch.q);
-                let cut = q_cut as f32;
-                let background = ramp.lut(cut);
-                for (px, &q) in out.chunks_exact_mut(4).zip(&scratch.q) {
-                    let c = if q >= cut { background } else { ramp.lut(q) };
-                    px.copy_from_slice(&c.to_le_bytes());
-                }
+                // (No pixel is above the cut, where the table ends at the background colour.)
+                ramp.colour_all(&scratch.q, out);
             }
             Combine::Union => self.render_union(grid, ramp, scratch, out),
         }

@@ -213,6 +213,14 @@ impl Ramp {
         self.q_cut
     }
 
+    /// Colours every `q` of `qs` into `out` (four bytes each, little-endian RGBA, as
+    /// [`Ramp::lut`]): one look-up per pixel, straight into the output.
+    pub fn colour_all(&self, qs: &[f32], out: &mut [u8]) {
+        for (px, &q) in out.chunks_exact_mut(4).zip(qs) {
+            px.copy_from_slice(&self.lut(q).to_le_bytes());
+        }
+    }
+
     /// The colour of `q = −ln Ω` from the table (within ±1 of [`Ramp::colour`]), as
     /// little-endian RGBA.
     #[inline]
