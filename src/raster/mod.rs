@@ -133,10 +133,13 @@ impl Field {
                 }
             }
             let Some(r) = reach else { continue };
-            let c0 = ((r.min.x - grid.x0) / grid.dx).ceil().max(0.0) as usize;
+            // A point's rows are written in whole four-lane chunks (up to 4 columns past its
+            // reach) and taken within a relative 1e-9 of it in y: the reset covers both.
+            let c0 = (((r.min.x - grid.x0) / grid.dx).ceil() - 5.0).max(0.0) as usize;
             let c1 =
-                math::clamp(((r.max.x - grid.x0) / grid.dx).floor() + 1.0, 0.0, w as f64) as usize;
-            for j in grid.rows_between(r.min.y, r.max.y) {
+                math::clamp(((r.max.x - grid.x0) / grid.dx).floor() + 6.0, 0.0, w as f64) as usize;
+            let slack = 1e-8 * r.size().y.abs();
+            for j in grid.rows_between(r.min.y - slack, r.max.y + slack) {
                 let (Some(acc), Some(q)) = (
                     scratch.acc.get_mut(j * w + c0..j * w + c1.max(c0)),
                     scratch.q.get_mut(j * w + c0..j * w + c1.max(c0)),

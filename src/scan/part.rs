@@ -51,6 +51,32 @@ fn splat(span: &mut [f32], a: f32, i0: f32, q_min: f32) {
     });
 }
 
+/// A point's row: `row[i] = min(row[i], a·(i − i0)² + q_min)` over the four-aligned chunks of
+/// the row that cover columns `s..=e` (the point's `q` is exact at every column, so the lanes
+/// beyond the span only cost their evaluation; aligned chunks need no overlap, no scalar tail
+/// and no span of their own). A row whose width is not a multiple of four ends with the exact
+/// span instead.
+#[inline(always)]
+fn point_row(row: &mut [f32], s: u32, e: u32, a: f32, i0: f64, q_min: f32) {
+    let (c0, c1) = (s as usize / 4, e as usize / 4);
+    let Some(span) = row.as_chunks_mut::<4>().0.get_mut(c0..=c1) else {
+        if let Some(span) = row.get_mut(s as usize..=e as usize) {
+            splat(span, a, (i0 - f64::from(s)) as f32, q_min);
+        }
+        return;
+    };
+    let d0 = ((4 * c0) as f64 - i0) as f32;
+    let mut k = [0.0f32, 1.0, 2.0, 3.0];
+    for c in span {
+        for (v, &k) in c.iter_mut().zip(&k) {
+            let d = d0 + k;
+            let q = a * d * d + q_min;
+            *v = if q < *v { q } else { *v };
+        }
+        k = k.map(|k| k + 4.0);
+    }
+}
+
 /// What one part's scan shares between rows: local column coordinates `e(i) = e0 + i·de`,
 /// the columns it may touch `[lo, hi]`, the cut-off, and the metric's row constants.
 pub(super) struct Scan<'m> {
@@ -96,51 +122,6 @@ impl Scan<'_> {
     pub(super) fn point(&self, row: &mut [f32], lo: f64, hi: f64, cx: f64, ny: f64) {
         let i0 = -((self.e0 - cx) + self.k1 * ny) * self.inv_de;
         self.vertex(row, lo, hi, self.a, i0, self.dmin * ny * ny);
-    }
-
-    /// A point part over `rows`: the hot case, with nothing but the row's vertex and minimum
-    /// computed per row (`row_cuts` indexed from `first_row`).
-    #[allow(clippy::too_many_arguments)]
-    fn point_rows(
-        &mut self,
-        grid: &PixelGrid,
-        rows: std::ops::Range<usize>,
-        first_row: usize,
-        row_cuts: Option<&[f32]>,
-        (o, sc): (DVec2, DVec2),
-        c: DVec2,
-        buf: &mut [f32],
-    ) {
-        let w = grid.width;
-        let (lo, hi) = (self.lo, self.hi);
-        let (Some(ys), Some(lines)) = (
-            grid.rows.get(rows.clone()),
-            buf.get_mut(rows.start * w..rows.end * w),
-        ) else {
-            return;
-        };
-        let ex = self.e0 - c.x;
-        for ((k, &y), row) in (rows.start - first_row..)
-            .zip(ys)
-            .zip(lines.chunks_exact_mut(w))
-        {
-            let cut = row_cuts
-                .and_then(|r| r.get(k))
-                .map_or(self.cut, |&u| f64::from(u));
-            let ny = sc.y * (y - o.y) - c.y;
-            let q_min = self.dmin * ny * ny;
-            if q_min >= cut {
-                continue;
-            }
-            let i0 = -(ex + self.k1 * ny) * self.inv_de;
-            let half = ((cut - q_min) / self.a).sqrt();
-            let (s, e) = (ceil(lo.max(i0 - half)), floor(hi.min(i0 + half)));
-            if s <= e {
-                if let Some(span) = row.get_mut(s as usize..=e as usize) {
-                    splat(span, self.a as f32, (i0 - s) as f32, q_min.max(0.0) as f32);
-                }
-            }
-        }
     }
 
     /// An axis-aligned rectangle `[min, max]`: left face, inside, right face.
@@ -286,6 +267,8 @@ pub fn scan_part_in(part: &Part, grid: &PixelGrid, q_cut: f64, region: &Region, 
 
 /// [`scan_part_in`] with a cut-off per row of the region (`row_cuts[j − region.rows.start]`,
 /// each at most `q_cut`): a row is skipped where the part's minimum on it is above its cut.
+/// (Not inlined: one copy for its callers, as the wasm is at its size budget.)
+#[inline(never)]
 pub fn scan_part_rows(
     part: &Part,
     grid: &PixelGrid,
@@ -294,15 +277,15 @@ pub fn scan_part_rows(
     region: &Region,
     buf: &mut [f32],
 ) {
+    if let Shape::Point(p) = &part.shape {
+        point_rows(part, p.c, grid, q_cut, row_cuts, region, buf);
+        return;
+    }
     let Some((rows, mut scan)) = prepare(part, grid, q_cut, region) else {
         return;
     };
     let (o, sc, m) = (part.frame.origin, part.frame.scale, &part.metric);
     let w = grid.width;
-    if let Shape::Point(p) = &part.shape {
-        scan.point_rows(grid, rows, region.rows.start, row_cuts, (o, sc), p.c, buf);
-        return;
-    }
     for j in rows {
         let (Some(&y), Some(row)) = (grid.rows.get(j), buf.get_mut(j * w..(j + 1) * w)) else {
             continue;
@@ -322,6 +305,70 @@ pub fn scan_part_rows(
                 for e in &p.edges {
                     scan.segment(row, e, n);
                 }
+            }
+        }
+    }
+}
+
+/// A point part (local centre `c`) over `region`: the hot case, without [`prepare`]: per row
+/// only the vertex and the minimum of the row's quadratic and the span where it is below the
+/// row's cut (`row_cuts` indexed from the region's first row, each at most `q_cut`).
+fn point_rows(
+    part: &Part,
+    c: DVec2,
+    grid: &PixelGrid,
+    q_cut: f64,
+    row_cuts: Option<&[f32]>,
+    region: &Region,
+    buf: &mut [f32],
+) {
+    let w = grid.width;
+    let (o, sc, m) = (part.frame.origin, part.frame.scale, &part.metric);
+    let (Some(ys), Some(lines)) = (
+        grid.rows.get(region.rows.clone()),
+        buf.get_mut(region.rows.start * w..region.rows.end * w),
+    ) else {
+        return;
+    };
+    if region.cols.is_empty() || !(q_cut > 0.0) {
+        return;
+    }
+    let (lo, hi) = (region.cols.start as f64, (region.cols.end - 1) as f64);
+    let de = sc.x * grid.dx;
+    let inv_de = 1.0 / de;
+    let ex = sc.x * (grid.x0 - o.x) - c.x;
+    let a = m.m00 * de * de;
+    let inv_a = 1.0 / a;
+    // Rows whose centre is within the reach in y at `q_cut` (north to south; with a slack, so
+    // that rounding never drops a row at the reach).
+    let reach = (m.half.y * q_cut.sqrt() / sc.y).abs() * (1.0 + 1e-9);
+    let centre = o.y + c.y / sc.y;
+    let (top, bottom) = (centre + reach, centre - reach);
+    let a32 = a as f32;
+    let cuts = row_cuts.unwrap_or(&[]);
+    for (k, &y) in ys.iter().enumerate() {
+        if y > top {
+            continue;
+        }
+        if y < bottom {
+            break;
+        }
+        let cut = cuts.get(k).map_or(q_cut, |&u| f64::from(u));
+        let ny = sc.y * (y - o.y) - c.y;
+        let q_min = m.dmin * ny * ny;
+        if !(q_min < cut) {
+            continue;
+        }
+        let i0 = -(ex + m.k1 * ny) * inv_de;
+        let half = ((cut - q_min) * inv_a).sqrt();
+        // Plain selects, not `f64::max` (its NaN rule costs instructions natively); a NaN
+        // vertex keeps the region's columns and lowers nothing.
+        let (l, r) = (i0 - half, i0 + half);
+        let (s, e) = (if l > lo { l } else { lo }, if r < hi { r } else { hi });
+        if s <= e {
+            if let Some(row) = lines.get_mut(k * w..(k + 1) * w) {
+                // (`lo ≥ 0`: truncation is the floor.)
+                point_row(row, s as u32, e as u32, a32, i0, q_min as f32);
             }
         }
     }
