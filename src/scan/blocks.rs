@@ -9,10 +9,12 @@
 //! one exact scan of the part nearest its centre. Pass 2 scans each part over the other blocks
 //! it reaches (segments and polygon edges tested against each block, `reach`), but only where
 //! `{q ≤ U}` meets the block, and with `U` as the cut-off: a part with `q > U` across a block
-//! can never be the minimum there. The result is the minimum over every part at every pixel
-//! (to f32); dense scenes scan a small fraction.
+//! can never be the minimum there. Pass 2 looks only as far as the largest `U` of the image
+//! reaches; a point is scanned block by block with the block's row bounds as cuts (its rows
+//! cost little to set up), other parts over runs of adjacent blocks. The result is the minimum
+//! over every part at every pixel (to f32); dense scenes scan a small fraction.
 
-use super::part::{fill_interior, scan_part_in, scan_part_rows, Region};
+use super::part::{fill_interior, floor, scan_part_in, scan_part_rows, Region};
 use super::pixels::PixelGrid;
 use super::reach::part_meets;
 use crate::field::shape::Shape;
@@ -70,6 +72,30 @@ impl Blocks {
     }
 }
 
+/// The largest value of `row` (at least 0), four lanes at a time: an ordered `fold` of
+/// floats does not vectorise (a NaN, never in the buffer, would be skipped either way).
+#[inline]
+fn row_max(row: &[f32]) -> f32 {
+    let mut m = [0.0f32; 4];
+    let chunks = row.chunks_exact(4);
+    let tail = chunks.remainder();
+    for c in chunks {
+        for (m, &v) in m.iter_mut().zip(c) {
+            *m = if v > *m { v } else { *m };
+        }
+    }
+    tail.iter()
+        .chain(&m)
+        .fold(0.0f32, |m, &v| if v > m { v } else { m })
+}
+
+/// The nearest whole number to `x` (ties up; the choice of home blocks is not a matter of
+/// exactness), without `f64::round`, a libm call natively.
+#[inline]
+fn round(x: f64) -> f64 {
+    floor(x + 0.5)
+}
+
 /// The row whose centre is nearest to `y` (rows run north to south), clamped to the image.
 #[inline]
 fn nearest_row(grid: &PixelGrid, y: f64) -> usize {
@@ -96,7 +122,7 @@ fn home_blocks(p: &Part, grid: &PixelGrid) -> Option<(usize, usize, usize, usize
     // than the tighter bounds save).
     let c = p.bounds.centre();
     let col = math::clamp(
-        ((c.x - grid.x0) / grid.dx).round(),
+        round((c.x - grid.x0) / grid.dx),
         0.0,
         grid.width as f64 - 1.0,
     ) as usize;
@@ -119,18 +145,16 @@ fn bounds_blocks(p: &Part, grid: &PixelGrid) -> Option<(usize, usize, usize, usi
     if grid.width == 0 || grid.rows.is_empty() {
         return None;
     }
-    let col = |x: f64| {
-        math::clamp(
-            ((x - grid.x0) / grid.dx).round(),
-            0.0,
-            grid.width as f64 - 1.0,
-        ) as usize
-    };
+    let col =
+        |x: f64| math::clamp(round((x - grid.x0) / grid.dx), 0.0, grid.width as f64 - 1.0) as usize;
     let (c0, c1) = (col(p.bounds.min.x), col(p.bounds.max.x));
-    let (r0, r1) = (
-        nearest_row(grid, p.bounds.max.y),
-        nearest_row(grid, p.bounds.min.y),
-    );
+    let r0 = nearest_row(grid, p.bounds.max.y);
+    // (A point's box is one row: one search.)
+    let r1 = if p.bounds.min.y == p.bounds.max.y {
+        r0
+    } else {
+        nearest_row(grid, p.bounds.min.y)
+    };
     Some((c0 / BLOCK, r0 / BLOCK, c1 / BLOCK, r1 / BLOCK))
 }
 
@@ -202,9 +226,15 @@ pub fn scan_max(
             .iter()
             .fold(0.0f64, |m, &r| m.max(r))
     }));
+    // No block's bound is above the largest: a part reaches no farther than at that cut.
+    let root_max = s.row_root.iter().fold(0.0f64, |m, &r| m.max(r));
     for (&i, &home) in cands.iter().zip(&s.home) {
-        if let Some(p) = parts.get(i as usize) {
-            s.scan_rest(p, home, &blocks, grid, q_cut, q);
+        match parts.get(i as usize) {
+            Some(p) if matches!(p.shape, Shape::Point(_)) => {
+                s.point_rest(p, home, &blocks, grid, root_max, q);
+            }
+            Some(p) => s.scan_rest(p, home, &blocks, grid, root_max, q),
+            None => {}
         }
     }
 }
@@ -287,11 +317,10 @@ impl BlockScratch {
         let w = blocks.w;
         rows.fill(0.0);
         for (k, j) in r.rows.enumerate() {
-            rows[k] = q
-                .get(j * w + r.cols.start..j * w + r.cols.end)
-                .unwrap_or(&[])
-                .iter()
-                .fold(0.0f32, |m, &v| if v > m { v } else { m });
+            rows[k] = row_max(
+                q.get(j * w + r.cols.start..j * w + r.cols.end)
+                    .unwrap_or(&[]),
+            );
         }
         *bound = rows.iter().fold(0.0f32, |m, &v| m.max(v));
     }
@@ -311,6 +340,51 @@ impl BlockScratch {
         f64::from(m)
     }
 
+    /// Pass 2 for a point: every block outside its home that its box at the block's bound
+    /// meets, scanned alone with the block's row bounds as cuts (a point's rows cost little to
+    /// set up: no runs, no row tests of its own).
+    fn point_rest(
+        &self,
+        p: &Part,
+        home: Option<BlockRange>,
+        blocks: &Blocks,
+        grid: &PixelGrid,
+        root_max: f64,
+        q: &mut [f32],
+    ) {
+        let reach = p.bounds.grow(p.grow * root_max);
+        let w = blocks.w as f64;
+        let col = |x: f64| math::clamp((x - grid.x0) / grid.dx, 0.0, w - 1.0) as usize / BLOCK;
+        let (bx0, bx1) = (col(reach.min.x), col(reach.max.x));
+        // Block rows (north to south) whose box meets the reach in y.
+        let rows = self.boxes.iter().step_by(blocks.nx.max(1));
+        for (by, row) in rows.enumerate() {
+            if row.min.y > reach.max.y {
+                continue;
+            }
+            if row.max.y < reach.min.y {
+                break;
+            }
+            for bx in bx0..=bx1 {
+                let at_home = home.is_some_and(|(x0, y0, x1, y1)| {
+                    (x0..=x1).contains(&bx) && (y0..=y1).contains(&by)
+                });
+                let b = by * blocks.nx + bx;
+                let (Some(&root), Some(area), Some(cuts)) = (
+                    self.root.get(b),
+                    self.boxes.get(b),
+                    self.row_bound.get(b * BLOCK..(b + 1) * BLOCK),
+                ) else {
+                    continue;
+                };
+                if !at_home && root > 0.0 && p.bounds.grow(p.grow * root).intersects(*area) {
+                    let region = blocks.span((bx, by, bx, by));
+                    scan_part_rows(p, grid, root * root, Some(cuts), &region, q);
+                }
+            }
+        }
+    }
+
     /// Pass 2 for one part: the blocks it reaches outside its home, where `{q ≤ U}` meets the
     /// block. Tests use √U per block and the largest √U of each block row, so most blocks are
     /// ruled out with a few multiplications; adjacent hits are scanned as one run.
@@ -321,12 +395,12 @@ impl BlockScratch {
         home: Option<BlockRange>,
         blocks: &Blocks,
         grid: &PixelGrid,
-        q_cut: f64,
+        root_max: f64,
         q: &mut [f32],
     ) {
         let (w, h) = (blocks.w, blocks.h);
         let col = |x: f64| math::clamp((x - grid.x0) / grid.dx, 0.0, w as f64 - 1.0);
-        let reach = p.reach(q_cut);
+        let reach = p.bounds.grow(p.grow * root_max);
         // Block rows run north to south; their boxes give the range without a row search.
         let row_top = |by: usize| self.boxes[by * blocks.nx].max.y;
         let row_bottom = |by: usize| self.boxes[by * blocks.nx].min.y;
