@@ -214,9 +214,33 @@ impl Ramp {
     }
 
     /// Colours every `q` of `qs` into `out` (four bytes each, little-endian RGBA, as
-    /// [`Ramp::lut`]): one look-up per pixel, straight into the output.
+    /// [`Ramp::lut`]), straight into the output: four pixels at or above the cut (the
+    /// background, most of a sparse scene) in one test and one store, others one look-up each.
     pub fn colour_all(&self, qs: &[f32], out: &mut [u8]) {
-        for (px, &q) in out.chunks_exact_mut(4).zip(qs) {
+        let cut = self.q_cut as f32;
+        let background = self.lut(cut).to_le_bytes();
+        let mut four = [0u8; 16];
+        for c in four.chunks_exact_mut(4) {
+            c.copy_from_slice(&background);
+        }
+        // (The same number of pixels on both sides, so that the tails line up.)
+        let n = qs.len().min(out.len() / 4);
+        let (Some(qs), Some(out)) = (qs.get(..n), out.get_mut(..4 * n)) else {
+            return;
+        };
+        let (qs4, tail) = qs.as_chunks::<4>();
+        let (out16, out_tail) = out.as_chunks_mut::<16>();
+        for (px, q) in out16.iter_mut().zip(qs4) {
+            // (`&`, not `&&`: one test of four lanes, no branch per lane.)
+            if (q[0] >= cut) & (q[1] >= cut) & (q[2] >= cut) & (q[3] >= cut) {
+                *px = four;
+            } else {
+                for (p, &q) in px.chunks_exact_mut(4).zip(q) {
+                    p.copy_from_slice(&self.lut(q).to_le_bytes());
+                }
+            }
+        }
+        for (px, &q) in out_tail.chunks_exact_mut(4).zip(tail) {
             px.copy_from_slice(&self.lut(q).to_le_bytes());
         }
     }
