@@ -5,7 +5,7 @@
 
 use crate::options::{AtInput, Instant, UpsertInput};
 use crate::raster::{RampSpec, RenderInput};
-use crate::route::{CheckInput, PlanInput, WaitInput};
+use crate::route::{CheckInput, ClimbInput, LayerInput, PlanInput, WaitInput};
 use crate::ExportInput;
 
 /// Every member of the inputs of `Field.at`, `upsert`, `toGeoJSON`, the renders, `checkRoute`
@@ -28,6 +28,8 @@ pub struct CallOptionsInput {
     pub profile: Option<f64>,
     pub space_time: Option<bool>,
     pub wait: Option<WaitInput>,
+    pub layers: Option<Vec<LayerInput>>,
+    pub climb: Option<ClimbInput>,
     pub expires: Option<Instant>,
     pub encoding: Option<String>,
     pub size: Option<usize>,
@@ -78,6 +80,7 @@ impl CallOptionsInput {
             altitude: self.altitude,
             ground: self.ground,
             profile: self.profile,
+            climb: self.climb,
         }
     }
 
@@ -96,6 +99,8 @@ impl CallOptionsInput {
             ground: self.ground,
             space_time: self.space_time,
             wait: self.wait,
+            layers: self.layers,
+            climb: self.climb,
         }
     }
 }

@@ -2,6 +2,7 @@
 //! defaults, checks, and `time` / `departure` + `speed` combined into a [`When`].
 
 use super::along::profile_samples;
+use super::layers::{layers_of, ClimbInput, LayerInput, Layers};
 use super::{CheckOptions, PlanOptions, RouteError, Timing, Wait, When};
 use crate::altitude::Height;
 use crate::options::{height_of, seconds_of, Instant, OptionError};
@@ -17,6 +18,7 @@ pub const CHECK_OPTIONS: &[&str] = &[
     "altitude",
     "ground",
     "profile",
+    "climb",
 ];
 
 /// The option names of `planRoute` (`onProgress` is a function, which the caller takes out
@@ -35,6 +37,8 @@ pub const PLAN_OPTIONS: &[&str] = &[
     "ground",
     "spaceTime",
     "wait",
+    "layers",
+    "climb",
 ];
 
 /// The options of `checkRoute`, as callers give them.
@@ -52,6 +56,8 @@ pub struct CheckInput {
     pub ground: Option<f64>,
     /// Samples of the route's profile (none: no profile).
     pub profile: Option<f64>,
+    /// A 3-D route's climb rate (`cost` is planRoute's).
+    pub climb: Option<ClimbInput>,
 }
 
 /// A check asked for: its options, when and at what altitude it is flown, and the profile.
@@ -61,6 +67,10 @@ pub struct CheckRequest {
     pub when: When,
     pub altitude: Option<Height>,
     pub profile: Option<usize>,
+    /// For a 3-D route: the ground's height (given without `altitude`) and the climb rate
+    /// (m/s; ∞ when none).
+    pub ground: Option<f64>,
+    pub climb_rate: f64,
 }
 
 impl CheckInput {
@@ -74,14 +84,24 @@ impl CheckInput {
         };
         let when = when_of(&self.time, &self.departure, self.speed, "checkRoute")?;
         options.validate()?;
-        let altitude = height_of(self.altitude, self.ground)?;
+        // `ground` alone is a 3-D route's (the binding refuses it with a 2-D one).
+        let altitude = height_of(self.altitude.or(self.ground.and(Some(0.0))), self.ground)?
+            .filter(|_| self.altitude.is_some());
         super::validate_when(when, altitude)?;
         let profile = self.profile.map(profile_samples).transpose()?;
+        let climb = self.climb.unwrap_or_default();
+        if climb.cost.is_some() {
+            return Err(RouteError::BadOption(
+                "checkRoute reads climb.rate only (climb.cost is planRoute's)".into(),
+            ));
+        }
         Ok(CheckRequest {
             options,
             when,
             altitude,
             profile,
+            ground: self.ground,
+            climb_rate: climb.rate()?,
         })
     }
 }
@@ -104,6 +124,9 @@ pub struct PlanInput {
     /// Plan in space and time (format §5.5; default: when `wait` is given).
     pub space_time: Option<bool>,
     pub wait: Option<WaitInput>,
+    /// Altitude bands to plan across, and climbing between them (format §5.5).
+    pub layers: Option<Vec<LayerInput>>,
+    pub climb: Option<ClimbInput>,
 }
 
 /// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
@@ -122,6 +145,9 @@ pub struct PlanRequest<'a> {
     pub when: When,
     pub altitude: Option<Height>,
     pub space_time: Option<Wait>,
+    /// Bands to plan across (then `ground` is in `ground`, `altitude` is none).
+    pub layers: Option<Layers>,
+    pub ground: Option<f64>,
 }
 
 impl PlanInput {
@@ -145,7 +171,10 @@ impl PlanInput {
         };
         let when = when_of(&self.time, &self.departure, self.speed, "planRoute")?;
         options.validate()?;
-        let altitude = height_of(self.altitude, self.ground)?;
+        // With layers, `ground` goes alone.
+        let alone = self.layers.is_some() && self.altitude.is_none();
+        let altitude = height_of(self.altitude.or(self.ground.filter(|_| alone)), self.ground)?
+            .filter(|_| self.altitude.is_some());
         super::validate_when(when, altitude)?;
         let wait = self.wait.as_ref().map(|w| Wait {
             max: w.max,
@@ -168,11 +197,19 @@ impl PlanInput {
         if let Some(w) = space_time {
             super::flight::validate_wait(w)?;
         }
+        let layers = layers_of(&self.layers, &self.climb)?;
+        if layers.is_some() && (altitude.is_some() || space_time.is_some()) {
+            return Err(RouteError::BadOption(
+                "layers plan across their bands: give them without altitude and spaceTime".into(),
+            ));
+        }
         Ok(PlanRequest {
             options,
             when,
             altitude,
             space_time,
+            layers,
+            ground: self.ground,
         })
     }
 }
