@@ -5,7 +5,7 @@
 // is refused).
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { HOSPITAL, openPage, planFreeRoute, recordViolations, routeDone, RUNWAY, screenPoint, serverAndBrowser, settled } from "./page.mjs";
+import { HOSPITAL, openPage, planFreeRoute, recordViolations, routeDone, routeRequest, RUNWAY, screenPoint, serverAndBrowser, settled } from "./page.mjs";
 
 const env = serverAndBrowser();
 
@@ -53,7 +53,7 @@ test("a whole session under the policy: no violation, no console error", async (
     const planned = await planFreeRoute(page);
     assert.equal(planned.state, "ready", planned.message);
     const across = { type: "LineString", coordinates: [[RUNWAY[1], RUNWAY[0] + 0.005], [RUNWAY[1], RUNWAY[0] - 0.005]] };
-    await page.setInputFiles("#route-file", { name: "across.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(across)) });
+    await routeRequest(page, () => page.setInputFiles("#route-file", { name: "across.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(across)) }));
     const checked = await routeDone(page);
     assert.equal(checked.state, "ready", checked.message);
     assert.ok(checked.violations.length >= 1, "the check ran in the worker (the runway is crossed)");

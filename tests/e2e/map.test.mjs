@@ -21,6 +21,7 @@ import {
   openPage as open,
   pixelAt,
   routeDone,
+  routeRequest,
   RUNWAY,
   screenPoint,
   serverAndBrowser,
@@ -281,7 +282,7 @@ describe("the rest of the page", () => {
       assert.ok(await visible(".leaflet-tooltip", IMG));
       // The Route panel's violations: a loaded route across the rectangle named SCRIPT.
       const across = { type: "LineString", coordinates: [[-86.9625, 40.45], [-86.9625, 40.463]] };
-      await page.setInputFiles("#route-file", { name: "across.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(across)) });
+      await routeRequest(page, () => page.setInputFiles("#route-file", { name: "across.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(across)) }));
       const checked = await routeDone(page);
       assert.equal(checked.state, "ready", checked.message);
       assert.ok(checked.violations.some((v) => v.includes(`: ${SCRIPT} (${SCRIPT}), peak Ω 1.000`)), checked.violations.join("\n"));

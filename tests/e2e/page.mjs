@@ -225,6 +225,18 @@ export function readNumber(text) {
   return m ? Number(m[1].replace(/,/g, "")) * (m[2] === "km" ? 1000 : 1) : NaN;
 }
 
+/**
+ * Runs `action` (which starts a request of the route panel, perhaps in a later task: a file is
+ * read first) and resolves once that request has begun: the panel's request counter
+ * (`route.generation`) passed the value it had before. A wait for a finished state alone could
+ * take the last request's "ready" for this one's.
+ */
+export async function routeRequest(page, action, timeout = 30000) {
+  const before = await page.evaluate(() => window.rgeofieldDemo.route.generation);
+  await action();
+  await page.waitForFunction((g) => window.rgeofieldDemo.route.generation > g, before, { timeout, polling: 10 });
+}
+
 /** Waits for the route panel to finish (ready, error or cancelled) and returns what it shows. */
 export async function routeDone(page, timeout = 30000) {
   await page.waitForFunction(() => ["ready", "error", "cancelled"].includes(document.getElementById("route-status").dataset.state), null, {

@@ -3,7 +3,7 @@
 // re-plan when λ and the limit change, cancel, and the page keeps drawing frames while planning.
 import assert from "node:assert/strict";
 import { describe, test } from "node:test";
-import { readNumber, screenPoint, serverAndBrowser } from "./page.mjs";
+import { readNumber, routeRequest, screenPoint, serverAndBrowser } from "./page.mjs";
 
 /** Both north of the Wabash (a restricted line: a wall at any limit), either side of the runway. */
 const START = "40.4118,-86.965";
@@ -148,12 +148,12 @@ describe("the route panel", () => {
 
   test("changing the limit and λ re-plans", async () => {
     const { page } = session;
-    // Each request the panel starts counts in `generation`: the re-plan is the one after this,
-    // however quickly it ends (a poll for "busy" can miss a plan shorter than the poll).
-    const before = await page.evaluate(() => window.rgeofieldDemo.route.generation);
-    await page.fill("#route-limit", "0.5");
-    await page.fill("#route-lambda", "5");
-    await page.waitForFunction((g) => window.rgeofieldDemo.route.generation > g, before, { timeout: 10000, polling: 10 });
+    // The re-plan is the request after the change, however quickly it ends (a poll for "busy"
+    // can miss a plan shorter than the poll).
+    await routeRequest(page, async () => {
+      await page.fill("#route-limit", "0.5");
+      await page.fill("#route-lambda", "5");
+    });
     const second = await routeDone(page);
     assert.equal(second.state, "ready", second.message);
     assert.equal(second.results.compliant, "yes");
@@ -204,7 +204,7 @@ describe("the route panel", () => {
     const { page } = session;
     await page.click("#route-clear");
     const feature = { type: "Feature", properties: {}, geometry: { type: "LineString", coordinates: ACROSS_RUNWAY.map(([lat, lon]) => [lon, lat]) } };
-    await page.setInputFiles("#route-file", { name: "route.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(feature)) });
+    await routeRequest(page, () => page.setInputFiles("#route-file", { name: "route.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(feature)) }));
     const loaded = await routeDone(page);
     assert.equal(loaded.state, "ready", loaded.message);
     assert.equal(loaded.results.compliant, "no");

@@ -15,6 +15,7 @@ import {
   readNumber,
   recordViolations,
   routeDone,
+  routeRequest,
   serverAndBrowser,
   setFault,
 } from "./page.mjs";
@@ -135,7 +136,7 @@ describe("numbers for reading never contradict the verdict", () => {
   test("a route through a restriction's centre: the infinite risk said in words, peak Ω not below the limit", async () => {
     const { page } = s;
     const feature = { type: "Feature", properties: {}, geometry: { type: "LineString", coordinates: ACROSS_RUNWAY } };
-    await page.setInputFiles("#route-file", { name: "across.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(feature)) });
+    await routeRequest(page, () => page.setInputFiles("#route-file", { name: "across.geojson", mimeType: "application/geo+json", buffer: Buffer.from(JSON.stringify(feature)) }));
     const done = await routeDone(page);
     assert.equal(done.state, "ready", done.message);
     const { report } = await shown(page);
