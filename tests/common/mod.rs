@@ -24,6 +24,16 @@ pub mod time_expanded;
 use rgeofield::{load_str, Combine, DVec2, LoadOptions};
 use std::fmt::Write as _;
 
+/// A plane field whose only loaded unit is far away (at −5000, −5000): the empty field the
+/// filed-flight tests file their flights into.
+pub fn far_field() -> rgeofield::Field {
+    load_str(
+        r#"{"type": "Point", "coordinates": [-5000, -5000], "repulsion": [[1, 0], [0, 1]]}"#,
+        &LoadOptions::planar(),
+    )
+    .unwrap()
+}
+
 /// The golden file, as compiled into the test (the native test reads it from disk instead).
 pub const GOLDEN: &str = include_str!("../golden/values.txt");
 /// Where the golden file lives, relative to the crate root.

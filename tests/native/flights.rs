@@ -12,14 +12,7 @@ const T: f64 = 1_780_322_400.0;
 /// Repulsion `10² I`: the `q = 1` box has half-axes 10 (vertices at most 10 apart).
 const REPULSION: [[f64; 2]; 2] = [[100.0, 0.0], [0.0, 100.0]];
 
-/// A plane field whose only loaded unit is far away.
-fn field() -> Field {
-    load_str(
-        r#"{"type": "Point", "coordinates": [-5000, -5000], "repulsion": [[1, 0], [0, 1]]}"#,
-        &LoadOptions::planar(),
-    )
-    .unwrap()
-}
+use crate::common::far_field as field;
 
 fn request(departure: f64, speed: f64) -> FileRequest {
     FileInput {

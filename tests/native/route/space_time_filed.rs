@@ -5,7 +5,7 @@
 
 use rgeofield::options::Instant;
 use rgeofield::route::{FileInput, FileRequest, Plan, PlanOptions, SpaceTime, Timing, Wait, When};
-use rgeofield::{load_str, DVec2, Field, LoadOptions};
+use rgeofield::{DVec2, Field};
 
 /// Departure of the first flight: 2026-06-01T14:00:00Z.
 const T: f64 = 1_780_322_400.0;
@@ -14,14 +14,7 @@ const LIMIT: f64 = 0.5;
 /// Repulsion `10² I` (radius at Ω = ½: 10·√ln 2 ≈ 8.3).
 const REPULSION: [[f64; 2]; 2] = [[100.0, 0.0], [0.0, 100.0]];
 
-/// A plane field whose only loaded unit is far away.
-fn field() -> Field {
-    load_str(
-        r#"{"type": "Point", "coordinates": [-5000, -5000], "repulsion": [[1, 0], [0, 1]]}"#,
-        &LoadOptions::planar(),
-    )
-    .unwrap()
-}
+use crate::common::far_field as field;
 
 fn timing(departure: f64) -> Timing {
     Timing {
