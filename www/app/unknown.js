@@ -85,7 +85,13 @@ export class UnknownAreas {
     if (path) paintUnknown(ctx, w, h, path);
   }
 
-  /** The cells some source does not hold, as a Path2D (runs of cells per row), or null. */
+  /**
+   * The cells some source does not hold, as a Path2D (runs of cells per row), or null. On the
+   * map's Web Mercator a pixel's longitude depends on its x alone and its latitude on its y alone,
+   * so the cells' centres and corners are read from one table per column and per row, and a
+   * cell's circle radius (centre to corner) from its row: the circles of asking the map about
+   * every cell (up to rounding), without its 2 × 23 000 conversions for a 1 920 × 1 200 view.
+   */
   _unknownPath(pad, w, h) {
     const map = this.map;
     const latLngOf = (x, y) => map.containerPointToLatLng(point(x - pad.x, y - pad.y));
@@ -97,13 +103,20 @@ export class UnknownAreas {
       this.unknownCells = 0;
       return null;
     }
+    const columns = Math.ceil(w / CELL);
+    const lons = Array.from({ length: columns }, (_, i) => latLngOf(i * CELL + CELL / 2, 0).lng);
+    const west = Array.from({ length: columns }, (_, i) => latLngOf(i * CELL, 0).lng);
     const path = new Path2D();
     let cells = 0;
-    const columns = Math.ceil(w / CELL);
     for (let y = 0; y < h; y += CELL) {
+      const lat = latLngOf(0, y + CELL / 2).lat;
+      const top = latLngOf(0, y).lat;
+      // Every cell of a row has the same size on the ground: one radius for the row.
+      const radius = columns ? map.distance([lat, lons[0]], [top, west[0]]) + 1 : 0;
       let run = null;
       for (let i = 0, x = 0; i <= columns; i++, x += CELL) {
-        const unknown = i < columns && !this.sources.every((s) => s.has(circleOf(x, y, x + CELL, y + CELL)));
+        const circle = i < columns ? { lat, lon: lons[i], radius } : null;
+        const unknown = circle !== null && !this.sources.every((s) => s.has(circle));
         if (unknown) {
           cells++;
           run ??= x;
