@@ -36,6 +36,16 @@ impl Field {
         Ok(to_js_via_json(&units)?)
     }
 
+    /// The loaded units alone, `[{ path, kind, collection, id, properties }]` in input order:
+    /// the first entries of `units`, without the temporary ones (a field with live agents holds
+    /// thousands of those).
+    #[wasm_bindgen(getter, js_name = loadedUnits, unchecked_return_type = "UnitInfo[]")]
+    pub fn loaded_units(&self) -> Result<JsValue, JsValue> {
+        let units: Vec<Option<&crate::UnitInfo>> =
+            self.inner.loaded_units().iter().map(Some).collect();
+        Ok(to_js_via_json(&units)?)
+    }
+
     /// `[{ path, identifier, reason }]`, one per zone read but not loaded (`zoneTypes`,
     /// `authorizations`; format §9.4).
     #[wasm_bindgen(getter, unchecked_return_type = "ExcludedZone[]")]

@@ -194,6 +194,7 @@ for (const lib of LIBRARIES) {
             probe: await layer.probe(at),
             described: await layer.describe({ units: true }),
             shown: await layer.describe({ shown: true, units: true }),
+            loaded: await layer.describe({ units: "loaded" }),
             summary: layer.getSummary(),
             loads: window.mainThreadLoads,
             renders: window.mainThreadRenders,
@@ -205,10 +206,11 @@ for (const lib of LIBRARIES) {
       assert.equal(pooled.answers.loads, 0, "no Field built on the main thread");
       assert.equal(pooled.answers.renders, 0, "no tile drawn on the main thread");
       assert.ok(pooled.answers.probe.units.length > 0, "units reach the position probed");
+      assert.ok(pooled.answers.loaded.units.length < pooled.answers.described.units.length, "describe({ units: \"loaded\" }) leaves the temporary units out");
       assertSame(await compareShown(pooled.page)); // the temporary unit drawn where it was put
       const main = await run({ workers: 0 });
       assert.ok(main.answers.loads > 0, "workers: 0 builds its Field on the main thread");
-      for (const key of ["upserted", "expired", "removed", "refused", "live", "probe", "described", "shown", "summary"]) {
+      for (const key of ["upserted", "expired", "removed", "refused", "live", "probe", "described", "shown", "loaded", "summary"]) {
         assert.deepEqual(pooled.answers[key], main.answers[key], `${key}: the workers' answer is the main thread's`);
       }
       assert.deepEqual([...pooled.problems, ...main.problems], []);

@@ -278,6 +278,8 @@ describe("temporary units", () => {
     assert.equal(at(T + 50000, 500, 500), 0);
     assert.equal(at(T + 50000, 700, 500), 1);
     assert.equal(field.units.filter((u) => u !== null).length, 12);
+    assert.deepEqual(field.loadedUnits, field.units.slice(0, 1), "loadedUnits: the loaded unit, without the 11 temporary ones");
+    assert.equal(field.loadedUnits[0].kind, "Point");
     assert.equal(field.expire(T + 100000).ids.length, 0);
     assert.deepEqual(field.expire(T + 200000).ids, ["A"]);
     assert.equal(field.unitCount, 1);

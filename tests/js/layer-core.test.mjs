@@ -227,6 +227,9 @@ describe("LayerCore and TileScheduler", () => {
     const described = await layer.describe({ units: true });
     assert.equal(described.unitCount, layer.getField().unitCount);
     assert.deepEqual(described.units, layer.getField().units);
+    const loaded = await layer.describe({ units: "loaded" });
+    assert.deepEqual(loaded.units, layer.getField().loadedUnits);
+    assert.equal(loaded.units.length, described.units.length - 1, "the temporary unit left out");
     assert.deepEqual(layer.getSummary().collections, layer.getField().collections);
     assert.equal(host.events.find((e) => e.type === "fieldchange")?.summary.unitCount, 1, "fieldchange carries the summary");
     assert.notEqual(await layer.removeUnitAsync("near"), null);

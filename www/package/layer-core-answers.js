@@ -5,7 +5,8 @@
 
 /**
  * `{ coordinates, unitCount, collections, issues, excluded, timeSpan, timeZones }` of a Field
- * (`timeSpan`: `[first, last]` ms or null), and `units` (Field.units) when `withUnits`.
+ * (`timeSpan`: `[first, last]` ms or null), and `units` when `withUnits`: Field.units (true), or
+ * Field.loadedUnits ("loaded": without the temporary units, which live agents make by thousands).
  */
 export function summaryOf(field, withUnits = false) {
   const span = field.timeSpan;
@@ -17,7 +18,7 @@ export function summaryOf(field, withUnits = false) {
     excluded: field.excluded,
     timeSpan: span ? [span[0], span[1]] : null,
     timeZones: field.timeZones,
-    ...(withUnits ? { units: field.units } : {}),
+    ...(withUnits ? { units: withUnits === "loaded" ? field.loadedUnits : field.units } : {}),
   };
 }
 

@@ -77,7 +77,7 @@ export const IN_WORKERS = {
 
   /**
    * What was loaded (layer-core-answers.js summaryOf; null without data): of the field, or with
-   * `shown` of the field drawn; `units` adds Field.units. Asked of a worker while the field lives
+   * `shown` of the field drawn; `units` adds Field.units ("loaded": Field.loadedUnits). Asked of a worker while the field lives
    * there.
    */
   describe({ shown = false, units = false } = {}) {

@@ -102,7 +102,8 @@ export interface FieldLayerCoreOptions {
 /**
  * What a field loaded, without the Field itself (answered by a worker of the tile pool, or read
  * from a Field on the main thread): as Field's properties of those names, `timeSpan` as
- * `[first, last]` ms or null; `units` only when asked for (describe({ units: true })).
+ * `[first, last]` ms or null; `units` only when asked for (describe({ units: true }): Field.units;
+ * describe({ units: "loaded" }): Field.loadedUnits, the temporary units left out).
  */
 export interface FieldSummary {
   coordinates: "lonlat" | "planar";
@@ -115,10 +116,13 @@ export interface FieldSummary {
   units?: Array<UnitInfo | null>;
 }
 
-/** The options of describe: of the field drawn (Field.at of `at`) instead of the field; with Field.units. */
+/**
+ * The options of describe: of the field drawn (Field.at of `at`) instead of the field; with
+ * Field.units (true) or Field.loadedUnits ("loaded").
+ */
 export interface DescribeOptions {
   shown?: boolean;
-  units?: boolean;
+  units?: boolean | "loaded";
 }
 
 /** Ω at a position of the field drawn, and each unit reaching it (`unit`: its index in Field.units of the field drawn; `info`: that entry). */

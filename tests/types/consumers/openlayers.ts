@@ -14,6 +14,7 @@ layer.on("dataload", (e) => console.log(e.documents.length, e.summary.unitCount,
 // With the tile pool the field lives in the workers: the async answers need no Field here.
 void layer.probe([-86.9, 40.43]).then((p) => p.units.map((u) => `${u.value.toFixed(3)} ${u.info?.path ?? ""}`));
 void layer.describe({ units: true }).then((s) => s?.units?.length ?? s?.unitCount);
+void layer.describe({ units: "loaded" }).then((s) => s?.units?.map((u) => u?.path));
 void layer.expireAsync(Date.now()).then((r) => r.ids);
 // @ts-expect-error: the field of an event is null while it lives in the workers
 layer.on("fieldchange", (e) => e.field.unitCount);
