@@ -2,12 +2,12 @@
 // the LAR backend (the dev server's bundled Lafayette dataset by default) and from plain RGeoJSON
 // files, merged into one field. Settings: app/settings.js (query string, /config.json).
 // ?map=maplibre or ?map=openlayers shows the field on that library instead (app/other-maps.js).
-import { latLng, map as leafletMap, tileLayer } from "leaflet";
+import { latLng, layerGroup, map as leafletMap, tileLayer } from "leaflet";
 import init from "rgeofield";
 import { fieldLayer } from "rgeofield/leaflet";
 import { LarBackend, larBackend, ogcFeatures, rgeojsonSource } from "rgeofield/sources";
 import { ValueReadout } from "rgeofield/controls";
-import { addOutlinePane, outlinesOf } from "./app/outlines.js";
+import { addOutlinePane, outlineShapes } from "./app/outlines.js";
 import {
   CollectionToggles,
   hideBanner,
@@ -34,6 +34,7 @@ import { syntheticSource } from "./app/scene.js";
 import { DEMO, OSM_ATTRIBUTION, readSettings } from "./app/settings.js";
 import { TimeControl } from "./app/time.js";
 import { startFleet } from "./app/fleet-page.js";
+import { inTasks, nextTask } from "./app/tasks.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -105,13 +106,19 @@ function addBaseMap(map, tiles) {
 /** More features than this are not outlined (one SVG path each would make the map crawl). */
 const OUTLINE_LIMIT = 5000;
 
-/** The outlines of what the field shows, re-drawn whenever the field changes. */
+/**
+ * The outlines of what the field shows, re-drawn whenever the field changes: added in tasks
+ * (app/tasks.js: hundreds of SVG paths at once would be a long task), a later change stopping an
+ * earlier one. `busy` is true until the outlines of the last change are all on the map.
+ */
 function wireOutlines(map, layer, toggles, about) {
   addOutlinePane(map);
   let group = null;
   let asked = 0;
+  const state = { busy: false };
   const redraw = async () => {
     const mine = ++asked;
+    state.busy = true;
     const loaded = $("outlines").checked && map.hasLayer(layer) ? await about() : null;
     if (mine !== asked) return; // a later change redraws
     group?.remove();
@@ -123,13 +130,16 @@ function wireOutlines(map, layer, toggles, about) {
       const n = [...received.collections].reduce((sum, [name, c]) => sum + (!shown || shown.includes(name) ? c.entries.length - c.copies : 0), 0);
       if (n > OUTLINE_LIMIT) {
         $("outlines-note").textContent = `(not drawn: ${n} features, more than ${OUTLINE_LIMIT})`;
-        return;
+      } else {
+        const mineGroup = (group = layerGroup().addTo(map));
+        if (!(await inTasks(outlineShapes(received, shown), (shape) => mineGroup.addLayer(shape), () => mine === asked))) return;
       }
-      group = outlinesOf(received, shown).addTo(map);
     }
+    state.busy = false;
   };
   layer.on("fieldchange add remove", redraw);
   $("outlines").addEventListener("change", redraw);
+  return state;
 }
 
 /**
@@ -230,28 +240,39 @@ async function main() {
   // The field in a pane of its own below the overlay pane, so that the hatch of the unknown areas
   // (app/unknown.js) lies over the field but under the routes and their markers.
   map.createPane(FIELD_PANE).style.zIndex = 380;
+  await nextTask();
   const layer = fieldLayer(null, { sources: sourcesOf(settings), ramp: settings.ramp, pane: FIELD_PANE, workers: settings.workers });
   const toggles = new CollectionToggles($("collection-list"), (hidden) =>
     layer.setCollections(hidden.size ? toggles.shown() : null),
   );
   let route = null; // the RoutePanel, made below: map clicks pick its points while it asks
   const zones = new ZoneDetails(map, layer, { busy: () => route?.mode != null });
+  await nextTask();
   const unknown = new UnknownAreas(map, layer.getLoader()?.sources ?? []);
   // What was loaded, with its units (the counts, the outlines, the rejected), asked once per field:
   // a worker answers with the tile pool, no Field is built on the main thread.
   let loaded = null;
   layer.on("fieldchange", () => (loaded = null));
-  const about = () => (loaded ??= layer.describe({ units: true }).catch(() => null));
+  // The loaded units only: the live agents' temporary ones (thousands) are not received data.
+  const about = () => (loaded ??= layer.describe({ units: "loaded" }).catch(() => null));
+  // The start-up goes on in tasks of its own (app/tasks.js: the map, the layer, the unknown areas,
+  // the panel's controls, the time and route panels each in one), so that no long task holds the
+  // page while it loads. Every listener is on the layer before it goes on the map (its loads start
+  // then).
+  await nextTask();
   wireLayer(map, layer, toggles, zones, unknown, about);
-  wireOutlines(map, layer, toggles, about);
+  const outlines = wireOutlines(map, layer, toggles, about);
   wireControls(map, layer, settings);
-  layer.addTo(map);
+  await nextTask();
   const sim = settings.demo ? new AgentSimulation(layer, { count: settings.agents, start: settings.start }) : null;
   const time = new TimeControl(layer, { start: settings.demo ? settings.start : null, clock: sim });
-  route = new RoutePanel(map, layer, time, unknown);
   if (sim) startAgents(layer, sim, time, settings);
+  await nextTask();
+  route = new RoutePanel(map, layer, time, unknown);
+  await nextTask();
+  layer.addTo(map);
   // For the browser tests (and the console): the live objects.
-  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time, sim, zones, unknown };
+  window.rgeofieldDemo = { map, layer, loader: layer.getLoader(), settings, route, time, sim, zones, unknown, outlines };
 }
 
 /** The simulated agents report once the first field is there; `?play=1` runs their clock. */
@@ -263,9 +284,9 @@ function startAgents(layer, sim, time, settings) {
     last = { at: now, upserts: sim.upserts };
     $("agents-note").textContent = `${sim.agents.length} simulated agents, ${layer.getLive().size} reporting; ${sim.running ? `${Math.round(rate)} reports/s` : "clock stopped (Play runs it)"}`;
   };
-  const first = () => {
+  const first = async () => {
     layer.off("fieldchange", first);
-    sim.reportAll(settings.start);
+    await sim.reportAllInTasks(settings.start);
     note();
     if (settings.play) time.play();
   };

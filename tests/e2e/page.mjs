@@ -44,12 +44,12 @@ export async function openPage(chrome, dev, query, { deviceScaleFactor = 1, rout
   return { page, problems, requests, close: () => context.close() };
 }
 
-/** Waits until nothing is loading and every tile on screen is drawn. */
+/** Waits until nothing is loading, every tile on screen is drawn and the outlines are on the map. */
 export async function settled(page, timeout = 20000) {
   await page.waitForFunction(
     () => {
       const d = window.rgeofieldDemo;
-      return d && d.layer.getField() && !d.loader.busy && !d.layer.isLoading() && !d.layer.isDrawing() &&
+      return d && d.layer.getField() && !d.loader.busy && !d.layer.isLoading() && !d.layer.isDrawing() && !d.outlines?.busy &&
         document.getElementById("status").dataset.state !== "loading";
     },
     null,

@@ -8,6 +8,7 @@
 // function of the time alone, so the clock may jump (the slider).
 import { earthRadius } from "rgeofield";
 import { mulberry32 } from "./random.js";
+import { inTasks } from "./tasks.js";
 
 /** Metres per degree of latitude on the core's sphere (format §2). */
 const metresPerDegree = () => (earthRadius() * Math.PI) / 180;
@@ -112,6 +113,17 @@ export class AgentSimulation {
   reportAll(ms = this.now) {
     this.now = ms;
     for (const agent of this.agents) this._report(agent, ms);
+    this._expire(ms);
+    this._emit();
+  }
+
+  /**
+   * Every agent reports at `ms`, in tasks (app/tasks.js: a thousand reports at once would be a
+   * long task); the clock goes there. Resolves when all have reported.
+   */
+  async reportAllInTasks(ms = this.now) {
+    this.now = ms;
+    await inTasks(this.agents, (agent) => this._report(agent, ms));
     this._expire(ms);
     this._emit();
   }

@@ -157,8 +157,9 @@ function wireData(made) {
   layer.on("dataload", async ({ documents }) => {
     unknown.length = 0;
     drawUnknown();
-    // What was loaded, a worker's answer with the tile pool (no Field on the main thread).
-    const field = await layer.describe({ units: true });
+    // What was loaded, a worker's answer with the tile pool (no Field on the main thread); its
+    // loaded units only (the live agents' temporary ones are not received data).
+    const field = await layer.describe({ units: "loaded" });
     const received = receivedOf(documents, field);
     toggles.update(Object.fromEntries([...received.collections].map(([name, c]) => [name, c.entries.length - c.copies])));
     showCounts(field, received, layer.fieldOptions?.collections ?? layer.options?.collections ?? null);
@@ -194,10 +195,10 @@ export async function startOtherMap(kind, settings, sources) {
   const sim = settings.demo ? new AgentSimulation(made.layer, { count: settings.agents, start: settings.start }) : null;
   const time = new TimeControl(made.layer, { start: settings.demo ? settings.start : null, clock: sim });
   if (sim) {
-    const first = () => {
+    const first = async () => {
       made.layer.un?.("fieldchange", first);
       made.layer.off?.("fieldchange", first);
-      sim.reportAll(settings.start);
+      await sim.reportAllInTasks(settings.start);
       if (settings.play) time.play();
     };
     made.layer.on("fieldchange", first);

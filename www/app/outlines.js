@@ -4,7 +4,7 @@
 // on them reach the map at the pointer's position (app/pick.js). Features the field
 // rejected are drawn dashed in red, with the reason; geometries that cannot be drawn at all are
 // skipped (the panel lists them).
-import { circleMarker, latLngBounds, layerGroup, polygon, polyline, rectangle } from "leaflet";
+import { circleMarker, latLngBounds, polygon, polyline, rectangle } from "leaflet";
 import { earthRadius } from "rgeofield";
 import { labelOf } from "./panel.js";
 
@@ -91,12 +91,12 @@ export function addOutlinePane(map) {
 }
 
 /**
- * A LayerGroup of the outlines of the features received (`received`, receivedOf of the data:
- * app/received.js) in the collections `shown` (null: all), copies of a feature already outlined
- * left out; the rejected ones are marked with their reason.
+ * The outlines of the features received (`received`, receivedOf of the data: app/received.js) in
+ * the collections `shown` (null: all), copies of a feature already outlined left out, as Leaflet
+ * layers (a page adds them to a group); the rejected ones are marked with their reason.
  */
-export function outlinesOf(received, shown) {
-  const group = layerGroup();
+export function outlineShapes(received, shown) {
+  const out = [];
   for (const [collection, { entries }] of received.collections) {
     if (shown && !shown.includes(collection)) continue;
     for (const { path, feature, copy } of entries) {
@@ -111,9 +111,9 @@ export function outlinesOf(received, shown) {
       for (const shape of shapes) {
         const tip = tooltip(feature, collection, reason);
         shape.bindTooltip(tip, { sticky: true }).on("add", () => nameShape(shape, tip.textContent));
-        group.addLayer(shape);
+        out.push(shape);
       }
     }
   }
-  return group;
+  return out;
 }
