@@ -173,3 +173,82 @@ describe("data not arrived yet", () => {
     }
   });
 });
+
+test("paintUnknown's pattern is the hatch of stripes x + y = k·spacing over the grey, clipped to the path, on a clear or a drawn canvas", async () => {
+  const s = await openPage(env.chrome, env.dev, "?tiles=none&backend=none&data=none", { settle: false });
+  try {
+    const result = await s.page.evaluate(async () => {
+      const { paintUnknown, UNKNOWN_HATCH } = await import("/pkg/controls.js");
+      const [w, h] = [230, 170];
+      const { spacing, width } = UNKNOWN_HATCH;
+      // Runs of 10-px cells, as app/unknown.js makes them, with a hole.
+      const rects = [[0, 0, 230, 40], [20, 40, 60, 90], [140, 40, 90, 130]];
+      const area = new Path2D();
+      for (const r of rects) area.rect(...r);
+      const inArea = (x, y) => rects.some(([x0, y0, rw, rh]) => x >= x0 && x < x0 + rw && y >= y0 && y < y0 + rh);
+      /** The hatch the long way: the grey, then every stripe clipped to the path. */
+      const reference = (ctx) => {
+        ctx.save();
+        ctx.fillStyle = UNKNOWN_HATCH.fill;
+        ctx.fill(area);
+        ctx.clip(area);
+        ctx.strokeStyle = UNKNOWN_HATCH.stripe;
+        ctx.lineWidth = width;
+        ctx.beginPath();
+        for (let x = -h; x < w; x += spacing) {
+          ctx.moveTo(x, h);
+          ctx.lineTo(x + h, 0);
+        }
+        ctx.stroke();
+        ctx.restore();
+      };
+      const compare = (under) => {
+        const pixels = (paint) => {
+          const ctx = Object.assign(document.createElement("canvas"), { width: w, height: h }).getContext("2d");
+          under(ctx);
+          paint(ctx);
+          return ctx.getImageData(0, 0, w, h).data;
+        };
+        const [a, b] = [pixels(reference), pixels((ctx) => paintUnknown(ctx, w, h, area))];
+        // Pixels wholly inside a stripe (its centre within width / 2 − √½ of a line x + y = k·spacing)
+        // or wholly outside every stripe must match the long way's; anti-aliased ones lie between.
+        const kindOf = (x, y) => {
+          const v = (x + y + 1) % spacing;
+          const d = Math.min(v, spacing - v) / Math.SQRT2;
+          return !inArea(x, y) ? "hole" : d <= width / 2 - Math.SQRT1_2 ? "inside" : d >= width / 2 + Math.SQRT1_2 ? "outside" : "edge";
+        };
+        const at = (data, x, y) => [...data.slice(4 * (y * w + x), 4 * (y * w + x) + 4)];
+        // The long way's grey and stripe (pixel 5, 0 lies between two stripes, 4, 5 on one).
+        const [grey, stripe] = [at(a, 5, 0), at(a, 4, 5)];
+        const count = { inside: 0, outside: 0, edge: 0, hole: 0 };
+        const wrong = [];
+        for (let y = 0; y < h; y++) {
+          for (let x = 0; x < w; x++) {
+            const kind = kindOf(x, y);
+            count[kind]++;
+            const [long, pattern] = [at(a, x, y), at(b, x, y)];
+            const ok = kind === "edge"
+              ? pattern.every((v, c) => v >= Math.min(grey[c], stripe[c]) - 2 && v <= Math.max(grey[c], stripe[c]) + 2)
+              : pattern.every((v, c) => Math.abs(v - long[c]) <= 2);
+            if (!ok && wrong.length < 5) wrong.push({ x, y, kind, long, pattern });
+          }
+        }
+        return { count, wrong, grey, stripe };
+      };
+      return {
+        clear: compare(() => {}),
+        drawn: compare((ctx) => {
+          ctx.fillStyle = "rgb(0, 128, 0)";
+          ctx.fillRect(0, 0, w, h);
+        }),
+      };
+    });
+    for (const [under, r] of Object.entries(result)) {
+      assert.deepEqual(r.wrong, [], `${under} canvas: pixels of the pattern unlike the stripes drawn one by one`);
+      assert.ok(r.count.inside > 1000 && r.count.outside > 5000 && r.count.hole > 5000, `${under} canvas: ${JSON.stringify(r.count)}`);
+      assert.ok(r.grey.some((v, c) => Math.abs(v - r.stripe[c]) > 40), `${under} canvas: the stripes stand out from the grey (${r.grey}, ${r.stripe})`);
+    }
+  } finally {
+    await s.close();
+  }
+});

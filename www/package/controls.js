@@ -44,24 +44,40 @@ export const LEGEND_CAPTION = "Ω, the potential field of the restrictions loade
 export const UNKNOWN_KEY = "Hatched grey: restrictions unknown (their data failed to load or has not arrived yet), never free";
 
 /**
- * Fills `path` (a Path2D; omitted: the whole `width` × `height`) on the 2D context `ctx` with the
- * unknown hatch, stripes running from the bottom left to the top right.
+ * One tile of the hatch, UNKNOWN_HATCH.spacing px square: the grey and the stripes x + y = 0, s
+ * and 2s through it, so that tiles side by side make the stripes x + y = k·s of the whole plane.
  */
-export function paintUnknown(ctx, width, height, path) {
-  const area = path ?? new Path2D();
-  if (!path) area.rect(0, 0, width, height);
-  ctx.save();
+let hatchTile = null;
+function unknownTile() {
+  if (hatchTile) return hatchTile;
+  const s = UNKNOWN_HATCH.spacing;
+  const tile = typeof OffscreenCanvas === "function" ? new OffscreenCanvas(s, s) : Object.assign(document.createElement("canvas"), { width: s, height: s });
+  const ctx = tile.getContext("2d");
   ctx.fillStyle = UNKNOWN_HATCH.fill;
-  ctx.fill(area);
-  ctx.clip(area);
+  ctx.fillRect(0, 0, s, s);
   ctx.strokeStyle = UNKNOWN_HATCH.stripe;
   ctx.lineWidth = UNKNOWN_HATCH.width;
   ctx.beginPath();
-  for (let x = -height; x < width; x += UNKNOWN_HATCH.spacing) {
-    ctx.moveTo(x, height);
-    ctx.lineTo(x + height, 0);
+  for (const c of [0, s, 2 * s]) {
+    // Past the tile's edges both ways, so that no line end falls inside it.
+    ctx.moveTo(c - 2 * s, 2 * s);
+    ctx.lineTo(c + s, -s);
   }
   ctx.stroke();
+  hatchTile = tile;
+  return tile;
+}
+
+/**
+ * Fills `path` (a Path2D; omitted: the whole `width` × `height`) on the 2D context `ctx` with the
+ * unknown hatch, stripes running from the bottom left to the top right: one fill with a pattern
+ * of one tile (the grey with its stripes), not a fill, a clip and a stroke across the canvas.
+ */
+export function paintUnknown(ctx, width, height, path) {
+  ctx.save();
+  ctx.fillStyle = ctx.createPattern(unknownTile(), "repeat");
+  if (path) ctx.fill(path);
+  else ctx.fillRect(0, 0, width, height);
   ctx.restore();
 }
 
