@@ -2,7 +2,7 @@
 // Chromium (playwright-core driving /usr/bin/chromium; the dev server on 127.0.0.1; no base map).
 //
 //   bash scripts/build.sh          # once: pkg/ (the wasm, the layer) is what the dev server serves
-//   node benches/pan_fps.mjs [--seconds 12] [--agents 1000] [--static 10000] [--workers 0,default]
+//   node benches/pan_fps.mjs [--seconds 12] [--agents 1000] [--static 10000] [--workers 0,default] [--pan step|drag]
 //
 // Each scene opens www/index.html?demo=agents&agents=N&static=S&play=1 (backend and plain files
 // off, so the field is the S synthetic units plus the 63 filed demo tracks; with --static 0 the
@@ -10,7 +10,9 @@
 // starts at 15:00Z, after those tracks' windows, and runs at real speed; each agent reports a
 // 10-vertex track once a second through layer.upsert), waits until every agent has reported,
 // then pans the map continuously (map.panBy of 4 px every animation frame, the direction turning
-// once every 8 s, so new tiles keep coming in at the edges) for --seconds and measures in the
+// once every 8 s, so new tiles keep coming in at the edges: every frame a whole move, "moveend"
+// included; with --pan drag as a user pans instead, the pointer dragging the map 4 px a frame in
+// drags of a second, one "moveend" per drag) for --seconds and measures in the
 // page: the timestamps of requestAnimationFrame (frames), the layer's tile counters (drawnTiles:
 // every tile drawn, new ones included; redrawnTiles: re-queued by changes), its batches ("redraw"
 // events) and snapshot rebuilds ("shownchange"), the simulation's reports, and long animation
@@ -34,6 +36,9 @@ const STATIC = arg("static", 10000);
 const START = "2026-06-01T15:00:00Z";
 const i = process.argv.indexOf("--workers");
 const WORKERS = (i > 0 ? process.argv[i + 1] : "0,default").split(",");
+const p = process.argv.indexOf("--pan");
+const PAN = p > 0 ? process.argv[p + 1] : "step";
+if (PAN !== "step" && PAN !== "drag") throw new Error(`--pan takes step or drag, found ${PAN}`);
 
 /**
  * Runs in the page before its scripts: records its long tasks, and the long animation frames'
@@ -62,8 +67,11 @@ function longestFrame(frames) {
   return `${f.duration.toFixed(0)} ms: ${scripts}; the rest (style, layout, paint, idle waits) ${Math.max(0, f.render).toFixed(0)} ms`;
 }
 
-/** Runs in the page: pans for `ms`, returns the measures. */
-function panAndMeasure(ms) {
+/**
+ * Runs in the page: pans for `ms` (`pan` "step": map.panBy every frame; "drag": the pointer drags
+ * the map, driven from outside: dragLoop), returns the measures.
+ */
+function panAndMeasure([ms, pan]) {
   const { map, layer, sim } = window.rgeofieldDemo;
   const frames = [];
   const long = [];
@@ -86,7 +94,7 @@ function panAndMeasure(ms) {
     const step = (t) => {
       frames.push(t);
       const angle = (2 * Math.PI * (t - t0)) / 8000;
-      map.panBy([4 * Math.cos(angle), 4 * Math.sin(angle)], { animate: false });
+      if (pan === "step") map.panBy([4 * Math.cos(angle), 4 * Math.sin(angle)], { animate: false });
       if (t - t0 < ms) return requestAnimationFrame(step);
       observer?.disconnect();
       layer.off("redraw", onRedraw);
@@ -142,6 +150,29 @@ function summary(name, workers, m) {
   };
 }
 
+/**
+ * Pans as a user does, for `ms`: the pointer pressed at the map's centre, moved 4 px per frame
+ * (the direction turning once every 8 s, as the "step" pan) for a second, released; again. The
+ * map moves with every pointer move and ends each move (moveend, the loads) once per drag.
+ */
+async function dragLoop(page, ms) {
+  const [cx, cy] = [640, 400];
+  const t0 = Date.now();
+  while (Date.now() - t0 < ms) {
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    let [x, y] = [cx, cy];
+    const start = Date.now();
+    while (Date.now() - start < 1000 && Date.now() - t0 < ms) {
+      const angle = (2 * Math.PI * (Date.now() - t0)) / 8000;
+      [x, y] = [x - 4 * Math.cos(angle), y - 4 * Math.sin(angle)];
+      await page.mouse.move(x, y);
+      await page.evaluate(() => new Promise(requestAnimationFrame));
+    }
+    await page.mouse.up();
+  }
+}
+
 async function scene(chrome, dev, agents, workers) {
   const context = await chrome.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   const page = await context.newPage();
@@ -160,7 +191,9 @@ async function scene(chrome, dev, agents, workers) {
     return d?.sim?.running && d.sim.upserts >= 2 * n && !d.layer.isLoading();
   }, agents, { timeout: 120000, polling: 100 });
   await page.waitForTimeout(2000);
-  const m = await page.evaluate(panAndMeasure, SECONDS * 1000);
+  const measured = page.evaluate(panAndMeasure, [SECONDS * 1000, PAN]);
+  if (PAN === "drag") await dragLoop(page, SECONDS * 1000);
+  const m = await measured;
   await context.close();
   if (problems.length) throw new Error(`the page reported: ${problems.join("; ")}`);
   process.stderr.write(`  longest frame loading ${longestFrame(m.loadingFrame)}\n  longest frame panning ${longestFrame(m.panningFrame)}\n`);
@@ -186,7 +219,7 @@ try {
   console.log(line(keys));
   console.log(`|${width.map((w, i) => (i === 0 ? `${"-".repeat(w + 1)}-` : `${"-".repeat(w + 1)}:`)).join("|")}|`);
   for (const r of rows) console.log(line(keys.map((k) => r[k])));
-  console.log(`\nChromium headless (software compositing), 1280×800 CSS px, devicePixelRatio 1; ${SECONDS} s of panning per scene; ${new Date().toISOString()}; load average at the start ${loadAtStart.map((l) => l.toFixed(2)).join(", ")}, at the end ${loadavg().map((l) => l.toFixed(2)).join(", ")}.`);
+  console.log(`\nChromium headless (software compositing), 1280×800 CSS px, devicePixelRatio 1; ${SECONDS} s of panning per scene (${PAN === "drag" ? "pointer drags of 1 s" : "map.panBy every frame"}); ${new Date().toISOString()}; load average at the start ${loadAtStart.map((l) => l.toFixed(2)).join(", ")}, at the end ${loadavg().map((l) => l.toFixed(2)).join(", ")}.`);
 } finally {
   await chrome.close();
   await dev.close();
