@@ -42,28 +42,35 @@ impl Metric {
         // Judged on A / max|aij| so that the test does not depend on units (or underflow).
         let (n11, n22, nb) = (a11 / scale, a22 / scale, b / scale);
         let ndet = n11 * n22 - nb * nb;
-        let shown = format!(
-            "[[{}, {}], [{}, {}]]",
-            num(a11),
-            num(a12),
-            num(a21),
-            num(a22)
-        );
+        // The matrix as the messages show it: written out only for a message (a load reads one
+        // repulsion per feature, nearly all of them valid).
+        let shown = || {
+            format!(
+                "[[{}, {}], [{}, {}]]",
+                num(a11),
+                num(a12),
+                num(a21),
+                num(a22)
+            )
+        };
         if scale == 0.0 || ndet.abs() <= 1e-12 {
             return Err(format!(
-                "repulsion {shown} is singular (determinant {})",
+                "repulsion {} is singular (determinant {})",
+                shown(),
                 num(det)
             ));
         }
         if a11 <= 0.0 || ndet < 0.0 {
             return Err(format!(
-                "repulsion {shown} is not positive definite (it needs a11 > 0 and a determinant > 0, found {})",
+                "repulsion {} is not positive definite (it needs a11 > 0 and a determinant > 0, found {})",
+                shown(),
                 num(det)
             ));
         }
         if !(det.is_normal() && (a22 / det).is_finite() && (a11 / det).is_finite()) {
             return Err(format!(
-                "repulsion {shown} is too small or too large to invert in double precision"
+                "repulsion {} is too small or too large to invert in double precision",
+                shown()
             ));
         }
         let (m00, m01, m11) = (a22 / det, -b / det, a11 / det);

@@ -123,7 +123,7 @@ pub fn matrix(v: &Value, path: &Path, name: &str) -> Result<[[f64; 2]; 2], Issue
             describe(v)
         ))
     };
-    let rows = array(v, path, &format!("{name} matrix")).map_err(|_| shape_err())?;
+    let rows = array(v, path, name).map_err(|_| shape_err())?;
     if rows.len() != 2 {
         return Err(shape_err());
     }
