@@ -4,7 +4,8 @@
 //
 // one run = (instructions with RUNS = 2 − with RUNS = 0) / 2 (repeats: with 1 − with 0). PKG: a
 // pkg/ folder built by scripts/build.sh (e.g. of an older commit in a git worktree). CASE:
-// viewport-opts, check, plan, units, repeats (BENCHMARKS.md, "Package size").
+// viewport-opts, check, plan, units, repeats (BENCHMARKS.md, "Package size"), load (10 000 points
+// of the pool's benchmark scene read from JSON text: BENCHMARKS.md, "Loading").
 import path from "node:path";
 import { pathToFileURL } from "node:url";
 const [pkg, kase, runsArg] = process.argv.slice(2);
@@ -33,6 +34,9 @@ if (kase === "viewport-opts") {
   }
   const text = `{"type":"FeatureCollection","features":[${feats.join(",")}]}`;
   work = () => Field.fromRGeoJSON(text, { coordinates: "planar" }).free();
+} else if (kase === "load") {
+  const text = JSON.stringify(S.viewportScene(10000));
+  work = () => Field.fromRGeoJSON(text).free();
 } else throw new Error("case?");
 work(); // warm-up, same in both counts
 for (let i = 0; i < runs; i++) work();
