@@ -15,6 +15,10 @@ import { time } from "./timing.mjs";
 
 const quick = process.argv.includes("--quick");
 const RUNS = quick ? 3 : 11;
+// Untimed renders before each timing: the first calls of a process run Liftoff code and
+// compile (the 10-point tile took 30 ms, then ≈ 1 ms, for some ten calls before TurboFan's
+// code, ≈ 0.2–0.3 ms: BENCHMARKS.md, "The fixed cost per tile").
+const WARM = 20;
 const S = 256;
 const Q_CUT = Math.log(512);
 
@@ -125,7 +129,7 @@ for (const n of [10, 100, 1000, 10000]) {
   const fc = scene("Points", n);
   const pts = pointsOf(fc);
   const field = Field.fromRGeoJSON(fc);
-  const c = time(RUNS * 3, () => renderTile(field, TILE));
+  const c = time(RUNS * 3, () => renderTile(field, TILE), WARM);
   const b = time(RUNS, () => separableTile(pts, TILE));
   const a = time(quick && n >= 1000 ? 1 : RUNS, () => prototypeTile(pts, TILE));
   pointsMs[n] = c.ms;
@@ -139,7 +143,7 @@ say("|---|---|---|---|");
 for (const kind of KINDS.slice(1)) {
   for (const n of [1000, 10000]) {
     const field = Field.fromRGeoJSON(scene(kind, n));
-    const c = time(RUNS * 3, () => renderTile(field, TILE));
+    const c = time(RUNS * 3, () => renderTile(field, TILE), WARM);
     say(`| ${kind} | ${n} | ${c.ms.toFixed(3)} | ${(c.ms / pointsMs[n]).toFixed(2)} |`);
     field.free();
   }
@@ -153,7 +157,7 @@ for (const kind of ["Points", "Mixed", "Points spread over the viewport"]) {
   const field = Field.fromRGeoJSON(kind.startsWith("Points spread") ? viewportScene(10000) : scene(kind, 10000));
   const v = time(RUNS, () => {
     for (const [z, x, y] of tiles) field.renderTile(z, x, y);
-  });
+  }, 1);
   say(`| ${kind} | 10000 | ${tiles.length} | ${v.ms.toFixed(2)} |`);
   field.free();
 }
@@ -167,7 +171,7 @@ say("|---|---|---|---|---|");
   const zTiles = viewportTiles(STREETS_ZOOM);
   const v = time(RUNS, () => {
     for (const [z, x, y] of zTiles) field.renderTile(z, x, y);
-  });
+  }, 1);
   const per = v.ms / zTiles.length;
   say(`| Streets | ${zTiles.length} | ${v.ms.toFixed(2)} | ${per.toFixed(3)} | ${(per / pointsMs[10000]).toFixed(2)} |`);
   field.free();

@@ -6,8 +6,14 @@ export function median(xs) {
   return s[s.length >> 1];
 }
 
-/** Runs `f` `runs` times: `{ ms, out }`, the median time in milliseconds and the last result. */
-export function time(runs, f) {
+/**
+ * Runs `f` `runs` times: `{ ms, out }`, the median time in milliseconds and the last result;
+ * after `warm` untimed runs (V8 compiles wasm lazily and runs it in its baseline compiler,
+ * Liftoff, until a function is hot enough for TurboFan: the first calls of a process measure
+ * the compilers, not the code).
+ */
+export function time(runs, f, warm = 0) {
+  for (let k = 0; k < warm; k++) f();
   const t = [];
   let out;
   for (let k = 0; k < runs; k++) {

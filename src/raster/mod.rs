@@ -78,7 +78,8 @@ impl Field {
         out: &mut Vec<u8>,
     ) {
         let n = grid.width * grid.height();
-        out.clear();
+        // Every byte is written below (both rules colour every pixel): a buffer of the right
+        // length from the last render is not zeroed first.
         out.resize(4 * n, 0);
         match self.combine() {
             Combine::Max => {

@@ -29,11 +29,13 @@ use crate::raster::{Ramp, RampSpec, Scratch};
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
-/// The renderer's state kept between calls: the last ramp (its table) and scratch buffers.
+/// The renderer's state kept between calls: the last ramp (its table), scratch buffers and the
+/// last image (its buffer is reused: no allocation or zeroing of the pixels per tile).
 #[derive(Debug, Default)]
 struct RenderCache {
     ramp: Option<(RampSpec, Ramp)>,
     scratch: Scratch,
+    out: Vec<u8>,
 }
 
 /// A potential field loaded from RGeoJSON.

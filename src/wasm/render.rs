@@ -8,7 +8,6 @@ use crate::raster::{PixelGrid, RampSpec, RenderError, RenderInput, RENDER_OPTION
 use crate::{Aabb, CoordMode};
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::Clamped;
 
 /// The render options, read (checked by the call that uses them).
 pub(super) fn render_options(options: JsValue) -> Result<RenderInput, JsValue> {
@@ -28,7 +27,7 @@ impl Field {
         x: u32,
         y: u32,
         #[wasm_bindgen(unchecked_optional_param_type = "TileOptions | null")] options: JsValue,
-    ) -> Result<Clamped<Vec<u8>>, JsValue> {
+    ) -> Result<js_sys::Uint8ClampedArray, JsValue> {
         let o = render_options(options)?;
         if self.inner.mode() != CoordMode::LonLat {
             return Err(RenderError::NotLonLat.into());
@@ -49,7 +48,7 @@ impl Field {
         width: usize,
         height: usize,
         #[wasm_bindgen(unchecked_optional_param_type = "AreaOptions | null")] options: JsValue,
-    ) -> Result<Clamped<Vec<u8>>, JsValue> {
+    ) -> Result<js_sys::Uint8ClampedArray, JsValue> {
         let o = render_options(options)?;
         o.check_area()?;
         let bounds = Aabb {
@@ -62,19 +61,28 @@ impl Field {
 }
 
 impl Field {
-    /// Renders `grid` with the ramp `spec` (built once, kept while the next calls ask for it).
-    fn render(&self, grid: &PixelGrid, spec: RampSpec) -> Result<Clamped<Vec<u8>>, JsValue> {
+    /// Renders `grid` with the ramp `spec` (built once, kept while the next calls ask for it)
+    /// into the kept image buffer, and returns a copy of it as a new `Uint8ClampedArray`: the
+    /// one copy out of the wasm memory that the glue of a returned `Vec` makes as well, without
+    /// the `Vec`'s allocation, zeroing and free per tile.
+    fn render(
+        &self,
+        grid: &PixelGrid,
+        spec: RampSpec,
+    ) -> Result<js_sys::Uint8ClampedArray, JsValue> {
         let mut cache = self.cache.borrow_mut();
         let cache = &mut *cache;
         if cache.ramp.as_ref().map(|(kept, _)| kept) != Some(&spec) {
             let ramp = spec.to_ramp()?;
             cache.ramp = Some((spec, ramp));
         }
-        let mut out = Vec::new();
-        if let Some((_, ramp)) = &cache.ramp {
-            self.inner
-                .render_grid(grid, ramp, &mut cache.scratch, &mut out);
+        match &cache.ramp {
+            Some((_, ramp)) => {
+                self.inner
+                    .render_grid(grid, ramp, &mut cache.scratch, &mut cache.out);
+            }
+            None => cache.out.clear(),
         }
-        Ok(Clamped(out))
+        Ok(js_sys::Uint8ClampedArray::from(&cache.out[..]))
     }
 }
