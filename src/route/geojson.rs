@@ -8,6 +8,20 @@ use serde_json::Value;
 
 /// One position `[x, y]` or `[x, y, z]` (the altitude is ignored); `what` names it in errors.
 pub fn read_position(v: &Value, what: &str) -> Result<DVec2, RouteError> {
+    position_named(v, &what)
+}
+
+/// A route's position `i`: its name written only for an error.
+struct Nth(usize);
+
+impl std::fmt::Display for Nth {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "position {}", self.0)
+    }
+}
+
+/// [`read_position`] with the name as anything printable (not formatted unless needed).
+fn position_named(v: &Value, what: &dyn std::fmt::Display) -> Result<DVec2, RouteError> {
     let bad = || {
         RouteError::NotARoute(format!(
             "{what} is not a position [x, y], found {}",
@@ -65,7 +79,7 @@ pub fn read_route(v: &Value) -> Result<Vec<DVec2>, RouteError> {
         .ok_or_else(|| RouteError::NotARoute("coordinates are not an array".into()))?;
     list.iter()
         .enumerate()
-        .map(|(i, p)| read_position(p, &format!("position {i}")))
+        .map(|(i, p)| position_named(p, &Nth(i)))
         .collect()
 }
 
