@@ -88,6 +88,36 @@ impl Band {
     }
 }
 
+impl Band {
+    /// The part `[fa, fb]` of a stretch whose height runs linearly from `za` to `zb` metres
+    /// above ground (`ground`: the ground's height, for AMSL and WGS 84 limits) where the band
+    /// holds, as fractions of the stretch in `[0, 1]`; `None` where it never does. A limit whose
+    /// reference needs an unknown ground holds at every height, as in [`Band::contains`].
+    pub fn span(&self, za: f64, zb: f64, ground: Option<f64>) -> Option<(f64, f64)> {
+        let agl = |l: &Limit, open: f64| match (l.reference, ground) {
+            (Reference::Ground, _) => l.metres,
+            (_, Some(g)) => l.metres - g,
+            (_, None) => open,
+        };
+        let (lo, hi) = (
+            agl(&self.lower, f64::NEG_INFINITY),
+            agl(&self.upper, f64::INFINITY),
+        );
+        let dz = zb - za;
+        let (fa, fb) = if dz == 0.0 {
+            if lo <= za && za <= hi {
+                (0.0, 1.0)
+            } else {
+                return None;
+            }
+        } else {
+            let (u, v) = ((lo - za) / dz, (hi - za) / dz);
+            (u.min(v).max(0.0), u.max(v).min(1.0))
+        };
+        (fa <= fb).then_some((fa, fb))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -139,5 +169,24 @@ mod tests {
         assert!(e.contains(at(1.0, None)));
         assert!(!e.contains(at(1.0, Some(200.0))));
         assert!(e.contains(at(100.0, Some(200.0))));
+    }
+
+    #[test]
+    fn spans_are_where_a_linear_height_is_in_the_band() {
+        let b = Band::above_ground(50.0, 150.0);
+        assert_eq!(b.span(0.0, 200.0, None), Some((0.25, 0.75)));
+        assert_eq!(b.span(200.0, 0.0, None), Some((0.25, 0.75)));
+        assert_eq!(b.span(100.0, 100.0, None), Some((0.0, 1.0)));
+        assert_eq!(b.span(160.0, 160.0, None), None);
+        assert_eq!(
+            b.span(150.0, 250.0, None),
+            Some((0.0, 0.0)),
+            "touches at the start"
+        );
+        assert_eq!(b.span(0.0, 40.0, None), None);
+        // An AMSL upper limit: known ground moves it; unknown ground opens it.
+        let m = band((50.0, Reference::Ground), (600.0, Reference::MeanSea));
+        assert_eq!(m.span(0.0, 200.0, Some(500.0)), Some((0.25, 0.5)));
+        assert_eq!(m.span(0.0, 200.0, None), Some((0.25, 1.0)));
     }
 }

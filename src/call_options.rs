@@ -11,7 +11,7 @@
 
 use crate::options::{AtInput, Instant, UpsertInput};
 use crate::raster::{RampSpec, RenderInput};
-use crate::route::{CheckInput, PlanInput, WaitInput};
+use crate::route::{CheckInput, ClimbInput, LayerInput, PlanInput, WaitInput};
 use crate::{ExportInput, LoadInput};
 use serde::de::{self, Deserialize, Deserializer, MapAccess, Visitor};
 use std::fmt;
@@ -36,6 +36,8 @@ pub struct CallOptionsInput {
     pub profile: Option<f64>,
     pub space_time: Option<bool>,
     pub wait: Option<WaitInput>,
+    pub layers: Option<Vec<LayerInput>>,
+    pub climb: Option<ClimbInput>,
     pub expires: Option<Instant>,
     pub encoding: Option<String>,
     pub size: Option<usize>,
@@ -71,6 +73,8 @@ const MEMBERS: &[&str] = &[
     "profile",
     "spaceTime",
     "wait",
+    "layers",
+    "climb",
     "expires",
     "encoding",
     "size",
@@ -133,6 +137,8 @@ impl<'de> Visitor<'de> for Reader {
                 match name {
                     "spaceTime" => o.space_time = map.next_value()?,
                     "wait" => o.wait = map.next_value()?,
+                    "layers" => o.layers = map.next_value()?,
+                    "climb" => o.climb = map.next_value()?,
                     "ramp" => o.ramp = map.next_value()?,
                     "defaultRepulsion" => o.default_repulsion = map.next_value()?,
                     // Every name of MEMBERS has its member (the tests read each).
@@ -270,6 +276,7 @@ impl CallOptionsInput {
             altitude: self.altitude,
             ground: self.ground,
             profile: self.profile,
+            climb: self.climb,
         }
     }
 
@@ -290,6 +297,8 @@ impl CallOptionsInput {
             wait: self.wait,
             // Read by the load's matrix reader (the binding's `repulsion_of`).
             repulsion: None,
+            layers: self.layers,
+            climb: self.climb,
         }
     }
 }

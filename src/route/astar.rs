@@ -218,10 +218,51 @@ pub fn astar_within(
     allowed: Option<&[bool]>,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
+    search_stack(g, moves, ends, allowed, None, progress)
+}
+
+/// Bands stacked in one grid (format §5.5, `layers`): band k's cell `(i, j)` is the grid's
+/// cell `(i, k·rows + j)`, bands apart by blocked rows; `climbs[k]` marks the cells where the
+/// drone may climb from band k to band k + 1 (or descend back), at the cost beside it.
+#[derive(Clone, Debug, Default)]
+pub struct Stack {
+    pub rows: usize,
+    pub climbs: Vec<(Vec<bool>, f64)>,
+}
+
+impl Stack {
+    /// The climbs from cell `c` of the stacked grid `g`.
+    fn successors(&self, g: &PlanGrid, c: usize, out: &mut Vec<(usize, f64)>) {
+        let band = self.rows * g.nx;
+        let (k, local) = (c / band.max(1), c % band.max(1));
+        let open = |k: usize| {
+            self.climbs
+                .get(k)
+                .filter(|(cells, _)| cells.get(local).copied().unwrap_or(false))
+                .map(|e| e.1)
+        };
+        out.extend(open(k).map(|w| (c + band, w)));
+        if let Some(w) = k.checked_sub(1).and_then(open) {
+            out.push((c - band, w));
+        }
+    }
+}
+
+/// [`astar_within`] over a stack of bands (`None`: one band), the heuristic the distance in
+/// the plane to the goal.
+pub fn search_stack(
+    g: &PlanGrid,
+    moves: &[Move],
+    ends: &Ends,
+    allowed: Option<&[bool]>,
+    stack: Option<&Stack>,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<Option<(Vec<usize>, SearchStats)>, Stopped> {
     let n = g.nx * g.ny;
     let (gx, gy) = ends.goal_at;
+    let rows = stack.map_or(g.ny, |s| s.rows).max(1);
     let heur = |c: usize| {
-        let (x, y) = ((c % g.nx) as f64, (c / g.nx) as f64);
+        let (x, y) = ((c % g.nx) as f64, (c / g.nx % rows) as f64);
         g.h * ((x - gx).powi(2) + (y - gy).powi(2)).sqrt()
     };
     // Node n is the true goal, reached from the goal cells.
@@ -276,6 +317,9 @@ pub fn astar_within(
             }
         }
         successors(g, moves, c, &mut succ);
+        if let Some(s) = stack {
+            s.successors(g, c, &mut succ);
+        }
         for &(t, w) in &succ {
             if allowed.is_some_and(|a| !a.get(t).copied().unwrap_or(false)) {
                 continue;

@@ -109,7 +109,7 @@ pub fn check_timed(
 ) -> RouteReport {
     let mut report = match when {
         When::Flown(timing) if field.is_time_dependent() => {
-            check_flown(field, positions, o, timing, alt)
+            check_cut(field, positions, o, When::Flown(timing), alt, None)
         }
         // Nothing changes with time: the field at any instant.
         When::Flown(_) => check_at(field, positions, o, None, alt),
@@ -197,14 +197,64 @@ fn bound_cuts(cuts: &mut Vec<f64>, keys: &mut Vec<u64>, truncated: &mut bool) {
     }
 }
 
-/// Flown at `timing`: each segment in a field of the units near it, cut where one of them
-/// switches while the drone is on it, each stretch in the units active at its middle instant.
-fn check_flown(
+/// A 3-D route's heights: metres above ground at each position, the ground's metres above
+/// mean sea level (for AMSL and WGS 84 limits; `None`: unknown) and the climb rate (metres per
+/// second; ∞: height changes take no time).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Heights<'a> {
+    pub alts: &'a [f64],
+    pub ground: Option<f64>,
+    pub rate: f64,
+}
+
+impl Heights<'_> {
+    /// Height `f` of the way along segment `i`.
+    fn at(&self, i: usize, f: f64) -> crate::altitude::Height {
+        let (za, zb) = self.ends(i);
+        crate::altitude::Height {
+            above_ground: za + (zb - za) * f,
+            ground: self.ground,
+        }
+    }
+
+    fn ends(&self, i: usize) -> (f64, f64) {
+        let z = |k: usize| self.alts.get(k).copied().unwrap_or(0.0);
+        (z(i), z(i + 1))
+    }
+
+    /// Seconds segment `i` of ground length `len` takes at `speed`: the longer of flying it
+    /// and climbing it.
+    pub(crate) fn seconds(&self, i: usize, len: f64, speed: f64) -> f64 {
+        let (za, zb) = self.ends(i);
+        (len / speed).max((zb - za).abs() / self.rate)
+    }
+}
+
+/// The report of a 3-D route (`z.alts` one per position), at one instant or flown.
+pub fn check_3d(
+    field: &Field,
+    positions: &[DVec2],
+    z: Heights,
+    o: &CheckOptions,
+    when: When,
+) -> RouteReport {
+    let mut report = check_cut(field, positions, o, when, None, Some(z));
+    report.cost = cost_of(report.length, report.risk, o.lambda);
+    report.compliant = report.max_value < o.limit;
+    report
+}
+
+/// Flown at `timing`, or along 3-D heights `z`: each segment in a field of the units near it,
+/// cut where one of them switches while the drone is on it and where its height crosses a
+/// unit's limit, each stretch in the units active at its middle instant and height; a unit
+/// that the height meets at one point only (a band touched) counts at that point.
+fn check_cut(
     field: &Field,
     positions: &[DVec2],
     o: &CheckOptions,
-    timing: Timing,
+    when: When,
     alt: Option<crate::altitude::Height>,
+    z: Option<Heights>,
 ) -> RouteReport {
     let mut report = RouteReport::default();
     let mut scratch = Scratch::default();
@@ -212,10 +262,19 @@ fn check_flown(
     let mut units: Vec<u64> = Vec::new();
     let mut cuts: Vec<f64> = Vec::new();
     let mut keys: Vec<u64> = Vec::new();
-    let mut t = timing.departure;
+    let mut points: Vec<(f64, usize)> = Vec::new();
+    let (mut t, speed, fixed) = match when {
+        When::Flown(timing) => (timing.departure, timing.speed, None),
+        When::Fixed(t) => (0.0, f64::INFINITY, t),
+    };
+    let timed = matches!(when, When::Flown(_)) && field.is_time_dependent();
     for (segment, w) in positions.windows(2).enumerate() {
         let len = super::segment::seg_length(field, w[0], w[1]);
-        let (t0, t1) = (t, t + len / timing.speed);
+        let secs = match (z, when) {
+            (Some(z), When::Flown(_)) => z.seconds(segment, len, speed),
+            _ => len / speed,
+        };
+        let (t0, t1) = (t, t + secs);
         t = t1;
         // The units whose parts can reach the segment, each once.
         field.near_segment(w[0], w[1], &mut near);
@@ -229,38 +288,71 @@ fn check_flown(
         cuts.clear();
         // The earliest MAX_CUTS switches, kept bounded while gathered.
         let mut truncated = false;
-        for &u in &units {
-            if let Some(info) = field.units().get(u as usize) {
-                cuts.extend(
-                    info.changes_between(t0, t1, MAX_CUTS)
-                        .into_iter()
-                        .filter(|&c| c > t0 && c < t1),
-                );
+        if timed {
+            for &u in &units {
+                if let Some(info) = field.units().get(u as usize) {
+                    cuts.extend(
+                        info.changes_between(t0, t1, MAX_CUTS)
+                            .into_iter()
+                            .filter(|&c| c > t0 && c < t1)
+                            .map(|c| (c - t0) / (t1 - t0)),
+                    );
+                }
+                if cuts.len() > 2 * MAX_CUTS {
+                    bound_cuts(&mut cuts, &mut keys, &mut truncated);
+                }
             }
-            if cuts.len() > 2 * MAX_CUTS {
-                bound_cuts(&mut cuts, &mut keys, &mut truncated);
-            }
+            bound_cuts(&mut cuts, &mut keys, &mut truncated);
         }
-        bound_cuts(&mut cuts, &mut keys, &mut truncated);
+        // Past the last switch kept, other switches may follow.
+        let unsure = if truncated {
+            cuts.last().copied().unwrap_or(0.0)
+        } else {
+            2.0
+        };
+        points.clear();
+        if let Some(z) = z {
+            let (za, zb) = z.ends(segment);
+            for &u in &units {
+                let span = field.units().get(u as usize).and_then(|i| i.altitude);
+                if let Some((fa, fb)) = span.and_then(|b| b.span(za, zb, z.ground)) {
+                    cuts.extend([fa, fb].into_iter().filter(|&f| f > 0.0 && f < 1.0));
+                    if fa == fb {
+                        points.push((fa, u as usize));
+                    }
+                }
+            }
+            crate::math::sort_f64_with(&mut cuts, &mut keys);
+            cuts.dedup();
+        }
+        // The vertices themselves at the ends (w0 + (w1 − w0) need not round to w1).
+        let lerp = |f: f64| match f {
+            0.0 => w[0],
+            1.0 => w[1],
+            f => w[0] + (w[1] - w[0]) * f,
+        };
+        let time_at = |f: f64| {
+            if timed {
+                Some(t0 + f * (t1 - t0))
+            } else {
+                fixed
+            }
+        };
+        let height_at = |f: f64| z.map(|z| z.at(segment, f)).or(alt);
         let mut fa = 0.0;
-        let ends = cuts.iter().map(|&c| (c - t0) / (t1 - t0)).chain([1.0]);
+        let ends = cuts.iter().copied().chain([1.0]);
         for fb in ends {
-            // The vertices themselves at the ends (w0 + (w1 − w0) need not round to w1).
-            let lerp = |f: f64| match f {
-                0.0 => w[0],
-                1.0 => w[1],
-                f => w[0] + (w[1] - w[0]) * f,
-            };
-            let mid = t0 + 0.5 * (fa + fb) * (t1 - t0);
-            // Past the last cut kept, other switches may follow: every unit active at some
-            // instant of that stretch counts (conservative, never optimistic).
+            let mid = 0.5 * (fa + fb);
+            let h = height_at(mid);
+            // Past the last cut kept, every unit active at some instant of that stretch counts
+            // (conservative, never optimistic).
             let (ta, tb) = (t0 + fa * (t1 - t0), t0 + fb * (t1 - t0));
-            let last = truncated && fb == 1.0;
+            let last = fa >= unsure;
             let (snap, origin) = field.local(&near, |u| {
-                u.active(Some(mid), alt)
+                u.active(time_at(mid), h)
                     || (last
-                        && u.active(None, alt)
-                        && (u.active(Some(ta), alt) || !u.changes_between(ta, tb, 1).is_empty()))
+                        && u.active(None, h)
+                        && (u.active(Some(ta), h) || !u.changes_between(ta, tb, 1).is_empty()))
             });
             add_stretch(
                 &mut report,
@@ -273,6 +365,25 @@ fn check_flown(
                 &mut scratch,
             );
             fa = fb;
+        }
+        // Bands met at one point only: that point, in the units there then.
+        for &(f, unit) in &points {
+            let only = field.units().get(unit);
+            let (snap, origin) = field.local(&near, |u| {
+                only.is_some_and(|o| std::ptr::eq(o, u) && u.active(time_at(f), None))
+                    || u.active(time_at(f), height_at(f))
+            });
+            let p = lerp(f);
+            add_stretch(
+                &mut report,
+                field,
+                &snap,
+                &origin,
+                (segment, len),
+                (p, p, f),
+                o,
+                &mut scratch,
+            );
         }
     }
     report

@@ -8,9 +8,14 @@ use serde_json::Value;
 
 /// One position `[x, y]` or `[x, y, z]` (the altitude is ignored); `what` names it in errors.
 pub fn read_position(v: &Value, what: &str) -> Result<DVec2, RouteError> {
+    Ok(read_position_3d(v, what)?.0)
+}
+
+/// One position `[x, y]` or `[x, y, z]` and its altitude `z` when it has one.
+pub fn read_position_3d(v: &Value, what: &str) -> Result<(DVec2, Option<f64>), RouteError> {
     let bad = || {
         RouteError::NotARoute(format!(
-            "{what} is not a position [x, y], found {}",
+            "{what} is not a position [x, y] or [x, y, altitude] of finite numbers, found {}",
             brief(v)
         ))
     };
@@ -19,7 +24,8 @@ pub fn read_position(v: &Value, what: &str) -> Result<DVec2, RouteError> {
         return Err(bad());
     }
     let n = |k: usize| a.get(k).and_then(Value::as_f64).ok_or_else(bad);
-    Ok(DVec2::new(n(0)?, n(1)?))
+    let z = if a.len() == 3 { Some(n(2)?) } else { None };
+    Ok((DVec2::new(n(0)?, n(1)?), z))
 }
 
 /// What a value is, for "found …" (as the loader says it: no JSON writer in the wasm for this).
@@ -36,6 +42,12 @@ fn brief(v: &Value) -> String {
 /// The positions of a route given as a LineString geometry, a Feature holding one, or an array
 /// of positions.
 pub fn read_route(v: &Value) -> Result<Vec<DVec2>, RouteError> {
+    Ok(read_route_3d(v)?.0)
+}
+
+/// [`read_route`] and the route's altitudes: every position's third member, or none (a route
+/// mixing `[x, y]` and `[x, y, z]` is an error naming the first position that differs).
+pub fn read_route_3d(v: &Value) -> Result<(Vec<DVec2>, Option<Vec<f64>>), RouteError> {
     let coords = match v {
         Value::Array(_) => v,
         Value::Object(o) => match o.get("type").and_then(Value::as_str) {
@@ -53,7 +65,7 @@ pub fn read_route(v: &Value) -> Result<Vec<DVec2>, RouteError> {
                         g.get("type").map_or("untyped".into(), brief)
                     )));
                 }
-                return read_route(g);
+                return read_route_3d(g);
             }
             Some(t) => return Err(RouteError::NotARoute(format!("found a {t}"))),
             None => return Err(RouteError::NotARoute("the object has no \"type\"".into())),
@@ -63,10 +75,22 @@ pub fn read_route(v: &Value) -> Result<Vec<DVec2>, RouteError> {
     let list = coords
         .as_array()
         .ok_or_else(|| RouteError::NotARoute("coordinates are not an array".into()))?;
-    list.iter()
-        .enumerate()
-        .map(|(i, p)| read_position(p, &format!("position {i}")))
-        .collect()
+    let mut positions = Vec::with_capacity(list.len());
+    let mut alts = Vec::with_capacity(list.len());
+    for (i, p) in list.iter().enumerate() {
+        let (xy, z) = read_position_3d(p, &format!("position {i}"))?;
+        if i > 0 && z.is_some() != (alts.len() == i) {
+            return Err(RouteError::NotARoute(format!(
+                "position {i} has {} altitude and position 0 {}: give every position [x, y, altitude] or none",
+                if z.is_some() { "an" } else { "no" },
+                if z.is_some() { "has none" } else { "has one" }
+            )));
+        }
+        positions.push(xy);
+        alts.extend(z);
+    }
+    let alts = (!alts.is_empty() && alts.len() == positions.len()).then_some(alts);
+    Ok((positions, alts))
 }
 
 /// The hovers of a route given as a plan: a Feature's `properties.waits` (format §5.5), each
@@ -100,7 +124,8 @@ pub fn read_hovers(v: &Value) -> Result<Vec<super::Hover>, RouteError> {
 pub struct LineGeometry {
     #[serde(rename = "type")]
     pub kind: &'static str,
-    pub coordinates: Vec<[f64; 2]>,
+    /// `[x, y]`, or `[x, y, altitude]` for a plan across layers.
+    pub coordinates: Vec<Vec<f64>>,
 }
 
 /// `properties` of a planned route: the check's numbers (camelCase) and the grid.
@@ -112,19 +137,25 @@ pub struct PlanProperties<'a> {
     pub resolution: f64,
     /// Hovers of a space-time plan (absent when it has none).
     pub waits: &'a [super::Hover],
+    /// Metres climbed and descended of a plan across layers (absent otherwise).
+    pub climbed: Option<f64>,
 }
 
 impl serde::Serialize for PlanProperties<'_> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
         let waits = !self.waits.is_empty();
-        let len = RouteReport::MEMBERS + 2 + usize::from(waits);
+        let len =
+            RouteReport::MEMBERS + 2 + usize::from(waits) + usize::from(self.climbed.is_some());
         let mut out = s.serialize_struct("PlanProperties", len)?;
         self.report.serialize_members(&mut out)?;
         out.serialize_field("cells", &self.cells)?;
         out.serialize_field("resolution", &self.resolution)?;
         if waits {
             out.serialize_field("waits", self.waits)?;
+        }
+        if let Some(c) = self.climbed {
+            out.serialize_field("climbed", &c)?;
         }
         out.end()
     }
@@ -142,17 +173,37 @@ pub struct PlanFeature<'a> {
 
 /// The GeoJSON feature of a plan.
 pub fn plan_feature(p: &Plan) -> PlanFeature<'_> {
+    plan_feature_3d(p, &[], None)
+}
+
+/// The GeoJSON feature of a plan whose positions have `altitudes` (none: 2-D), having
+/// `climbed` metres.
+pub fn plan_feature_3d<'a>(
+    p: &'a Plan,
+    altitudes: &[f64],
+    climbed: Option<f64>,
+) -> PlanFeature<'a> {
     PlanFeature {
         kind: "Feature",
         geometry: LineGeometry {
             kind: "LineString",
-            coordinates: p.positions.iter().map(|q| [q.x, q.y]).collect(),
+            coordinates: p
+                .positions
+                .iter()
+                .enumerate()
+                .map(|(i, q)| {
+                    let mut c = vec![q.x, q.y];
+                    c.extend(altitudes.get(i));
+                    c
+                })
+                .collect(),
         },
         properties: PlanProperties {
             report: &p.report,
             cells: p.cells,
             resolution: p.resolution,
             waits: &p.waits,
+            climbed,
         },
     }
 }

@@ -132,6 +132,35 @@ impl PlanGrid {
         }
     }
 
+    /// `grids` (of one layout) stacked northwards, `gap` blocked rows between two: one grid
+    /// whose moves never leave a band (format §5.5, `layers`).
+    pub fn stack(grids: &[PlanGrid], gap: usize) -> PlanGrid {
+        let first = grids.first();
+        let (nx, h) = first.map_or((0, 1.0), |g| (g.nx, g.h));
+        let (mut cost, mut blocked) = (Vec::new(), Vec::new());
+        for (k, g) in grids.iter().enumerate() {
+            if k > 0 {
+                cost.resize(cost.len() + gap * nx, f32::INFINITY);
+                blocked.resize(blocked.len() + gap * nx, true);
+            }
+            cost.extend_from_slice(&g.cost);
+            blocked.extend_from_slice(&g.blocked);
+        }
+        let ny = blocked.len() / nx.max(1);
+        PlanGrid {
+            nx,
+            ny,
+            h,
+            lo: first.map_or(DVec2::ZERO, |g| g.lo),
+            frame: first.map_or(Frame::at(crate::geo::CoordMode::Planar, DVec2::ZERO), |g| {
+                g.frame
+            }),
+            near_blocked: dilate(&blocked, nx, ny, 2),
+            cost,
+            blocked,
+        }
+    }
+
     /// The grid of `k × k` blocks of this one (the last row and column of blocks may hang over
     /// the edge): each block's cost is the mean over its cells, and a block is blocked when
     /// any of its cells is.

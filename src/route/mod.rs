@@ -33,6 +33,7 @@ mod flight;
 mod gather;
 mod geojson;
 mod grid;
+mod layers;
 mod minimize;
 mod options;
 mod plan;
@@ -45,16 +46,17 @@ mod timed;
 
 pub use along::{profile_samples, RouteProfile, PROFILE_SAMPLES};
 pub use astar::{astar, astar_within, successors, Ends, Move, Moves, SearchStats, Stopped};
-pub use check::{Timing, When};
+pub use check::{Heights, Timing, When};
 pub use conflicts::{Conflict, ConflictInput, CONFLICT_OPTIONS};
 pub use error::{NoRoute, RouteError};
 pub use filed::{FileInput, FileRequest, FlightError, FILE_OPTIONS};
 pub use flight::{Hover, SpaceTime, Wait};
 pub use geojson::{
-    json_text, plan_feature, read_hovers, read_position, read_route, LineGeometry, PlanFeature,
-    PlanProperties,
+    json_text, plan_feature, plan_feature_3d, read_hovers, read_position, read_position_3d,
+    read_route, read_route_3d, LineGeometry, PlanFeature, PlanProperties,
 };
 pub use grid::{PlanGrid, PLAN_SIGMA_CUT};
+pub use layers::{ClimbInput, LayerInput, LayeredPlan, Layers};
 pub use options::{
     CheckInput, CheckRequest, PlanInput, PlanRequest, WaitInput, CHECK_OPTIONS, PLAN_OPTIONS,
 };
@@ -305,6 +307,42 @@ impl Field {
             flight_ends(t, total)?;
         }
         Ok(check::check_timed(self, positions, opts, when, alt))
+    }
+}
+
+impl Field {
+    /// [`Field::check_route_timed`] of a 3-D route: `z.alts` holds each position's metres
+    /// above ground, linear along each segment; a unit counts on the part of a segment whose
+    /// height is in its band (the segment is cut exactly where the height crosses a limit).
+    /// Flown, a segment takes the longer of its ground length at the speed and its height
+    /// change at `z.rate`.
+    pub fn check_route_3d(
+        &self,
+        positions: &[DVec2],
+        z: Heights,
+        opts: &CheckOptions,
+        when: When,
+    ) -> Result<RouteReport, RouteError> {
+        if positions.len() < 2 {
+            return Err(RouteError::TooFewPositions(positions.len()));
+        }
+        check::validate_positions(self.mode(), positions)?;
+        opts.validate()?;
+        let h = z.ground.map(|g| crate::altitude::Height {
+            above_ground: 0.0,
+            ground: Some(g),
+        });
+        validate_when(when, h)?;
+        layers::validate_heights(positions.len(), z)?;
+        if let When::Flown(t) = when {
+            let secs: f64 = positions
+                .windows(2)
+                .enumerate()
+                .map(|(i, w)| z.seconds(i, segment::seg_length(self, w[0], w[1]), t.speed))
+                .sum();
+            flight_ends(t, secs * t.speed)?;
+        }
+        Ok(check::check_3d(self, positions, z, opts, when))
     }
 }
 

@@ -2,6 +2,7 @@
 //! defaults, checks, and `time` / `departure` + `speed` combined into a [`When`].
 
 use super::along::profile_samples;
+use super::layers::{layers_of, ClimbInput, LayerInput, Layers};
 use super::{CheckOptions, PlanOptions, RouteError, SpaceTime, Timing, Wait, When};
 use crate::altitude::Height;
 use crate::field::Metric;
@@ -18,6 +19,7 @@ pub const CHECK_OPTIONS: &[&str] = &[
     "altitude",
     "ground",
     "profile",
+    "climb",
 ];
 
 /// The option names of `planRoute` (`onProgress` is a function, which the caller takes out
@@ -37,6 +39,8 @@ pub const PLAN_OPTIONS: &[&str] = &[
     "spaceTime",
     "wait",
     "repulsion",
+    "layers",
+    "climb",
 ];
 
 /// The options of `checkRoute`, as callers give them.
@@ -54,6 +58,8 @@ pub struct CheckInput {
     pub ground: Option<f64>,
     /// Samples of the route's profile (none: no profile).
     pub profile: Option<f64>,
+    /// A 3-D route's climb rate (`cost` is planRoute's).
+    pub climb: Option<ClimbInput>,
 }
 
 /// A check asked for: its options, when and at what altitude it is flown, and the profile.
@@ -63,6 +69,10 @@ pub struct CheckRequest {
     pub when: When,
     pub altitude: Option<Height>,
     pub profile: Option<usize>,
+    /// For a 3-D route: the ground's height (given without `altitude`) and the climb rate
+    /// (m/s; ∞ when none).
+    pub ground: Option<f64>,
+    pub climb_rate: f64,
 }
 
 impl CheckInput {
@@ -76,14 +86,24 @@ impl CheckInput {
         };
         let when = when_of(&self.time, &self.departure, self.speed, "checkRoute")?;
         options.validate()?;
-        let altitude = height_of(self.altitude, self.ground)?;
+        // `ground` alone is a 3-D route's (the binding refuses it with a 2-D one).
+        let altitude = height_of(self.altitude.or(self.ground.and(Some(0.0))), self.ground)?
+            .filter(|_| self.altitude.is_some());
         super::validate_when(when, altitude)?;
         let profile = self.profile.map(profile_samples).transpose()?;
+        let climb = self.climb.unwrap_or_default();
+        if climb.cost.is_some() {
+            return Err(RouteError::BadOption(
+                "checkRoute reads climb.rate only (climb.cost is planRoute's)".into(),
+            ));
+        }
         Ok(CheckRequest {
             options,
             when,
             altitude,
             profile,
+            ground: self.ground,
+            climb_rate: climb.rate()?,
         })
     }
 }
@@ -109,6 +129,9 @@ pub struct PlanInput {
     /// With `spaceTime`: the repulsion the flight will be filed with (none: the load's
     /// `defaultRepulsion`).
     pub repulsion: Option<[[f64; 2]; 2]>,
+    /// Altitude bands to plan across, and climbing between them (format §5.5).
+    pub layers: Option<Vec<LayerInput>>,
+    pub climb: Option<ClimbInput>,
 }
 
 /// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
@@ -127,6 +150,9 @@ pub struct PlanRequest<'a> {
     pub when: When,
     pub altitude: Option<Height>,
     pub space_time: Option<SpaceTime>,
+    /// Bands to plan across (then `ground` is in `ground`, `altitude` is none).
+    pub layers: Option<Layers>,
+    pub ground: Option<f64>,
 }
 
 impl PlanInput {
@@ -150,7 +176,10 @@ impl PlanInput {
         };
         let when = when_of(&self.time, &self.departure, self.speed, "planRoute")?;
         options.validate()?;
-        let altitude = height_of(self.altitude, self.ground)?;
+        // With layers, `ground` goes alone.
+        let alone = self.layers.is_some() && self.altitude.is_none();
+        let altitude = height_of(self.altitude.or(self.ground.filter(|_| alone)), self.ground)?
+            .filter(|_| self.altitude.is_some());
         super::validate_when(when, altitude)?;
         let wait = self.wait.as_ref().map(|w| Wait {
             max: w.max,
@@ -177,11 +206,19 @@ impl PlanInput {
         if let Some(st) = space_time {
             super::flight::validate_wait(st.wait)?;
         }
+        let layers = layers_of(&self.layers, &self.climb)?;
+        if layers.is_some() && (altitude.is_some() || space_time.is_some()) {
+            return Err(RouteError::BadOption(
+                "layers plan across their bands: give them without altitude and spaceTime".into(),
+            ));
+        }
         Ok(PlanRequest {
             options,
             when,
             altitude,
             space_time,
+            layers,
+            ground: self.ground,
         })
     }
 }

@@ -75,17 +75,8 @@ pub fn plan(
     validate_positions(field.mode(), &[from, to])?;
     validate_limit_lambda(o.limit, o.lambda)?;
     let lim = Limit::new(o.limit);
-    for (p, start) in [(from, true), (to, false)] {
-        let value = field.value_at(p);
-        if value >= o.limit {
-            let (value, limit) = (value, o.limit);
-            return Err(RouteError::NoRoute(if start {
-                NoRoute::StartRestricted { value, limit }
-            } else {
-                NoRoute::GoalRestricted { value, limit }
-            }));
-        }
-    }
+    free_end(field, from, o.limit, true)?;
+    free_end(field, to, o.limit, false)?;
     let (frame, lo, nx, ny, h) = layout(field, from, to, o)?;
     let grid = PlanGrid::build(field, frame, lo, (nx, ny, h), lim.q_lim, o.lambda);
     let mut coster = Coster::new(field, frame, lim, o.lambda);
@@ -118,26 +109,7 @@ pub fn plan(
     };
     let mut pts = corners(&grid, &cells, from_l, to_l);
     if o.refine {
-        // Coarse to fine: shorten with shortcuts up to 1/12 of the route, refine at that
-        // spacing, then halve the spacing and refine again down to 1/96 (at least a cell).
-        let total: f64 = pts.windows(2).map(|w| (w[1] - w[0]).length()).sum();
-        let finest = (total / FINEST_DIVISIONS).max(h);
-        let mut len = (total / COARSEST_DIVISIONS).max(finest);
-        pts = shorten(&mut coster, &subdivide(&pts, len), len);
-        loop {
-            pts = subdivide(&pts, len);
-            let gain = if len <= finest {
-                FINAL_GAIN
-            } else {
-                LEVEL_GAIN
-            };
-            refine(&mut coster, &mut pts, (0.1 * len).max(0.5 * h), 40, gain);
-            if len <= finest {
-                break;
-            }
-            len = (0.5 * len).max(finest);
-        }
-        pts = drop_vertices(&mut coster, pts);
+        pts = smooth(&mut coster, pts, h);
     }
     if !keep_going(1.0) {
         return Err(RouteError::Cancelled);
@@ -166,6 +138,43 @@ pub fn plan(
         evaluations: coster.evaluations,
         waits: Vec::new(),
     })
+}
+
+/// The grid path `pts` (local) shortened and refined in `coster`'s field, its ends kept:
+/// coarse to fine, shortcuts up to 1/12 of the route, refined at that spacing, then at half
+/// the spacing and again down to 1/96 (at least a cell of size `h`).
+pub(crate) fn smooth(coster: &mut Coster, mut pts: Vec<DVec2>, h: f64) -> Vec<DVec2> {
+    let total: f64 = pts.windows(2).map(|w| (w[1] - w[0]).length()).sum();
+    let finest = (total / FINEST_DIVISIONS).max(h);
+    let mut len = (total / COARSEST_DIVISIONS).max(finest);
+    pts = shorten(coster, &subdivide(&pts, len), len);
+    loop {
+        pts = subdivide(&pts, len);
+        let gain = if len <= finest {
+            FINAL_GAIN
+        } else {
+            LEVEL_GAIN
+        };
+        refine(coster, &mut pts, (0.1 * len).max(0.5 * h), 40, gain);
+        if len <= finest {
+            break;
+        }
+        len = (0.5 * len).max(finest);
+    }
+    drop_vertices(coster, pts)
+}
+
+/// The start (or the goal) is below `limit`.
+pub(crate) fn free_end(field: &Field, p: DVec2, limit: f64, start: bool) -> Result<(), RouteError> {
+    let value = field.value_at(p);
+    if value < limit {
+        return Ok(());
+    }
+    Err(RouteError::NoRoute(if start {
+        NoRoute::StartRestricted { value, limit }
+    } else {
+        NoRoute::GoalRestricted { value, limit }
+    }))
 }
 
 /// Grids of at least this many cells are searched coarse to fine.
@@ -221,7 +230,12 @@ pub fn search(
 
 /// Free cells within `REACH` cells of `p` (local) joined to it by a compliant segment, with the
 /// segment's cost (`p` → centre for the start, centre → `p` for the goal).
-fn connections(c: &mut Coster, grid: &PlanGrid, p: DVec2, start: bool) -> Vec<(usize, f64)> {
+pub(crate) fn connections(
+    c: &mut Coster,
+    grid: &PlanGrid,
+    p: DVec2,
+    start: bool,
+) -> Vec<(usize, f64)> {
     const REACH: i64 = 2;
     let (i, j) = grid.cell_of(grid.frame.to_input(p));
     let mut out = Vec::new();
@@ -252,7 +266,7 @@ fn connections(c: &mut Coster, grid: &PlanGrid, p: DVec2, start: bool) -> Vec<(u
 
 /// The path's first and last cell centres and its turning points between (local
 /// coordinates), with the true start and goal at the ends.
-fn corners(grid: &PlanGrid, cells: &[usize], from: DVec2, to: DVec2) -> Vec<DVec2> {
+pub(crate) fn corners(grid: &PlanGrid, cells: &[usize], from: DVec2, to: DVec2) -> Vec<DVec2> {
     let centre = |c: usize| grid.frame.to_local(grid.centre(c % grid.nx, c / grid.nx));
     let mut pts = vec![from];
     pts.extend(cells.first().map(|&c| centre(c)));

@@ -7,8 +7,8 @@ use super::Field;
 use crate::call_options::CallOptionsInput;
 use crate::options::OptionError;
 use crate::route::{
-    json_text, plan_feature, read_position, read_route, CheckRequest, PlanRequest, RouteProfile,
-    When, CHECK_OPTIONS, PLAN_OPTIONS,
+    json_text, plan_feature_3d, read_position_3d, read_route_3d, CheckRequest, PlanRequest,
+    RouteProfile, When, CHECK_OPTIONS, PLAN_OPTIONS,
 };
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
@@ -56,19 +56,19 @@ pub(super) fn route_json(route: &JsValue) -> Result<serde_json::Value, JsValue> 
     Ok(json_text(&text, "a route")?)
 }
 
-/// A route argument as positions.
-fn route_of(route: &JsValue) -> Result<Vec<DVec2>, JsValue> {
-    Ok(read_route(&route_json(route)?)?)
+/// A route argument as positions, and their altitudes when it has them.
+fn route_of(route: &JsValue) -> Result<(Vec<DVec2>, Option<Vec<f64>>), JsValue> {
+    Ok(read_route_3d(&route_json(route)?)?)
 }
 
 /// A start or goal argument as a position; `what` is "start" or "goal".
-fn position_of(v: &JsValue, what: &'static str) -> Result<DVec2, JsValue> {
+fn position_of(v: &JsValue, what: &'static str) -> Result<(DVec2, Option<f64>), JsValue> {
     let (text_what, name) = match what {
         "start" => ("a start position", "the start"),
         _ => ("a goal position", "the goal"),
     };
     let text = text_of(v, text_what, text_what)?;
-    Ok(read_position(&json_text(&text, text_what)?, name)?)
+    Ok(read_position_3d(&json_text(&text, text_what)?, name)?)
 }
 
 /// `{ distance, value }` as two Float64Arrays.
@@ -108,10 +108,11 @@ impl Field {
         #[wasm_bindgen(unchecked_optional_param_type = "CheckOptions | null")] options: JsValue,
     ) -> Result<JsValue, JsValue> {
         let c = check_options(options)?;
-        let positions = route_of(&route)?;
-        let report = match (c.when, c.altitude) {
-            (When::Fixed(None), None) => self.inner.check_route(&positions, &c.options),
-            (when, alt) => self
+        let (positions, alts) = route_of(&route)?;
+        let report = match (c.heights(alts.as_deref())?, c.when, c.altitude) {
+            (Some(z), when, _) => self.inner.check_route_3d(&positions, z, &c.options, when),
+            (None, When::Fixed(None), None) => self.inner.check_route(&positions, &c.options),
+            (None, when, alt) => self
                 .inner
                 .check_route_timed(&positions, &c.options, when, alt),
         }?;
@@ -125,7 +126,8 @@ impl Field {
         Ok(out)
     }
 
-    /// A GeoJSON `Feature<LineString>` from `from` to `to` (positions `[x, y]`) with the
+    /// A GeoJSON `Feature<LineString>` from `from` to `to` (positions `[x, y]`; across
+    /// `layers`, `[x, y, altitude]` when given) with the
     /// check's numbers in `properties`; throws with the reason when there is no route.
     #[wasm_bindgen(js_name = planRoute, unchecked_return_type = "Plan")]
     pub fn plan_route(
@@ -153,10 +155,12 @@ impl Field {
         if on_progress.is_some() {
             plan.options.progress = Some(&mut report);
         }
-        let result = self.inner.plan_request(from, to, &mut plan);
+        let result = self.inner.plan_asked(from, to, &mut plan);
         if let Some(e) = thrown {
             return Err(ArgError::Thrown(thrown_message(&e)).into());
         }
-        Ok(to_js(&plan_feature(&result?))?)
+        let p = result?;
+        let climbed = (!p.altitudes.is_empty()).then_some(p.climbed);
+        Ok(to_js(&plan_feature_3d(&p.plan, &p.altitudes, climbed))?)
     }
 }

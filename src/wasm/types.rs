@@ -117,6 +117,14 @@ export interface FlightOptions {
 export interface CheckOptions extends FlightOptions {
   tolerance?: number | null;
   profile?: number | null;
+  /** A route of `[x, y, altitude]` positions flown: metres per second climbed or descended (default: no time). */
+  climb?: { rate?: number | null } | null;
+}
+
+/** A band of heights to plan in, metres above ground (format §5.5). */
+export interface AltitudeLayer {
+  lower: number;
+  upper: number;
 }
 
 /** The options of `planRoute` (format §5.5); `onProgress` gets the fraction searched, `false` cancels. */
@@ -131,6 +139,10 @@ export interface PlanOptions extends FlightOptions {
   wait?: { max: number; costPerSecond?: number | null } | null;
   /** With `spaceTime`: the repulsion the flight will be filed with (default the load's); filed with it, the plan conflicts with no earlier flight. */
   repulsion?: Matrix2 | null;
+  /** Bands to plan across, upwards, none overlapping; the plan's positions carry their altitude. */
+  layers?: AltitudeLayer[] | null;
+  /** Between layers: metres per second (default: no time) and cost per metre (default 1). */
+  climb?: { rate?: number | null; cost?: number | null } | null;
 }
 
 /** The options of `fileFlight` (format §8.4): when the flight leaves, its ground speed, its repulsion. */
@@ -240,6 +252,8 @@ export interface PlanProperties extends RouteMeasures {
   resolution: number;
   /** A space-time plan's hovers: at vertex `vertex` for `seconds` (absent when none). */
   waits?: { vertex: number; seconds: number }[];
+  /** A plan across layers: metres climbed and descended (absent otherwise). */
+  climbed?: number;
 }
 
 /** A planned route (format §5.5). */

@@ -5,6 +5,7 @@ import {
   earthRadius,
   touchedTiles,
   validateOptions,
+  type AltitudeLayer,
   type CheckReport,
   type Conflict,
   type ErrorKind,
@@ -101,6 +102,21 @@ if (plan) {
   const ends = plan.geometry.coordinates;
   console.log(length, cells, compliant, ends.length, plan.geometry.type === "LineString");
 }
+
+// Across altitude layers: positions [x, y, altitude], the metres climbed, a 3-D check.
+const layers: AltitudeLayer[] = [{ lower: 0, upper: 50 }, { lower: 50, upper: 150 }];
+try {
+  const high: Plan = field.planRoute([-86.95, 40.4, 25], [-86.88, 40.43], { layers, climb: { rate: 3, cost: 0.5 } });
+  const climbed: number | undefined = high.properties.climbed;
+  const flown: CheckReport = field.checkRoute(high, { departure: Date.now(), speed: 15, climb: { rate: 3 } });
+  console.log(climbed, flown.compliant, high.geometry.coordinates[0]?.[2]);
+} catch (e) {
+  if (!isFieldError(e)) throw e;
+}
+// @ts-expect-error: a layer is { lower, upper }
+field.planRoute([-86.95, 40.4], [-86.88, 40.43], { layers: [[0, 50]] });
+// @ts-expect-error: checkRoute's climb has no cost
+field.checkRoute(route, { climb: { cost: 1 } });
 
 const touched = field.upsert("drone-1", { type: "Feature", geometry: { type: "Point", coordinates: [-86.9, 40.4] } }, { expires: "2030-01-01T00:00:00Z" });
 const [west, south, east, north] = touched.bounds[0] ?? [0, 0, 0, 0];
