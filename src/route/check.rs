@@ -263,6 +263,7 @@ fn check_cut(
     let mut cuts: Vec<f64> = Vec::new();
     let mut keys: Vec<u64> = Vec::new();
     let mut points: Vec<(f64, usize)> = Vec::new();
+    let mut spans: Vec<(f64, f64, usize)> = Vec::new();
     let (mut t, speed, fixed) = match when {
         When::Flown(timing) => (timing.departure, timing.speed, None),
         When::Fixed(t) => (0.0, f64::INFINITY, t),
@@ -339,17 +340,26 @@ fn check_cut(
             }
         };
         let height_at = |f: f64| z.map(|z| z.at(segment, f)).or(alt);
+        // The stretches between cuts, then the points of bands met there only (`only`: that
+        // unit counts at the point), all measured alike.
         let mut fa = 0.0;
-        let ends = cuts.iter().copied().chain([1.0]);
-        for fb in ends {
+        spans.clear();
+        for &fb in cuts.iter().chain(&[1.0]) {
+            spans.push((fa, fb, usize::MAX));
+            fa = fb;
+        }
+        spans.extend(points.iter().map(|&(f, u)| (f, f, u)));
+        for &(fa, fb, only) in &spans {
             let mid = 0.5 * (fa + fb);
-            let h = height_at(mid);
+            let (tm, h) = (time_at(mid), height_at(mid));
             // Past the last cut kept, every unit active at some instant of that stretch counts
             // (conservative, never optimistic).
             let (ta, tb) = (t0 + fa * (t1 - t0), t0 + fb * (t1 - t0));
             let last = fa >= unsure;
+            let only = field.units().get(only);
             let (snap, origin) = field.local(&near, |u| {
-                u.active(time_at(mid), h)
+                u.active(tm, h)
+                    || only.is_some_and(|o| std::ptr::eq(o, u) && u.active(tm, None))
                     || (last
                         && u.active(None, h)
                         && (u.active(Some(ta), h) || !u.changes_between(ta, tb, 1).is_empty()))
@@ -361,26 +371,6 @@ fn check_cut(
                 &origin,
                 (segment, len),
                 (lerp(fa), lerp(fb), fa),
-                o,
-                &mut scratch,
-            );
-            fa = fb;
-        }
-        // Bands met at one point only: that point, in the units there then.
-        for &(f, unit) in &points {
-            let only = field.units().get(unit);
-            let (snap, origin) = field.local(&near, |u| {
-                only.is_some_and(|o| std::ptr::eq(o, u) && u.active(time_at(f), None))
-                    || u.active(time_at(f), height_at(f))
-            });
-            let p = lerp(f);
-            add_stretch(
-                &mut report,
-                field,
-                &snap,
-                &origin,
-                (segment, len),
-                (p, p, f),
                 o,
                 &mut scratch,
             );

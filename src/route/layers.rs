@@ -135,6 +135,16 @@ pub struct LayeredPlan {
     pub climbed: f64,
 }
 
+/// Where a plan across layers flies: its bands, the ends' heights (`None`: the lowest band's
+/// middle), when (the bands' units are those active at a fixed instant; for a flight, at
+/// every instant) and the ground's height.
+pub(crate) struct Across<'a> {
+    pub layers: &'a Layers,
+    pub ends: (Option<f64>, Option<f64>),
+    pub when: When,
+    pub ground: Option<f64>,
+}
+
 impl Field {
     /// Plans from `from` to `to` across `layers` (format §5.5): `ends` are the start's and the
     /// goal's heights (`None`: the lowest band's middle). Each band's grid holds the units
@@ -151,191 +161,231 @@ impl Field {
         when: When,
         ground: Option<f64>,
     ) -> Result<LayeredPlan, RouteError> {
-        validate_positions(self.mode(), &[from, to])?;
-        validate_limit_lambda(o.limit, o.lambda)?;
-        let t = match when {
-            When::Fixed(t) => t,
-            When::Flown(_) => None,
+        let across = Across {
+            layers,
+            ends,
+            when,
+            ground,
         };
-        let bands = &layers.bands;
-        let mid = |k: usize| bands.get(k).map_or(0.0, |b| 0.5 * (b.0 + b.1));
-        let band_of = |z: Option<f64>, what: &str| match z {
-            None => Ok(0),
-            Some(z) => bands
-                .iter()
-                .position(|b| b.0 <= z && z <= b.1)
-                .ok_or_else(|| {
-                    RouteError::BadOption(format!(
-                        "the {what}'s altitude {} is in none of the layers",
-                        num(z)
-                    ))
-                }),
-        };
-        let (kf, kt) = (band_of(ends.0, "start")?, band_of(ends.1, "goal")?);
-        let (frame, lo, nx, ny, h) = layout(self, from, to, o)?;
-        let (rows, count) = (ny + GAP, bands.len());
-        let cells = (count * rows * nx) as f64;
-        if cells > o.max_cells as f64 {
-            return Err(RouteError::TooManyCells {
-                cells,
-                max: o.max_cells,
-            });
-        }
-        let lim = Limit::new(o.limit);
-        // The units active at `t` whose band meets heights [a, b].
-        let field_of = |a: f64, b: f64| {
-            let keep: Vec<bool> = self
-                .units()
-                .iter()
-                .map(|u| {
-                    u.active(t, None) && u.altitude.is_none_or(|x| x.span(a, b, ground).is_some())
-                })
-                .collect();
-            self.filtered(&keep).0
-        };
-        let grid_of = |f: &Field| PlanGrid::build(f, frame, lo, (nx, ny, h), lim.q_lim, o.lambda);
-        let fields: Vec<Field> = bands.iter().map(|b| field_of(b.0, b.1)).collect();
-        let grids: Vec<PlanGrid> = fields.iter().map(grid_of).collect();
-        let mut stack = Stack {
-            rows,
-            climbs: Vec::new(),
-        };
-        for (k, pair) in grids.windows(2).enumerate() {
-            let way = grid_of(&field_of(mid(k), mid(k + 1)));
-            let open = (0..nx * ny)
-                .map(|c| {
-                    [&way, &pair[0], &pair[1]]
-                        .iter()
-                        .all(|g| !g.blocked.get(c).copied().unwrap_or(true))
-                })
-                .collect();
-            stack
-                .climbs
-                .push((open, layers.cost * (mid(k + 1) - mid(k))));
-        }
-        let all = PlanGrid::stack(&grids, GAP);
-        let band = rows * nx;
-        let (from_l, to_l) = (frame.to_local(from), frame.to_local(to));
-        let mut costers: Vec<Coster> = fields
+        plan_bands(self, from, to, o, Some(&across))
+    }
+}
+
+/// A plan in `field` (`across`: `None`) or across layers: the grids of the bands (one: the
+/// field's own) searched as one stack, each run of the path in one band shortened and refined
+/// in that band's field, the whole checked exactly (inputs validated here).
+pub(crate) fn plan_bands(
+    field: &Field,
+    from: DVec2,
+    to: DVec2,
+    o: &mut PlanOptions,
+    across: Option<&Across>,
+) -> Result<LayeredPlan, RouteError> {
+    validate_positions(field.mode(), &[from, to])?;
+    validate_limit_lambda(o.limit, o.lambda)?;
+    let bands = across.map_or(&[][..], |a| &a.layers.bands[..]);
+    let mid = |k: usize| bands.get(k).map_or(0.0, |b| 0.5 * (b.0 + b.1));
+    let ends = across.map_or((None, None), |a| a.ends);
+    let band_of = |z: Option<f64>, what: &str| match z {
+        None => Ok(0),
+        Some(z) => bands
             .iter()
-            .map(|f| Coster::new(f, frame, lim, o.lambda))
+            .position(|b| b.0 <= z && z <= b.1)
+            .ok_or_else(|| {
+                RouteError::BadOption(format!(
+                    "the {what}'s altitude {} is in none of the layers",
+                    num(z)
+                ))
+            }),
+    };
+    // The units active at the instant whose band meets heights [a, b].
+    let field_of = |a: f64, b: f64| {
+        let (t, ground) = across.map_or((None, None), |x| match x.when {
+            When::Fixed(t) => (t, x.ground),
+            When::Flown(_) => (None, x.ground),
+        });
+        let keep: Vec<bool> = field
+            .units()
+            .iter()
+            .map(|u| u.active(t, None) && u.altitude.is_none_or(|x| x.span(a, b, ground).is_some()))
             .collect();
-        let mut end_cells = |k: usize, p: DVec2, start: bool| -> Result<_, RouteError> {
-            let (Some(f), Some(g), Some(c)) = (fields.get(k), grids.get(k), costers.get_mut(k))
-            else {
-                return Ok(Vec::new());
-            };
+        field.filtered(&keep).0
+    };
+    let owned: Vec<Field> = bands.iter().map(|b| field_of(b.0, b.1)).collect();
+    let fields: Vec<&Field> = match across {
+        Some(_) => owned.iter().collect(),
+        None => vec![field],
+    };
+    let (kf, kt) = (band_of(ends.0, "start")?, band_of(ends.1, "goal")?);
+    for (k, p, start) in [(kf, from, true), (kt, to, false)] {
+        if let Some(f) = fields.get(k) {
             super::plan::free_end(f, p, o.limit, start)?;
-            let mut v = connections(c, g, frame.to_local(p), start);
-            v.iter_mut().for_each(|e| e.0 += k * band);
-            Ok(v)
-        };
-        let starts = end_cells(kf, from, true)?;
-        let mut goals = end_cells(kt, to, false)?;
-        crate::math::sort_by_index(&mut goals);
-        let enclosed = || {
-            RouteError::NoRoute(NoRoute::Enclosed {
-                cells: count * nx * ny,
-                resolution: h,
+        }
+    }
+    let (frame, lo, nx, ny, h) = layout(field, from, to, o)?;
+    let lim = Limit::new(o.limit);
+    let grid_of = |f: &Field| PlanGrid::build(f, frame, lo, (nx, ny, h), lim.q_lim, o.lambda);
+    let (rows, count) = (ny + GAP, bands.len().max(1));
+    let cells = (count * rows * nx) as f64;
+    if count > 1 && cells > o.max_cells as f64 {
+        return Err(RouteError::TooManyCells {
+            cells,
+            max: o.max_cells,
+        });
+    }
+    let grids: Vec<PlanGrid> = fields.iter().map(|f| grid_of(f)).collect();
+    let mut stack = Stack {
+        rows,
+        climbs: Vec::new(),
+    };
+    for (k, pair) in grids.windows(2).enumerate() {
+        let way = grid_of(&field_of(mid(k), mid(k + 1)));
+        let open = (0..nx * ny)
+            .map(|c| {
+                [&way, &pair[0], &pair[1]]
+                    .iter()
+                    .all(|g| !g.blocked.get(c).copied().unwrap_or(true))
             })
+            .collect();
+        let cost = across.map_or(0.0, |a| a.layers.cost);
+        stack.climbs.push((open, cost * (mid(k + 1) - mid(k))));
+    }
+    let stacked = (count > 1).then(|| PlanGrid::stack(&grids, GAP));
+    let band = if count > 1 { rows * nx } else { nx * ny };
+    let (from_l, to_l) = (frame.to_local(from), frame.to_local(to));
+    let mut costers: Vec<Coster> = fields
+        .iter()
+        .map(|f| Coster::new(f, frame, lim, o.lambda))
+        .collect();
+    let mut end_cells = |k: usize, p: DVec2, start: bool| {
+        let (Some(g), Some(c)) = (grids.get(k), costers.get_mut(k)) else {
+            return Vec::new();
         };
-        let goal_at = (to_l - lo) / h - 0.5;
-        let ends_of_search = Ends {
-            starts,
-            goals,
-            goal_at: (goal_at.x, goal_at.y),
-        };
-        let mut keep_going = |f: f64| o.progress.as_mut().is_none_or(|p| p(f));
-        let found = search_stack(
-            &all,
-            &o.moves.list(),
-            &ends_of_search,
+        let mut v = connections(c, g, frame.to_local(p), start);
+        v.iter_mut().for_each(|e| e.0 += k * band);
+        v
+    };
+    let starts = end_cells(kf, from, true);
+    let mut goals = end_cells(kt, to, false);
+    crate::math::sort_by_index(&mut goals);
+    let enclosed = || {
+        RouteError::NoRoute(NoRoute::Enclosed {
+            cells: count * nx * ny,
+            resolution: h,
+        })
+    };
+    if starts.is_empty() || goals.is_empty() {
+        return Err(enclosed());
+    }
+    let goal_at = (to_l - lo) / h - 0.5;
+    let search_ends = Ends {
+        starts,
+        goals,
+        goal_at: (goal_at.x, goal_at.y),
+    };
+    let mut keep_going = |f: f64| o.progress.as_mut().is_none_or(|p| p(f));
+    let moves = o.moves.list();
+    let found = match (&stacked, grids.first()) {
+        (Some(all), _) => search_stack(
+            all,
+            &moves,
+            &search_ends,
             None,
             Some(&stack),
             &mut keep_going,
-        )
-        .map_err(|_| RouteError::Cancelled)?;
-        let Some((path, stats)) = found else {
-            return Err(enclosed());
-        };
-        // Each run of cells in one band, shortened and refined there between its ends (the
-        // start, the goal or the cell of a climb).
-        let mut positions: Vec<DVec2> = Vec::new();
-        let mut altitudes: Vec<f64> = Vec::new();
-        let runs = path.chunk_by(|a, b| a / band == b / band);
-        let last = runs.clone().count().saturating_sub(1);
-        for (r, run) in runs.enumerate() {
-            let k = run.first().map_or(0, |c| c / band);
-            let local: Vec<usize> = run.iter().map(|c| c % band).collect();
-            let (Some(g), Some(coster)) = (grids.get(k), costers.get_mut(k)) else {
-                continue;
-            };
-            let centre = |c: Option<&usize>| {
-                c.map_or(DVec2::ZERO, |&c| frame.to_local(g.centre(c % nx, c / nx)))
-            };
-            let a = if r == 0 {
-                from_l
-            } else {
-                centre(local.first())
-            };
-            let b = if r == last {
-                to_l
-            } else {
-                centre(local.last())
-            };
-            let mut pts = corners(g, &local, a, b);
-            if o.refine {
-                pts = smooth(coster, pts, h);
-            }
-            altitudes.extend(pts.iter().map(|_| mid(k)));
-            positions.extend(pts.iter().map(|&p| frame.to_input(p)));
-        }
-        if !keep_going(1.0) {
-            return Err(RouteError::Cancelled);
-        }
-        // A start or goal given at another height climbs to its band's middle there.
-        if let Some(z) = ends.0.filter(|&z| z != mid(kf)) {
-            positions.insert(0, from);
-            altitudes.insert(0, z);
-        }
-        if let Some(z) = ends.1.filter(|&z| z != mid(kt)) {
-            positions.push(to);
-            altitudes.push(z);
-        }
-        let climbed = altitudes.windows(2).map(|w| (w[1] - w[0]).abs()).sum();
-        let z = Heights {
-            alts: &altitudes,
-            ground,
-            rate: layers.rate,
-        };
-        let opts = CheckOptions {
-            limit: o.limit,
-            lambda: o.lambda,
-            rel_tol: 1e-6,
-        };
-        let report = self.check_route_3d(&positions, z, &opts, when)?;
-        if !report.compliant {
-            return Err(RouteError::NoRoute(NoRoute::NotCompliant {
-                max_value: report.max_value,
-                limit: o.limit,
-            }));
-        }
-        let evaluations = costers.iter().map(|c| c.evaluations).sum();
-        Ok(LayeredPlan {
-            plan: Plan {
-                positions,
-                report,
-                cells: count * nx * ny,
-                resolution: h,
-                expanded: stats.expanded,
-                grid_cost: stats.cost,
-                evaluations,
-                waits: Vec::new(),
-            },
-            altitudes,
-            climbed,
-        })
+        ),
+        (None, Some(g)) => super::plan::search(g, &moves, &search_ends, &mut keep_going),
+        (None, None) => Ok(None),
     }
+    .map_err(|_| RouteError::Cancelled)?;
+    let Some((path, stats)) = found else {
+        return Err(enclosed());
+    };
+    // Each run of cells in one band, shortened and refined there between its ends (the start,
+    // the goal or the cell of a climb).
+    let mut positions: Vec<DVec2> = Vec::new();
+    let mut altitudes: Vec<f64> = Vec::new();
+    let runs = path.chunk_by(|a, b| a / band == b / band);
+    let last = runs.clone().count().saturating_sub(1);
+    for (r, run) in runs.enumerate() {
+        let k = run.first().map_or(0, |c| c / band);
+        let local: Vec<usize> = run.iter().map(|c| c % band).collect();
+        let (Some(g), Some(coster)) = (grids.get(k), costers.get_mut(k)) else {
+            continue;
+        };
+        let centre = |c: Option<&usize>| {
+            c.map_or(DVec2::ZERO, |&c| frame.to_local(g.centre(c % nx, c / nx)))
+        };
+        let a = if r == 0 {
+            from_l
+        } else {
+            centre(local.first())
+        };
+        let b = if r == last {
+            to_l
+        } else {
+            centre(local.last())
+        };
+        let mut pts = corners(g, &local, a, b);
+        if o.refine {
+            pts = smooth(coster, pts, h);
+        }
+        if across.is_some() {
+            altitudes.extend(pts.iter().map(|_| mid(k)));
+        }
+        positions.extend(pts.iter().map(|&p| frame.to_input(p)));
+    }
+    if !keep_going(1.0) {
+        return Err(RouteError::Cancelled);
+    }
+    let opts = CheckOptions {
+        limit: o.limit,
+        lambda: o.lambda,
+        rel_tol: 1e-6,
+    };
+    let report = match across {
+        None => super::check::check(field, &positions, &opts),
+        Some(a) => {
+            // A start or goal given at another height climbs to its band's middle there.
+            if let Some(z) = ends.0.filter(|&z| z != mid(kf)) {
+                positions.insert(0, from);
+                altitudes.insert(0, z);
+            }
+            if let Some(z) = ends.1.filter(|&z| z != mid(kt)) {
+                positions.push(to);
+                altitudes.push(z);
+            }
+            let z = Heights {
+                alts: &altitudes,
+                ground: a.ground,
+                rate: a.layers.rate,
+            };
+            field.check_route_3d(&positions, z, &opts, a.when)?
+        }
+    };
+    if !report.compliant {
+        // Only under the union rule, whose sum of units can reach the limit between centres.
+        return Err(RouteError::NoRoute(NoRoute::NotCompliant {
+            max_value: report.max_value,
+            limit: o.limit,
+        }));
+    }
+    let climbed = altitudes.windows(2).map(|w| (w[1] - w[0]).abs()).sum();
+    let evaluations = costers.iter().map(|c| c.evaluations).sum();
+    Ok(LayeredPlan {
+        plan: Plan {
+            positions,
+            report,
+            cells: count * nx * ny,
+            resolution: h,
+            expanded: stats.expanded,
+            grid_cost: stats.cost,
+            evaluations,
+            waits: Vec::new(),
+        },
+        altitudes,
+        climbed,
+    })
 }
 
 impl super::CheckRequest {

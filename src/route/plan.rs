@@ -1,12 +1,10 @@
 //! `Field::plan_route`: grid A*, shortening, refinement, exact check.
 
 use super::astar::{astar_within, Ends, Move, SearchStats, Stopped};
-use super::check::{check, validate_limit_lambda, validate_positions};
 use super::error::{NoRoute, RouteError};
 use super::grid::PlanGrid;
 use super::refine::{drop_vertices, refine, shorten, subdivide, Coster};
-use super::segment::Limit;
-use super::{CheckOptions, Plan, PlanOptions};
+use super::{Plan, PlanOptions};
 use crate::field::Field;
 use crate::geo::Frame;
 use glam::DVec2;
@@ -65,79 +63,14 @@ pub fn layout(
     Ok((frame, lo, nx, ny, h))
 }
 
-/// Plans a route (inputs validated here).
+/// Plans a route (inputs validated here): one band, the field's own.
 pub fn plan(
     field: &Field,
     from: DVec2,
     to: DVec2,
     o: &mut PlanOptions,
 ) -> Result<Plan, RouteError> {
-    validate_positions(field.mode(), &[from, to])?;
-    validate_limit_lambda(o.limit, o.lambda)?;
-    let lim = Limit::new(o.limit);
-    free_end(field, from, o.limit, true)?;
-    free_end(field, to, o.limit, false)?;
-    let (frame, lo, nx, ny, h) = layout(field, from, to, o)?;
-    let grid = PlanGrid::build(field, frame, lo, (nx, ny, h), lim.q_lim, o.lambda);
-    let mut coster = Coster::new(field, frame, lim, o.lambda);
-    // The true start and goal join the grid through exact, compliant segments to free cells
-    // near them: every leg of the path is then compliant by construction.
-    let (from_l, to_l) = (frame.to_local(from), frame.to_local(to));
-    let starts = connections(&mut coster, &grid, from_l, true);
-    let mut goals = connections(&mut coster, &grid, to_l, false);
-    crate::math::sort_by_index(&mut goals);
-    let enclosed = || {
-        RouteError::NoRoute(NoRoute::Enclosed {
-            cells: nx * ny,
-            resolution: h,
-        })
-    };
-    if starts.is_empty() || goals.is_empty() {
-        return Err(enclosed());
-    }
-    let goal_at = (to_l - lo) / h - 0.5;
-    let ends = Ends {
-        starts,
-        goals,
-        goal_at: (goal_at.x, goal_at.y),
-    };
-    let mut keep_going = |f: f64| o.progress.as_mut().is_none_or(|p| p(f));
-    let found = search(&grid, &o.moves.list(), &ends, &mut keep_going)
-        .map_err(|_| RouteError::Cancelled)?;
-    let Some((cells, stats)) = found else {
-        return Err(enclosed());
-    };
-    let mut pts = corners(&grid, &cells, from_l, to_l);
-    if o.refine {
-        pts = smooth(&mut coster, pts, h);
-    }
-    if !keep_going(1.0) {
-        return Err(RouteError::Cancelled);
-    }
-    let positions: Vec<DVec2> = pts.iter().map(|&p| frame.to_input(p)).collect();
-    let opts = CheckOptions {
-        limit: o.limit,
-        lambda: o.lambda,
-        rel_tol: 1e-6,
-    };
-    let report = check(field, &positions, &opts);
-    if !report.compliant {
-        // Only under the union rule, whose sum of units can reach the limit between centres.
-        return Err(RouteError::NoRoute(NoRoute::NotCompliant {
-            max_value: report.max_value,
-            limit: o.limit,
-        }));
-    }
-    Ok(Plan {
-        positions,
-        report,
-        cells: nx * ny,
-        resolution: h,
-        expanded: stats.expanded,
-        grid_cost: stats.cost,
-        evaluations: coster.evaluations,
-        waits: Vec::new(),
-    })
+    Ok(super::layers::plan_bands(field, from, to, o, None)?.plan)
 }
 
 /// The grid path `pts` (local) shortened and refined in `coster`'s field, its ends kept:
