@@ -378,3 +378,59 @@ fn layers_climb_and_3d_routes_refuse_bad_input_saying_where_and_why() {
         rgeofield::route::read_route_3d(&serde_json::json!([[0, 0, 1], [1, 1, 2]])).unwrap();
     assert_eq!(alts, Some(vec![1.0, 2.0]));
 }
+
+/// Bands 0–20 m and 80–120 m with a unit in the gap (30–60 m) over all the way up to the
+/// wall: a climb passes through the gap, so it is made outside that unit, never through it
+/// (climbing at the start would be cheapest, and not compliant).
+#[test]
+fn climbs_keep_clear_of_units_between_bands() {
+    let field = planar(
+        r#"{"type": "FeatureCollection", "features": [
+        {"type": "Feature", "geometry": {"type": "Rectangle", "coordinates": [[45, -30], [55, 30]],
+         "repulsion": [[4, 0], [0, 4]]}, "properties": {"altitude": {"lower": 0, "upper": 20}}},
+        {"type": "Feature", "geometry": {"type": "Rectangle", "coordinates": [[-100, -30], [46, 30]],
+         "repulsion": [[4, 0], [0, 4]]}, "properties": {"altitude": {"lower": 30, "upper": 60}}}]}"#,
+    );
+    let input = PlanInput {
+        margin: Some(60.0),
+        resolution: Some(1.0),
+        layers: Some(vec![
+            LayerInput {
+                lower: 0.0,
+                upper: 20.0,
+            },
+            LayerInput {
+                lower: 80.0,
+                upper: 120.0,
+            },
+        ]),
+        climb: Some(ClimbInput {
+            rate: None,
+            cost: Some(0.01),
+        }),
+        ..PlanInput::default()
+    };
+    let mut r = input.resolve().unwrap();
+    let p = field
+        .plan_asked((DVec2::ZERO, None), (DVec2::new(100.0, 0.0), None), &mut r)
+        .unwrap();
+    assert!(
+        p.plan.report.compliant && p.altitudes.contains(&100.0),
+        "{p:?}"
+    );
+    let climbs: Vec<DVec2> = p
+        .plan
+        .positions
+        .windows(2)
+        .zip(p.altitudes.windows(2))
+        .filter(|(w, z)| w[0] == w[1] && z[0] != z[1])
+        .map(|(w, _)| w[0])
+        .collect();
+    assert!(!climbs.is_empty());
+    for c in &climbs {
+        assert!(
+            c.x > 46.0 || c.y.abs() > 30.0,
+            "a climb through the gap's unit: {climbs:?}"
+        );
+    }
+}
