@@ -188,6 +188,57 @@ impl Instant {
     }
 }
 
+/// An option that is an object of two numbers — `wait: { max, costPerSecond }`, `climb: { rate,
+/// cost }`, each band `{ lower, upper }` of `layers` — read by one visitor for all of them, as
+/// derived code reads a struct of two `Option<f64>` (unknown members skipped, a member twice an
+/// error, `null` as absent); the caller says which it requires. A derived reader each held its
+/// own copy of the member loop and its errors (~0.8 KB of wasm apiece).
+pub(crate) fn two_numbers<'de, D: serde::Deserializer<'de>>(
+    d: D,
+    name: &'static str,
+    members: &'static [&'static str; 2],
+) -> Result<[Option<f64>; 2], D::Error> {
+    d.deserialize_struct(name, members, TwoNumbers { name, members })
+}
+
+/// The visitor of [`two_numbers`].
+struct TwoNumbers {
+    name: &'static str,
+    members: &'static [&'static str; 2],
+}
+
+impl<'de> serde::de::Visitor<'de> for TwoNumbers {
+    type Value = [Option<f64>; 2];
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        write!(f, "struct {}", self.name)
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+        let mut out = [None, None];
+        let mut read = [false, false];
+        while let Some(key) = map.next_key::<String>()? {
+            let i = self.members.iter().position(|m| *m == key);
+            match i.and_then(|i| Some((read.get_mut(i)?, out.get_mut(i)?, self.members.get(i)?))) {
+                Some((true, _, m)) => return Err(serde::de::Error::duplicate_field(m)),
+                Some((seen, value, _)) => {
+                    *seen = true;
+                    *value = map.next_value()?;
+                }
+                None => {
+                    map.next_value::<serde::de::IgnoredAny>()?;
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// A member [`two_numbers`] requires.
+pub(crate) fn required<E: serde::de::Error>(v: Option<f64>, name: &'static str) -> Result<f64, E> {
+    v.ok_or_else(|| E::missing_field(name))
+}
+
 /// An optional instant in seconds.
 pub(crate) fn seconds_of(t: &Option<Instant>, name: &str) -> Result<Option<f64>, OptionError> {
     t.as_ref().map(|t| t.seconds(name)).transpose()

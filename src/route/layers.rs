@@ -12,24 +12,42 @@ use super::segment::Limit;
 use super::{CheckOptions, Plan, PlanOptions};
 use crate::field::Field;
 use crate::math::num;
+use crate::options::{required, two_numbers};
 use glam::DVec2;
 
 /// Blocked rows between two bands of the stack: no move of the search reaches across.
 const GAP: usize = 2;
 
 /// One band of `layers`: metres above ground.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LayerInput {
     pub lower: f64,
     pub upper: f64,
 }
 
+impl<'de> serde::Deserialize<'de> for LayerInput {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let [lower, upper] = two_numbers(d, "LayerInput", &["lower", "upper"])?;
+        Ok(LayerInput {
+            lower: required(lower, "lower")?,
+            upper: required(upper, "upper")?,
+        })
+    }
+}
+
 /// `climb`: metres per second climbed or descended (none: height changes take no time) and
 /// the cost of a metre climbed or descended (default 1, as a metre flown).
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ClimbInput {
     pub rate: Option<f64>,
     pub cost: Option<f64>,
+}
+
+impl<'de> serde::Deserialize<'de> for ClimbInput {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let [rate, cost] = two_numbers(d, "ClimbInput", &["rate", "cost"])?;
+        Ok(ClimbInput { rate, cost })
+    }
 }
 
 /// The bands of a plan (ordered upwards, none overlapping) and its climb, checked.

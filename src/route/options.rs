@@ -6,7 +6,7 @@ use super::layers::{layers_of, ClimbInput, LayerInput, Layers};
 use super::{CheckOptions, PlanOptions, RouteError, SpaceTime, Timing, Wait, When};
 use crate::altitude::Height;
 use crate::field::Metric;
-use crate::options::{height_of, seconds_of, Instant, OptionError};
+use crate::options::{height_of, required, seconds_of, two_numbers, Instant, OptionError};
 
 /// The option names of `checkRoute`.
 pub const CHECK_OPTIONS: &[&str] = &[
@@ -135,11 +135,20 @@ pub struct PlanInput {
 }
 
 /// `wait` of `planRoute`: the longest hover (seconds) and its cost per second (default 0).
-#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct WaitInput {
     pub max: f64,
     pub cost_per_second: Option<f64>,
+}
+
+impl<'de> serde::Deserialize<'de> for WaitInput {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let [max, cost_per_second] = two_numbers(d, "WaitInput", &["max", "costPerSecond"])?;
+        Ok(WaitInput {
+            max: required(max, "max")?,
+            cost_per_second,
+        })
+    }
 }
 
 /// A plan asked for: its options (no progress callback yet), when and at what altitude, and
