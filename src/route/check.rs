@@ -35,16 +35,10 @@ pub fn validate_positions(mode: CoordMode, positions: &[DVec2]) -> Result<(), Ro
 /// `limit ∈ (0, 1]`, `λ ≥ 0`, both finite.
 pub fn validate_limit_lambda(limit: f64, lambda: f64) -> Result<(), RouteError> {
     if !(limit > 0.0 && limit <= 1.0) {
-        return Err(RouteError::BadOption(format!(
-            "limit must be in (0, 1], found {}",
-            crate::math::num(limit)
-        )));
+        return Err(RouteError::not_a("limit", "in (0, 1]", limit));
     }
     if !(lambda >= 0.0 && lambda.is_finite()) {
-        return Err(RouteError::BadOption(format!(
-            "lambda must be a finite number ≥ 0, found {}",
-            crate::math::num(lambda)
-        )));
+        return Err(RouteError::not_a("lambda", "a finite number ≥ 0", lambda));
     }
     Ok(())
 }
@@ -53,10 +47,7 @@ impl CheckOptions {
     pub(crate) fn validate(&self) -> Result<(), RouteError> {
         validate_limit_lambda(self.limit, self.lambda)?;
         if !(self.rel_tol > 0.0 && self.rel_tol < 1.0) {
-            return Err(RouteError::BadOption(format!(
-                "tolerance must be in (0, 1), found {}",
-                crate::math::num(self.rel_tol)
-            )));
+            return Err(RouteError::not_a("tolerance", "in (0, 1)", self.rel_tol));
         }
         Ok(())
     }

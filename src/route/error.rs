@@ -79,6 +79,17 @@ pub enum RouteError {
 }
 
 impl RouteError {
+    /// Option `name` holds `value`, which is not `rule` ("a finite number ≥ 0", …): one writer
+    /// of these messages for every numeric option of the route calls.
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn not_a(name: &str, rule: &str, value: f64) -> RouteError {
+        RouteError::BadOption(format!(
+            "{name} must be {rule}, found {}",
+            crate::math::num(value)
+        ))
+    }
+
     /// The error's kind (see [`crate::error`]): `"option"`, `"limit"` (`maxCells`), `"json"`,
     /// `"input"` (the route or a position), `"no-route"`, `"not-compliant"` or `"cancelled"`.
     pub fn kind(&self) -> &'static str {

@@ -251,10 +251,7 @@ pub fn validate_wait(w: Wait) -> Result<(), RouteError> {
         (w.cost_per_second, "wait.costPerSecond"),
     ] {
         if !(v >= 0.0 && v.is_finite()) {
-            return Err(RouteError::BadOption(format!(
-                "{name} must be a finite number ≥ 0, found {}",
-                crate::math::num(v)
-            )));
+            return Err(RouteError::not_a(name, "a finite number ≥ 0", v));
         }
     }
     Ok(())

@@ -64,10 +64,11 @@ impl ClimbInput {
     /// The rate, checked (∞ when none).
     pub fn rate(&self) -> Result<f64, RouteError> {
         match self.rate {
-            Some(r) if !(r > 0.0 && r.is_finite()) => Err(RouteError::BadOption(format!(
-                "climb.rate must be a finite number of metres per second > 0, found {}",
-                num(r)
-            ))),
+            Some(r) if !(r > 0.0 && r.is_finite()) => Err(RouteError::not_a(
+                "climb.rate",
+                "a finite number of metres per second > 0",
+                r,
+            )),
             r => Ok(r.unwrap_or(f64::INFINITY)),
         }
     }
@@ -112,10 +113,7 @@ pub fn layers_of(
     let c = climb.unwrap_or_default();
     let cost = c.cost.unwrap_or(1.0);
     if !(cost >= 0.0 && cost.is_finite()) {
-        return bad(format!(
-            "climb.cost must be a finite number ≥ 0, found {}",
-            num(cost)
-        ));
+        return Err(RouteError::not_a("climb.cost", "a finite number ≥ 0", cost));
     }
     Ok(Some(Layers {
         bands,
@@ -136,10 +134,7 @@ pub(crate) fn validate_heights(n: usize, z: Heights) -> Result<(), RouteError> {
         return Err(RouteError::NotFinite { index });
     }
     if z.rate.is_nan() || z.rate <= 0.0 {
-        return Err(RouteError::BadOption(format!(
-            "climb.rate must be > 0, found {}",
-            num(z.rate)
-        )));
+        return Err(RouteError::not_a("climb.rate", "> 0", z.rate));
     }
     Ok(())
 }

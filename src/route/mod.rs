@@ -366,10 +366,11 @@ pub(crate) fn validate_when(
 ) -> Result<(), RouteError> {
     if let When::Flown(timing) = when {
         if !(timing.speed > 0.0 && timing.speed.is_finite()) {
-            return Err(RouteError::BadOption(format!(
-                "speed must be a finite number > 0, found {}",
-                crate::math::num(timing.speed)
-            )));
+            return Err(RouteError::not_a(
+                "speed",
+                "a finite number > 0",
+                timing.speed,
+            ));
         }
         if !timing.departure.is_finite() {
             return Err(RouteError::BadOption(
@@ -378,16 +379,18 @@ pub(crate) fn validate_when(
         }
     }
     if let Some(a) = alt.map(|h| h.above_ground).filter(|a| !a.is_finite()) {
-        return Err(RouteError::BadOption(format!(
-            "altitude must be a finite number of metres, found {}",
-            crate::math::num(a)
-        )));
+        return Err(RouteError::not_a(
+            "altitude",
+            "a finite number of metres",
+            a,
+        ));
     }
     if let Some(g) = alt.and_then(|h| h.ground).filter(|g| !g.is_finite()) {
-        return Err(RouteError::BadOption(format!(
-            "ground must be a finite number of metres above mean sea level, found {}",
-            crate::math::num(g)
-        )));
+        return Err(RouteError::not_a(
+            "ground",
+            "a finite number of metres above mean sea level",
+            g,
+        ));
     }
     Ok(())
 }

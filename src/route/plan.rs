@@ -31,19 +31,15 @@ pub fn layout(
     let d = (b - a).length();
     let size = (b - a).abs();
     let positive = |v: Option<f64>, name: &str| match v {
-        Some(x) if !(x > 0.0 && x.is_finite()) => Err(RouteError::BadOption(format!(
-            "{name} must be a finite number > 0, found {}",
-            crate::math::num(x)
-        ))),
+        Some(x) if !(x > 0.0 && x.is_finite()) => {
+            Err(RouteError::not_a(name, "a finite number > 0", x))
+        }
         _ => Ok(v),
     };
     let res = positive(o.resolution, "resolution")?;
     let margin = match o.margin {
         Some(m) if !(m >= 0.0 && m.is_finite()) => {
-            return Err(RouteError::BadOption(format!(
-                "margin must be a finite number ≥ 0, found {}",
-                crate::math::num(m)
-            )))
+            return Err(RouteError::not_a("margin", "a finite number ≥ 0", m))
         }
         m => m,
     };
