@@ -92,20 +92,13 @@ pub fn layers_of(
     let mut bands = Vec::with_capacity(list.len());
     for (i, l) in list.iter().enumerate() {
         if !(l.lower.is_finite() && l.upper.is_finite() && l.lower < l.upper) {
-            return bad(format!(
-                "layers[{i}]: lower and upper must be finite metres with lower below upper, found {} and {}",
-                num(l.lower),
-                num(l.upper)
-            ));
+            let what = "lower and upper must be finite metres with lower below upper";
+            return Err(bad_band(i, what, l.lower, l.upper));
         }
         if let Some(&(_, below)) = bands.last() {
             if l.lower < below {
-                return bad(format!(
-                    "layers[{i}] (lower {}) overlaps or is below layers[{}] (upper {}): bands go upwards without overlapping",
-                    num(l.lower),
-                    i - 1,
-                    num(below)
-                ));
+                let what = "lower must not be below the upper of the band before it (bands go upwards without overlapping)";
+                return Err(bad_band(i, what, l.lower, below));
             }
         }
         bands.push((l.lower, l.upper));
@@ -120,6 +113,17 @@ pub fn layers_of(
         rate: c.rate()?,
         cost,
     }))
+}
+
+/// Band `i` of `layers` is not what it must be (`what`): the two numbers compared.
+#[cold]
+#[inline(never)]
+fn bad_band(i: usize, what: &str, a: f64, b: f64) -> RouteError {
+    RouteError::BadOption(format!(
+        "layers[{i}]: {what}, found {} and {}",
+        num(a),
+        num(b)
+    ))
 }
 
 /// A 3-D route's heights: one per position, each finite; the rate > 0.

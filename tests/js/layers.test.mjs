@@ -51,7 +51,7 @@ describe("planRoute layers", () => {
     const field = walled();
     const cases = [
       [{ layers: [] }, /layers must hold at least one band/],
-      [{ layers: [{ lower: 0, upper: 50 }, { lower: 40, upper: 90 }] }, /layers\[1\] \(lower 40\) overlaps or is below layers\[0\] \(upper 50\)/],
+      [{ layers: [{ lower: 0, upper: 50 }, { lower: 40, upper: 90 }] }, /layers\[1\]: lower must not be below the upper of the band before it \(bands go upwards without overlapping\), found 40 and 50/],
       [{ layers: [{ lower: 60, upper: 50 }] }, /layers\[0\]: lower and upper must be finite metres with lower below upper/],
       [{ layers, climb: { rate: 0 } }, /climb\.rate must be/],
       [{ layers, climb: { cost: -1 } }, /climb\.cost must be a finite number ≥ 0/],

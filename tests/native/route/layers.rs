@@ -277,7 +277,7 @@ fn layers_climb_and_3d_routes_refuse_bad_input_saying_where_and_why() {
         "layers[1]: lower and upper must be finite metres with lower below upper, found 60 and 55"
     ));
     assert!(plan_err(vec![(0.0, 50.0), (40.0, 90.0)], None)
-        .contains("layers[1] (lower 40) overlaps or is below layers[0] (upper 50)"));
+        .contains("layers[1]: lower must not be below the upper of the band before it (bands go upwards without overlapping), found 40 and 50"));
     let climb = |rate, cost| {
         Some(ClimbInput {
             rate: Some(rate),
