@@ -317,6 +317,39 @@ impl UpsertInput {
 mod tests {
     use super::*;
 
+    /// The two-number reader reads as a derived struct of two `Option<f64>` would: members in
+    /// any order, unknown ones skipped, `null` as absent, a member twice an error; the caller's
+    /// required member missing is an error naming it.
+    #[test]
+    fn two_number_objects_read_as_derived_structs() {
+        use crate::route::{ClimbInput, LayerInput, WaitInput};
+        let read = |text: &str| serde_json::from_str::<WaitInput>(text);
+        assert_eq!(
+            read(r#"{"costPerSecond": 2, "other": [1], "max": 5}"#).unwrap(),
+            WaitInput {
+                max: 5.0,
+                cost_per_second: Some(2.0)
+            }
+        );
+        assert_eq!(
+            read(r#"{"max": 5, "costPerSecond": null}"#)
+                .unwrap()
+                .cost_per_second,
+            None
+        );
+        let twice = read(r#"{"max": 5, "max": 6}"#).unwrap_err().to_string();
+        assert!(twice.starts_with("duplicate field `max`"), "{twice}");
+        let missing = read(r#"{"costPerSecond": 1}"#).unwrap_err().to_string();
+        assert!(missing.starts_with("missing field `max`"), "{missing}");
+        assert!(read("[5, 1]").is_err());
+        let band = serde_json::from_str::<LayerInput>(r#"{"upper": 60, "lower": 0}"#).unwrap();
+        assert_eq!((band.lower, band.upper), (0.0, 60.0));
+        let no_upper = serde_json::from_str::<LayerInput>(r#"{"lower": 0}"#).unwrap_err();
+        assert!(no_upper.to_string().starts_with("missing field `upper`"));
+        let climb = serde_json::from_str::<ClimbInput>("{}").unwrap();
+        assert_eq!(climb, ClimbInput::default());
+    }
+
     #[test]
     fn instants_read_as_seconds() {
         assert_eq!(Instant::Millis(1500.0).seconds("time"), Ok(1.5));
