@@ -2,17 +2,11 @@
 // climbs over a low wall when that pays, its [x, y, altitude] positions check compliant, and a
 // band crossed mid-segment is counted exactly where the height is in it.
 import assert from "node:assert/strict";
-import { after, before, describe, test } from "node:test";
-import { installPackage } from "./helpers.mjs";
+import { describe, test } from "node:test";
+import { withInstalledPackage } from "./helpers.mjs";
 
-let project;
 let rg;
-
-before(async () => {
-  project = await installPackage();
-  rg = await project.importConsumer();
-});
-after(() => project?.cleanup());
+withInstalledPackage((module) => (rg = module));
 
 // A wall 0 … 40 m high across the way from (0, 0) to (100, 0); bands 0–50 m and 50–150 m.
 function walled() {

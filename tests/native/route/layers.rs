@@ -270,7 +270,7 @@ fn layers_climb_and_3d_routes_refuse_bad_input_saying_where_and_why() {
             climb,
             ..PlanInput::default()
         };
-        input.resolve().unwrap_err().to_string()
+        refusal(input.resolve())
     };
     assert!(plan_err(vec![], None).contains("layers must hold at least one band"));
     assert!(plan_err(vec![(0.0, 50.0), (60.0, 55.0)], None).contains(
@@ -291,11 +291,7 @@ fn layers_climb_and_3d_routes_refuse_bad_input_saying_where_and_why() {
         climb: climb(1.0, 1.0),
         ..PlanInput::default()
     };
-    assert!(no_layers
-        .resolve()
-        .unwrap_err()
-        .to_string()
-        .contains("climb needs layers"));
+    assert!(refusal(no_layers.resolve()).contains("climb needs layers"));
     let with_altitude = PlanInput {
         layers: Some(layers()),
         altitude: Some(10.0),
@@ -334,10 +330,7 @@ fn layers_climb_and_3d_routes_refuse_bad_input_saying_where_and_why() {
     }
     .resolve()
     .unwrap();
-    assert!(req
-        .heights(Some(&[1.0, 2.0]))
-        .unwrap_err()
-        .to_string()
+    assert!(refusal(req.heights(Some(&[1.0, 2.0])))
         .contains("give altitude only with [x, y] positions"));
     let ground = CheckInput {
         ground: Some(400.0),
@@ -345,11 +338,7 @@ fn layers_climb_and_3d_routes_refuse_bad_input_saying_where_and_why() {
     }
     .resolve()
     .unwrap();
-    assert!(ground
-        .heights(None)
-        .unwrap_err()
-        .to_string()
-        .contains("ground needs altitude"));
+    assert!(refusal(ground.heights(None)).contains("ground needs altitude"));
     assert_eq!(
         ground.heights(Some(&[1.0, 2.0])).unwrap().unwrap().ground,
         Some(400.0)
@@ -361,11 +350,7 @@ fn layers_climb_and_3d_routes_refuse_bad_input_saying_where_and_why() {
         }),
         ..CheckInput::default()
     };
-    assert!(cost
-        .resolve()
-        .unwrap_err()
-        .to_string()
-        .contains("climb.cost is planRoute's"));
+    assert!(refusal(cost.resolve()).contains("climb.cost is planRoute's"));
     // Routes mixing [x, y] and [x, y, z].
     let mixed = serde_json::json!([[0, 0, 1], [1, 1]]);
     let e = rgeofield::route::read_route_3d(&mixed).unwrap_err();
@@ -433,4 +418,9 @@ fn climbs_keep_clear_of_units_between_bands() {
             "a climb through the gap's unit: {climbs:?}"
         );
     }
+}
+
+/// The message of an error expected from `r`.
+fn refusal<T: std::fmt::Debug>(r: Result<T, rgeofield::route::RouteError>) -> String {
+    r.unwrap_err().to_string()
 }
