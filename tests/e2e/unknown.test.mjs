@@ -252,3 +252,48 @@ test("paintUnknown's pattern is the hatch of stripes x + y = k·spacing over the
     await s.close();
   }
 });
+
+test("a source that meets nothing near the view hatches every cell at once, as the test of each cell does", async () => {
+  const s = await openPage(env.chrome, env.dev, "?tiles=none&backend=none", { settle: false });
+  try {
+    await s.page.waitForFunction(() => window.rgeofieldDemo?.map);
+    const result = await s.page.evaluate(async () => {
+      const { UnknownAreas } = await import("/app/unknown.js");
+      const { LarBackend } = await import("/pkg/sources.js");
+      const { map } = window.rgeofieldDemo;
+      const c = map.getCenter();
+      /** The cells an UnknownAreas of `sources` hatches, and its canvas's pixels. */
+      const drawn = (sources) => {
+        const u = new UnknownAreas(map, sources);
+        const { width, height } = u.canvas;
+        const pixels = u.canvas.getContext("2d").getImageData(0, 0, width, height).data;
+        u.canvas.remove();
+        let sum = 0;
+        for (let i = 3; i < pixels.length; i += 4) sum += pixels[i];
+        return { cells: u.unknownCells, alpha: sum };
+      };
+      const far = new LarBackend("http://127.0.0.1:1/");
+      far._cache.push({ circle: { lat: c.lat + 5, lon: c.lng, radius: 1000 }, text: "{}" });
+      const half = new LarBackend("http://127.0.0.1:1/");
+      half._cache.push({ circle: { lat: c.lat, lon: c.lng + 0.02, radius: 2000 }, text: "{}" });
+      const asked = { each: 0, meets: 0 };
+      return {
+        eachCell: drawn([{ has: () => (asked.each++, false) }]),
+        meetsNothing: drawn([{ has: () => (asked.meets++, false), meets: () => false }]),
+        asked,
+        far: { meets: far.meets({ lat: c.lat, lon: c.lng, radius: 5000 }), ...drawn([far]) },
+        half: { meets: half.meets({ lat: c.lat, lon: c.lng, radius: 5000 }), ...drawn([half]) },
+      };
+    });
+    assert.ok(result.eachCell.cells > 10000, JSON.stringify(result));
+    assert.deepEqual(result.meetsNothing, result.eachCell, "the shortcut hatches the cells the test of each cell does");
+    assert.equal(result.asked.meets, 1, "meeting nothing, only the whole view is asked about");
+    assert.equal(result.asked.each, result.eachCell.cells + 1, "without meets, every cell is asked about");
+    assert.equal(result.far.meets, false);
+    assert.deepEqual({ cells: result.far.cells, alpha: result.far.alpha }, result.eachCell, "a backend holding only an area far away: every cell unknown");
+    assert.equal(result.half.meets, true);
+    assert.ok(result.half.cells > 0 && result.half.cells < result.eachCell.cells, `a backend holding part of the view: ${result.half.cells} of ${result.eachCell.cells} cells unknown`);
+  } finally {
+    await s.close();
+  }
+});

@@ -34,6 +34,7 @@ export function syntheticSource(n, view) {
   return {
     label: `the ${n} synthetic units (?static=${n})`,
     has: () => text !== null,
+    meets: () => text !== null,
     load: async () => {
       if (text) return false;
       text = JSON.stringify({ type: "FeatureCollection", features: syntheticFeatures(n, view) });

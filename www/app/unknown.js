@@ -104,6 +104,19 @@ export class UnknownAreas {
       return null;
     }
     const columns = Math.ceil(w / CELL);
+    const rows = Math.ceil(h / CELL);
+    // A source holding nothing anywhere near the view (sources' optional `meets`) holds none of
+    // its cells: every cell is unknown, the whole view one rectangle, without a test per cell.
+    // "Near": a tenth past the farthest corner (a cell's circle reaches about a hundredth past it).
+    const c = latLngOf(w / 2, h / 2);
+    const corners = [[0, 0], [w, 0], [0, h], [w, h]].map(([x, y]) => map.distance(c, latLngOf(x, y)));
+    const near = { lat: c.lat, lon: c.lng, radius: 1.1 * Math.max(...corners) + 1 };
+    if (near.radius < 5e6 && this.sources.some((s) => typeof s.meets === "function" && !s.meets(near))) {
+      const path = new Path2D();
+      path.rect(0, 0, columns * CELL, rows * CELL);
+      this.unknownCells = columns * rows;
+      return path;
+    }
     const lons = Array.from({ length: columns }, (_, i) => latLngOf(i * CELL + CELL / 2, 0).lng);
     const west = Array.from({ length: columns }, (_, i) => latLngOf(i * CELL, 0).lng);
     const path = new Path2D();

@@ -117,6 +117,11 @@ export class OgcFeatures {
     return this._cache.some((entry) => covers(entry.circle, need));
   }
 
+  /** True when a cached area overlaps `circle` (false: nothing of it is held). */
+  meets(circle) {
+    return this._cache.some((entry) => overlaps(entry.circle, circle));
+  }
+
   /** The cached pages as the core takes them, `{ text, collection: name }`, oldest first. */
   documents() {
     return this._cache.flatMap((entry) => entry.pages.map((page) => ({ text: page.text, collection: this.name })));

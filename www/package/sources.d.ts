@@ -71,6 +71,12 @@ export interface Source {
   clear(): void;
   /** Optional: drops what is cached around `circle`, so that AreaLoader.reload asks again. */
   forget?(circle: Circle): void;
+  /**
+   * Optional: false when nothing within `circle` is held (no cached area overlaps it), so that
+   * no smaller circle inside it is held either; true otherwise. A page drawing what is unknown
+   * (the demo's hatch) then need not ask `has` of every part of such an area.
+   */
+  meets?(circle: Circle): boolean;
 }
 
 export interface RequestOptions {
@@ -110,6 +116,8 @@ export class LarBackend implements Source {
   /** GET /test/:address */
   test(address: string, options?: RequestOptions): Promise<unknown>;
   has(need: Circle): boolean;
+  /** True when a cached answer's circle overlaps `circle`. */
+  meets(circle: Circle): boolean;
   load(need: Circle, options?: { signal?: AbortSignal; fetch?: Circle }): Promise<boolean>;
   /** Adds an answer to the cache; its circle is the smaller of `asked` and the one it echoes. */
   remember(answer: { text: string; body: LarDocument }, asked?: Circle | null): void;
@@ -137,6 +145,8 @@ export class RGeoJSONSource implements Source {
   readonly collection: string;
   readonly maxBytes: number;
   has(need?: Circle): boolean;
+  /** True once the file is cached. */
+  meets(circle?: Circle): boolean;
   load(need?: Circle, options?: { signal?: AbortSignal }): Promise<boolean>;
   /** The file's text, its features forming `collection` (a LAR-backend answer keeps its own). */
   documents(): SourceDocument[];
@@ -199,6 +209,8 @@ export class OgcFeatures implements Source {
    */
   items(circle: Circle, options?: RequestOptions): Promise<{ box: [number, number, number, number]; pages: OgcPage[]; matched: number | null }>;
   has(need: Circle): boolean;
+  /** True when a cached area overlaps `circle`. */
+  meets(circle: Circle): boolean;
   load(need: Circle, options?: { signal?: AbortSignal; fetch?: Circle }): Promise<boolean>;
   /** The cached pages' texts, each forming the collection `name`, oldest first. */
   documents(): SourceDocument[];

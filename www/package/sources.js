@@ -144,6 +144,11 @@ export class LarBackend {
     return this._cache.some((entry) => covers(entry.circle, need));
   }
 
+  /** True when a cached answer's circle overlaps `circle` (false: nothing of it is held). */
+  meets(circle) {
+    return this._cache.some((entry) => overlaps(entry.circle, circle));
+  }
+
   /**
    * Adds an answer `{ text, body }` to the cache (e.g. one of `fetchAddress()`); its circle is the
    * smaller of `asked` and the one it echoes.
@@ -205,6 +210,11 @@ export class RGeoJSONSource {
 
   /** True once the file is cached (it holds every area). */
   has() {
+    return this._text !== null;
+  }
+
+  /** True once the file is cached (it meets every area). */
+  meets() {
     return this._text !== null;
   }
 
