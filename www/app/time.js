@@ -17,12 +17,15 @@ const MAX_STEPS = 1500;
 export const PLAY_INTERVAL = 250;
 const DAY = 24 * 3600 * 1000;
 
+/** The local time of day, as toLocaleTimeString writes it: one formatter, made on first use (the page's first use of the locale's data). */
+let localTime = null;
+
 /** "2026-06-01 14:03:20 UTC (10:03:20 local)" */
 export function instantText(ms) {
   const d = new Date(ms);
   const utc = d.toISOString().replace("T", " ").replace(/\.\d+Z$/, " UTC");
-  const local = d.toLocaleTimeString([], { hour: "2-digit", minute: "2-digit", second: "2-digit", hour12: false });
-  return `${utc} (${local} local)`;
+  localTime ??= new Intl.DateTimeFormat([], { hour: "2-digit", minute: "2-digit", second: "2-digit", hour12: false });
+  return `${utc} (${localTime.format(d)} local)`;
 }
 
 export class TimeControl {
