@@ -2,6 +2,7 @@
 //! `cargo bench --bench profile_tile -- KIND N RUNS [DX DY]`, KIND one of the scene kinds.
 //! `-- Streets 0 RUNS` renders the street scene's z15 viewport instead (every tile once per
 //! run), and `-- KIND N RUNS viewport` the 45 tiles of the z14 1920×1080 viewport.
+//! `-- KIND N RUNS load` loads the scene's JSON text RUNS times instead (and drops each field).
 
 mod scenes;
 
@@ -35,7 +36,15 @@ fn main() {
         };
         (scene(kind, n), tiles)
     };
-    let field = load_str(&text, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    let load = || load_str(&text, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    if args.get(3).is_some_and(|a| a == "load") {
+        let t = std::time::Instant::now();
+        let units: usize = (0..runs).map(|_| load().units().len()).sum();
+        let ms = t.elapsed().as_secs_f64() * 1e3 / runs.max(1) as f64;
+        println!("{name} N={n}: {units} units loaded in {runs} runs, {ms:.3} ms per load");
+        return;
+    }
+    let field = load();
     let grids: Vec<PixelGrid> = tiles
         .iter()
         .map(|&(z, x, y)| PixelGrid::tile(z, x, y, 256).unwrap_or_else(|e| panic!("{e}")))

@@ -59,8 +59,8 @@ pub fn load_documents(
         return load_zone_documents(&zone_docs, &repeats, options);
     }
     let mut all = Contents::default();
-    let mut seen = Seen::default();
-    for (i, (doc, value)) in documents.iter().zip(&values).enumerate() {
+    let mut document_of = Vec::new();
+    for (i, (doc, value)) in documents.iter().zip(&mut values).enumerate() {
         let contents = container::contents(value).map_err(|e| in_document(i, e))?;
         let prefix = format!("documents[{i}]");
         let named = |c: Option<String>| c.or_else(|| doc.collection.map(str::to_string));
@@ -69,19 +69,31 @@ pub fn load_documents(
             all.issues.push((issue, named(collection)));
         }
         for cand in contents.candidates {
-            let collection = named(cand.collection);
-            if seen.is_copy(collection.as_deref(), cand.value) {
-                continue;
-            }
             all.candidates.push(Candidate {
                 path: prefixed(&prefix, &cand.path),
                 value: cand.value,
-                collection,
+                collection: named(cand.collection),
             });
+            document_of.push(i);
         }
-        // Only later documents' copies are skipped: repeats inside this one all load.
-        seen.next_document();
     }
+    // A feature an earlier document held too is loaded once; repeats inside one document all load.
+    let copies: Vec<bool> = {
+        let mut seen = Seen::default();
+        let mut current = 0;
+        let in_documents = all.candidates.iter().zip(&document_of);
+        in_documents
+            .map(|(cand, &d)| {
+                if d != current {
+                    seen.next_document();
+                    current = d;
+                }
+                seen.is_copy(cand.collection.as_deref(), cand.value)
+            })
+            .collect()
+    };
+    let mut copy = copies.into_iter();
+    all.candidates.retain(|_| !copy.next().unwrap_or(false));
     load_contents(all, &repeats, options)
 }
 

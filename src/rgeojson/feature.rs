@@ -91,9 +91,11 @@ fn locate<'v>(value: &'v Value, root: &Path) -> Result<Located<'v>, Issue> {
 
 /// One candidate → its parts (appended), its warnings (appended), its description and the
 /// positions it holds. `(loaded, max_positions)`: the positions loaded before it, and the limit.
+/// A candidate that loads gives its unit its geometry, properties and `id`: they are taken out
+/// of the candidate's value.
 pub fn feature(
     reader: &geometry::Reader,
-    cand: &Candidate,
+    cand: &mut Candidate,
     inherited: Inherited,
     (loaded, max_positions): (usize, usize),
     parts: &mut Vec<Part>,
@@ -127,21 +129,25 @@ pub fn feature(
     };
     let metric = inherited.metric;
     reader.geometry(&at.geometry, &geometry_path, metric, 0, parts, warnings)?;
+    let kind = at
+        .geometry
+        .get("type")
+        .and_then(Value::as_str)
+        .unwrap_or("")
+        .to_string();
+    let is_feature = at.is_feature;
+    let converted = match at.geometry {
+        std::borrow::Cow::Owned(g) => Some(g),
+        std::borrow::Cow::Borrowed(_) => None,
+    };
+    let kept = Kept::take(cand.value, is_feature, converted);
     let info = UnitInfo {
         path: cand.path.clone(),
-        kind: at
-            .geometry
-            .get("type")
-            .and_then(Value::as_str)
-            .unwrap_or("")
-            .to_string(),
+        kind,
         collection: cand.collection.clone(),
-        id: match cand.value {
-            Value::Object(obj) if at.is_feature => obj.get("id").cloned(),
-            _ => None,
-        },
-        properties: Arc::new(kept_properties(at.properties)),
-        geometry: Some(Arc::new(resolved(at.geometry.into_owned(), inherited))),
+        id: kept.id,
+        properties: Arc::new(kept.properties),
+        geometry: Some(Arc::new(resolved(kept.geometry, inherited))),
         time: time.map(crate::time::Activity::from),
         altitude: altitude.map(|(lo, hi)| crate::altitude::Band::above_ground(lo, hi)),
         expires: None,
@@ -150,22 +156,47 @@ pub fn feature(
     Ok((info, n))
 }
 
-/// A feature's properties as kept by its unit: without the standard encoding's marker, which
-/// is part of the geometry (an export writes it again); properties that held only the marker
-/// are `null`, as the export of a feature without properties writes them.
-fn kept_properties(p: Option<&Value>) -> Value {
-    match p {
-        Some(Value::Object(obj)) if obj.contains_key(MARKER) => {
-            let mut obj = obj.clone();
-            obj.remove(MARKER);
-            if obj.is_empty() {
-                Value::Null
-            } else {
-                Value::Object(obj)
+/// What a unit keeps of its feature: the geometry in RGeoJSON form as read, the properties
+/// (without the standard encoding's marker, which is part of the geometry: an export writes it
+/// again; properties that held only the marker are `null`, as the export of a feature without
+/// properties writes them), and the `id`.
+struct Kept {
+    geometry: Value,
+    properties: Value,
+    id: Option<Value>,
+}
+
+impl Kept {
+    /// Takes them out of a feature's value (or a bare geometry); `converted`: the geometry
+    /// read back from the standard encoding, kept instead of the one written.
+    fn take(value: &mut Value, is_feature: bool, converted: Option<Value>) -> Kept {
+        match value {
+            Value::Object(obj) if is_feature => {
+                let properties = match obj.remove("properties") {
+                    Some(Value::Object(mut p)) => {
+                        if p.remove(MARKER).is_some() && p.is_empty() {
+                            Value::Null
+                        } else {
+                            Value::Object(p)
+                        }
+                    }
+                    Some(p) => p,
+                    None => Value::Null,
+                };
+                Kept {
+                    geometry: converted
+                        .or_else(|| obj.remove("geometry"))
+                        .unwrap_or_default(),
+                    properties,
+                    id: obj.remove("id"),
+                }
             }
+            bare => Kept {
+                geometry: converted.unwrap_or_else(|| std::mem::take(bare)),
+                properties: Value::Null,
+                id: None,
+            },
         }
-        Some(v) => v.clone(),
-        None => Value::Null,
     }
 }
 

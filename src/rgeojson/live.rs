@@ -65,9 +65,11 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
         mode: r.mode,
         max_depth: r.max_depth,
     };
-    let cand = container::Candidate {
+    // The unit takes what it keeps out of its candidate's value; `v` is read again for a track.
+    let mut owned = v.clone();
+    let mut cand = container::Candidate {
         path: root.to_string(),
-        value: v,
+        value: &mut owned,
         collection: None,
     };
     let times = v.get("properties").and_then(|p| p.get("times"));
@@ -80,7 +82,14 @@ fn read_live(v: &Value, root: &str, r: &LiveReader) -> Result<LiveUnits, Issue> 
         metric: r.metric,
         matrix: None,
     };
-    let (mut info, _) = feature(&reader, &cand, inherited, budget, &mut parts, &mut warnings)?;
+    let (mut info, _) = feature(
+        &reader,
+        &mut cand,
+        inherited,
+        budget,
+        &mut parts,
+        &mut warnings,
+    )?;
     // A temporary unit is not part of the document: an export leaves it out.
     info.geometry = None;
     match times.filter(|t| !t.is_null()) {

@@ -46,8 +46,8 @@ use serde_json::Value;
 pub fn load_str(text: &str, options: &LoadOptions) -> Result<Field, LoadError> {
     check_size(text.len(), options)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let parsed = crate::strict_json::parse(text).map_err(|e| json_error(text, &e))?;
-    load_parsed(&parsed.value, &parsed.repeats, options)
+    let mut parsed = crate::strict_json::parse(text).map_err(|e| json_error(text, &e))?;
+    load_parsed(&mut parsed.value, &parsed.repeats, options)
 }
 
 /// Refuses documents longer than `max_bytes`.
@@ -89,14 +89,15 @@ pub(super) fn json_error(text: &str, e: &serde_json::Error) -> LoadError {
     LoadError::NotJson(msg)
 }
 
-/// Loads an already parsed document.
+/// Loads an already parsed document (a copy of it: the units take their geometries and
+/// properties out of the document they are read from).
 pub fn load_value(root: &Value, options: &LoadOptions) -> Result<Field, LoadError> {
-    load_parsed(root, &[], options)
+    load_parsed(&mut root.clone(), &[], options)
 }
 
 /// Loads a document whose repeated keys are `repeats`.
 fn load_parsed(
-    root: &Value,
+    root: &mut Value,
     repeats: &[Repeat],
     options: &LoadOptions,
 ) -> Result<Field, LoadError> {
@@ -108,7 +109,7 @@ fn load_parsed(
 
 /// Loads the features found in one or more RGeoJSON documents (`repeats`: their repeated keys).
 fn load_contents(
-    contents: container::Contents<'_>,
+    mut contents: container::Contents<'_>,
     repeats: &[Repeat],
     options: &LoadOptions,
 ) -> Result<Field, LoadError> {
@@ -132,8 +133,13 @@ fn load_contents(
     let mut repeats = repeats::Judged::new(repeats, paths);
     tally.issues.append(&mut repeats.outside);
     let metrics = (default, per_collection.as_slice());
-    let (parts, units) =
-        read_candidates(&contents.candidates, repeats, metrics, options, &mut tally);
+    let (parts, units) = read_candidates(
+        &mut contents.candidates,
+        repeats,
+        metrics,
+        options,
+        &mut tally,
+    );
     if units.is_empty() && tally.rejected_count() > 0 {
         return Err(LoadError::NothingLoaded(tally.issues));
     }
@@ -163,7 +169,7 @@ fn load_contents(
 
 /// Reads each candidate of the collections read into parts and units, counting it in `tally`.
 fn read_candidates(
-    candidates: &[container::Candidate],
+    candidates: &mut [container::Candidate],
     mut repeats: repeats::Judged,
     (default, per_collection): (Metric, &[(&str, Metric)]),
     options: &LoadOptions,
@@ -176,7 +182,7 @@ fn read_candidates(
     let mut positions = 0usize;
     let mut parts: Vec<Part> = Vec::new();
     let mut units = Vec::new();
-    for (i, cand) in candidates.iter().enumerate() {
+    for (i, cand) in candidates.iter_mut().enumerate() {
         if !options.reads(&cand.collection) {
             tally.excluded(&cand.collection);
             continue;

@@ -91,13 +91,13 @@ fn matrix_is_row_major() {
 
 #[test]
 fn containers_name_their_features_by_path() {
-    let fc = json!({"type": "FeatureCollection", "features": [{}, {}]});
-    let c = container::contents(&fc).unwrap();
+    let mut fc = json!({"type": "FeatureCollection", "features": [{}, {}]});
+    let c = container::contents(&mut fc).unwrap();
     let paths: Vec<&str> = c.candidates.iter().map(|c| c.path.as_str()).collect();
     assert_eq!(paths, ["features[0]", "features[1]"]);
 
-    let arr = json!([{"type": "Point"}, {"type": "FeatureCollection", "features": [{}]}, {"type": "FeatureCollection"}]);
-    let c = container::contents(&arr).unwrap();
+    let mut arr = json!([{"type": "Point"}, {"type": "FeatureCollection", "features": [{}]}, {"type": "FeatureCollection"}]);
+    let c = container::contents(&mut arr).unwrap();
     let paths: Vec<&str> = c.candidates.iter().map(|c| c.path.as_str()).collect();
     assert_eq!(paths, ["[0]", "[1].features[0]"]);
     assert_eq!(
@@ -107,8 +107,8 @@ fn containers_name_their_features_by_path() {
     );
     assert_eq!(c.issues[0].0.path, "[2]");
 
-    let backend = json!({"location": {}, "dbs": {"HOSPITALS": [{}, {}], "X": 3}});
-    let c = container::contents(&backend).unwrap();
+    let mut backend = json!({"location": {}, "dbs": {"HOSPITALS": [{}, {}], "X": 3}});
+    let c = container::contents(&mut backend).unwrap();
     assert_eq!(c.candidates.len(), 2);
     assert!(c
         .candidates
