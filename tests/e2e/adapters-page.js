@@ -25,7 +25,7 @@ for (const name of ["fromRGeoJSON", "fromDocuments"]) {
 }
 
 const el = document.getElementById("map");
-const state = { lib: null, map: null, layer: null, drawn: [], redraws: [], errors: [], loads: [] };
+const state = { lib: null, map: null, layer: null, drawn: [], redraws: [], errors: [], loads: [], canvases: new Set() };
 window.harness = state;
 
 /** The lon/lat of the north-west corner of tile z/x/y. */
@@ -41,11 +41,15 @@ const MAKERS = {
     const map = L.map(el, { zoomControl: false, attributionControl: false, fadeAnimation: false, zoomAnimation: false }).setView([lat, lon], z);
     const layer = fieldLayer(data, options).addTo(map);
     const pixelOf = ([lo, la]) => map.latLngToContainerPoint([la, lo]);
-    // Leaflet's tiles are the layer's canvases: read the tile's own.
+    // Leaflet's tiles are the layer's canvases: read the tile's own, through a copy (a tile
+    // showing a worker's bitmap has a "bitmaprenderer" context, not a "2d" one).
     const read = (tz, tx, ty) => {
       const canvas = layer._tiles[`${tx}:${ty}:${tz}`]?.el;
       if (!canvas) throw new Error(`tile ${tz}/${tx}/${ty} is not on the map`);
-      return canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
+      const copy = Object.assign(document.createElement("canvas"), { width: canvas.width, height: canvas.height });
+      const context = copy.getContext("2d");
+      context.drawImage(canvas, 0, 0);
+      return context.getImageData(0, 0, canvas.width, canvas.height).data;
     };
     const moveTo = ([lo, la]) => map.setView([la, lo], z, { animate: false });
     return { map, layer, pixelOf, read, moveTo, settle: async () => {} };
@@ -149,12 +153,26 @@ window.start = async (lib, { z, x, y, data, options }) => {
   }
   const made = await MAKERS[lib](corner(z, x, y), z, data, options);
   Object.assign(state, made, { lib });
-  made.layer.on("tiledraw", (e) => state.drawn.push(`${e.coords.z}/${e.coords.x}/${e.coords.y}`));
+  made.layer.on("tiledraw", (e) => {
+    state.drawn.push(`${e.coords.z}/${e.coords.x}/${e.coords.y}`);
+    if (e.tile instanceof HTMLCanvasElement) state.canvases.add(e.tile);
+  });
   made.layer.on("redraw", (e) => state.redraws.push(e.tiles));
   made.layer.on("dataerror", (e) => state.errors.push(e.errors.map((error) => error.message)));
   // The loader's events in the order the layer fired them.
   for (const type of ["dataloading", "dataload", "dataerror", "dataidle"]) made.layer.on(type, () => state.loads.push(type));
   await window.idle();
+};
+
+/**
+ * How the tile canvases drawn so far (Leaflet's and OpenLayers' tiles) show their images: with a
+ * "bitmaprenderer" context (a worker's bitmap handed over) or a "2d" one (pixels put in). A
+ * drawn canvas has one or the other; asking for "2d" gives null when it has the other.
+ */
+window.tileContexts = () => {
+  const kinds = { bitmaprenderer: 0, "2d": 0 };
+  for (const canvas of state.canvases) kinds[canvas.getContext("2d") === null ? "bitmaprenderer" : "2d"]++;
+  return kinds;
 };
 
 /** Resolves once the layer has nothing left to draw (three checks in a row) and the map has shown it. */

@@ -34,9 +34,9 @@ test("rgeofield/sources works in Node without Leaflet", async () => {
 test("each map module imports only its library and the shared core; the core knows no map library", async () => {
   const pkg = join(project.dir, "node_modules/rgeofield");
   const importsOf = async (file) => [...(await readFile(join(pkg, file), "utf8")).matchAll(/^import .* from "([^"]+)";$/gm)].map((m) => m[1]);
-  assert.deepEqual(await importsOf("leaflet.js"), ["leaflet", "./layer-core.js", "./layer-events.js", "./sources.js"]);
+  assert.deepEqual(await importsOf("leaflet.js"), ["leaflet", "./layer-core.js", "./layer-events.js", "./sources.js", "./tile-image.js"]);
   assert.deepEqual(await importsOf("maplibre.js"), ["maplibre-gl", "./layer-core.js", "./layer-events.js"]);
-  assert.deepEqual(await importsOf("openlayers.js"), ["ol/events/Event.js", "ol/layer/Tile.js", "ol/proj.js", "ol/source/DataTile.js", "./layer-core.js", "./layer-events.js"]);
+  assert.deepEqual(await importsOf("openlayers.js"), ["ol/events/Event.js", "ol/layer/Tile.js", "ol/proj.js", "ol/source/DataTile.js", "./layer-core.js", "./layer-events.js", "./tile-image.js"]);
   assert.deepEqual(await importsOf("controls-leaflet.js"), ["leaflet", "./controls.js"]);
   assert.deepEqual(await importsOf("controls-maplibre.js"), ["./controls.js"]);
   assert.deepEqual(await importsOf("controls-openlayers.js"), ["ol/control/Control.js", "ol/Observable.js", "ol/proj.js", "./controls.js"]);
@@ -49,12 +49,13 @@ test("each map module imports only its library and the shared core; the core kno
   assert.deepEqual(await importsOf("pool-worker.js"), ["./layer-core-answers.js", "./rgeofield.js", "./timezones.js"]);
   assert.deepEqual(await importsOf("tile-scheduler.js"), ["./draw-queue.js", "./live-batch.js"]);
   assert.deepEqual(await importsOf("renderer.js"), []);
+  assert.deepEqual(await importsOf("tile-image.js"), []);
   assert.deepEqual(await importsOf("draw-queue.js"), []);
   assert.deepEqual(await importsOf("live-batch.js"), ["./rgeofield.js"]);
   assert.deepEqual(await importsOf("live-units.js"), []);
   assert.deepEqual(await importsOf("timezones.js"), []);
   assert.deepEqual(await importsOf("controls.js"), ["./rgeofield.js"]);
-  const free = ["layer-core.js", "layer-core-answers.js", "layer-core-ops.js", "layer-core-workers.js", "tile-scheduler.js", "renderer.js", "pool.js", "pool-worker.js", "layer-events.js", "draw-queue.js", "live-batch.js", "live-units.js", "timezones.js", "controls.js"];
+  const free = ["layer-core.js", "layer-core-answers.js", "layer-core-ops.js", "layer-core-workers.js", "tile-scheduler.js", "renderer.js", "pool.js", "pool-worker.js", "layer-events.js", "draw-queue.js", "live-batch.js", "live-units.js", "timezones.js", "controls.js", "tile-image.js"];
   for (const file of free) {
     assert.doesNotMatch(await readFile(join(pkg, file), "utf8"), /\bL\.|from "(leaflet|maplibre-gl|ol\/[^"]*)"/, `${file} is free of any map library`);
   }

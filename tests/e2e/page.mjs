@@ -69,7 +69,10 @@ export function pixelAt(page, latlon) {
       if (x >= r.left && x < r.right && y >= r.top && y < r.bottom) {
         const px = Math.floor(((x - r.left) * canvas.width) / r.width);
         const py = Math.floor(((y - r.top) * canvas.height) / r.height);
-        return [...canvas.getContext("2d").getImageData(px, py, 1, 1).data];
+        // Through a copy: a tile showing a worker's bitmap has no "2d" context.
+        const copy = Object.assign(document.createElement("canvas"), { width: 1, height: 1 }).getContext("2d");
+        copy.drawImage(canvas, px, py, 1, 1, 0, 0, 1, 1);
+        return [...copy.getImageData(0, 0, 1, 1).data];
       }
     }
     return null;

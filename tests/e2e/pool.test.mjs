@@ -94,6 +94,61 @@ const greenPixels = (page) =>
     return n;
   }, [Z, X, Y, GREEN]);
 
+describe("tile-image.js: a drawn tile onto its canvas", () => {
+  test("bitmaps handed over, pixels put in; a canvas keeps its kind and shows the last image given", async (t) => {
+    const context = await browser.browser.newContext({ viewport: { width: 300, height: 300 } });
+    t.after(() => context.close());
+    const page = await openHarness(context, server);
+    await gotoHarness(page, server);
+    const r = await page.evaluate(async () => {
+      const { showTileImage } = await import("/pkg/tile-image.js");
+      const size = 8;
+      const fill = (rgba) => new Uint8ClampedArray(size * size * 4).map((_, i) => rgba[i % 4]);
+      const bitmap = (rgba) => createImageBitmap(new ImageData(fill(rgba), size, size));
+      const canvas = () => Object.assign(document.createElement("canvas"), { width: size, height: size });
+      const read = (c) => {
+        const copy = Object.assign(document.createElement("canvas"), { width: size, height: size }).getContext("2d");
+        copy.drawImage(c, 0, 0);
+        return [...copy.getImageData(3, 5, 1, 1).data];
+      };
+      const kind = (c) => (c.getContext("2d") === null ? "bitmaprenderer" : "2d");
+      const [red, green, blue] = [[200, 0, 0, 255], [0, 150, 0, 255], [0, 0, 220, 255]];
+      const out = {};
+      // Bitmaps first: handed over (and closed); pixels later become a bitmap; null clears.
+      const a = canvas();
+      showTileImage(a, null); // a new canvas: nothing to do, no context taken yet
+      const b1 = await bitmap(red);
+      showTileImage(a, b1);
+      out.bitmapShown = [read(a), kind(a), b1.width]; // a closed bitmap's width is 0
+      await showTileImage(a, fill(green));
+      out.pixelsOnBitmapCanvas = read(a);
+      // Pixels given, then a bitmap before the pixels' bitmap is ready: the bitmap, the last, stays.
+      const late = showTileImage(a, fill(red));
+      showTileImage(a, await bitmap(blue));
+      await late;
+      out.lastGivenWins = read(a);
+      showTileImage(a, null);
+      out.cleared = read(a);
+      // Pixels first: a "2d" canvas, which draws later bitmaps into itself.
+      const c = canvas();
+      showTileImage(c, fill(green));
+      out.pixelsShown = [read(c), kind(c)];
+      showTileImage(c, await bitmap(blue));
+      out.bitmapOn2d = [read(c), kind(c)];
+      showTileImage(c, null);
+      out.cleared2d = read(c);
+      return out;
+    });
+    assert.deepEqual(r.bitmapShown, [[200, 0, 0, 255], "bitmaprenderer", 0]);
+    assert.deepEqual(r.pixelsOnBitmapCanvas, [0, 150, 0, 255]);
+    assert.deepEqual(r.lastGivenWins, [0, 0, 220, 255]);
+    assert.deepEqual(r.cleared, [0, 0, 0, 0]);
+    assert.deepEqual(r.pixelsShown, [[0, 150, 0, 255], "2d"]);
+    assert.deepEqual(r.bitmapOn2d, [[0, 0, 220, 255], "2d"]);
+    assert.deepEqual(r.cleared2d, [0, 0, 0, 0]);
+  });
+});
+
 for (const lib of LIBRARIES) {
   describe(`rgeofield/${lib} with the tile pool`, () => {
     test("workers: 2 — the tiles shown are renderTile's, none drawn on the main thread", async (t) => {
@@ -101,6 +156,12 @@ for (const lib of LIBRARIES) {
       assertSame(await compareShown(page));
       assert.equal(await page.evaluate(() => window.mainThreadRenders), 0, "no tile of the layer drawn on the main thread");
       assert.ok((await page.evaluate(() => window.harness.drawn.length)) >= 4, "tiles were drawn");
+      if (lib !== "maplibre") {
+        // The workers' bitmaps handed to the tile canvases as they are, no pixels put in here.
+        const kinds = await page.evaluate(() => window.tileContexts());
+        assert.ok(kinds.bitmaprenderer >= 4, `tiles showing bitmaps: ${JSON.stringify(kinds)}`);
+        assert.equal(kinds["2d"], 0, `tiles given pixels: ${JSON.stringify(kinds)}`);
+      }
       assert.deepEqual(problems, []);
     });
 
@@ -108,6 +169,10 @@ for (const lib of LIBRARIES) {
       const { page, problems } = await open(t, lib, { workers: 0 });
       assertSame(await compareShown(page));
       assert.ok((await page.evaluate(() => window.mainThreadRenders)) >= 4, "the tiles were drawn on the main thread");
+      if (lib !== "maplibre") {
+        const kinds = await page.evaluate(() => window.tileContexts());
+        assert.ok(kinds["2d"] >= 4 && kinds.bitmaprenderer === 0, `the main thread's pixels put in: ${JSON.stringify(kinds)}`);
+      }
       assert.deepEqual(problems, []);
     });
 

@@ -71,6 +71,7 @@ test("the tarball holds exactly the two builds, the wasm, the types, the map lay
     "rgeofield_bg.wasm",
     "sources.d.ts",
     "sources.js",
+    "tile-image.js",
     "tile-scheduler.js",
     "timezones.d.ts",
     "timezones.js",

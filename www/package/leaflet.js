@@ -23,6 +23,7 @@ import { DomUtil, GridLayer, Util } from "leaflet";
 import { CORE_DEFAULTS, LayerCore, tilePixels } from "./layer-core.js";
 import { lonLatOf } from "./layer-events.js";
 import { filterCollections } from "./sources.js";
+import { showTileImage } from "./tile-image.js";
 
 /** rgeofield/sources' collection filter, which the layer applies: exported here too, as before. */
 export { filterCollections };
@@ -84,11 +85,9 @@ export const FieldLayer = GridLayer.extend({
       done: (error) => done(error, tile),
       // A tile still waiting for done() is connected already (Leaflet appends it after createTile).
       alive: () => tile.isConnected,
-      put: (rgba) => {
-        const context = tile.getContext("2d");
-        if (rgba) context.putImageData(new ImageData(rgba, tile.width, tile.height), 0, 0);
-        else context.clearRect(0, 0, tile.width, tile.height);
-      },
+      // A worker's ImageBitmap goes to the canvas as it is (tile-image.js).
+      bitmap: true,
+      put: (image) => showTileImage(tile, image),
     };
     this._records.set(tile, record);
     this._core.tiles.add(record);

@@ -23,6 +23,7 @@ import { transformExtent } from "ol/proj.js";
 import DataTileSource from "ol/source/DataTile.js";
 import { addCoreMethods, CORE_DEFAULTS, LayerCore, tilePixels } from "./layer-core.js";
 import { lonLatOf } from "./layer-events.js";
+import { showTileImage } from "./tile-image.js";
 
 /** An OpenLayers event carrying the core's detail as its properties. */
 class FieldEvent extends BaseEvent {
@@ -134,11 +135,13 @@ export class FieldLayer extends TileLayer {
           coords: { z, x, y },
           size,
           tile: canvas,
-          put: (rgba) => {
-            const context = canvas.getContext("2d");
-            if (rgba) context.putImageData(new ImageData(rgba, size, size), 0, 0);
-            else context.clearRect(0, 0, size, size);
-            if (shown) this.changed();
+          // A worker's ImageBitmap goes to the canvas as it is (tile-image.js).
+          bitmap: true,
+          put: (image) => {
+            const showing = showTileImage(canvas, image);
+            // Pixels that become a bitmap first are shown later: OpenLayers is told then.
+            if (showing) showing.then(() => shown && this.changed());
+            else if (shown) this.changed();
           },
           done: (error) => {
             shown = true;
