@@ -5,7 +5,8 @@
 // one run = (instructions with RUNS = 2 − with RUNS = 0) / 2 (repeats: with 1 − with 0). PKG: a
 // pkg/ folder built by scripts/build.sh (e.g. of an older commit in a git worktree). CASE:
 // viewport-opts, check, plan, units, repeats (BENCHMARKS.md, "Package size"), load (10 000 points
-// of the pool's benchmark scene read from JSON text: BENCHMARKS.md, "Loading").
+// of the pool's benchmark scene read from JSON text: BENCHMARKS.md, "Loading"), pool-view (the
+// 45 tiles of the pool benchmark's 1920×1080 view of that scene, as its workers draw them).
 import path from "node:path";
 import { pathToFileURL } from "node:url";
 const [pkg, kase, runsArg] = process.argv.slice(2);
@@ -37,6 +38,10 @@ if (kase === "viewport-opts") {
 } else if (kase === "load") {
   const text = JSON.stringify(S.viewportScene(10000));
   work = () => Field.fromRGeoJSON(text).free();
+} else if (kase === "pool-view") {
+  const field = Field.fromRGeoJSON(JSON.stringify(S.viewportScene(10000)));
+  const tiles = S.viewportTiles();
+  work = () => tiles.map(([z, x, y]) => field.renderTile(z, x, y, { size: 256 }));
 } else throw new Error("case?");
 work(); // warm-up, same in both counts
 for (let i = 0; i < runs; i++) work();
