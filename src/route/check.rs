@@ -210,6 +210,10 @@ fn check_flown(
     let mut scratch = Scratch::default();
     let mut near: Vec<u32> = Vec::new();
     let mut units: Vec<u64> = Vec::new();
+    let mut live: Vec<u64> = Vec::new();
+    let mut hulls: Vec<(f64, f64)> = Vec::new();
+    let (mut ends, mut mids): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
+    let (mut cands, mut here): (Vec<u64>, Vec<u32>) = (Vec::new(), Vec::new());
     let mut cuts: Vec<f64> = Vec::new();
     let mut keys: Vec<u64> = Vec::new();
     let mut t = timing.departure;
@@ -227,36 +231,103 @@ fn check_flown(
         crate::math::sort_u64(&mut units);
         units.dedup();
         cuts.clear();
-        // The earliest MAX_CUTS switches, kept bounded while gathered.
+        // The earliest MAX_CUTS switches, kept bounded while gathered; and for each unit that
+        // may be active on the segment (`live`), from when to when it may be (`hulls`): from
+        // `t0` or its first switch, to its last switch or, when it is active after that (or
+        // has more switches than are listed), without end. Its switches are listed up to a
+        // little past `t1` (the stretches' instants round to within a few ulps of the
+        // segment's); outside its hull it is inactive (it does not switch there).
         let mut truncated = false;
+        let past = t1 + 8.0 * f64::EPSILON * t0.abs().max(t1.abs());
+        live.clear();
+        hulls.clear();
         for &u in &units {
             if let Some(info) = field.units().get(u as usize) {
-                cuts.extend(
-                    info.changes_between(t0, t1, MAX_CUTS)
-                        .into_iter()
-                        .filter(|&c| c > t0 && c < t1),
-                );
+                let changes = info.changes_between(t0, past, MAX_CUTS);
+                let (first, end) = changes
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
+                        (a.min(c), b.max(c))
+                    });
+                let at_start = info.active(Some(t0), alt);
+                if at_start || !changes.is_empty() {
+                    let open = changes.is_empty()
+                        || changes.len() >= MAX_CUTS
+                        || info.active(Some(end), alt);
+                    live.push(u);
+                    hulls.push((
+                        if at_start { t0 } else { first },
+                        if open { f64::INFINITY } else { end },
+                    ));
+                }
+                cuts.extend(changes.into_iter().filter(|&c| c > t0 && c < t1));
             }
             if cuts.len() > 2 * MAX_CUTS {
                 bound_cuts(&mut cuts, &mut keys, &mut truncated);
             }
         }
         bound_cuts(&mut cuts, &mut keys, &mut truncated);
+        // The stretches (fractions of the segment) and their middle instants, increasing.
+        ends.clear();
+        ends.extend(cuts.iter().map(|&c| (c - t0) / (t1 - t0)));
+        ends.push(1.0);
+        mids.clear();
         let mut fa = 0.0;
-        let ends = cuts.iter().map(|&c| (c - t0) / (t1 - t0)).chain([1.0]);
-        for fb in ends {
+        for &fb in &ends {
+            mids.push(t0 + 0.5 * (fa + fb) * (t1 - t0));
+            fa = fb;
+        }
+        // Each part a candidate of the stretches whose middle instant is in its unit's hull
+        // (by stretch, then part), and the segment's parts that may be active at all (`near`):
+        // a filed flight's vertex is active a few seconds, so a stretch looks at a few of
+        // the segment's parts, not at all of them.
+        cands.clear();
+        near.retain(|&i| {
+            let Some(k) = field
+                .parts()
+                .get(i as usize)
+                .and_then(|p| live.binary_search(&u64::from(p.unit)).ok())
+            else {
+                return false;
+            };
+            let Some(&(lo, hi)) = hulls.get(k) else {
+                return false;
+            };
+            let (a, b) = (
+                mids.partition_point(|&m| m < lo),
+                mids.partition_point(|&m| m <= hi),
+            );
+            cands.extend((a..b).map(|s| ((s as u64) << 32) | u64::from(i)));
+            true
+        });
+        crate::math::sort_u64(&mut cands);
+        let mut fa = 0.0;
+        let mut next = 0;
+        for (stretch, (&fb, &mid)) in ends.iter().zip(&mids).enumerate() {
             // The vertices themselves at the ends (w0 + (w1 − w0) need not round to w1).
             let lerp = |f: f64| match f {
                 0.0 => w[0],
                 1.0 => w[1],
                 f => w[0] + (w[1] - w[0]) * f,
             };
-            let mid = t0 + 0.5 * (fa + fb) * (t1 - t0);
+            let upto = next
+                + cands
+                    .get(next..)
+                    .map_or(0, |c| c.partition_point(|&k| k >> 32 <= stretch as u64));
+            here.clear();
+            here.extend(
+                cands
+                    .get(next..upto)
+                    .into_iter()
+                    .flatten()
+                    .map(|&k| k as u32),
+            );
+            next = upto;
             // Past the last cut kept, other switches may follow: every unit active at some
             // instant of that stretch counts (conservative, never optimistic).
             let (ta, tb) = (t0 + fa * (t1 - t0), t0 + fb * (t1 - t0));
             let last = truncated && fb == 1.0;
-            let (snap, origin) = field.local(&near, |u| {
+            let (snap, origin) = field.local(if last { &near } else { &here }, |u| {
                 u.active(Some(mid), alt)
                     || (last
                         && u.active(None, alt)
