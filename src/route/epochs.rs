@@ -39,6 +39,16 @@ impl Epochs {
         self.starts.partition_point(|&s| s <= t).checked_sub(1)
     }
 
+    /// [`Epochs::of`] for an instant `t` no earlier than the start of epoch `k`: the epochs
+    /// from `k` on, in order (a move seldom spans more than one or two).
+    pub fn of_from(&self, t: f64, k: usize) -> Option<usize> {
+        if t.is_nan() || t >= self.end || !self.starts.get(k).is_some_and(|&s| s <= t) {
+            return self.of(t);
+        }
+        let later = self.starts.get(k + 1..).unwrap_or(&[]);
+        Some(k + later.iter().take_while(|&&s| s <= t).count())
+    }
+
     /// The start of the run of epochs up to the one of `t` in which cell `c` is free (`t`
     /// itself when it is not free then).
     pub fn free_since(&self, c: usize, t: f64) -> f64 {

@@ -111,6 +111,27 @@ pub fn search(
         key: key0,
     });
     let cap = EXPANSIONS_PER_CELL * g0.nx * g0.ny;
+    // Per move offset (within `reach` cells either way): the move and its length in cells,
+    // as the offset between the cells gives them.
+    let reach = moves
+        .iter()
+        .map(|v| v.dx.unsigned_abs().max(v.dy.unsigned_abs()) as usize)
+        .max()
+        .unwrap_or(0);
+    let side = 2 * reach + 1;
+    let mut by_offset: Vec<Option<(&Move, f64)>> = vec![None; side * side];
+    for v in moves {
+        let (dx, dy) = (f64::from(v.dx), f64::from(v.dy));
+        let at = (v.dy as isize + reach as isize) as usize * side
+            + (v.dx as isize + reach as isize) as usize;
+        if let Some(slot) = by_offset.get_mut(at) {
+            slot.get_or_insert((v, (dx * dx + dy * dy).sqrt()));
+        }
+    }
+    let r = reach as f64;
+    let offset = |dx: f64, dy: f64| {
+        (dx.abs() <= r && dy.abs() <= r).then(|| (dy + r) as usize * side + (dx + r) as usize)
+    };
     let (mut expanded, mut out, mut leaves) = (0usize, Vec::new(), Vec::new());
     while let Some(Open { key, .. }) = open.pop() {
         let Some(node) = nodes.get_mut(&key).filter(|n| !n.closed) else {
@@ -135,15 +156,18 @@ pub fn search(
                 continue;
             };
             successors(grid, moves, c, &mut out);
+            let (x0, y0) = xy(c);
             for &(to, cost) in &out {
-                let (x0, y0) = xy(c);
                 let (x1, y1) = xy(to);
-                let reach =
-                    leave + ((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0)).sqrt() * h / m.speed;
-                let Some(ka) = ep.of(reach) else { continue };
-                let mv = moves
-                    .iter()
-                    .find(|v| f64::from(v.dx) == x1 - x0 && f64::from(v.dy) == y1 - y0);
+                let (dx, dy) = (x1 - x0, y1 - y0);
+                let (mv, cells) = match offset(dx, dy).and_then(|i| by_offset.get(i).copied()) {
+                    Some(Some((v, cells))) => (Some(v), cells),
+                    _ => (None, (dx * dx + dy * dy).sqrt()),
+                };
+                let reach = leave + cells * h / m.speed;
+                let Some(ka) = ep.of_from(reach, kd) else {
+                    continue;
+                };
                 let spans = ka == kd
                     || mv.is_some_and(|v| {
                         v.crossed.iter().all(|&(a, b)| {
