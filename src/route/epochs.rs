@@ -104,10 +104,19 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
         })
     };
     let dynamic: Vec<usize> = (0..units.len()).filter(|&u| changing(u)).collect();
-    let mut cuts: Vec<f64> = dynamic
+    // Each changing unit's switches over the flight, listed once for the cuts and the epochs.
+    let switches: Vec<Vec<f64>> = dynamic
         .iter()
-        .filter_map(|&u| units.get(u))
-        .flat_map(|i| i.changes_between(t0, end, 4096))
+        .map(|&u| {
+            units
+                .get(u)
+                .map_or_else(Vec::new, |i| i.changes_between(t0, end, SWITCHES))
+        })
+        .collect();
+    let mut cuts: Vec<f64> = switches
+        .iter()
+        .flatten()
+        .copied()
         .filter(|&c| c > t0 && c < end)
         .collect();
     crate::math::sort_f64(&mut cuts);
@@ -130,23 +139,42 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
     };
     let fixed_keep: Vec<bool> = units.iter().map(fixed).collect();
     let base = max_rule.then(|| grid_of(&fixed_keep));
+    // The changing units of each epoch: active at its start, or switching inside it (active
+    // at some instant of it).
+    let mut on: Vec<Vec<usize>> = vec![Vec::new(); starts.len()];
+    for (&u, switches) in dynamic.iter().zip(&switches) {
+        let Some(i) = units.get(u) else { continue };
+        let active = |t: f64| i.active(Some(t), l.alt);
+        let ks = match switches.len() < SWITCHES {
+            true => epochs_on(&starts, end, switches, active),
+            // Perhaps not all listed: each epoch's own, as many again.
+            false => (0..starts.len())
+                .filter(|&k| {
+                    let a = starts.get(k).copied().unwrap_or(end);
+                    let b = starts.get(k + 1).copied().unwrap_or(end);
+                    active(a)
+                        || i.changes_between(a, b, SWITCHES)
+                            .iter()
+                            .any(|&c| c > a && c < b)
+                })
+                .collect(),
+        };
+        for k in ks {
+            if let Some(list) = on.get_mut(k) {
+                list.push(u);
+            }
+        }
+    }
     let mut grids = Vec::with_capacity(starts.len());
-    for (k, &a) in starts.iter().enumerate() {
-        let b = starts.get(k + 1).copied().unwrap_or(end);
+    for units_on in &on {
         let mut keep = if max_rule {
             vec![false; units.len()]
         } else {
             fixed_keep.clone()
         };
-        for &u in &dynamic {
-            let Some(i) = units.get(u) else { continue };
-            // Active at `a`, or switching inside the epoch: active at some instant of it.
-            let on = i.active(Some(a), l.alt)
-                || i.changes_between(a, b, 4096)
-                    .iter()
-                    .any(|&c| c > a && c < b);
+        for &u in units_on {
             if let Some(slot) = keep.get_mut(u) {
-                *slot = on;
+                *slot = true;
             }
         }
         let grid = match &base {
@@ -157,6 +185,53 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
         grids.push(grid);
     }
     Some(Epochs { starts, end, grids })
+}
+
+/// A unit's switches are listed up to this many from the departure.
+const SWITCHES: usize = 4096;
+
+/// The epochs (`starts`, the last up to `end`) in which a unit is active at the epoch's start
+/// (`active`) or switches strictly inside it, increasing; `switches`: its switches from the
+/// first start to `end`, all of them (fewer than [`SWITCHES`]). Between its switches a unit's
+/// activity is constant, so `active` is asked only at the starts from when the unit may be
+/// active (the first start, or its first switch) to when it may be (its last switch, or
+/// without end when it is active then).
+fn epochs_on(
+    starts: &[f64],
+    end: f64,
+    switches: &[f64],
+    active: impl Fn(f64) -> bool,
+) -> Vec<usize> {
+    let mut out = Vec::new();
+    let Some(&t0) = starts.first() else {
+        return out;
+    };
+    let (first, last) = switches
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
+            (a.min(c), b.max(c))
+        });
+    let lo = if active(t0) { t0 } else { first };
+    let hi = match switches.is_empty() || active(last) {
+        true => f64::INFINITY,
+        false => last,
+    };
+    let (from, to) = (
+        starts.partition_point(|&s| s < lo),
+        starts.partition_point(|&s| s <= hi),
+    );
+    out.extend((from..to).filter(|&k| starts.get(k).is_some_and(|&a| active(a))));
+    for &c in switches {
+        // The epoch whose start is the last before `c`, if `c` is before its end.
+        let j = starts.partition_point(|&s| s < c);
+        let b = starts.get(j).copied().unwrap_or(end);
+        if j > 0 && c < b {
+            out.push(j - 1);
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    out
 }
 
 /// The grid of the max of two fields from their grids: the larger cost, blocked where either is.
