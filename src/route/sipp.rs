@@ -128,10 +128,11 @@ pub fn search(
             slot.get_or_insert((v, (dx * dx + dy * dy).sqrt()));
         }
     }
-    let r = reach as f64;
-    let offset = |dx: f64, dy: f64| {
-        (dx.abs() <= r && dy.abs() <= r).then(|| (dy + r) as usize * side + (dx + r) as usize)
+    let r = reach as i64;
+    let offset = |dx: i64, dy: i64| {
+        (dx.abs() <= r && dy.abs() <= r).then(|| ((dy + r) * side as i64 + dx + r) as usize)
     };
+    let cell_xy = |c: usize| ((c % nx) as i64, (c / nx) as i64);
     let (mut expanded, mut out, mut leaves) = (0usize, Vec::new(), Vec::new());
     while let Some(Open { key, .. }) = open.pop() {
         let Some(node) = nodes.get_mut(&key).filter(|n| !n.closed) else {
@@ -156,13 +157,13 @@ pub fn search(
                 continue;
             };
             successors(grid, moves, c, &mut out);
-            let (x0, y0) = xy(c);
+            let (x0, y0) = cell_xy(c);
             for &(to, cost) in &out {
-                let (x1, y1) = xy(to);
+                let (x1, y1) = cell_xy(to);
                 let (dx, dy) = (x1 - x0, y1 - y0);
                 let (mv, cells) = match offset(dx, dy).and_then(|i| by_offset.get(i).copied()) {
                     Some(Some((v, cells))) => (Some(v), cells),
-                    _ => (None, (dx * dx + dy * dy).sqrt()),
+                    _ => (None, ((dx * dx + dy * dy) as f64).sqrt()),
                 };
                 let reach = leave + cells * h / m.speed;
                 let Some(ka) = ep.of_from(reach, kd) else {
@@ -171,8 +172,7 @@ pub fn search(
                 let spans = ka == kd
                     || mv.is_some_and(|v| {
                         v.crossed.iter().all(|&(a, b)| {
-                            let cell =
-                                (y0 as i64 + i64::from(b)) * nx as i64 + x0 as i64 + i64::from(a);
+                            let cell = (y0 + i64::from(b)) * nx as i64 + x0 + i64::from(a);
                             ep.free(cell as usize, kd + 1, ka)
                         })
                     });
