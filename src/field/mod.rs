@@ -122,6 +122,35 @@ impl UnitInfo {
         out
     }
 
+    /// From when to when, from `t0` on, the unit may be active at height `alt`, given
+    /// `switches`: what [`UnitInfo::changes_between`] lists from `t0` (at most `max`). Between
+    /// its switches a unit's activity is constant, so it is inactive before the first (when
+    /// inactive at `t0`) and after the last (when inactive then, and all are listed: fewer than
+    /// `max`); `None` when it is never active from `t0` to past its switches.
+    #[inline(never)]
+    pub fn active_span(
+        &self,
+        t0: f64,
+        switches: &[f64],
+        max: usize,
+        alt: Option<Height>,
+    ) -> Option<(f64, f64)> {
+        let (first, last) = switches
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
+                (a.min(c), b.max(c))
+            });
+        let at_start = self.active(Some(t0), alt);
+        if !at_start && switches.is_empty() {
+            return None;
+        }
+        let open = switches.is_empty() || switches.len() >= max || self.active(Some(last), alt);
+        Some((
+            if at_start { t0 } else { first },
+            if open { f64::INFINITY } else { last },
+        ))
+    }
+
     /// Whether the unit counts at time `t` (seconds since the epoch) and height `alt`; `None`
     /// for either: every time, every altitude.
     #[inline]

@@ -244,21 +244,9 @@ fn check_flown(
         for &u in &units {
             if let Some(info) = field.units().get(u as usize) {
                 let changes = info.changes_between(t0, past, MAX_CUTS);
-                let (first, end) = changes
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
-                        (a.min(c), b.max(c))
-                    });
-                let at_start = info.active(Some(t0), alt);
-                if at_start || !changes.is_empty() {
-                    let open = changes.is_empty()
-                        || changes.len() >= MAX_CUTS
-                        || info.active(Some(end), alt);
+                if let Some(hull) = info.active_span(t0, &changes, MAX_CUTS, alt) {
                     live.push(u);
-                    hulls.push((
-                        if at_start { t0 } else { first },
-                        if open { f64::INFINITY } else { end },
-                    ));
+                    hulls.push(hull);
                 }
                 cuts.extend(changes.into_iter().filter(|&c| c > t0 && c < t1));
             }

@@ -142,24 +142,30 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
     // The changing units of each epoch: active at its start, or switching inside it (active
     // at some instant of it).
     let mut on: Vec<Vec<usize>> = vec![Vec::new(); starts.len()];
+    let mut ks = Vec::new();
     for (&u, switches) in dynamic.iter().zip(&switches) {
         let Some(i) = units.get(u) else { continue };
         let active = |t: f64| i.active(Some(t), l.alt);
-        let ks = match switches.len() < SWITCHES {
-            true => epochs_on(&starts, end, switches, active),
+        match (
+            switches.len() < SWITCHES,
+            i.active_span(t0, switches, SWITCHES, l.alt),
+        ) {
+            (true, None) => ks.clear(),
+            (true, Some(span)) => epochs_on((&starts, end), switches, span, &active, &mut ks),
             // Perhaps not all listed: each epoch's own, as many again.
-            false => (0..starts.len())
-                .filter(|&k| {
+            (false, _) => {
+                ks.clear();
+                ks.extend((0..starts.len()).filter(|&k| {
                     let a = starts.get(k).copied().unwrap_or(end);
                     let b = starts.get(k + 1).copied().unwrap_or(end);
                     active(a)
                         || i.changes_between(a, b, SWITCHES)
                             .iter()
                             .any(|&c| c > a && c < b)
-                })
-                .collect(),
-        };
-        for k in ks {
+                }));
+            }
+        }
+        for &k in &ks {
             if let Some(list) = on.get_mut(k) {
                 list.push(u);
             }
@@ -191,31 +197,19 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
 const SWITCHES: usize = 4096;
 
 /// The epochs (`starts`, the last up to `end`) in which a unit is active at the epoch's start
-/// (`active`) or switches strictly inside it, increasing; `switches`: its switches from the
-/// first start to `end`, all of them (fewer than [`SWITCHES`]). Between its switches a unit's
-/// activity is constant, so `active` is asked only at the starts from when the unit may be
-/// active (the first start, or its first switch) to when it may be (its last switch, or
-/// without end when it is active then).
+/// (`active`) or switches strictly inside it (some perhaps twice), pushed to `out`;
+/// `switches`: its switches from the first start to `end`, all of them, and `span` from when
+/// to when it may be active ([`crate::field::UnitInfo::active_span`]): `active` is asked only
+/// at the starts within.
+#[inline(never)]
 fn epochs_on(
-    starts: &[f64],
-    end: f64,
+    (starts, end): (&[f64], f64),
     switches: &[f64],
-    active: impl Fn(f64) -> bool,
-) -> Vec<usize> {
-    let mut out = Vec::new();
-    let Some(&t0) = starts.first() else {
-        return out;
-    };
-    let (first, last) = switches
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
-            (a.min(c), b.max(c))
-        });
-    let lo = if active(t0) { t0 } else { first };
-    let hi = match switches.is_empty() || active(last) {
-        true => f64::INFINITY,
-        false => last,
-    };
+    (lo, hi): (f64, f64),
+    active: &dyn Fn(f64) -> bool,
+    out: &mut Vec<usize>,
+) {
+    out.clear();
     let (from, to) = (
         starts.partition_point(|&s| s < lo),
         starts.partition_point(|&s| s <= hi),
@@ -224,14 +218,10 @@ fn epochs_on(
     for &c in switches {
         // The epoch whose start is the last before `c`, if `c` is before its end.
         let j = starts.partition_point(|&s| s < c);
-        let b = starts.get(j).copied().unwrap_or(end);
-        if j > 0 && c < b {
+        if j > 0 && c < starts.get(j).copied().unwrap_or(end) {
             out.push(j - 1);
         }
     }
-    out.sort_unstable();
-    out.dedup();
-    out
 }
 
 /// The grid of the max of two fields from their grids: the larger cost, blocked where either is.
