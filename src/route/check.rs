@@ -107,9 +107,50 @@ pub fn check_timed(
     when: When,
     alt: Option<crate::altitude::Height>,
 ) -> RouteReport {
+    check_timed_with(field, positions, o, when, alt, &mut FlownMemo::default())
+}
+
+/// What the segments of flown checks added, stretch by stretch, by segment and departure: for
+/// a caller that checks many flights sharing segments (a plan's shortening trials) in one field
+/// with one set of options and altitude. A segment found here adds what it added before, in
+/// the same order: the same sums.
+#[derive(Default)]
+pub(crate) struct FlownMemo {
+    /// Sorted by key: the segment's ends, its departure and the speed (their bits).
+    segments: Vec<([u64; 6], Vec<RouteReport>)>,
+}
+
+/// Adds what `r` measured to `total`, its violations' segments renumbered by `segment`.
+#[inline(never)]
+pub(crate) fn add_report(
+    total: &mut RouteReport,
+    r: &RouteReport,
+    segment: &dyn Fn(usize) -> usize,
+) {
+    total.length += r.length;
+    total.energy += r.energy;
+    total.risk += r.risk;
+    total.max_value = total.max_value.max(r.max_value);
+    total
+        .violations
+        .extend(r.violations.iter().map(|v| Violation {
+            segment: segment(v.segment),
+            ..v.clone()
+        }));
+}
+
+/// [`check_timed`], a flown check's segments looked up in `memo` first (and kept there).
+pub(crate) fn check_timed_with(
+    field: &Field,
+    positions: &[DVec2],
+    o: &CheckOptions,
+    when: When,
+    alt: Option<crate::altitude::Height>,
+    memo: &mut FlownMemo,
+) -> RouteReport {
     let mut report = match when {
         When::Flown(timing) if field.is_time_dependent() => {
-            check_flown(field, positions, o, timing, alt)
+            check_flown(field, positions, o, timing, alt, memo)
         }
         // Nothing changes with time: the field at any instant.
         When::Flown(_) => check_at(field, positions, o, None, alt),
@@ -120,12 +161,11 @@ pub fn check_timed(
     report
 }
 
-/// Adds one stretch `[fa, fb]` of segment `segment` (of length `len`), measured in `snap`, whose
-/// unit `k` is unit `origin[k]` of `field` (`origin` empty: the same numbers).
+/// What one stretch `[fa, fb]` of segment `segment` (of length `len`) adds, measured in `snap`,
+/// whose unit `k` is unit `origin[k]` of `field` (`origin` empty: the same numbers).
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
-fn add_stretch(
-    report: &mut RouteReport,
+fn stretch(
     field: &Field,
     snap: &Field,
     origin: &[u32],
@@ -133,24 +173,32 @@ fn add_stretch(
     (pa, pb, fa): (DVec2, DVec2, f64),
     o: &CheckOptions,
     scratch: &mut Scratch,
-) {
+) -> RouteReport {
     let s = analyse_segment(snap, pa, pb, Limit::new(o.limit), o.rel_tol, scratch);
-    report.length += s.length;
-    report.energy += s.energy;
-    report.risk += s.risk;
-    report.max_value = report.max_value.max(s.max_value);
-    for v in s.violations {
-        let unit = origin
-            .get(v.unit as usize)
-            .map_or(v.unit as usize, |&u| u as usize);
-        report.violations.push(Violation {
-            segment,
-            unit,
-            collection: field.units().get(unit).and_then(|u| u.collection.clone()),
-            enter: fa * len + v.lo * s.length,
-            exit: fa * len + v.hi * s.length,
-            peak: v.peak,
-        });
+    let violations = s
+        .violations
+        .iter()
+        .map(|v| {
+            let unit = origin
+                .get(v.unit as usize)
+                .map_or(v.unit as usize, |&u| u as usize);
+            Violation {
+                segment,
+                unit,
+                collection: field.units().get(unit).and_then(|u| u.collection.clone()),
+                enter: fa * len + v.lo * s.length,
+                exit: fa * len + v.hi * s.length,
+                peak: v.peak,
+            }
+        })
+        .collect();
+    RouteReport {
+        length: s.length,
+        energy: s.energy,
+        risk: s.risk,
+        max_value: s.max_value,
+        violations,
+        ..RouteReport::default()
     }
 }
 
@@ -172,8 +220,7 @@ fn check_at(
     let mut report = RouteReport::default();
     for (segment, w) in positions.windows(2).enumerate() {
         // Whole segments: `enter` and `exit` need no length of their own (fa = 0).
-        add_stretch(
-            &mut report,
+        let s = stretch(
             field,
             snap,
             origin,
@@ -182,6 +229,7 @@ fn check_at(
             o,
             &mut scratch,
         );
+        add_report(&mut report, &s, &|_| segment);
     }
     report
 }
@@ -205,6 +253,7 @@ fn check_flown(
     o: &CheckOptions,
     timing: Timing,
     alt: Option<crate::altitude::Height>,
+    memo: &mut FlownMemo,
 ) -> RouteReport {
     let mut report = RouteReport::default();
     let mut scratch = Scratch::default();
@@ -221,6 +270,15 @@ fn check_flown(
         let len = super::segment::seg_length(field, w[0], w[1]);
         let (t0, t1) = (t, t + len / timing.speed);
         t = t1;
+        let key = [w[0].x, w[0].y, w[1].x, w[1].y, t0, timing.speed].map(f64::to_bits);
+        let at = memo.segments.binary_search_by(|e| e.0.cmp(&key));
+        if let Some((_, stretches)) = at.ok().and_then(|i| memo.segments.get(i)) {
+            for s in stretches {
+                add_report(&mut report, s, &|_| segment);
+            }
+            continue;
+        }
+        let mut stretches = Vec::new();
         // The units whose parts can reach the segment, each once.
         field.near_segment(w[0], w[1], &mut near);
         units.clear();
@@ -270,47 +328,41 @@ fn check_flown(
         // a filed flight's vertex is active a few seconds, so a stretch looks at a few of
         // the segment's parts, not at all of them.
         cands.clear();
-        near.retain(|&i| {
-            let Some(k) = field
+        let mut kept = 0;
+        for j in 0..near.len() {
+            let Some(&i) = near.get(j) else { break };
+            let hull = field
                 .parts()
                 .get(i as usize)
                 .and_then(|p| live.binary_search(&u64::from(p.unit)).ok())
-            else {
-                return false;
-            };
-            let Some(&(lo, hi)) = hulls.get(k) else {
-                return false;
-            };
+                .and_then(|k| hulls.get(k));
+            let Some(&(lo, hi)) = hull else { continue };
             let (a, b) = (
                 mids.partition_point(|&m| m < lo),
                 mids.partition_point(|&m| m <= hi),
             );
             cands.extend((a..b).map(|s| ((s as u64) << 32) | u64::from(i)));
-            true
-        });
+            if let Some(slot) = near.get_mut(kept) {
+                *slot = i;
+            }
+            kept += 1;
+        }
+        near.truncate(kept);
         crate::math::sort_u64(&mut cands);
         let mut fa = 0.0;
         let mut next = 0;
-        for (stretch, (&fb, &mid)) in ends.iter().zip(&mids).enumerate() {
+        for (k, (&fb, &mid)) in ends.iter().zip(&mids).enumerate() {
             // The vertices themselves at the ends (w0 + (w1 − w0) need not round to w1).
             let lerp = |f: f64| match f {
                 0.0 => w[0],
                 1.0 => w[1],
                 f => w[0] + (w[1] - w[0]) * f,
             };
-            let upto = next
-                + cands
-                    .get(next..)
-                    .map_or(0, |c| c.partition_point(|&k| k >> 32 <= stretch as u64));
             here.clear();
-            here.extend(
-                cands
-                    .get(next..upto)
-                    .into_iter()
-                    .flatten()
-                    .map(|&k| k as u32),
-            );
-            next = upto;
+            while let Some(&key) = cands.get(next).filter(|&&key| key >> 32 == k as u64) {
+                here.push(key as u32);
+                next += 1;
+            }
             // Past the last cut kept, other switches may follow: every unit active at some
             // instant of that stretch counts (conservative, never optimistic).
             let (ta, tb) = (t0 + fa * (t1 - t0), t0 + fb * (t1 - t0));
@@ -321,8 +373,7 @@ fn check_flown(
                         && u.active(None, alt)
                         && (u.active(Some(ta), alt) || !u.changes_between(ta, tb, 1).is_empty()))
             });
-            add_stretch(
-                &mut report,
+            let s = stretch(
                 field,
                 &snap,
                 &origin,
@@ -331,7 +382,12 @@ fn check_flown(
                 o,
                 &mut scratch,
             );
+            add_report(&mut report, &s, &|_| segment);
+            stretches.push(s);
             fa = fb;
+        }
+        if let Err(i) = at {
+            memo.segments.insert(i, (key, stretches));
         }
     }
     report

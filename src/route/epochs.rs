@@ -146,24 +146,23 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
     for (&u, switches) in dynamic.iter().zip(&switches) {
         let Some(i) = units.get(u) else { continue };
         let active = |t: f64| i.active(Some(t), l.alt);
+        // Between its switches a unit's activity is constant: with all of them listed, asked
+        // only from when it may be active to when it may be; with perhaps not all listed, at
+        // every start, and each epoch's own switches listed anew.
+        let listed = |a: f64, b: f64| switches.iter().any(|&c| c > a && c < b);
+        let anew = |a: f64, b: f64| {
+            i.changes_between(a, b, SWITCHES)
+                .iter()
+                .any(|&c| c > a && c < b)
+        };
+        let all = (f64::NEG_INFINITY, f64::INFINITY);
         match (
             switches.len() < SWITCHES,
             i.active_span(t0, switches, SWITCHES, l.alt),
         ) {
             (true, None) => ks.clear(),
-            (true, Some(span)) => epochs_on((&starts, end), switches, span, &active, &mut ks),
-            // Perhaps not all listed: each epoch's own, as many again.
-            (false, _) => {
-                ks.clear();
-                ks.extend((0..starts.len()).filter(|&k| {
-                    let a = starts.get(k).copied().unwrap_or(end);
-                    let b = starts.get(k + 1).copied().unwrap_or(end);
-                    active(a)
-                        || i.changes_between(a, b, SWITCHES)
-                            .iter()
-                            .any(|&c| c > a && c < b)
-                }));
-            }
+            (true, Some(span)) => epochs_on((&starts, end), span, &active, &listed, &mut ks),
+            (false, _) => epochs_on((&starts, end), all, &active, &anew, &mut ks),
         }
         for &k in &ks {
             if let Some(list) = on.get_mut(k) {
@@ -197,29 +196,21 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
 const SWITCHES: usize = 4096;
 
 /// The epochs (`starts`, the last up to `end`) in which a unit is active at the epoch's start
-/// (`active`) or switches strictly inside it (some perhaps twice), pushed to `out`;
-/// `switches`: its switches from the first start to `end`, all of them, and `span` from when
-/// to when it may be active ([`crate::field::UnitInfo::active_span`]): `active` is asked only
-/// at the starts within.
+/// (`active`, asked only within `span`: from when to when it may be active) or switches
+/// strictly inside it (`inside`), pushed to `out`.
 #[inline(never)]
 fn epochs_on(
     (starts, end): (&[f64], f64),
-    switches: &[f64],
     (lo, hi): (f64, f64),
     active: &dyn Fn(f64) -> bool,
+    inside: &dyn Fn(f64, f64) -> bool,
     out: &mut Vec<usize>,
 ) {
     out.clear();
-    let (from, to) = (
-        starts.partition_point(|&s| s < lo),
-        starts.partition_point(|&s| s <= hi),
-    );
-    out.extend((from..to).filter(|&k| starts.get(k).is_some_and(|&a| active(a))));
-    for &c in switches {
-        // The epoch whose start is the last before `c`, if `c` is before its end.
-        let j = starts.partition_point(|&s| s < c);
-        if j > 0 && c < starts.get(j).copied().unwrap_or(end) {
-            out.push(j - 1);
+    for (k, &a) in starts.iter().enumerate() {
+        let b = starts.get(k + 1).copied().unwrap_or(end);
+        if (a >= lo && a <= hi && active(a)) || inside(a, b) {
+            out.push(k);
         }
     }
 }

@@ -17,7 +17,9 @@
 //! fails is it run again with every trial checked. The conservative plan is checked when it is
 //! the one returned; when neither passes there is no route, naming a flight.
 
-use super::check::{check_timed, validate_limit_lambda, validate_positions};
+use super::check::{
+    add_report, check_timed_with, validate_limit_lambda, validate_positions, FlownMemo,
+};
 use super::conflicts::Held;
 use super::epochs::{self, Layout};
 use super::error::RouteError;
@@ -197,7 +199,10 @@ impl Field {
             lambda: opts.lambda,
             ..CheckOptions::default()
         };
-        let fly = |f: &Flight| fly(self, f, &check, timing, alt, wait);
+        // The shortening's trials share their first segments (and the flight checked filed
+        // was flown before): each segment flown once.
+        let memo = std::cell::RefCell::new(FlownMemo::default());
+        let fly = |f: &Flight| fly(self, f, (&check, timing, alt), wait, &mut memo.borrow_mut());
         // Compliant flown, and (`filed`) filed it would conflict with no flight filed before it.
         let limit = opts.limit;
         let accepted = |f: &Flight, filed: bool| {
@@ -347,16 +352,15 @@ fn dropped(f: &Flight, i: usize) -> Flight {
     }
 }
 
-/// The flown check of `f`, leg by leg, and its hovers; `None` when a hover would be negative or
-/// longer than the longest wait.
+/// The flown check of `f`, leg by leg (segments flown before looked up in `memo`), and its
+/// hovers; `None` when a hover would be negative or longer than the longest wait.
 #[inline(never)]
 fn fly(
     field: &Field,
     f: &Flight,
-    o: &CheckOptions,
-    timing: Timing,
-    alt: Option<Height>,
+    (o, timing, alt): (&CheckOptions, Timing, Option<Height>),
     wait: Wait,
+    memo: &mut FlownMemo,
 ) -> Option<(RouteReport, Vec<Hover>)> {
     let mut total = RouteReport::default();
     let mut hovers = Vec::new();
@@ -374,8 +378,8 @@ fn fly(
                 departure,
                 ..timing
             });
-            let r = check_timed(field, leg, o, when, alt);
-            add(&mut total, r, first);
+            let r = check_timed_with(field, leg, o, when, alt, memo);
+            add_report(&mut total, &r, &|s| s + first);
         }
         if leave.is_nan() {
             break;
@@ -399,18 +403,4 @@ fn fly(
     total.cost = super::check::cost_of(total.length, total.risk, o.lambda);
     total.compliant = total.max_value < o.limit;
     Some((total, hovers))
-}
-
-/// Adds the report of the leg starting at vertex `first` to `total`.
-fn add(total: &mut RouteReport, r: RouteReport, first: usize) {
-    total.length += r.length;
-    total.energy += r.energy;
-    total.risk += r.risk;
-    total.max_value = total.max_value.max(r.max_value);
-    total
-        .violations
-        .extend(r.violations.into_iter().map(|mut v| {
-            v.segment += first;
-            v
-        }));
 }
