@@ -7,13 +7,15 @@
 //
 // Usage: node benches/fleet.mjs [--n 1000] [--seed 1] [--mode spaceTime|conservative|independent]
 //                               [--minutes 60] [--wait SECONDS] [--quick] [--json FILE]
-//                               [--no-baselines]
+//                               [--no-baselines] [--routes FILE]
 //   (build first: bash scripts/build.sh; RGEOFIELD_PKG=DIR runs another build of the package)
 //   --mode   the collaborative mode (default: spaceTime when the package has it, else conservative)
 //   --wait   spaceTime only: let the drone hover up to this many seconds (costPerSecond 1)
 //   --minutes  the span of the departures (default one hour)
 //   --quick  40 requests over 10 minutes
 //   --no-baselines  the collaborative mode alone (the baselines are the slow part of a long run)
+//   --routes  write the collaborative mode's flights (id, departure, route, hovers, cost, or why
+//             not flown) to FILE as JSON: two builds fly the same plans when their files are equal
 import { readFileSync, writeFileSync } from "node:fs";
 import { availableParallelism, loadavg } from "node:os";
 import { dirname, join, resolve } from "node:path";
@@ -31,7 +33,7 @@ const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), "..");
 const PKG = process.env.RGEOFIELD_PKG ? resolve(process.env.RGEOFIELD_PKG) : join(ROOT, "pkg");
 
 function args(argv) {
-  const a = { n: 1000, seed: 1, mode: null, wait: 0, minutes: 60, quick: false, json: null, baselines: true };
+  const a = { n: 1000, seed: 1, mode: null, wait: 0, minutes: 60, quick: false, json: null, baselines: true, routes: null };
   for (let i = 2; i < argv.length; i++) {
     const k = argv[i];
     const value = () => {
@@ -46,6 +48,7 @@ function args(argv) {
     else if (k === "--wait") a.wait = Number(value());
     else if (k === "--minutes") a.minutes = Number(value());
     else if (k === "--json") a.json = value();
+    else if (k === "--routes") a.routes = value();
     else throw new Error(`unknown argument ${k} (see the usage at the top of benches/fleet.mjs)`);
   }
   if (!(Number.isInteger(a.n) && a.n > 0)) throw new Error("--n must be a positive whole number");
@@ -73,7 +76,11 @@ function describeConflict(c, run, start) {
   return `${c.a} and ${c.b} at +${((c.time - start) / 1000).toFixed(1)} s (${c.aInB ? "a in b's field" : ""}${c.aInB && c.bInA ? ", " : ""}${c.bInA ? "b in a's field" : ""}), Ω ${c.maxValue.toFixed(3)} at ${where}; ${flight(c.a)}; ${flight(c.b)}`;
 }
 
-function runMode(rg, text, mode, requests, solo, options, start) {
+/** The flights of a run as flown (or why not), for comparing builds. */
+const routesOf = (run) =>
+  run.results.map((r) => ({ id: r.id, flown: r.flown, departure: r.departure, cost: r.cost, route: r.plan?.geometry.coordinates, waits: r.waits, error: r.error }));
+
+function runMode(rg, text, mode, requests, solo, options, start, routes = null) {
   const t0 = performance.now();
   const run = new FleetRun(rg, text, mode, requests, solo, options);
   while (!run.done) {
@@ -83,6 +90,7 @@ function runMode(rg, text, mode, requests, solo, options, start) {
   const conflicts = run.conflicts();
   const summary = { ...summarize(run, conflicts, { start }), seconds: (performance.now() - t0) / 1000 };
   if (mode !== "independent") summary.conflictList = conflicts.map((c) => describeConflict(c, run, start));
+  if (routes) writeFileSync(routes, `${JSON.stringify(routesOf(run))}\n`);
   run.free();
   return summary;
 }
@@ -109,7 +117,7 @@ async function main() {
   const modes = [mode, ...(a.baselines ? ["conservative", "independent"].filter((m) => m !== mode) : [])];
   const summaries = [];
   for (const m of modes) {
-    const s = runMode(rg, text, m, requests, solo, options, start);
+    const s = runMode(rg, text, m, requests, solo, options, start, m === mode ? a.routes : null);
     summaries.push(s);
     console.log(`  ${m}: ${s.flights} flown, ${s.conflicts} conflicts, ${s.seconds.toFixed(0)} s`);
   }
