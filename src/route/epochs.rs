@@ -39,6 +39,16 @@ impl Epochs {
         self.starts.partition_point(|&s| s <= t).checked_sub(1)
     }
 
+    /// [`Epochs::of`] for an instant `t` no earlier than the start of epoch `k`: the epochs
+    /// from `k` on, in order (a move seldom spans more than one or two).
+    pub fn of_from(&self, t: f64, k: usize) -> Option<usize> {
+        if t.is_nan() || t >= self.end || !self.starts.get(k).is_some_and(|&s| s <= t) {
+            return self.of(t);
+        }
+        let later = self.starts.get(k + 1..).unwrap_or(&[]);
+        Some(k + later.iter().take_while(|&&s| s <= t).count())
+    }
+
     /// The start of the run of epochs up to the one of `t` in which cell `c` is free (`t`
     /// itself when it is not free then).
     pub fn free_since(&self, c: usize, t: f64) -> f64 {
@@ -94,10 +104,19 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
         })
     };
     let dynamic: Vec<usize> = (0..units.len()).filter(|&u| changing(u)).collect();
-    let mut cuts: Vec<f64> = dynamic
+    // Each changing unit's switches over the flight, listed once for the cuts and the epochs.
+    let switches: Vec<Vec<f64>> = dynamic
         .iter()
-        .filter_map(|&u| units.get(u))
-        .flat_map(|i| i.changes_between(t0, end, 4096))
+        .map(|&u| {
+            units
+                .get(u)
+                .map_or_else(Vec::new, |i| i.changes_between(t0, end, SWITCHES))
+        })
+        .collect();
+    let mut cuts: Vec<f64> = switches
+        .iter()
+        .flatten()
+        .copied()
         .filter(|&c| c > t0 && c < end)
         .collect();
     crate::math::sort_f64(&mut cuts);
@@ -120,23 +139,47 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
     };
     let fixed_keep: Vec<bool> = units.iter().map(fixed).collect();
     let base = max_rule.then(|| grid_of(&fixed_keep));
+    // The changing units of each epoch: active at its start, or switching inside it (active
+    // at some instant of it).
+    let mut on: Vec<Vec<usize>> = vec![Vec::new(); starts.len()];
+    let mut ks = Vec::new();
+    for (&u, switches) in dynamic.iter().zip(&switches) {
+        let Some(i) = units.get(u) else { continue };
+        let active = |t: f64| i.active(Some(t), l.alt);
+        // Between its switches a unit's activity is constant: with all of them listed, asked
+        // only from when it may be active to when it may be; with perhaps not all listed, at
+        // every start, and each epoch's own switches listed anew.
+        let listed = |a: f64, b: f64| switches.iter().any(|&c| c > a && c < b);
+        let anew = |a: f64, b: f64| {
+            i.changes_between(a, b, SWITCHES)
+                .iter()
+                .any(|&c| c > a && c < b)
+        };
+        let all = (f64::NEG_INFINITY, f64::INFINITY);
+        match (
+            switches.len() < SWITCHES,
+            i.active_span(t0, switches, SWITCHES, l.alt),
+        ) {
+            (true, None) => ks.clear(),
+            (true, Some(span)) => epochs_on((&starts, end), span, &active, &listed, &mut ks),
+            (false, _) => epochs_on((&starts, end), all, &active, &anew, &mut ks),
+        }
+        for &k in &ks {
+            if let Some(list) = on.get_mut(k) {
+                list.push(u);
+            }
+        }
+    }
     let mut grids = Vec::with_capacity(starts.len());
-    for (k, &a) in starts.iter().enumerate() {
-        let b = starts.get(k + 1).copied().unwrap_or(end);
+    for units_on in &on {
         let mut keep = if max_rule {
             vec![false; units.len()]
         } else {
             fixed_keep.clone()
         };
-        for &u in &dynamic {
-            let Some(i) = units.get(u) else { continue };
-            // Active at `a`, or switching inside the epoch: active at some instant of it.
-            let on = i.active(Some(a), l.alt)
-                || i.changes_between(a, b, 4096)
-                    .iter()
-                    .any(|&c| c > a && c < b);
+        for &u in units_on {
             if let Some(slot) = keep.get_mut(u) {
-                *slot = on;
+                *slot = true;
             }
         }
         let grid = match &base {
@@ -147,6 +190,29 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
         grids.push(grid);
     }
     Some(Epochs { starts, end, grids })
+}
+
+/// A unit's switches are listed up to this many from the departure.
+const SWITCHES: usize = 4096;
+
+/// The epochs (`starts`, the last up to `end`) in which a unit is active at the epoch's start
+/// (`active`, asked only within `span`: from when to when it may be active) or switches
+/// strictly inside it (`inside`), pushed to `out`.
+#[inline(never)]
+fn epochs_on(
+    (starts, end): (&[f64], f64),
+    (lo, hi): (f64, f64),
+    active: &dyn Fn(f64) -> bool,
+    inside: &dyn Fn(f64, f64) -> bool,
+    out: &mut Vec<usize>,
+) {
+    out.clear();
+    for (k, &a) in starts.iter().enumerate() {
+        let b = starts.get(k + 1).copied().unwrap_or(end);
+        if (a >= lo && a <= hi && active(a)) || inside(a, b) {
+            out.push(k);
+        }
+    }
 }
 
 /// The grid of the max of two fields from their grids: the larger cost, blocked where either is.
