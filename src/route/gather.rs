@@ -10,9 +10,15 @@
 
 use super::profile::{profile, q_of, Kind, Line, Piece};
 use super::segment::{piece_min, Limit, Scratch};
-use crate::field::{Combine, Field, Part, NEAR_Q};
+use crate::field::{Combine, Field, Index, Part, NEAR_Q};
 use crate::geo::Aabb;
 use glam::DVec2;
+
+/// A chunk's close candidates are those whose bound over its box is at most this many times
+/// the `cap` of the segment it was made for (most later segments of the chunk read no others).
+const CLOSE: f64 = 8.0;
+/// … and at least this (a segment at `U = 0`, inside a unit, says little about the next ones).
+const CLOSE_MIN: f64 = 0.125;
 
 /// A lower bound of `part`'s `q` over box `b` (input coordinates).
 #[inline]
@@ -165,25 +171,7 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
     let mut done = false;
     if let (true, Some(near)) = (max && q_keep <= NEAR_Q, field.near_index()) {
         upper = if s.chunk.margin > 0.0 {
-            let inside = s
-                .chunk
-                .bbox
-                .is_some_and(|c| c.contains(bbox.min) && c.contains(bbox.max));
-            if !inside {
-                let c = bbox.grow(DVec2::splat(s.chunk.margin * bbox.size().max_element()));
-                near.query_box(c, &mut s.cands);
-                s.chunk.cands.clear();
-                for &i in &s.cands {
-                    if let Some(part) = field.parts().get(i as usize) {
-                        let lb = box_lower_bound(part, c);
-                        if lb <= NEAR_Q {
-                            s.chunk.cands.push((lb, i));
-                        }
-                    }
-                }
-                s.chunk.bbox = Some(c);
-            }
-            add_chunk_parts(field, (p0, p1), bbox, q_keep, s)
+            chunk_parts(field, near, (p0, p1), bbox, q_keep, s)
         } else {
             near.query_box(bbox, &mut s.cands);
             add_parts(field, (p0, p1), bbox, NEAR_Q, prune, s)
@@ -231,14 +219,17 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
 /// [`add_parts`] (max rule, near index) over the chunk's candidates: the previous segment's
 /// nearest part first, then every candidate whose bound over the chunk's box (a lower bound of
 /// its bound over the segment's) does not exceed `max(U, q_keep)`, in increasing bound.
-/// The same parts are profiled as by `add_parts`, but most are passed over at one comparison.
-fn add_chunk_parts(
+/// The same parts are profiled as by `add_parts`, but most are passed over at one comparison,
+/// and when `max(U, q_keep)` is within the chunk's `q_close`, only its close candidates are read.
+fn chunk_parts(
     field: &Field,
+    near: &Index,
     (p0, p1): (DVec2, DVec2),
     bbox: Aabb,
     q_keep: f64,
     s: &mut Scratch,
 ) -> f64 {
+    let cap = |u: f64| u.max(q_keep);
     let mut upper = f64::INFINITY;
     let first = s.chunk.prev.filter(|&i| {
         field
@@ -249,9 +240,17 @@ fn add_chunk_parts(
     if let Some(i) = first {
         upper = add_part(field, i, p0, p1, s);
     }
-    let cap = |u: f64| u.max(q_keep);
+    let inside = s
+        .chunk
+        .bbox
+        .is_some_and(|c| c.contains(bbox.min) && c.contains(bbox.max));
+    if !inside {
+        rebuild_chunk(field, near, bbox, cap(upper), s);
+    }
     s.bounds.clear();
-    for &(lb_chunk, i) in &s.chunk.cands {
+    let far = cap(upper) > s.chunk.q_close;
+    let lists = [&s.chunk.close[..], if far { &s.chunk.far[..] } else { &[] }];
+    for &(lb_chunk, i) in lists.into_iter().flatten() {
         if lb_chunk > cap(upper) || Some(i) == first {
             continue;
         }
@@ -263,4 +262,36 @@ fn add_chunk_parts(
         }
     }
     profile_in_order(field, (p0, p1), q_keep, first.is_none(), upper, s)
+}
+
+/// The chunk of the segment with box `bbox`: the near index's candidates for the box grown by
+/// `margin` times the segment's extent, with their bounds over it, split at `q_close` (a few
+/// times the segment's `cap`, the bound its candidates are read to).
+#[inline(never)]
+fn rebuild_chunk(field: &Field, near: &Index, bbox: Aabb, cap: f64, s: &mut Scratch) {
+    let mut c = bbox.grow(DVec2::splat(s.chunk.margin * bbox.size().max_element()));
+    // Within the index cell of the segment, when it has one: the query reads one cell.
+    if let Some(cell) = near.cell_box(bbox) {
+        c = Aabb {
+            min: c.min.max(cell.min.min(bbox.min)),
+            max: c.max.min(cell.max.max(bbox.max)),
+        };
+    }
+    near.query_box(c, &mut s.cands);
+    let q_close = crate::math::clamp(CLOSE * cap, CLOSE_MIN, NEAR_Q);
+    let ch = &mut s.chunk;
+    ch.close.clear();
+    ch.far.clear();
+    for &i in &s.cands {
+        if let Some(part) = field.parts().get(i as usize) {
+            let lb = box_lower_bound(part, c);
+            if lb <= q_close {
+                ch.close.push((lb, i));
+            } else if lb <= NEAR_Q {
+                ch.far.push((lb, i));
+            }
+        }
+    }
+    ch.q_close = q_close;
+    ch.bbox = Some(c);
 }

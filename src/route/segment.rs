@@ -87,14 +87,16 @@ pub struct Scratch {
 }
 
 /// Candidates of the near index for a box around a run of segments, with each one's lower
-/// bound of `q` over that box; and the part nearest the last segment gathered, profiled first
-/// on the next one for a tight bound at once. `margin` (times the segment's extent) sizes the
-/// box; 0 keeps no box.
+/// bound of `q` over that box: `close` those with a bound up to `q_close`, `far` the others;
+/// and the part nearest the last segment gathered, profiled first on the next one for a tight
+/// bound at once. `margin` (times the segment's extent) sizes the box; 0 keeps no box.
 #[derive(Debug, Default)]
 pub(super) struct Chunk {
     pub margin: f64,
     pub bbox: Option<crate::geo::Aabb>,
-    pub cands: Vec<(f64, u32)>,
+    pub close: Vec<(f64, u32)>,
+    pub far: Vec<(f64, u32)>,
+    pub q_close: f64,
     pub prev: Option<u32>,
 }
 
@@ -102,7 +104,7 @@ impl Scratch {
     /// Buffers for checking a polyline: consecutive segments share their candidates.
     pub fn for_polyline() -> Scratch {
         let mut s = Scratch::default();
-        s.chunk.margin = 4.0;
+        s.chunk.margin = 8.0;
         s
     }
 }
