@@ -82,6 +82,8 @@ pub struct Scratch {
     stack: Vec<u32>,
     /// The sort keys of `breaks` (here and in the envelope integral).
     break_keys: Vec<u64>,
+    /// The envelope integral's quadrature intervals.
+    spans: super::quad::Spans,
     /// Near-index candidates shared by consecutive segments (see `gather.rs`).
     pub(super) chunk: Chunk,
 }
@@ -341,7 +343,7 @@ pub fn analyse_segment_to(
                 &s.minima,
                 tol,
                 !reaches_one,
-                (&mut s.breaks, &mut s.stack, &mut s.break_keys),
+                (&mut s.breaks, &mut s.stack, &mut s.break_keys, &mut s.spans),
             ),
             Combine::Union => {
                 let mut buf = Vec::new();
