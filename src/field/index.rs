@@ -151,7 +151,7 @@ impl GridIndex {
     }
 
     /// The box of the one cell holding all of `b`, if there is one (a query inside it reads
-    /// that cell alone).
+    /// that cell alone), a little inside the cell's edges.
     pub fn cell_box(&self, b: Aabb) -> Option<Aabb> {
         if !(self.inside(b.min) && self.inside(b.max)) {
             return None;
@@ -160,11 +160,12 @@ impl GridIndex {
         if (x, y) != self.cell_of(b.max) {
             return None;
         }
+        // A millionth of a cell inside it, so that a query of the box reads that cell alone.
         let cell = DVec2::ONE / self.inv_cell;
         let min = self.origin + DVec2::new(x as f64, y as f64) * cell;
         Some(Aabb {
-            min,
-            max: min + cell,
+            min: min + cell * 1e-6,
+            max: min + cell * (1.0 - 1e-6),
         })
     }
 
