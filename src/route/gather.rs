@@ -217,10 +217,11 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
 }
 
 /// [`add_parts`] (max rule, near index) over the chunk's candidates: the previous segment's
-/// nearest part first, then every candidate whose bound over the chunk's box (a lower bound of
-/// its bound over the segment's) does not exceed `max(U, q_keep)`, in increasing bound.
-/// The same parts are profiled as by `add_parts`, but most are passed over at one comparison,
-/// and when `max(U, q_keep)` is within the chunk's `q_close`, only its close candidates are read.
+/// nearest part first, then every candidate whose bound over the segment's box does not exceed
+/// `max(U, q_keep)`, in increasing bound. The same parts are profiled as by `add_parts`. When
+/// `max(U, q_keep)` is within the chunk's `q_close`, only its close candidates are read, and
+/// most of them are passed over at one comparison (their bound over the chunk's box is a lower
+/// bound of their bound over the segment's); otherwise all of them.
 fn chunk_parts(
     field: &Field,
     near: &Index,
@@ -248,16 +249,22 @@ fn chunk_parts(
         rebuild_chunk(field, near, bbox, cap(upper), s);
     }
     s.bounds.clear();
-    let far = cap(upper) > s.chunk.q_close;
-    let lists = [&s.chunk.close[..], if far { &s.chunk.far[..] } else { &[] }];
-    for &(lb_chunk, i) in lists.into_iter().flatten() {
-        if lb_chunk > cap(upper) || Some(i) == first {
-            continue;
+    let bound = |i: u32| {
+        let part = field.parts().get(i as usize)?;
+        Some((box_lower_bound(part, bbox), i)).filter(|e| e.0 <= NEAR_Q)
+    };
+    if cap(upper) <= s.chunk.q_close {
+        for &(lb_chunk, i) in &s.chunk.close {
+            if lb_chunk <= cap(upper) && Some(i) != first {
+                s.bounds.extend(bound(i));
+            }
         }
-        if let Some(part) = field.parts().get(i as usize) {
-            let lb = box_lower_bound(part, bbox);
-            if lb <= NEAR_Q {
-                s.bounds.push((lb, i));
+    } else {
+        // Beyond the close ones: every candidate of the chunk, by its bound on the segment
+        // (those above the cap are dropped before profiling).
+        for &i in &s.chunk.all {
+            if Some(i) != first {
+                s.bounds.extend(bound(i));
             }
         }
     }
@@ -265,8 +272,9 @@ fn chunk_parts(
 }
 
 /// The chunk of the segment with box `bbox`: the near index's candidates for the box grown by
-/// `margin` times the segment's extent, with their bounds over it, split at `q_close` (a few
-/// times the segment's `cap`, the bound its candidates are read to).
+/// `margin` times the segment's extent (within the segment's index cell), and those whose
+/// bound over it is at most `q_close` (a few times the segment's `cap`, the bound its
+/// candidates are read to), with that bound.
 #[inline(never)]
 fn rebuild_chunk(field: &Field, near: &Index, bbox: Aabb, cap: f64, s: &mut Scratch) {
     let mut c = bbox.grow(DVec2::splat(s.chunk.margin * bbox.size().max_element()));
@@ -277,18 +285,15 @@ fn rebuild_chunk(field: &Field, near: &Index, bbox: Aabb, cap: f64, s: &mut Scra
             max: c.max.min(cell.max.max(bbox.max)),
         };
     }
-    near.query_box(c, &mut s.cands);
-    let q_close = crate::math::clamp(CLOSE * cap, CLOSE_MIN, NEAR_Q);
     let ch = &mut s.chunk;
+    near.query_box(c, &mut ch.all);
+    let q_close = crate::math::clamp(CLOSE * cap, CLOSE_MIN, NEAR_Q);
     ch.close.clear();
-    ch.far.clear();
-    for &i in &s.cands {
+    for &i in &ch.all {
         if let Some(part) = field.parts().get(i as usize) {
             let lb = box_lower_bound(part, c);
             if lb <= q_close {
                 ch.close.push((lb, i));
-            } else if lb <= NEAR_Q {
-                ch.far.push((lb, i));
             }
         }
     }

@@ -89,15 +89,15 @@ pub struct Scratch {
 }
 
 /// Candidates of the near index for a box around a run of segments, with each one's lower
-/// bound of `q` over that box: `close` those with a bound up to `q_close`, `far` the others;
+/// bound of `q` over that box: `all` of them, and `close` those with a bound up to `q_close`;
 /// and the part nearest the last segment gathered, profiled first on the next one for a tight
 /// bound at once. `margin` (times the segment's extent) sizes the box; 0 keeps no box.
 #[derive(Debug, Default)]
 pub(super) struct Chunk {
     pub margin: f64,
     pub bbox: Option<crate::geo::Aabb>,
+    pub all: Vec<u32>,
     pub close: Vec<(f64, u32)>,
-    pub far: Vec<(f64, u32)>,
     pub q_close: f64,
     pub prev: Option<u32>,
 }
