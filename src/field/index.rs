@@ -279,6 +279,11 @@ mod tests {
             min: DVec2::new(20.0, 30.0),
             max: DVec2::new(35.0, 41.0),
         };
+        answers_box(&g, &b, q);
+    }
+
+    /// `g.query_box(q)` holds every box of `b` that meets `q`, each once.
+    fn answers_box(g: &GridIndex, b: &[Aabb], q: Aabb) {
         let mut out = Vec::new();
         g.query_box(q, &mut out);
         let mut unique = out.clone();
@@ -307,17 +312,7 @@ mod tests {
                 cell.contains(q.min) && cell.contains(q.max),
                 "{cell:?} {q:?}"
             );
-            let mut out = Vec::new();
-            g.query_box(q, &mut out);
-            let mut unique = out.clone();
-            unique.sort_unstable();
-            unique.dedup();
-            assert_eq!(unique.len(), out.len(), "an item was reported twice");
-            for (i, bb) in b.iter().enumerate() {
-                if bb.intersects(q) {
-                    assert!(unique.binary_search(&(i as u32)).is_ok(), "box {i} missed");
-                }
-            }
+            answers_box(&g, &b, q);
             tested += 1;
         }
         assert!(tested > 100, "{tested}");

@@ -31,6 +31,19 @@ fn box_lower_bound(part: &Part, b: Aabb) -> f64 {
     m * m
 }
 
+/// `(bound over b, i)` of each candidate `i` whose bound is at most `q_max`, into `out`.
+#[inline]
+fn bounded(field: &Field, cands: &[u32], b: Aabb, q_max: f64, out: &mut Vec<(f64, u32)>) {
+    for &i in cands {
+        if let Some(part) = field.parts().get(i as usize) {
+            let lb = box_lower_bound(part, b);
+            if lb <= q_max {
+                out.push((lb, i));
+            }
+        }
+    }
+}
+
 /// An upper bound of a part's `q` over `[0, 1]`: its pieces cover the interval and each
 /// `Linear` piece is convex, so the largest end value bounds it (`∞` with an ellipse piece).
 fn part_upper(field: &Field, pieces: &[Piece]) -> f64 {
@@ -88,14 +101,7 @@ fn add_parts(
     s: &mut Scratch,
 ) -> f64 {
     s.bounds.clear();
-    for &i in &s.cands {
-        if let Some(part) = field.parts().get(i as usize) {
-            let lb = box_lower_bound(part, bbox);
-            if lb <= q_reach {
-                s.bounds.push((lb, i));
-            }
-        }
-    }
+    bounded(field, &s.cands, bbox, q_reach, &mut s.bounds);
     let mut upper = f64::INFINITY;
     let Some(q_keep) = prune else {
         for k in 0..s.bounds.len() {
@@ -289,14 +295,7 @@ fn rebuild_chunk(field: &Field, near: &Index, bbox: Aabb, cap: f64, s: &mut Scra
     near.query_box(c, &mut ch.all);
     let q_close = crate::math::clamp(CLOSE * cap, CLOSE_MIN, NEAR_Q);
     ch.close.clear();
-    for &i in &ch.all {
-        if let Some(part) = field.parts().get(i as usize) {
-            let lb = box_lower_bound(part, c);
-            if lb <= q_close {
-                ch.close.push((lb, i));
-            }
-        }
-    }
+    bounded(field, &ch.all, c, q_close, &mut ch.close);
     ch.q_close = q_close;
     ch.bbox = Some(c);
 }
