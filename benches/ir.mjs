@@ -4,10 +4,9 @@
 //
 // one run = (instructions with RUNS = 2 − with RUNS = 0) / 2 (repeats: with 1 − with 0). PKG: a
 // pkg/ folder built by scripts/build.sh (e.g. of an older commit in a git worktree). CASE:
-// viewport-opts, check, check-default (benches/route.mjs's check: default options), plan,
-// units, repeats (BENCHMARKS.md, "Package size"), load (10 000 points of the pool's benchmark
-// scene read from JSON text: BENCHMARKS.md, "Loading"), pool-view (the 45 tiles of the pool
-// benchmark's 1920×1080 view of that scene, as its workers draw them).
+// viewport-opts, check, plan, units, repeats (BENCHMARKS.md, "Package size"), load (10 000 points
+// of the pool's benchmark scene read from JSON text: BENCHMARKS.md, "Loading"), pool-view (the
+// 45 tiles of the pool benchmark's 1920×1080 view of that scene, as its workers draw them).
 import path from "node:path";
 import { pathToFileURL } from "node:url";
 const [pkg, kase, runsArg] = process.argv.slice(2);
@@ -19,11 +18,10 @@ if (kase === "viewport-opts") {
   const field = Field.fromRGeoJSON(S.scene("Points", 10000));
   const tiles = S.viewportTiles();
   work = () => tiles.map(([z, x, y]) => field.renderTile(z, x, y, { size: 256 }));
-} else if (kase === "check" || kase === "check-default") {
+} else if (kase === "check") {
   const s = S.lonlatField(Field, 10000, 10, 11);
   const line = S.routeAcross(s.a, s.b, 1000, 5);
-  const opts = kase === "check" ? { limit: 0.9, lambda: 1 } : {};
-  work = () => s.field.checkRoute(line, opts);
+  work = () => s.field.checkRoute(line, { limit: 0.9, lambda: 1 });
 } else if (kase === "plan") {
   const s = S.lonlatField(Field, 2000, 10, 7);
   work = () => s.field.planRoute(s.a, s.b, { resolution: (10000 * 0.98) / 100, margin: 0, maxCells: 2e7 });

@@ -150,25 +150,6 @@ impl GridIndex {
         }
     }
 
-    /// The box of the one cell holding all of `b`, if there is one (a query inside it reads
-    /// that cell alone), a little inside the cell's edges.
-    pub fn cell_box(&self, b: Aabb) -> Option<Aabb> {
-        if !(self.inside(b.min) && self.inside(b.max)) {
-            return None;
-        }
-        let (x, y) = self.cell_of(b.min);
-        if (x, y) != self.cell_of(b.max) {
-            return None;
-        }
-        // A millionth of a cell inside it, so that a query of the box reads that cell alone.
-        let cell = DVec2::ONE / self.inv_cell;
-        let min = self.origin + DVec2::new(x as f64, y as f64) * cell;
-        Some(Aabb {
-            min: min + cell * 1e-6,
-            max: min + cell * (1.0 - 1e-6),
-        })
-    }
-
     /// Every item whose cells meet box `b`, each once (in no particular order), into `out`.
     pub fn query_box(&self, b: Aabb, out: &mut Vec<u32>) {
         out.clear();
@@ -181,14 +162,6 @@ impl GridIndex {
             {
                 let (x0, y0) = self.cell_of(b.min);
                 let (x1, y1) = self.cell_of(b.max);
-                if (x0, y0) == (x1, y1) {
-                    // One cell: its items, each once.
-                    let c = y0 * self.nx + x0;
-                    let (s, e) = (self.starts[c] as usize, self.starts[c + 1] as usize);
-                    out.extend_from_slice(&self.items[s..e]);
-                    out.extend_from_slice(&self.everywhere);
-                    return;
-                }
                 for y in y0..=y1 {
                     for x in x0..=x1 {
                         let c = y * self.nx + x;
@@ -223,11 +196,6 @@ impl Index {
         for i in self.base.candidates(p).chain(self.live.candidates(p)) {
             f(i);
         }
-    }
-
-    /// The static grid's cell holding all of `b`, if there is one ([`GridIndex::cell_box`]).
-    pub fn cell_box(&self, b: Aabb) -> Option<Aabb> {
-        self.base.cell_box(b)
     }
 
     /// Every part whose cells meet box `b`, each once (in no particular order), into `out`.
@@ -279,11 +247,6 @@ mod tests {
             min: DVec2::new(20.0, 30.0),
             max: DVec2::new(35.0, 41.0),
         };
-        answers_box(&g, &b, q);
-    }
-
-    /// `g.query_box(q)` holds every box of `b` that meets `q`, each once.
-    fn answers_box(g: &GridIndex, b: &[Aabb], q: Aabb) {
         let mut out = Vec::new();
         g.query_box(q, &mut out);
         let mut unique = out.clone();
@@ -295,27 +258,6 @@ mod tests {
                 assert!(unique.binary_search(&(i as u32)).is_ok(), "box {i} missed");
             }
         }
-    }
-
-    /// A box inside one cell (`cell_box`) is answered from that cell alone: still every box
-    /// that meets it, each once.
-    #[test]
-    fn one_cell_queries_are_supersets() {
-        let b = boxes();
-        let g = GridIndex::build(&b);
-        let mut tested = 0;
-        for k in 0..200 {
-            let p = DVec2::new((k * 13 % 100) as f64 + 0.3, (k * 29 % 95) as f64 + 0.6);
-            let q = Aabb::point(p).grow(DVec2::splat(0.05));
-            let Some(cell) = g.cell_box(q) else { continue };
-            assert!(
-                cell.contains(q.min) && cell.contains(q.max),
-                "{cell:?} {q:?}"
-            );
-            answers_box(&g, &b, q);
-            tested += 1;
-        }
-        assert!(tested > 100, "{tested}");
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! unchanged by the pruning.
 
 use super::profile::{coefficients, q_of, Kind, Piece};
-use super::quad::{integrate_in, Integral, Spans};
+use super::quad::{integrate, Integral};
 use super::segment::Tol;
 use crate::field::{Field, Part};
 use crate::math;
@@ -66,7 +66,7 @@ pub fn integrate_max(
     minima: &[(f64, f64)],
     tol: Tol,
     with_t: bool,
-    (breaks, stack, keys, spans): (&mut Vec<f64>, &mut Vec<u32>, &mut Vec<u64>, &mut Spans),
+    (breaks, stack, keys): (&mut Vec<f64>, &mut Vec<u32>, &mut Vec<u64>),
 ) -> [f64; 2] {
     let all: Vec<(Live, f64)> = pieces
         .iter()
@@ -93,7 +93,6 @@ pub fn integrate_max(
         breaks: std::mem::take(breaks),
         stack: std::mem::take(stack),
         keys: std::mem::take(keys),
-        spans: std::mem::take(spans),
     };
     w.stack.clear();
     w.stack.extend(0..all.len() as u32);
@@ -102,7 +101,6 @@ pub fn integrate_max(
     *breaks = std::mem::take(&mut w.breaks);
     *stack = std::mem::take(&mut w.stack);
     *keys = std::mem::take(&mut w.keys);
-    *spans = std::mem::take(&mut w.spans);
     total
 }
 
@@ -119,8 +117,6 @@ struct Work<'a, 'f> {
     stack: Vec<u32>,
     /// The sort keys of `breaks`.
     keys: Vec<u64>,
-    /// The quadrature's intervals, kept from one integral to the next.
-    spans: Spans,
 }
 
 impl Work<'_, '_> {
@@ -182,8 +178,7 @@ impl Work<'_, '_> {
                 ]
             };
             let abs = self.tol.abs.map(|x| (x * (b - a)).max(1e-15));
-            let Integral { value, .. } =
-                integrate_in(&mut f, &[a, b], self.tol.rel, abs, &mut self.spans);
+            let Integral { value, .. } = integrate(&mut f, &[a, b], self.tol.rel, abs);
             total[0] += value[0];
             total[1] += value[1];
         }

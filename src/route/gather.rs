@@ -10,15 +10,9 @@
 
 use super::profile::{profile, q_of, Kind, Line, Piece};
 use super::segment::{piece_min, Limit, Scratch};
-use crate::field::{Combine, Field, Index, Part, NEAR_Q};
+use crate::field::{Combine, Field, Part, NEAR_Q};
 use crate::geo::Aabb;
 use glam::DVec2;
-
-/// A chunk's close candidates are those whose bound over its box is at most this many times
-/// the `cap` of the segment it was made for (most later segments of the chunk read no others).
-const CLOSE: f64 = 8.0;
-/// … and at least this (a segment at `U = 0`, inside a unit, says little about the next ones).
-const CLOSE_MIN: f64 = 0.125;
 
 /// A lower bound of `part`'s `q` over box `b` (input coordinates).
 #[inline]
@@ -29,19 +23,6 @@ fn box_lower_bound(part: &Part, b: Aabb) -> f64 {
         / part.grow;
     let m = d.max_element();
     m * m
-}
-
-/// `(bound over b, i)` of each candidate `i` whose bound is at most `q_max`, into `out`.
-#[inline]
-fn bounded(field: &Field, cands: &[u32], b: Aabb, q_max: f64, out: &mut Vec<(f64, u32)>) {
-    for &i in cands {
-        if let Some(part) = field.parts().get(i as usize) {
-            let lb = box_lower_bound(part, b);
-            if lb <= q_max {
-                out.push((lb, i));
-            }
-        }
-    }
 }
 
 /// An upper bound of a part's `q` over `[0, 1]`: its pieces cover the interval and each
@@ -101,7 +82,14 @@ fn add_parts(
     s: &mut Scratch,
 ) -> f64 {
     s.bounds.clear();
-    bounded(field, &s.cands, bbox, q_reach, &mut s.bounds);
+    for &i in &s.cands {
+        if let Some(part) = field.parts().get(i as usize) {
+            let lb = box_lower_bound(part, bbox);
+            if lb <= q_reach {
+                s.bounds.push((lb, i));
+            }
+        }
+    }
     let mut upper = f64::INFINITY;
     let Some(q_keep) = prune else {
         for k in 0..s.bounds.len() {
@@ -177,7 +165,25 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
     let mut done = false;
     if let (true, Some(near)) = (max && q_keep <= NEAR_Q, field.near_index()) {
         upper = if s.chunk.margin > 0.0 {
-            chunk_parts(field, near, (p0, p1), bbox, q_keep, s)
+            let inside = s
+                .chunk
+                .bbox
+                .is_some_and(|c| c.contains(bbox.min) && c.contains(bbox.max));
+            if !inside {
+                let c = bbox.grow(DVec2::splat(s.chunk.margin * bbox.size().max_element()));
+                near.query_box(c, &mut s.cands);
+                s.chunk.cands.clear();
+                for &i in &s.cands {
+                    if let Some(part) = field.parts().get(i as usize) {
+                        let lb = box_lower_bound(part, c);
+                        if lb <= NEAR_Q {
+                            s.chunk.cands.push((lb, i));
+                        }
+                    }
+                }
+                s.chunk.bbox = Some(c);
+            }
+            add_chunk_parts(field, (p0, p1), bbox, q_keep, s)
         } else {
             near.query_box(bbox, &mut s.cands);
             add_parts(field, (p0, p1), bbox, NEAR_Q, prune, s)
@@ -223,20 +229,16 @@ pub fn gather(field: &Field, p0: DVec2, p1: DVec2, lim: Limit, s: &mut Scratch) 
 }
 
 /// [`add_parts`] (max rule, near index) over the chunk's candidates: the previous segment's
-/// nearest part first, then every candidate whose bound over the segment's box does not exceed
-/// `max(U, q_keep)`, in increasing bound. The same parts are profiled as by `add_parts`. When
-/// `max(U, q_keep)` is within the chunk's `q_close`, only its close candidates are read, and
-/// most of them are passed over at one comparison (their bound over the chunk's box is a lower
-/// bound of their bound over the segment's); otherwise all of them.
-fn chunk_parts(
+/// nearest part first, then every candidate whose bound over the chunk's box (a lower bound of
+/// its bound over the segment's) does not exceed `max(U, q_keep)`, in increasing bound.
+/// The same parts are profiled as by `add_parts`, but most are passed over at one comparison.
+fn add_chunk_parts(
     field: &Field,
-    near: &Index,
     (p0, p1): (DVec2, DVec2),
     bbox: Aabb,
     q_keep: f64,
     s: &mut Scratch,
 ) -> f64 {
-    let cap = |u: f64| u.max(q_keep);
     let mut upper = f64::INFINITY;
     let first = s.chunk.prev.filter(|&i| {
         field
@@ -247,55 +249,18 @@ fn chunk_parts(
     if let Some(i) = first {
         upper = add_part(field, i, p0, p1, s);
     }
-    let inside = s
-        .chunk
-        .bbox
-        .is_some_and(|c| c.contains(bbox.min) && c.contains(bbox.max));
-    if !inside {
-        rebuild_chunk(field, near, bbox, cap(upper), s);
-    }
+    let cap = |u: f64| u.max(q_keep);
     s.bounds.clear();
-    let bound = |i: u32| {
-        let part = field.parts().get(i as usize)?;
-        Some((box_lower_bound(part, bbox), i)).filter(|e| e.0 <= NEAR_Q)
-    };
-    if cap(upper) <= s.chunk.q_close {
-        for &(lb_chunk, i) in &s.chunk.close {
-            if lb_chunk <= cap(upper) && Some(i) != first {
-                s.bounds.extend(bound(i));
-            }
+    for &(lb_chunk, i) in &s.chunk.cands {
+        if lb_chunk > cap(upper) || Some(i) == first {
+            continue;
         }
-    } else {
-        // Beyond the close ones: every candidate of the chunk, by its bound on the segment
-        // (those above the cap are dropped before profiling).
-        for &i in &s.chunk.all {
-            if Some(i) != first {
-                s.bounds.extend(bound(i));
+        if let Some(part) = field.parts().get(i as usize) {
+            let lb = box_lower_bound(part, bbox);
+            if lb <= NEAR_Q {
+                s.bounds.push((lb, i));
             }
         }
     }
     profile_in_order(field, (p0, p1), q_keep, first.is_none(), upper, s)
-}
-
-/// The chunk of the segment with box `bbox`: the near index's candidates for the box grown by
-/// `margin` times the segment's extent (within the segment's index cell), and those whose
-/// bound over it is at most `q_close` (a few times the segment's `cap`, the bound its
-/// candidates are read to), with that bound.
-#[inline(never)]
-fn rebuild_chunk(field: &Field, near: &Index, bbox: Aabb, cap: f64, s: &mut Scratch) {
-    let mut c = bbox.grow(DVec2::splat(s.chunk.margin * bbox.size().max_element()));
-    // Within the index cell of the segment, when it has one: the query reads one cell.
-    if let Some(cell) = near.cell_box(bbox) {
-        c = Aabb {
-            min: c.min.max(cell.min.min(bbox.min)),
-            max: c.max.min(cell.max.max(bbox.max)),
-        };
-    }
-    let ch = &mut s.chunk;
-    near.query_box(c, &mut ch.all);
-    let q_close = crate::math::clamp(CLOSE * cap, CLOSE_MIN, NEAR_Q);
-    ch.close.clear();
-    bounded(field, &ch.all, c, q_close, &mut ch.close);
-    ch.q_close = q_close;
-    ch.bbox = Some(c);
 }

@@ -44,7 +44,6 @@ pub struct Integral {
     pub error: [f64; 2],
 }
 
-#[derive(Debug)]
 struct Span {
     a: f64,
     b: f64,
@@ -97,10 +96,6 @@ fn gk15(f: &mut impl FnMut(f64) -> [f64; 2], a: f64, b: f64, scale: [f64; 2]) ->
     }
 }
 
-/// The intervals of an integral, kept between integrals so that each does not allocate anew.
-#[derive(Debug, Default)]
-pub struct Spans(BinaryHeap<Span>);
-
 /// `∫ f` over `[breaks[0], breaks[last]]` (breaks sorted), both components at once.
 pub fn integrate(
     f: &mut impl FnMut(f64) -> [f64; 2],
@@ -108,21 +103,9 @@ pub fn integrate(
     rel_tol: f64,
     abs_tol: [f64; 2],
 ) -> Integral {
-    integrate_in(f, breaks, rel_tol, abs_tol, &mut Spans::default())
-}
-
-/// [`integrate`] with the intervals in `spans` (emptied first: the same numbers).
-pub fn integrate_in(
-    f: &mut impl FnMut(f64) -> [f64; 2],
-    breaks: &[f64],
-    rel_tol: f64,
-    abs_tol: [f64; 2],
-    spans: &mut Spans,
-) -> Integral {
     // Errors are compared in units of each component's tolerance (updated as integrals grow).
     let scale = [1.0 / abs_tol[0].max(1e-300), 1.0 / abs_tol[1].max(1e-300)];
-    let heap = &mut spans.0;
-    heap.clear();
+    let mut heap = BinaryHeap::new();
     let mut total = Integral::default();
     for w in breaks.windows(2) {
         if w[1] > w[0] {

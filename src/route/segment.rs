@@ -82,23 +82,19 @@ pub struct Scratch {
     stack: Vec<u32>,
     /// The sort keys of `breaks` (here and in the envelope integral).
     break_keys: Vec<u64>,
-    /// The envelope integral's quadrature intervals.
-    spans: super::quad::Spans,
     /// Near-index candidates shared by consecutive segments (see `gather.rs`).
     pub(super) chunk: Chunk,
 }
 
 /// Candidates of the near index for a box around a run of segments, with each one's lower
-/// bound of `q` over that box: `all` of them, and `close` those with a bound up to `q_close`;
-/// and the part nearest the last segment gathered, profiled first on the next one for a tight
-/// bound at once. `margin` (times the segment's extent) sizes the box; 0 keeps no box.
+/// bound of `q` over that box; and the part nearest the last segment gathered, profiled first
+/// on the next one for a tight bound at once. `margin` (times the segment's extent) sizes the
+/// box; 0 keeps no box.
 #[derive(Debug, Default)]
 pub(super) struct Chunk {
     pub margin: f64,
     pub bbox: Option<crate::geo::Aabb>,
-    pub all: Vec<u32>,
-    pub close: Vec<(f64, u32)>,
-    pub q_close: f64,
+    pub cands: Vec<(f64, u32)>,
     pub prev: Option<u32>,
 }
 
@@ -106,7 +102,7 @@ impl Scratch {
     /// Buffers for checking a polyline: consecutive segments share their candidates.
     pub fn for_polyline() -> Scratch {
         let mut s = Scratch::default();
-        s.chunk.margin = 8.0;
+        s.chunk.margin = 4.0;
         s
     }
 }
@@ -343,7 +339,7 @@ pub fn analyse_segment_to(
                 &s.minima,
                 tol,
                 !reaches_one,
-                (&mut s.breaks, &mut s.stack, &mut s.break_keys, &mut s.spans),
+                (&mut s.breaks, &mut s.stack, &mut s.break_keys),
             ),
             Combine::Union => {
                 let mut buf = Vec::new();
