@@ -13,7 +13,7 @@ const canvases = new WeakMap();
  * Shows `image` on `canvas`: an ImageBitmap (closed once shown), the RGBA pixels of the whole
  * canvas (a Uint8ClampedArray), or null to clear it. Returns a promise only when pixels must first
  * become a bitmap (a canvas that shows bitmaps given pixels); the canvas shows the last image
- * given, whichever is ready first.
+ * given, whichever is ready first, and is cleared when those pixels cannot become a bitmap.
  */
 export function showTileImage(canvas, image) {
   const isBitmap = typeof ImageBitmap === "function" && image instanceof ImageBitmap;
@@ -27,10 +27,14 @@ export function showTileImage(canvas, image) {
   if (state.bitmaps) {
     const renderer = canvas.getContext("bitmaprenderer");
     if (isBitmap || image === null) return void renderer.transferFromImageBitmap(image);
-    return createImageBitmap(new ImageData(image, canvas.width, canvas.height)).then((bitmap) => {
-      if (state.shown === shown) renderer.transferFromImageBitmap(bitmap);
-      else bitmap.close();
-    });
+    return createImageBitmap(new ImageData(image, canvas.width, canvas.height)).then(
+      (bitmap) => {
+        if (state.shown === shown) renderer.transferFromImageBitmap(bitmap);
+        else bitmap.close();
+      },
+      // Pixels that cannot become a bitmap leave the tile empty (unknown), not an older image.
+      () => state.shown === shown && renderer.transferFromImageBitmap(null),
+    );
   }
   const context = canvas.getContext("2d");
   if (image && !isBitmap) return void context.putImageData(new ImageData(image, canvas.width, canvas.height), 0, 0);
