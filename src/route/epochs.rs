@@ -6,6 +6,11 @@
 //! neighbouring ones are merged and a merged
 //! epoch counts every unit active at some instant of it (conservative, never optimistic).
 //!
+//! Only switches the drone can meet cut: the drone cannot be within a unit's reach before it
+//! has flown there, so a switch before then cuts no epoch, and an epoch ending before then does
+//! not count the unit. When they are merged, the first epochs are short (the drone is near the
+//! start, where other flights leave and land) and the others share the switches evenly.
+//!
 //! Under the max rule the units that never change are filled once and each epoch's grid is
 //! that grid combined with the grid of its own changing units (Ω is a maximum, the cell cost
 //! `1 + λT(Ω)` grows with Ω, and a cell is blocked when either blocks it); under the union
@@ -79,6 +84,9 @@ pub struct Layout {
     pub q_lim: f64,
     pub lambda: f64,
     pub alt: Option<Height>,
+    /// The departure point (local) and the ground speed.
+    pub from: DVec2,
+    pub speed: f64,
 }
 
 /// The epochs of `field` from `t0` to `end` over the grid of `l`; `None` for a grid too large
@@ -113,20 +121,33 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
                 .map_or_else(Vec::new, |i| i.changes_between(t0, end, SWITCHES))
         })
         .collect();
-    let mut cuts: Vec<f64> = switches
+    // The drone is at a cell no earlier than `t0` plus the cell's distance from the departure
+    // point over the speed (the search's moves join cell centres; the start lies within a cell
+    // of its cell's centre): a unit matters only from when the drone can first be within its
+    // reach, two cells spared. Before that its switches cut no epoch and it is on in none.
+    let first: Vec<f64> = dynamic
         .iter()
-        .flatten()
-        .copied()
-        .filter(|&c| c > t0 && c < end)
+        .map(|&u| first_met(field, l, u, t0))
         .collect();
+    let mut cuts = Vec::new();
+    for (s, &f) in switches.iter().zip(&first) {
+        cuts.extend(s.iter().copied().filter(|&c| c > f && c > t0 && c < end));
+    }
     crate::math::sort_f64(&mut cuts);
     cuts.dedup();
     let mut starts = vec![t0];
     if cuts.len() < most {
         starts.extend(cuts);
     } else {
+        // The drone is near the start at first: the first epochs short (a cell's crossing,
+        // doubling), the others splitting evenly the switches it can meet.
+        let early = EARLY.min(most / 2);
         let n = cuts.len();
-        starts.extend((1..most).filter_map(|k| cuts.get(k * n / most).copied()));
+        let rest = most - early;
+        let early = (0..early).map(|i| t0 + (1u64 << i) as f64 * h / l.speed);
+        starts.extend(early.filter(|&t| t < end));
+        starts.extend((1..rest).filter_map(|k| cuts.get(k * n / rest).copied()));
+        crate::math::sort_f64(&mut starts);
         starts.dedup();
     }
     let max_rule = field.combine() == crate::Combine::Max;
@@ -143,7 +164,7 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
     // at some instant of it).
     let mut on: Vec<Vec<usize>> = vec![Vec::new(); starts.len()];
     let mut ks = Vec::new();
-    for (&u, switches) in dynamic.iter().zip(&switches) {
+    for ((&u, switches), &first) in dynamic.iter().zip(&switches).zip(&first) {
         let Some(i) = units.get(u) else { continue };
         let active = |t: f64| i.active(Some(t), l.alt);
         // Between its switches a unit's activity is constant: with all of them listed, asked
@@ -165,7 +186,8 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
             (false, _) => epochs_on((&starts, end), all, &active, &anew, &mut ks),
         }
         for &k in &ks {
-            if let Some(list) = on.get_mut(k) {
+            let ends = starts.get(k + 1).copied().unwrap_or(end);
+            if let Some(list) = on.get_mut(k).filter(|_| ends > first) {
                 list.push(u);
             }
         }
@@ -191,6 +213,22 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
     }
     Some(Epochs { starts, end, grids })
 }
+
+/// When the drone, leaving `l.from` at `t0`, can first be within the reach of unit `u`
+/// (two cells spared).
+#[inline(never)]
+fn first_met(field: &Field, l: &Layout, u: usize, t0: f64) -> f64 {
+    let q = field.cutoff_q();
+    let near = field.unit_parts(u).iter().fold(f64::INFINITY, |d, p| {
+        let b = p.reach(q);
+        let (a, z) = (l.frame.to_local(b.min), l.frame.to_local(b.max));
+        d.min((a - l.from).max(l.from - z).max(DVec2::ZERO).length())
+    });
+    t0 + (near - 2.0 * l.cells.2).max(0.0) / l.speed
+}
+
+/// Epochs of the start: the first as long as a cell's crossing, each next one twice as long.
+const EARLY: usize = 6;
 
 /// A unit's switches are listed up to this many from the departure.
 const SWITCHES: usize = 4096;

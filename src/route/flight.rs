@@ -157,6 +157,8 @@ impl Field {
             q_lim: Limit::new(opts.limit).q_lim,
             lambda: opts.lambda,
             alt,
+            from: frame.to_local(from),
+            speed: timing.speed,
         };
         // Long enough to fly twice round the box and hover once.
         let end = timing.departure + 2.0 * (nx + ny) as f64 * h / timing.speed + wait.max;

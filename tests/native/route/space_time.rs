@@ -399,3 +399,55 @@ fn crossing_timings() {
         );
     }
 }
+
+#[test]
+fn switches_the_drone_cannot_meet_do_not_coarsen_its_epochs() {
+    // The crossing scene with an agent whose track has a vertex every 10 s (from y = 300 at
+    // second 45, north at 10 per second): the drone, at x = 500 at second 50, passes 100 ahead
+    // of the agent's piece of seconds 45–55 (y 300–400). And a crowd of agents in the far
+    // corner switching every second up to second 44, before the drone could get there (2 km
+    // away: 200 s). Counted, their switches outnumber the epochs the grid allows many times
+    // over, and the one epoch left for the rest of the flight holds the agent's whole track.
+    let wall = r#"{"type": "LineString", "coordinates": [[500, -3000], [500, 300]],
+                   "repulsion": [[900, 0], [0, 900]]}"#;
+    let agent: Vec<(f64, f64, u32)> = (0..=12)
+        .map(|k| (500.0, 300.0 + 100.0 * f64::from(k), 45 + 10 * k))
+        .collect();
+    let mut f = scene(wall, &agent, 900.0);
+    for a in 0..80u32 {
+        let x = 1600.0 + 5.0 * f64::from(a);
+        let path: Vec<(f64, f64, u32)> = (0..=38).map(|k| (x, 1300.0 + f64::from(k), k)).collect();
+        let coords: Vec<Value> = path.iter().map(|&(x, y, _)| json!([x, y])).collect();
+        // Each agent a fraction of a second after the one before: switches at distinct instants.
+        let times: Vec<String> = path
+            .iter()
+            .map(|&(_, _, t)| format!("{}.{:03}Z", clock(t).trim_end_matches('Z'), 12 * a))
+            .collect();
+        let track = json!({"type": "Feature", "properties": {"times": times},
+            "geometry": {"type": "LineString", "coordinates": coords,
+                         "repulsion": [[100, 0], [0, 100]]}});
+        f.upsert(&format!("crowd{a}"), &track, None).unwrap();
+    }
+    let (from, to) = (DVec2::new(0.0, 500.0), DVec2::new(1000.0, 500.0));
+    let timing = Timing {
+        departure: secs(0),
+        speed: 10.0,
+    };
+    let plan = f
+        .plan_route_space_time(
+            from,
+            to,
+            &mut options(1000.0),
+            timing,
+            None,
+            Wait::default().into(),
+        )
+        .unwrap();
+    // The search itself flies straight (the grid path joins the cells' centres, 996 long);
+    // with the crowd's switches counted, its grid path detoured (1 016) and only the
+    // shortening found the straight line.
+    eprintln!("grid cost {}, expanded {}", plan.grid_cost, plan.expanded);
+    assert!(plan.grid_cost < 1000.0, "{}", plan.grid_cost);
+    assert!(plan.report.length < 1001.0, "{}", plan.report.length);
+    assert_flown_compliant(&f, &plan, timing);
+}
