@@ -49,12 +49,17 @@ pub(super) struct Loaded {
     first_unit: usize,
 }
 
+/// At most this many parts are indexed as one list rather than a grid.
+const FEW_PARTS: usize = 32;
+
 impl Loaded {
     /// Every part of `parts` loaded: grids at `cutoff_q`, and at [`NEAR_Q`] when that is nearer.
     fn over(parts: &[Part], units: usize, cutoff_q: f64) -> Loaded {
-        let grid_at = |q: f64| {
-            let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(q)).collect();
-            GridIndex::build(&boxes)
+        // An index lists the parts whose box may hold a point (every query tests each one):
+        // a few parts (a flown check's stretch) are listed everywhere instead of gridded.
+        let grid_at = |q: f64| match parts.len() {
+            0..=FEW_PARTS => GridIndex::everywhere(parts.len()),
+            _ => GridIndex::build(&parts.iter().map(|p| p.reach(q)).collect::<Vec<_>>()),
         };
         Loaded {
             index: if cutoff_q.is_finite() {
