@@ -39,6 +39,20 @@ fn north(x: f64, y0: f64, y1: f64, t: u32) -> Vec<(f64, f64, u32)> {
         .collect()
 }
 
+/// The space-time plan from `from` to `to` leaving at `timing`, never hovering, over a
+/// search box 1 000 beyond the two.
+fn unhurried(f: &Field, from: DVec2, to: DVec2, timing: Timing) -> Plan {
+    f.plan_route_space_time(
+        from,
+        to,
+        &mut options(1000.0),
+        timing,
+        None,
+        Wait::default().into(),
+    )
+    .unwrap()
+}
+
 fn options(margin: f64) -> PlanOptions<'static> {
     PlanOptions {
         limit: 0.5,
@@ -113,16 +127,7 @@ fn a_crossing_track_is_crossed_where_the_agent_is_not_instead_of_around_its_futu
     let cons = f
         .plan_route_timed(from, to, &mut options(1000.0), When::Flown(timing), None)
         .unwrap();
-    let plan = f
-        .plan_route_space_time(
-            from,
-            to,
-            &mut options(1000.0),
-            timing,
-            None,
-            Wait::default().into(),
-        )
-        .unwrap();
+    let plan = unhurried(&f, from, to, timing);
     assert!(cons.report.length > 1500.0, "{}", cons.report.length);
     assert!(plan.report.length < 1001.0, "{}", plan.report.length);
     assert!(plan.waits.is_empty());
@@ -132,16 +137,7 @@ fn a_crossing_track_is_crossed_where_the_agent_is_not_instead_of_around_its_futu
         departure: secs(20),
         ..timing
     };
-    let behind = f
-        .plan_route_space_time(
-            from,
-            to,
-            &mut options(1000.0),
-            later,
-            None,
-            Wait::default().into(),
-        )
-        .unwrap();
+    let behind = unhurried(&f, from, to, later);
     assert!(behind.report.length < 1001.0, "{}", behind.report.length);
     assert_flown_compliant(&f, &behind, later);
     // Flown at the departure the other plan was made for, the straight line meets the agent.
@@ -382,17 +378,7 @@ fn crossing_timings() {
             f.plan_route_timed(from, to, &mut options(1000.0), When::Flown(timing), None)
                 .unwrap()
         });
-        let (s, ts) = median(&|| {
-            f.plan_route_space_time(
-                from,
-                to,
-                &mut options(1000.0),
-                timing,
-                None,
-                Wait::default().into(),
-            )
-            .unwrap()
-        });
+        let (s, ts) = median(&|| unhurried(&f, from, to, timing));
         eprintln!(
             "departure {departure}: conservative cost {:.1} length {:.1} {tc:.1} ms; space-time cost {:.1} length {:.1} {ts:.1} ms ({} cells, {} expanded, {} flights checked)",
             c.report.cost, c.report.length, s.report.cost, s.report.length, s.cells, s.expanded, s.evaluations
@@ -433,16 +419,7 @@ fn switches_the_drone_cannot_meet_do_not_coarsen_its_epochs() {
         departure: secs(0),
         speed: 10.0,
     };
-    let plan = f
-        .plan_route_space_time(
-            from,
-            to,
-            &mut options(1000.0),
-            timing,
-            None,
-            Wait::default().into(),
-        )
-        .unwrap();
+    let plan = unhurried(&f, from, to, timing);
     // The search itself flies straight (the grid path joins the cells' centres, 996 long);
     // with the crowd's switches counted, its grid path detoured (1 016) and only the
     // shortening found the straight line.
