@@ -49,17 +49,15 @@ pub(super) struct Loaded {
     first_unit: usize,
 }
 
-/// At most this many parts are indexed as one list rather than a grid.
+/// At most this many parts of a field asked only a few times are listed rather than gridded.
 const FEW_PARTS: usize = 32;
 
 impl Loaded {
     /// Every part of `parts` loaded: grids at `cutoff_q`, and at [`NEAR_Q`] when that is nearer.
     fn over(parts: &[Part], units: usize, cutoff_q: f64) -> Loaded {
-        // An index lists the parts whose box may hold a point (every query tests each one):
-        // a few parts (a flown check's stretch) are listed everywhere instead of gridded.
-        let grid_at = |q: f64| match parts.len() {
-            0..=FEW_PARTS => GridIndex::everywhere(parts.len()),
-            _ => GridIndex::build(&parts.iter().map(|p| p.reach(q)).collect::<Vec<_>>()),
+        let grid_at = |q: f64| {
+            let boxes: Vec<Aabb> = parts.iter().map(|p| p.reach(q)).collect();
+            GridIndex::build(&boxes)
         };
         Loaded {
             index: if cutoff_q.is_finite() {
@@ -71,6 +69,19 @@ impl Loaded {
             first_part: parts.len() as u32,
             first_unit: units,
         }
+    }
+
+    /// For a field asked only a few times (a flown check's stretch, one value along a route),
+    /// a few parts all loaded and listed everywhere instead of gridded: an index lists the parts
+    /// whose box may hold a point and every query tests each one, so the answers are the same
+    /// without grids that would serve those few queries only. `None` past [`FEW_PARTS`].
+    pub(super) fn listed(parts: usize, units: usize, cutoff_q: f64) -> Option<Loaded> {
+        (parts <= FEW_PARTS).then(|| Loaded {
+            index: GridIndex::everywhere(parts),
+            near: (cutoff_q > NEAR_Q).then(|| GridIndex::everywhere(parts)),
+            first_part: parts as u32,
+            first_unit: units,
+        })
     }
 
     /// The grids of `field`'s loaded parts, for a field that keeps them all (no index is built

@@ -82,6 +82,7 @@ impl Field {
 
     /// A field of the parts `near` (indices here) of the units `keep` accepts, for evaluation
     /// only (its units carry no descriptions), and for each of its units the index here.
+    #[inline(never)]
     pub(crate) fn local(
         &self,
         near: &[u32],
@@ -112,6 +113,7 @@ impl Field {
                 });
             }
         }
+        let loaded = Loaded::listed(parts.len(), origin.len(), self.cutoff_q);
         let contents = Contents {
             mode: self.mode,
             combine: self.combine,
@@ -123,7 +125,7 @@ impl Field {
             excluded: Vec::new(),
             reader: None,
         };
-        (Field::assemble(contents), origin)
+        (Field::build(contents, loaded), origin)
     }
 }
 
