@@ -4,7 +4,8 @@
 //
 // one run = (instructions with RUNS = 2 − with RUNS = 0) / 2 (repeats: with 1 − with 0). PKG: a
 // pkg/ folder built by scripts/build.sh (e.g. of an older commit in a git worktree). CASE:
-// viewport-opts, check, plan, units, repeats (BENCHMARKS.md, "Package size"), load (10 000 points
+// viewport-opts, check, plan (10⁴ cells; plan-1e5 and plan-1e6 the larger grids of
+// benches/route.mjs), units, repeats (BENCHMARKS.md, "Package size"), load (10 000 points
 // of the pool's benchmark scene read from JSON text: BENCHMARKS.md, "Loading"), pool-view (the
 // 45 tiles of the pool benchmark's 1920×1080 view of that scene, as its workers draw them).
 import path from "node:path";
@@ -22,9 +23,11 @@ if (kase === "viewport-opts") {
   const s = S.lonlatField(Field, 10000, 10, 11);
   const line = S.routeAcross(s.a, s.b, 1000, 5);
   work = () => s.field.checkRoute(line, { limit: 0.9, lambda: 1 });
-} else if (kase === "plan") {
+} else if (kase === "plan" || kase === "plan-1e5" || kase === "plan-1e6") {
+  const cells = kase === "plan" ? 1e4 : Number(kase.slice(5));
   const s = S.lonlatField(Field, 2000, 10, 7);
-  work = () => s.field.planRoute(s.a, s.b, { resolution: (10000 * 0.98) / 100, margin: 0, maxCells: 2e7 });
+  const resolution = (10000 * 0.98) / Math.sqrt(cells);
+  work = () => s.field.planRoute(s.a, s.b, { resolution, margin: 0, maxCells: 2e7 });
 } else if (kase === "units") {
   const field = Field.fromRGeoJSON(S.scene("Mixed", 10000));
   work = () => field.units;

@@ -1,8 +1,8 @@
 //! After the grid search: shortening (drop waypoints where the direct segment is compliant and
 //! no dearer) and a continuous refinement of the interior waypoints along the analytic gradient
 //! of the cost, with a line search that keeps every segment compliant. Segment costs here are
-//! the check's integrals to 10⁻⁶ of the cost (adaptive quadrature) with the exact maximum, so
-//! a step is taken only when it really is cheaper and compliant.
+//! the check's integrals to [`COST_TOL`] of the cost (adaptive quadrature) with the exact
+//! maximum, so a step is taken only when it is cheaper to within that and compliant.
 
 // `!(a <= b)` is meant: it is also true for NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -13,6 +13,14 @@ use crate::field::Field;
 use crate::geo::Frame;
 use crate::math;
 use glam::DVec2;
+
+/// A segment's cost in the refinement is computed to this fraction of itself. The refinement
+/// stops once a sweep gains less than 10⁻⁴ of the route's cost (`FINAL_GAIN` in plan.rs), so
+/// finer digits only decide steps too small to count; the plan's reported cost and compliance
+/// come from the exact check after it (10⁻⁶, the maximum exact either way). 10⁻⁶ here cost 7 %
+/// more instructions on the route benchmark's 10⁴-cell plan (98.1 against 91.2 M natively) for
+/// the same cost to 0.1 m and the same number of segment costs.
+const COST_TOL: f64 = 1e-4;
 
 /// Gauss–Legendre nodes and weights on [0, 1] (8 points).
 const GL: [(f64, f64); 8] = [
@@ -56,12 +64,12 @@ impl<'f> Coster<'f> {
     }
 
     /// `length + λ·risk` of the segment `a → b` (local coordinates), `None` when it reaches the
-    /// limit. The integral is only as precise as the cost needs (1e-6 of it).
+    /// limit. The integral is only as precise as the refinement needs ([`COST_TOL`] of it).
     pub fn seg(&mut self, a: DVec2, b: DVec2) -> Option<f64> {
         self.evaluations += 1;
         self.gathered = (a, b);
         let (pa, pb) = (self.frame.to_input(a), self.frame.to_input(b));
-        let tol = Tol::cost(1e-6, self.lambda);
+        let tol = Tol::cost(COST_TOL, self.lambda);
         let r = analyse_segment_to(self.field, pa, pb, self.lim, tol, &mut self.scratch);
         (r.max_value < self.lim.limit).then(|| super::check::cost_of(r.length, r.risk, self.lambda))
     }
