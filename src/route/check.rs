@@ -107,7 +107,14 @@ pub fn check_timed(
     when: When,
     alt: Option<crate::altitude::Height>,
 ) -> RouteReport {
-    check_timed_with(field, positions, o, when, alt, &mut FlownMemo::default())
+    check_timed_with(
+        field,
+        positions,
+        o,
+        when,
+        alt,
+        (&mut FlownMemo::default(), false),
+    )
 }
 
 /// What the segments of flown checks added, stretch by stretch, by segment and departure: for
@@ -139,18 +146,21 @@ pub(crate) fn add_report(
         }));
 }
 
-/// [`check_timed`], a flown check's segments looked up in `memo` first (and kept there).
+/// [`check_timed`], a flown check's segments looked up in `memo` first (and kept there). With
+/// `until_limit`, a flown check ends at the first segment that reaches the limit: the report
+/// is then not compliant and covers the segments up to that one only (for a caller that
+/// discards non-compliant routes, as a plan's shortening does).
 pub(crate) fn check_timed_with(
     field: &Field,
     positions: &[DVec2],
     o: &CheckOptions,
     when: When,
     alt: Option<crate::altitude::Height>,
-    memo: &mut FlownMemo,
+    (memo, until_limit): (&mut FlownMemo, bool),
 ) -> RouteReport {
     let mut report = match when {
         When::Flown(timing) if field.is_time_dependent() => {
-            check_flown(field, positions, o, timing, alt, memo)
+            check_flown(field, positions, o, timing, alt, (memo, until_limit))
         }
         // Nothing changes with time: the field at any instant.
         When::Flown(_) => check_at(field, positions, o, None, alt),
@@ -246,14 +256,15 @@ fn bound_cuts(cuts: &mut Vec<f64>, keys: &mut Vec<u64>, truncated: &mut bool) {
 }
 
 /// Flown at `timing`: each segment in a field of the units near it, cut where one of them
-/// switches while the drone is on it, each stretch in the units active at its middle instant.
+/// switches while the drone is on it, each stretch in the units active at its middle instant;
+/// with `until_limit`, no further than the first segment that reaches the limit.
 fn check_flown(
     field: &Field,
     positions: &[DVec2],
     o: &CheckOptions,
     timing: Timing,
     alt: Option<crate::altitude::Height>,
-    memo: &mut FlownMemo,
+    (memo, until_limit): (&mut FlownMemo, bool),
 ) -> RouteReport {
     let mut report = RouteReport::default();
     let mut scratch = Scratch::default();
@@ -267,6 +278,9 @@ fn check_flown(
     let mut keys: Vec<u64> = Vec::new();
     let mut t = timing.departure;
     for (segment, w) in positions.windows(2).enumerate() {
+        if until_limit && report.max_value >= o.limit {
+            break;
+        }
         let len = super::segment::seg_length(field, w[0], w[1]);
         let (t0, t1) = (t, t + len / timing.speed);
         t = t1;

@@ -355,7 +355,8 @@ fn dropped(f: &Flight, i: usize) -> Flight {
 }
 
 /// The flown check of `f`, leg by leg (segments flown before looked up in `memo`), and its
-/// hovers; `None` when a hover would be negative or longer than the longest wait.
+/// hovers; `None` when a hover would be negative or longer than the longest wait. A flight
+/// that reaches the limit is measured up to the segment where it first does (not compliant).
 #[inline(never)]
 fn fly(
     field: &Field,
@@ -380,8 +381,13 @@ fn fly(
                 departure,
                 ..timing
             });
-            let r = check_timed_with(field, leg, o, when, alt, memo);
+            // Every caller discards a flight that is not compliant: its check ends where it
+            // first reaches the limit.
+            let r = check_timed_with(field, leg, o, when, alt, (memo, true));
             add_report(&mut total, &r, &|s| s + first);
+            if !r.compliant {
+                break;
+            }
         }
         if leave.is_nan() {
             break;
