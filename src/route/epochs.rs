@@ -206,7 +206,7 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
         }
         let grid = match &base {
             Some(base) if !keep.contains(&true) => base.clone(),
-            Some(base) => combine(base, &grid_of(&keep)),
+            Some(base) => with_units(base, &field.filtered(&keep).0, l),
             None => grid_of(&keep),
         };
         grids.push(grid);
@@ -253,18 +253,69 @@ fn epochs_on(
     }
 }
 
-/// The grid of the max of two fields from their grids: the larger cost, blocked where either is.
-fn combine(a: &PlanGrid, b: &PlanGrid) -> PlanGrid {
-    let mut g = a.clone();
-    for (x, &y) in g.cost.iter_mut().zip(&b.cost) {
-        *x = x.max(y);
-    }
-    for (x, &y) in g.blocked.iter_mut().zip(&b.blocked) {
-        *x |= y;
-    }
-    // Dilation distributes over the union of masks.
-    for (x, &y) in g.near_blocked.iter_mut().zip(&b.near_blocked) {
-        *x |= y;
+/// Cells kept round the reach of an epoch's units when its grid is built: the blocked mask
+/// reaches half a cell past it and its dilation two cells more.
+const WINDOW_MARGIN: f64 = 4.0;
+
+/// The grid of the max of `base`'s field and `units` (a field of the epoch's units) under the
+/// max rule: the larger cost, blocked where either is. `units` is gridded only over the cells
+/// within its parts' reach (and [`WINDOW_MARGIN`]): elsewhere it adds nothing to the cost and
+/// blocks nothing. The window's cells are those of the whole grid, their centres computed
+/// from the window's corner (equal to within rounding).
+fn with_units(base: &PlanGrid, units: &Field, l: &Layout) -> PlanGrid {
+    let (nx, ny, h) = l.cells;
+    let q = units.cutoff_q().max(l.q_lim);
+    let Some(reach) = units
+        .parts()
+        .iter()
+        .map(|p| p.reach(q))
+        .reduce(|a, b| a.union(b))
+    else {
+        return base.clone();
+    };
+    let (a, b) = (l.frame.to_local(reach.min), l.frame.to_local(reach.max));
+    // Cells (i0..i1, j0..j1) of the grid, clamped to it.
+    let cells = |lo: f64, hi: f64, origin: f64, n: usize| {
+        let first = ((lo - origin) / h - WINDOW_MARGIN).floor().max(0.0);
+        let last = ((hi - origin) / h + WINDOW_MARGIN).ceil().min(n as f64);
+        (first < last).then_some((first as usize, last as usize))
+    };
+    let (Some((i0, i1)), Some((j0, j1))) = (
+        cells(a.x.min(b.x), a.x.max(b.x), l.lo.x, nx),
+        cells(a.y.min(b.y), a.y.max(b.y), l.lo.y, ny),
+    ) else {
+        return base.clone();
+    };
+    let corner = l.lo + DVec2::new(i0 as f64, j0 as f64) * h;
+    let w = i1 - i0;
+    let sub = PlanGrid::build(units, l.frame, corner, (w, j1 - j0, h), l.q_lim, l.lambda);
+    let mut g = base.clone();
+    for (r, j) in (j0..j1).enumerate() {
+        let (Some(cost), Some(blocked), Some(near)) = (
+            sub.cost.get(r * w..(r + 1) * w),
+            sub.blocked.get(r * w..(r + 1) * w),
+            sub.near_blocked.get(r * w..(r + 1) * w),
+        ) else {
+            continue;
+        };
+        let row = j * nx + i0..j * nx + i1;
+        let (Some(x), Some(y), Some(z)) = (
+            g.cost.get_mut(row.clone()),
+            g.blocked.get_mut(row.clone()),
+            g.near_blocked.get_mut(row),
+        ) else {
+            continue;
+        };
+        for (x, &c) in x.iter_mut().zip(cost) {
+            *x = x.max(c);
+        }
+        for (y, &b) in y.iter_mut().zip(blocked) {
+            *y |= b;
+        }
+        // Dilation distributes over the union of masks.
+        for (z, &n) in z.iter_mut().zip(near) {
+            *z |= n;
+        }
     }
     g
 }
@@ -280,4 +331,73 @@ fn search_box(l: &Layout, nx: usize, ny: usize, h: f64) -> Aabb {
     ];
     Aabb::of_points(corners.map(|p| l.frame.to_input(p)))
         .unwrap_or_else(|| Aabb::point(l.frame.to_input(l.lo)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::route::segment::Limit;
+    use crate::{load_str, LoadOptions};
+
+    /// Planar points at `(x, y)` with kernel `k` (repulsion `k²·I`).
+    fn points(p: &[(f64, f64, f64)]) -> Field {
+        let features: Vec<String> = p
+            .iter()
+            .map(|&(x, y, k)| {
+                format!(
+                    r#"{{"type": "Feature", "geometry": {{"type": "Point", "coordinates": [{x}, {y}],
+                    "repulsion": [[{r}, 0], [0, {r}]]}}}}"#,
+                    r = k * k
+                )
+            })
+            .collect();
+        let doc = format!(
+            r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+            features.join(",")
+        );
+        load_str(&doc, &LoadOptions::planar()).unwrap()
+    }
+
+    /// An epoch's units gridded over their window and added to the fixed units' grid give the
+    /// grid of all of them together: the same blocked cells and the same cells near one, the
+    /// costs equal to within the rounding of the window's cell centres; with the window at the
+    /// grid's edge, with units outside the grid, and with a limit below the field's cut-off
+    /// (the blocked cells then reach past the parts' reach into the window's margin).
+    #[test]
+    fn an_epochs_units_gridded_in_their_window_match_the_whole_grid() {
+        let fixed = [(20.0, 30.0, 6.0), (140.0, 90.0, 10.0), (75.0, 60.0, 3.0)];
+        let epoch_sets: [&[(f64, f64, f64)]; 3] = [
+            &[(60.0, 20.0, 4.0), (66.0, 25.0, 2.0)],
+            &[(1.0, 99.0, 5.0), (158.0, 2.0, 3.0), (90.0, 64.0, 8.0)],
+            &[(400.0, 400.0, 3.0)],
+        ];
+        let (nx, ny, h) = (80usize, 50usize, 2.0);
+        let frame = Frame::at(crate::CoordMode::Planar, DVec2::ZERO);
+        for limit in [0.5, 1e-13] {
+            let l = Layout {
+                frame,
+                lo: DVec2::ZERO,
+                cells: (nx, ny, h),
+                q_lim: Limit::new(limit).q_lim,
+                lambda: 1.0,
+                alt: None,
+                from: DVec2::ZERO,
+                speed: 1.0,
+            };
+            let grid = |f: &Field| PlanGrid::build(f, frame, l.lo, l.cells, l.q_lim, l.lambda);
+            let base = grid(&points(&fixed));
+            for set in epoch_sets {
+                let all: Vec<_> = fixed.iter().chain(set).copied().collect();
+                let whole = grid(&points(&all));
+                let windowed = with_units(&base, &points(set), &l);
+                assert_eq!(windowed.blocked, whole.blocked, "limit {limit}");
+                assert_eq!(windowed.near_blocked, whole.near_blocked, "limit {limit}");
+                for (a, b) in windowed.cost.iter().zip(&whole.cost) {
+                    assert!(a == b || (a - b).abs() <= 1e-5 * b, "cost {a} against {b}");
+                }
+                assert!(whole.blocked.contains(&true));
+                assert!(windowed.cost != base.cost || set[0].0 > 300.0);
+            }
+        }
+    }
 }
