@@ -172,9 +172,12 @@ impl Kept {
     fn take(value: &mut Value, is_feature: bool, converted: Option<Value>) -> Kept {
         match value {
             Value::Object(obj) if is_feature => {
-                let properties = match obj.remove("properties") {
-                    Some(Value::Object(mut p)) => {
-                        if p.remove(MARKER).is_some() && p.is_empty() {
+                // The feature's value is dropped after: its members are taken, not removed.
+                let mut take = |k: &str| obj.get_mut(k).map(Value::take);
+                let properties = match take("properties") {
+                    Some(Value::Object(p)) if p.contains_key(MARKER) => {
+                        let p = super::read::without(&p, &|k| k == MARKER);
+                        if p.is_empty() {
                             Value::Null
                         } else {
                             Value::Object(p)
@@ -184,11 +187,9 @@ impl Kept {
                     None => Value::Null,
                 };
                 Kept {
-                    geometry: converted
-                        .or_else(|| obj.remove("geometry"))
-                        .unwrap_or_default(),
+                    geometry: converted.or_else(|| take("geometry")).unwrap_or_default(),
                     properties,
-                    id: obj.remove("id"),
+                    id: take("id"),
                 }
             }
             bare => Kept {

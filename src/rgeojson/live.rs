@@ -163,10 +163,7 @@ fn track_units(
     // ten times would be most of an agent's update).
     let mut info = info;
     if let Value::Object(m) = &*info.properties {
-        // A copy without `times` (a map collected from an iterator would link a sort routine
-        // into the wasm to order keys the map already holds in order).
-        let mut kept = m.clone();
-        kept.remove("times");
+        let kept = super::read::without(m, &|k| k == "times");
         info.properties = std::sync::Arc::new(Value::Object(kept));
     }
     let mut out = Vec::with_capacity(positions.len());

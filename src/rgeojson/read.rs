@@ -5,7 +5,7 @@ use crate::error::Issue;
 use crate::geo::{CoordMode, MAX_LATITUDE, MAX_PLANAR};
 use crate::math::num;
 use glam::DVec2;
-use serde_json::Value;
+use serde_json::{Map, Value};
 
 /// A short description of a JSON value for messages: `a string "12"`, `null`, `an object`.
 pub fn describe(v: &Value) -> String {
@@ -142,4 +142,17 @@ pub fn matrix(v: &Value, path: &Path, name: &str) -> Result<[[f64; 2]; 2], Issue
         }
     }
     Ok(m)
+}
+
+/// A copy of `map` without the members `dropped` names. Built by insertion, not by removing
+/// from a copy: a removal from serde_json's map links the B-tree's rebalancing (some 6 KB of
+/// wasm) and a map collected from an iterator a sort routine.
+pub fn without(map: &Map<String, Value>, dropped: &dyn Fn(&str) -> bool) -> Map<String, Value> {
+    let mut out = Map::new();
+    for (k, v) in map {
+        if !dropped(k) {
+            out.insert(k.clone(), v.clone());
+        }
+    }
+    out
 }

@@ -209,19 +209,14 @@ pub fn to_standard(g: &Value) -> (Value, Option<Value>) {
         return (g.clone(), None);
     };
     let kind = obj.get("type").and_then(Value::as_str).unwrap_or("");
-    let mut out = obj.clone();
-    let mut marker = Map::new();
+    // The repulsion, and an ellipse's shape, move to the marker.
+    let ellipse = matches!(kind, "Ellipse" | "MultiEllipse");
+    let moved = |k: &str| k == "repulsion" || (ellipse && k == "shape");
+    let mut out = super::read::without(obj, &moved);
+    let mut marker = super::read::without(obj, &|k| !moved(k));
     out.insert("type".into(), Value::String(standard_type(kind).into()));
-    if let Some(r) = out.remove("repulsion") {
-        marker.insert("repulsion".into(), r);
-    }
     let coords = obj.get("coordinates").unwrap_or(&Value::Null);
     match kind {
-        "Ellipse" | "MultiEllipse" => {
-            if let Some(s) = out.remove("shape") {
-                marker.insert("shape".into(), s);
-            }
-        }
         "Rectangle" => {
             out.insert("coordinates".into(), rect_polygon(coords));
         }

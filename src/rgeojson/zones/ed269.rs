@@ -31,8 +31,7 @@ pub fn zone(v: &Value, path: String) -> Result<Zone<'_>, Issue> {
     }
     let time = applicability(&z, "applicability", position_of(&layers))?;
     // The zone's own members, its layers' geometry apart (the units carry it).
-    let mut properties = z.map.clone();
-    properties.remove("geometry");
+    let properties = crate::rgeojson::read::without(z.map, &|k| k == "geometry");
     Ok(Zone {
         path: z.path.clone(),
         identifier,
