@@ -16,7 +16,7 @@
 //! `1 + λT(Ω)` grows with Ω, and a cell is blocked when either blocks it); under the union
 //! rule each epoch's grid is built from all its units.
 
-use super::grid::PlanGrid;
+use super::grid::{self, PlanGrid};
 use crate::altitude::Height;
 use crate::field::Field;
 use crate::geo::{Aabb, Frame};
@@ -259,12 +259,12 @@ const WINDOW_MARGIN: f64 = 4.0;
 
 /// The grid of the max of `base`'s field and `units` (a field of the epoch's units) under the
 /// max rule: the larger cost, blocked where either is. `units` is gridded only over the cells
-/// within its parts' reach (and [`WINDOW_MARGIN`]): elsewhere it adds nothing to the cost and
-/// blocks nothing. The window's cells are those of the whole grid, their centres computed
+/// within its parts' reach at [`grid::cell_reach_q`] (and [`WINDOW_MARGIN`]): elsewhere it adds
+/// nothing to the cost and blocks nothing. The window's cells are those of the whole grid, their centres computed
 /// from the window's corner (equal to within rounding).
 fn with_units(base: &PlanGrid, units: &Field, l: &Layout) -> PlanGrid {
     let (nx, ny, h) = l.cells;
-    let q = units.cutoff_q().max(l.q_lim);
+    let q = grid::cell_reach_q(units, l.q_lim);
     let Some(reach) = units
         .parts()
         .iter()
@@ -371,7 +371,7 @@ mod tests {
             &[(1.0, 99.0, 5.0), (158.0, 2.0, 3.0), (90.0, 64.0, 8.0)],
             &[(400.0, 400.0, 3.0)],
         ];
-        let (nx, ny, h) = (80usize, 50usize, 2.0);
+        let (nx, ny, h) = (320usize, 200usize, 0.5);
         let frame = Frame::at(crate::CoordMode::Planar, DVec2::ZERO);
         for limit in [0.5, 1e-13] {
             let l = Layout {

@@ -28,6 +28,17 @@ use glam::DVec2;
 /// Ω below this is ignored when filling the grid.
 pub const PLAN_SIGMA_CUT: f64 = 1e-4;
 
+/// The `q` past which a part of `field` changes no cell of a grid (max rule): its costs stop
+/// at the fill's cut-off, and its blocked cells lie within `q_lim`.
+pub fn cell_reach_q(field: &Field, q_lim: f64) -> f64 {
+    fill_cut_q(field).max(q_lim)
+}
+
+/// The fill's cut-off: [`PLAN_SIGMA_CUT`], or the field's own where that is higher.
+fn fill_cut_q(field: &Field) -> f64 {
+    (-math::ln(PLAN_SIGMA_CUT)).min(field.cutoff_q())
+}
+
 /// The grid a plan searches (public for benchmarks and comparisons with other searches).
 #[derive(Clone, Debug)]
 pub struct PlanGrid {
@@ -98,7 +109,7 @@ impl PlanGrid {
     /// `Combine::Max`: costs from the scan of the renderer (the minimum `q` in `f32` with block-bound
     /// pruning); a centre whose `q` reaches the limit is blocked.
     fn fill_max(&mut self, field: &Field, q_lim: f64, lambda: f64) {
-        let q_cut = (-math::ln(PLAN_SIGMA_CUT)).min(field.cutoff_q());
+        let q_cut = fill_cut_q(field);
         let (x0, y0) = (self.centre(0, 0), self.centre(0, self.ny.saturating_sub(1)));
         // Pixel rows run from the top (north): row r is grid row ny − 1 − r.
         let pixels = PixelGrid {
@@ -235,7 +246,7 @@ impl PlanGrid {
     /// Minimum `q` at every cell centre (∞ where no part reaches `σ ≥ PLAN_SIGMA_CUT`).
     /// Union fields are filled from the per-unit values (`1 − ∏(1 − σ)` as an equivalent q).
     fn scan_q(&self, field: &Field) -> Vec<f64> {
-        let q_cut = (-math::ln(PLAN_SIGMA_CUT)).min(field.cutoff_q());
+        let q_cut = fill_cut_q(field);
         let n = self.nx * self.ny;
         let union = field.combine() == crate::Combine::Union;
         // Max: running minimum of q. Union: running sum of ln(1 − σ) per cell, per unit min q
