@@ -80,13 +80,36 @@ impl Field {
         out
     }
 
+    /// A field of the parts of `units` (indices here), for evaluation only, as [`Field::local`]
+    /// makes it: a grid of an epoch's units needs their parts, not their descriptions.
+    pub(crate) fn of_units(&self, units: &[usize]) -> Field {
+        let near: Vec<u32> = units
+            .iter()
+            .filter_map(|&u| self.unit_parts.get(u))
+            .flat_map(|r| r.start..r.end)
+            .collect();
+        // Gridded however few they are: a grid's fill asks its index at every block.
+        self.parts_field(&near, &|_| true, false).0
+    }
+
     /// A field of the parts `near` (indices here) of the units `keep` accepts, for evaluation
     /// only (its units carry no descriptions), and for each of its units the index here.
-    #[inline(never)]
     pub(crate) fn local(
         &self,
         near: &[u32],
         keep: impl Fn(&UnitInfo) -> bool,
+    ) -> (Field, Vec<u32>) {
+        self.parts_field(near, &keep, true)
+    }
+
+    /// [`Field::local`]; with `listed`, a few parts are listed everywhere instead of gridded
+    /// (`Loaded::listed`: for a field asked a few times).
+    #[inline(never)]
+    fn parts_field(
+        &self,
+        near: &[u32],
+        keep: &dyn Fn(&UnitInfo) -> bool,
+        listed: bool,
     ) -> (Field, Vec<u32>) {
         // By unit, then part (one integer sort): the parts of a unit contiguous, units numbered
         // in order.
@@ -113,7 +136,9 @@ impl Field {
                 });
             }
         }
-        let loaded = Loaded::listed(parts.len(), origin.len(), self.cutoff_q);
+        let loaded = listed
+            .then(|| Loaded::listed(parts.len(), origin.len(), self.cutoff_q))
+            .flatten();
         let contents = Contents {
             mode: self.mode,
             combine: self.combine,

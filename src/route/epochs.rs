@@ -206,7 +206,7 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
         }
         let grid = match &base {
             Some(base) if !keep.contains(&true) => base.clone(),
-            Some(base) => with_units(base, &field.filtered(&keep).0, l),
+            Some(base) => with_units(base, &field.of_units(units_on), l),
             None => grid_of(&keep),
         };
         grids.push(grid);
