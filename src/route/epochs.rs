@@ -234,8 +234,8 @@ const EARLY: usize = 6;
 const SWITCHES: usize = 4096;
 
 /// The epochs (`starts`, the last up to `end`) in which a unit is active at the epoch's start
-/// (`active`, asked only within `span`: from when to when it may be active) or switches
-/// strictly inside it (`inside`), pushed to `out`.
+/// (`active`, asked only within `span`: from when to when it may be active, every switch
+/// within it) or switches strictly inside it (`inside`), pushed to `out`.
 #[inline(never)]
 fn epochs_on(
     (starts, end): (&[f64], f64),
@@ -245,7 +245,10 @@ fn epochs_on(
     out: &mut Vec<usize>,
 ) {
     out.clear();
-    for (k, &a) in starts.iter().enumerate() {
+    // Outside its span the unit is off and does not switch: only the epochs meeting the span.
+    let first = starts.partition_point(|&s| s <= lo).saturating_sub(1);
+    let last = starts.partition_point(|&s| s <= hi);
+    for (k, &a) in starts.iter().enumerate().take(last).skip(first) {
         let b = starts.get(k + 1).copied().unwrap_or(end);
         if (a >= lo && a <= hi && active(a)) || inside(a, b) {
             out.push(k);
