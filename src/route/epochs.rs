@@ -194,20 +194,18 @@ pub fn build(field: &Field, l: &Layout, t0: f64, end: f64) -> Option<Epochs> {
     }
     let mut grids = Vec::with_capacity(starts.len());
     for units_on in &on {
-        let mut keep = if max_rule {
-            vec![false; units.len()]
-        } else {
-            fixed_keep.clone()
-        };
-        for &u in units_on {
-            if let Some(slot) = keep.get_mut(u) {
-                *slot = true;
-            }
-        }
         let grid = match &base {
-            Some(base) if !keep.contains(&true) => base.clone(),
+            Some(base) if units_on.is_empty() => base.clone(),
             Some(base) => with_units(base, &field.of_units(units_on), l),
-            None => grid_of(&keep),
+            None => {
+                let mut keep = fixed_keep.clone();
+                for &u in units_on {
+                    if let Some(slot) = keep.get_mut(u) {
+                        *slot = true;
+                    }
+                }
+                grid_of(&keep)
+            }
         };
         grids.push(grid);
     }
@@ -263,8 +261,8 @@ const WINDOW_MARGIN: f64 = 4.0;
 /// The grid of the max of `base`'s field and `units` (a field of the epoch's units) under the
 /// max rule: the larger cost, blocked where either is. `units` is gridded only over the cells
 /// within its parts' reach at [`grid::cell_reach_q`] (and [`WINDOW_MARGIN`]): elsewhere it adds
-/// nothing to the cost and blocks nothing. The window's cells are those of the whole grid, their centres computed
-/// from the window's corner (equal to within rounding).
+/// nothing to the cost and blocks nothing. The window's cells are those of the whole grid,
+/// their centres computed from the window's corner (equal to within rounding).
 fn with_units(base: &PlanGrid, units: &Field, l: &Layout) -> PlanGrid {
     let (nx, ny, h) = l.cells;
     let q = grid::cell_reach_q(units, l.q_lim);

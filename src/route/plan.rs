@@ -18,7 +18,7 @@ const COARSEST_DIVISIONS: f64 = 12.0;
 const FINEST_DIVISIONS: f64 = 96.0;
 /// A refinement level ends when a sweep gains less than this fraction of the cost (coarser
 /// levels only prepare the last one). The last level's 10⁻⁴ (it was 10⁻⁵) ends its sweeps a
-/// quarter of the segment costs sooner; the benchmark routes cost within 2·10⁻⁵ of what the
+/// quarter of the segment costs sooner; the benchmark routes cost within 4·10⁻⁵ of what the
 /// longer sweeps reached (BENCHMARKS.md, "Cheap short plans").
 const LEVEL_GAIN: f64 = 3e-4;
 const FINAL_GAIN: f64 = 1e-4;

@@ -18,7 +18,7 @@ use glam::DVec2;
 /// stops once a sweep gains less than 10⁻⁴ of the route's cost (`FINAL_GAIN` in plan.rs), so
 /// finer digits only decide steps too small to count; the plan's reported cost and compliance
 /// come from the exact check after it (10⁻⁶, the maximum exact either way). 10⁻⁶ here cost 7 %
-/// more instructions on the route benchmark's 10⁴-cell plan (98.1 against 91.2 M natively) for
+/// more instructions on the route benchmark's 10⁴-cell plan (98.1 against 91.0 M natively) for
 /// the same cost to 0.1 m and the same number of segment costs.
 const COST_TOL: f64 = 1e-4;
 
