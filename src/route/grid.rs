@@ -352,32 +352,26 @@ impl PlanGrid {
 }
 
 /// `mask` dilated by `r` cells in both axes (a square of side `2r + 1`), row-major `nx × ny`.
+/// Each run of set cells in a row sets its span, widened by `r`, in the `2r + 1` rows round
+/// it: the work follows the runs, not the grid (blocked cells are few and clustered).
 fn dilate(mask: &[bool], nx: usize, ny: usize, r: usize) -> Vec<bool> {
-    if !mask.contains(&true) {
-        return vec![false; mask.len()];
-    }
-    // Rows, then columns: the count of set cells in a sliding window.
-    let mut rows = vec![false; mask.len()];
-    for (src, dst) in mask.chunks_exact(nx).zip(rows.chunks_exact_mut(nx)) {
-        let mut count = src.iter().take(r).filter(|&&b| b).count();
-        for i in 0..nx {
-            if let Some(&b) = src.get(i + r) {
-                count += usize::from(b);
-            }
-            dst[i] = count > 0;
-            if i >= r {
-                count -= usize::from(src[i - r]);
-            }
-        }
-    }
     let mut out = vec![false; mask.len()];
-    for j in 0..ny {
-        let (lo, hi) = (j.saturating_sub(r), (j + r).min(ny - 1));
-        for k in lo..=hi {
-            let (src, dst) = (&rows[k * nx..(k + 1) * nx], &mut out[j * nx..(j + 1) * nx]);
-            for (d, &s) in dst.iter_mut().zip(src) {
-                *d |= s;
+    for (j, row) in mask.chunks_exact(nx.max(1)).enumerate() {
+        let rows = j.saturating_sub(r)..(j + r + 1).min(ny);
+        let mut i = 0;
+        while let Some(a) = row.get(i..).and_then(|s| s.iter().position(|&b| b)) {
+            let a = i + a;
+            let b = row
+                .get(a..)
+                .and_then(|s| s.iter().position(|&b| !b))
+                .map_or(nx, |n| a + n);
+            let span = a.saturating_sub(r)..(b + r).min(nx);
+            for k in rows.clone() {
+                if let Some(d) = out.get_mut(k * nx + span.start..k * nx + span.end) {
+                    d.fill(true);
+                }
             }
+            i = b;
         }
     }
     out
@@ -548,9 +542,16 @@ mod tests {
                 state >> 60 == 0
             })
             .collect();
+        // Runs as well as single cells, at the edges too.
+        let runs: Vec<bool> = (0..nx * ny)
+            .map(|c| (c % nx < 4 && c / nx % 5 == 0) || (c % 7 < 3 && c % 3 == 0) || c % nx > 19)
+            .collect();
         assert!(mask.contains(&true));
-        for r in [0, 1, 2, 3] {
-            let d = dilate(&mask, nx, ny, r);
+        for (mask, r) in [&mask, &runs]
+            .into_iter()
+            .flat_map(|m| [0, 1, 2, 3].map(|r| (m, r)))
+        {
+            let d = dilate(mask, nx, ny, r);
             for j in 0..ny {
                 for i in 0..nx {
                     let brute = (j.saturating_sub(r)..=(j + r).min(ny - 1)).any(|v| {
