@@ -259,47 +259,106 @@ fn epochs_on(
 const WINDOW_MARGIN: f64 = 4.0;
 
 /// The grid of the max of `base`'s field and `units` (a field of the epoch's units) under the
-/// max rule: the larger cost, blocked where either is. `units` is gridded only over the cells
-/// within its parts' reach at [`grid::cell_reach_q`] (and [`WINDOW_MARGIN`]): elsewhere it adds
-/// nothing to the cost and blocks nothing. The window's cells are those of the whole grid,
-/// their centres computed from the window's corner (equal to within rounding).
+/// max rule: the larger cost, blocked where either is. `units` is gridded only over windows
+/// holding its parts' reach at [`grid::cell_reach_q`] (and [`WINDOW_MARGIN`]): elsewhere it
+/// adds nothing to the cost and blocks nothing. The window's cells are those of the whole
+/// grid, their centres computed from the window's corner (equal to within rounding).
 fn with_units(base: &PlanGrid, units: &Field, l: &Layout) -> PlanGrid {
-    let (nx, ny, h) = l.cells;
     let q = grid::cell_reach_q(units, l.q_lim);
-    let Some(reach) = units
-        .parts()
-        .iter()
-        .map(|p| p.reach(q))
-        .reduce(|a, b| a.union(b))
-    else {
-        return base.clone();
-    };
-    let (a, b) = (l.frame.to_local(reach.min), l.frame.to_local(reach.max));
-    // Cells (i0..i1, j0..j1) of the grid, clamped to it.
+    let mut g = base.clone();
+    for w in windows(units.parts().iter().map(|p| p.reach(q)), l) {
+        add_window(&mut g, units, l, w);
+    }
+    g
+}
+
+/// Cells `i0..i1` by `j0..j1` of the grid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Window {
+    i0: usize,
+    i1: usize,
+    j0: usize,
+    j1: usize,
+}
+
+impl Window {
+    fn cells(self) -> usize {
+        (self.i1 - self.i0) * (self.j1 - self.j0)
+    }
+
+    fn union(self, o: Window) -> Window {
+        Window {
+            i0: self.i0.min(o.i0),
+            i1: self.i1.max(o.i1),
+            j0: self.j0.min(o.j0),
+            j1: self.j1.max(o.j1),
+        }
+    }
+}
+
+/// Windows of grid `l` covering the cells of `reaches` (input coordinates) and
+/// [`WINDOW_MARGIN`] round them: the parts of a flight in an epoch lie close together, the
+/// flights apart, so a window is grown over another where the two together are no larger than
+/// both apart, and the epoch's units are gridded only near them, not over the box of them all.
+/// At most [`WINDOWS`] windows (past that, the last takes every further one).
+fn windows(reaches: impl Iterator<Item = Aabb>, l: &Layout) -> Vec<Window> {
+    let (nx, ny, h) = l.cells;
+    // Cells (first..last) of the grid, clamped to it.
     let cells = |lo: f64, hi: f64, origin: f64, n: usize| {
         let first = ((lo - origin) / h - WINDOW_MARGIN).floor().max(0.0);
         let last = ((hi - origin) / h + WINDOW_MARGIN).ceil().min(n as f64);
         (first < last).then_some((first as usize, last as usize))
     };
-    let (Some((i0, i1)), Some((j0, j1))) = (
-        cells(a.x.min(b.x), a.x.max(b.x), l.lo.x, nx),
-        cells(a.y.min(b.y), a.y.max(b.y), l.lo.y, ny),
-    ) else {
-        return base.clone();
-    };
-    let corner = l.lo + DVec2::new(i0 as f64, j0 as f64) * h;
-    let w = i1 - i0;
-    let sub = PlanGrid::build(units, l.frame, corner, (w, j1 - j0, h), l.q_lim, l.lambda);
-    let mut g = base.clone();
-    for (r, j) in (j0..j1).enumerate() {
-        let (Some(cost), Some(blocked), Some(near)) = (
-            sub.cost.get(r * w..(r + 1) * w),
-            sub.blocked.get(r * w..(r + 1) * w),
-            sub.near_blocked.get(r * w..(r + 1) * w),
+    let mut out: Vec<Window> = Vec::new();
+    for reach in reaches {
+        let (a, b) = (l.frame.to_local(reach.min), l.frame.to_local(reach.max));
+        let (Some((i0, i1)), Some((j0, j1))) = (
+            cells(a.x.min(b.x), a.x.max(b.x), l.lo.x, nx),
+            cells(a.y.min(b.y), a.y.max(b.y), l.lo.y, ny),
         ) else {
             continue;
         };
-        let row = j * nx + i0..j * nx + i1;
+        let mut w = Window { i0, i1, j0, j1 };
+        // Grown over every window it pays to join, and those the grown one then pays to join.
+        while let Some(k) = out
+            .iter()
+            .position(|&o| o.union(w).cells() <= o.cells() + w.cells())
+            .or((out.len() >= WINDOWS).then(|| out.len() - 1))
+        {
+            w = w.union(out.swap_remove(k));
+        }
+        out.push(w);
+    }
+    out
+}
+
+/// Windows of an epoch at most.
+const WINDOWS: usize = 32;
+
+/// `units` gridded over window `w` of `g` and added to it: the larger cost, blocked where
+/// either is.
+fn add_window(g: &mut PlanGrid, units: &Field, l: &Layout, w: Window) {
+    let (nx, _, h) = l.cells;
+    let corner = l.lo + DVec2::new(w.i0 as f64, w.j0 as f64) * h;
+    let width = w.i1 - w.i0;
+    let sub = PlanGrid::build(
+        units,
+        l.frame,
+        corner,
+        (width, w.j1 - w.j0, h),
+        l.q_lim,
+        l.lambda,
+    );
+    for (r, j) in (w.j0..w.j1).enumerate() {
+        let own = r * width..(r + 1) * width;
+        let (Some(cost), Some(blocked), Some(near)) = (
+            sub.cost.get(own.clone()),
+            sub.blocked.get(own.clone()),
+            sub.near_blocked.get(own),
+        ) else {
+            continue;
+        };
+        let row = j * nx + w.i0..j * nx + w.i1;
         let (Some(x), Some(y), Some(z)) = (
             g.cost.get_mut(row.clone()),
             g.blocked.get_mut(row.clone()),
@@ -318,7 +377,6 @@ fn with_units(base: &PlanGrid, units: &Field, l: &Layout) -> PlanGrid {
             *z |= n;
         }
     }
-    g
 }
 
 /// The search box of `l` in input coordinates.
