@@ -6,6 +6,11 @@ use super::{Field, Part, UnitInfo};
 use crate::altitude::Height;
 use crate::math;
 
+/// How many loaded parts cost as much to index again as one temporary part costs to put in the
+/// live grids (measured: about 2 100 instructions a part for the static grids, 11 400 for the
+/// two live grids, natively; BENCHMARKS.md "A flight's snapshot indexed once").
+const LIVE_COST: usize = 4;
+
 impl Field {
     /// The field at time `t` (seconds since the epoch) and operating height `alt` (metres
     /// above ground, and the ground's height when known): the units active then and there, in their order (`None` for either:
@@ -23,16 +28,21 @@ impl Field {
 
     /// The field of the units `keep` marks, in their order, and for each the index here.
     ///
-    /// When every loaded unit is kept, their parts and static grids are taken as they are (no
-    /// index is built for them) and the kept temporary units stay temporary; otherwise every
-    /// kept unit counts as loaded in the new field.
+    /// When every loaded unit is kept and their parts outnumber the kept temporary ones
+    /// [`LIVE_COST`] times, their parts and static grids are taken as they are (no index is
+    /// built for them) and the kept temporary units stay temporary; otherwise every kept unit
+    /// counts as loaded in the new field and one index is built for them all.
     pub(crate) fn filtered(&self, keep: &[bool]) -> (Field, Vec<u32>) {
         if !keep.contains(&false) {
             return (self.clone(), (0..self.units.len() as u32).collect());
         }
         let kept = |u: usize| keep.get(u).copied().unwrap_or(false);
         let (first_unit, first_part) = (self.live.first_unit, self.live.first_part);
-        let share = (0..first_unit).all(kept);
+        let temporary: usize = (first_unit..self.units.len())
+            .filter(|&u| kept(u))
+            .map(|u| self.unit_parts(u).len())
+            .sum();
+        let share = (0..first_unit).all(kept) && first_part as usize > LIVE_COST * temporary;
         let mut parts: Vec<Part> = Vec::new();
         let mut units: Vec<UnitInfo> = Vec::new();
         let mut origin: Vec<u32> = Vec::new();
@@ -173,20 +183,25 @@ mod tests {
         }
     }
 
-    /// Two loaded units at x = 0 and 10, then temporary ones at x = 20 and 30.
+    /// Two loaded units, one of five parts at x = 0‥4 and one at 10, then temporary ones at
+    /// x = 20, 30 and 35.
     fn field() -> Field {
+        let mut parts: Vec<Part> = (0..5)
+            .map(|x| point(0, DVec2::X * f64::from(x), 1.0))
+            .collect();
+        parts.push(point(1, DVec2::X * 10.0, 1.0));
         let mut f = Field::assemble(Contents {
             mode: CoordMode::Planar,
             combine: Combine::Max,
             cutoff_q: cutoff_q(1e-12),
-            parts: vec![point(0, DVec2::ZERO, 1.0), point(1, DVec2::X * 10.0, 1.0)],
+            parts,
             units: vec![UnitInfo::default(); 2],
             issues: Vec::new(),
             counts: Vec::new(),
             excluded: Vec::new(),
             reader: None,
         });
-        for (id, x) in [("a", 20.0), ("b", 30.0)] {
+        for (id, x) in [("a", 20.0), ("b", 30.0), ("c", 35.0)] {
             let unit = (UnitInfo::default(), vec![point(0, DVec2::X * x, 1.0)]);
             f.upsert_units(id, vec![unit], None);
         }
@@ -202,17 +217,21 @@ mod tests {
     #[test]
     fn snapshots_share_or_rebuild_the_loaded_grids_and_agree_either_way() {
         let f = field();
-        assert_eq!(f.unit_count(), 4);
-        // Every loaded unit kept: the temporary ones stay temporary in the snapshot.
-        let (kept, origin) = f.filtered(&[true, true, false, true]);
+        assert_eq!(f.unit_count(), 5);
+        // Every loaded unit kept, its six parts over four times the one temporary part kept:
+        // the temporary ones stay temporary in the snapshot.
+        let (kept, origin) = f.filtered(&[true, true, false, true, false]);
         assert_eq!(origin, vec![0, 1, 3]);
         assert_eq!(kept.live.first_unit, 2, "loaded units shared");
         assert_eq!(kept.unit_parts(2)[0].unit, 2, "renumbered");
-        // A loaded unit dropped: every kept unit counts as loaded.
-        let (rebuilt, origin) = f.filtered(&[false, true, true, true]);
+        // A loaded unit dropped, or more temporary parts kept: every kept unit counts as loaded.
+        let (rebuilt, origin) = f.filtered(&[false, true, true, true, false]);
         assert_eq!(origin, vec![1, 2, 3]);
         assert_eq!(rebuilt.live.first_unit, 3);
-        // Both agree with the field holding the same units from the start.
+        let (many, origin) = f.filtered(&[true, true, false, true, true]);
+        assert_eq!(origin, vec![0, 1, 3, 4]);
+        assert_eq!(many.live.first_unit, 4);
+        // They agree with the field holding the same units from the start.
         let expect = |xs: &[f64]| {
             let parts = xs
                 .iter()
@@ -224,13 +243,21 @@ mod tests {
                 ..f.contents_with(parts, Vec::new())
             }))
         };
-        assert_eq!(values(&kept), expect(&[0.0, 10.0, 30.0]));
+        let loaded = [0.0, 1.0, 2.0, 3.0, 4.0, 10.0];
+        let with = |t: &[f64]| [&loaded[..], t].concat();
+        assert_eq!(values(&kept), expect(&with(&[30.0])));
         assert_eq!(values(&rebuilt), expect(&[10.0, 20.0, 30.0]));
+        assert_eq!(values(&many), expect(&with(&[30.0, 35.0])));
         // A snapshot takes temporary units as its source does.
         let mut later = kept;
         let unit = (UnitInfo::default(), vec![point(0, DVec2::X * 40.0, 1.0)]);
         later.upsert_units("c", vec![unit], None);
         assert_eq!(later.value_at(DVec2::X * 40.0), 1.0);
         assert_eq!(later.unit_count(), 4);
+        let mut later = many;
+        let unit = (UnitInfo::default(), vec![point(0, DVec2::X * 40.0, 1.0)]);
+        later.upsert_units("c", vec![unit], None);
+        assert_eq!(later.value_at(DVec2::X * 40.0), 1.0);
+        assert_eq!(later.unit_count(), 5);
     }
 }
