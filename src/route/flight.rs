@@ -310,6 +310,11 @@ fn waypoints(
 /// Drops waypoints (hovers and the ends stay) while the flight stays compliant and gets
 /// cheaper; `score` is a flight's total cost (`None`: not compliant). Returns it with the
 /// number of flights checked.
+///
+/// The search's path turns at every few cells, and most of its waypoints go: a run of them is
+/// dropped at once, twice as long after each run dropped and half as long after each refused,
+/// so that a route straightened over `n` waypoints takes about `log₂ n` checks instead of `n`
+/// (each check flies the rest of the flight, which starts earlier).
 #[inline(never)]
 fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, usize) {
     let mut checks = 1;
@@ -318,16 +323,25 @@ fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, us
     };
     for _ in 0..PASSES {
         let mut changed = false;
-        let mut i = 1;
+        let (mut i, mut run) = (1, 1);
         while i + 1 < f.positions.len() {
-            if f.leaves.iter().any(|&(v, _)| v == i) {
-                i += 1;
+            // The waypoints from `i` that may go: up to the next hover or the end.
+            let free = (i..f.positions.len() - 1)
+                .take_while(|&v| !f.leaves.iter().any(|&(h, _)| h == v))
+                .count();
+            if free == 0 {
+                (i, run) = (i + 1, 1);
                 continue;
             }
-            let trial = dropped(&f, i);
+            let n = run.min(free);
+            let trial = dropped(&f, i, n);
             checks += 1;
             match score(&trial) {
-                Some(c) if c < best => (f, best, changed) = (trial, c, true),
+                Some(c) if c < best => {
+                    (f, best, changed) = (trial, c, true);
+                    run = 2 * n;
+                }
+                _ if n > 1 => run = n / 2,
                 _ => i += 1,
             }
         }
@@ -338,14 +352,14 @@ fn shorten(mut f: Flight, score: &dyn Fn(&Flight) -> Option<f64>) -> (Flight, us
     (f, checks)
 }
 
-/// `f` without waypoint `i` (not a hover).
-fn dropped(f: &Flight, i: usize) -> Flight {
+/// `f` without the `n` waypoints from `i` (not hovers).
+fn dropped(f: &Flight, i: usize, n: usize) -> Flight {
     let mut positions = f.positions.clone();
-    positions.remove(i);
+    positions.drain(i..(i + n).min(positions.len()));
     let leaves = f
         .leaves
         .iter()
-        .map(|&(v, t)| (if v > i { v - 1 } else { v }, t))
+        .map(|&(v, t)| (if v > i { v - n } else { v }, t))
         .collect();
     Flight {
         positions,
@@ -411,4 +425,66 @@ fn fly(
     total.cost = super::check::cost_of(total.length, total.risk, o.lambda);
     total.compliant = total.max_value < o.limit;
     Some((total, hovers))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn flight(positions: Vec<DVec2>, leaves: Vec<(usize, f64)>) -> Flight {
+        let free_from = vec![0.0; leaves.len()];
+        Flight {
+            positions,
+            leaves,
+            free_from,
+        }
+    }
+
+    fn length(f: &Flight) -> f64 {
+        f.positions.windows(2).map(|w| (w[1] - w[0]).length()).sum()
+    }
+
+    /// A staircase of `n` steps from (0, 0) to (n, n), as the search's path turns.
+    fn staircase(n: usize) -> Vec<DVec2> {
+        (0..=2 * n)
+            .map(|k| DVec2::new(k.div_ceil(2) as f64, (k / 2) as f64))
+            .collect()
+    }
+
+    /// A straightened staircase loses every waypoint in about `2 log₂ n` checks, not `n`; a
+    /// shortcut that is never compliant keeps the waypoint it would cut; a hover stays.
+    #[test]
+    fn shortening_drops_runs_of_waypoints_and_keeps_what_it_must() {
+        let checks = std::cell::Cell::new(0);
+        let score = |f: &Flight| {
+            checks.set(checks.get() + 1);
+            Some(length(f))
+        };
+        let (f, n) = shorten(flight(staircase(32), Vec::new()), &score);
+        assert_eq!(f.positions, vec![DVec2::ZERO, DVec2::splat(32.0)]);
+        assert_eq!(n, checks.get());
+        assert!(n <= 2 * 7 + 2, "{n} checks for 63 waypoints");
+
+        // Compliant only while the corner (16, 0) remains (a wall the straight line crosses):
+        // the path east then north, a little off the straight line at every other waypoint.
+        let through = |f: &Flight| f.positions.contains(&DVec2::new(16.0, 0.0));
+        let bump = |k: u32| f64::from(k % 2) * 0.25;
+        let mut path: Vec<DVec2> = (0..=16)
+            .map(|x| DVec2::new(f64::from(x), bump(x)))
+            .collect();
+        path.extend((1..=16).map(|y| DVec2::new(16.0 + bump(y), f64::from(y))));
+        let (f, _) = shorten(flight(path, Vec::new()), &|f| through(f).then(|| length(f)));
+        assert_eq!(
+            f.positions,
+            vec![DVec2::ZERO, DVec2::new(16.0, 0.0), DVec2::splat(16.0)]
+        );
+
+        // A hover at waypoint 10 stays, with its index moved to where it now is.
+        let (f, _) = shorten(flight(staircase(16), vec![(10, 99.0)]), &score);
+        assert_eq!(
+            f.positions,
+            vec![DVec2::ZERO, DVec2::splat(5.0), DVec2::splat(16.0)]
+        );
+        assert_eq!(f.leaves, vec![(1, 99.0)]);
+    }
 }
