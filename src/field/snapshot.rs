@@ -6,9 +6,11 @@ use super::{Field, Part, UnitInfo};
 use crate::altitude::Height;
 use crate::math;
 
-/// How many loaded parts cost as much to index again as one temporary part costs to put in the
-/// live grids (measured: about 2 100 instructions a part for the static grids, 11 400 for the
-/// two live grids, natively; BENCHMARKS.md "A flight's snapshot indexed once").
+/// A snapshot shares the loaded grids when its loaded parts are more than this many times the
+/// temporary parts it keeps: putting a part in the two live grids costs about five times its
+/// share of one static index over all (11 400 against 2 100 instructions, natively; a field of
+/// 20 loaded zones and about 2 000 filed flights' vertices), so indexing everything again is the
+/// cheaper below that (docs/decisions.md, `Field::at`).
 const LIVE_COST: usize = 4;
 
 impl Field {
