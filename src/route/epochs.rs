@@ -417,7 +417,7 @@ mod tests {
         load_str(&doc, &LoadOptions::planar()).unwrap()
     }
 
-    /// An epoch's units gridded over their window and added to the fixed units' grid give the
+    /// An epoch's units gridded over their windows and added to the fixed units' grid give the
     /// grid of all of them together: the same blocked cells and the same cells near one, the
     /// costs equal to within the rounding of the window's cell centres; with the window at the
     /// grid's edge, with units outside the grid, and with a limit below the field's cut-off
@@ -425,10 +425,22 @@ mod tests {
     #[test]
     fn an_epochs_units_gridded_in_their_window_match_the_whole_grid() {
         let fixed = [(20.0, 30.0, 6.0), (140.0, 90.0, 10.0), (75.0, 60.0, 3.0)];
-        let epoch_sets: [&[(f64, f64, f64)]; 3] = [
+        // Two units close together (one window), three apart (three), one outside the grid,
+        // and more units apart than an epoch has windows (the last window takes the rest).
+        let scattered: Vec<(f64, f64, f64)> = (0..48)
+            .map(|k| {
+                (
+                    f64::from(k % 8) * 20.0 + 5.0,
+                    f64::from(k / 8) * 16.0 + 6.0,
+                    0.5,
+                )
+            })
+            .collect();
+        let epoch_sets: [&[(f64, f64, f64)]; 4] = [
             &[(60.0, 20.0, 4.0), (66.0, 25.0, 2.0)],
             &[(1.0, 99.0, 5.0), (158.0, 2.0, 3.0), (90.0, 64.0, 8.0)],
             &[(400.0, 400.0, 3.0)],
+            &scattered,
         ];
         let (nx, ny, h) = (320usize, 200usize, 0.5);
         let frame = Frame::at(crate::CoordMode::Planar, DVec2::ZERO);
@@ -445,10 +457,14 @@ mod tests {
             };
             let grid = |f: &Field| PlanGrid::build(f, frame, l.lo, l.cells, l.q_lim, l.lambda);
             let base = grid(&points(&fixed));
-            for set in epoch_sets {
+            for (k, set) in epoch_sets.into_iter().enumerate() {
                 let all: Vec<_> = fixed.iter().chain(set).copied().collect();
                 let whole = grid(&points(&all));
-                let windowed = with_units(&base, &points(set), &l);
+                let units = points(set);
+                let q = grid::cell_reach_q(&units, l.q_lim);
+                let count = windows(units.parts().iter().map(|p| p.reach(q)), &l).len();
+                assert_eq!(count, [1, 3, 0, WINDOWS][k], "windows of set {k}");
+                let windowed = with_units(&base, &units, &l);
                 assert_eq!(windowed.blocked, whole.blocked, "limit {limit}");
                 assert_eq!(windowed.near_blocked, whole.near_blocked, "limit {limit}");
                 for (a, b) in windowed.cost.iter().zip(&whole.cost) {
