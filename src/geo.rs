@@ -126,6 +126,12 @@ impl Aabb {
 
     /// Whether the closed box meets the segment `a + t·d`, `t ∈ [0, 1]` (slab clipping).
     pub fn meets_segment(self, a: DVec2, d: DVec2) -> bool {
+        self.segment_span(a, d).is_some()
+    }
+
+    /// The `t ∈ [0, 1]` from where the segment `a + t·d` enters the closed box to where it
+    /// leaves it (slab clipping); `None` when it misses the box.
+    pub fn segment_span(self, a: DVec2, d: DVec2) -> Option<(f64, f64)> {
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
         for (p, dp, lo, hi) in [
             (a.x, d.x, self.min.x, self.max.x),
@@ -133,7 +139,7 @@ impl Aabb {
         ] {
             if dp == 0.0 {
                 if p < lo || p > hi {
-                    return false;
+                    return None;
                 }
             } else {
                 let (u, v) = ((lo - p) / dp, (hi - p) / dp);
@@ -141,7 +147,7 @@ impl Aabb {
                 t1 = t1.min(u.max(v));
             }
         }
-        t0 <= t1
+        (t0 <= t1).then_some((t0, t1))
     }
 }
 

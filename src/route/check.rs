@@ -272,6 +272,9 @@ fn check_flown(
     let mut units: Vec<u64> = Vec::new();
     let mut live: Vec<u64> = Vec::new();
     let mut hulls: Vec<(f64, f64)> = Vec::new();
+    // Per unit near a segment, its part of the flight (fractions, then instants).
+    let mut spans: Vec<(f64, f64)> = Vec::new();
+    let mut parts: Vec<(f64, f64)> = Vec::new();
     let (mut ends, mut mids): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
     let (mut cands, mut here): (Vec<u64>, Vec<u32>) = (Vec::new(), Vec::new());
     let mut cuts: Vec<f64> = Vec::new();
@@ -302,25 +305,51 @@ fn check_flown(
         );
         crate::math::sort_u64(&mut units);
         units.dedup();
+        // Each unit's part of the flight over the segment: from when the drone enters the
+        // reach of one of its parts near the segment to when it leaves the last (fractions of
+        // the segment, flown at a constant speed). Outside it the unit adds nothing to the
+        // segment, whether active or not.
+        spans.clear();
+        spans.resize(units.len(), (f64::INFINITY, f64::NEG_INFINITY));
+        for &i in near.iter() {
+            let Some(p) = field.parts().get(i as usize) else {
+                continue;
+            };
+            let (Ok(k), Some((a, b))) = (
+                units.binary_search(&u64::from(p.unit)),
+                p.reach(field.cutoff_q()).segment_span(w[0], w[1] - w[0]),
+            ) else {
+                continue;
+            };
+            if let Some(s) = spans.get_mut(k) {
+                *s = (s.0.min(a), s.1.max(b));
+            }
+        }
+        let when = |f: f64| t0 + f * (t1 - t0);
         cuts.clear();
         // The earliest MAX_CUTS switches, kept bounded while gathered; and for each unit that
-        // may be active on the segment (`live`), from when to when it may be (`hulls`): from
-        // `t0` or its first switch, to its last switch or, when it is active after that (or
-        // has more switches than are listed), without end. Its switches are listed up to a
-        // little past `t1` (the stretches' instants round to within a few ulps of the
-        // segment's); outside its hull it is inactive (it does not switch there).
+        // may be active while the drone is near it (`live`), its part of the flight (`parts`)
+        // and from when to when in it the unit may be active (`hulls`): from its start or the
+        // unit's first switch, to its last switch or, when it is active after that (or has
+        // more switches than are listed), its end. Its switches are listed up to a little past
+        // its end (the stretches' instants round to within a few ulps of the segment's);
+        // outside its hull it is inactive (it does not switch there). Switches while the drone
+        // is elsewhere cut no stretch.
         let mut truncated = false;
-        let past = t1 + 8.0 * f64::EPSILON * t0.abs().max(t1.abs());
+        let ulps = 8.0 * f64::EPSILON * t0.abs().max(t1.abs());
         live.clear();
         hulls.clear();
-        for &u in &units {
-            if let Some(info) = field.units().get(u as usize) {
-                let changes = info.changes_between(t0, past, MAX_CUTS);
-                if let Some(hull) = info.active_span(t0, &changes, MAX_CUTS, alt) {
+        parts.clear();
+        for (&u, &(fa, fb)) in units.iter().zip(spans.iter()) {
+            let (ta, tb) = (when(fa), when(fb));
+            if let Some(info) = field.units().get(u as usize).filter(|_| fa <= fb) {
+                let changes = info.changes_between(ta, tb + ulps, MAX_CUTS);
+                if let Some((lo, hi)) = info.active_span(ta, &changes, MAX_CUTS, alt) {
                     live.push(u);
-                    hulls.push(hull);
+                    hulls.push((lo, hi.min(tb + ulps)));
+                    parts.push((ta, tb));
                 }
-                cuts.extend(changes.into_iter().filter(|&c| c > t0 && c < t1));
+                cuts.extend(changes.into_iter().filter(|&c| c > t0 && c < t1 && c < tb));
             }
             if cuts.len() > 2 * MAX_CUTS {
                 bound_cuts(&mut cuts, &mut keys, &mut truncated);
@@ -337,25 +366,43 @@ fn check_flown(
             mids.push(t0 + 0.5 * (fa + fb) * (t1 - t0));
             fa = fb;
         }
-        // Each part a candidate of the stretches whose middle instant is in its unit's hull
-        // (by stretch, then part), and the segment's parts that may be active at all (`near`):
-        // a filed flight's vertex is active a few seconds, so a stretch looks at a few of
-        // the segment's parts, not at all of them.
+        // Each part a candidate of the stretches meeting its unit's hull where the unit is
+        // active (by stretch, then part), the instant asked the middle of the stretch's share
+        // of the unit's part of the flight (no switch of the unit inside it); and the
+        // segment's parts that may be active at all (`near`): a filed flight's vertex is
+        // active a few seconds, and near the drone for a few more, so a stretch looks at a
+        // few of the segment's parts, not at all of them.
         cands.clear();
         let mut kept = 0;
         for j in 0..near.len() {
             let Some(&i) = near.get(j) else { break };
-            let hull = field
-                .parts()
-                .get(i as usize)
-                .and_then(|p| live.binary_search(&u64::from(p.unit)).ok())
-                .and_then(|k| hulls.get(k));
-            let Some(&(lo, hi)) = hull else { continue };
-            let (a, b) = (
-                mids.partition_point(|&m| m < lo),
-                mids.partition_point(|&m| m <= hi),
-            );
-            cands.extend((a..b).map(|s| ((s as u64) << 32) | u64::from(i)));
+            let Some(p) = field.parts().get(i as usize) else {
+                continue;
+            };
+            let Some(k) = live.binary_search(&u64::from(p.unit)).ok() else {
+                continue;
+            };
+            let (Some(&(lo, hi)), Some(&(ta, tb)), Some(info)) = (
+                hulls.get(k),
+                parts.get(k),
+                field.units().get(p.unit as usize),
+            ) else {
+                continue;
+            };
+            // Stretch `s` runs from `when(ends[s − 1])` (`t0` for the first) to `when(ends[s])`.
+            let first = ends.partition_point(|&e| when(e) < lo);
+            let last = ends.partition_point(|&e| when(e) < hi).min(ends.len() - 1);
+            for s in first..=last {
+                let start = s
+                    .checked_sub(1)
+                    .and_then(|r| ends.get(r))
+                    .map_or(t0, |&e| when(e));
+                let end = ends.get(s).map_or(t1, |&e| when(e));
+                let (a, b) = (start.max(ta), end.min(tb));
+                if info.active(Some(0.5 * (a + b)), alt) {
+                    cands.push(((s as u64) << 32) | u64::from(i));
+                }
+            }
             if let Some(slot) = near.get_mut(kept) {
                 *slot = i;
             }
@@ -382,10 +429,11 @@ fn check_flown(
             let (ta, tb) = (t0 + fa * (t1 - t0), t0 + fb * (t1 - t0));
             let last = truncated && fb == 1.0;
             let (snap, origin) = field.local(if last { &near } else { &here }, |u| {
-                u.active(Some(mid), alt)
-                    || (last
-                        && u.active(None, alt)
-                        && (u.active(Some(ta), alt) || !u.changes_between(ta, tb, 1).is_empty()))
+                !last
+                    || (u.active(None, alt)
+                        && (u.active(Some(mid), alt)
+                            || u.active(Some(ta), alt)
+                            || !u.changes_between(ta, tb, 1).is_empty()))
             });
             let s = stretch(
                 field,

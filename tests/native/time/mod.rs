@@ -233,3 +233,87 @@ fn a_route_that_meets_a_predicted_track_is_not_compliant_one_after_it_is() {
         .unwrap();
     assert!(gone.compliant && gone.energy == 0.0);
 }
+
+/// A flown check against the flight sampled densely (`route_profile`, the units active at the
+/// instant the drone is at each sample): 240 vertices of agents' tracks, each active for 4 s,
+/// beside and on a 1.5 km route flown at 10 m/s, most of them active while the drone is
+/// elsewhere on the same segment and some switching while it is near them. The check's maximum
+/// and energy are the samples' to within their spacing.
+#[test]
+fn a_flown_check_counts_each_unit_while_the_drone_is_near_it() {
+    let mut state = 7u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let features: Vec<String> = (0..240)
+        .map(|_| {
+            // Along the first segment (x in 0‥1000) and the second (y in 0‥500 at x = 1000).
+            let s = next() * 1500.0;
+            let off = (next() - 0.5) * 16.0;
+            let (x, y) = if s < 1000.0 { (s, off) } else { (1000.0 + off, s - 1000.0) };
+            // Active 4 s, from up to 30 s before to 30 s after the drone passes (t = s / 10).
+            let start = (s / 10.0 + (next() - 0.5) * 60.0).max(0.0);
+            let iso = |t: f64| {
+                let ms = (t * 1000.0).round() as u64;
+                format!("1970-01-01T00:{:02}:{:02}.{:03}Z", ms / 60_000, ms / 1000 % 60, ms % 1000)
+            };
+            format!(
+                r#"{{"type": "Feature", "properties": {{"time": {{"start": "{}", "end": "{}"}}}},
+                "geometry": {{"type": "Point", "coordinates": [{x}, {y}], "repulsion": [[25, 0], [0, 25]]}}}}"#,
+                iso(start),
+                iso(start + 4.0)
+            )
+        })
+        .collect();
+    let doc = format!(
+        r#"{{"type": "FeatureCollection", "features": [{}]}}"#,
+        features.join(",")
+    );
+    let field = load_str(&doc, &LoadOptions::planar()).unwrap();
+    let route = [
+        DVec2::ZERO,
+        DVec2::new(1000.0, 0.0),
+        DVec2::new(1000.0, 500.0),
+    ];
+    let flight = When::Flown(Timing {
+        departure: 0.0,
+        speed: 10.0,
+    });
+    let opts = CheckOptions {
+        limit: 0.999_999,
+        ..CheckOptions::default()
+    };
+    let r = field
+        .check_route_timed(&route, &opts, flight, None)
+        .unwrap();
+    let n = 10_000;
+    let p = field.route_profile(&route, n, flight, None).unwrap();
+    let sampled_max = p.value.iter().copied().fold(0.0, f64::max);
+    let step = 1500.0 / (n - 1) as f64;
+    let sampled_energy: f64 = p.value.windows(2).map(|v| 0.5 * (v[0] + v[1]) * step).sum();
+    assert!(
+        sampled_max > 0.5,
+        "the drone meets some of them: {sampled_max}"
+    );
+    assert!(
+        r.max_value >= sampled_max - 1e-12 && r.max_value <= sampled_max + 0.01,
+        "max {} against sampled {sampled_max}",
+        r.max_value
+    );
+    assert!(
+        (r.energy - sampled_energy).abs() <= 1e-3 * sampled_energy,
+        "energy {} against sampled {sampled_energy}",
+        r.energy
+    );
+    // Statically every unit counts: far more energy than flown.
+    let all = field.check_route(&route, &opts).unwrap();
+    assert!(
+        all.energy > 3.0 * r.energy,
+        "{} against {}",
+        all.energy,
+        r.energy
+    );
+}
