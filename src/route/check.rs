@@ -98,7 +98,7 @@ const MAX_CUTS: usize = 4096;
 
 /// The report of `positions` at one instant, or flown from a departure at a ground speed: each
 /// stretch is measured in the field of the instant the drone flies it (a segment is cut where
-/// a unit near it switches on or off), at operating altitude `alt`. Unit indices are the
+/// a unit switches on or off while the drone is near it), at operating altitude `alt`. Unit indices are the
 /// field's.
 pub fn check_timed(
     field: &Field,
@@ -256,8 +256,9 @@ fn bound_cuts(cuts: &mut Vec<f64>, keys: &mut Vec<u64>, truncated: &mut bool) {
 }
 
 /// Flown at `timing`: each segment in a field of the units near it, cut where one of them
-/// switches while the drone is on it, each stretch in the units active at its middle instant;
-/// with `until_limit`, no further than the first segment that reaches the limit.
+/// switches while the drone is within its parts' reach, each stretch in the units active in
+/// its share of that time; with `until_limit`, no further than the first segment that reaches
+/// the limit.
 fn check_flown(
     field: &Field,
     positions: &[DVec2],
